@@ -59,6 +59,8 @@ static void kv_prov(cu_json *j, const cu_provenance *p)
 {
     cu_json_kv_string(j, "source", p->source);
     cu_json_kv_string(j, "status", cu_prov_status_name(p->status));
+    if (p->by[0])
+        cu_json_kv_string(j, "by", p->by);
 }
 
 static void kv_value(cu_json *j, const char *key, const cu_std_value *v)
@@ -132,6 +134,8 @@ static void json_standard(cu_json *j, const cu_standard *s)
         cu_json_kv_string(j, "definition", cu_clip_kind_name(s->clip_kind));
         cu_json_kv_string(j, "definition_source", s->clip_kind_prov.source);
         cu_json_kv_string(j, "definition_status", cu_prov_status_name(s->clip_kind_prov.status));
+        if (s->clip_kind_prov.by[0])
+            cu_json_kv_string(j, "definition_by", s->clip_kind_prov.by);
         kv_value(j, "duration_s", &s->clip_duration);
         cu_json_end_object(j);
         cu_json_key(j, "lumped_region");

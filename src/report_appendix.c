@@ -116,9 +116,22 @@ static cu_table *kv_table(cu_rp *r, cu_error *err)
     return t;
 }
 
+/* The status cell: verified / secondary as they are; an assumption names who made it, so an
+ * inspector sees at a glance which numbers are the standard's and which are someone's choice. */
+static cu_status status_cell(cu_table *t, int row, const char *status, const char *by, cu_error *err)
+{
+    if (!status)
+        return cu_table_set(t, row, 2, "not stated", err);
+    if (strcmp(status, "assumed") != 0)
+        return cu_table_set(t, row, 2, status, err);
+    cu_status st = cu_table_setf(t, row, 2, err, "assumed by %s", by && *by ? by : "(not stated)");
+    return st ? st : cu_table_bold(t, row, 2, 1, err);
+}
+
 static cu_status prov_row(cu_table *t, const char *name, const cu_jval *v, const char *unit, cu_error *err)
 {
     const char *src = cu_jv_get_string(v, "source"), *status = cu_jv_get_string(v, "status");
+    const char *by = cu_jv_get_string(v, "by");
     const cu_jval *val = cu_jv_get(v, "value");
     char num[128];
     if (cu_jv_is_number(val))
@@ -133,12 +146,10 @@ static cu_status prov_row(cu_table *t, const char *name, const cu_jval *v, const
     cu_status st;
     if ((st = cu_table_set(t, row, 0, name, err)) ||
         (st = cu_table_setf(t, row, 1, err, "%s%s%s", num, unit && *unit ? " " : "", unit ? unit : "")) ||
-        (st = cu_table_set(t, row, 2, status ? status : "not stated", err)) ||
+        (st = status_cell(t, row, status, by, err)) ||
         (st = cu_table_set(t, row, 3, src ? src : "not stated", err)))
         return st;
-    if (status && !strcmp(status, "assumed"))
-        st = cu_table_bold(t, row, 2, 1, err);
-    return st;
+    return CU_OK;
 }
 
 /* The unit a key name carries ("duration_s" -> "s"), for values written {value, source, status}. */
@@ -208,10 +219,13 @@ static cu_status standard_table(cu_rp *r, const cu_jval *vals, cu_error *err)
             name = cu_jv_get_string(v, "id");
         const cu_jval *prov = cu_jv_get(v, "provenance");
         const char *src = cu_jv_get_string(v, "source"), *status = cu_jv_get_string(v, "status");
+        const char *by = cu_jv_get_string(v, "by");
         if (!src)
             src = cu_jv_get_string(prov, "source");
-        if (!status)
+        if (!status) {
             status = cu_jv_get_string(prov, "status");
+            by = cu_jv_get_string(prov, "by");
+        }
         const char *unit = cu_jv_get_string(v, "unit");
         char num[64];
         double x = cu_jv_get_number(v, "value");
@@ -224,10 +238,8 @@ static cu_status standard_table(cu_rp *r, const cu_jval *vals, cu_error *err)
         if ((st = cu_table_set(t, row, 0, name ? name : "?", err)) ||
             (st = isfinite(x) ? cu_table_setf(t, row, 1, err, "%s%s%s", num, unit && *unit ? " " : "", unit ? unit : "")
                               : cu_table_set(t, row, 1, "curve", err)) ||
-            (st = cu_table_set(t, row, 2, status ? status : "not stated", err)) ||
+            (st = status_cell(t, row, status, by, err)) ||
             (st = cu_table_set(t, row, 3, src ? src : "not stated", err)))
-            return st;
-        if (status && !strcmp(status, "assumed") && (st = cu_table_bold(t, row, 2, 1, err)))
             return st;
     }
     /* the rest of the standard: gravity, clip definition, the test matrix, the numerical policy,

@@ -56,6 +56,7 @@ static cu_status read_prov(const cu_ynode *map, cu_provenance *p, cu_error *err)
     int st = 0;
     TRY(cu_ymap_enum(map, "status", CU_REQUIRED, status_names, &st, err));
     p->status = (cu_prov_status)st;
+    TRY(cu_ymap_string(map, "by", CU_OPTIONAL, p->by, sizeof p->by, err));
     return CU_OK;
 }
 
@@ -68,7 +69,7 @@ static int dimensionless(cu_dim d)
 /* {value: X, source: S, status: T}: X of dimension dim (with its unit unless dimensionless). */
 static cu_status read_value_node(const cu_ynode *n, cu_dim dim, cu_yrange range, cu_std_value *out, cu_error *err)
 {
-    static const char *const keys[] = {"value", "source", "status", NULL};
+    static const char *const keys[] = {"value", "source", "status", "by", NULL};
     char want[96];
     cu_dim_describe(dim, want, sizeof want);
     if (cu_ynode_kind(n) != CU_YMAPPING) {
@@ -109,7 +110,7 @@ static cu_status read_value(const cu_ynode *map, const char *key, cu_yneed need,
 static cu_status read_choice(const cu_ynode *map, const char *key, const char *const *names, int *which,
                              char *text, size_t text_size, cu_provenance *prov, cu_error *err)
 {
-    static const char *const keys[] = {"value", "source", "status", NULL};
+    static const char *const keys[] = {"value", "source", "status", "by", NULL};
     cu_ynode n;
     TRY(cu_ymap_get(map, key, CU_REQUIRED, &n, err));
     if (cu_ynode_kind(&n) != CU_YMAPPING) {
@@ -319,7 +320,7 @@ static cu_status load_curve(const cu_ynode *cn, cu_standard *s, cu_std_curve *c,
                             double *T, double *a, size_t *np, cu_error *err)
 {
     static const char *const keys[] = {"id", "name", "region", "deciding", "interpolation", "points",
-                                       "derived_from", "source", "status", NULL};
+                                       "derived_from", "source", "status", "by", NULL};
     static const char *const interp_names[] = {"step", "linear", NULL};
     static const char *const derived_names[] = {"hic15", "hic36", NULL};
     TRY(cu_ynode_expect(cn, CU_YMAPPING, err));
@@ -660,7 +661,7 @@ static cu_status load_positions(const cu_ynode *pl, cu_standard *s, cu_error *er
 {
     static const char *const side_names[] = {"right", "left", "front", "back", NULL};
     static const char *const keys[] = {"name", "centre", "offset", "direction", "from_wall", "wall", "x", "y",
-                                       "source", "status", NULL};
+                                       "source", "status", "by", NULL};
     TRY(expect_list(pl, "position (empty matrix)", err));
     size_t n = cu_yseq_size(pl);
     if (n > CU_STD_MAX_AXIS)
@@ -718,7 +719,7 @@ static cu_status load_positions(const cu_ynode *pl, cu_standard *s, cu_error *er
             fmt_num(num, sizeof num, v.value * 100.0);
             snprintf(nm, sizeof nm, "wall%scm-%s", num, side_names[side]);
         } else {
-            cu_std_value vx = {0.0, {{0}, CU_PROV_ASSUMED, 0, 0}}, vy = vx;
+            cu_std_value vx = {.value = 0.0, .prov = {.status = CU_PROV_ASSUMED}}, vy = vx;
             int px = 0, py = 0;
             TRY(read_value(&p, "x", CU_OPTIONAL, CU_DIM_LENGTH, CU_ANY, &vx, &px, err));
             TRY(read_value(&p, "y", CU_OPTIONAL, CU_DIM_LENGTH, CU_ANY, &vy, &py, err));

@@ -43,6 +43,9 @@ const char *cu_prov_status_name(cu_prov_status s); /* "verified", "secondary", "
 typedef struct {
     char source[CU_STD_TEXT];
     cu_prov_status status;
+    /* who made an assumption (the project, a named engineer, the manufacturer); optional, but
+     * "assumed" without it is shown as "by: not stated" in the dossier (issue 11, provenance) */
+    char by[CU_STD_ID * 2];
     int line, column;
 } cu_provenance;
 

@@ -236,6 +236,14 @@ static void check_prov(const char *what, const cu_provenance *p)
         tst_fail(__FILE__, __LINE__, "%s: status %d", what, (int)p->status);
     if (p->line <= 0)
         tst_fail(__FILE__, __LINE__, "%s: provenance without a file position (a default, not from the file)", what);
+    /* an assumption says whose it is (issue 11: statuses that say what they are) */
+    if (p->status == CU_PROV_ASSUMED && !p->by[0])
+        tst_fail(__FILE__, __LINE__, "%s: assumed without `by`", what);
+    /* "secondary" means a third party citing the standard: its source must name the standard (or the
+     * official requirements it reports), not only the project's brief or the paper's own choices */
+    if (p->status == CU_PROV_SECONDARY && !strstr(p->source, "DIN 14151-3") && !strstr(p->source, "official") &&
+        !strstr(p->source, "SP 16"))
+        tst_fail(__FILE__, __LINE__, "%s: secondary, but the source cites no standard: %s", what, p->source);
 }
 
 static void check_bundled(const char *path)
@@ -297,7 +305,9 @@ TEST(standard_din_contents)
     cu_error err;
     CHECK_INT(cu_standard_load("standards/din14151-3.yaml", s, &err), CU_OK);
     CHECK_INT(cu_standard_matrix_size(s), 18); /* 3 masses x 1 drop x 3 positions x 2 impactors */
-    CHECK_INT(s->clip_kind, CU_CLIP_CONTINUOUS);
+    /* the conservative reading of "not longer than 3 ms" decides (issue 11) */
+    CHECK_INT(s->clip_kind, CU_CLIP_CUMULATIVE);
+    CHECK_INT(s->clip_kind_prov.status, CU_PROV_ASSUMED);
     CHECK_NEAR(s->clip_duration.value, 3e-3, 1e-15);
     int ih = cu_standard_find_limit(s, "clip_acceleration.head"), ic = cu_standard_find_limit(s, "clip_acceleration.chest"),
         ip = cu_standard_find_limit(s, "clip_acceleration.pelvis");
@@ -314,7 +324,10 @@ TEST(standard_din_contents)
     CHECK(id >= 0 && cu_std_limit_decides(&s->limits[id]));
     CHECK(it >= 0 && !cu_std_limit_decides(&s->limits[it]));
     CHECK_INT(s->declared[0].quantity, CU_DECL_CUSHION_MASS);
-    CHECK(s->declared[0].has_max && s->declared[0].max.value == 50.0 && s->declared[0].max.prov.status == CU_PROV_SECONDARY);
+    CHECK(s->declared[0].has_max && s->declared[0].max.value == 50.0 && s->declared[0].max.prov.status == CU_PROV_ASSUMED);
+    /* the friction coefficient is the paper's arbitrary FEM value, not the standard's */
+    CHECK_INT(s->ground_friction.prov.status, CU_PROV_ASSUMED);
+    CHECK(strstr(s->ground_friction.prov.by, "paper") != NULL);
     CHECK_NEAR(s->loads[0].drop.value, 16.0, 0.0);
     CHECK_NEAR(s->loads[1].mass.value, 75.0, 0.0);
     free(s);
