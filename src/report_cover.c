@@ -10,7 +10,7 @@
 static const cu_jval *run_inputs(const cu_rp *r)
 {
     static const char *const where[] = {"inputs", "provenance.inputs", "provenance.files", "provenance.sha256",
-                                        NULL};
+                                        "verification.inputs", NULL};
     for (const char *const *w = where; *w; w++) {
         const cu_jval *v = cu_jv_path(r->R, *w);
         if (cu_jv_size(v) > 0)
@@ -155,7 +155,20 @@ cu_status cu_rp_cover(cu_rp *r, const cu_ynode *sec, const char *title, int *pre
         if (nd)
             snprintf(decl, sizeof decl, "; %d of the %d declared-data checks %s", df, nd,
                      df == 1 ? "does not hold" : "do not hold");
-        if (!strcmp(overall, "PASS"))
+        const cu_jval *areas = cu_jv_path(r->R, "verification.areas");
+        if (r->nscenes == 0 && cu_jv_size(areas) > 0) {
+            /* an inspector's verification: the verdict is over the table's areas */
+            int af = 0, ai = 0, na = (int)cu_jv_size(areas);
+            for (int i = 0; i < na; i++) {
+                const char *w = cu_rp_verdict_word(cu_jv_get_string(cu_jv_item(areas, (size_t)i), "verdict"));
+                af += w && !strcmp(w, "FAIL");
+                ai += !w || !strcmp(w, "INCONCLUSIVE");
+            }
+            snprintf(expl, sizeof expl,
+                     "%d of the %d areas of the settings table %s and %d %s inconclusive in the independent "
+                     "re-run (every area sampled over its enlarged box).",
+                     af, na, af == 1 ? "fails" : "fail", ai, ai == 1 ? "is" : "are");
+        } else if (!strcmp(overall, "PASS"))
             snprintf(expl, sizeof expl,
                      "Every scene of the test matrix passed every deciding criterion, each with a margin larger than "
                      "its numerical error%s.",

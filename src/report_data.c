@@ -178,6 +178,8 @@ const char *cu_rp_overall(const cu_rp *r)
         v = cu_rp_verdict_word(cu_jv_get_string(r->R, "overall_verdict"));
     if (!v)
         v = cu_rp_verdict_word(cu_jv_string(cu_jv_path(r->R, "summary.verdict")));
+    if (!v) /* an inspector's verification.json keeps its verdict inside "verification" */
+        v = cu_rp_verdict_word(cu_jv_string(cu_jv_path(r->R, "verification.verdict")));
     return v ? v : "";
 }
 
