@@ -68,6 +68,8 @@ void cu_case_free(cu_case *cs)
     cu_vent_policy_release(&cs->vents);
     free(cs->std);
     cs->std = NULL;
+    free(cs->uncert);
+    cs->uncert = NULL;
 }
 
 /* Text that may be cut at the buffer's end (descriptions, provenance of overrides). */
@@ -411,13 +413,40 @@ static cu_status check_matrix(const cu_case *cs, cu_error *err)
     return CU_OK;
 }
 
+/* ---- uncertainty ------------------------------------------------------------------------- */
+
+/* The nominal values of the uncertain keys are those every scene of the matrix shares: the
+ * cushion, the ambient and the standard's ground friction (keys that differ from scene to scene
+ * are relative factors, uncert.c). */
+static cu_status load_uncertainty(const cu_ynode *cn, cu_case *cs, cu_error *err)
+{
+    cu_ynode un;
+    TRY(cu_ymap_get(cn, "uncertainty", CU_OPTIONAL, &un, err));
+    if (!cu_ynode_present(&un))
+        return CU_OK;
+    cu_scene *base = calloc(1, sizeof *base);
+    cs->uncert = calloc(1, sizeof *cs->uncert);
+    if (!base || !cs->uncert) {
+        free(base);
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (uncertainty)");
+    }
+    base->cushion = cs->cushion;
+    base->ambient = cs->ambient;
+    base->ground_friction = cs->std->ground_friction.value;
+    cu_status st = cu_uncert_load(&un, base, cs->uncert, err);
+    free(base);
+    if (st == CU_OK)
+        snprintf(cs->uncert->path, sizeof cs->uncert->path, "%s", cs->path);
+    return st;
+}
+
 /* ---- the file --------------------------------------------------------------------------- */
 
 static cu_status load_case(cu_ydoc *doc, const cu_case_hooks *hooks, cu_case *cs, cu_error *err)
 {
     static const char *const top_keys[] = {"certify", NULL};
     static const char *const keys[] = {"name", "date", "cushion", "standard", "vents", "ambient", "solver",
-                                       "restrict", "overrides", NULL};
+                                       "restrict", "overrides", "uncertainty", NULL};
     cu_ynode root = cu_yaml_root(doc), cn;
     TRY(cu_ynode_expect(&root, CU_YMAPPING, err));
     TRY(cu_ymap_check_keys(&root, top_keys, err));
@@ -501,7 +530,8 @@ static cu_status load_case(cu_ydoc *doc, const cu_case_hooks *hooks, cu_case *cs
             TRY(load_override(&o, cs, err));
         }
     }
-    return check_matrix(cs, err);
+    TRY(check_matrix(cs, err));
+    return load_uncertainty(&cn, cs, err);
 }
 
 cu_status cu_case_load(const char *path, const cu_case_hooks *hooks, cu_case *cs, cu_error *err)

@@ -8,6 +8,7 @@
  *     vents: {area: 0.3 m^2}                   # or {opening: 40 %}, or {table: adaptation.yaml}
  *     solver: {method: auto, rtol: 1e-8}       # optional, as in a scene file
  *     restrict: {masses: [150 kg], positions: [centre, wall], impactors: [sphere], loads: [..]}
+ *     uncertainty: {parameters: [...], ...}   # optional: uncert.h, docs/uncertainty.md
  *     overrides:
  *       - {limit: clip_acceleration.chest, value: 55 g, reason: "..."}
  *       - {limit: hic15, deciding: true, reason: "..."}
@@ -28,6 +29,7 @@
 #include "config.h"
 #include "error.h"
 #include "standard.h"
+#include "uncert.h"
 #include "yamlio.h"
 
 typedef enum { CU_VENTS_AREA = 0, CU_VENTS_OPENING, CU_VENTS_TABLE } cu_vent_kind;
@@ -105,6 +107,7 @@ typedef struct {
     unsigned char use_impactor[CU_STD_MAX_AXIS];
     int n_overrides;
     cu_case_override overrides[CU_CASE_MAX_OVERRIDES];
+    cu_uncert *uncert;               /* owned; NULL when the case has no `uncertainty:` block */
 } cu_case;
 
 /* Load a case file and the files it names (cushion, standard, vent table).  hooks may be NULL.

@@ -1,5 +1,6 @@
 /* certify.c -- the test matrix of a case: scenes, parallel runs, fail-safe verdicts. */
 #include "certify.h"
+#include "uncert_run.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -170,15 +171,23 @@ cu_status cu_certify_prepare(const cu_case *cs, cu_certification *cert, cu_error
     return CU_OK;
 }
 
+void cu_cert_scene_release(cu_cert_scene *sc)
+{
+    cu_series_free(&sc->series);
+    free(sc->clip_cont);
+    free(sc->clip_cum);
+    sc->clip_cont = sc->clip_cum = NULL;
+}
+
 void cu_certification_free(cu_certification *cert)
 {
     if (!cert)
         return;
-    for (size_t i = 0; i < cert->n_scenes; i++) {
-        cu_series_free(&cert->scenes[i].series);
-        free(cert->scenes[i].clip_cont);
-        free(cert->scenes[i].clip_cum);
-    }
+    for (size_t i = 0; i < cert->n_scenes; i++)
+        cu_cert_scene_release(&cert->scenes[i]);
+    cu_unc_result_free(cert->unc);
+    free(cert->unc);
+    cert->unc = NULL;
     free(cert->scenes);
     cert->scenes = NULL;
     cert->n_scenes = 0;
@@ -403,7 +412,7 @@ void cu_certify_overall(cu_certification *cert)
 
 /* ---- one scene ------------------------------------------------------------------------ */
 
-static void run_scene(const cu_standard *std, cu_cert_scene *sc, cu_metrics_ws *ws)
+void cu_certify_run_scene(const cu_standard *std, cu_cert_scene *sc, cu_metrics_ws *ws)
 {
     double t0 = now_s();
     cu_error e;
@@ -465,7 +474,7 @@ static void *worker(void *arg)
         pthread_mutex_unlock(&p->mu);
         if (i >= p->cert->n_scenes)
             break;
-        run_scene(std, &p->cert->scenes[i], ws);
+        cu_certify_run_scene(std, &p->cert->scenes[i], ws);
     }
     cu_metrics_ws_free(ws);
     return NULL;

@@ -24,6 +24,7 @@
 #include "case.h"
 #include "envelope.h"
 #include "errest.h"
+#include "metrics.h"
 #include "simulate.h"
 #include "standard.h"
 
@@ -91,6 +92,7 @@ typedef struct {
     int n_declared_fail;
     int jobs;
     double wall_s;
+    struct cu_unc_result *unc;  /* owned; the uncertainty statements (uncert_run.h), NULL without */
 } cu_certification;
 
 /* Expand the (restricted) matrix of the case into scenes and evaluate the declared-data
@@ -103,6 +105,12 @@ cu_status cu_certify_run(cu_certification *cert, int jobs, cu_error *err);
 /* Decide one scene from its run (sim_status, res, errs, clip curve, clip_figure, env): fills
  * checks, verdict, governing and reason.  Exposed for tests of the verdict logic. */
 void cu_certify_decide_scene(const cu_standard *std, cu_cert_scene *sc);
+
+/* Run one scene (its `scene` set; the rest is filled) and decide it: what cu_certify_run does
+ * for every scene, for callers that vary a scene (uncertainty, studies).  ws may be NULL.
+ * cu_cert_scene_release() frees what the run allocated (series, clip curve). */
+void cu_certify_run_scene(const cu_standard *std, cu_cert_scene *sc, cu_metrics_ws *ws);
+void cu_cert_scene_release(cu_cert_scene *sc);
 
 /* The scene part of the overall verdict and the counts (after the scenes are decided). */
 void cu_certify_overall(cu_certification *cert);

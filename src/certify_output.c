@@ -1,5 +1,6 @@
 /* certify_output.c -- tables, JSON and CSV of a certification (keys: docs/certify.md). */
 #include "certify_output.h"
+#include "uncert_run.h"
 
 #include <math.h>
 #include <string.h>
@@ -592,7 +593,14 @@ void cu_cert_results_json(FILE *fp, const cu_certification *cert, const cu_cert_
     for (size_t i = 0; i < cert->n_scenes; i++)
         json_scene(&j, cert, &cert->scenes[i]);
     cu_json_end_array(&j);
-    cu_json_kv_string(&j, "verdict", cu_verdict_name(cert->overall));
+    /* the verdict a user acts on holds over what we do not know: with an uncertainty block it is
+     * PASS only when the nominal, robust and probabilistic verdicts all pass (uncert_run.h) */
+    cu_json_kv_string(&j, "verdict", cu_verdict_name(cu_unc_combined(cert->overall, cert->unc)));
+    cu_json_kv_string(&j, "nominal_verdict", cu_verdict_name(cert->overall));
+    if (cert->unc) {
+        cu_json_key(&j, "uncertainty");
+        cu_unc_result_json(&j, cert->unc, cert);
+    }
     cu_json_key(&j, "counts");
     cu_json_begin_object(&j);
     cu_json_kv_int(&j, "scenes", (long)cert->n_scenes);

@@ -10,6 +10,7 @@
 #include "certify_output.h"
 #include "cli.h"
 #include "report.h"
+#include "uncert_run.h"
 
 #define USAGE "usage: cushion certify CASE.yaml [--jobs N] [--out DIR] [--json FILE|-] [--quiet] [--pdf]\n"
 
@@ -88,6 +89,16 @@ int cu_cmd_certify(int argc, char **argv)
         rc = cu_cli_report_error(&err);
         goto done;
     }
+    if (cs->uncert) {
+        if (!quiet)
+            fprintf(table, "uncertainty: robust and probabilistic verdicts over %d parameter%s ...\n", cs->uncert->n,
+                    cs->uncert->n == 1 ? "" : "s");
+        cert.unc = calloc(1, sizeof *cert.unc);
+        if (!cert.unc || cu_uncert_run(&cert, cs->uncert, jobs, cert.unc, &err) != CU_OK) {
+            rc = cert.unc ? cu_cli_report_error(&err) : 1;
+            goto done;
+        }
+    }
     char dir[CU_PATH_MAX + 8];
     if (out_dir)
         snprintf(dir, sizeof dir, "%s", out_dir);
@@ -99,6 +110,8 @@ int cu_cmd_certify(int argc, char **argv)
     }
     if (!quiet) {
         cu_cert_print_table(table, &cert);
+        if (cert.unc)
+            cu_unc_print_table(table, cert.unc, &cert);
         cu_cert_print_timing(table, &cert);
         fprintf(table, "results: %s/results.json, %s/results.csv (timings: %s/timing.json)\n", dir, dir, dir);
     }
@@ -117,7 +130,7 @@ int cu_cmd_certify(int argc, char **argv)
             fprintf(table, "dossier: %s\n", pdf_path);
         }
     }
-    rc = cert.overall == CU_VERDICT_PASS ? 0 : 1;
+    rc = cu_unc_combined(cert.overall, cert.unc) == CU_VERDICT_PASS ? 0 : 1;
 done:
     cu_certification_free(&cert);
     cu_case_free(cs);

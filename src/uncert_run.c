@@ -1,0 +1,658 @@
+/* uncert_run.c -- robust, probabilistic and sensitivity statements over the uncertain
+ * parameters of a certification (uncert_run.h, docs/uncertainty.md). */
+#include "uncert_run.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <nlopt.h>
+
+/* One evaluation: the scene at parameter point x, decided as certify decides it. */
+typedef struct {
+    cu_verdict verdict;                    /* the scene's */
+    double reserve[CU_STD_MAX_LIMITS];     /* margin - k error per limit; -inf when not passable */
+    cu_verdict check[CU_STD_MAX_LIMITS];
+} outcome;
+
+typedef struct {
+    const cu_certification *cert;
+    const cu_uncert *u;
+    const cu_cert_scene *base;
+    cu_cert_scene *tmp;                    /* a work scene (large: allocated once per thread) */
+    cu_metrics_ws *ws;
+    long evals;
+} evaluator;
+
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double wall_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double check_reserve(const cu_cert_check *ck, double k)
+{
+    if (!ck->applicable)
+        return INFINITY;
+    if (ck->verdict == CU_VERDICT_PASS)
+        return ck->margin - k * ck->error;
+    double r = ck->margin - k * fabs(ck->error);
+    /* undefined figure or error: not passable, and worse than any number */
+    return isfinite(r) ? fmin(r, 0.0) : -INFINITY;
+}
+
+static void evaluate(evaluator *ev, const double *x, outcome *o)
+{
+    const cu_standard *std = ev->cert->cs->std;
+    cu_cert_scene *t = ev->tmp;
+    memset(t, 0, sizeof *t);
+    t->index = ev->base->index;
+    t->load = ev->base->load;
+    t->position = ev->base->position;
+    t->impactor = ev->base->impactor;
+    snprintf(t->id, sizeof t->id, "%s", ev->base->id);
+    t->scene = ev->base->scene;
+    for (int i = 0; i < ev->u->n; i++)
+        cu_uparam_apply(&ev->u->p[i], &t->scene, x[i]);
+    cu_certify_run_scene(std, t, ev->ws);
+    o->verdict = t->verdict;
+    double k = std->error_factor.value;
+    for (int l = 0; l < std->n_limits; l++) {
+        o->check[l] = t->check[l].verdict;
+        o->reserve[l] = t->verdict == CU_VERDICT_INCONCLUSIVE && !t->consistent ? -INFINITY
+                                                                                 : check_reserve(&t->check[l], k);
+        /* a scene that did not finish has no figures: every criterion is unknown */
+        if (!t->finished)
+            o->reserve[l] = -INFINITY;
+    }
+    cu_cert_scene_release(t);
+    ev->evals++;
+}
+
+static int deciding(const cu_standard *std, int l)
+{
+    return cu_std_limit_decides(&std->limits[l]);
+}
+
+/* ---- robust: grid + local search --------------------------------------------------------- */
+
+typedef struct {
+    evaluator *ev;
+    int limit;
+    double lo[CU_UNC_MAX_PARAMS], hi[CU_UNC_MAX_PARAMS];
+    cu_unc_scene *out;
+    outcome *last;
+} local_ctx;
+
+static void note_point(cu_unc_scene *s, const cu_standard *std, const double *x, int n, const outcome *o)
+{
+    s->robust_evals++;
+    s->robust_fail += o->verdict == CU_VERDICT_FAIL;
+    s->robust_inconclusive += o->verdict == CU_VERDICT_INCONCLUSIVE;
+    for (int c = 0; c < s->n_crit; c++) {
+        cu_unc_crit *k = &s->crit[c];
+        double r = o->reserve[k->limit];
+        if (r < k->worst_reserve || (isnan(k->worst_reserve))) {
+            k->worst_reserve = r;
+            memcpy(k->worst_x, x, (size_t)n * sizeof(double));
+            k->worst_verdict = o->check[k->limit];
+        }
+    }
+    (void)std;
+}
+
+static double local_obj(unsigned n, const double *z, double *grad, void *data)
+{
+    (void)grad;
+    local_ctx *c = data;
+    double x[CU_UNC_MAX_PARAMS];
+    for (unsigned i = 0; i < n; i++)
+        x[i] = c->lo[i] + z[i] * (c->hi[i] - c->lo[i]);
+    outcome o;
+    evaluate(c->ev, x, &o);
+    note_point(c->out, c->ev->cert->cs->std, x, (int)n, &o);
+    double r = o.reserve[c->limit];
+    return isfinite(r) ? r : -1e30; /* a point without a result is as bad as it gets */
+}
+
+static void robust_search(evaluator *ev, cu_unc_scene *s)
+{
+    const cu_uncert *u = ev->u;
+    int n = u->n, L = u->robust_levels;
+    double lo[CU_UNC_MAX_PARAMS], hi[CU_UNC_MAX_PARAMS], x[CU_UNC_MAX_PARAMS];
+    for (int i = 0; i < n; i++)
+        cu_uparam_box(u, i, &lo[i], &hi[i]);
+    long total = 1;
+    for (int i = 0; i < n; i++)
+        total *= L;
+    /* the nominal point is part of the box and of the search */
+    for (int i = 0; i < n; i++)
+        x[i] = u->p[i].nominal;
+    outcome o;
+    evaluate(ev, x, &o);
+    note_point(s, ev->cert->cs->std, x, n, &o);
+    for (long g = 0; g < total; g++) {
+        long r = g;
+        for (int i = 0; i < n; i++) {
+            int j = (int)(r % L);
+            r /= L;
+            x[i] = lo[i] + (hi[i] - lo[i]) * (double)j / (double)(L - 1);
+        }
+        evaluate(ev, x, &o);
+        note_point(s, ev->cert->cs->std, x, n, &o);
+    }
+    if (u->robust_local_evals <= 0)
+        return;
+    for (int c = 0; c < s->n_crit; c++) {
+        cu_unc_crit *k = &s->crit[c];
+        if (!isfinite(k->worst_reserve) && k->worst_reserve < 0)
+            continue; /* already no result somewhere: the verdict cannot become better */
+        if (isinf(k->worst_reserve))
+            continue; /* never applicable */
+        local_ctx lc = {.ev = ev, .limit = k->limit, .out = s};
+        double z[CU_UNC_MAX_PARAMS], zl[CU_UNC_MAX_PARAMS], zu[CU_UNC_MAX_PARAMS], step[CU_UNC_MAX_PARAMS];
+        for (int i = 0; i < n; i++) {
+            lc.lo[i] = lo[i];
+            lc.hi[i] = hi[i];
+            z[i] = hi[i] > lo[i] ? (k->worst_x[i] - lo[i]) / (hi[i] - lo[i]) : 0.0;
+            zl[i] = 0.0;
+            zu[i] = 1.0;
+            step[i] = 0.5 / (double)(L - 1);
+        }
+        nlopt_opt opt = nlopt_create(n >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA, (unsigned)n);
+        if (!opt)
+            continue;
+        nlopt_set_lower_bounds(opt, zl);
+        nlopt_set_upper_bounds(opt, zu);
+        nlopt_set_min_objective(opt, local_obj, &lc);
+        nlopt_set_initial_step(opt, step);
+        nlopt_set_maxeval(opt, u->robust_local_evals);
+        nlopt_set_xtol_abs1(opt, 1e-4);
+        double f;
+        nlopt_optimize(opt, z, &f); /* every point it visits is recorded by note_point */
+        nlopt_destroy(opt);
+    }
+}
+
+/* ---- one scene ---------------------------------------------------------------------------- */
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double sorted_quantile(const double *v, size_t n, double q)
+{
+    if (n == 0)
+        return NAN;
+    double pos = q * (double)(n - 1);
+    size_t i = (size_t)floor(pos);
+    if (i + 1 >= n)
+        return v[n - 1];
+    return v[i] + (pos - (double)i) * (v[i + 1] - v[i]);
+}
+
+static int in_box(const cu_uncert *u, const double *x)
+{
+    for (int i = 0; i < u->n; i++) {
+        double lo, hi;
+        cu_uparam_box(u, i, &lo, &hi);
+        if (x[i] < lo || x[i] > hi)
+            return 0;
+    }
+    return 1;
+}
+
+static cu_status run_one(evaluator *ev, cu_unc_scene *s)
+{
+    const cu_uncert *u = ev->u;
+    const cu_standard *std = ev->cert->cs->std;
+    const cu_cert_scene *base = ev->base;
+    int n = u->n;
+    double t0 = cpu_now();
+    s->nominal = base->verdict;
+    s->n_crit = 0;
+    for (int l = 0; l < std->n_limits; l++) {
+        if (!deciding(std, l))
+            continue;
+        cu_unc_crit *k = &s->crit[s->n_crit++];
+        memset(k, 0, sizeof *k);
+        k->limit = l;
+        k->worst_reserve = NAN;
+        k->nominal_reserve = check_reserve(&base->check[l], std->error_factor.value);
+    }
+
+    /* robust */
+    long e0 = ev->evals;
+    robust_search(ev, s);
+    s->robust_evals = ev->evals - e0;
+
+    /* sensitivity: one at a time at the 5 % and 95 % quantiles, and central differences */
+    e0 = ev->evals;
+    double x[CU_UNC_MAX_PARAMS], xn[CU_UNC_MAX_PARAMS];
+    for (int i = 0; i < n; i++)
+        xn[i] = u->p[i].nominal;
+    outcome o, o2;
+    for (int i = 0; i < n; i++) {
+        double q05 = cu_uparam_quantile(&u->p[i], 0.05), q95 = cu_uparam_quantile(&u->p[i], 0.95);
+        memcpy(x, xn, sizeof x);
+        x[i] = q05;
+        evaluate(ev, x, &o);
+        x[i] = q95;
+        evaluate(ev, x, &o2);
+        double lo, hi;
+        cu_uparam_box(u, i, &lo, &hi);
+        double h = 1e-3 * (hi - lo);
+        double xa = fmax(xn[i] - h, u->p[i].lo), xb = fmin(xn[i] + h, u->p[i].hi);
+        outcome da, db;
+        x[i] = xa;
+        evaluate(ev, x, &da);
+        x[i] = xb;
+        evaluate(ev, x, &db);
+        for (int c = 0; c < s->n_crit; c++) {
+            cu_unc_crit *k = &s->crit[c];
+            k->x_q05[i] = q05;
+            k->x_q95[i] = q95;
+            k->tornado_lo[i] = o.reserve[k->limit];
+            k->tornado_hi[i] = o2.reserve[k->limit];
+            k->deriv[i] = xb > xa ? (db.reserve[k->limit] - da.reserve[k->limit]) / (xb - xa) : NAN;
+        }
+    }
+    s->sens_evals = ev->evals - e0;
+
+    /* Monte Carlo */
+    e0 = ev->evals;
+    size_t N = (size_t)u->samples;
+    double *X = malloc(N * (size_t)n * sizeof(double));
+    double *Y = malloc(N * (size_t)(s->n_crit > 0 ? s->n_crit : 1) * sizeof(double));
+    double *work = malloc(2 * N * sizeof(double)), *col = malloc(N * sizeof(double)),
+           *ycol = malloc(N * sizeof(double));
+    if (!X || !Y || !work || !col || !ycol) {
+        free(X), free(Y), free(work), free(col), free(ycol);
+        return CU_ENOMEM;
+    }
+    for (size_t k = 0; k < N; k++) {
+        /* the stream is per scene: the same samples for every scene of the matrix would make
+         * their errors correlated, which is harmless, but an index offset keeps them apart */
+        double *xk = X + k * (size_t)n;
+        cu_uncert_sample(u, (uint64_t)base->index * 0x100000000ull + k, xk);
+        evaluate(ev, xk, &o);
+        int failed = o.verdict != CU_VERDICT_PASS;
+        s->mc_fail += failed;
+        if (failed && in_box(u, xk)) {
+            s->mc_fail_in_box++;
+            note_point(s, std, xk, n, &o); /* the worse case wins: it is part of the robust search */
+        }
+        for (int c = 0; c < s->n_crit; c++) {
+            cu_unc_crit *kc = &s->crit[c];
+            kc->n_fail += o.check[kc->limit] != CU_VERDICT_PASS && o.check[kc->limit] != CU_VERDICT_NA;
+            Y[k * (size_t)s->n_crit + (size_t)c] = o.reserve[kc->limit];
+        }
+    }
+    s->mc_evals = ev->evals - e0;
+    double conf = u->confidence;
+    cu_clopper_pearson(s->mc_fail, (long)N, conf, &s->pf_lo, &s->pf_hi);
+    s->pf = (double)s->mc_fail / (double)N;
+    s->outside_box = cu_uncert_outside_box(u);
+    for (int c = 0; c < s->n_crit; c++) {
+        cu_unc_crit *k = &s->crit[c];
+        k->pf = (double)k->n_fail / (double)N;
+        cu_clopper_pearson(k->n_fail, (long)N, conf, &k->pf_lo, &k->pf_hi);
+        size_t m = 0;
+        for (size_t j = 0; j < N; j++) {
+            double y = Y[j * (size_t)s->n_crit + (size_t)c];
+            if (isfinite(y))
+                col[m++] = y;
+        }
+        for (int q = 0; q < 7; q++)
+            k->q[q] = NAN;
+        if (m > 0) {
+            memcpy(ycol, col, m * sizeof(double));
+            qsort(ycol, m, sizeof(double), cmp_double);
+            static const double Q[7] = {0.0, 0.01, 0.05, 0.5, 0.95, 0.99, 1.0};
+            for (int q = 0; q < 7; q++)
+                k->q[q] = sorted_quantile(ycol, m, Q[q]);
+            k->hist_lo = ycol[0];
+            k->hist_hi = ycol[m - 1];
+            double w = (k->hist_hi - k->hist_lo) / CU_UNC_HIST;
+            for (size_t j = 0; j < m; j++) {
+                int b = w > 0 ? (int)((ycol[j] - k->hist_lo) / w) : 0;
+                k->hist[b >= CU_UNC_HIST ? CU_UNC_HIST - 1 : b]++;
+            }
+        }
+        /* Sobol on the samples whose reserve is a number */
+        for (int i = 0; i < n; i++) {
+            size_t mm = 0;
+            for (size_t j = 0; j < N; j++) {
+                double y = Y[j * (size_t)s->n_crit + (size_t)c];
+                if (isfinite(y)) {
+                    col[mm] = X[j * (size_t)n + (size_t)i];
+                    ycol[mm] = y;
+                    mm++;
+                }
+            }
+            k->sobol[i] = cu_sobol_first_order(col, ycol, mm, work);
+        }
+    }
+    free(X), free(Y), free(work), free(col), free(ycol);
+
+    /* the verdicts */
+    s->governing = -1;
+    double wmin = INFINITY;
+    for (int c = 0; c < s->n_crit; c++)
+        if (s->crit[c].worst_reserve < wmin || s->governing < 0) {
+            wmin = s->crit[c].worst_reserve;
+            s->governing = c;
+        }
+    if (s->robust_fail > 0) {
+        s->robust = CU_VERDICT_FAIL;
+        snprintf(s->robust_reason, sizeof s->robust_reason, "%ld of %ld evaluated parameter points in the box fail%s",
+                 s->robust_fail, s->robust_evals + s->mc_fail_in_box,
+                 s->mc_fail_in_box ? " (Monte Carlo samples included)" : "");
+    } else if (s->robust_inconclusive > 0) {
+        s->robust = CU_VERDICT_INCONCLUSIVE;
+        snprintf(s->robust_reason, sizeof s->robust_reason,
+                 "%ld of %ld evaluated parameter points in the box are inconclusive (the error could cross a limit "
+                 "or the run gave no result)",
+                 s->robust_inconclusive, s->robust_evals);
+    } else {
+        s->robust = CU_VERDICT_PASS;
+        snprintf(s->robust_reason, sizeof s->robust_reason,
+                 "all %ld evaluated parameter points in the box pass (grid of %d levels + local search)",
+                 s->robust_evals, u->robust_levels);
+    }
+    s->pf_upper = s->pf_hi;
+    if (s->robust == CU_VERDICT_PASS && s->outside_box < s->pf_upper)
+        s->pf_upper = s->outside_box;
+    if (s->pf_upper < u->target_pf) {
+        s->prob = CU_VERDICT_PASS;
+        snprintf(s->prob_reason, sizeof s->prob_reason, "P(fail) <= %.3g < target %.3g (%ld of %zu samples fail%s)",
+                 s->pf_upper, u->target_pf, s->mc_fail, N,
+                 s->pf_upper < s->pf_hi ? "; bound from the robust box" : "");
+    } else if (s->pf_lo > u->target_pf) {
+        s->prob = CU_VERDICT_FAIL;
+        snprintf(s->prob_reason, sizeof s->prob_reason, "P(fail) >= %.3g > target %.3g (%ld of %zu samples fail)",
+                 s->pf_lo, u->target_pf, s->mc_fail, N);
+    } else {
+        s->prob = CU_VERDICT_INCONCLUSIVE;
+        snprintf(s->prob_reason, sizeof s->prob_reason,
+                 "P(fail) in [%.3g, %.3g] straddles the target %.3g (%ld of %zu samples fail): more samples decide",
+                 s->pf_lo, s->pf_upper, u->target_pf, s->mc_fail, N);
+    }
+    s->cpu_s = cpu_now() - t0;
+    return CU_OK;
+}
+
+/* ---- threads ------------------------------------------------------------------------------ */
+
+typedef struct {
+    const cu_certification *cert;
+    const cu_uncert *u;
+    cu_unc_result *res;
+    pthread_mutex_t mu;
+    size_t next;
+    cu_status status;
+    long sims;
+} pool;
+
+static void *worker(void *arg)
+{
+    pool *p = arg;
+    evaluator ev = {.cert = p->cert, .u = p->u};
+    ev.tmp = calloc(1, sizeof *ev.tmp);
+    ev.ws = cu_metrics_ws_alloc();
+    cu_status st = ev.tmp ? CU_OK : CU_ENOMEM;
+    for (; st == CU_OK;) {
+        pthread_mutex_lock(&p->mu);
+        size_t i = p->next++;
+        pthread_mutex_unlock(&p->mu);
+        if (i >= p->res->n)
+            break;
+        ev.base = &p->cert->scenes[i];
+        p->res->sc[i].scene = i;
+        st = run_one(&ev, &p->res->sc[i]);
+    }
+    cu_metrics_ws_free(ev.ws);
+    free(ev.tmp);
+    pthread_mutex_lock(&p->mu);
+    if (st != CU_OK)
+        p->status = st;
+    p->sims += ev.evals;
+    pthread_mutex_unlock(&p->mu);
+    return NULL;
+}
+
+static cu_verdict combine(cu_verdict a, cu_verdict b)
+{
+    if (a == CU_VERDICT_FAIL || b == CU_VERDICT_FAIL)
+        return CU_VERDICT_FAIL;
+    if (a == CU_VERDICT_INCONCLUSIVE || b == CU_VERDICT_INCONCLUSIVE)
+        return CU_VERDICT_INCONCLUSIVE;
+    return CU_VERDICT_PASS;
+}
+
+cu_status cu_uncert_run(const cu_certification *cert, const cu_uncert *u, int jobs, cu_unc_result *res,
+                        cu_error *err)
+{
+    memset(res, 0, sizeof *res);
+    res->u = u;
+    res->n = cert->n_scenes;
+    res->sc = calloc(res->n ? res->n : 1, sizeof *res->sc);
+    if (!res->sc)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
+    if (jobs < 1)
+        jobs = 1;
+    if ((size_t)jobs > res->n)
+        jobs = res->n ? (int)res->n : 1;
+    double t0 = wall_now();
+    pool p = {.cert = cert, .u = u, .res = res, .status = CU_OK};
+    if (pthread_mutex_init(&p.mu, NULL))
+        return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "cannot create a mutex");
+    pthread_t tid[256];
+    int started = 0;
+    for (int t = 1; t < jobs && t < 256; t++) {
+        if (pthread_create(&tid[started], NULL, worker, &p))
+            break;
+        started++;
+    }
+    worker(&p);
+    for (int t = 0; t < started; t++)
+        pthread_join(tid[t], NULL);
+    pthread_mutex_destroy(&p.mu);
+    res->wall_s = wall_now() - t0;
+    res->sims = p.sims;
+    if (p.status != CU_OK)
+        return cu_error_set(err, p.status, NULL, 0, 0, NULL, "out of memory in the uncertainty run");
+    res->robust = res->prob = CU_VERDICT_PASS;
+    for (size_t i = 0; i < res->n; i++) {
+        res->robust = combine(res->robust, res->sc[i].robust);
+        res->prob = combine(res->prob, res->sc[i].prob);
+    }
+    return CU_OK;
+}
+
+void cu_unc_result_free(cu_unc_result *res)
+{
+    if (!res)
+        return;
+    free(res->sc);
+    res->sc = NULL;
+    res->n = 0;
+}
+
+/* ---- JSON ---------------------------------------------------------------------------------- */
+
+static void num(cu_json *j, const char *k, double v)
+{
+    if (isnan(v))
+        cu_json_kv_null(j, k);
+    else if (isinf(v))
+        cu_json_kv_string(j, k, v > 0 ? "inf" : "-inf");
+    else
+        cu_json_kv_number(j, k, v);
+}
+
+static void num_array(cu_json *j, const char *k, const double *v, int n)
+{
+    if (k)
+        cu_json_key(j, k);
+    cu_json_begin_array(j);
+    for (int i = 0; i < n; i++) {
+        if (isfinite(v[i]))
+            cu_json_number(j, v[i]);
+        else
+            cu_json_null(j);
+    }
+    cu_json_end_array(j);
+}
+
+void cu_unc_result_json(cu_json *j, const cu_unc_result *r, const cu_certification *cert)
+{
+    const cu_uncert *u = r->u;
+    const cu_standard *std = cert->cs->std;
+    cu_json_begin_object(j);
+    cu_json_kv_string(j, "robust_verdict", cu_verdict_name(r->robust));
+    cu_json_kv_string(j, "probabilistic_verdict", cu_verdict_name(r->prob));
+    num(j, "target_failure_probability", u->target_pf);
+    num(j, "confidence", u->confidence);
+    cu_json_kv_int(j, "samples_per_scene", u->samples);
+    cu_json_kv_int(j, "seed", (long)u->seed);
+    cu_json_kv_int(j, "robust_levels", u->robust_levels);
+    cu_json_kv_int(j, "robust_local_evaluations", u->robust_local_evals);
+    num(j, "robust_tail", u->robust_tail);
+    cu_json_kv_int(j, "simulations", r->sims);
+    cu_json_key(j, "parameters");
+    cu_json_begin_array(j);
+    for (int i = 0; i < u->n; i++) {
+        const cu_uparam *p = &u->p[i];
+        double lo, hi;
+        cu_uparam_box(u, i, &lo, &hi);
+        cu_json_begin_object(j);
+        cu_json_kv_string(j, "key", p->key);
+        cu_json_kv_string(j, "unit", p->unit);
+        cu_json_kv_string(j, "distribution", cu_dist_kind_name(p->dist));
+        num(j, "mean", p->mean);
+        num(j, "sd", p->sd);
+        num(j, "min", p->lo);
+        num(j, "max", p->hi);
+        num(j, "nominal", p->nominal);
+        num(j, "box_min", lo);
+        num(j, "box_max", hi);
+        cu_json_kv_string(j, "provenance", cu_uprov_name(p->prov));
+        cu_json_kv_string(j, "reason", p->reason);
+        cu_json_end_object(j);
+    }
+    cu_json_end_array(j);
+    if (u->correlated) {
+        cu_json_key(j, "correlation");
+        cu_json_begin_array(j);
+        for (int i = 0; i < u->n; i++)
+            num_array(j, NULL, u->corr[i], u->n);
+        cu_json_end_array(j);
+    }
+    cu_json_key(j, "scenes");
+    cu_json_begin_array(j);
+    for (size_t s = 0; s < r->n; s++) {
+        const cu_unc_scene *sc = &r->sc[s];
+        cu_json_begin_object(j);
+        cu_json_kv_string(j, "id", cert->scenes[sc->scene].id);
+        cu_json_kv_string(j, "nominal_verdict", cu_verdict_name(sc->nominal));
+        cu_json_kv_string(j, "robust_verdict", cu_verdict_name(sc->robust));
+        cu_json_kv_string(j, "robust_reason", sc->robust_reason);
+        cu_json_kv_string(j, "probabilistic_verdict", cu_verdict_name(sc->prob));
+        cu_json_kv_string(j, "probabilistic_reason", sc->prob_reason);
+        num(j, "failure_probability", sc->pf);
+        num(j, "failure_probability_lower", sc->pf_lo);
+        num(j, "failure_probability_upper", sc->pf_hi);
+        num(j, "failure_probability_bound", sc->pf_upper);
+        num(j, "probability_outside_box", sc->outside_box);
+        cu_json_kv_int(j, "failed_samples", sc->mc_fail);
+        cu_json_kv_int(j, "robust_simulations", sc->robust_evals);
+        cu_json_kv_int(j, "monte_carlo_simulations", sc->mc_evals);
+        cu_json_kv_int(j, "sensitivity_simulations", sc->sens_evals);
+        if (sc->governing >= 0)
+            cu_json_kv_string(j, "governing", std->limits[sc->crit[sc->governing].limit].id);
+        else
+            cu_json_kv_null(j, "governing");
+        cu_json_key(j, "criteria");
+        cu_json_begin_array(j);
+        for (int c = 0; c < sc->n_crit; c++) {
+            const cu_unc_crit *k = &sc->crit[c];
+            cu_json_begin_object(j);
+            cu_json_kv_string(j, "limit", std->limits[k->limit].id);
+            cu_json_kv_string(j, "unit", std->limits[k->limit].unit);
+            num(j, "nominal_reserve", k->nominal_reserve);
+            num(j, "worst_reserve", k->worst_reserve);
+            cu_json_kv_string(j, "worst_verdict", cu_verdict_name(k->worst_verdict));
+            num_array(j, "worst_point", k->worst_x, u->n);
+            num(j, "failure_probability", k->pf);
+            num(j, "failure_probability_lower", k->pf_lo);
+            num(j, "failure_probability_upper", k->pf_hi);
+            num_array(j, "tornado_q05", k->tornado_lo, u->n);
+            num_array(j, "tornado_q95", k->tornado_hi, u->n);
+            num_array(j, "derivative", k->deriv, u->n);
+            num_array(j, "sobol_first_order", k->sobol, u->n);
+            num_array(j, "reserve_quantiles", k->q, 7);
+            num(j, "histogram_min", k->hist_lo);
+            num(j, "histogram_max", k->hist_hi);
+            cu_json_key(j, "histogram");
+            cu_json_begin_array(j);
+            for (int b = 0; b < CU_UNC_HIST; b++)
+                cu_json_int(j, k->hist[b]);
+            cu_json_end_array(j);
+            cu_json_end_object(j);
+        }
+        cu_json_end_array(j);
+        cu_json_end_object(j);
+    }
+    cu_json_end_array(j);
+    cu_json_end_object(j);
+}
+
+cu_verdict cu_unc_combined(cu_verdict nominal, const cu_unc_result *r)
+{
+    cu_verdict v = nominal == CU_VERDICT_NA ? CU_VERDICT_PASS : nominal;
+    if (!r)
+        return v;
+    return combine(combine(v, r->robust), r->prob);
+}
+
+void cu_unc_print_table(FILE *fp, const cu_unc_result *r, const cu_certification *cert)
+{
+    const cu_uncert *u = r->u;
+    const cu_standard *std = cert->cs->std;
+    fprintf(fp, "\nuncertainty: %d parameter%s, box of %d levels + local search, %ld Monte Carlo samples per scene, "
+                "target P(fail) < %.3g at %.0f %% confidence\n",
+            u->n, u->n == 1 ? "" : "s", u->robust_levels, u->samples, u->target_pf, 100.0 * u->confidence);
+    fprintf(fp, "   #  scene                               nominal       robust        P(fail) upper   prob.         "
+                "governing (worst reserve at)\n");
+    for (size_t s = 0; s < r->n; s++) {
+        const cu_unc_scene *sc = &r->sc[s];
+        char worst[256] = "";
+        if (sc->governing >= 0) {
+            const cu_unc_crit *k = &sc->crit[sc->governing];
+            int o = snprintf(worst, sizeof worst, "%s %+.3g %s at", std->limits[k->limit].id, k->worst_reserve,
+                             std->limits[k->limit].unit);
+            for (int i = 0; i < u->n && o > 0 && (size_t)o < sizeof worst; i++)
+                o += snprintf(worst + o, sizeof worst - (size_t)o, "%s %s=%.4g", i ? "," : "", u->p[i].key,
+                              k->worst_x[i]);
+        }
+        fprintf(fp, "%4zu  %-34.34s  %-12s  %-12s  %-14.3g  %-12s  %s\n", s + 1, cert->scenes[sc->scene].id,
+                cu_verdict_name(sc->nominal), cu_verdict_name(sc->robust), sc->pf_upper, cu_verdict_name(sc->prob),
+                worst);
+    }
+    fprintf(fp, "over the uncertainty: robust %s, probabilistic %s (%ld simulations, %.2f s wall)\n",
+            cu_verdict_name(r->robust), cu_verdict_name(r->prob), r->sims, r->wall_s);
+}

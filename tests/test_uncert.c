@@ -1,0 +1,355 @@
+/* Uncertainty: distributions and sampling against their closed forms, the Clopper-Pearson
+ * interval's coverage on synthetic data with known truth, Sobol indices of a known function, the
+ * loader's errors, and the robust / probabilistic verdicts on a real scene against a brute-force
+ * scan of the funnel slope. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "case.h"
+#include "certify.h"
+#include "tst.h"
+#include "uncert.h"
+#include "uncert_run.h"
+
+static cu_status load_block(const char *yaml, cu_uncert *u, cu_error *err)
+{
+    cu_ydoc *doc;
+    cu_status st = cu_yaml_load_string(yaml, strlen(yaml), "block.yaml", &doc, err);
+    if (st)
+        return st;
+    cu_ynode root = cu_yaml_root(doc);
+    cu_ynode un = cu_ymap_find(&root, "uncertainty");
+    cu_scene *base = calloc(1, sizeof *base);
+    base->cushion.funnel_slope = 1.0;
+    base->cushion.vent_cd = 0.6;
+    base->ambient.temperature_K = 293.15;
+    base->ground_friction = 0.3;
+    st = cu_uncert_load(&un, base, u, err);
+    free(base);
+    cu_yaml_free(doc);
+    return st;
+}
+
+TEST(uncert_distributions_match_their_moments)
+{
+    cu_uncert *u = calloc(1, sizeof *u);
+    cu_error err;
+    const char *y = "uncertainty:\n"
+                    "  parameters:\n"
+                    "    - {key: cushion.top_sheet.funnel_slope, distribution: uniform, min: 0.8, max: 1.3, "
+                    "provenance: assumed, reason: r}\n"
+                    "    - {key: cushion.vents.discharge_coefficient, distribution: normal, mean: 0.6, sd: 0.05, "
+                    "provenance: measured, reason: r}\n"
+                    "    - {key: ambient.temperature, distribution: lognormal, mean: 293.15 K, sd: 10 K, "
+                    "provenance: assumed, reason: r}\n"
+                    "    - {key: scene.ground.friction, distribution: normal, mean: 0.3, sd: 0.2, min: 0.2, max: 0.5, "
+                    "provenance: assumed, reason: r}\n";
+    CHECK_INT(load_block(y, u, &err), CU_OK);
+    if (u->n != 4) {
+        free(u);
+        return;
+    }
+    enum { N = 40000 };
+    double s[4] = {0}, s2[4] = {0}, x[CU_UNC_MAX_PARAMS];
+    for (int k = 0; k < N; k++) {
+        cu_uncert_sample(u, (uint64_t)k, x);
+        for (int i = 0; i < 4; i++) {
+            s[i] += x[i];
+            s2[i] += x[i] * x[i];
+        }
+        CHECK(x[0] >= 0.8 && x[0] <= 1.3);
+        CHECK(x[3] >= 0.2 && x[3] <= 0.5);
+    }
+    double m[4], sd[4];
+    for (int i = 0; i < 4; i++) {
+        m[i] = s[i] / N;
+        sd[i] = sqrt(s2[i] / N - m[i] * m[i]);
+    }
+    /* uniform: mean (a+b)/2, sd (b-a)/sqrt(12); normal and lognormal: the given moments; the
+     * tolerance is ~4 standard errors of the estimates */
+    CHECK_NEAR(m[0], 1.05, 4 * 0.144 / sqrt(N));
+    CHECK_NEAR(sd[0], 0.5 / sqrt(12.0), 0.003);
+    CHECK_NEAR(m[1], 0.6, 4 * 0.05 / sqrt(N));
+    CHECK_NEAR(sd[1], 0.05, 0.001);
+    CHECK_NEAR(m[2], 293.15, 4 * 10 / sqrt(N));
+    CHECK_NEAR(sd[2], 10.0, 0.2);
+    /* truncated normal N(0.3, 0.2) on [0.2, 0.5]: mean = mu + sd (phi(a) - phi(b)) / (Phi(b) - Phi(a)) */
+    double a = -0.5, b = 1.0, pa = exp(-a * a / 2) / sqrt(2 * 3.14159265358979323846), pb = exp(-b * b / 2) / sqrt(2 * 3.14159265358979323846);
+    double Z = 0.5 * (erf(b / sqrt(2.0)) - erf(a / sqrt(2.0)));
+    CHECK_NEAR(m[3], 0.3 + 0.2 * (pa - pb) / Z, 0.002);
+    /* the stream is a function of (seed, k) only */
+    double x1[CU_UNC_MAX_PARAMS], x2[CU_UNC_MAX_PARAMS];
+    cu_uncert_sample(u, 12345, x1);
+    cu_uncert_sample(u, 99, x2);
+    cu_uncert_sample(u, 12345, x2);
+    CHECK(memcmp(x1, x2, 4 * sizeof(double)) == 0);
+    /* quantiles invert the CDF: the 50 % point of a uniform is its middle */
+    CHECK_NEAR(cu_uparam_quantile(&u->p[0], 0.5), 1.05, 1e-12);
+    CHECK_NEAR(cu_uparam_quantile(&u->p[1], 0.975), 0.6 + 1.959963984540054 * 0.05, 1e-9);
+    free(u);
+}
+
+TEST(uncert_correlation_of_normal_scores)
+{
+    cu_uncert *u = calloc(1, sizeof *u);
+    cu_error err;
+    const char *y = "uncertainty:\n"
+                    "  parameters:\n"
+                    "    - {key: cushion.vents.discharge_coefficient, distribution: normal, mean: 0.6, sd: 0.02, "
+                    "provenance: measured, reason: r}\n"
+                    "    - {key: cushion.bulkhead.discharge_coefficient, distribution: normal, mean: 0.6, sd: 0.02, "
+                    "provenance: measured, reason: r}\n"
+                    "  correlations:\n"
+                    "    - {between: [cushion.vents.discharge_coefficient, cushion.bulkhead.discharge_coefficient], "
+                    "rho: 0.7}\n";
+    CHECK_INT(load_block(y, u, &err), CU_OK);
+    enum { N = 20000 };
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, x[CU_UNC_MAX_PARAMS];
+    for (int k = 0; k < N; k++) {
+        cu_uncert_sample(u, (uint64_t)k, x);
+        sx += x[0], sy += x[1], sxx += x[0] * x[0], syy += x[1] * x[1], sxy += x[0] * x[1];
+    }
+    double cov = sxy / N - sx / N * sy / N, r = cov / sqrt((sxx / N - sx * sx / N / N) * (syy / N - sy * sy / N / N));
+    /* normal marginals: the Pearson correlation is the copula's; sd of r ~ (1 - rho^2)/sqrt(N) */
+    CHECK_NEAR(r, 0.7, 4 * 0.51 / sqrt(N));
+    free(u);
+}
+
+TEST(uncert_clopper_pearson_covers_known_truth)
+{
+    /* Synthetic data with known truth: the failure indicator 1{x > c} of a standard normal
+     * parameter, sampled through the same stream as the scenes, P(fail) = 1 - Phi(c).  The 95 %
+     * interval must cover the truth in at least 95 % of the replications (it is exact and
+     * conservative), estimated from 600 replications. */
+    cu_uncert *u = calloc(1, sizeof *u);
+    cu_error err;
+    const char *y = "uncertainty:\n"
+                    "  parameters:\n"
+                    "    - {key: cushion.top_sheet.funnel_slope, distribution: normal, mean: 1.0, sd: 0.1, "
+                    "provenance: assumed, reason: r}\n";
+    CHECK_INT(load_block(y, u, &err), CU_OK);
+    const double cs[3] = {1.128155, 1.2326348, 1.0524401}; /* P = 0.1, 0.01, 0.3 */
+    const double truth[3] = {0.1, 0.01, 0.3};
+    for (int t = 0; t < 3; t++) {
+        int covered = 0, reps = 600, n = 200;
+        for (int r = 0; r < reps; r++) {
+            u->seed = (uint64_t)(1000 + r);
+            long k = 0;
+            double x;
+            for (int i = 0; i < n; i++) {
+                cu_uncert_sample(u, (uint64_t)i, &x);
+                k += x > cs[t];
+            }
+            double lo, hi;
+            cu_clopper_pearson(k, n, 0.95, &lo, &hi);
+            covered += lo <= truth[t] && truth[t] <= hi;
+        }
+        double cov = (double)covered / reps;
+        /* >= 0.95 up to the replication noise (sd ~ 0.009); a broken interval (e.g. a Wald one
+         * at p = 0.01) covers far less; a useless one (always [0, 1]) is caught below */
+        CHECK(cov >= 0.93);
+        CHECK(cov <= 0.999);
+    }
+    double lo, hi;
+    cu_clopper_pearson(0, 3000, 0.95, &lo, &hi);
+    CHECK_NEAR(lo, 0.0, 0.0);
+    CHECK_NEAR(hi, 1.0 - pow(0.025, 1.0 / 3000.0), 1e-9); /* closed form for k = 0 */
+    cu_clopper_pearson(7, 100, 0.95, &lo, &hi);
+    CHECK(lo > 0.02 && lo < 0.03 && hi > 0.13 && hi < 0.15); /* tables: [0.0286, 0.1389] */
+    free(u);
+}
+
+TEST(uncert_sobol_of_a_known_function)
+{
+    /* y = x1 + 0.5 x2, independent uniforms of equal variance: S1 = 1 / 1.25, S2 = 0.25 / 1.25 */
+    enum { N = 4000 };
+    double *x1 = malloc(N * sizeof(double)), *x2 = malloc(N * sizeof(double)), *y = malloc(N * sizeof(double)),
+           *w = malloc(2 * N * sizeof(double));
+    unsigned long s = 12345;
+    for (int i = 0; i < N; i++) {
+        s = s * 6364136223846793005ul + 1442695040888963407ul;
+        x1[i] = (double)(s >> 11) / 9007199254740992.0;
+        s = s * 6364136223846793005ul + 1442695040888963407ul;
+        x2[i] = (double)(s >> 11) / 9007199254740992.0;
+        y[i] = x1[i] + 0.5 * x2[i];
+    }
+    CHECK_NEAR(cu_sobol_first_order(x1, y, N, w), 0.8, 0.04);
+    CHECK_NEAR(cu_sobol_first_order(x2, y, N, w), 0.2, 0.04);
+    /* y independent of x2 entirely: index ~ 0 */
+    for (int i = 0; i < N; i++)
+        y[i] = x1[i] * x1[i];
+    CHECK(cu_sobol_first_order(x2, y, N, w) < 0.03);
+    free(x1), free(x2), free(y), free(w);
+}
+
+TEST(uncert_block_errors_point_at_the_key)
+{
+    static const struct {
+        const char *yaml, *want;
+        int line;
+    } bad[] = {
+        {"uncertainty:\n  parameters:\n    - {key: cushion.colour, distribution: uniform, min: 0, max: 1, provenance: assumed, reason: r}\n",
+         "can be uncertain", 3},
+        {"uncertainty:\n  parameters:\n    - {key: impactor.mass, distribution: normal, mean: 75 kg, sd: 2 kg, provenance: assumed, reason: r}\n",
+         "relative: true", 3},
+        {"uncertainty:\n  parameters:\n    - {key: cushion.top_sheet.funnel_slope, distribution: uniform, min: 1.1, max: 1.3, provenance: assumed, reason: r}\n",
+         "outside the distribution's support", 3},
+        {"uncertainty:\n  parameters:\n    - {key: cushion.top_sheet.funnel_slope, distribution: uniform, min: 0.8, max: 1.3, provenance: assumed}\n",
+         "reason", 3},
+        {"uncertainty:\n  parameters:\n    - {key: cushion.vents.discharge_coefficient, distribution: normal, mean: 0.6, sd: 0.1, provenance: guessed, reason: r}\n",
+         "measured", 3},
+        {"uncertainty:\n  parameters:\n    - {key: ambient.temperature, distribution: normal, mean: 20 degC, sd: 2 degC, provenance: assumed, reason: r}\n",
+         "temperature difference", 3},
+        {"uncertainty:\n  parameters:\n"
+         "    - {key: cushion.vents.discharge_coefficient, distribution: normal, mean: 0.6, sd: 0.1, provenance: assumed, reason: r}\n"
+         "    - {key: cushion.bulkhead.discharge_coefficient, distribution: normal, mean: 0.6, sd: 0.1, provenance: assumed, reason: r}\n"
+         "    - {key: scene.ground.friction, distribution: normal, mean: 0.3, sd: 0.1, provenance: assumed, reason: r}\n"
+         "  correlations:\n"
+         "    - {between: [cushion.vents.discharge_coefficient, cushion.bulkhead.discharge_coefficient], rho: 0.9}\n"
+         "    - {between: [cushion.vents.discharge_coefficient, scene.ground.friction], rho: 0.9}\n"
+         "    - {between: [cushion.bulkhead.discharge_coefficient, scene.ground.friction], rho: -0.9}\n",
+         "not positive definite", 7},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        cu_uncert *u = calloc(1, sizeof *u);
+        cu_error err;
+        cu_error_clear(&err);
+        CHECK_INT(load_block(bad[i].yaml, u, &err), CU_EINPUT);
+        if (!strstr(err.message, bad[i].want))
+            tst_fail(__FILE__, __LINE__, "case %zu: message '%s' lacks '%s'", i, err.message, bad[i].want);
+        CHECK_INT(err.line, bad[i].line);
+        free(u);
+    }
+}
+
+/* ---- on a real scene ----------------------------------------------------------------------- */
+
+static const char *write_case(const char *name, const char *block, const char *restrict_line)
+{
+    static char path[2][1024];
+    static int which;
+    char *p = path[which++ & 1];
+    char cwd[900];
+    if (!getcwd(cwd, sizeof cwd))
+        return NULL;
+    snprintf(p, 1024, "%s/%s.yaml", tst_tmpdir(), name);
+    FILE *f = fopen(p, "w");
+    if (!f)
+        return NULL;
+    fprintf(f,
+            "certify:\n  name: %s\n  cushion: %s/cases/sp16/cushion.yaml\n  standard: %s/standards/din14151-3.yaml\n"
+            "  vents: {area: 0.5 m^2}\n  solver: {method: auto, rtol: 1e-6}\n  %s\n%s",
+            name, cwd, cwd, restrict_line, block);
+    fclose(f);
+    return p;
+}
+
+/* The scene's verdict at one funnel slope (the case's single scene). */
+static cu_verdict verdict_at_slope(const cu_certification *cert, double slope)
+{
+    cu_cert_scene *t = calloc(1, sizeof *t);
+    t->scene = cert->scenes[0].scene;
+    t->scene.cushion.funnel_slope = slope;
+    cu_certify_run_scene(cert->cs->std, t, NULL);
+    cu_verdict v = t->verdict;
+    cu_cert_scene_release(t);
+    free(t);
+    return v;
+}
+
+TEST(uncert_nominal_pass_robust_fail_and_pf_against_a_scan)
+{
+    /* SP 16, 150 kg sphere 25 cm from the wall keeps ~1 cm of clearance at slope 1; a steeper
+     * funnel reaches the ground.  With the slope uniform on [0.9, 1.1]: nominal PASS, robust FAIL
+     * with the worst slope in the failing part, and the Monte Carlo interval of P(fail) holding
+     * the brute-force value (the failing fraction of the range, edge found by bisection). */
+    const char *path = write_case("slope",
+                                  "  uncertainty:\n    samples: 120\n    robust: {levels: 3, local_evaluations: 8}\n"
+                                  "    parameters:\n"
+                                  "      - {key: cushion.top_sheet.funnel_slope, distribution: uniform, min: 0.9, "
+                                  "max: 1.1, provenance: assumed, reason: 'the main free parameter of the model'}\n",
+                                  "restrict: {masses: [150 kg], positions: [wall], impactors: [sphere]}");
+    CHECK(path != NULL);
+    cu_case *cs = calloc(1, sizeof *cs);
+    cu_certification cert;
+    memset(&cert, 0, sizeof cert);
+    cu_error err;
+    cu_error_clear(&err);
+    cu_status st = cu_case_load(path, NULL, cs, &err);
+    if (st == CU_OK)
+        st = cu_certify_prepare(cs, &cert, &err);
+    if (st == CU_OK)
+        st = cu_certify_run(&cert, 1, &err);
+    CHECK_INT(st, CU_OK);
+    if (st != CU_OK || cert.n_scenes != 1 || !cs->uncert) {
+        tst_fail(__FILE__, __LINE__, "setup: %s", err.message);
+        cu_certification_free(&cert);
+        cu_case_free(cs);
+        free(cs);
+        return;
+    }
+    CHECK_INT(cert.scenes[0].verdict, CU_VERDICT_PASS);
+    cu_unc_result *r = calloc(1, sizeof *r);
+    CHECK_INT(cu_uncert_run(&cert, cs->uncert, 1, r, &err), CU_OK);
+    const cu_unc_scene *sc = &r->sc[0];
+    CHECK_INT(sc->nominal, CU_VERDICT_PASS);
+    CHECK_INT(sc->robust, CU_VERDICT_FAIL);
+    CHECK_INT(cu_unc_combined(cert.overall, r), CU_VERDICT_FAIL);
+
+    /* brute force: the scene fails above an edge slope (checked monotone on a coarse scan) */
+    int fail_prev = 0, monotone = 1;
+    for (int i = 0; i <= 8; i++) {
+        double s = 0.9 + 0.2 * i / 8.0;
+        int f = verdict_at_slope(&cert, s) != CU_VERDICT_PASS;
+        monotone &= f >= fail_prev;
+        fail_prev = f;
+    }
+    CHECK(monotone);
+    double a = 0.9, b = 1.1;
+    for (int it = 0; it < 14; it++) {
+        double m = 0.5 * (a + b);
+        if (verdict_at_slope(&cert, m) == CU_VERDICT_PASS)
+            a = m;
+        else
+            b = m;
+    }
+    double truth = (1.1 - 0.5 * (a + b)) / 0.2;
+    CHECK(truth > 0.05 && truth < 0.95);
+    if (!(sc->pf_lo <= truth + 1.5e-4 && truth - 1.5e-4 <= sc->pf_hi))
+        tst_fail(__FILE__, __LINE__, "P(fail) truth %.4f outside [%.4f, %.4f]", truth, sc->pf_lo, sc->pf_hi);
+    /* the governing criterion's worst point is in the failing part of the range */
+    CHECK(sc->governing >= 0);
+    if (sc->governing >= 0)
+        CHECK(sc->crit[sc->governing].worst_x[0] >= 0.5 * (a + b) - 1e-3);
+    CHECK_INT(sc->prob, CU_VERDICT_FAIL); /* P(fail) ~ truth >> 1e-3 */
+    cu_unc_result_free(r);
+    free(r);
+    cu_certification_free(&cert);
+    cu_case_free(cs);
+    free(cs);
+}
+
+TEST(uncert_results_identical_for_any_jobs)
+{
+    const char *path = write_case("jobs",
+                                  "  uncertainty:\n    samples: 24\n    seed: 7\n    robust: {levels: 2, local_evaluations: 0}\n"
+                                  "    parameters:\n"
+                                  "      - {key: cushion.vents.discharge_coefficient, distribution: normal, mean: 0.6, "
+                                  "sd: 0.03, provenance: assumed, reason: 'orifice tests of similar vents'}\n"
+                                  "      - {key: impactor.mass, relative: true, distribution: uniform, min: 0.98, max: 1.02, "
+                                  "provenance: assumed, reason: 'dummy mass tolerance'}\n",
+                                  "restrict: {masses: [75 kg], positions: [centre, wall], impactors: [sphere]}");
+    char d1[1200], d2[1200], buf[8192];
+    snprintf(d1, sizeof d1, "%s/unc-j1", tst_tmpdir());
+    snprintf(d2, sizeof d2, "%s/unc-j2", tst_tmpdir());
+    int rc1 = tst_run(buf, sizeof buf, "'%s' certify '%s' --jobs 1 --out '%s'", tst_cushion_bin(), path, d1);
+    CHECK(rc1 == 0 || rc1 == 1);
+    CHECK(strstr(buf, "over the uncertainty") != NULL);
+    int rc2 = tst_run(buf, sizeof buf, "'%s' certify '%s' --jobs 2 --out '%s'", tst_cushion_bin(), path, d2);
+    CHECK_INT(rc2, rc1);
+    CHECK_INT(tst_run(buf, sizeof buf, "cmp '%s/results.json' '%s/results.json'", d1, d2), 0);
+    CHECK_INT(tst_run(buf, sizeof buf, "grep -c '\"robust_verdict\"' '%s/results.json'", d1), 0);
+}
