@@ -60,6 +60,7 @@ deps:
 run: deps
 	$(MAKE) $(BIN)
 	./$(BIN) certify cases/sp16/certify.yaml --jobs 2 --pdf || [ $$? -eq 1 ]
+	./$(BIN) certify cases/sp16/certify-uncertainty.yaml --jobs 2 --pdf || [ $$? -eq 1 ]
 
 test: $(BIN) $(BUILD)/run-tests
 	CUSHION_BIN=./$(BIN) ./$(BUILD)/run-tests

@@ -36,6 +36,7 @@ static const section_def SECTIONS[] = {
     {"adaptation", cu_rp_adaptation, "Adaptive vent settings", NO_OPTS},
     {"sensitivity", cu_rp_sensitivity, "Sensitivity studies", NO_OPTS},
     {"verification", cu_rp_verification, "Verification of the settings table", NO_OPTS},
+    {"uncertainty", cu_rp_uncertainty, "Verdicts over the uncertain inputs", NO_OPTS},
     {"numerics", cu_rp_numerics, "Numerical accuracy", NO_OPTS},
     {"validation", cu_rp_validation, "Validation against drop tests", NO_OPTS},
     {"appendix", cu_rp_appendix, "Appendix: inputs, standard values and settings", APPX_OPTS},

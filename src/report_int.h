@@ -131,6 +131,7 @@ cu_status cu_rp_numerics(cu_rp *r, const cu_ynode *sec, const char *title, int *
 cu_status cu_rp_validation(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err);
 cu_status cu_rp_appendix(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err);
 cu_status cu_rp_placard(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err);
+cu_status cu_rp_uncertainty(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err);
 
 /* ---- data (report_data.c) --------------------------------------------------------------- */
 

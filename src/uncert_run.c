@@ -643,8 +643,10 @@ void cu_unc_print_table(FILE *fp, const cu_unc_result *r, const cu_certification
         char worst[256] = "";
         if (sc->governing >= 0) {
             const cu_unc_crit *k = &sc->crit[sc->governing];
-            int o = snprintf(worst, sizeof worst, "%s %+.3g %s at", std->limits[k->limit].id, k->worst_reserve,
-                             std->limits[k->limit].unit);
+            int o = isinf(k->worst_reserve) && k->worst_reserve < 0
+                        ? snprintf(worst, sizeof worst, "no result (run failed or its check run disagreed) at")
+                        : snprintf(worst, sizeof worst, "%s %+.3g %s at", std->limits[k->limit].id, k->worst_reserve,
+                                   std->limits[k->limit].unit);
             for (int i = 0; i < u->n && o > 0 && (size_t)o < sizeof worst; i++)
                 o += snprintf(worst + o, sizeof worst - (size_t)o, "%s %s=%.4g", i ? "," : "", u->p[i].key,
                               k->worst_x[i]);

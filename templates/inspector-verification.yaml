@@ -22,6 +22,7 @@ sections:
       and checked the settings table independently of how it was made.
   - {id: summary, title: Verdicts of the re-run, intro: true, matrix: true}
   - {id: verification, title: Verification of the settings table}
+  - {id: uncertainty, title: Verdicts over the uncertain inputs}
   - {id: numerics, title: Numerical trust of each verdict}
   - {id: scenes, title: Scenes, charts: [acceleration, penetration, stability]}
   - {id: validation, title: Validation against drop tests}

@@ -25,6 +25,7 @@ sections:
   - {id: adaptation, title: Adaptive vent settings}
   - {id: sensitivity, title: Sensitivity studies}
   - {id: verification, title: Verification of the settings table}
+  - {id: uncertainty, title: Verdicts over the uncertain inputs}
   - {id: numerics, title: Numerical accuracy}
   - {id: validation, title: Validation against drop tests}
   - {id: appendix, title: "Appendix: inputs, standard values and settings"}
