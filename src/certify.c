@@ -1,5 +1,6 @@
 /* certify.c -- the test matrix of a case: scenes, parallel runs, fail-safe verdicts. */
 #include "certify.h"
+#include "pool.h"
 #include "uncert_run.h"
 
 #include <math.h>
@@ -457,27 +458,24 @@ void cu_certify_run_scene(const cu_standard *std, cu_cert_scene *sc, cu_metrics_
     sc->cpu_s = sc->sim_status == CU_OK ? sc->res.run.cpu_s + sc->errs.cpu_s : NAN;
 }
 
-typedef struct {
-    cu_certification *cert;
-    pthread_mutex_t mu;
-    size_t next;
-} pool;
-
-static void *worker(void *arg)
+static void *ws_init(void *ctx, int *fail)
 {
-    pool *p = arg;
-    const cu_standard *std = p->cert->cs->std;
-    cu_metrics_ws *ws = cu_metrics_ws_alloc(); /* NULL: the allocating variants are used */
-    for (;;) {
-        pthread_mutex_lock(&p->mu);
-        size_t i = p->next++;
-        pthread_mutex_unlock(&p->mu);
-        if (i >= p->cert->n_scenes)
-            break;
-        cu_certify_run_scene(std, &p->cert->scenes[i], ws);
-    }
+    (void)ctx;
+    (void)fail;
+    return cu_metrics_ws_alloc(); /* NULL: the allocating variants are used */
+}
+
+static int ws_run(void *ctx, void *ws, size_t i)
+{
+    cu_certification *cert = ctx;
+    cu_certify_run_scene(cert->cs->std, &cert->scenes[i], ws);
+    return 0;
+}
+
+static void ws_fini(void *ctx, void *ws)
+{
+    (void)ctx;
     cu_metrics_ws_free(ws);
-    return NULL;
 }
 
 cu_status cu_certify_run(cu_certification *cert, int jobs, cu_error *err)
@@ -488,24 +486,11 @@ cu_status cu_certify_run(cu_certification *cert, int jobs, cu_error *err)
         jobs = (int)cert->n_scenes;
     if (jobs < 1)
         jobs = 1;
-    cert->jobs = jobs;
     double t0 = now_s();
-    pool p;
-    p.cert = cert;
-    p.next = 0;
-    if (pthread_mutex_init(&p.mu, NULL))
-        return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "cannot create a mutex");
-    pthread_t tid[256];
-    int started = 0;
-    for (int t = 1; t < jobs && t < 256; t++) {
-        if (pthread_create(&tid[started], NULL, worker, &p))
-            break; /* fewer threads: the others (and this one) take the rest */
-        started++;
-    }
-    worker(&p);
-    for (int t = 0; t < started; t++)
-        pthread_join(tid[t], NULL);
-    pthread_mutex_destroy(&p.mu);
+    static const cu_pool_fns fns = {ws_init, ws_run, ws_fini};
+    cu_status st = cu_pool_run(cert->n_scenes, jobs, &fns, cert, &cert->jobs, err);
+    if (st)
+        return st;
     cert->wall_s = now_s() - t0;
     cu_certify_overall(cert);
     return CU_OK;

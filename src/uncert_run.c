@@ -2,6 +2,8 @@
  * parameters of a certification (uncert_run.h, docs/uncertainty.md). */
 #include "uncert_run.h"
 
+#include "pool.h"
+
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
@@ -402,36 +404,45 @@ typedef struct {
     const cu_uncert *u;
     cu_unc_result *res;
     pthread_mutex_t mu;
-    size_t next;
-    cu_status status;
     long sims;
-} pool;
+} run_ctx;
 
-static void *worker(void *arg)
+static void *ev_init(void *ctx, int *fail)
 {
-    pool *p = arg;
-    evaluator ev = {.cert = p->cert, .u = p->u};
-    ev.tmp = calloc(1, sizeof *ev.tmp);
-    ev.ws = cu_metrics_ws_alloc();
-    cu_status st = ev.tmp ? CU_OK : CU_ENOMEM;
-    for (; st == CU_OK;) {
-        pthread_mutex_lock(&p->mu);
-        size_t i = p->next++;
-        pthread_mutex_unlock(&p->mu);
-        if (i >= p->res->n)
-            break;
-        ev.base = &p->cert->scenes[i];
-        p->res->sc[i].scene = i;
-        st = run_one(&ev, &p->res->sc[i]);
+    run_ctx *c = ctx;
+    evaluator *ev = calloc(1, sizeof *ev);
+    if (ev)
+        ev->tmp = calloc(1, sizeof *ev->tmp);
+    if (!ev || !ev->tmp) {
+        free(ev);
+        *fail = 1;
+        return NULL;
     }
-    cu_metrics_ws_free(ev.ws);
-    free(ev.tmp);
-    pthread_mutex_lock(&p->mu);
-    if (st != CU_OK)
-        p->status = st;
-    p->sims += ev.evals;
-    pthread_mutex_unlock(&p->mu);
-    return NULL;
+    ev->cert = c->cert;
+    ev->u = c->u;
+    ev->ws = cu_metrics_ws_alloc(); /* NULL: the allocating metric variants are used */
+    return ev;
+}
+
+static int ev_run(void *ctx, void *w, size_t i)
+{
+    run_ctx *c = ctx;
+    evaluator *ev = w;
+    ev->base = &c->cert->scenes[i];
+    c->res->sc[i].scene = i;
+    return run_one(ev, &c->res->sc[i]) != CU_OK;
+}
+
+static void ev_fini(void *ctx, void *w)
+{
+    run_ctx *c = ctx;
+    evaluator *ev = w;
+    pthread_mutex_lock(&c->mu);
+    c->sims += ev->evals;
+    pthread_mutex_unlock(&c->mu);
+    cu_metrics_ws_free(ev->ws);
+    free(ev->tmp);
+    free(ev);
 }
 
 static cu_verdict combine(cu_verdict a, cu_verdict b)
@@ -452,29 +463,19 @@ cu_status cu_uncert_run(const cu_certification *cert, const cu_uncert *u, int jo
     res->sc = calloc(res->n ? res->n : 1, sizeof *res->sc);
     if (!res->sc)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
-    if (jobs < 1)
-        jobs = 1;
-    if ((size_t)jobs > res->n)
-        jobs = res->n ? (int)res->n : 1;
     double t0 = wall_now();
-    pool p = {.cert = cert, .u = u, .res = res, .status = CU_OK};
-    if (pthread_mutex_init(&p.mu, NULL))
+    run_ctx c = {.cert = cert, .u = u, .res = res};
+    if (pthread_mutex_init(&c.mu, NULL))
         return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "cannot create a mutex");
-    pthread_t tid[256];
-    int started = 0;
-    for (int t = 1; t < jobs && t < 256; t++) {
-        if (pthread_create(&tid[started], NULL, worker, &p))
-            break;
-        started++;
-    }
-    worker(&p);
-    for (int t = 0; t < started; t++)
-        pthread_join(tid[t], NULL);
-    pthread_mutex_destroy(&p.mu);
+    static const cu_pool_fns fns = {ev_init, ev_run, ev_fini};
+    cu_status st = cu_pool_run(res->n, jobs, &fns, &c, NULL, err);
+    pthread_mutex_destroy(&c.mu);
     res->wall_s = wall_now() - t0;
-    res->sims = p.sims;
-    if (p.status != CU_OK)
-        return cu_error_set(err, p.status, NULL, 0, 0, NULL, "out of memory in the uncertainty run");
+    res->sims = c.sims;
+    if (st == CU_EINTERNAL)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory in the uncertainty run");
+    if (st)
+        return st;
     res->robust = res->prob = CU_VERDICT_PASS;
     for (size_t i = 0; i < res->n; i++) {
         res->robust = combine(res->robust, res->sc[i].robust);
