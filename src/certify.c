@@ -304,8 +304,10 @@ void cu_certify_decide_scene(const cu_standard *std, cu_cert_scene *sc)
     sc->consistent = sc->finished && e->consistent;
     sc->energy_ok = sc->finished && isfinite(r->energy_residual_rel) &&
                     r->energy_residual_rel <= std->energy_residual_max.value;
-    /* the clip curve's error bar: the largest of the acceleration figures' bars (docs/certify.md) */
-    double curve_err = fmax(fmax(e->peak_accel_g, e->clip3ms_accel_g), e->clip3ms_cumulative_accel_g);
+    /* the clip curve's error bar: errest's bar on every level of the curve, not below the largest
+     * of the acceleration figures' bars (docs/certify.md) */
+    double curve_err = fmax(fmax(fmax(e->peak_accel_g, e->clip3ms_accel_g), e->clip3ms_cumulative_accel_g),
+                            e->clip_curve_g);
     if (isnan(e->peak_accel_g) || isnan(e->clip3ms_accel_g))
         curve_err = INFINITY;
     for (int i = 0; i < std->n_limits; i++)

@@ -1,11 +1,38 @@
-/* errest.c -- numerical error estimates by a tighter re-run plus a sampling bound. */
+/* errest.c -- numerical error bars: a check run that refines every discretisation, plus floors. */
 #include "errest.h"
 
+#include <float.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "metrics.h"
+
+/* Refinement of the check run (docs/model.md, "Numerical error"): every error source shrinks by
+ * at least CU_ERR_Q_MIN = 4 in the asymptotic regime (sampling ~ dt^2, dense output ~ h^4, local
+ * errors and event tolerances ~ rtol), so with the error of the check run at most half that of
+ * the run, |e| <= |d| + |e|/2 gives |e| <= 2 |d|. */
 #define CU_ERR_TIGHTEN 100.0
 #define CU_ERR_MIN_RTOL 1e-13
+#define CU_ERR_STEP_Q 2.0
+#define CU_ERR_SAMPLE_Q 2.0
+#define CU_ERR_FACTOR 2.0
+#define CU_DEFAULT_SAMPLE_S 2e-5 /* = simulate.c's default */
+/* The floor never falls below a few units of rounding of the figure. */
+#define CU_ERR_ULPS (8.0 * DBL_EPSILON)
+
+void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_scene *check, cu_sim_opts *check_opts)
+{
+    *check = *scene;
+    check->solver.rtol = fmax(scene->solver.rtol / CU_ERR_TIGHTEN, CU_ERR_MIN_RTOL);
+    check->solver.max_step_s = scene->solver.max_step_s / CU_ERR_STEP_Q;
+    /* rtol / 100 costs rk8pd 100^(1/8) = 1.8x the steps, the halved cap 2x where it governs */
+    check->solver.max_steps = scene->solver.max_steps * 4;
+    *check_opts = opts ? *opts : (cu_sim_opts){CU_SIM_HIC, 0.0};
+    double dt = check_opts->sample_interval_s > 0 ? check_opts->sample_interval_s : CU_DEFAULT_SAMPLE_S;
+    check_opts->sample_interval_s = dt / CU_ERR_SAMPLE_Q;
+    check_opts->what &= ~(unsigned)CU_SIM_SERIES;
+}
 
 static double d2(double a, double b)
 {
@@ -13,7 +40,53 @@ static double d2(double a, double b)
         return 0.0;
     if (!isfinite(a) || !isfinite(b))
         return INFINITY;
-    return 2.0 * fabs(a - b);
+    return CU_ERR_FACTOR * fabs(a - b);
+}
+
+/* max |second difference| / 8 of a sampled signal: the linear-interpolation error of a smooth one */
+static double second_diff_bound(const double *y, size_t n)
+{
+    double b = 0.0;
+    if (y)
+        for (size_t k = 1; k + 1 < n; k++) {
+            double d = fabs(y[k + 1] - 2.0 * y[k] + y[k - 1]);
+            if (isfinite(d) && d / 8.0 > b)
+                b = d / 8.0;
+        }
+    return b;
+}
+
+static void all_infinite(cu_sim_errors *e)
+{
+    e->consistent = 0;
+    e->peak_force_N = e->clip3ms_force_N = e->clip3ms_cumulative_force_N = INFINITY;
+    e->peak_accel_g = e->clip3ms_accel_g = e->clip3ms_cumulative_accel_g = e->clip_curve_g = INFINITY;
+    e->hic15 = e->hic36 = e->max_penetration_m = e->min_clearance_m = INFINITY;
+    e->rebound_velocity_m_s = e->min_stability_margin = INFINITY;
+}
+
+/* The largest bar over the check run's clip-curve durations (continuous and cumulative): the
+ * run's own curve is evaluated on the same durations from its samples. */
+static double curve_difference(const cu_series *ser, const cu_sim_result *r2)
+{
+    if (r2->n_clip < 1 || ser->n < 2)
+        return INFINITY;
+    double T[CU_CLIP_CURVE_N], c1[CU_CLIP_CURVE_N], u1[CU_CLIP_CURVE_N];
+    double len = ser->t_s[ser->n - 1] - ser->t_s[0];
+    int n = 0;
+    for (int k = 0; k < r2->n_clip; k++)
+        if (r2->clip_T_s[k] <= len)
+            T[n++] = r2->clip_T_s[k];
+    cu_signal sa = {ser->t_s, ser->accel_g, ser->n};
+    if (n < 1 || cu_clip_curve(&sa, T, (size_t)n, c1, u1) != CU_OK)
+        return INFINITY;
+    double worst = 0.0;
+    for (int k = 0; k < n; k++) {
+        double d = fmax(d2(c1[k], r2->clip_cont_g[k]), d2(u1[k], r2->clip_cum_g[k]));
+        if (!(d <= worst))
+            worst = d; /* NaN in one run only is INFINITY from d2 */
+    }
+    return worst;
 }
 
 cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_result *r,
@@ -23,57 +96,90 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
     cu_series own;
     memset(&own, 0, sizeof own);
     cu_series *ser = series ? series : &own;
-    cu_status st = cu_simulate(scene, opts, r, ser, err);
+    cu_sim_opts o1 = opts ? *opts : (cu_sim_opts){CU_SIM_HIC, 0.0};
+    o1.what |= CU_SIM_DENSE_CHECK;
+    cu_status st = cu_simulate(scene, &o1, r, ser, err);
     if (st)
         return st;
-    double samp = ser->sampling_bound_accel_g, samp_F = ser->sampling_bound_force_N, dt = ser->sample_interval_s;
-    double samp_margin = 0.0; /* the margin's minimum is taken over the samples too */
-    if (ser->stability_margin)
-        for (size_t k = 1; k + 1 < ser->n; k++) {
-            double d = fabs(ser->stability_margin[k + 1] - 2.0 * ser->stability_margin[k] + ser->stability_margin[k - 1]);
-            if (isfinite(d) && d / 8.0 > samp_margin)
-                samp_margin = d / 8.0;
-        }
-    if (!series)
-        cu_series_free(&own);
+    /* what the resampling adds: the linear interpolation between samples and the cubic Hermite
+     * between steps (measured at the midpoints, where its error is largest) */
+    double samp = ser->sampling_bound_accel_g + ser->interp_bound_accel_g;
+    double samp_F = ser->sampling_bound_force_N + ser->interp_bound_force_N, dt = ser->sample_interval_s;
+    double samp_margin = second_diff_bound(ser->stability_margin, ser->n); /* its minimum is over samples too */
 
-    cu_scene tight = *scene;
-    tight.solver.rtol = fmax(scene->solver.rtol / CU_ERR_TIGHTEN, CU_ERR_MIN_RTOL);
-    tight.solver.max_steps = scene->solver.max_steps * 4;
-    cu_sim_opts o2 = opts ? *opts : (cu_sim_opts){CU_SIM_HIC, 0.0};
-    o2.what &= ~(unsigned)CU_SIM_SERIES;
-    cu_sim_result r2;
+    cu_scene tight;
+    cu_sim_opts o2;
+    cu_sim_check_settings(scene, opts, &tight, &o2);
+    o2.what |= CU_SIM_CLIP_CURVE;
+    e->ref_rtol = tight.solver.rtol;
+    e->check_max_step_s = tight.solver.max_step_s;
+    e->check_sample_interval_s = o2.sample_interval_s;
+    e->sampling_accel_g = samp;
+    e->interp_accel_g = ser->interp_bound_accel_g;
+    cu_sim_result *r2 = malloc(sizeof *r2);
     cu_error e2;
     cu_error_clear(&e2);
-    e->ref_rtol = tight.solver.rtol;
-    e->sampling_accel_g = samp;
-    if (cu_simulate(&tight, &o2, &r2, NULL, &e2) != CU_OK) {
+    if (!r2 || cu_simulate(&tight, &o2, r2, NULL, &e2) != CU_OK) {
         /* the check run failed: nothing can be claimed about the error */
-        e->consistent = 0;
-        e->peak_force_N = e->clip3ms_force_N = e->peak_accel_g = e->clip3ms_accel_g = INFINITY;
-        e->clip3ms_cumulative_accel_g = e->hic15 = e->hic36 = e->max_penetration_m = INFINITY;
-        e->min_clearance_m = e->rebound_velocity_m_s = e->min_stability_margin = INFINITY;
+        free(r2);
+        all_infinite(e);
+        if (!series)
+            cu_series_free(&own);
         return CU_OK;
     }
-    e->cpu_s = r2.run.cpu_s;
-    e->consistent = r2.end == r->end && r2.ground_contact == r->ground_contact && r2.tip.tipped == r->tip.tipped;
+    e->cpu_s = r2->run.cpu_s;
+    e->consistent = r2->end == r->end && r2->ground_contact == r->ground_contact && r2->tip.tipped == r->tip.tipped;
     double inf = e->consistent ? 0.0 : INFINITY;
-    e->peak_force_N = d2(r->peak_force_N, r2.peak_force_N) + samp_F + inf;
-    e->clip3ms_force_N = d2(r->clip3ms_force_N, r2.clip3ms_force_N) + samp_F + inf;
-    e->peak_accel_g = d2(r->peak_accel_g, r2.peak_accel_g) + samp + inf;
-    e->clip3ms_accel_g = d2(r->clip3ms_accel_g, r2.clip3ms_accel_g) + samp + inf;
-    e->clip3ms_cumulative_accel_g = d2(r->clip3ms_cumulative_accel_g, r2.clip3ms_cumulative_accel_g) + samp + inf;
-    /* HIC ~ a^2.5: a relative sampling error of the level enters 2.5-fold; and its window ends
-     * are sample times, which moves the maximum by O((dt / (t2 - t1))^2) of its value. */
-    double rel = r->peak_accel_g > 0 ? samp / r->peak_accel_g : 0.0;
+
+    /* Floors: what the error control lets through in one step, on the scale the figure rests on
+     * (docs/model.md, "Numerical error").  The gas states are controlled relative to their
+     * absolute values, so a relative error rtol of the absolute pressure acts on the force, which
+     * is proportional to the gauge pressure: kp = p / (p - p_amb) at the peak. */
+    double rtol = scene->solver.rtol;
+    double p_pk = 0.0;
+    for (int i = 0; i < r->n_ch; i++)
+        p_pk = fmax(p_pk, r->peak_pressure_Pa[i]);
+    double gauge = p_pk - r->ambient_pressure_Pa;
+    double kp = gauge > rtol * p_pk ? p_pk / gauge : 1.0 / rtol; /* no overpressure: all of it */
+    double weight_N = scene->impactor.mass_kg * scene->ambient.gravity_m_s2;
+    double fl_a = rtol * kp * fmax(r->peak_accel_g, 1.0) + CU_ERR_ULPS * fmax(r->peak_accel_g, 1.0);
+    double fl_F = rtol * kp * fmax(r->peak_force_N, weight_N) + CU_ERR_ULPS * fmax(r->peak_force_N, weight_N);
+    double fl_x = (rtol + CU_ERR_ULPS) * scene->cushion.height_m;
+    double fl_v = (rtol + CU_ERR_ULPS) * fmax(scene->impact_velocity_m_s, 1.0);
+    e->floor_accel_g = fl_a;
+    e->floor_length_m = fl_x;
+
+    e->peak_force_N = d2(r->peak_force_N, r2->peak_force_N) + samp_F + fl_F + inf;
+    e->clip3ms_force_N = d2(r->clip3ms_force_N, r2->clip3ms_force_N) + samp_F + fl_F + inf;
+    e->clip3ms_cumulative_force_N =
+        d2(r->clip3ms_cumulative_force_N, r2->clip3ms_cumulative_force_N) + samp_F + fl_F + inf;
+    e->peak_accel_g = d2(r->peak_accel_g, r2->peak_accel_g) + samp + fl_a + inf;
+    e->clip3ms_accel_g = d2(r->clip3ms_accel_g, r2->clip3ms_accel_g) + samp + fl_a + inf;
+    e->clip3ms_cumulative_accel_g = d2(r->clip3ms_cumulative_accel_g, r2->clip3ms_cumulative_accel_g) + samp + fl_a + inf;
+    /* every level of the clip curve (the envelope's margin): not below the 3 ms and peak bars */
+    e->clip_curve_g = fmax(curve_difference(ser, r2) + samp + fl_a + inf,
+                           fmax(e->peak_accel_g, fmax(e->clip3ms_accel_g, e->clip3ms_cumulative_accel_g)));
+    /* HIC ~ a^2.5: a relative error of the level enters 2.5-fold; and its window ends are sample
+     * times, which moves the maximum by O((dt / (t2 - t1))^2) of its value. */
+    double rel = r->peak_accel_g > 0 ? (samp + fl_a) / r->peak_accel_g : 1.0;
     double q15 = r->hic15_t2_s > r->hic15_t1_s ? dt / (r->hic15_t2_s - r->hic15_t1_s) : 1.0;
     double q36 = r->hic36_t2_s > r->hic36_t1_s ? dt / (r->hic36_t2_s - r->hic36_t1_s) : 1.0;
-    e->hic15 = r->has_hic ? d2(r->hic15, r2.hic15) + (2.5 * rel + 2.0 * q15 * q15) * r->hic15 + inf : NAN;
-    e->hic36 = r->has_hic ? d2(r->hic36, r2.hic36) + (2.5 * rel + 2.0 * q36 * q36) * r->hic36 + inf : NAN;
-    e->max_penetration_m = d2(r->max_penetration_m, r2.max_penetration_m) + inf;
-    e->min_clearance_m = d2(r->min_clearance_m, r2.min_clearance_m) + inf;
-    e->rebound_velocity_m_s = r->end == CU_END_SEPARATED ? d2(r->rebound_velocity_m_s, r2.rebound_velocity_m_s) + inf : NAN;
-    e->min_stability_margin = r->tip.applicable ? d2(r->tip.min_margin, r2.tip.min_margin) + samp_margin + inf : NAN;
+    e->hic15 = r->has_hic ? d2(r->hic15, r2->hic15) + (2.5 * rel + 2.0 * q15 * q15 + CU_ERR_ULPS) * fmax(r->hic15, 1.0) + inf
+                          : NAN;
+    e->hic36 = r->has_hic ? d2(r->hic36, r2->hic36) + (2.5 * rel + 2.0 * q36 * q36 + CU_ERR_ULPS) * fmax(r->hic36, 1.0) + inf
+                          : NAN;
+    e->max_penetration_m = d2(r->max_penetration_m, r2->max_penetration_m) + fl_x + inf;
+    e->min_clearance_m = d2(r->min_clearance_m, r2->min_clearance_m) + fl_x + inf;
+    e->rebound_velocity_m_s =
+        r->end == CU_END_SEPARATED ? d2(r->rebound_velocity_m_s, r2->rebound_velocity_m_s) + fl_v + inf : NAN;
+    /* the margin 1 - M_o / M_cap: M_o is proportional to the force, so its floor is the force's
+     * relative floor on 1 - m, and never below rtol on the margin's own scale (1) */
+    double fl_m = rtol * fmax(1.0, kp * fabs(1.0 - r->tip.min_margin)) + CU_ERR_ULPS;
+    e->min_stability_margin =
+        r->tip.applicable ? d2(r->tip.min_margin, r2->tip.min_margin) + samp_margin + fl_m + inf : NAN;
+    free(r2);
+    if (!series)
+        cu_series_free(&own);
     return CU_OK;
 }
 
@@ -89,14 +195,19 @@ static void kv(cu_json *j, const char *k, double v)
 
 void cu_sim_errors_json_members(cu_json *j, const cu_sim_errors *e)
 {
-    cu_json_kv_string(j, "method", "2 |f(rtol) - f(rtol/100)| + sampling bound");
+    cu_json_kv_string(j, "method", "2 |f(run) - f(check)| + sampling bound + tolerance floor; check: rtol/100, "
+                                   "max_step/2, sample interval/2");
     cu_json_kv_number(j, "check_rtol", e->ref_rtol);
+    kv(j, "check_max_step_s", e->check_max_step_s);
+    kv(j, "check_sample_interval_s", e->check_sample_interval_s);
     cu_json_kv_bool(j, "consistent", e->consistent);
     kv(j, "peak_force_N", e->peak_force_N);
     kv(j, "clip3ms_force_N", e->clip3ms_force_N);
+    kv(j, "clip3ms_cumulative_force_N", e->clip3ms_cumulative_force_N);
     kv(j, "peak_accel_g", e->peak_accel_g);
     kv(j, "clip3ms_accel_g", e->clip3ms_accel_g);
     kv(j, "clip3ms_cumulative_accel_g", e->clip3ms_cumulative_accel_g);
+    kv(j, "clip_curve_g", e->clip_curve_g);
     kv(j, "hic15", e->hic15);
     kv(j, "hic36", e->hic36);
     kv(j, "max_penetration_m", e->max_penetration_m);
@@ -104,4 +215,6 @@ void cu_sim_errors_json_members(cu_json *j, const cu_sim_errors *e)
     kv(j, "rebound_velocity_m_s", e->rebound_velocity_m_s);
     kv(j, "min_stability_margin", e->min_stability_margin);
     kv(j, "sampling_accel_g", e->sampling_accel_g);
+    kv(j, "floor_accel_g", e->floor_accel_g);
+    kv(j, "floor_length_m", e->floor_length_m);
 }

@@ -1,5 +1,20 @@
 /* errest.h -- an error bar on every figure that decides a verdict.
  *
+ * Method (docs/model.md, "Numerical error"): the scene is run twice, as asked and in a check run
+ * that refines every knob that sets the discretisation error: rtol / 100 (not below 1e-13), the
+ * step cap max_step / 2, the dense sampling interval / 2.  For each figure f
+ *     err(f) = 2 |f(run) - f(check)| + sampling(f) + floor(f)
+ * The factor 2 holds when the check run's error is at most half the run's: each source shrinks
+ * by at least 4 in the check run (sampling ~ dt^2, dense output ~ h^4, local error and event
+ * tolerances ~ rtol).  sampling(f) bounds the error of evaluating the metric on the
+ * piecewise-linear resampling: max |second difference| / 8 of the samples inside steps.  floor(f)
+ * is what one step's accepted error hides on the figure's scale (rtol times that scale): when
+ * the two runs agree to the last digit the bar is still not zero.  Reported figures are those of
+ * the run as asked.  A check run that ends differently (ground contact in one only, another end
+ * reason, tipping) or fails makes every error infinite: the verdict cannot be trusted.
+ */
+/* errest.h -- an error bar on every figure that decides a verdict.
+ *
  * Method (docs/model.md, "Numerical error"): the scene is run twice, at its rtol and at a 100x
  * tighter one (not below 1e-13).  For each figure f the estimate is
  *     err(f) = 2 |f(rtol) - f(rtol/100)| + sampling(f)
@@ -24,15 +39,26 @@ typedef struct {
     double max_penetration_m, min_clearance_m;
     double rebound_velocity_m_s;
     double min_stability_margin;
-    double sampling_accel_g;   /* the sampling part of the acceleration errors */
+    double sampling_accel_g;   /* the sampling part of the acceleration errors (incl. interp_accel_g) */
     double ref_rtol;           /* tolerance of the check run */
     int consistent;            /* both runs ended the same way */
     double cpu_s;              /* cost of the check run */
+    double clip3ms_cumulative_force_N;
+    /* bar on every level of the clip curve, continuous and cumulative, at every duration of the
+     * check run's curve (and not below the peak and 3 ms bars): the envelope margin's error */
+    double clip_curve_g;
+    double check_max_step_s, check_sample_interval_s; /* the check run's other knobs */
+    double floor_accel_g, floor_length_m; /* the floors in the bars (docs/model.md) */
+    double interp_accel_g;     /* the dense output's part of sampling_accel_g (midpoint check) */
 } cu_sim_errors;
 
 /* Run the scene and its check run; res/series as cu_simulate (series may be NULL). */
 cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_result *res,
                                   cu_series *series, cu_sim_errors *errs, cu_error *err);
+
+/* The scene and options of the check run (for callers that evaluate their own figure on it, so
+ * that every check run refines the same knobs). */
+void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_scene *check, cu_sim_opts *check_opts);
 
 /* Members of the "numerical_error" object (caller opens and closes it). */
 void cu_sim_errors_json_members(cu_json *j, const cu_sim_errors *e);

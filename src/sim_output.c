@@ -1,6 +1,7 @@
 /* sim_output.c -- formatting of simulation results. */
 #include "sim_output.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -21,6 +22,7 @@ void cu_sim_result_json_members(cu_json *j, const cu_sim_result *r)
     cu_json_kv_number(j, "peak_accel_g", r->peak_accel_g);
     cu_json_kv_number(j, "clip3ms_accel_g", r->clip3ms_accel_g);
     cu_json_kv_number(j, "clip3ms_cumulative_accel_g", r->clip3ms_cumulative_accel_g);
+    cu_json_kv_number(j, "clip3ms_cumulative_force_N", r->clip3ms_cumulative_force_N);
     cu_json_kv_number(j, "t_peak_s", r->t_peak_s);
     cu_json_kv_number(j, "clip3ms_t_start_s", r->clip3ms_t_start_s); /* the window is [start, start + 3 ms] */
     num_or_null(j, "hic15", r->has_hic, r->hic15);
@@ -102,7 +104,18 @@ void cu_series_write_csv(FILE *fp, const cu_series *s, const cu_sim_result *r)
     }
 }
 
-/* "value" or "value +- err" with the error in the value's own format. */
+/* An error bar as printed: rounded up to two significant digits, so that what a reader takes
+ * from the line is never smaller than the bar. */
+static double round_up_2sig(double err)
+{
+    if (!(err > 0) || !isfinite(err))
+        return err;
+    double q = pow(10.0, floor(log10(err)) - 1.0);
+    double up = ceil(err / q * (1.0 - 4.0 * DBL_EPSILON)) * q; /* err already on the grid stays */
+    return up < err ? nextafter(up + q, INFINITY) : up;
+}
+
+/* "value" or "value +- err" with the error rounded up (round_up_2sig). */
 static void vfmt(char *buf, size_t n, const char *fmt, double v, const cu_sim_errors *e, double err)
 {
     int k = snprintf(buf, n, fmt, v);
@@ -110,7 +123,7 @@ static void vfmt(char *buf, size_t n, const char *fmt, double v, const cu_sim_er
         if (isinf(err))
             snprintf(buf + k, n - k, " +- inf (the check run disagrees)");
         else if (!isnan(err))
-            snprintf(buf + k, n - k, " +- %.1e", err);
+            snprintf(buf + k, n - k, " +- %.1e", round_up_2sig(err));
     }
 }
 
@@ -123,6 +136,8 @@ void cu_sim_print_summary(FILE *fp, const cu_sim_result *r, const cu_sim_errors 
     fprintf(fp, "  peak force             %s N\n", b);
     vfmt(b, sizeof b, "%10.1f", r->clip3ms_force_N, e, e ? e->clip3ms_force_N : NAN);
     fprintf(fp, "  3 ms clip force        %s N\n", b);
+    vfmt(b, sizeof b, "%10.1f", r->clip3ms_cumulative_force_N, e, e ? e->clip3ms_cumulative_force_N : NAN);
+    fprintf(fp, "  3 ms clip force (cum.) %s N\n", b);
     vfmt(b, sizeof b, "%10.3f", r->peak_accel_g, e, e ? e->peak_accel_g : NAN);
     fprintf(fp, "  peak acceleration      %s g\n", b);
     vfmt(b, sizeof b, "%10.3f", r->clip3ms_accel_g, e, e ? e->clip3ms_accel_g : NAN);
@@ -160,8 +175,9 @@ void cu_sim_print_summary(FILE *fp, const cu_sim_result *r, const cu_sim_errors 
             cu_method_name(r->run.method), r->rtol, r->run.steps, r->run.rhs_evals, r->run.cpu_s,
             r->run.stiff_switch ? " (auto: switched to implicit)" : "");
     if (e)
-        fprintf(fp, "  error bars             2 |f(rtol) - f(rtol/100)| + sampling bound (check run at rtol %.0e)\n",
-                e->ref_rtol);
+        fprintf(fp, "  error bars             2 |f(run) - f(check)| + sampling bound + tolerance floor (check run at "
+                    "rtol %.0e, max_step %.3g ms, sampling %.3g us)\n",
+                e->ref_rtol, 1e3 * e->check_max_step_s, 1e6 * e->check_sample_interval_s);
 }
 
 static void array_of(cu_json *j, const char *key, const double *v, const size_t *idx, size_t n)

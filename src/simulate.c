@@ -131,6 +131,15 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
                 cu_traj_interp(tr, k, t, y);
             sample(m, s, j++, t, y, full, peak_p);
         }
+        if (tr->ymid) {
+            /* the dense output's own error, at the midpoint where the cubic Hermite's is largest */
+            cu_obs oi, ot;
+            cu_traj_interp(tr, k, t0 + 0.5 * h, y);
+            cu_model_observe(m, y, &oi);
+            cu_model_observe(m, tr->ymid + k * tr->dim, &ot);
+            s->interp_bound_accel_g = fmax(s->interp_bound_accel_g, fabs(oi.accel_g - ot.accel_g));
+            s->interp_bound_force_N = fmax(s->interp_bound_force_N, fabs(oi.force_N - ot.force_N));
+        }
         for (size_t c = first + 1; c + 1 < j; c++) { /* second differences centred inside the step */
             double da = fabs(s->accel_g[c + 1] - 2.0 * s->accel_g[c] + s->accel_g[c - 1]) / 8.0;
             double dF = fabs(s->force_N[c + 1] - 2.0 * s->force_N[c] + s->force_N[c - 1]) / 8.0;
@@ -188,6 +197,7 @@ cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_res
     }
     cu_traj tr;
     cu_traj_init(&tr, m->dim);
+    tr.want_mid = (opts->what & CU_SIM_DENSE_CHECK) != 0;
     st = cu_solve(m, &scene->solver, &tr, &r->run, err);
     cu_series series;
     memset(&series, 0, sizeof series);
@@ -252,6 +262,8 @@ cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_res
         r->clip3ms_accel_g = r->clip3ms_t_start_s = NAN;
     if (cu_metric_clip_cumulative(&sa, 3e-3, &r->clip3ms_cumulative_accel_g) != CU_OK)
         r->clip3ms_cumulative_accel_g = NAN;
+    if (cu_metric_clip_cumulative(&sf, 3e-3, &r->clip3ms_cumulative_force_N) != CU_OK)
+        r->clip3ms_cumulative_force_N = NAN;
     if (opts->what & CU_SIM_CLIP_CURVE) {
         /* 0, log-spaced from 0.1 ms to 150 ms, and the breakpoints of the usual limit curves
          * (DIN's 3 ms, the paper's 30-100 ms) so the curve is exact there */

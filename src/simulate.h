@@ -36,6 +36,9 @@ typedef struct {
      * samples inside an accepted step (where the interpolated solution is smooth; kinks sit on
      * step ends, where the piecewise-linear signal is exact). */
     double sampling_bound_accel_g, sampling_bound_force_N;
+    /* With CU_SIM_DENSE_CHECK: max over the steps of |observed(interpolated) - observed(integrated)|
+     * at each step's midpoint, the dense output's own error (0 otherwise). */
+    double interp_bound_accel_g, interp_bound_force_N;
     double sample_interval_s;
 } cu_series;
 
@@ -45,6 +48,7 @@ enum {
     CU_SIM_HIC = 1u << 0,      /* HIC15 and HIC36 (the costliest metric) */
     CU_SIM_SERIES = 1u << 1,   /* keep the full time series (x, v, clearance, pressures) */
     CU_SIM_CLIP_CURVE = 1u << 2, /* the clip curve c(T), continuous and cumulative (issue 8) */
+    CU_SIM_DENSE_CHECK = 1u << 3, /* measure the dense output's error at every step's midpoint */
 };
 
 typedef struct {
@@ -61,6 +65,7 @@ typedef struct {
     double peak_accel_g;
     double clip3ms_accel_g, clip3ms_t_start_s;
     double clip3ms_cumulative_accel_g;
+    double clip3ms_cumulative_force_N;
     int has_hic;
     double hic15, hic15_t1_s, hic15_t2_s;
     double hic36, hic36_t1_s, hic36_t2_s;

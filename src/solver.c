@@ -42,6 +42,7 @@ void cu_traj_free(cu_traj *tr)
     free(tr->t);
     free(tr->y);
     free(tr->f);
+    free(tr->ymid);
     memset(tr, 0, sizeof *tr);
 }
 
@@ -236,6 +237,45 @@ static int locate(ctx *c, int k, double t0, const double *y0, const double *f0, 
     return GSL_SUCCESS;
 }
 
+/* The clearance can dip below zero and recover inside one step, which sign checks at the step's
+ * ends cannot see.  x(s) on the step is the cubic Hermite p(s) (s in [0, 1]); its interior local
+ * maxima are the roots of p'(s) = A s^2 + B s + C with p''(s) = 2 A s + B < 0.  Returns 1 with the
+ * deepest such point (s), 0 when x has no interior maximum on the step. */
+static int hermite_interior_max(double y0, double f0, double y1, double f1, double h, double *s_out)
+{
+    double A = 6 * y0 + 3 * h * f0 - 6 * y1 + 3 * h * f1;
+    double B = -6 * y0 - 4 * h * f0 + 6 * y1 - 2 * h * f1;
+    double C = h * f0;
+    double r[2];
+    int n = 0;
+    if (fabs(A) <= 1e-14 * (fabs(B) + fabs(C))) {
+        if (B != 0)
+            r[n++] = -C / B;
+    } else {
+        double disc = B * B - 4 * A * C;
+        if (disc >= 0) {
+            double q = -0.5 * (B + (B >= 0 ? 1.0 : -1.0) * sqrt(disc));
+            r[n++] = q / A;
+            if (q != 0)
+                r[n++] = C / q;
+        }
+    }
+    int found = 0;
+    double best = 0.0;
+    for (int i = 0; i < n; i++) {
+        double s = r[i];
+        if (!(s > 0 && s < 1) || !(2 * A * s + B < 0))
+            continue;
+        double x = hermite(y0, f0, y1, f1, h, s);
+        if (!found || x > best) {
+            *s_out = s;
+            best = x;
+            found = 1;
+        }
+    }
+    return found;
+}
+
 static int crossed(const cu_model *m, int k, const double *ya, const double *yb)
 {
     double a = ev_value(m, k, ya), b = ev_value(m, k, yb);
@@ -263,8 +303,10 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
     memset(run, 0, sizeof *run);
     run->v_rebound_m_s = NAN;
     run->method = c->method;
+    int want_mid = tr->want_mid;
     cu_traj_free(tr);
     cu_traj_init(tr, n);
+    tr->want_mid = want_mid;
     c->event_steps = 0;
     unsigned long evals0 = m->rhs_evals;
     double cpu0 = thread_cpu_s();
@@ -328,29 +370,34 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
 
         /* A chamber top crossed: cut the step there and restart the stepper, after recording a
          * maximum compression that came first. */
-        int kink = -1;
+        int kink = -1, kink_ground = 0;
+        double tk = t, ykink[CU_MAX_STATE];
         for (int i = 1; i < m->n_ch && kink < 0; i++)
             if (crossed_depth(c, i, yprev, y))
                 kink = i;
         if (kink > 0) {
-            double tk, tm;
+            double tm = INFINITY;
             if (locate(c, EV_DEPTH + kink, t0, yprev, fprev, t, y, f, &tk, yev) != GSL_SUCCESS) {
                 status = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "event location failed");
                 goto done;
             }
-            double ykink[CU_MAX_STATE];
             memcpy(ykink, yev, n * sizeof *y);
             if (crossed(m, EV_MAXCOMP, yprev, y)) {
                 if (locate(c, EV_MAXCOMP, t0, yprev, fprev, t, y, f, &tm, yev) != GSL_SUCCESS) {
                     status = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "event location failed");
                     goto done;
                 }
-                if (tm < tk && (!run->has_max_compression || yev[m->ix] > run->x_max_m)) {
-                    run->has_max_compression = 1;
-                    run->t_max_compression_s = tm;
-                    run->x_max_m = yev[m->ix];
-                }
             }
+            /* (A maximum compression below the ground before the chamber top cannot happen for
+             * any plausible step; if it did, the contact ends the run: handled below.) */
+            kink_ground = tm < tk && ev_value(m, EV_GROUND, yev) <= 0;
+            if (tm < tk && !kink_ground && (!run->has_max_compression || yev[m->ix] > run->x_max_m)) {
+                run->has_max_compression = 1;
+                run->t_max_compression_s = tm;
+                run->x_max_m = yev[m->ix];
+            }
+        }
+        if (kink > 0 && !kink_ground) {
             t = tk;
             memcpy(y, ykink, n * sizeof *y);
             cu_model_rhs(t, y, f, m);
@@ -379,20 +426,49 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
 
         /* Events inside this step, earliest first: the non-terminal maximum compression can
          * precede a terminal event in the same step. */
+        /* A maximum compression below the ground is a ground contact that the step's ends do not
+         * show (the clearance dipped below zero and came back): the contact is then located on
+         * [t0, t_b], t_b being that maximum, where the clearance has changed sign. */
+        double tb = t, yb[CU_MAX_STATE], fb[CU_MAX_STATE];
+        int ground_inside = 0, has_mc = 0;
+        double tmc = 0.0;
         if (crossed(m, EV_MAXCOMP, yprev, y)) { /* every local maximum; the deepest counts */
-            double tev;
-            if (locate(c, EV_MAXCOMP, t0, yprev, fprev, t, y, f, &tev, yev) != GSL_SUCCESS) {
+            if (locate(c, EV_MAXCOMP, t0, yprev, fprev, t, y, f, &tmc, yev) != GSL_SUCCESS) {
                 status = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "event location failed");
                 goto done;
             }
+            has_mc = 1;
+        } else {
+            /* v has the same sign at both ends (or rises), yet x may peak inside the step: the
+             * interpolant's interior maximum, evaluated on the integrated solution */
+            double s_in = 0.0;
+            if (hermite_interior_max(yprev[m->ix], fprev[m->ix], y[m->ix], f[m->ix], t - t0, &s_in)) {
+                tmc = t0 + s_in * (t - t0);
+                if (advance(c, t0, yprev, tmc, yev) != GSL_SUCCESS) {
+                    status = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "event location failed");
+                    goto done;
+                }
+                has_mc = yev[m->ix] > yprev[m->ix] && yev[m->ix] > y[m->ix];
+            }
+        }
+        if (has_mc && ev_value(m, EV_GROUND, yev) <= 0 && ev_value(m, EV_GROUND, yprev) > 0) {
+            ground_inside = 1;
+            tb = tmc;
+            memcpy(yb, yev, n * sizeof *yb);
+            cu_model_rhs(tb, yb, fb, m);
+        } else if (has_mc) {
             if (!run->has_max_compression || yev[m->ix] > run->x_max_m) {
-                run->t_max_compression_s = tev;
+                run->t_max_compression_s = tmc;
                 run->x_max_m = yev[m->ix];
             }
             run->has_max_compression = 1;
         }
+        if (!ground_inside) {
+            memcpy(yb, y, n * sizeof *yb);
+            memcpy(fb, f, n * sizeof *fb);
+        }
         event_kind term = EV_MAXCOMP;
-        if (crossed(m, EV_GROUND, yprev, y))
+        if (ground_inside || crossed(m, EV_GROUND, yprev, y))
             term = EV_GROUND;
         else if (yprev[m->ix] > 0 && crossed(m, EV_SEPARATION, yprev, y))
             term = EV_SEPARATION;
@@ -402,7 +478,7 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
             term = EV_REST;
         if (term != EV_MAXCOMP) {
             double tev;
-            if (locate(c, term, t0, yprev, fprev, t, y, f, &tev, yev) != GSL_SUCCESS) {
+            if (locate(c, term, t0, yprev, fprev, tb, yb, fb, &tev, yev) != GSL_SUCCESS) {
                 status = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "event location failed");
                 goto done;
             }
@@ -424,7 +500,8 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
             run->ground_contact = 1;
             run->t_ground_s = t;
             run->v_ground_m_s = y[m->iv];
-            if (!run->has_max_compression || run->t_max_compression_s > t) { /* the ground is the deepest point */
+            if (!run->has_max_compression || run->t_max_compression_s > t || y[m->ix] > run->x_max_m) {
+                /* the ground is the deepest point */
                 run->x_max_m = y[m->ix];
                 run->t_max_compression_s = t;
             }
@@ -446,6 +523,30 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
         /* still going down at the end (rest while settling, or max_time): the end is the deepest */
         run->x_max_m = y[m->ix];
         run->t_max_compression_s = t;
+    }
+    if (status == CU_OK && tr->want_mid) {
+        /* The cubic Hermite's error is largest mid-step (its leading term s^2 (1-s)^2 h^4 y''''/24
+         * peaks at s = 1/2) and the error control does not see it: integrate to every step's
+         * midpoint so that simulate.c can measure it (docs/model.md, Numerical error). */
+        tr->ymid = malloc(tr->n * (size_t)n * sizeof *tr->ymid);
+        if (!tr->ymid) {
+            status = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (trajectory midpoints)");
+            goto done;
+        }
+        for (size_t k = 0; k + 1 < tr->n; k++) {
+            double ta = tr->t[k], tz = tr->t[k + 1];
+            double *ym = tr->ymid + k * n;
+            if (!(tz > ta)) {
+                memcpy(ym, tr->y + k * n, n * sizeof *ym);
+                continue;
+            }
+            if (advance(c, ta, tr->y + k * n, ta + 0.5 * (tz - ta), ym) != GSL_SUCCESS) {
+                status = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "midpoint integration failed at t = %.6g s",
+                                      ta);
+                goto done;
+            }
+        }
+        memcpy(tr->ymid + (tr->n - 1) * n, tr->y + (tr->n - 1) * n, n * sizeof *tr->ymid);
     }
 done:
     run->t_end_s = t;

@@ -21,11 +21,14 @@
 #include "error.h"
 #include "model.h"
 
-/* Accepted steps: t[k], y[k*dim + i], f[k*dim + i]. */
+/* Accepted steps: t[k], y[k*dim + i], f[k*dim + i].  With want_mid set before cu_solve, ymid
+ * [k*dim + i] is the state integrated to the midpoint of step k (the dense output's check). */
 typedef struct {
     int dim;
     size_t n, cap;
     double *t, *y, *f;
+    int want_mid;
+    double *ymid;
 } cu_traj;
 
 void cu_traj_init(cu_traj *tr, int dim);
