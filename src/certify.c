@@ -306,10 +306,7 @@ void cu_certify_decide_scene(const cu_standard *std, cu_cert_scene *sc)
                     r->energy_residual_rel <= std->energy_residual_max.value;
     /* the clip curve's error bar: errest's bar on every level of the curve, not below the largest
      * of the acceleration figures' bars (docs/certify.md) */
-    double curve_err = fmax(fmax(fmax(e->peak_accel_g, e->clip3ms_accel_g), e->clip3ms_cumulative_accel_g),
-                            e->clip_curve_g);
-    if (isnan(e->peak_accel_g) || isnan(e->clip3ms_accel_g))
-        curve_err = INFINITY;
+    double curve_err = cu_sim_errors_curve(e);
     for (int i = 0; i < std->n_limits; i++)
         decide_check(std, &std->limits[i], sc, &sc->check[i], curve_err);
 

@@ -131,19 +131,16 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
     e->consistent = r2->end == r->end && r2->ground_contact == r->ground_contact && r2->tip.tipped == r->tip.tipped;
     double inf = e->consistent ? 0.0 : INFINITY;
 
-    /* Floors: what the error control lets through in one step, on the scale the figure rests on
-     * (docs/model.md, "Numerical error").  The gas states are controlled relative to their
-     * absolute values, so a relative error rtol of the absolute pressure acts on the force, which
-     * is proportional to the gauge pressure: kp = p / (p - p_amb) at the peak. */
+    /* Floors (docs/model.md, "Numerical error"): the tolerance asked for, on the scale of the
+     * figure -- the error control accepts a relative error rtol of every state per step, and no
+     * figure computed from those states can be claimed finer than that.  (The gas states are
+     * controlled on their absolute values, which would put the force's floor p / (p - p_amb)
+     * times higher; the tests show the actual errors far below even rtol times the figure, and
+     * the check-run difference carries whatever is larger.) */
     double rtol = scene->solver.rtol;
-    double p_pk = 0.0;
-    for (int i = 0; i < r->n_ch; i++)
-        p_pk = fmax(p_pk, r->peak_pressure_Pa[i]);
-    double gauge = p_pk - r->ambient_pressure_Pa;
-    double kp = gauge > rtol * p_pk ? p_pk / gauge : 1.0 / rtol; /* no overpressure: all of it */
     double weight_N = scene->impactor.mass_kg * scene->ambient.gravity_m_s2;
-    double fl_a = rtol * kp * fmax(r->peak_accel_g, 1.0) + CU_ERR_ULPS * fmax(r->peak_accel_g, 1.0);
-    double fl_F = rtol * kp * fmax(r->peak_force_N, weight_N) + CU_ERR_ULPS * fmax(r->peak_force_N, weight_N);
+    double fl_a = rtol * fmax(r->peak_accel_g, 1.0) + CU_ERR_ULPS * fmax(r->peak_accel_g, 1.0);
+    double fl_F = rtol * fmax(r->peak_force_N, weight_N) + CU_ERR_ULPS * fmax(r->peak_force_N, weight_N);
     double fl_x = (rtol + CU_ERR_ULPS) * scene->cushion.height_m;
     double fl_v = (rtol + CU_ERR_ULPS) * fmax(scene->impact_velocity_m_s, 1.0);
     e->floor_accel_g = fl_a;
@@ -164,23 +161,28 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
     double rel = r->peak_accel_g > 0 ? (samp + fl_a) / r->peak_accel_g : 1.0;
     double q15 = r->hic15_t2_s > r->hic15_t1_s ? dt / (r->hic15_t2_s - r->hic15_t1_s) : 1.0;
     double q36 = r->hic36_t2_s > r->hic36_t1_s ? dt / (r->hic36_t2_s - r->hic36_t1_s) : 1.0;
-    e->hic15 = r->has_hic ? d2(r->hic15, r2->hic15) + (2.5 * rel + 2.0 * q15 * q15 + CU_ERR_ULPS) * fmax(r->hic15, 1.0) + inf
-                          : NAN;
-    e->hic36 = r->has_hic ? d2(r->hic36, r2->hic36) + (2.5 * rel + 2.0 * q36 * q36 + CU_ERR_ULPS) * fmax(r->hic36, 1.0) + inf
-                          : NAN;
+    double fl_h15 = (rtol + CU_ERR_ULPS) * fmax(r->hic15, 1.0), fl_h36 = (rtol + CU_ERR_ULPS) * fmax(r->hic36, 1.0);
+    e->hic15 = r->has_hic ? d2(r->hic15, r2->hic15) + (2.5 * rel + 2.0 * q15 * q15) * r->hic15 + fl_h15 + inf : NAN;
+    e->hic36 = r->has_hic ? d2(r->hic36, r2->hic36) + (2.5 * rel + 2.0 * q36 * q36) * r->hic36 + fl_h36 + inf : NAN;
     e->max_penetration_m = d2(r->max_penetration_m, r2->max_penetration_m) + fl_x + inf;
     e->min_clearance_m = d2(r->min_clearance_m, r2->min_clearance_m) + fl_x + inf;
     e->rebound_velocity_m_s =
         r->end == CU_END_SEPARATED ? d2(r->rebound_velocity_m_s, r2->rebound_velocity_m_s) + fl_v + inf : NAN;
-    /* the margin 1 - M_o / M_cap: M_o is proportional to the force, so its floor is the force's
-     * relative floor on 1 - m, and never below rtol on the margin's own scale (1) */
-    double fl_m = rtol * fmax(1.0, kp * fabs(1.0 - r->tip.min_margin)) + CU_ERR_ULPS;
+    /* the margin 1 - M_o / M_cap is on the scale 1 (and M_o / M_cap may exceed it) */
+    double fl_m = rtol * fmax(1.0, fabs(1.0 - r->tip.min_margin)) + CU_ERR_ULPS;
     e->min_stability_margin =
         r->tip.applicable ? d2(r->tip.min_margin, r2->tip.min_margin) + samp_margin + fl_m + inf : NAN;
     free(r2);
     if (!series)
         cu_series_free(&own);
     return CU_OK;
+}
+
+double cu_sim_errors_curve(const cu_sim_errors *e)
+{
+    if (isnan(e->peak_accel_g) || isnan(e->clip3ms_accel_g))
+        return INFINITY;
+    return fmax(fmax(fmax(e->peak_accel_g, e->clip3ms_accel_g), e->clip3ms_cumulative_accel_g), e->clip_curve_g);
 }
 
 static void kv(cu_json *j, const char *k, double v)

@@ -60,6 +60,10 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
  * that every check run refines the same knobs). */
 void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_scene *check, cu_sim_opts *check_opts);
 
+/* The bar on every level of the clip curve (the envelope's margin): clip_curve_g, and never
+ * below the peak and 3 ms bars; INFINITY when the acceleration bars are missing (NaN). */
+double cu_sim_errors_curve(const cu_sim_errors *e);
+
 /* Members of the "numerical_error" object (caller opens and closes it). */
 void cu_sim_errors_json_members(cu_json *j, const cu_sim_errors *e);
 

@@ -6,20 +6,9 @@
 
 #include "config.h"
 #include "convergence.h"
-#include "errest.h"
 #include "simulate.h"
+#include "scene_util.h"
 #include "tst.h"
-
-static int load(const char *path, cu_scene *s)
-{
-    cu_error e;
-    cu_error_clear(&e);
-    if (cu_scene_load(path, s, &e) != CU_OK) {
-        tst_fail(__FILE__, __LINE__, "cannot load %s: %s", path, e.message);
-        return -1;
-    }
-    return 0;
-}
 
 static int finite_or_nan_ok(const double v[CU_FIG_COUNT])
 {
@@ -45,7 +34,7 @@ TEST(extreme_cases_run_clean_and_methods_agree)
     CHECK(n >= 20);
     for (int i = 0; i < n; i++) {
         cu_scene s;
-        if (load(names[i], &s))
+        if (tst_load_scene(names[i], &s))
             continue;
         cu_sim_result ra, re, ri;
         cu_error e;
@@ -109,7 +98,7 @@ TEST(extreme_cases_run_clean_and_methods_agree)
 TEST(auto_detects_stiffness_and_switches)
 {
     cu_scene s;
-    if (load("tests/extreme/huge-vents.yaml", &s))
+    if (tst_load_scene("tests/extreme/huge-vents.yaml", &s))
         return;
     cu_sim_result r;
     cu_error e;
@@ -120,65 +109,20 @@ TEST(auto_detects_stiffness_and_switches)
     CHECK(r.run.explicit_steps >= 1000); /* one detection window */
     CHECK(r.ground_contact);
     /* the ordinary scene stays explicit */
-    if (load("cases/sp16/central-150kg-16m.yaml", &s))
+    if (tst_load_scene("cases/sp16/central-150kg-16m.yaml", &s))
         return;
     CHECK(cu_simulate(&s, NULL, &r, NULL, &e) == CU_OK);
     CHECK(!r.run.stiff_switch);
     CHECK_INT(r.run.method, CU_METHOD_RK8PD);
 }
 
-/* The error bar bounds the true error (against a 1e-12 reference) of every deciding figure. */
-TEST(error_bars_bound_the_true_error)
-{
-    const char *scenes[] = {"cases/sp16/central-150kg-16m.yaml", "cases/sp16/wall-75kg-16m.yaml",
-                            "cases/sp16/plate-150kg-16m.yaml", "cases/demonstrator/m10.7-v7-open.yaml",
-                            "cases/demonstrator/m5.7-v3-closed.yaml"};
-    double rtols[] = {1e-5, 1e-7};
-    for (size_t i = 0; i < sizeof scenes / sizeof *scenes; i++) {
-        cu_scene s;
-        if (load(scenes[i], &s))
-            continue;
-        cu_sim_result ref;
-        cu_error e;
-        cu_error_clear(&e);
-        cu_scene sr = s;
-        sr.solver.rtol = 1e-12;
-        sr.solver.max_steps = 2000000;
-        cu_sim_opts fine = {CU_SIM_HIC, 5e-6};
-        CHECK(cu_simulate(&sr, &fine, &ref, NULL, &e) == CU_OK);
-        double vref[CU_FIG_COUNT];
-        cu_fig_values(&ref, vref);
-        for (int k = 0; k < 2; k++) {
-            s.solver.rtol = rtols[k];
-            cu_sim_result r;
-            cu_sim_errors er;
-            CHECK(cu_simulate_with_errors(&s, NULL, &r, NULL, &er, &e) == CU_OK);
-            CHECK(er.consistent);
-            double v[CU_FIG_COUNT], eb[CU_FIG_COUNT] = {er.clip3ms_accel_g, er.clip3ms_cumulative_accel_g,
-                                                        er.peak_accel_g, er.hic15, er.hic36, er.max_penetration_m,
-                                                        er.min_clearance_m, er.rebound_velocity_m_s,
-                                                        er.min_stability_margin};
-            cu_fig_values(&r, v);
-            for (int f = 0; f < CU_FIG_COUNT; f++) {
-                if (isnan(v[f]) && isnan(vref[f]))
-                    continue;
-                double truth = fabs(v[f] - vref[f]);
-                /* a bound that is not vacuous: it must also be small */
-                if (!(truth <= eb[f]))
-                    tst_fail(__FILE__, __LINE__, "%s rtol %g: %s error %.3g exceeds its bar %.3g", scenes[i],
-                             rtols[k], cu_fig_name(f), truth, eb[f]);
-                if (!(eb[f] <= 1e-2 * cu_fig_scale(f, vref)))
-                    tst_fail(__FILE__, __LINE__, "%s rtol %g: %s bar %.3g is too wide to be useful", scenes[i],
-                             rtols[k], cu_fig_name(f), eb[f]);
-            }
-        }
-    }
-}
+/* The error bars' own test (every deciding figure, 14 scenes, rtol 1e-3 to 1e-8, 1 and 5 ms caps)
+ * is tests/test_errbar.c. */
 
 TEST(convergence_study_reference_and_trend)
 {
     cu_scene s;
-    if (load("cases/demonstrator/m10.7-v5.5-open.yaml", &s))
+    if (tst_load_scene("cases/demonstrator/m10.7-v5.5-open.yaml", &s))
         return;
     cu_method m[2] = {CU_METHOD_MSBDF, CU_METHOD_RK8PD};
     double tol[3] = {1e-4, 1e-7, 1e-10};
@@ -226,7 +170,7 @@ TEST(cli_convergence_writes_outputs)
 TEST(scene_clip_curve_consistent_with_metrics)
 {
     cu_scene s;
-    if (load("cases/sp16/central-75kg-16m.yaml", &s))
+    if (tst_load_scene("cases/sp16/central-75kg-16m.yaml", &s))
         return;
     cu_sim_opts o = {CU_SIM_CLIP_CURVE, 0.0};
     cu_sim_result r;
@@ -259,7 +203,7 @@ TEST(scene_clip_curve_consistent_with_metrics)
 TEST(energy_parts_sum_to_the_impact_energy)
 {
     cu_scene s;
-    if (load("cases/sp16/central-150kg-16m.yaml", &s))
+    if (tst_load_scene("cases/sp16/central-150kg-16m.yaml", &s))
         return;
     cu_sim_opts o = {CU_SIM_SERIES, 0.0};
     cu_sim_result r;

@@ -1,0 +1,320 @@
+/* test_errbar.c -- issue 11.1: the error bar of every deciding figure bounds its true error at
+ * loose and tight tolerances and coarse and fine step caps, on ordinary and extreme scenes; the
+ * clearance never goes negative without ground contact; a scene tuned to the ground-contact edge
+ * at a loose tolerance is never certified PASS when the reference touches the ground. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "certify.h"
+#include "config.h"
+#include "envelope.h"
+#include "errest.h"
+#include "metrics.h"
+#include "simulate.h"
+#include "standard.h"
+#include "scene_util.h"
+#include "tst.h"
+
+/* The reference of the issue: rtol 1e-12, a 0.1 ms cap, 5 us sampling (4x finer than the default). */
+#define REF_RTOL 1e-12
+#define REF_CAP_S 1e-4
+#define REF_SAMPLE_S 5e-6
+
+static cu_status reference(const cu_scene *s, unsigned what, cu_sim_result *r, cu_series *ser)
+{
+    cu_scene sr = *s;
+    sr.solver.rtol = REF_RTOL;
+    sr.solver.max_step_s = REF_CAP_S;
+    sr.solver.max_steps = 4000000;
+    cu_sim_opts o = {what, REF_SAMPLE_S};
+    cu_error e;
+    cu_error_clear(&e);
+    cu_status st = cu_simulate(&sr, &o, r, ser, &e);
+    if (st)
+        tst_fail(__FILE__, __LINE__, "%s: reference failed: %s", s->name, e.message);
+    return st;
+}
+
+/* The smallest margin over the standard's deciding envelope curves, from a run's samples (the
+ * way certify.c reads it); NaN when no curve could be checked. */
+static double envelope_margin(const cu_standard *std, const cu_series *ser)
+{
+    size_t ng = std->n_grid;
+    double *cont = malloc(ng * sizeof *cont), *cum = malloc(ng * sizeof *cum);
+    double worst = NAN;
+    cu_signal sig = {ser->t_s, ser->accel_g, ser->n};
+    if (cont && cum && cu_clip_curve(&sig, std->grid_s, ng, cont, cum) == CU_OK) {
+        const double *clip = std->envelope_clip_kind == CU_CLIP_CONTINUOUS ? cont : cum;
+        for (int c = 0; c < std->n_curves; c++) {
+            if (!std->curves[c].curve.deciding)
+                continue;
+            cu_envelope_result v;
+            cu_error e;
+            cu_error_clear(&e);
+            if (cu_envelope_check(&std->curves[c].curve, std->grid_s, clip, ng, &v, &e) == CU_OK && v.checked > 0)
+                worst = isnan(worst) ? v.min_margin : fmin(worst, v.min_margin);
+        }
+    }
+    free(cont);
+    free(cum);
+    return worst;
+}
+
+enum { F_CLIP_A, F_CLIP_A_CUM, F_CLIP_F, F_CLIP_F_CUM, F_ENVELOPE, F_HIC15, F_HIC36, F_CLEARANCE, F_PENETRATION,
+       F_REBOUND, F_STABILITY, F_COUNT };
+static const char *const fig_name[F_COUNT] = {"clip3ms_accel_g", "clip3ms_cumulative_accel_g", "clip3ms_force_N",
+                                              "clip3ms_cumulative_force_N", "envelope_margin_g", "hic15", "hic36",
+                                              "min_clearance_m", "max_penetration_m", "rebound_velocity_m_s",
+                                              "min_stability_margin"};
+
+static void figures(const cu_sim_result *r, double env, double v[F_COUNT])
+{
+    v[F_CLIP_A] = r->clip3ms_accel_g;
+    v[F_CLIP_A_CUM] = r->clip3ms_cumulative_accel_g;
+    v[F_CLIP_F] = r->clip3ms_force_N;
+    v[F_CLIP_F_CUM] = r->clip3ms_cumulative_force_N;
+    v[F_ENVELOPE] = env;
+    v[F_HIC15] = r->hic15;
+    v[F_HIC36] = r->hic36;
+    v[F_CLEARANCE] = r->ground_contact ? 0.0 : r->min_clearance_m;
+    v[F_PENETRATION] = r->max_penetration_m;
+    v[F_REBOUND] = r->end == CU_END_SEPARATED ? r->rebound_velocity_m_s : NAN;
+    v[F_STABILITY] = r->tip.applicable ? r->tip.min_margin : NAN;
+}
+
+static void bars(const cu_sim_errors *e, double b[F_COUNT])
+{
+    b[F_CLIP_A] = e->clip3ms_accel_g;
+    b[F_CLIP_A_CUM] = e->clip3ms_cumulative_accel_g;
+    b[F_CLIP_F] = e->clip3ms_force_N;
+    b[F_CLIP_F_CUM] = e->clip3ms_cumulative_force_N;
+    b[F_ENVELOPE] = cu_sim_errors_curve(e); /* certify.c's bar of the envelope margin */
+    b[F_HIC15] = e->hic15;
+    b[F_HIC36] = e->hic36;
+    b[F_CLEARANCE] = e->min_clearance_m;
+    b[F_PENETRATION] = e->max_penetration_m;
+    b[F_REBOUND] = e->rebound_velocity_m_s;
+    b[F_STABILITY] = e->min_stability_margin;
+}
+
+/* A scale against which a bar counts as useful (not vacuous): the figure, with floors for
+ * figures that can be near 0 (accelerations 1 g, forces the body's weight, lengths the
+ * penetration, speeds 0.1 m/s, HIC 1, the margin 1). */
+static double useful_scale(int f, const double v[F_COUNT], const cu_scene *s)
+{
+    double a = fabs(v[f]), W = s->impactor.mass_kg * s->ambient.gravity_m_s2;
+    switch (f) {
+    case F_CLIP_F:
+    case F_CLIP_F_CUM: return fmax(a, W);
+    case F_ENVELOPE: return fmax(fabs(v[F_CLIP_A]), 1.0);
+    case F_CLEARANCE: return fmax(a, fmax(fabs(v[F_PENETRATION]), 1e-3));
+    case F_PENETRATION: return fmax(a, 1e-3);
+    case F_REBOUND: return fmax(a, 0.1);
+    default: return fmax(a, 1.0);
+    }
+}
+
+/* 14 scenes: the SP 16 and demonstrator cases and extreme ones (stiff huge vents, ground contact,
+ * a 1 kg body, a plate larger than the top, an edge impact, a slope with horizontal speed, a low
+ * drop, fully open vents). */
+static const char *const matrix_scenes[] = {
+    "cases/sp16/central-150kg-16m.yaml",     "cases/sp16/wall-75kg-16m.yaml",
+    "cases/sp16/plate-150kg-16m.yaml",       "cases/sp16/offcentre-150kg-16m.yaml",
+    "cases/demonstrator/m10.7-v7-open.yaml", "cases/demonstrator/m5.7-v3-closed.yaml",
+    "tests/extreme/huge-vents.yaml",         "tests/extreme/heavy-200kg-25m.yaml",
+    "tests/extreme/light-1kg-17.7.yaml",     "tests/extreme/plate-larger-than-top.yaml",
+    "tests/extreme/edge-impact.yaml",        "tests/extreme/horizontal-slope.yaml",
+    "tests/extreme/low-drop.yaml",           "tests/extreme/open-150kg-16m.yaml",
+};
+
+TEST(error_bars_bound_every_deciding_figure_at_every_setting)
+{
+    cu_standard *std = calloc(1, sizeof *std);
+    cu_error e;
+    cu_error_clear(&e);
+    if (!std || cu_standard_load("standards/din14151-3.yaml", std, &e) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "standard: %s", e.message);
+        free(std);
+        return;
+    }
+    const double rtols[] = {1e-3, 1e-5, 1e-8}, caps[] = {1e-3, 5e-3};
+    int n_checked = 0, n_scenes = 0, seen[F_COUNT] = {0};
+    for (size_t i = 0; i < sizeof matrix_scenes / sizeof *matrix_scenes; i++) {
+        cu_scene s;
+        if (tst_load_scene(matrix_scenes[i], &s))
+            continue;
+        cu_sim_result *ref = malloc(sizeof *ref), *r = malloc(sizeof *r);
+        cu_series rser, ser;
+        memset(&rser, 0, sizeof rser);
+        if (!ref || !r || reference(&s, CU_SIM_HIC, ref, &rser) != CU_OK) {
+            free(ref);
+            free(r);
+            continue;
+        }
+        n_scenes++;
+        double vref[F_COUNT];
+        figures(ref, envelope_margin(std, &rser), vref);
+        cu_series_free(&rser);
+        for (size_t a = 0; a < sizeof rtols / sizeof *rtols; a++)
+            for (size_t b = 0; b < sizeof caps / sizeof *caps; b++) {
+                cu_scene x = s;
+                x.solver.rtol = rtols[a];
+                x.solver.max_step_s = caps[b];
+                cu_sim_errors er;
+                cu_sim_opts o = {CU_SIM_HIC, 0.0};
+                memset(&ser, 0, sizeof ser);
+                cu_error_clear(&e);
+                if (cu_simulate_with_errors(&x, &o, r, &ser, &er, &e) != CU_OK) {
+                    tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: %s", matrix_scenes[i], rtols[a], caps[b], e.message);
+                    continue;
+                }
+                /* a finite bar is what the matrix tests; an inconsistent check run would pass vacuously */
+                if (!er.consistent)
+                    tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: check run inconsistent", matrix_scenes[i], rtols[a],
+                             caps[b]);
+                /* issue 11.1: never a negative clearance without ground contact */
+                CHECK(!(r->min_clearance_m < 0 && !r->ground_contact));
+                double v[F_COUNT], eb[F_COUNT];
+                figures(r, envelope_margin(std, &ser), v);
+                bars(&er, eb);
+                cu_series_free(&ser);
+                for (int f = 0; f < F_COUNT; f++) {
+                    if (isnan(v[f]) && isnan(vref[f]))
+                        continue;
+                    seen[f]++;
+                    n_checked++;
+                    double truth = fabs(v[f] - vref[f]);
+                    if (!(truth <= eb[f]))
+                        tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: %s = %.10g, reference %.10g: error %.3g exceeds "
+                                 "its bar %.3g", matrix_scenes[i], rtols[a], caps[b], fig_name[f], v[f], vref[f], truth,
+                                 eb[f]);
+                    if (!(eb[f] > 0))
+                        tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: %s has a zero bar", matrix_scenes[i], rtols[a],
+                                 caps[b], fig_name[f]);
+                    /* a bound that is useful at the default 1 ms cap: 1 % of the figure (5 % at rtol
+                     * 1e-3).  A 5 ms cap is the user's choice of a coarse run and may have wide bars;
+                     * so may the huge vents, whose 0.004 g pulse is pressure noise. */
+                    double useful = rtols[a] > 1e-4 ? 0.05 : 0.01;
+                    if (caps[b] <= 1e-3 && !strstr(matrix_scenes[i], "huge-vents") &&
+                        !(eb[f] <= useful * useful_scale(f, vref, &s)))
+                        tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: %s bar %.3g is too wide to be useful",
+                                 matrix_scenes[i], rtols[a], caps[b], fig_name[f], eb[f]);
+                }
+            }
+        free(ref);
+        free(r);
+    }
+    CHECK(n_scenes >= 10);
+    for (int f = 0; f < F_COUNT; f++)
+        if (seen[f] < 6)
+            tst_fail(__FILE__, __LINE__, "%s checked only %d times", fig_name[f], seen[f]);
+    CHECK(n_checked > 500);
+    free(std);
+}
+
+/* ---- the ground-contact edge ----------------------------------------------------------- */
+
+/* Vent area in [lo, hi] where the run of `s` (as given) just stops touching the ground, by
+ * bisection (ground contact at hi, none at lo). */
+static double contact_edge(const cu_scene *s, double lo, double hi, int ref)
+{
+    for (int it = 0; it < 32; it++) {
+        double mid = 0.5 * (lo + hi);
+        cu_scene x = *s;
+        x.vent_area_m2 = mid;
+        cu_sim_result *r = malloc(sizeof *r);
+        if (!r)
+            return NAN;
+        cu_status st;
+        if (ref) {
+            st = reference(&x, 0, r, NULL);
+        } else {
+            cu_error e;
+            cu_sim_opts o = {0, 0.0};
+            st = cu_simulate(&x, &o, r, NULL, &e);
+        }
+        int gc = st == CU_OK && r->ground_contact;
+        free(r);
+        if (st != CU_OK)
+            return NAN;
+        if (gc)
+            hi = mid;
+        else
+            lo = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+/* The issue's case: 150 kg, 25 cm from the wall, the vent tuned to the edge of ground contact at
+ * rtol 1e-3.  For areas across both edges (the loose run's and the reference's) the clearance
+ * check that certify.c decides must never PASS where the reference touches the ground, and a
+ * negative clearance never comes without ground contact.  At least one step cap must put the
+ * loose run's edge on the unsafe side of the reference's (else the test would show nothing). */
+TEST(ground_contact_edge_never_passes_at_a_loose_tolerance)
+{
+    cu_standard *std = calloc(1, sizeof *std);
+    cu_cert_scene *sc = calloc(1, sizeof *sc);
+    cu_error e;
+    cu_error_clear(&e);
+    cu_scene s;
+    if (!std || !sc || cu_standard_load("standards/din14151-3.yaml", std, &e) != CU_OK ||
+        tst_load_scene("cases/sp16/wall-75kg-16m.yaml", &s)) {
+        tst_fail(__FILE__, __LINE__, "setup: %s", e.message);
+        free(std);
+        free(sc);
+        return;
+    }
+    int ic = cu_standard_find_limit(std, "ground_contact.min_clearance");
+    CHECK(ic >= 0);
+    s.impactor.mass_kg = 150.0;
+    /* 0.3 m^2 keeps the body off the ground, 1 m^2 (fully open) does not */
+    double a_ref = contact_edge(&s, 0.3, 1.0, 1);
+    CHECK(isfinite(a_ref));
+    const double caps[] = {1e-3, 2e-3, 5e-3};
+    int unsafe_side = 0, n_violating = 0;
+    for (size_t b = 0; b < sizeof caps / sizeof *caps && ic >= 0 && isfinite(a_ref); b++) {
+        cu_scene x = s;
+        x.solver.rtol = 1e-3;
+        x.solver.max_step_s = caps[b];
+        double a_loose = contact_edge(&x, 0.3, 1.0, 0);
+        CHECK(isfinite(a_loose));
+        if (!isfinite(a_loose))
+            continue;
+        unsafe_side += a_loose > a_ref;
+        double lo = fmin(a_loose, a_ref), hi = fmax(a_loose, a_ref), w = fmax(hi - lo, 1e-9);
+        for (int k = -2; k <= 10; k++) {
+            double A = lo + w * k / 8.0;
+            cu_scene y = x;
+            y.vent_area_m2 = A;
+            cu_sim_result *rr = malloc(sizeof *rr);
+            if (!rr || reference(&y, 0, rr, NULL) != CU_OK) {
+                free(rr);
+                continue;
+            }
+            int ref_violates = rr->ground_contact || rr->min_clearance_m < std->limits[ic].value;
+            CHECK(!(rr->min_clearance_m < 0 && !rr->ground_contact));
+            free(rr);
+            memset(sc, 0, sizeof *sc);
+            sc->scene = y;
+            cu_sim_opts o = {CU_SIM_HIC, 0.0};
+            cu_error_clear(&e);
+            sc->sim_status = cu_simulate_with_errors(&y, &o, &sc->res, NULL, &sc->errs, &e);
+            sc->clip_figure = sc->res.clip3ms_accel_g;
+            cu_certify_decide_scene(std, sc);
+            CHECK(!(sc->res.min_clearance_m < 0 && !sc->res.ground_contact));
+            if (ref_violates) {
+                n_violating++;
+                if (sc->check[ic].verdict == CU_VERDICT_PASS || sc->verdict == CU_VERDICT_PASS)
+                    tst_fail(__FILE__, __LINE__, "cap %g ms, vent %.12f m^2: the reference touches the ground, the "
+                             "loose run's clearance %.3g m (bar %.3g m) PASSES", 1e3 * caps[b], A,
+                             sc->res.min_clearance_m, sc->errs.min_clearance_m);
+            }
+        }
+    }
+    CHECK(unsafe_side >= 1);
+    CHECK(n_violating >= 10);
+    free(std);
+    free(sc);
+}
