@@ -247,8 +247,9 @@ static double contact_edge(const cu_scene *s, double lo, double hi, int ref)
     return 0.5 * (lo + hi);
 }
 
-/* The issue's case: 150 kg, 25 cm from the wall, the vent tuned to the edge of ground contact at
- * rtol 1e-3.  For areas across both edges (the loose run's and the reference's) the clearance
+/* The issue's case: 150 kg (and 120 kg, where at a 5 ms cap the run and an rtol-only check run
+ * both sit 6e-6 m^2 on the unsafe side), 25 cm from the wall, the vent tuned to the edge of ground
+ * contact at rtol 1e-3.  For areas across both edges (the loose run's and the reference's) the clearance
  * check that certify.c decides must never PASS where the reference touches the ground, and a
  * negative clearance never comes without ground contact.  At least one step cap must put the
  * loose run's edge on the unsafe side of the reference's (else the test would show nothing). */
@@ -268,17 +269,18 @@ TEST(ground_contact_edge_never_passes_at_a_loose_tolerance)
     }
     int ic = cu_standard_find_limit(std, "ground_contact.min_clearance");
     CHECK(ic >= 0);
-    s.impactor.mass_kg = 150.0;
-    /* 0.3 m^2 keeps the body off the ground, 1 m^2 (fully open) does not */
-    double a_ref = contact_edge(&s, 0.3, 1.0, 1);
-    CHECK(isfinite(a_ref));
-    const double caps[] = {1e-3, 2e-3, 5e-3};
+    const double masses[] = {150.0, 120.0}, caps[] = {1e-3, 2e-3, 5e-3};
     int unsafe_side = 0, n_violating = 0;
+    for (size_t mi = 0; mi < sizeof masses / sizeof *masses; mi++) {
+    s.impactor.mass_kg = masses[mi];
+    /* 0.2 m^2 keeps the body off the ground, 1 m^2 (fully open) does not */
+    double a_ref = contact_edge(&s, 0.2, 1.0, 1);
+    CHECK(isfinite(a_ref));
     for (size_t b = 0; b < sizeof caps / sizeof *caps && ic >= 0 && isfinite(a_ref); b++) {
         cu_scene x = s;
         x.solver.rtol = 1e-3;
         x.solver.max_step_s = caps[b];
-        double a_loose = contact_edge(&x, 0.3, 1.0, 0);
+        double a_loose = contact_edge(&x, 0.2, 1.0, 0);
         CHECK(isfinite(a_loose));
         if (!isfinite(a_loose))
             continue;
@@ -307,14 +309,15 @@ TEST(ground_contact_edge_never_passes_at_a_loose_tolerance)
             if (ref_violates) {
                 n_violating++;
                 if (sc->check[ic].verdict == CU_VERDICT_PASS || sc->verdict == CU_VERDICT_PASS)
-                    tst_fail(__FILE__, __LINE__, "cap %g ms, vent %.12f m^2: the reference touches the ground, the "
-                             "loose run's clearance %.3g m (bar %.3g m) PASSES", 1e3 * caps[b], A,
+                    tst_fail(__FILE__, __LINE__, "%g kg, cap %g ms, vent %.12f m^2: the reference touches the ground, "
+                             "the loose run's clearance %.3g m (bar %.3g m) PASSES", masses[mi], 1e3 * caps[b], A,
                              sc->res.min_clearance_m, sc->errs.min_clearance_m);
             }
         }
     }
-    CHECK(unsafe_side >= 1);
-    CHECK(n_violating >= 10);
+    }
+    CHECK(unsafe_side >= 2);
+    CHECK(n_violating >= 20);
     free(std);
     free(sc);
 }
