@@ -1,8 +1,8 @@
 /* certify.h -- run a standard's test matrix on one cushion configuration and decide every scene
  * fail-safe (docs/certify.md, "Verdict rule").
  *
- * Every scene is simulated with its error bars (errest.h: a check run at rtol/100 and a
- * sampling bound).  For every limit of the standard the scene gets a check: the figure, its
+ * Every scene is simulated with its error bars (errest.h: a check run at rtol/100, max_step/2 and
+ * half the sampling interval, a sampling bound and a tolerance floor).  For every limit of the standard the scene gets a check: the figure, its
  * numerical error e, the margin m (distance to the limit, positive inside) and a verdict:
  *     PASS          m >  k e      (k = the standard's numerics.error_factor, e finite)
  *     FAIL          m < -k e

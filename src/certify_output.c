@@ -772,7 +772,7 @@ void cu_cert_print_table(FILE *fp, const cu_certification *cert)
             cs->cushion_path[0] ? cs->cushion_path : "inline", cs->cushion.mass_kg, cs->cushion.width_m,
             cs->cushion.length_m, cs->cushion.height_m);
     fprintf(fp, "  vents      %s\n", cs->vents.description);
-    fprintf(fp, "  numerics   %s, rtol %.3g; error bar = 2 |f(rtol) - f(rtol/100)| + sampling; PASS needs margin > "
+    fprintf(fp, "  numerics   %s, rtol %.3g; error bar = 2 |f(run) - f(check)| + sampling + floor; PASS needs margin > "
                 "%.3g x error; energy audit <= %.3g\n",
             cu_method_name(cs->solver.method), cs->solver.rtol, s->error_factor.value, s->energy_residual_max.value);
     if (s->has_clip) {

@@ -13,19 +13,6 @@
  * the run as asked.  A check run that ends differently (ground contact in one only, another end
  * reason, tipping) or fails makes every error infinite: the verdict cannot be trusted.
  */
-/* errest.h -- an error bar on every figure that decides a verdict.
- *
- * Method (docs/model.md, "Numerical error"): the scene is run twice, at its rtol and at a 100x
- * tighter one (not below 1e-13).  For each figure f the estimate is
- *     err(f) = 2 |f(rtol) - f(rtol/100)| + sampling(f)
- * where the factor 2 covers the error left in the tighter run (for a convergent method the
- * difference estimates the error of the looser run; tests check the bound against a reference
- * at 1e-12), and sampling(f) bounds the error of evaluating the metric on the piecewise-linear
- * dense resampling: max |second difference| / 8 of the sampled signal (the linear-interpolation
- * error of a smooth signal).  Reported figures are those of the run at the scene's rtol.
- * A second run that ends differently (ground contact in one only, another end reason) makes
- * every error infinite: the verdict cannot be trusted.
- */
 #ifndef CU_ERREST_H
 #define CU_ERREST_H
 

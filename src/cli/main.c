@@ -18,9 +18,10 @@ static const verb verbs[] = {
      "usage: cushion simulate SCENE.yaml [--json FILE|-] [--csv FILE] [--out DIR] [--no-error-bars]\n"
      "\n"
      "Runs the lumped cushion model for the scene (docs/input.md for the YAML keys) and prints a\n"
-     "summary; every deciding figure carries its numerical error (a re-run at rtol/100 plus a\n"
-     "sampling bound, docs/model.md; --no-error-bars skips the re-run).  --json writes the result\n"
-     "object (\"-\" for stdout), --csv the time series (t, x, v, a_g, F, F_ground, p per chamber,\n"
+     "summary; every deciding figure carries its numerical error (a re-run at rtol/100, half the\n"
+     "step cap and half the sampling interval, plus a sampling bound and a tolerance floor,\n"
+     "docs/model.md; --no-error-bars skips the re-run).  --json writes the result object\n"
+     "(\"-\" for stdout), --csv the time series (t, x, v, a_g, F, F_ground, p per chamber,\n"
      "clearance); --out DIR puts result.json and timeseries.csv there.  Files are written\n"
      "atomically.  Exit 0 ok, 2 bad input, 3 solver failure.\n"},
     {"metrics", cu_cmd_metrics, "impact metrics of a measured or exported time history",
