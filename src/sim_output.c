@@ -115,15 +115,17 @@ static double round_up_2sig(double err)
     return up < err ? nextafter(up + q, INFINITY) : up;
 }
 
-/* "value" or "value +- err" with the error rounded up (round_up_2sig). */
-static void vfmt(char *buf, size_t n, const char *fmt, double v, const cu_sim_errors *e, double err)
+/* "value" or "value +- err" with `decimals` decimals.  The bar printed is the error of the number
+ * as printed: the numerical bar plus half a unit of the last printed decimal (a bar smaller than
+ * the rounding would otherwise hide it), rounded up (round_up_2sig). */
+static void vfmt(char *buf, size_t n, int decimals, double v, const cu_sim_errors *e, double err)
 {
-    int k = snprintf(buf, n, fmt, v);
+    int k = snprintf(buf, n, "%10.*f", decimals, v);
     if (e && k > 0 && (size_t)k < n) {
         if (isinf(err))
             snprintf(buf + k, n - k, " +- inf (the check run disagrees)");
         else if (!isnan(err))
-            snprintf(buf + k, n - k, " +- %.1e", round_up_2sig(err));
+            snprintf(buf + k, n - k, " +- %.1e", round_up_2sig(err + 0.5 * pow(10.0, -decimals)));
     }
 }
 
@@ -132,40 +134,40 @@ void cu_sim_print_summary(FILE *fp, const cu_sim_result *r, const cu_sim_errors 
     char b[128];
     fprintf(fp, "scene: %s\n", r->scene);
     fprintf(fp, "  impact velocity        %10.3f m/s\n", r->impact_velocity_m_s);
-    vfmt(b, sizeof b, "%10.1f", r->peak_force_N, e, e ? e->peak_force_N : NAN);
+    vfmt(b, sizeof b, 1, r->peak_force_N, e, e ? e->peak_force_N : NAN);
     fprintf(fp, "  peak force             %s N\n", b);
-    vfmt(b, sizeof b, "%10.1f", r->clip3ms_force_N, e, e ? e->clip3ms_force_N : NAN);
+    vfmt(b, sizeof b, 1, r->clip3ms_force_N, e, e ? e->clip3ms_force_N : NAN);
     fprintf(fp, "  3 ms clip force        %s N\n", b);
-    vfmt(b, sizeof b, "%10.1f", r->clip3ms_cumulative_force_N, e, e ? e->clip3ms_cumulative_force_N : NAN);
+    vfmt(b, sizeof b, 1, r->clip3ms_cumulative_force_N, e, e ? e->clip3ms_cumulative_force_N : NAN);
     fprintf(fp, "  3 ms clip force (cum.) %s N\n", b);
-    vfmt(b, sizeof b, "%10.3f", r->peak_accel_g, e, e ? e->peak_accel_g : NAN);
+    vfmt(b, sizeof b, 3, r->peak_accel_g, e, e ? e->peak_accel_g : NAN);
     fprintf(fp, "  peak acceleration      %s g\n", b);
-    vfmt(b, sizeof b, "%10.3f", r->clip3ms_accel_g, e, e ? e->clip3ms_accel_g : NAN);
+    vfmt(b, sizeof b, 3, r->clip3ms_accel_g, e, e ? e->clip3ms_accel_g : NAN);
     fprintf(fp, "  3 ms clip (continuous) %s g\n", b);
-    vfmt(b, sizeof b, "%10.3f", r->clip3ms_cumulative_accel_g, e, e ? e->clip3ms_cumulative_accel_g : NAN);
+    vfmt(b, sizeof b, 3, r->clip3ms_cumulative_accel_g, e, e ? e->clip3ms_cumulative_accel_g : NAN);
     fprintf(fp, "  3 ms clip (cumulative) %s g\n", b);
     if (r->has_hic) {
-        vfmt(b, sizeof b, "%10.1f", r->hic15, e, e ? e->hic15 : NAN);
+        vfmt(b, sizeof b, 1, r->hic15, e, e ? e->hic15 : NAN);
         fprintf(fp, "  HIC15                  %s\n", b);
-        vfmt(b, sizeof b, "%10.1f", r->hic36, e, e ? e->hic36 : NAN);
+        vfmt(b, sizeof b, 1, r->hic36, e, e ? e->hic36 : NAN);
         fprintf(fp, "  HIC36                  %s\n", b);
     }
-    vfmt(b, sizeof b, "%10.4f", r->max_penetration_m, e, e ? e->max_penetration_m : NAN);
+    vfmt(b, sizeof b, 4, r->max_penetration_m, e, e ? e->max_penetration_m : NAN);
     fprintf(fp, "  max penetration        %s m\n", b);
-    vfmt(b, sizeof b, "%10.4f", r->min_clearance_m, e, e ? e->min_clearance_m : NAN);
+    vfmt(b, sizeof b, 4, r->min_clearance_m, e, e ? e->min_clearance_m : NAN);
     fprintf(fp, "  min clearance          %s m\n", b);
     if (r->ground_contact)
         fprintf(fp, "  GROUND CONTACT at t = %.4f s with %.2f m/s\n", r->ground_contact_time_s,
                 r->ground_contact_velocity_m_s);
     if (r->end == CU_END_SEPARATED) {
-        vfmt(b, sizeof b, "%10.4f", r->rebound_velocity_m_s, e, e ? e->rebound_velocity_m_s : NAN);
+        vfmt(b, sizeof b, 4, r->rebound_velocity_m_s, e, e ? e->rebound_velocity_m_s : NAN);
         fprintf(fp, "  rebound velocity       %s m/s\n", b);
     }
     for (int i = 0; i < r->n_ch; i++)
         fprintf(fp, "  peak pressure %-8s %10.0f Pa (%.1f kPa gauge)\n", r->chamber_name[i], r->peak_pressure_Pa[i],
                 (r->peak_pressure_Pa[i] - r->ambient_pressure_Pa) / 1000.0);
     if (r->tip.applicable) {
-        vfmt(b, sizeof b, "%10.4f", r->tip.min_margin, e, e ? e->min_stability_margin : NAN);
+        vfmt(b, sizeof b, 4, r->tip.min_margin, e, e ? e->min_stability_margin : NAN);
         fprintf(fp, "  stability margin       %s (min at t = %.4f s)%s\n", b, r->tip.t_min_margin_s,
                 r->tip.tipped ? "  TIPPED OVER" : "");
     }
