@@ -1,0 +1,213 @@
+/* test_figures_ref.c -- the whole figure set of every bundled scene, against recorded values.
+ *
+ * Speed work (issue 14) must not move a figure: this test simulates each scene of
+ * cases/sp16, cases/demonstrator and tests/extreme with HIC and the clip curve and compares
+ * every figure of cu_sim_result with tests/data/figures_ref.txt to 1e-9 relative.
+ *
+ * Where the reference comes from: it was written by this same test, run with
+ * CUSHION_RECORD_FIGURES=tests/data/figures_ref.txt, on main at 0754ada (before any speed
+ * change).  It is a regression check, not a statement of truth: when a change is meant to move
+ * figures (a model fix), re-record it in that commit and say so.
+ *
+ * Values whose scale is not their own (a time near 0, a margin crossing 0) are compared to
+ * 1e-9 of a scale: max(|ref|, scale of the quantity). */
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "config.h"
+#include "simulate.h"
+#include "tst.h"
+
+#define REF_FILE "tests/data/figures_ref.txt"
+#define FIG_MAX 160
+
+typedef struct {
+    char key[48];
+    double v;
+    double scale; /* absolute floor of the comparison */
+} fig;
+
+static int add(fig *f, int n, const char *key, double v, double scale)
+{
+    if (n >= FIG_MAX)
+        return n;
+    snprintf(f[n].key, sizeof f[n].key, "%s", key);
+    f[n].v = v;
+    f[n].scale = scale;
+    return n + 1;
+}
+
+/* Every figure a scene reports, with the scale its comparison uses. */
+static int figures(const cu_sim_result *r, fig *f)
+{
+    int n = 0;
+    const double ts = 1e-3;  /* times: 1 ms is the smallest scale that matters */
+    n = add(f, n, "peak_force_N", r->peak_force_N, 1.0);
+    n = add(f, n, "t_peak_s", r->t_peak_s, ts);
+    n = add(f, n, "peak_ground_force_N", r->peak_ground_force_N, 1.0);
+    n = add(f, n, "clip3ms_force_N", r->clip3ms_force_N, 1.0);
+    n = add(f, n, "peak_accel_g", r->peak_accel_g, 1e-3);
+    n = add(f, n, "clip3ms_accel_g", r->clip3ms_accel_g, 1e-3);
+    n = add(f, n, "clip3ms_t_start_s", r->clip3ms_t_start_s, ts);
+    n = add(f, n, "clip3ms_cumulative_accel_g", r->clip3ms_cumulative_accel_g, 1e-3);
+    n = add(f, n, "hic15", r->hic15, 1e-3);
+    n = add(f, n, "hic15_t1_s", r->hic15_t1_s, ts);
+    n = add(f, n, "hic15_t2_s", r->hic15_t2_s, ts);
+    n = add(f, n, "hic36", r->hic36, 1e-3);
+    n = add(f, n, "hic36_t1_s", r->hic36_t1_s, ts);
+    n = add(f, n, "hic36_t2_s", r->hic36_t2_s, ts);
+    n = add(f, n, "max_penetration_m", r->max_penetration_m, 1e-3);
+    n = add(f, n, "min_clearance_m", r->min_clearance_m, 1e-3);
+    n = add(f, n, "ground_contact", r->ground_contact, 1.0);
+    n = add(f, n, "ground_contact_time_s", r->ground_contact_time_s, ts);
+    n = add(f, n, "ground_contact_velocity_m_s", r->ground_contact_velocity_m_s, 1e-3);
+    n = add(f, n, "rebound_velocity_m_s", r->rebound_velocity_m_s, 1e-3);
+    n = add(f, n, "end", r->end, 1.0);
+    n = add(f, n, "duration_s", r->duration_s, ts);
+    /* the residual is itself a relative error near rounding: compared to 1e-9 absolute */
+    n = add(f, n, "energy_residual_rel", r->energy_residual_rel, 1.0);
+    for (int i = 0; i < r->n_ch; i++) {
+        char k[48];
+        snprintf(k, sizeof k, "peak_pressure_Pa_%d", i);
+        n = add(f, n, k, r->peak_pressure_Pa[i], 1.0);
+    }
+    n = add(f, n, "tip_applicable", r->tip.applicable, 1.0);
+    n = add(f, n, "tip_min_margin", r->tip.min_margin, 1e-3);
+    n = add(f, n, "tip_t_min_margin_s", r->tip.t_min_margin_s, ts);
+    n = add(f, n, "tip_tipped", r->tip.tipped, 1.0);
+    n = add(f, n, "tip_time_s", r->tip.tip_time_s, ts);
+    n = add(f, n, "n_clip", r->n_clip, 1.0);
+    for (int k = 0; k < r->n_clip; k++) {
+        char key[48];
+        snprintf(key, sizeof key, "clip_cont_g_%d", k);
+        n = add(f, n, key, r->clip_cont_g[k], 1e-3);
+        snprintf(key, sizeof key, "clip_cum_g_%d", k);
+        n = add(f, n, key, r->clip_cum_g[k], 1e-3);
+    }
+    return n;
+}
+
+static int is_scene_file(const char *dir, const char *name)
+{
+    if (!strstr(name, ".yaml"))
+        return 0;
+    if (strcmp(dir, "tests/extreme") == 0)
+        return 1;
+    /* the bundled cases' scene files; the others are cushions, certifications, adaptations */
+    return strncmp(name, "m", 1) == 0 || strncmp(name, "central", 7) == 0 || strncmp(name, "offcentre", 9) == 0 ||
+           strncmp(name, "plate", 5) == 0 || strncmp(name, "vents", 5) == 0 || strncmp(name, "wall", 4) == 0;
+}
+
+static int cmp_str(const void *a, const void *b) { return strcmp(a, b); }
+
+static int scene_list(char (*names)[256], int max)
+{
+    const char *dirs[3] = {"cases/sp16", "cases/demonstrator", "tests/extreme"};
+    int n = 0;
+    for (int d = 0; d < 3; d++) {
+        DIR *dp = opendir(dirs[d]);
+        for (struct dirent *de; dp && (de = readdir(dp)) && n < max;)
+            if (is_scene_file(dirs[d], de->d_name))
+                snprintf(names[n++], 256, "%s/%.200s", dirs[d], de->d_name);
+        if (dp)
+            closedir(dp);
+    }
+    qsort(names, (size_t)n, sizeof names[0], cmp_str);
+    return n;
+}
+
+static int run_scene(const char *path, cu_sim_result *r)
+{
+    cu_scene s;
+    cu_error e;
+    cu_error_clear(&e);
+    if (cu_scene_load(path, &s, &e) != CU_OK)
+        return -1;
+    cu_sim_opts o = {CU_SIM_HIC | CU_SIM_CLIP_CURVE, 0.0};
+    return cu_simulate(&s, &o, r, NULL, &e) == CU_OK ? 0 : -2;
+}
+
+static void record(const char *out)
+{
+    static char names[128][256];
+    int n = scene_list(names, 128);
+    FILE *f = fopen(out, "w");
+    if (!f) {
+        tst_fail(__FILE__, __LINE__, "cannot write %s", out);
+        return;
+    }
+    fprintf(f, "# scene figure value (written by tests/test_figures_ref.c, CUSHION_RECORD_FIGURES)\n");
+    static fig fs[FIG_MAX];
+    for (int i = 0; i < n; i++) {
+        cu_sim_result r;
+        int st = run_scene(names[i], &r);
+        if (st == -1)
+            continue; /* not a scene file */
+        fprintf(f, "%s status %d\n", names[i], st);
+        if (st)
+            continue;
+        int nf = figures(&r, fs);
+        for (int k = 0; k < nf; k++)
+            fprintf(f, "%s %s %.17g\n", names[i], fs[k].key, fs[k].v);
+    }
+    fclose(f);
+}
+
+TEST(bundled_scene_figures_match_recorded_reference)
+{
+    const char *rec = getenv("CUSHION_RECORD_FIGURES");
+    if (rec && *rec) {
+        record(rec);
+        return;
+    }
+    FILE *f = fopen(REF_FILE, "r");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    char line[512], cur[256] = "", scene[256], key[64];
+    static fig fs[FIG_MAX];
+    int nf = 0, ok_scene = 0, n_scenes = 0, n_figs = 0;
+    double v;
+    while (fgets(line, sizeof line, f)) {
+        if (line[0] == '#' || sscanf(line, "%255s %63s %lf", scene, key, &v) != 3)
+            continue;
+        if (strcmp(scene, cur) != 0) {
+            snprintf(cur, sizeof cur, "%s", scene);
+            cu_sim_result r;
+            int st = run_scene(scene, &r);
+            ok_scene = st == 0;
+            nf = ok_scene ? figures(&r, fs) : 0;
+            n_scenes++;
+        }
+        if (strcmp(key, "status") == 0) {
+            int st = ok_scene ? 0 : 1;
+            if ((v == 0) != (st == 0))
+                tst_fail(__FILE__, __LINE__, "%s: simulation status changed (recorded %g)", scene, v);
+            continue;
+        }
+        int found = 0;
+        for (int k = 0; k < nf && !found; k++) {
+            if (strcmp(fs[k].key, key) != 0)
+                continue;
+            found = 1;
+            n_figs++;
+            double a = fs[k].v;
+            if (isnan(v) || isnan(a)) {
+                if (isnan(v) != isnan(a))
+                    tst_fail(__FILE__, __LINE__, "%s %s = %.17g, recorded %.17g", scene, key, a, v);
+                continue;
+            }
+            double tol = 1e-9 * fmax(fabs(v), fs[k].scale);
+            if (!(fabs(a - v) <= tol))
+                tst_fail(__FILE__, __LINE__, "%s %s = %.17g, recorded %.17g (off by %.3g relative)", scene, key, a,
+                         v, fabs(a - v) / fmax(fabs(v), fs[k].scale));
+        }
+        if (!found && ok_scene)
+            tst_fail(__FILE__, __LINE__, "%s: figure %s not computed any more", scene, key);
+    }
+    fclose(f);
+    CHECK(n_scenes >= 30);
+    CHECK(n_figs >= 1000);
+}
