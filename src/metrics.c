@@ -151,47 +151,22 @@ cu_status cu_metric_clip_continuous(const cu_signal *s, double T_s, double *leve
     return st;
 }
 
-cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
-                                       double *level, double *t_start)
+/* Smaller of two finite values, inlined (libm's fmin is a call, and the clip loops are hot). */
+static inline double min2(double a, double b) { return a < b ? a : b; }
+static inline double max2(double a, double b) { return a > b ? a : b; }
+
+/* The sliding-window search of the continuous clip over the sub-signal t[0..n-1], which must be
+ * longer than T.  *best and *best_t carry the best window found so far (also from other parts of
+ * the signal, earlier in time) and are replaced only by a strictly better one. */
+static void clip_scan(const double *t, const double *y, size_t n, double T, size_t *dq, double *best_io,
+                      double *best_t_io)
 {
-    if (!signal_ok(s) || !isfinite(T_s) || T_s < 0)
-        return CU_EINPUT;
-    const double *t = s->t, *y = s->y;
-    const size_t n = s->n;
-    const double T = T_s;
-    if (T > t[n - 1] - t[0])
-        return CU_EINPUT;
-
-    if (T == 0) {
-        size_t im;
-        double p = peak_of(y, n, &im);
-        if (level)
-            *level = p;
-        if (t_start)
-            *t_start = t[im];
-        return CU_OK;
-    }
     const double tmax = t[n - 1] - T; /* last admissible window start */
-    if (!(tmax > t[0])) {
-        /* T equals the signal length: one window, the whole signal. */
-        double m = y[0];
-        for (size_t i = 1; i < n; i++)
-            m = fmin(m, y[i]);
-        if (level)
-            *level = m;
-        if (t_start)
-            *t_start = t[0];
-        return CU_OK;
-    }
-
-    size_t *dq = (size_t *)ws_get(ws, n * sizeof *dq);
-    if (!dq)
-        return CU_ENOMEM;
     size_t head = 0, tail = 0; /* deque dq[head..tail): indices with increasing y */
     size_t next_push = 1;      /* vertex 0 is never strictly inside a window */
     size_t a = 0, b = 0;       /* segments holding the left and the right end of the window */
     size_t ia = 1, ib = 0;     /* next vertex to meet the left end, the right end */
-    double best = -INFINITY, best_t = t[0];
+    double best = *best_io, best_t = *best_t_io;
     double tau = t[0];
     size_t a_slope = n, b_slope = n; /* segments whose slopes sa, sb hold */
     double sa = 0, sb = 0;
@@ -203,7 +178,7 @@ cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, do
             ib++;
         double e1 = ia < n ? t[ia] : INFINITY;
         double e2 = ib < n ? t[ib] - T : INFINITY;
-        double nxt = fmin(fmin(e1, e2), tmax);
+        double nxt = min2(min2(e1, e2), tmax);
 
         /* Choose the segments by the interval's midpoint: robust against t_i - T + T != t_i. */
         double mid = 0.5 * (tau + nxt);
@@ -231,10 +206,10 @@ cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, do
         /* f <= min(max L, max R, M) on the interval: skip intervals that cannot win. */
         double L0 = y[a] + sa * (tau - t[a]), L1 = y[a] + sa * (nxt - t[a]);
         double R0 = y[b] + sb * (tau + T - t[b]), R1 = y[b] + sb * (nxt + T - t[b]);
-        if (fmin(fmin(fmax(L0, L1), fmax(R0, R1)), M) > best) {
+        if (min2(min2(max2(L0, L1), max2(R0, R1)), M) > best) {
             double cand[3];
             int nc = 0;
-            double f0 = fmin(fmin(L0, R0), M), f1 = fmin(fmin(L1, R1), M);
+            double f0 = min2(min2(L0, R0), M), f1 = min2(min2(L1, R1), M);
             if (f0 > best) {
                 best = f0;
                 best_t = tau;
@@ -253,7 +228,7 @@ cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, do
                 double x = cand[k];
                 if (!(x > tau && x < nxt))
                     continue;
-                double f = fmin(fmin(y[a] + sa * (x - t[a]), y[b] + sb * (x + T - t[b])), M);
+                double f = min2(min2(y[a] + sa * (x - t[a]), y[b] + sb * (x + T - t[b])), M);
                 if (f > best) {
                     best = f;
                     best_t = x;
@@ -261,6 +236,94 @@ cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, do
             }
         }
         tau = nxt;
+    }
+    *best_io = best;
+    *best_t_io = best_t;
+}
+
+/* min of the PL function over [x, x + T] (t[0] <= x, x + T <= t[n-1]): a lower bound of the clip. */
+static double window_min(const double *t, const double *y, size_t n, double x, double T)
+{
+    size_t k, lo = 0, hi = n - 1; /* last vertex with t <= x */
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo + 1) / 2;
+        if (t[mid] <= x)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    k = lo < n - 1 ? lo : n - 2;
+    double m = seg_value(t, y, k, x);
+    size_t j = k + 1;
+    for (; j < n && t[j] < x + T; j++)
+        m = min2(m, y[j]);
+    if (j < n)
+        m = min2(m, seg_value(t, y, j - 1, x + T));
+    return m;
+}
+
+cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
+                                       double *level, double *t_start)
+{
+    if (!signal_ok(s) || !isfinite(T_s) || T_s < 0)
+        return CU_EINPUT;
+    const double *t = s->t, *y = s->y;
+    const size_t n = s->n;
+    const double T = T_s;
+    if (T > t[n - 1] - t[0])
+        return CU_EINPUT;
+
+    size_t im;
+    double p = peak_of(y, n, &im);
+    if (T == 0) {
+        if (level)
+            *level = p;
+        if (t_start)
+            *t_start = t[im];
+        return CU_OK;
+    }
+    if (!(t[n - 1] - T > t[0])) {
+        /* T equals the signal length: one window, the whole signal. */
+        double m = y[0];
+        for (size_t i = 1; i < n; i++)
+            m = fmin(m, y[i]);
+        if (level)
+            *level = m;
+        if (t_start)
+            *t_start = t[0];
+        return CU_OK;
+    }
+
+    size_t *dq = (size_t *)ws_get(ws, n * sizeof *dq);
+    if (!dq)
+        return CU_ENOMEM;
+    /* A lower bound c0 from a few windows around the peak.  The best window has its minimum
+     * >= clip >= c0, so it lies inside one stretch of the signal where y >= c0, between two
+     * vertices below c0 (or the ends).  Only stretches spanning at least T are searched, with
+     * the same scan as the whole signal: the same windows win, so the result is the same.  On
+     * a pulse this leaves a few T around the top; on noise, most of the signal. */
+    double c0 = -INFINITY;
+    for (int q = 0; q <= 4; q++) {
+        double x = t[im] - T * q / 4.0;
+        x = x < t[0] ? t[0] : x;
+        x = x > t[n - 1] - T ? t[n - 1] - T : x;
+        c0 = max2(c0, window_min(t, y, n, x, T));
+    }
+    /* rounding in window_min must not lift the threshold above a true window minimum */
+    double thr = c0 - 1e-9 * (fabs(c0) + fabs(p)) - 1e-300;
+    double best = -INFINITY, best_t = t[0];
+    size_t i0 = 0;
+    while (i0 + 1 < n) {
+        /* stretch [i0, i1]: vertices strictly inside are >= thr, the ends are below it (or the
+         * signal's ends) */
+        size_t i1 = i0 + 1;
+        while (i1 + 1 < n && y[i1] >= thr)
+            i1++;
+        if (t[i1] - t[i0] > T)
+            clip_scan(t + i0, y + i0, i1 - i0 + 1, T, dq, &best, &best_t);
+        i0 = i1;
+        while (i0 + 1 < n && y[i0 + 1] < thr) /* runs below the threshold hold no window */
+            i0++;
     }
     if (level)
         *level = best;
