@@ -711,7 +711,8 @@ done:
  * HIC
  */
 
-#define HIC_BLOCK 32 /* samples per block of the block-wise bound */
+#define HIC_BLOCK 32 /* samples per block of the block-pair bound */
+#define HIC_SUB 8     /* end samples per sub-block of the per-start bound (divides HIC_BLOCK) */
 
 typedef struct {
     double best, best2; /* best HIC and its square */
@@ -756,74 +757,65 @@ cu_status cu_metric_hic(const cu_signal *s, double W_s, double *hic, double *t1,
     return st;
 }
 
-/* Sliding maximum of y over the vertices [i, k(i)], k(i) the first vertex at or after t_i + W
- * (or the last vertex), for increasing start vertices i. */
+/* Per block of HIC_BLOCK consecutive samples: the range of C over it and the largest y. */
 typedef struct {
-    const double *t, *y;
-    size_t n;
-    double W;
-    size_t *dq;
-    size_t head, tail, next_push, k;
-} hic_window;
+    double cmin, cmax, ymax;
+} hic_blk;
 
-static double hic_window_at(hic_window *w, size_t i, size_t *k)
+/* Every window [t_i, t_j], i in block S, j in block E, t_j - t_i <= W, that can still beat
+ * b->best.  Per start i and sub-block of HIC_SUB end samples: I <= max C over the sub-block - C_i
+ * and d >= its first d, so a sub-block whose bound U^5 <= best^2 d^3 is skipped. */
+static void hic_scan_pair(hic_best *b, const double *t, const double *C, const double *Csub, size_t n, double W,
+                          size_t S, size_t E)
 {
-    if (w->k < i)
-        w->k = i;
-    while (w->k + 1 < w->n && w->t[w->k] < w->t[i] + w->W)
-        w->k++;
-    while (w->next_push <= w->k) {
-        while (w->tail > w->head && w->y[w->dq[w->tail - 1]] <= w->y[w->next_push])
-            w->tail--;
-        w->dq[w->tail++] = w->next_push++;
-    }
-    while (w->dq[w->head] < i)
-        w->head++;
-    *k = w->k;
-    return w->y[w->dq[w->head]];
-}
-
-/* Upper bound of HIC over windows starting at t_i: HIC = I mean^1.5 with I <= integral of
- * max(y, 0) over [t_i, t_k] and mean <= ymax. */
-static double hic_bound(const double *P, size_t i, size_t k, double ymax)
-{
-    double Pw = P[k] - P[i];
-    return (ymax > 0 && Pw > 0) ? Pw * ymax * sqrt(ymax) : 0.0;
-}
-
-/* Every window [t_i, t_j], t_j - t_i <= W, that can still beat b->best. */
-static void hic_scan_start(hic_best *b, const double *t, const double *C, const double *Cblk,
-                           size_t n, double W, size_t i, size_t k, double ymax)
-{
-    const double ti = t[i], Ci = C[i];
-    /* Windows no longer than best / ymax^2.5 cannot beat it (HIC <= d ymax^2.5). */
-    double dmin = b->best / (ymax * ymax * sqrt(ymax));
-    size_t lo = i + 1, hi = k;
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (t[mid] - ti <= dmin)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    for (size_t j = lo; j < n;) {
-        /* Block bound: for t2 in this block I <= max C - C_i and d >= the block's first d. */
-        size_t jend = (j / HIC_BLOCK + 1) * HIC_BLOCK;
-        double d0 = t[j] - ti;
-        if (d0 > W)
-            break;
-        double U = Cblk[j / HIC_BLOCK] - Ci;
-        if (!(U > 0) || U * U * U * U * U <= b->best2 * d0 * d0 * d0) {
-            j = jend;
-            continue;
-        }
-        for (; j < jend && j < n; j++) {
-            double d = t[j] - ti;
-            if (d > W)
-                return;
-            hic_offer(b, C[j] - Ci, d, ti, t[j]);
+    size_t i0 = S * HIC_BLOCK, i1 = i0 + HIC_BLOCK < n ? i0 + HIC_BLOCK : n;
+    size_t j0 = E * HIC_BLOCK, j1 = j0 + HIC_BLOCK < n ? j0 + HIC_BLOCK : n;
+    for (size_t i = i0; i < i1; i++) {
+        const double ti = t[i], Ci = C[i];
+        for (size_t j = j0 > i + 1 ? j0 : i + 1; j < j1;) {
+            size_t jend = (j / HIC_SUB + 1) * HIC_SUB;
+            jend = jend < j1 ? jend : j1;
+            double U = Csub[j / HIC_SUB] - Ci, d0 = t[j] - ti;
+            if (d0 > W)
+                break;
+            if (!(U > 0) || U * U * U * U * U <= b->best2 * d0 * d0 * d0) {
+                j = jend;
+                continue;
+            }
+            for (; j < jend; j++) {
+                double d = t[j] - ti;
+                if (d > W)
+                    break;
+                hic_offer(b, C[j] - Ci, d, ti, t[j]);
+            }
         }
     }
+}
+
+/* Upper bound of HIC^2 over the windows from block S to block E (S <= E): with U the largest
+ * rise of C from S to E, ymax the largest y from S's start to E's end, d_lo and d_hi the
+ * shortest and longest admissible window, HIC = I mean^1.5 <= U ymax^1.5, HIC <= d_hi ymax^2.5
+ * and HIC = I^2.5 / d^1.5 <= U^2.5 / d_lo^1.5.  0 when no window there can count. */
+static double hic_pair_bound2(const hic_blk *bk, const double *t, size_t n, double W, size_t S, size_t E,
+                              double ymax)
+{
+    double U = bk[E].cmax - bk[S].cmin;
+    if (!(U > 0) || !(ymax > 0))
+        return 0.0;
+    size_t s0 = S * HIC_BLOCK, e1 = (E + 1) * HIC_BLOCK < n ? (E + 1) * HIC_BLOCK - 1 : n - 1;
+    double d_hi = t[e1] - t[s0];
+    d_hi = d_hi < W ? d_hi : W;
+    double y3 = ymax * ymax * ymax;
+    double b2 = U * U * y3;
+    double b3 = d_hi * d_hi * y3 * ymax * ymax;
+    double bd = b2 < b3 ? b2 : b3;
+    if (E > S) {
+        double d_lo = t[E * HIC_BLOCK] - t[(S + 1) * HIC_BLOCK - 1];
+        double b1 = U * U * U * U * U / (d_lo * d_lo * d_lo);
+        bd = b1 < bd ? b1 : bd;
+    }
+    /* a margin far above rounding, so that no window is skipped by an ulp */
+    return bd * (1.0 + 1e-9);
 }
 
 cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, double *hic,
@@ -836,14 +828,15 @@ cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, do
     const double W = W_s;
     const size_t nblk = (n + HIC_BLOCK - 1) / HIC_BLOCK;
 
-    size_t szd = ws_round(n * sizeof(double)), szb = ws_round(nblk * sizeof(double));
-    unsigned char *mem = ws_get(ws, 2 * szd + szb + ws_round(n * sizeof(size_t)));
+    const size_t nsub = (n + HIC_SUB - 1) / HIC_SUB;
+    size_t szd = ws_round(n * sizeof(double)), szs = ws_round(nsub * sizeof(double));
+    unsigned char *mem = ws_get(ws, 2 * szd + szs + ws_round(nblk * sizeof(hic_blk)));
     if (!mem)
         return CU_ENOMEM;
     double *C = (double *)mem;                  /* integral of y from t_0 to t_i */
     double *P = (double *)(mem + szd);          /* integral of max(y, 0) from t_0 to t_i */
-    double *Cblk = (double *)(mem + 2 * szd);   /* max of C over each block of HIC_BLOCK samples */
-    size_t *dq = (size_t *)(mem + 2 * szd + szb);
+    double *Csub = (double *)(mem + 2 * szd);   /* max of C over each sub-block of HIC_SUB samples */
+    hic_blk *bk = (hic_blk *)(mem + 2 * szd + szs);
 
     C[0] = P[0] = 0.0;
     for (size_t k = 0; k + 1 < n; k++) {
@@ -851,20 +844,62 @@ cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, do
         P[k + 1] = P[k] + seg_pos_area(t, y, k);
     }
     for (size_t q = 0; q < nblk; q++) {
-        double m = -INFINITY;
-        for (size_t j = q * HIC_BLOCK; j < n && j < (q + 1) * HIC_BLOCK; j++)
-            m = fmax(m, C[j]);
-        Cblk[q] = m;
+        size_t j = q * HIC_BLOCK, je = j + HIC_BLOCK < n ? j + HIC_BLOCK : n;
+        hic_blk b = {C[j], C[j], y[j]};
+        for (j++; j < je; j++) {
+            b.cmin = C[j] < b.cmin ? C[j] : b.cmin;
+            b.cmax = C[j] > b.cmax ? C[j] : b.cmax;
+            b.ymax = y[j] > b.ymax ? y[j] : b.ymax;
+        }
+        bk[q] = b;
+    }
+    for (size_t q = 0; q < nsub; q++) {
+        size_t j = q * HIC_SUB, je = j + HIC_SUB < n ? j + HIC_SUB : n;
+        double m = C[j];
+        for (j++; j < je; j++)
+            m = C[j] > m ? C[j] : m;
+        Csub[q] = m;
     }
     hic_best b = {0.0, 0.0, t[0], t[0]};
 
-    /* Windows of length exactly W anchored at a sample (the other end between samples). */
+    /* A first best from windows centred on the peak sample (ends at samples), so that the
+     * bounds prune from the start; then every pair of blocks (start block S, end block E) whose
+     * bound beats the best so far is searched.  Same windows as the exhaustive search, and the
+     * same maximum. */
+    size_t ip;
+    peak_of(y, n, &ip);
+    for (double d = W; d > 1e-3 * W; d *= 0.8) {
+        size_t i = ip, j = ip;
+        while (i > 0 && t[ip] - t[i - 1] <= 0.5 * d)
+            i--;
+        while (j + 1 < n && t[j + 1] - t[i] <= d)
+            j++;
+        if (j > i)
+            hic_offer(&b, C[j] - C[i], t[j] - t[i], t[i], t[j]);
+    }
+    for (size_t S = 0; S < nblk; S++) {
+        double ymax = bk[S].ymax;
+        for (size_t E = S; E < nblk; E++) {
+            if (E > S && t[E * HIC_BLOCK] - t[(S + 1) * HIC_BLOCK - 1] > W)
+                break;
+            ymax = bk[E].ymax > ymax ? bk[E].ymax : ymax;
+            if (hic_pair_bound2(bk, t, n, W, S, E, ymax) > b.best2)
+                hic_scan_pair(&b, t, C, Csub, n, W, S, E);
+        }
+    }
+
+    /* Windows of length exactly W anchored at a sample (the other end between samples).  The
+     * integral of y+ up to the next vertex bounds I: windows that cannot win are not built. */
+    const double W3 = W * W * W;
     for (size_t i = 0, k = 0; i < n; i++) {
         double te = t[i] + W;
         if (te > t[n - 1])
             break;
         while (k + 2 < n && t[k + 1] <= te)
             k++;
+        double Ub = P[k + 1] - P[i];
+        if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+            continue;
         double ye = seg_value(t, y, k, te);
         hic_offer(&b, C[k] - C[i] + 0.5 * (te - t[k]) * (y[k] + ye), W, t[i], te);
     }
@@ -874,33 +909,11 @@ cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, do
             continue;
         while (k + 2 < n && t[k + 1] <= ts)
             k++;
+        double Ub = P[j] - P[k];
+        if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+            continue;
         double ys = seg_value(t, y, k, ts);
         hic_offer(&b, C[j] - C[k + 1] + 0.5 * (t[k + 1] - ts) * (ys + y[k + 1]), W, ts, t[j]);
-    }
-
-    /* First the start sample with the highest bound, so that the bound prunes the rest early. */
-    hic_window w = {t, y, n, W, dq, 0, 0, 0, 0};
-    size_t imax = 0, kmax = 0;
-    double bmax = -1.0, ymx = 0.0;
-    for (size_t i = 0; i + 1 < n; i++) {
-        size_t k;
-        double ym = hic_window_at(&w, i, &k);
-        double bd = hic_bound(P, i, k, ym);
-        if (bd > bmax) {
-            bmax = bd;
-            imax = i;
-            kmax = k;
-            ymx = ym;
-        }
-    }
-    if (bmax > b.best)
-        hic_scan_start(&b, t, C, Cblk, n, W, imax, kmax, ymx);
-    hic_window w2 = {t, y, n, W, dq, 0, 0, 0, 0};
-    for (size_t i = 0; i + 1 < n; i++) {
-        size_t k;
-        double ym = hic_window_at(&w2, i, &k);
-        if (i != imax && hic_bound(P, i, k, ym) > b.best)
-            hic_scan_start(&b, t, C, Cblk, n, W, i, k, ym);
     }
     if (hic)
         *hic = b.best;
