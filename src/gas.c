@@ -12,10 +12,18 @@ void cu_gas_init(cu_gas *gas, double gamma, double R_J_kgK)
     gas->crit_ratio = pow(2.0 / (gamma + 1.0), gamma / (gamma - 1.0));
     gas->choke_coef = sqrt(gamma) * pow(2.0 / (gamma + 1.0), (gamma + 1.0) / (2.0 * (gamma - 1.0)));
     gas->sub_coef = sqrt(2.0 * gamma / (gamma - 1.0));
+    gas->exp_2g = 2.0 / gamma;
+    gas->exp_g1g = (gamma + 1.0) / gamma;
+    gas->exp_2g1 = 2.0 / gamma - 1.0;
+    gas->exp_1g = 1.0 / gamma;
 }
 
-/* psi(r) = r^(2/g) - r^((g+1)/g), the subsonic flow function (mdot ~ p_up sqrt(psi)). */
-static double psi(double g, double r) { return pow(r, 2.0 / g) - pow(r, (g + 1.0) / g); }
+/* psi(r) = r^(2/g) - r^((g+1)/g), the subsonic flow function (mdot ~ p_up sqrt(psi)).  The
+ * exponents are the ones cu_gas_init computed, bit for bit the same as dividing here.  (Writing
+ * psi with one pow, q (q - r) with q = r^(1/g), is cheaper but rounds differently, and any
+ * change in the last bit of the right-hand side moves the adaptive step sequence and so the
+ * figures by up to the tolerance, ~1e-8: measured on the bundled scenes, issue 14.) */
+static double psi(const cu_gas *gas, double r) { return pow(r, gas->exp_2g) - pow(r, gas->exp_g1g); }
 
 double cu_orifice_flow_exact(const cu_gas *gas, double cda_m2, double p_up, double T_up, double p_down)
 {
@@ -25,7 +33,7 @@ double cu_orifice_flow_exact(const cu_gas *gas, double cda_m2, double p_up, doub
     double scale = cda_m2 * p_up / sqrt(gas->R_J_kgK * T_up);
     if (r <= gas->crit_ratio)
         return scale * gas->choke_coef;
-    double s = psi(gas->gamma, r);
+    double s = psi(gas, r);
     return s > 0.0 ? scale * gas->sub_coef * sqrt(s) : 0.0;
 }
 
@@ -33,13 +41,12 @@ double cu_orifice_flow_exact(const cu_gas *gas, double cda_m2, double p_up, doub
  * which lies far above the choking ratio for any sensible dp_reg). */
 static double exact_slope(const cu_gas *gas, double cda_m2, double p_up, double T_up, double p_down)
 {
-    double g = gas->gamma;
     double r = p_down / p_up;
     double k = cda_m2 / sqrt(gas->R_J_kgK * T_up);
     if (r <= gas->crit_ratio)
         return k * gas->choke_coef;
-    double s = psi(g, r);
-    double ds = (2.0 / g) * pow(r, 2.0 / g - 1.0) - ((g + 1.0) / g) * pow(r, 1.0 / g);
+    double s = psi(gas, r);
+    double ds = gas->exp_2g * pow(r, gas->exp_2g1) - gas->exp_g1g * pow(r, gas->exp_1g);
     /* d/dp_up [p_up sqrt(psi(p_down/p_up))] = sqrt(psi) - r psi'(r) / (2 sqrt(psi)) */
     return k * gas->sub_coef * (sqrt(s) - r * ds / (2.0 * sqrt(s)));
 }

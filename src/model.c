@@ -159,9 +159,14 @@ int cu_model_rhs(double t, const double y[], double dydt[], void *params)
         double pa = g.p[p->a], Ta = g.T[p->a];
         double pb = p->b >= 0 ? g.p[p->b] : m->p_amb_Pa;
         double Tb = p->b >= 0 ? g.T[p->b] : m->T_amb_K;
+        /* An inlet valve lets ambient air into the chamber only: while the chamber's pressure is
+         * at or above the ambient's the law would give a flow >= 0 (a -> b), which the valve
+         * stops, so the valve is closed and its law not evaluated. */
+        if (p->one_way && pa >= pb)
+            continue;
         double mdot = cu_orifice_flow(&m->gas, p->cda_m2, pa, Ta, pb, Tb, m->dp_reg_Pa); /* a -> b */
         if (p->one_way && mdot > 0.0)
-            mdot = 0.0; /* inlet valve: ambient into the chamber only */
+            mdot = 0.0;
         double H = mdot * cp * (mdot > 0.0 ? Ta : Tb); /* donor enthalpy */
         dydt[m->im[p->a]] -= mdot;
         dydt[m->iU[p->a]] -= H;
