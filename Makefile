@@ -70,8 +70,14 @@ sanitize:
 	$(MAKE) BUILD=build-san BIN=build-san/cushion OPT="-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
 	  LDFLAGS="-fsanitize=address,undefined" test
 
+# The scipy peer (issue 14) runs where some python3 has scipy (Debian: python3-scipy); it reads
+# the work-precision data run-bench leaves in $(BUILD)/bench-ours.txt.
 bench: $(BIN) $(BUILD)/run-bench
-	CUSHION_BIN=./$(BIN) ./$(BUILD)/run-bench
+	CUSHION_BIN=./$(BIN) CUSHION_BENCH_OURS=$(BUILD)/bench-ours.txt ./$(BUILD)/run-bench
+	@py=""; for p in python3 /usr/bin/python3; do $$p -c 'import scipy' >/dev/null 2>&1 && { py=$$p; break; }; done; \
+	echo; echo "== scipy peer: the same equations with scipy solve_ivp (bench/scipy_peer.py)"; \
+	if [ -n "$$py" ]; then $$py bench/scipy_peer.py $(BUILD)/bench-ours.txt; \
+	else echo "  skipped: no python3 with scipy (Debian: apt-get install python3-scipy)"; fi
 
 clean:
 	rm -rf build build-san $(BIN)

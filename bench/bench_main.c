@@ -6,8 +6,13 @@
  *    error on the 3 ms clip), from a convergence study.
  * 3. The stiff and extreme scenes of tests/extreme: method auto chose, steps, time per case.
  * 4. Whole verbs, timed as processes: certify with --jobs 1 and --jobs 2, adapt tables, lookup.
+ * 0. (first) `scene_ms: VALUE`: the median wall time of one whole SP 16 150 kg / 16 m scene
+ *    in-process (solve, resampling and every metric: peak, clips, HIC15/36, clip curve; the
+ *    error bar's check run is timed on its own line), and the solve-only work-precision data
+ *    that bench/scipy_peer.py compares with (written to build/bench-ours.txt).
  */
 #include <dirent.h>
+#include <math.h>
 #include <gsl/gsl_errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,7 +22,10 @@
 
 #include "config.h"
 #include "convergence.h"
+#include "errest.h"
 #include "simulate.h"
+
+#define SCENE_RUNS 25
 
 static double now_s(void)
 {
@@ -46,6 +54,90 @@ static void scene_rate(const cu_scene *base, double rtol)
     }
     printf("  rtol %-6.0e %8.1f scenes/s  %6.2f ms/scene  %6ld steps  %7lu rhs evals  (%s)\n", rtol, n / (t - t0),
            1e3 * (t - t0) / n, r.run.steps, r.run.rhs_evals, cu_method_name(r.run.method));
+}
+
+static int cmp_dbl(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_dbl);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* Median wall time of SCENE_RUNS in-process runs of cu_simulate, after one warm-up; -1 on failure. */
+static double scene_median_ms(const cu_scene *s, unsigned what)
+{
+    cu_sim_opts o = {what, 0.0};
+    cu_sim_result r;
+    cu_error e;
+    if (cu_simulate(s, &o, &r, NULL, &e) != CU_OK)
+        return -1.0;
+    double w[SCENE_RUNS];
+    for (int i = 0; i < SCENE_RUNS; i++) {
+        double t0 = now_s();
+        if (cu_simulate(s, &o, &r, NULL, &e) != CU_OK)
+            return -1.0;
+        w[i] = 1e3 * (now_s() - t0);
+    }
+    return median(w, SCENE_RUNS);
+}
+
+/* One whole scene (the issue 14 goal: < 1 ms), and the parts around it. */
+static void scene_cost(const cu_scene *s)
+{
+    double whole = scene_median_ms(s, CU_SIM_HIC | CU_SIM_CLIP_CURVE);
+    printf("scene_ms: %.3f\n", whole);
+    printf("  (median of %d in-process runs, wall: solve + resampling + peak, 3 ms clips, HIC15/36, clip curve;\n"
+           "   the machine may be shared: compare figures of one run only)\n", SCENE_RUNS);
+    printf("  without the clip curve (what certify's scene run computes) %.3f ms\n",
+           scene_median_ms(s, CU_SIM_HIC));
+    /* the error bar's check run as cu_simulate_with_errors makes it (errest.c): not in scene_ms */
+    cu_scene tight = *s;
+    tight.solver.rtol = s->solver.rtol / 100.0;
+    tight.solver.max_steps = s->solver.max_steps * 4;
+    printf("  error bar's check run (rtol/100), reported apart: %.3f ms\n", scene_median_ms(&tight, CU_SIM_HIC));
+}
+
+/* Solve-only work-precision of method auto (rk8pd here) on the scene, for bench/scipy_peer.py:
+ * per rtol the smallest solve CPU time over repeats and the relative errors of the peak and the
+ * 3 ms clip against an rtol 1e-12 run, all resampled at 5 us so sampling stays below the errors. */
+static void write_work_precision(const cu_scene *base, const char *path)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return;
+    cu_sim_opts o = {0, 5e-6};
+    cu_scene s = *base;
+    cu_sim_result ref, r;
+    cu_error e;
+    s.solver.rtol = 1e-12;
+    s.solver.max_steps *= 10;
+    if (cu_simulate(&s, &o, &ref, NULL, &e) != CU_OK) {
+        fclose(f);
+        return;
+    }
+    fprintf(f, "# rtol solve_cpu_s peak_rel_err clip_rel_err (Cushion, method %s)\n", cu_method_name(ref.run.method));
+    fprintf(f, "t_end_s %.17g\nreference %.17g %.17g\n", ref.duration_s, ref.peak_accel_g, ref.clip3ms_accel_g);
+    const double tol[9] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11};
+    for (int k = 0; k < 9; k++) {
+        s.solver.rtol = tol[k];
+        double best = -1.0;
+        for (int i = 0; i < 15; i++) {
+            if (cu_simulate(&s, &o, &r, NULL, &e) != CU_OK)
+                break;
+            if (best < 0 || r.run.cpu_s < best)
+                best = r.run.cpu_s;
+        }
+        if (best < 0)
+            continue;
+        fprintf(f, "%.0e %.6e %.3e %.3e\n", tol[k], best, fabs(r.peak_accel_g - ref.peak_accel_g) / ref.peak_accel_g,
+                fabs(r.clip3ms_accel_g - ref.clip3ms_accel_g) / ref.clip3ms_accel_g);
+    }
+    fclose(f);
 }
 
 /* Wall time of a shell command, or -1 when it exits with status >= 2. */
@@ -79,7 +171,14 @@ int main(void)
         fprintf(stderr, "bench: %s\n", e.message);
         return 1;
     }
-    printf("== simulate: SP 16, 150 kg from 16 m, sphere, vents 0.3 m^2 (method %s)\n", cu_method_name(s.solver.method));
+    printf("== one scene: SP 16, 150 kg from 16 m, default accuracy (issue 14)\n");
+    scene_cost(&s);
+    const char *wp = getenv("CUSHION_BENCH_OURS");
+    write_work_precision(&s, wp ? wp : "build/bench-ours.txt");
+    if (getenv("CUSHION_BENCH_SCENE_ONLY"))
+        return 0;
+
+    printf("\n== simulate: SP 16, 150 kg from 16 m, sphere, vents 0.3 m^2 (method %s)\n", cu_method_name(s.solver.method));
     scene_rate(&s, 1e-8);
     scene_rate(&s, 1e-6);
     scene_rate(&s, 1e-10);

@@ -472,14 +472,60 @@ typedef struct {
     size_t i;
 } lev_idx;
 
-static int cmp_level_desc(const void *pa, const void *pb)
+/* a before b in the sweep's order: higher level first, equal levels by index */
+static inline int lev_before(const lev_idx *a, const lev_idx *b)
 {
-    const lev_idx *a = pa, *b = pb;
-    if (a->y > b->y)
-        return -1;
-    if (a->y < b->y)
-        return 1;
-    return (a->i > b->i) - (a->i < b->i);
+    return a->y > b->y || (a->y == b->y && a->i < b->i);
+}
+
+/* The vertices in the sweep's order (a total order, so any correct sort gives the same result).  A natural merge sort: a pulse is a few monotone runs (rising, falling), so
+ * the runs are found in O(n) and merged in O(n log runs), where qsort spends O(n log n) compares
+ * through a function pointer.  tmp has room for n entries. */
+static void sort_levels(const double *y, size_t n, lev_idx *ord, lev_idx *tmp, size_t *run_end)
+{
+    size_t nr = 0;
+    for (size_t i = 0; i < n;) {
+        size_t j = i + 1;
+        if (j < n && y[j] > y[i]) { /* strictly rising: reversed it is strictly falling */
+            while (j < n && y[j] > y[j - 1])
+                j++;
+            for (size_t k = i; k < j; k++) {
+                ord[i + j - 1 - k].y = y[k];
+                ord[i + j - 1 - k].i = k;
+            }
+        } else { /* falling or level, indices ascending: already in order */
+            while (j < n && y[j] <= y[j - 1])
+                j++;
+            for (size_t k = i; k < j; k++) {
+                ord[k].y = y[k];
+                ord[k].i = k;
+            }
+        }
+        run_end[nr++] = j;
+        i = j;
+    }
+    lev_idx *src = ord, *dst = tmp;
+    while (nr > 1) {
+        size_t w = 0, start = 0;
+        for (size_t r = 0; r < nr; r += 2) {
+            size_t mid = run_end[r], end = r + 1 < nr ? run_end[r + 1] : mid;
+            size_t a = start, b = mid, o = start;
+            while (a < mid && b < end)
+                dst[o++] = lev_before(&src[b], &src[a]) ? src[b++] : src[a++];
+            while (a < mid)
+                dst[o++] = src[a++];
+            while (b < end)
+                dst[o++] = src[b++];
+            run_end[w++] = end;
+            start = end;
+        }
+        nr = w;
+        lev_idx *x = src;
+        src = dst;
+        dst = x;
+    }
+    if (src != ord)
+        memcpy(ord, src, n * sizeof *ord);
 }
 
 /* Length of {y >= c} around the run of active vertices [L, R] at level c, where c <= y of
@@ -567,22 +613,20 @@ cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double
     size_t *touched = malloc(n * sizeof *touched);
     double *pc = malloc(n * sizeof *pc);         /* open piece of the run starting here: c_hi */
     double *pl = malloc(n * sizeof *pl);         /*   and its length at c_hi */
+    lev_idx *srt = malloc(n * sizeof *srt);      /* the sort's scratch */
     double *slope = malloc(n * sizeof *slope);   /* per segment: dt/|dy| while straddling */
     double *hi_cand = malloc(nT * sizeof *hi_cand);
     double *cont = malloc(nT * sizeof *cont);
     unsigned char *active = calloc(n, 1);
     cu_status st = CU_OK;
-    if (!ord || !partner || !stamp || !opened || !touched || !pc || !pl || !slope || !hi_cand ||
+    if (!ord || !srt || !partner || !stamp || !opened || !touched || !pc || !pl || !slope || !hi_cand ||
         !cont || !active) {
         st = CU_ENOMEM;
         goto done;
     }
-    for (size_t i = 0; i < n; i++) {
-        ord[i].y = y[i];
-        ord[i].i = i;
+    for (size_t i = 0; i < n; i++)
         stamp[i] = opened[i] = 0;
-    }
-    qsort(ord, n, sizeof *ord, cmp_level_desc);
+    sort_levels(y, n, ord, srt, touched); /* touched holds the run ends until the sweep */
     for (size_t k = 0; k < nT; k++) {
         hi_cand[k] = -INFINITY;
         cont[k] = -INFINITY;
@@ -700,6 +744,7 @@ done:
     free(touched);
     free(pc);
     free(pl);
+    free(srt);
     free(slope);
     free(hi_cand);
     free(cont);
