@@ -274,9 +274,16 @@ cu_status cu_geom_build(cu_geom *g, const cu_cushion *c, const cu_impactor *imp,
     g->area_top_m2 = c->width_m * c->length_m;
     g->x_max_m = x_max;
     g->dx_m = x_max / (CU_GEOM_NODES - 1);
+    /* An impact at the centre wets a region symmetric about the centre in x and in y (the
+     * level set of a centred core clipped by a centred rectangle): its centroid is the centre,
+     * exactly.  That saves as much work as the area table itself. */
+    int centred = px == 0.0 && py == 0.0;
     for (int k = 0; k < CU_GEOM_NODES; k++) {
         g->A[k] = area_ws(c, imp, px, py, k * g->dx_m, ws);
-        centroid_ws(c, imp, px, py, k * g->dx_m, ws, &g->ex[k], &g->ey[k]);
+        if (centred)
+            g->ex[k] = g->ey[k] = 0.0;
+        else
+            centroid_ws(c, imp, px, py, k * g->dx_m, ws, &g->ex[k], &g->ey[k]);
     }
     /* Node slopes: one-sided differences of the exact area on a scale well below the node
      * spacing, then limited (Fritsch-Carlson) so the interpolant stays monotone like A. */

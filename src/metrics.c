@@ -56,13 +56,18 @@ static int signal_ok(const cu_signal *s)
 {
     if (!s || !s->t || !s->y || s->n < 2)
         return 0;
-    for (size_t i = 0; i < s->n; i++) {
-        if (!isfinite(s->t[i]) || !isfinite(s->y[i]))
+    /* t strictly increasing (a NaN fails the comparison) between two finite ends is finite
+     * everywhere; y - y is 0 exactly for finite y and NaN for an infinity or a NaN. */
+    const double *t = s->t, *y = s->y;
+    if (!isfinite(t[0]) || !isfinite(t[s->n - 1]))
+        return 0;
+    double acc = y[0] - y[0];
+    for (size_t i = 1; i < s->n; i++) {
+        if (!(t[i] > t[i - 1]))
             return 0;
-        if (i > 0 && !(s->t[i] > s->t[i - 1]))
-            return 0;
+        acc += y[i] - y[i];
     }
-    return 1;
+    return acc == 0.0;
 }
 
 /* y on segment k (t_k <= x <= t_{k+1}) at time x. */
@@ -262,6 +267,21 @@ static double window_min(const double *t, const double *y, size_t n, double x, d
     return m;
 }
 
+/* A level held without interruption for T somewhere (so <= the continuous clip, and <= the
+ * cumulative one): the best of a few windows ending around the peak vertex im, lowered far
+ * beyond rounding so that it stays below a true window minimum.  Needs t[n-1] - t[0] >= T. */
+static double clip_lower_bound(const double *t, const double *y, size_t n, double T, size_t im)
+{
+    double c0 = -INFINITY;
+    for (int q = 0; q <= 4; q++) {
+        double x = t[im] - T * q / 4.0;
+        x = x < t[0] ? t[0] : x;
+        x = x > t[n - 1] - T ? t[n - 1] - T : x;
+        c0 = max2(c0, window_min(t, y, n, x, T));
+    }
+    return c0 - 1e-9 * (fabs(c0) + fabs(y[im])) - 1e-300;
+}
+
 cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
                                        double *level, double *t_start)
 {
@@ -297,20 +317,12 @@ cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, do
     size_t *dq = (size_t *)ws_get(ws, n * sizeof *dq);
     if (!dq)
         return CU_ENOMEM;
-    /* A lower bound c0 from a few windows around the peak.  The best window has its minimum
-     * >= clip >= c0, so it lies inside one stretch of the signal where y >= c0, between two
-     * vertices below c0 (or the ends).  Only stretches spanning at least T are searched, with
-     * the same scan as the whole signal: the same windows win, so the result is the same.  On
-     * a pulse this leaves a few T around the top; on noise, most of the signal. */
-    double c0 = -INFINITY;
-    for (int q = 0; q <= 4; q++) {
-        double x = t[im] - T * q / 4.0;
-        x = x < t[0] ? t[0] : x;
-        x = x > t[n - 1] - T ? t[n - 1] - T : x;
-        c0 = max2(c0, window_min(t, y, n, x, T));
-    }
-    /* rounding in window_min must not lift the threshold above a true window minimum */
-    double thr = c0 - 1e-9 * (fabs(c0) + fabs(p)) - 1e-300;
+    /* The best window has its minimum >= clip >= thr, so it lies inside one stretch of the
+     * signal where y >= thr, between two vertices below thr (or the ends).  Only stretches
+     * spanning at least T are searched, with the same scan as the whole signal: the same windows
+     * win, so the result is the same.  On a pulse this leaves a few T around the top; on noise,
+     * most of the signal. */
+    double thr = clip_lower_bound(t, y, n, T, im);
     double best = -INFINITY, best_t = t[0];
     size_t i0 = 0;
     while (i0 + 1 < n) {
@@ -387,7 +399,14 @@ cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, do
         act[k] = k;
     double c_lo = y[0];
     for (size_t i = 1; i < n; i++)
-        c_lo = fmin(c_lo, y[i]);
+        c_lo = min2(c_lo, y[i]);
+    /* A level held for T without interruption is held for T in all: start the bracket there,
+     * so the first pass drops every segment below it (most of a pulse). */
+    if (T_s < t[n - 1] - t[0]) {
+        size_t im;
+        peak_of(y, n, &im);
+        c_lo = max2(c_lo, clip_lower_bound(t, y, n, T_s, im));
+    }
     /* Invariant: M(c_lo) >= T, and M(c) < T for every c >= c_hi. */
     double c_hi = INFINITY;
     double base = 0.0; /* measure of the dropped segments lying wholly at or above c_hi */
