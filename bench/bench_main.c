@@ -22,7 +22,7 @@
 
 #include "config.h"
 #include "convergence.h"
-#include "errest.h"
+#include "metrics.h"
 #include "simulate.h"
 
 #define SCENE_RUNS 25
@@ -68,38 +68,59 @@ static double median(double *v, int n)
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-/* Median wall time of SCENE_RUNS in-process runs of cu_simulate, after one warm-up; -1 on failure. */
-static double scene_median_ms(const cu_scene *s, unsigned what)
+static double thread_cpu_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* Median wall time (ms) of SCENE_RUNS in-process runs of cu_simulate_ws after one warm-up, and
+ * the median thread CPU time in *cpu_ms (less sensitive to a loaded machine); -1 on failure.
+ * ws NULL: every run allocates its own metrics workspace, as cu_simulate does. */
+static double scene_median_ms(const cu_scene *s, unsigned what, cu_metrics_ws *ws, double *cpu_ms)
 {
     cu_sim_opts o = {what, 0.0};
     cu_sim_result r;
     cu_error e;
-    if (cu_simulate(s, &o, &r, NULL, &e) != CU_OK)
+    *cpu_ms = -1.0;
+    if (cu_simulate_ws(s, &o, ws, &r, NULL, &e) != CU_OK)
         return -1.0;
-    double w[SCENE_RUNS];
+    double w[SCENE_RUNS], c[SCENE_RUNS];
     for (int i = 0; i < SCENE_RUNS; i++) {
-        double t0 = now_s();
-        if (cu_simulate(s, &o, &r, NULL, &e) != CU_OK)
+        double t0 = now_s(), c0 = thread_cpu_s();
+        if (cu_simulate_ws(s, &o, ws, &r, NULL, &e) != CU_OK)
             return -1.0;
+        c[i] = 1e3 * (thread_cpu_s() - c0);
         w[i] = 1e3 * (now_s() - t0);
     }
+    *cpu_ms = median(c, SCENE_RUNS);
     return median(w, SCENE_RUNS);
 }
 
 /* One whole scene (the issue 14 goal: < 1 ms), and the parts around it. */
 static void scene_cost(const cu_scene *s)
 {
-    double whole = scene_median_ms(s, CU_SIM_HIC | CU_SIM_CLIP_CURVE);
+    double cpu;
+    double whole = scene_median_ms(s, CU_SIM_HIC | CU_SIM_CLIP_CURVE, NULL, &cpu);
     printf("scene_ms: %.3f\n", whole);
-    printf("  (median of %d in-process runs, wall: solve + resampling + peak, 3 ms clips, HIC15/36, clip curve;\n"
-           "   the machine may be shared: compare figures of one run only)\n", SCENE_RUNS);
-    printf("  without the clip curve (what certify's scene run computes) %.3f ms\n",
-           scene_median_ms(s, CU_SIM_HIC));
+    printf("  median of %d in-process runs of cu_simulate, wall: solve + resampling + peak, 3 ms clips, HIC15/36,\n"
+           "  clip curve (thread CPU %.3f ms); on a shared machine compare only figures of one run\n", SCENE_RUNS, cpu);
+    cu_metrics_ws *ws = cu_metrics_ws_alloc();
+    if (ws) {
+        double w = scene_median_ms(s, CU_SIM_HIC | CU_SIM_CLIP_CURVE, ws, &cpu);
+        printf("  the same with one metrics workspace kept across scenes (cu_simulate_ws) %.3f ms (CPU %.3f ms)\n", w,
+               cpu);
+        cu_metrics_ws_free(ws);
+    }
+    double w = scene_median_ms(s, CU_SIM_HIC, NULL, &cpu);
+    printf("  without the clip curve (what certify's scene run computes) %.3f ms (CPU %.3f ms)\n", w, cpu);
     /* the error bar's check run as cu_simulate_with_errors makes it (errest.c): not in scene_ms */
     cu_scene tight = *s;
     tight.solver.rtol = s->solver.rtol / 100.0;
     tight.solver.max_steps = s->solver.max_steps * 4;
-    printf("  error bar's check run (rtol/100), reported apart: %.3f ms\n", scene_median_ms(&tight, CU_SIM_HIC));
+    w = scene_median_ms(&tight, CU_SIM_HIC, NULL, &cpu);
+    printf("  error bar's check run (rtol/100), reported apart: %.3f ms (CPU %.3f ms)\n", w, cpu);
 }
 
 /* Solve-only work-precision of method auto (rk8pd here) on the scene, for bench/scipy_peer.py:

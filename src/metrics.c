@@ -609,6 +609,15 @@ static void take_piece(curve_acc *acc, double c_hi, double L_hi, double c_lo, do
 cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double *continuous,
                         double *cumulative)
 {
+    cu_metrics_ws ws = {NULL, 0};
+    cu_status st = cu_clip_curve_ws(&ws, s, T_s, nT, continuous, cumulative);
+    free(ws.buf);
+    return st;
+}
+
+cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                           double *continuous, double *cumulative)
+{
     if (!signal_ok(s))
         return CU_EINPUT;
     if (nT == 0)
@@ -625,24 +634,25 @@ cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double
     const size_t n = s->n;
     const double dur = t[n - 1] - t[0];
 
-    lev_idx *ord = malloc(n * sizeof *ord);
-    size_t *partner = malloc(n * sizeof *partner);
-    size_t *stamp = malloc(n * sizeof *stamp);   /* group that formed the run starting here */
-    size_t *opened = malloc(n * sizeof *opened); /* group that opened the piece starting here */
-    size_t *touched = malloc(n * sizeof *touched);
-    double *pc = malloc(n * sizeof *pc);         /* open piece of the run starting here: c_hi */
-    double *pl = malloc(n * sizeof *pl);         /*   and its length at c_hi */
-    lev_idx *srt = malloc(n * sizeof *srt);      /* the sort's scratch */
-    double *slope = malloc(n * sizeof *slope);   /* per segment: dt/|dy| while straddling */
-    double *hi_cand = malloc(nT * sizeof *hi_cand);
-    double *cont = malloc(nT * sizeof *cont);
-    unsigned char *active = calloc(n, 1);
-    cu_status st = CU_OK;
-    if (!ord || !srt || !partner || !stamp || !opened || !touched || !pc || !pl || !slope || !hi_cand ||
-        !cont || !active) {
-        st = CU_ENOMEM;
-        goto done;
-    }
+    /* every array carved out of the workspace's one buffer */
+    size_t szl = ws_round(n * sizeof(lev_idx)), szz = ws_round(n * sizeof(size_t)),
+           szd = ws_round(n * sizeof(double)), szT = ws_round(nT * sizeof(double));
+    unsigned char *mem = ws_get(ws, 2 * szl + 4 * szz + 3 * szd + 2 * szT + ws_round(n));
+    if (!mem)
+        return CU_ENOMEM;
+    lev_idx *ord = (lev_idx *)mem;
+    lev_idx *srt = (lev_idx *)(mem += szl);      /* the sort's scratch */
+    size_t *partner = (size_t *)(mem += szl);
+    size_t *stamp = (size_t *)(mem += szz);      /* group that formed the run starting here */
+    size_t *opened = (size_t *)(mem += szz);     /* group that opened the piece starting here */
+    size_t *touched = (size_t *)(mem += szz);
+    double *pc = (double *)(mem += szz);         /* open piece of the run starting here: c_hi */
+    double *pl = (double *)(mem += szd);         /*   and its length at c_hi */
+    double *slope = (double *)(mem += szd);      /* per segment: dt/|dy| while straddling */
+    double *hi_cand = (double *)(mem += szd);
+    double *cont = (double *)(mem += szT);
+    unsigned char *active = mem + szT;
+    memset(active, 0, n);
     for (size_t i = 0; i < n; i++)
         stamp[i] = opened[i] = 0;
     sort_levels(y, n, ord, srt, touched); /* touched holds the run ends until the sweep */
@@ -755,20 +765,7 @@ cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double
         }
     }
 
-done:
-    free(ord);
-    free(partner);
-    free(stamp);
-    free(opened);
-    free(touched);
-    free(pc);
-    free(pl);
-    free(srt);
-    free(slope);
-    free(hi_cand);
-    free(cont);
-    free(active);
-    return st;
+    return CU_OK;
 }
 
 /* --------------------------------------------------------------------------------------------

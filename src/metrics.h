@@ -54,5 +54,7 @@ cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, do
                                        double *level);
 cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, double *hic,
                            double *t1, double *t2);
+cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                           double *continuous, double *cumulative);
 
 #endif

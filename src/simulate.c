@@ -169,6 +169,13 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
 cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_result *r, cu_series *out_series,
                       cu_error *err)
 {
+    return cu_simulate_ws(scene, opts, NULL, r, out_series, err);
+}
+
+cu_status cu_simulate_ws(const cu_scene *scene, const cu_sim_opts *opts, cu_metrics_ws *mws, cu_sim_result *r,
+                         cu_series *out_series, cu_error *err)
+{
+    cu_metrics_ws *own_ws = NULL;
     cu_sim_opts def = {CU_SIM_HIC, 0.0};
     if (!opts)
         opts = &def;
@@ -238,6 +245,12 @@ cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_res
         r->tip.min_margin = r->tip.t_min_margin_s = r->tip.tip_time_s = NAN;
     }
 
+    /* One scratch buffer for every metric: per-call buffers of this size are fresh pages each
+     * time (issue 14: page faults were 8 % of a scene). */
+    if (!mws && !(mws = own_ws = cu_metrics_ws_alloc())) {
+        st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (metrics)");
+        goto done;
+    }
     cu_signal sf = {series.t_s, series.force_N, series.n};
     cu_signal sa = {series.t_s, series.accel_g, series.n};
     r->peak_force_N = cu_metric_peak(&sf, &r->t_peak_s);
@@ -246,11 +259,11 @@ cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_res
     r->peak_ground_force_N = cu_metric_peak(&sg, NULL);
     /* A signal shorter than the window (a contact cut short by ground contact) has no clip:
      * NaN, which every verdict treats as not passing. */
-    if (cu_metric_clip_continuous(&sf, 3e-3, &r->clip3ms_force_N, NULL) != CU_OK)
+    if (cu_metric_clip_continuous_ws(mws, &sf, 3e-3, &r->clip3ms_force_N, NULL) != CU_OK)
         r->clip3ms_force_N = NAN;
-    if (cu_metric_clip_continuous(&sa, 3e-3, &r->clip3ms_accel_g, &r->clip3ms_t_start_s) != CU_OK)
+    if (cu_metric_clip_continuous_ws(mws, &sa, 3e-3, &r->clip3ms_accel_g, &r->clip3ms_t_start_s) != CU_OK)
         r->clip3ms_accel_g = r->clip3ms_t_start_s = NAN;
-    if (cu_metric_clip_cumulative(&sa, 3e-3, &r->clip3ms_cumulative_accel_g) != CU_OK)
+    if (cu_metric_clip_cumulative_ws(mws, &sa, 3e-3, &r->clip3ms_cumulative_accel_g) != CU_OK)
         r->clip3ms_cumulative_accel_g = NAN;
     if (opts->what & CU_SIM_CLIP_CURVE) {
         /* 0, log-spaced from 0.1 ms to 150 ms, and the breakpoints of the usual limit curves
@@ -274,17 +287,18 @@ cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_res
         while (m2 > 0 && T[m2 - 1] > series.t_s[series.n - 1] - series.t_s[0])
             m2--; /* a duration longer than the record has no clip */
         memcpy(r->clip_T_s, T, (size_t)m2 * sizeof *T);
-        if (cu_clip_curve(&sa, r->clip_T_s, (size_t)m2, r->clip_cont_g, r->clip_cum_g) == CU_OK)
+        if (cu_clip_curve_ws(mws, &sa, r->clip_T_s, (size_t)m2, r->clip_cont_g, r->clip_cum_g) == CU_OK)
             r->n_clip = m2;
     }
     if (opts->what & CU_SIM_HIC) {
         r->has_hic = 1;
-        if (cu_metric_hic(&sa, 15e-3, &r->hic15, &r->hic15_t1_s, &r->hic15_t2_s) != CU_OK)
+        if (cu_metric_hic_ws(mws, &sa, 15e-3, &r->hic15, &r->hic15_t1_s, &r->hic15_t2_s) != CU_OK)
             r->hic15 = NAN;
-        if (cu_metric_hic(&sa, 36e-3, &r->hic36, &r->hic36_t1_s, &r->hic36_t2_s) != CU_OK)
+        if (cu_metric_hic_ws(mws, &sa, 36e-3, &r->hic36, &r->hic36_t1_s, &r->hic36_t2_s) != CU_OK)
             r->hic36 = NAN;
     }
 done:
+    cu_metrics_ws_free(own_ws);
     if (out_series && st == CU_OK)
         *out_series = series;
     else

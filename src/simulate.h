@@ -12,6 +12,7 @@
 
 #include "config.h"
 #include "error.h"
+#include "metrics.h"
 #include "model.h"
 #include "solver.h"
 #include "tipover.h"
@@ -89,5 +90,10 @@ typedef struct {
  * and pressures only with CU_SIM_SERIES).  CU_ESOLVER when the integration did not finish. */
 cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_result *res, cu_series *series,
                       cu_error *err);
+
+/* The same with the metrics' scratch memory from ws (metrics.h), kept by a caller that runs many
+ * scenes on one thread; ws NULL: a workspace for this call.  Same results. */
+cu_status cu_simulate_ws(const cu_scene *scene, const cu_sim_opts *opts, cu_metrics_ws *ws, cu_sim_result *res,
+                         cu_series *series, cu_error *err);
 
 #endif
