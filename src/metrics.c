@@ -76,6 +76,20 @@ static double seg_value(const double *t, const double *y, size_t k, double x)
     return y[k] + (y[k + 1] - y[k]) * ((x - t[k]) / (t[k + 1] - t[k]));
 }
 
+/* The segment holding time x, t[0] <= x: the last k <= n - 2 with t[k] <= x. */
+static size_t seg_at(const double *t, size_t n, double x)
+{
+    size_t lo = 0, hi = n - 2;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo + 1) / 2;
+        if (t[mid] <= x)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return lo;
+}
+
 static double peak_of(const double *y, size_t n, size_t *at)
 {
     size_t im = 0;
@@ -950,31 +964,55 @@ cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, do
     }
 
     /* Windows of length exactly W anchored at a sample (the other end between samples).  The
-     * integral of y+ up to the next vertex bounds I: windows that cannot win are not built. */
+     * integral of y+ up to the next vertex bounds I: windows that cannot win are not built, and
+     * a block of HIC_BLOCK anchors is skipped at once on the bound of its widest reach. */
     const double W3 = W * W * W;
-    for (size_t i = 0, k = 0; i < n; i++) {
-        double te = t[i] + W;
-        if (te > t[n - 1])
+    for (size_t i0 = 0; i0 < n; i0 += HIC_BLOCK) {
+        size_t i1 = i0 + HIC_BLOCK < n ? i0 + HIC_BLOCK : n; /* anchors i0 .. i1-1 */
+        if (t[i0] + W > t[n - 1])
             break;
-        while (k + 2 < n && t[k + 1] <= te)
-            k++;
-        double Ub = P[k + 1] - P[i];
-        if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
-            continue;
-        double ye = seg_value(t, y, k, te);
-        hic_offer(&b, C[k] - C[i] + 0.5 * (te - t[k]) * (y[k] + ye), W, t[i], te);
+        if (t[i1 - 1] + W <= t[n - 1]) {
+            size_t kb = seg_at(t, n, t[i1 - 1] + W);
+            double Ub = P[kb + 1] - P[i0];
+            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+                continue;
+        }
+        for (size_t i = i0, k = seg_at(t, n, t[i0] + W); i < i1; i++) {
+            double te = t[i] + W;
+            if (te > t[n - 1])
+                break;
+            while (k + 2 < n && t[k + 1] <= te)
+                k++;
+            double Ub = P[k + 1] - P[i];
+            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+                continue;
+            double ye = seg_value(t, y, k, te);
+            hic_offer(&b, C[k] - C[i] + 0.5 * (te - t[k]) * (y[k] + ye), W, t[i], te);
+        }
     }
-    for (size_t j = 0, k = 0; j < n; j++) {
-        double ts = t[j] - W;
-        if (ts < t[0])
+    for (size_t j0 = 0; j0 < n; j0 += HIC_BLOCK) {
+        size_t j1 = j0 + HIC_BLOCK < n ? j0 + HIC_BLOCK : n; /* anchors j0 .. j1-1 */
+        if (t[j1 - 1] - W < t[0])
             continue;
-        while (k + 2 < n && t[k + 1] <= ts)
-            k++;
-        double Ub = P[j] - P[k];
-        if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
-            continue;
-        double ys = seg_value(t, y, k, ts);
-        hic_offer(&b, C[j] - C[k + 1] + 0.5 * (t[k + 1] - ts) * (ys + y[k + 1]), W, ts, t[j]);
+        size_t k = 0;
+        if (t[j0] - W >= t[0]) {
+            k = seg_at(t, n, t[j0] - W);
+            double Ub = P[j1 - 1] - P[k];
+            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+                continue;
+        }
+        for (size_t j = j0; j < j1; j++) {
+            double ts = t[j] - W;
+            if (ts < t[0])
+                continue;
+            while (k + 2 < n && t[k + 1] <= ts)
+                k++;
+            double Ub = P[j] - P[k];
+            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+                continue;
+            double ys = seg_value(t, y, k, ts);
+            hic_offer(&b, C[j] - C[k + 1] + 0.5 * (t[k + 1] - ts) * (ys + y[k + 1]), W, ts, t[j]);
+        }
     }
     if (hic)
         *hic = b.best;
