@@ -263,15 +263,7 @@ static void clip_scan(const double *t, const double *y, size_t n, double T, size
 /* min of the PL function over [x, x + T] (t[0] <= x, x + T <= t[n-1]): a lower bound of the clip. */
 static double window_min(const double *t, const double *y, size_t n, double x, double T)
 {
-    size_t k, lo = 0, hi = n - 1; /* last vertex with t <= x */
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo + 1) / 2;
-        if (t[mid] <= x)
-            lo = mid;
-        else
-            hi = mid - 1;
-    }
-    k = lo < n - 1 ? lo : n - 2;
+    size_t k = seg_at(t, n, x);
     double m = seg_value(t, y, k, x);
     size_t j = k + 1;
     for (; j < n && t[j] < x + T; j++)
