@@ -266,6 +266,40 @@ TEST(hic_matches_exhaustive_search_on_random_signals)
     }
 }
 
+TEST(pruned_searches_match_on_long_pulses)
+{
+    /* The clips and HIC prune by bounds over blocks of samples and stretches above a level; on
+     * signals long enough for many blocks (a pulse with noise, two humps, pure noise) they must
+     * still find what the exhaustive search (HIC) and the independent clip-curve sweep find. */
+    unsigned long long st = 777;
+    for (int rep = 0; rep < 6; rep++) {
+        size_t n = 2000 + (size_t)(rnd(&st) * 600);
+        sig s = sig_new(n);
+        double tt = 0;
+        for (size_t i = 0; i < n; i++) {
+            s.t[i] = tt;
+            tt += 4e-5 * (0.5 + rnd(&st));
+            double x = (double)i / (double)n;
+            double pulse = 55 * exp(-pow((x - 0.4) / 0.15, 2)) + (rep % 3 == 1 ? 50 * exp(-pow((x - 0.75) / 0.05, 2)) : 0);
+            s.y[i] = rep % 3 == 2 ? 20 + 5 * (rnd(&st) - 0.5) : pulse + 0.5 * (rnd(&st) - 0.5);
+        }
+        cu_signal v = view(&s);
+        double W = rep % 2 ? 0.015 : 0.036, h;
+        CHECK_INT(cu_metric_hic(&v, W, &h, NULL, NULL), CU_OK);
+        CHECK_REL(h, hic_brute(&s, W), 1e-12);
+        double T[3] = {1e-3, 3e-3, 2e-2}, cont[3], cum[3];
+        CHECK_INT(cu_clip_curve(&v, T, 3, cont, cum), CU_OK);
+        for (int k = 0; k < 3; k++) {
+            double c, u;
+            CHECK_INT(cu_metric_clip_continuous(&v, T[k], &c, NULL), CU_OK);
+            CHECK_INT(cu_metric_clip_cumulative(&v, T[k], &u), CU_OK);
+            CHECK_NEAR(c, cont[k], 1e-9);
+            CHECK_NEAR(u, cum[k], 1e-9);
+        }
+        sig_free(&s);
+    }
+}
+
 TEST(hic_negative_signal_and_bad_input)
 {
     double kt[] = {0.0, 0.01, 0.02};
