@@ -164,6 +164,22 @@ static double hic_brute(const sig *s, double W)
     return best;
 }
 
+/* n samples, steps dt (lo + U(0,1)), y = b[0] + two Gaussian bumps (height, centre, width in
+ * units of the record: b[1..3], b[4..6]) + noise * (U(0,1) - off). */
+static sig bumps(unsigned long long *st, size_t n, double dt, double lo, const double b[7], double noise, double off)
+{
+    sig s = sig_new(n);
+    double tt = 0;
+    for (size_t i = 0; i < n; i++) {
+        s.t[i] = tt;
+        tt += dt * (lo + rnd(st));
+        double x = (double)i / (double)n;
+        s.y[i] = b[0] + b[1] * exp(-pow((x - b[2]) / b[3], 2)) + b[4] * exp(-pow((x - b[5]) / b[6], 2)) +
+                 noise * (rnd(st) - off);
+    }
+    return s;
+}
+
 /* ---- HIC ---------------------------------------------------------------------------------- */
 
 TEST(hic_rectangle_shorter_than_window)
@@ -245,16 +261,9 @@ TEST(hic_matches_exhaustive_search_on_random_signals)
     unsigned long long st = 12345;
     for (int rep = 0; rep < 30; rep++) {
         size_t n = 50 + (size_t)(rnd(&st) * 250);
-        sig s = sig_new(n);
-        double tt = 0;
-        for (size_t i = 0; i < n; i++) {
-            s.t[i] = tt;
-            tt += 1e-4 * (0.2 + rnd(&st));
-            /* two bumps plus noise, some of it negative */
-            double x = (double)i / (double)n;
-            s.y[i] = 60 * exp(-pow((x - 0.3) / 0.08, 2)) + 35 * exp(-pow((x - 0.7) / 0.15, 2)) +
-                     10 * (rnd(&st) - 0.4);
-        }
+        /* two bumps plus noise, some of it negative */
+        const double bump[7] = {0, 60, 0.3, 0.08, 35, 0.7, 0.15};
+        sig s = bumps(&st, n, 1e-4, 0.2, bump, 10, 0.4);
         cu_signal v = view(&s);
         double W = rep % 2 ? 0.015 : 0.036;
         if (rep % 5 == 0)
@@ -274,15 +283,10 @@ TEST(pruned_searches_match_on_long_pulses)
     unsigned long long st = 777;
     for (int rep = 0; rep < 6; rep++) {
         size_t n = 2000 + (size_t)(rnd(&st) * 600);
-        sig s = sig_new(n);
-        double tt = 0;
-        for (size_t i = 0; i < n; i++) {
-            s.t[i] = tt;
-            tt += 4e-5 * (0.5 + rnd(&st));
-            double x = (double)i / (double)n;
-            double pulse = 55 * exp(-pow((x - 0.4) / 0.15, 2)) + (rep % 3 == 1 ? 50 * exp(-pow((x - 0.75) / 0.05, 2)) : 0);
-            s.y[i] = rep % 3 == 2 ? 20 + 5 * (rnd(&st) - 0.5) : pulse + 0.5 * (rnd(&st) - 0.5);
-        }
+        /* one pulse, two pulses, noise only */
+        const double shape[3][7] = {{0, 55, 0.4, 0.15, 0, 0.75, 0.05}, {0, 55, 0.4, 0.15, 50, 0.75, 0.05},
+                                    {20, 0, 0.4, 0.15, 0, 0.75, 0.05}};
+        sig s = bumps(&st, n, 4e-5, 0.5, shape[rep % 3], rep % 3 == 2 ? 5 : 0.5, 0.5);
         cu_signal v = view(&s);
         double W = rep % 2 ? 0.015 : 0.036, h;
         CHECK_INT(cu_metric_hic(&v, W, &h, NULL, NULL), CU_OK);
