@@ -220,10 +220,7 @@ void cu_model_observe(const cu_model *m, const double y[], cu_obs *o)
 {
     gas_state g;
     chambers(m, y, &g);
-    /* every field is set below; only the unused chamber slots need clearing (a memset of the
-     * whole observation was a tenth of the resampling's cost) */
-    for (int i = m->n_ch; i < CU_MAX_CHAMBERS; i++)
-        o->p_Pa[i] = o->T_K[i] = o->V_m3[i] = o->m_kg[i] = 0.0;
+    memset(o, 0, sizeof *o);
     o->x_m = y[m->ix];
     o->v_m_s = y[m->iv];
     o->force_N = force_of(m, &g);
