@@ -103,6 +103,8 @@ for k in range(NODES - 1):  # Fritsch-Carlson
 TV = np.zeros(NODES)
 for k in range(NODES - 1):
     TV[k + 1] = TV[k] + DX * 0.5 * (TA[k] + TA[k + 1]) + DX * DX * (TD[k] - TD[k + 1]) / 12
+# plain floats: indexing a numpy array element by element is several times slower in the rhs
+TA, TD, TV = TA.tolist(), TD.tolist(), TV.tolist()
 
 
 def area_vol(x):
@@ -198,6 +200,16 @@ E_REF = 0.5 * MASS * V0 * V0 + MASS * G * CLEAR0
 SCALE = np.array([H, max(V0, 1.0), Y0[2], Y0[3], Y0[4], Y0[5], E_REF])
 
 
+def rhs_cost_s():
+    """Thread CPU seconds of one right-hand-side evaluation (printed next to the results)."""
+    y = list(Y0)
+    y[0], y[1] = 0.5, 5.0
+    c0 = time.thread_time()
+    for _ in range(2000):
+        rhs(0.0, y)
+    return (time.thread_time() - c0) / 2000
+
+
 def solve(method, rtol, t_end):
     # Cushion's control: eps_abs = eps_rel = rtol on the state scaled per component; scipy's
     # atol is absolute per component, so atol = rtol * scale.
@@ -275,6 +287,7 @@ def main():
         return 1
     pk_ref, cl_ref = figures(sol, t_end)
     print("  scipy reference (DOP853, rtol 1e-13): peak %.10g g, 3 ms clip %.10g g" % (pk_ref, cl_ref))
+    print("  one right-hand side in Python: %.1f us (thread CPU)" % (1e6 * rhs_cost_s()))
     if ref_ours:
         print("  Cushion reference:                     peak %.10g g, 3 ms clip %.10g g  (agree to %.1e, %.1e)"
               % (ref_ours[0], ref_ours[1], abs(ref_ours[0] - pk_ref) / pk_ref, abs(ref_ours[1] - cl_ref) / cl_ref))
