@@ -936,11 +936,25 @@ cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, do
     size_t ip;
     peak_of(y, n, &ip);
     for (double d = W; d > 1e-3 * W; d *= 0.8) {
-        size_t i = ip, j = ip;
-        while (i > 0 && t[ip] - t[i - 1] <= 0.5 * d)
-            i--;
-        while (j + 1 < n && t[j + 1] - t[i] <= d)
-            j++;
+        /* i: the first sample at most d/2 before the peak; j: the last at most d after i */
+        size_t lo = 0, hi = ip;
+        while (lo < hi) {
+            size_t mid = lo + (hi - lo) / 2;
+            if (t[ip] - t[mid] <= 0.5 * d)
+                hi = mid;
+            else
+                lo = mid + 1;
+        }
+        size_t i = lo;
+        hi = n - 1;
+        while (lo < hi) {
+            size_t mid = lo + (hi - lo + 1) / 2;
+            if (t[mid] - t[i] <= d)
+                lo = mid;
+            else
+                hi = mid - 1;
+        }
+        size_t j = lo;
         if (j > i)
             hic_offer(&b, C[j] - C[i], t[j] - t[i], t[i], t[j]);
     }
