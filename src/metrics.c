@@ -56,19 +56,38 @@ static int signal_ok(const cu_signal *s)
 {
     if (!s || !s->t || !s->y || s->n < 2)
         return 0;
-    for (size_t i = 0; i < s->n; i++) {
-        if (!isfinite(s->t[i]) || !isfinite(s->y[i]))
+    /* t strictly increasing (a NaN fails the comparison) between two finite ends is finite
+     * everywhere; y - y is 0 exactly for finite y and NaN for an infinity or a NaN. */
+    const double *t = s->t, *y = s->y;
+    if (!isfinite(t[0]) || !isfinite(t[s->n - 1]))
+        return 0;
+    double acc = y[0] - y[0];
+    for (size_t i = 1; i < s->n; i++) {
+        if (!(t[i] > t[i - 1]))
             return 0;
-        if (i > 0 && !(s->t[i] > s->t[i - 1]))
-            return 0;
+        acc += y[i] - y[i];
     }
-    return 1;
+    return acc == 0.0;
 }
 
 /* y on segment k (t_k <= x <= t_{k+1}) at time x. */
 static double seg_value(const double *t, const double *y, size_t k, double x)
 {
     return y[k] + (y[k + 1] - y[k]) * ((x - t[k]) / (t[k + 1] - t[k]));
+}
+
+/* The segment holding time x, t[0] <= x: the last k <= n - 2 with t[k] <= x. */
+static size_t seg_at(const double *t, size_t n, double x)
+{
+    size_t lo = 0, hi = n - 2;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo + 1) / 2;
+        if (t[mid] <= x)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return lo;
 }
 
 static double peak_of(const double *y, size_t n, size_t *at)
@@ -151,47 +170,22 @@ cu_status cu_metric_clip_continuous(const cu_signal *s, double T_s, double *leve
     return st;
 }
 
-cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
-                                       double *level, double *t_start)
+/* Smaller of two finite values, inlined (libm's fmin is a call, and the clip loops are hot). */
+static inline double min2(double a, double b) { return a < b ? a : b; }
+static inline double max2(double a, double b) { return a > b ? a : b; }
+
+/* The sliding-window search of the continuous clip over the sub-signal t[0..n-1], which must be
+ * longer than T.  *best and *best_t carry the best window found so far (also from other parts of
+ * the signal, earlier in time) and are replaced only by a strictly better one. */
+static void clip_scan(const double *t, const double *y, size_t n, double T, size_t *dq, double *best_io,
+                      double *best_t_io)
 {
-    if (!signal_ok(s) || !isfinite(T_s) || T_s < 0)
-        return CU_EINPUT;
-    const double *t = s->t, *y = s->y;
-    const size_t n = s->n;
-    const double T = T_s;
-    if (T > t[n - 1] - t[0])
-        return CU_EINPUT;
-
-    if (T == 0) {
-        size_t im;
-        double p = peak_of(y, n, &im);
-        if (level)
-            *level = p;
-        if (t_start)
-            *t_start = t[im];
-        return CU_OK;
-    }
     const double tmax = t[n - 1] - T; /* last admissible window start */
-    if (!(tmax > t[0])) {
-        /* T equals the signal length: one window, the whole signal. */
-        double m = y[0];
-        for (size_t i = 1; i < n; i++)
-            m = fmin(m, y[i]);
-        if (level)
-            *level = m;
-        if (t_start)
-            *t_start = t[0];
-        return CU_OK;
-    }
-
-    size_t *dq = (size_t *)ws_get(ws, n * sizeof *dq);
-    if (!dq)
-        return CU_ENOMEM;
     size_t head = 0, tail = 0; /* deque dq[head..tail): indices with increasing y */
     size_t next_push = 1;      /* vertex 0 is never strictly inside a window */
     size_t a = 0, b = 0;       /* segments holding the left and the right end of the window */
     size_t ia = 1, ib = 0;     /* next vertex to meet the left end, the right end */
-    double best = -INFINITY, best_t = t[0];
+    double best = *best_io, best_t = *best_t_io;
     double tau = t[0];
     size_t a_slope = n, b_slope = n; /* segments whose slopes sa, sb hold */
     double sa = 0, sb = 0;
@@ -203,7 +197,7 @@ cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, do
             ib++;
         double e1 = ia < n ? t[ia] : INFINITY;
         double e2 = ib < n ? t[ib] - T : INFINITY;
-        double nxt = fmin(fmin(e1, e2), tmax);
+        double nxt = min2(min2(e1, e2), tmax);
 
         /* Choose the segments by the interval's midpoint: robust against t_i - T + T != t_i. */
         double mid = 0.5 * (tau + nxt);
@@ -231,10 +225,10 @@ cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, do
         /* f <= min(max L, max R, M) on the interval: skip intervals that cannot win. */
         double L0 = y[a] + sa * (tau - t[a]), L1 = y[a] + sa * (nxt - t[a]);
         double R0 = y[b] + sb * (tau + T - t[b]), R1 = y[b] + sb * (nxt + T - t[b]);
-        if (fmin(fmin(fmax(L0, L1), fmax(R0, R1)), M) > best) {
+        if (min2(min2(max2(L0, L1), max2(R0, R1)), M) > best) {
             double cand[3];
             int nc = 0;
-            double f0 = fmin(fmin(L0, R0), M), f1 = fmin(fmin(L1, R1), M);
+            double f0 = min2(min2(L0, R0), M), f1 = min2(min2(L1, R1), M);
             if (f0 > best) {
                 best = f0;
                 best_t = tau;
@@ -253,7 +247,7 @@ cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, do
                 double x = cand[k];
                 if (!(x > tau && x < nxt))
                     continue;
-                double f = fmin(fmin(y[a] + sa * (x - t[a]), y[b] + sb * (x + T - t[b])), M);
+                double f = min2(min2(y[a] + sa * (x - t[a]), y[b] + sb * (x + T - t[b])), M);
                 if (f > best) {
                     best = f;
                     best_t = x;
@@ -261,6 +255,93 @@ cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, do
             }
         }
         tau = nxt;
+    }
+    *best_io = best;
+    *best_t_io = best_t;
+}
+
+/* min of the PL function over [x, x + T] (t[0] <= x, x + T <= t[n-1]): a lower bound of the clip. */
+static double window_min(const double *t, const double *y, size_t n, double x, double T)
+{
+    size_t k = seg_at(t, n, x);
+    double m = seg_value(t, y, k, x);
+    size_t j = k + 1;
+    for (; j < n && t[j] < x + T; j++)
+        m = min2(m, y[j]);
+    if (j < n)
+        m = min2(m, seg_value(t, y, j - 1, x + T));
+    return m;
+}
+
+/* A level held without interruption for T somewhere (so <= the continuous clip, and <= the
+ * cumulative one): the best of a few windows ending around the peak vertex im, lowered far
+ * beyond rounding so that it stays below a true window minimum.  Needs t[n-1] - t[0] >= T. */
+static double clip_lower_bound(const double *t, const double *y, size_t n, double T, size_t im)
+{
+    double c0 = -INFINITY;
+    for (int q = 0; q <= 4; q++) {
+        double x = t[im] - T * q / 4.0;
+        x = x < t[0] ? t[0] : x;
+        x = x > t[n - 1] - T ? t[n - 1] - T : x;
+        c0 = max2(c0, window_min(t, y, n, x, T));
+    }
+    return c0 - 1e-9 * (fabs(c0) + fabs(y[im])) - 1e-300;
+}
+
+cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
+                                       double *level, double *t_start)
+{
+    if (!signal_ok(s) || !isfinite(T_s) || T_s < 0)
+        return CU_EINPUT;
+    const double *t = s->t, *y = s->y;
+    const size_t n = s->n;
+    const double T = T_s;
+    if (T > t[n - 1] - t[0])
+        return CU_EINPUT;
+
+    size_t im;
+    double p = peak_of(y, n, &im);
+    if (T == 0) {
+        if (level)
+            *level = p;
+        if (t_start)
+            *t_start = t[im];
+        return CU_OK;
+    }
+    if (!(t[n - 1] - T > t[0])) {
+        /* T equals the signal length: one window, the whole signal. */
+        double m = y[0];
+        for (size_t i = 1; i < n; i++)
+            m = fmin(m, y[i]);
+        if (level)
+            *level = m;
+        if (t_start)
+            *t_start = t[0];
+        return CU_OK;
+    }
+
+    size_t *dq = (size_t *)ws_get(ws, n * sizeof *dq);
+    if (!dq)
+        return CU_ENOMEM;
+    /* The best window has its minimum >= clip >= thr, so it lies inside one stretch of the
+     * signal where y >= thr, between two vertices below thr (or the ends).  Only stretches
+     * spanning at least T are searched, with the same scan as the whole signal: the same windows
+     * win, so the result is the same.  On a pulse this leaves a few T around the top; on noise,
+     * most of the signal. */
+    double thr = clip_lower_bound(t, y, n, T, im);
+    double best = -INFINITY, best_t = t[0];
+    size_t i0 = 0;
+    while (i0 + 1 < n) {
+        /* stretch [i0, i1]: vertices strictly inside are >= thr, the ends are below it (or the
+         * signal's ends) */
+        size_t i1 = i0 + 1;
+        while (i1 + 1 < n && y[i1] >= thr)
+            i1++;
+        if (t[i1] - t[i0] > T)
+            clip_scan(t + i0, y + i0, i1 - i0 + 1, T, dq, &best, &best_t);
+        i0 = i1;
+        while (i0 + 1 < n && y[i0 + 1] < thr) /* runs below the threshold hold no window */
+            i0++;
     }
     if (level)
         *level = best;
@@ -324,7 +405,14 @@ cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, do
         act[k] = k;
     double c_lo = y[0];
     for (size_t i = 1; i < n; i++)
-        c_lo = fmin(c_lo, y[i]);
+        c_lo = min2(c_lo, y[i]);
+    /* A level held for T without interruption is held for T in all: start the bracket there,
+     * so the first pass drops every segment below it (most of a pulse). */
+    if (T_s < t[n - 1] - t[0]) {
+        size_t im;
+        peak_of(y, n, &im);
+        c_lo = max2(c_lo, clip_lower_bound(t, y, n, T_s, im));
+    }
     /* Invariant: M(c_lo) >= T, and M(c) < T for every c >= c_hi. */
     double c_hi = INFINITY;
     double base = 0.0; /* measure of the dropped segments lying wholly at or above c_hi */
@@ -409,14 +497,60 @@ typedef struct {
     size_t i;
 } lev_idx;
 
-static int cmp_level_desc(const void *pa, const void *pb)
+/* a before b in the sweep's order: higher level first, equal levels by index */
+static inline int lev_before(const lev_idx *a, const lev_idx *b)
 {
-    const lev_idx *a = pa, *b = pb;
-    if (a->y > b->y)
-        return -1;
-    if (a->y < b->y)
-        return 1;
-    return (a->i > b->i) - (a->i < b->i);
+    return a->y > b->y || (a->y == b->y && a->i < b->i);
+}
+
+/* The vertices in the sweep's order (a total order, so any correct sort gives the same result).  A natural merge sort: a pulse is a few monotone runs (rising, falling), so
+ * the runs are found in O(n) and merged in O(n log runs), where qsort spends O(n log n) compares
+ * through a function pointer.  tmp has room for n entries. */
+static void sort_levels(const double *y, size_t n, lev_idx *ord, lev_idx *tmp, size_t *run_end)
+{
+    size_t nr = 0;
+    for (size_t i = 0; i < n;) {
+        size_t j = i + 1;
+        if (j < n && y[j] > y[i]) { /* strictly rising: reversed it is strictly falling */
+            while (j < n && y[j] > y[j - 1])
+                j++;
+            for (size_t k = i; k < j; k++) {
+                ord[i + j - 1 - k].y = y[k];
+                ord[i + j - 1 - k].i = k;
+            }
+        } else { /* falling or level, indices ascending: already in order */
+            while (j < n && y[j] <= y[j - 1])
+                j++;
+            for (size_t k = i; k < j; k++) {
+                ord[k].y = y[k];
+                ord[k].i = k;
+            }
+        }
+        run_end[nr++] = j;
+        i = j;
+    }
+    lev_idx *src = ord, *dst = tmp;
+    while (nr > 1) {
+        size_t w = 0, start = 0;
+        for (size_t r = 0; r < nr; r += 2) {
+            size_t mid = run_end[r], end = r + 1 < nr ? run_end[r + 1] : mid;
+            size_t a = start, b = mid, o = start;
+            while (a < mid && b < end)
+                dst[o++] = lev_before(&src[b], &src[a]) ? src[b++] : src[a++];
+            while (a < mid)
+                dst[o++] = src[a++];
+            while (b < end)
+                dst[o++] = src[b++];
+            run_end[w++] = end;
+            start = end;
+        }
+        nr = w;
+        lev_idx *x = src;
+        src = dst;
+        dst = x;
+    }
+    if (src != ord)
+        memcpy(ord, src, n * sizeof *ord);
 }
 
 /* Length of {y >= c} around the run of active vertices [L, R] at level c, where c <= y of
@@ -481,6 +615,15 @@ static void take_piece(curve_acc *acc, double c_hi, double L_hi, double c_lo, do
 cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double *continuous,
                         double *cumulative)
 {
+    cu_metrics_ws ws = {NULL, 0};
+    cu_status st = cu_clip_curve_ws(&ws, s, T_s, nT, continuous, cumulative);
+    free(ws.buf);
+    return st;
+}
+
+cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                           double *continuous, double *cumulative)
+{
     if (!signal_ok(s))
         return CU_EINPUT;
     if (nT == 0)
@@ -497,29 +640,28 @@ cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double
     const size_t n = s->n;
     const double dur = t[n - 1] - t[0];
 
-    lev_idx *ord = malloc(n * sizeof *ord);
-    size_t *partner = malloc(n * sizeof *partner);
-    size_t *stamp = malloc(n * sizeof *stamp);   /* group that formed the run starting here */
-    size_t *opened = malloc(n * sizeof *opened); /* group that opened the piece starting here */
-    size_t *touched = malloc(n * sizeof *touched);
-    double *pc = malloc(n * sizeof *pc);         /* open piece of the run starting here: c_hi */
-    double *pl = malloc(n * sizeof *pl);         /*   and its length at c_hi */
-    double *slope = malloc(n * sizeof *slope);   /* per segment: dt/|dy| while straddling */
-    double *hi_cand = malloc(nT * sizeof *hi_cand);
-    double *cont = malloc(nT * sizeof *cont);
-    unsigned char *active = calloc(n, 1);
-    cu_status st = CU_OK;
-    if (!ord || !partner || !stamp || !opened || !touched || !pc || !pl || !slope || !hi_cand ||
-        !cont || !active) {
-        st = CU_ENOMEM;
-        goto done;
-    }
-    for (size_t i = 0; i < n; i++) {
-        ord[i].y = y[i];
-        ord[i].i = i;
+    /* every array carved out of the workspace's one buffer */
+    size_t szl = ws_round(n * sizeof(lev_idx)), szz = ws_round(n * sizeof(size_t)),
+           szd = ws_round(n * sizeof(double)), szT = ws_round(nT * sizeof(double));
+    unsigned char *mem = ws_get(ws, 2 * szl + 4 * szz + 3 * szd + 2 * szT + ws_round(n));
+    if (!mem)
+        return CU_ENOMEM;
+    lev_idx *ord = (lev_idx *)mem;
+    lev_idx *srt = (lev_idx *)(mem += szl);      /* the sort's scratch */
+    size_t *partner = (size_t *)(mem += szl);
+    size_t *stamp = (size_t *)(mem += szz);      /* group that formed the run starting here */
+    size_t *opened = (size_t *)(mem += szz);     /* group that opened the piece starting here */
+    size_t *touched = (size_t *)(mem += szz);
+    double *pc = (double *)(mem += szz);         /* open piece of the run starting here: c_hi */
+    double *pl = (double *)(mem += szd);         /*   and its length at c_hi */
+    double *slope = (double *)(mem += szd);      /* per segment: dt/|dy| while straddling */
+    double *hi_cand = (double *)(mem += szd);
+    double *cont = (double *)(mem += szT);
+    unsigned char *active = mem + szT;
+    memset(active, 0, n);
+    for (size_t i = 0; i < n; i++)
         stamp[i] = opened[i] = 0;
-    }
-    qsort(ord, n, sizeof *ord, cmp_level_desc);
+    sort_levels(y, n, ord, srt, touched); /* touched holds the run ends until the sweep */
     for (size_t k = 0; k < nT; k++) {
         hi_cand[k] = -INFINITY;
         cont[k] = -INFINITY;
@@ -629,26 +771,15 @@ cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double
         }
     }
 
-done:
-    free(ord);
-    free(partner);
-    free(stamp);
-    free(opened);
-    free(touched);
-    free(pc);
-    free(pl);
-    free(slope);
-    free(hi_cand);
-    free(cont);
-    free(active);
-    return st;
+    return CU_OK;
 }
 
 /* --------------------------------------------------------------------------------------------
  * HIC
  */
 
-#define HIC_BLOCK 32 /* samples per block of the block-wise bound */
+#define HIC_BLOCK 32 /* samples per block of the block-pair bound */
+#define HIC_SUB 8     /* end samples per sub-block of the per-start bound (divides HIC_BLOCK) */
 
 typedef struct {
     double best, best2; /* best HIC and its square */
@@ -693,74 +824,65 @@ cu_status cu_metric_hic(const cu_signal *s, double W_s, double *hic, double *t1,
     return st;
 }
 
-/* Sliding maximum of y over the vertices [i, k(i)], k(i) the first vertex at or after t_i + W
- * (or the last vertex), for increasing start vertices i. */
+/* Per block of HIC_BLOCK consecutive samples: the range of C over it and the largest y. */
 typedef struct {
-    const double *t, *y;
-    size_t n;
-    double W;
-    size_t *dq;
-    size_t head, tail, next_push, k;
-} hic_window;
+    double cmin, cmax, ymax;
+} hic_blk;
 
-static double hic_window_at(hic_window *w, size_t i, size_t *k)
+/* Every window [t_i, t_j], i in block S, j in block E, t_j - t_i <= W, that can still beat
+ * b->best.  Per start i and sub-block of HIC_SUB end samples: I <= max C over the sub-block - C_i
+ * and d >= its first d, so a sub-block whose bound U^5 <= best^2 d^3 is skipped. */
+static void hic_scan_pair(hic_best *b, const double *t, const double *C, const double *Csub, size_t n, double W,
+                          size_t S, size_t E)
 {
-    if (w->k < i)
-        w->k = i;
-    while (w->k + 1 < w->n && w->t[w->k] < w->t[i] + w->W)
-        w->k++;
-    while (w->next_push <= w->k) {
-        while (w->tail > w->head && w->y[w->dq[w->tail - 1]] <= w->y[w->next_push])
-            w->tail--;
-        w->dq[w->tail++] = w->next_push++;
-    }
-    while (w->dq[w->head] < i)
-        w->head++;
-    *k = w->k;
-    return w->y[w->dq[w->head]];
-}
-
-/* Upper bound of HIC over windows starting at t_i: HIC = I mean^1.5 with I <= integral of
- * max(y, 0) over [t_i, t_k] and mean <= ymax. */
-static double hic_bound(const double *P, size_t i, size_t k, double ymax)
-{
-    double Pw = P[k] - P[i];
-    return (ymax > 0 && Pw > 0) ? Pw * ymax * sqrt(ymax) : 0.0;
-}
-
-/* Every window [t_i, t_j], t_j - t_i <= W, that can still beat b->best. */
-static void hic_scan_start(hic_best *b, const double *t, const double *C, const double *Cblk,
-                           size_t n, double W, size_t i, size_t k, double ymax)
-{
-    const double ti = t[i], Ci = C[i];
-    /* Windows no longer than best / ymax^2.5 cannot beat it (HIC <= d ymax^2.5). */
-    double dmin = b->best / (ymax * ymax * sqrt(ymax));
-    size_t lo = i + 1, hi = k;
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (t[mid] - ti <= dmin)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    for (size_t j = lo; j < n;) {
-        /* Block bound: for t2 in this block I <= max C - C_i and d >= the block's first d. */
-        size_t jend = (j / HIC_BLOCK + 1) * HIC_BLOCK;
-        double d0 = t[j] - ti;
-        if (d0 > W)
-            break;
-        double U = Cblk[j / HIC_BLOCK] - Ci;
-        if (!(U > 0) || U * U * U * U * U <= b->best2 * d0 * d0 * d0) {
-            j = jend;
-            continue;
-        }
-        for (; j < jend && j < n; j++) {
-            double d = t[j] - ti;
-            if (d > W)
-                return;
-            hic_offer(b, C[j] - Ci, d, ti, t[j]);
+    size_t i0 = S * HIC_BLOCK, i1 = i0 + HIC_BLOCK < n ? i0 + HIC_BLOCK : n;
+    size_t j0 = E * HIC_BLOCK, j1 = j0 + HIC_BLOCK < n ? j0 + HIC_BLOCK : n;
+    for (size_t i = i0; i < i1; i++) {
+        const double ti = t[i], Ci = C[i];
+        for (size_t j = j0 > i + 1 ? j0 : i + 1; j < j1;) {
+            size_t jend = (j / HIC_SUB + 1) * HIC_SUB;
+            jend = jend < j1 ? jend : j1;
+            double U = Csub[j / HIC_SUB] - Ci, d0 = t[j] - ti;
+            if (d0 > W)
+                break;
+            if (!(U > 0) || U * U * U * U * U <= b->best2 * d0 * d0 * d0) {
+                j = jend;
+                continue;
+            }
+            for (; j < jend; j++) {
+                double d = t[j] - ti;
+                if (d > W)
+                    break;
+                hic_offer(b, C[j] - Ci, d, ti, t[j]);
+            }
         }
     }
+}
+
+/* Upper bound of HIC^2 over the windows from block S to block E (S <= E): with U the largest
+ * rise of C from S to E, ymax the largest y from S's start to E's end, d_lo and d_hi the
+ * shortest and longest admissible window, HIC = I mean^1.5 <= U ymax^1.5, HIC <= d_hi ymax^2.5
+ * and HIC = I^2.5 / d^1.5 <= U^2.5 / d_lo^1.5.  0 when no window there can count. */
+static double hic_pair_bound2(const hic_blk *bk, const double *t, size_t n, double W, size_t S, size_t E,
+                              double ymax)
+{
+    double U = bk[E].cmax - bk[S].cmin;
+    if (!(U > 0) || !(ymax > 0))
+        return 0.0;
+    size_t s0 = S * HIC_BLOCK, e1 = (E + 1) * HIC_BLOCK < n ? (E + 1) * HIC_BLOCK - 1 : n - 1;
+    double d_hi = t[e1] - t[s0];
+    d_hi = d_hi < W ? d_hi : W;
+    double y3 = ymax * ymax * ymax;
+    double b2 = U * U * y3;
+    double b3 = d_hi * d_hi * y3 * ymax * ymax;
+    double bd = b2 < b3 ? b2 : b3;
+    if (E > S) {
+        double d_lo = t[E * HIC_BLOCK] - t[(S + 1) * HIC_BLOCK - 1];
+        double b1 = U * U * U * U * U / (d_lo * d_lo * d_lo);
+        bd = b1 < bd ? b1 : bd;
+    }
+    /* a margin far above rounding, so that no window is skipped by an ulp */
+    return bd * (1.0 + 1e-9);
 }
 
 cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, double *hic,
@@ -773,14 +895,15 @@ cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, do
     const double W = W_s;
     const size_t nblk = (n + HIC_BLOCK - 1) / HIC_BLOCK;
 
-    size_t szd = ws_round(n * sizeof(double)), szb = ws_round(nblk * sizeof(double));
-    unsigned char *mem = ws_get(ws, 2 * szd + szb + ws_round(n * sizeof(size_t)));
+    const size_t nsub = (n + HIC_SUB - 1) / HIC_SUB;
+    size_t szd = ws_round(n * sizeof(double)), szs = ws_round(nsub * sizeof(double));
+    unsigned char *mem = ws_get(ws, 2 * szd + szs + ws_round(nblk * sizeof(hic_blk)));
     if (!mem)
         return CU_ENOMEM;
     double *C = (double *)mem;                  /* integral of y from t_0 to t_i */
     double *P = (double *)(mem + szd);          /* integral of max(y, 0) from t_0 to t_i */
-    double *Cblk = (double *)(mem + 2 * szd);   /* max of C over each block of HIC_BLOCK samples */
-    size_t *dq = (size_t *)(mem + 2 * szd + szb);
+    double *Csub = (double *)(mem + 2 * szd);   /* max of C over each sub-block of HIC_SUB samples */
+    hic_blk *bk = (hic_blk *)(mem + 2 * szd + szs);
 
     C[0] = P[0] = 0.0;
     for (size_t k = 0; k + 1 < n; k++) {
@@ -788,56 +911,114 @@ cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, do
         P[k + 1] = P[k] + seg_pos_area(t, y, k);
     }
     for (size_t q = 0; q < nblk; q++) {
-        double m = -INFINITY;
-        for (size_t j = q * HIC_BLOCK; j < n && j < (q + 1) * HIC_BLOCK; j++)
-            m = fmax(m, C[j]);
-        Cblk[q] = m;
+        size_t j = q * HIC_BLOCK, je = j + HIC_BLOCK < n ? j + HIC_BLOCK : n;
+        hic_blk b = {C[j], C[j], y[j]};
+        for (j++; j < je; j++) {
+            b.cmin = C[j] < b.cmin ? C[j] : b.cmin;
+            b.cmax = C[j] > b.cmax ? C[j] : b.cmax;
+            b.ymax = y[j] > b.ymax ? y[j] : b.ymax;
+        }
+        bk[q] = b;
+    }
+    for (size_t q = 0; q < nsub; q++) {
+        size_t j = q * HIC_SUB, je = j + HIC_SUB < n ? j + HIC_SUB : n;
+        double m = C[j];
+        for (j++; j < je; j++)
+            m = C[j] > m ? C[j] : m;
+        Csub[q] = m;
     }
     hic_best b = {0.0, 0.0, t[0], t[0]};
 
-    /* Windows of length exactly W anchored at a sample (the other end between samples). */
-    for (size_t i = 0, k = 0; i < n; i++) {
-        double te = t[i] + W;
-        if (te > t[n - 1])
-            break;
-        while (k + 2 < n && t[k + 1] <= te)
-            k++;
-        double ye = seg_value(t, y, k, te);
-        hic_offer(&b, C[k] - C[i] + 0.5 * (te - t[k]) * (y[k] + ye), W, t[i], te);
+    /* A first best from windows centred on the peak sample (ends at samples), so that the
+     * bounds prune from the start; then every pair of blocks (start block S, end block E) whose
+     * bound beats the best so far is searched.  Same windows as the exhaustive search, and the
+     * same maximum. */
+    size_t ip;
+    peak_of(y, n, &ip);
+    for (double d = W; d > 1e-3 * W; d *= 0.8) {
+        /* i: the first sample at most d/2 before the peak; j: the last at most d after i */
+        size_t lo = 0, hi = ip;
+        while (lo < hi) {
+            size_t mid = lo + (hi - lo) / 2;
+            if (t[ip] - t[mid] <= 0.5 * d)
+                hi = mid;
+            else
+                lo = mid + 1;
+        }
+        size_t i = lo;
+        hi = n - 1;
+        while (lo < hi) {
+            size_t mid = lo + (hi - lo + 1) / 2;
+            if (t[mid] - t[i] <= d)
+                lo = mid;
+            else
+                hi = mid - 1;
+        }
+        size_t j = lo;
+        if (j > i)
+            hic_offer(&b, C[j] - C[i], t[j] - t[i], t[i], t[j]);
     }
-    for (size_t j = 0, k = 0; j < n; j++) {
-        double ts = t[j] - W;
-        if (ts < t[0])
-            continue;
-        while (k + 2 < n && t[k + 1] <= ts)
-            k++;
-        double ys = seg_value(t, y, k, ts);
-        hic_offer(&b, C[j] - C[k + 1] + 0.5 * (t[k + 1] - ts) * (ys + y[k + 1]), W, ts, t[j]);
-    }
-
-    /* First the start sample with the highest bound, so that the bound prunes the rest early. */
-    hic_window w = {t, y, n, W, dq, 0, 0, 0, 0};
-    size_t imax = 0, kmax = 0;
-    double bmax = -1.0, ymx = 0.0;
-    for (size_t i = 0; i + 1 < n; i++) {
-        size_t k;
-        double ym = hic_window_at(&w, i, &k);
-        double bd = hic_bound(P, i, k, ym);
-        if (bd > bmax) {
-            bmax = bd;
-            imax = i;
-            kmax = k;
-            ymx = ym;
+    for (size_t S = 0; S < nblk; S++) {
+        double ymax = bk[S].ymax;
+        for (size_t E = S; E < nblk; E++) {
+            if (E > S && t[E * HIC_BLOCK] - t[(S + 1) * HIC_BLOCK - 1] > W)
+                break;
+            ymax = bk[E].ymax > ymax ? bk[E].ymax : ymax;
+            if (hic_pair_bound2(bk, t, n, W, S, E, ymax) > b.best2)
+                hic_scan_pair(&b, t, C, Csub, n, W, S, E);
         }
     }
-    if (bmax > b.best)
-        hic_scan_start(&b, t, C, Cblk, n, W, imax, kmax, ymx);
-    hic_window w2 = {t, y, n, W, dq, 0, 0, 0, 0};
-    for (size_t i = 0; i + 1 < n; i++) {
-        size_t k;
-        double ym = hic_window_at(&w2, i, &k);
-        if (i != imax && hic_bound(P, i, k, ym) > b.best)
-            hic_scan_start(&b, t, C, Cblk, n, W, i, k, ym);
+
+    /* Windows of length exactly W anchored at a sample (the other end between samples).  The
+     * integral of y+ up to the next vertex bounds I: windows that cannot win are not built, and
+     * a block of HIC_BLOCK anchors is skipped at once on the bound of its widest reach. */
+    const double W3 = W * W * W;
+    for (size_t i0 = 0; i0 < n; i0 += HIC_BLOCK) {
+        size_t i1 = i0 + HIC_BLOCK < n ? i0 + HIC_BLOCK : n; /* anchors i0 .. i1-1 */
+        if (t[i0] + W > t[n - 1])
+            break;
+        if (t[i1 - 1] + W <= t[n - 1]) {
+            size_t kb = seg_at(t, n, t[i1 - 1] + W);
+            double Ub = P[kb + 1] - P[i0];
+            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+                continue;
+        }
+        for (size_t i = i0, k = seg_at(t, n, t[i0] + W); i < i1; i++) {
+            double te = t[i] + W;
+            if (te > t[n - 1])
+                break;
+            while (k + 2 < n && t[k + 1] <= te)
+                k++;
+            double Ub = P[k + 1] - P[i];
+            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+                continue;
+            double ye = seg_value(t, y, k, te);
+            hic_offer(&b, C[k] - C[i] + 0.5 * (te - t[k]) * (y[k] + ye), W, t[i], te);
+        }
+    }
+    for (size_t j0 = 0; j0 < n; j0 += HIC_BLOCK) {
+        size_t j1 = j0 + HIC_BLOCK < n ? j0 + HIC_BLOCK : n; /* anchors j0 .. j1-1 */
+        if (t[j1 - 1] - W < t[0])
+            continue;
+        size_t k = 0;
+        if (t[j0] - W >= t[0]) {
+            k = seg_at(t, n, t[j0] - W);
+            double Ub = P[j1 - 1] - P[k];
+            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+                continue;
+        }
+        for (size_t j = j0; j < j1; j++) {
+            double ts = t[j] - W;
+            if (ts < t[0])
+                continue;
+            while (k + 2 < n && t[k + 1] <= ts)
+                k++;
+            double Ub = P[j] - P[k];
+            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+                continue;
+            double ys = seg_value(t, y, k, ts);
+            hic_offer(&b, C[j] - C[k + 1] + 0.5 * (t[k + 1] - ts) * (ys + y[k + 1]), W, ts, t[j]);
+        }
     }
     if (hic)
         *hic = b.best;

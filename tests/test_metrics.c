@@ -164,6 +164,22 @@ static double hic_brute(const sig *s, double W)
     return best;
 }
 
+/* n samples, steps dt (lo + U(0,1)), y = b[0] + two Gaussian bumps (height, centre, width in
+ * units of the record: b[1..3], b[4..6]) + noise * (U(0,1) - off). */
+static sig bumps(unsigned long long *st, size_t n, double dt, double lo, const double b[7], double noise, double off)
+{
+    sig s = sig_new(n);
+    double tt = 0;
+    for (size_t i = 0; i < n; i++) {
+        s.t[i] = tt;
+        tt += dt * (lo + rnd(st));
+        double x = (double)i / (double)n;
+        s.y[i] = b[0] + b[1] * exp(-pow((x - b[2]) / b[3], 2)) + b[4] * exp(-pow((x - b[5]) / b[6], 2)) +
+                 noise * (rnd(st) - off);
+    }
+    return s;
+}
+
 /* ---- HIC ---------------------------------------------------------------------------------- */
 
 TEST(hic_rectangle_shorter_than_window)
@@ -245,16 +261,9 @@ TEST(hic_matches_exhaustive_search_on_random_signals)
     unsigned long long st = 12345;
     for (int rep = 0; rep < 30; rep++) {
         size_t n = 50 + (size_t)(rnd(&st) * 250);
-        sig s = sig_new(n);
-        double tt = 0;
-        for (size_t i = 0; i < n; i++) {
-            s.t[i] = tt;
-            tt += 1e-4 * (0.2 + rnd(&st));
-            /* two bumps plus noise, some of it negative */
-            double x = (double)i / (double)n;
-            s.y[i] = 60 * exp(-pow((x - 0.3) / 0.08, 2)) + 35 * exp(-pow((x - 0.7) / 0.15, 2)) +
-                     10 * (rnd(&st) - 0.4);
-        }
+        /* two bumps plus noise, some of it negative */
+        const double bump[7] = {0, 60, 0.3, 0.08, 35, 0.7, 0.15};
+        sig s = bumps(&st, n, 1e-4, 0.2, bump, 10, 0.4);
         cu_signal v = view(&s);
         double W = rep % 2 ? 0.015 : 0.036;
         if (rep % 5 == 0)
@@ -262,6 +271,35 @@ TEST(hic_matches_exhaustive_search_on_random_signals)
         double h;
         CHECK_INT(cu_metric_hic(&v, W, &h, NULL, NULL), CU_OK);
         CHECK_REL(h, hic_brute(&s, W), 1e-12);
+        sig_free(&s);
+    }
+}
+
+TEST(pruned_searches_match_on_long_pulses)
+{
+    /* The clips and HIC prune by bounds over blocks of samples and stretches above a level; on
+     * signals long enough for many blocks (a pulse with noise, two humps, pure noise) they must
+     * still find what the exhaustive search (HIC) and the independent clip-curve sweep find. */
+    unsigned long long st = 777;
+    for (int rep = 0; rep < 6; rep++) {
+        size_t n = 2000 + (size_t)(rnd(&st) * 600);
+        /* one pulse, two pulses, noise only */
+        const double shape[3][7] = {{0, 55, 0.4, 0.15, 0, 0.75, 0.05}, {0, 55, 0.4, 0.15, 50, 0.75, 0.05},
+                                    {20, 0, 0.4, 0.15, 0, 0.75, 0.05}};
+        sig s = bumps(&st, n, 4e-5, 0.5, shape[rep % 3], rep % 3 == 2 ? 5 : 0.5, 0.5);
+        cu_signal v = view(&s);
+        double W = rep % 2 ? 0.015 : 0.036, h;
+        CHECK_INT(cu_metric_hic(&v, W, &h, NULL, NULL), CU_OK);
+        CHECK_REL(h, hic_brute(&s, W), 1e-12);
+        double T[3] = {1e-3, 3e-3, 2e-2}, cont[3], cum[3];
+        CHECK_INT(cu_clip_curve(&v, T, 3, cont, cum), CU_OK);
+        for (int k = 0; k < 3; k++) {
+            double c, u;
+            CHECK_INT(cu_metric_clip_continuous(&v, T[k], &c, NULL), CU_OK);
+            CHECK_INT(cu_metric_clip_cumulative(&v, T[k], &u), CU_OK);
+            CHECK_NEAR(c, cont[k], 1e-9);
+            CHECK_NEAR(u, cum[k], 1e-9);
+        }
         sig_free(&s);
     }
 }
