@@ -308,8 +308,8 @@ static void write_file(const char *path, const char *text)
     fclose(f);
 }
 
-/* A case file in the temporary directory using the bundled cushion and standard; body goes
- * after the cushion/standard keys. */
+/* A case file in the temporary directory using the bundled heavy cushion (declared 55 kg, over
+ * the standard's 50 kg) and standard; body goes after the cushion/standard keys. */
 static void write_case(const char *path, const char *standard, const char *body)
 {
     char cwd[1024], text[8192];
@@ -317,7 +317,7 @@ static void write_case(const char *path, const char *standard, const char *body)
         cwd[0] = '\0';
     snprintf(text, sizeof text,
              "certify:\n"
-             "  cushion: %s/cases/sp16/cushion.yaml\n"
+             "  cushion: %s/cases/sp16/cushion-heavy.yaml\n"
              "  standard: %s%s%s\n"
              "%s",
              cwd, standard[0] == '/' ? "" : cwd, standard[0] == '/' ? "" : "/", standard, body);
@@ -541,12 +541,12 @@ TEST(cli_certify_jobs_1_and_2_byte_identical)
     tmp_path(d1, sizeof d1, "sp16-j1");
     tmp_path(d2, sizeof d2, "sp16-j2");
     int rc1 = tst_run(buf, sizeof buf, "'%s' certify cases/sp16/certify.yaml --jobs 1 --out '%s'", tst_cushion_bin(), d1);
-    CHECK_INT(rc1, 1); /* every scene passes; the declared cushion mass (old edition's 50 kg) does not */
-    CHECK(strstr(buf, "overall: FAIL") != NULL);
+    CHECK_INT(rc1, 0); /* the bundled example passes: every scene and the declared data */
+    CHECK(strstr(buf, "overall: PASS") != NULL);
     CHECK(strstr(buf, "18 PASS, 0 FAIL, 0 INCONCLUSIVE") != NULL);
     int rc2 = tst_run(buf, sizeof buf, "'%s' certify cases/sp16/certify.yaml --jobs 2 --out '%s' --quiet", tst_cushion_bin(),
                       d2);
-    CHECK_INT(rc2, 1);
+    CHECK_INT(rc2, 0);
     CHECK(strstr(buf, "overall") == NULL); /* --quiet */
     char cmd[5000];
     snprintf(cmd, sizeof cmd, "cmp '%s/results.json' '%s/results.json' && cmp '%s/results.csv' '%s/results.csv'", d1, d2,

@@ -115,7 +115,7 @@ TEST(config_sp16_central_150kg)
     CHECK_NEAR(c->width_m, 3.5, 0);
     CHECK_NEAR(c->length_m, 3.5, 0);
     CHECK_NEAR(c->height_m, 1.7, 0);
-    CHECK_NEAR(c->mass_kg, 55.0, 0);
+    CHECK_NEAR(c->mass_kg, 44.0, 0);
     CHECK_INT(c->n_chambers, 2);
     CHECK(!strcmp(c->chamber[0].name, "upper"));
     CHECK(!strcmp(c->chamber[1].name, "lower"));

@@ -120,11 +120,12 @@ static double ink(const char *png)
     return w > 0 && h > 0 ? (double)n / ((double)w * h) : 0;
 }
 
-/* A certification case of the SP 16 example restricted to 150 kg, sphere, the given positions. */
+/* A certification case of the SP 16 example in its heavy fabric (declared 55 kg, over the
+ * standard's 50 kg) restricted to 150 kg, sphere, the given positions. */
 static int certify(const char *name, const char *positions, char *results, size_t size)
 {
     char cushion[1024], standard[1024], case_path[1200], out[1100], text[4096];
-    repo_path("cases/sp16/cushion.yaml", cushion, sizeof cushion);
+    repo_path("cases/sp16/cushion-heavy.yaml", cushion, sizeof cushion);
     repo_path("standards/din14151-3.yaml", standard, sizeof standard);
     snprintf(case_path, sizeof case_path, "%s/%s.yaml", tst_tmpdir(), name);
     snprintf(out, sizeof out, "%.900s/%.100s", tst_tmpdir(), name);

@@ -16,12 +16,13 @@
 
 #define DEG (3.14159265358979323846 / 180.0)
 
-/* The SP 16 example, a 75 kg sphere (r 0.3 m) from 16 m, passive vents 0.3 m^2, at the centre. */
+/* The SP 16 example in its heavy fabric (cushion-heavy.yaml, 55 kg: the hand computations below
+ * use that mass), a 75 kg sphere (r 0.3 m) from 16 m, passive vents 0.3 m^2, at the centre. */
 static int base_scene(cu_scene *s)
 {
     memset(s, 0, sizeof *s);
     cu_error err;
-    if (cu_cushion_load("cases/sp16/cushion.yaml", &s->cushion, &s->ambient, &err) != CU_OK) {
+    if (cu_cushion_load("cases/sp16/cushion-heavy.yaml", &s->cushion, &s->ambient, &err) != CU_OK) {
         tst_fail(__FILE__, __LINE__, "cannot load the SP 16 cushion: %s", err.message);
         return -1;
     }

@@ -13,7 +13,20 @@
 #     completely closed valves").
 #   - leakage through seams and fabric: its existence is from Sec. 3.2.3 of the paper; its size
 #     (0.01 m^2) is ASSUMED.
-#   - ASSUMED, no source: mass 55 kg, maximum vent area 1.0 m^2 (all vents together), bulkhead
+#   - mass 44 kg: ASSUMED, the sum of the parts below (no product's data sheet); it is the
+#     declared mass the standard's 50 kg limit checks.  A light coated fabric:
+#       envelope (top, bottom, 4 sides: 48.3 m^2) + bulkhead (12.25 m^2) = 60.55 m^2
+#         at 0.40 kg/m^2 (polyurethane-coated polyamide)                         24.2 kg
+#       frame tubes, 0.2 m diameter: 2 rings of 14 m + 4 posts of 1.7 m = 34.8 m,
+#         21.9 m^2 at 0.55 kg/m^2 (the pressure-bearing tube, a heavier weave)    12.0 kg
+#       8 vents with closures at 0.35 kg                                          2.8 kg
+#       inlet valves, handles, carrying straps, seam tapes                       4.5 kg
+#       sum                                                                      43.5 kg -> 44 kg
+#     The same cushion in a heavier PVC-coated polyester (cushion-heavy.yaml, 55 kg) fails that
+#     limit: cases/sp16/certify-heavy-cushion.yaml.  The cushion's weight also holds it down
+#     against tip-over (docs/model.md): the lighter cushion's stability margins are slightly
+#     smaller (150 kg sphere 25 cm from the wall: 0.311 instead of 0.314 at 55 kg; tipped below 0).
+#   - ASSUMED, no source: maximum vent area 1.0 m^2 (all vents together), bulkhead
 #     opening 0.05 m^2, discharge coefficients 0.6 (a sharp-edged orifice), inlet valves 0.1 m^2,
 #     frame pressure 0.3 bar, no initial overpressure (a pneumatic-frame cushion's airbag fills
 #     through its inlet valves and starts at ambient pressure).
@@ -22,7 +35,7 @@
 cushion:
   name: SP 16 example
   size: {width: 3.5 m, length: 3.5 m, height: 1.7 m}
-  mass: 55 kg
+  mass: 44 kg                     # the parts' sum, see above
   chambers:                       # top to bottom; one entry = single-chamber cushion
     - {name: upper, height: 0.85 m}
     - {name: lower, height: 0.85 m}
