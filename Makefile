@@ -5,6 +5,8 @@
 #   make test      build and run the test suite (last line: "N passed, N failed")
 #   make sanitize  the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make bench     benchmark figures (never asserted by tests)
+#   make install   the program, man page, data, completion, library, header and cushion.pc
+#                  under $(DESTDIR)$(PREFIX) (PREFIX default /usr/local); make uninstall
 
 CC      ?= cc
 PKGS    := gsl nlopt cairo pangocairo fontconfig yaml-0.1
@@ -27,12 +29,32 @@ TEST_OBJ := $(TEST_SRC:%.c=$(BUILD)/%.o)
 BENCH_OBJ:= $(BENCH_SRC:%.c=$(BUILD)/%.o)
 BIN      ?= cushion
 
-.PHONY: all run test sanitize bench deps clean
+# Installation directories (GNU names; override any of them on the command line).
+PREFIX     ?= /usr/local
+BINDIR     ?= $(PREFIX)/bin
+LIBDIR     ?= $(PREFIX)/lib
+INCLUDEDIR ?= $(PREFIX)/include
+DATADIR    ?= $(PREFIX)/share/cushion
+MANDIR     ?= $(PREFIX)/share/man
+DOCDIR     ?= $(PREFIX)/share/doc/cushion
+BASHCOMPDIR?= $(PREFIX)/share/bash-completion/completions
+VERSION    := $(shell sed -n 's/^\#define CU_VERSION "\(.*\)"/\1/p' src/version.h)
+INSTALL    ?= install
+
+.PHONY: all run test sanitize bench deps clean install uninstall FORCE
 all: $(BIN)
 
 $(BUILD)/%.o: %.c $(wildcard src/*.h src/cli/*.h tests/*.h)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(PKG_CFLAGS) -c $< -o $@
+
+# The installed share directory is compiled into datapath.o (the last step of the data search path,
+# src/datapath.h); the stamp changes only when DATADIR does, so a new PREFIX rebuilds that object.
+$(BUILD)/datadir.stamp: FORCE
+	@mkdir -p $(dir $@)
+	@echo '$(DATADIR)' | cmp -s - $@ || echo '$(DATADIR)' > $@
+$(BUILD)/src/datapath.o: $(BUILD)/datadir.stamp
+$(BUILD)/src/datapath.o: CFLAGS += -DCU_DATADIR='"$(DATADIR)"'
 
 $(BUILD)/libcushion.a: $(LIB_OBJ)
 	@rm -f $@
@@ -61,8 +83,10 @@ run: deps
 	$(MAKE) $(BIN)
 	./$(BIN) certify cases/sp16/certify.yaml --jobs 2 --pdf || [ $$? -eq 1 ]
 
+# CUSHION_BUILD, CUSHION_CC and CUSHION_LDFLAGS let tests/test_install.c install this very build
+# (make install BUILD=... BIN=...) and link the example program the way the library was built.
 test: $(BIN) $(BUILD)/run-tests
-	CUSHION_BIN=./$(BIN) ./$(BUILD)/run-tests
+	CUSHION_BIN=./$(BIN) CUSHION_BUILD=$(BUILD) CUSHION_CC='$(CC)' CUSHION_LDFLAGS='$(LDFLAGS)' ./$(BUILD)/run-tests
 
 # fontconfig (loaded by pango) keeps its caches until exit: tests/lsan.supp names those reports.
 sanitize:
@@ -72,6 +96,44 @@ sanitize:
 
 bench: $(BIN) $(BUILD)/run-bench
 	CUSHION_BIN=./$(BIN) ./$(BUILD)/run-bench
+
+# ---- installation -------------------------------------------------------------------------
+# The bundled cases go to $(DATADIR)/cases next to standards/ and templates/, so their relative
+# `standard: ../../standards/...` keeps pointing at the installed standards.
+HEADERS  := $(sort $(wildcard src/*.h))
+DATA_DIRS:= $(wildcard standards templates schemas)
+EXAMPLES := $(wildcard docs/examples/*.c docs/examples/Makefile)
+CASE_FILES := $(sort $(wildcard cases/*/*.yaml cases/*/droptests/*))
+
+$(BUILD)/cushion.pc: cushion.pc.in src/version.h FORCE
+	@mkdir -p $(dir $@)
+	@sed -e 's|@PREFIX@|$(PREFIX)|g' \
+	     -e "s|@INCLUDE_FROM_PC@|$$(realpath -m --relative-to='$(LIBDIR)/pkgconfig' '$(INCLUDEDIR)')|g" \
+	     -e 's|@DATADIR@|$(DATADIR)|g' -e 's|@VERSION@|$(VERSION)|g' -e 's|@REQUIRES@|$(PKGS)|g' cushion.pc.in > $@.tmp
+	@cmp -s $@.tmp $@ && rm -f $@.tmp || mv $@.tmp $@
+
+install: $(BIN) $(BUILD)/libcushion.a $(BUILD)/cushion.pc
+	$(INSTALL) -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(BASHCOMPDIR) \
+	  $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(INCLUDEDIR)/cushion $(DESTDIR)$(DOCDIR)/examples
+	$(INSTALL) -m 755 $(BIN) $(DESTDIR)$(BINDIR)/cushion
+	$(INSTALL) -m 644 man/cushion.1 $(DESTDIR)$(MANDIR)/man1/cushion.1
+	$(INSTALL) -m 644 completion/cushion.bash $(DESTDIR)$(BASHCOMPDIR)/cushion
+	$(INSTALL) -m 644 $(BUILD)/libcushion.a $(DESTDIR)$(LIBDIR)/libcushion.a
+	$(INSTALL) -m 644 $(HEADERS) $(DESTDIR)$(INCLUDEDIR)/cushion/
+	$(INSTALL) -m 644 $(BUILD)/cushion.pc $(DESTDIR)$(LIBDIR)/pkgconfig/cushion.pc
+	$(if $(EXAMPLES),$(INSTALL) -m 644 $(EXAMPLES) $(DESTDIR)$(DOCDIR)/examples/)
+	for d in $(DATA_DIRS); do \
+	  $(INSTALL) -d $(DESTDIR)$(DATADIR)/$$d && $(INSTALL) -m 644 $$d/* $(DESTDIR)$(DATADIR)/$$d/ || exit 1; \
+	done
+	for f in $(CASE_FILES); do \
+	  $(INSTALL) -d $(DESTDIR)$(DATADIR)/$$(dirname $$f) && $(INSTALL) -m 644 $$f $(DESTDIR)$(DATADIR)/$$f || exit 1; \
+	done
+
+# Removes what install put there, and the directories that are cushion's own.
+uninstall:
+	rm -f $(DESTDIR)$(BINDIR)/cushion $(DESTDIR)$(MANDIR)/man1/cushion.1 $(DESTDIR)$(BASHCOMPDIR)/cushion \
+	  $(DESTDIR)$(LIBDIR)/libcushion.a $(DESTDIR)$(LIBDIR)/pkgconfig/cushion.pc
+	rm -rf $(DESTDIR)$(INCLUDEDIR)/cushion $(DESTDIR)$(DATADIR) $(DESTDIR)$(DOCDIR)
 
 clean:
 	rm -rf build build-san $(BIN)

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "datapath.h"
 #include "fsutil.h"
 #include "yamlio.h"
 
@@ -271,7 +272,7 @@ static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *
     if (cu_ynode_present(&sn)) {
         char rel[CU_PATH_MAX];
         TRY(cu_ynode_string(&sn, rel, sizeof rel, err));
-        if (cu_yaml_resolve_path(path, rel, c->standard_path, sizeof c->standard_path))
+        if (cu_datapath_resolve(path, rel, "standards", c->standard_path, sizeof c->standard_path) < 0)
             return cu_ynode_error(&sn, err, "path too long");
         FILE *f = fopen(c->standard_path, "rb");
         if (!f)

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "config_load.h"
+#include "datapath.h"
 #include "units.h"
 
 #define TRY(expr)                                                                                   \
@@ -465,7 +466,7 @@ static cu_status load_case(cu_ydoc *doc, const cu_case_hooks *hooks, cu_case *cs
     TRY(cu_ynode_string(&sn, rel, sizeof rel, err));
     if (!rel[0])
         return cu_ynode_error(&sn, err, "expected a standard file name, got an empty text");
-    if (cu_yaml_resolve_path(cs->path, rel, cs->standard_path, sizeof cs->standard_path))
+    if (cu_datapath_resolve(cs->path, rel, "standards", cs->standard_path, sizeof cs->standard_path) < 0)
         return cu_ynode_error(&sn, err, "the standard file path is too long");
     cs->std = calloc(1, sizeof *cs->std);
     if (!cs->std)

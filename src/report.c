@@ -9,6 +9,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "datapath.h"
 #include "fsutil.h"
 #include "report_int.h"
 #include "version.h"
@@ -278,30 +279,27 @@ void cu_report_default_out(const char *results_json, const char *name, char *pat
 
 cu_status cu_report_find_template(const char *name, char *path, size_t size, cu_error *err)
 {
-    char cand[4][CU_ERR_PATH];
+    char cand[2][CU_ERR_PATH], file[128];
     int n = 0;
     const char *env = getenv("CUSHION_TEMPLATES");
     if (env && *env)
         snprintf(cand[n++], CU_ERR_PATH, "%.900s/%.100s.yaml", env, name);
     snprintf(cand[n++], CU_ERR_PATH, "templates/%.100s.yaml", name);
-    char exe[CU_ERR_PATH];
-    ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (k > 0) {
-        exe[k] = '\0';
-        char dir[CU_ERR_PATH];
-        dir_of(exe, dir, sizeof dir);
-        snprintf(cand[n++], CU_ERR_PATH, "%.800s/templates/%.100s.yaml", dir, name);
-        snprintf(cand[n++], CU_ERR_PATH, "%.800s/../templates/%.100s.yaml", dir, name);
-    }
     for (int i = 0; i < n; i++)
         if (file_exists(cand[i])) {
             snprintf(path, size, "%s", cand[i]);
             return CU_OK;
         }
+    /* then the data search path: $CUSHION_DATA, next to the program, the installed share directory */
+    snprintf(file, sizeof file, "%.100s.yaml", name);
+    if (cu_datapath_find("templates", file, path, size) == 0)
+        return CU_OK;
+    char where[900];
+    cu_datapath_describe(where, sizeof where);
     return cu_error_set(err, CU_EINPUT, NULL, 0, 0, "template",
-                        "no template '%s' found (looked in $CUSHION_TEMPLATES, ./templates and next to the "
-                        "program); give one with --template FILE",
-                        name);
+                        "no template '%s' found (looked in $CUSHION_TEMPLATES, ./templates and the data "
+                        "directories %s); give one with --template FILE",
+                        name, where);
 }
 
 /* ---- sources ---------------------------------------------------------------------------- */

@@ -53,8 +53,8 @@ cu_status cu_report_write_opts(const char *results_json, const cu_report_opts *o
 
 /* Path of a bundled template by name ("manufacturer-dossier", "inspector-verification",
  * "fire-service-placard"): $CUSHION_TEMPLATES/<name>.yaml, else templates/<name>.yaml under the
- * working directory, else next to the program (../templates, ./templates beside
- * /proc/self/exe).  CU_EINPUT when none exists. */
+ * working directory, else the data search path of datapath.h ($CUSHION_DATA, next to the
+ * program, the installed share directory).  CU_EINPUT when none exists. */
 cu_status cu_report_find_template(const char *name, char *path, size_t size, cu_error *err);
 
 /* The default output path: dossier.pdf (or `name`) in the directory of results_json. */
