@@ -36,18 +36,14 @@ static void verr(vctx *c, const char *path, const char *fmt, const char *a, cons
 
 static int type_matches(const char *t, const cu_jval *v)
 {
-    if (!strcmp(t, "null"))
-        return cu_jv_is(v, CU_JNULL);
-    if (!strcmp(t, "boolean"))
-        return cu_jv_is(v, CU_JBOOL);
-    if (!strcmp(t, "string"))
-        return cu_jv_is(v, CU_JSTRING);
-    if (!strcmp(t, "array"))
-        return cu_jv_is(v, CU_JARRAY);
-    if (!strcmp(t, "object"))
-        return cu_jv_is(v, CU_JOBJECT);
-    if (!strcmp(t, "number"))
-        return cu_jv_is(v, CU_JNUMBER);
+    static const struct {
+        const char *name;
+        cu_jtype type;
+    } types[] = {{"null", CU_JNULL},   {"boolean", CU_JBOOL},  {"string", CU_JSTRING},
+                 {"array", CU_JARRAY}, {"object", CU_JOBJECT}, {"number", CU_JNUMBER}};
+    for (size_t i = 0; i < sizeof types / sizeof types[0]; i++)
+        if (!strcmp(t, types[i].name))
+            return cu_jv_is(v, types[i].type);
     if (!strcmp(t, "integer")) {
         if (!cu_jv_is(v, CU_JNUMBER))
             return 0;
