@@ -116,7 +116,8 @@ install: $(BIN) $(BUILD)/libcushion.a $(BUILD)/cushion.pc
 	$(INSTALL) -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(BASHCOMPDIR) \
 	  $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(INCLUDEDIR)/cushion $(DESTDIR)$(DOCDIR)/examples
 	$(INSTALL) -m 755 $(BIN) $(DESTDIR)$(BINDIR)/cushion
-	$(INSTALL) -m 644 man/cushion.1 $(DESTDIR)$(MANDIR)/man1/cushion.1
+	sed 's|/usr/local/|$(PREFIX)/|g' man/cushion.1 > $(DESTDIR)$(MANDIR)/man1/cushion.1   # the page's FILES
+	chmod 644 $(DESTDIR)$(MANDIR)/man1/cushion.1
 	$(INSTALL) -m 644 completion/cushion.bash $(DESTDIR)$(BASHCOMPDIR)/cushion
 	$(INSTALL) -m 644 $(BUILD)/libcushion.a $(DESTDIR)$(LIBDIR)/libcushion.a
 	$(INSTALL) -m 644 $(HEADERS) $(DESTDIR)$(INCLUDEDIR)/cushion/

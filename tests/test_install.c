@@ -276,6 +276,14 @@ TEST(man_page_has_every_verb_option_and_exit_status_of_the_help)
     static char global[16384];
     tst_run(global, sizeof global, "'%s' --help", tst_cushion_bin());
     CHECK(strstr(synopsis, "--help") && strstr(synopsis, "--version"));
+    /* the page's header names the program's version */
+    static char version[256];
+    tst_run(version, sizeof version, "'%s' --version", tst_cushion_bin());
+    version[strcspn(version, "\n")] = '\0';
+    char th[300];
+    snprintf(th, sizeof th, "\"%.250s\"", version);
+    const char *thl = strstr(man, "\n.TH CUSHION 1 ");
+    CHECK(thl && strstr(thl, th) && strstr(thl, th) < strchr(thl + 1, '\n'));
     const char *es = find_heading(man, ".SH", "EXIT STATUS");
     CHECK(es != NULL);
     if (es) {
