@@ -5,7 +5,7 @@
  *     ./cushion-example SCENE.yaml [CASE.yaml] [TABLE.yaml MASS_KG SPEED_M_S]
  *
  * Exit status: 0 ok (and the case, if given, PASSes), 1 the case does not pass or the estimate is
- * outside the table, 2 an error.  See docs/examples/README.md. */
+ * outside the table, 2 an error.  See README.md, "The library". */
 #include <cushion/cushion.h>
 
 #include <gsl/gsl_errno.h>
