@@ -25,6 +25,9 @@ typedef struct {
     char manufacturer[CU_NAME_MAX]; /* "" when not given */
     double width_m, length_m, height_m; /* outer size; landing area = width x length */
     double mass_kg;                     /* cushion's own mass (tip-over, ground reaction) */
+    /* tip-over body (docs/model.md Sec. 11); 0 = derived from the geometry and the mass */
+    double com_height_m;                /* centre of mass above the base */
+    double gyration_radius_m;           /* about the centre of mass, axis parallel to a base edge */
     int n_chambers;                     /* 1..CU_MAX_CHAMBERS, stacked top (0) to bottom */
     cu_chamber chamber[CU_MAX_CHAMBERS];
 

@@ -240,7 +240,8 @@ cu_status cu_cushion_from_node(const cu_ynode *node, cu_cushion *c, cu_error *er
     static const char *const keys[] = {"name",         "manufacturer", "size",   "mass",
                                        "chambers",     "bulkhead",     "vents",  "leakage",
                                        "inlet_valves", "frame",        "initial_overpressure",
-                                       "fabric_thickness", "top_sheet", NULL};
+                                       "fabric_thickness", "top_sheet", "centre_of_mass_height",
+                                       "radius_of_gyration", NULL};
     static const char *const size_keys[] = {"width", "length", "height", NULL};
     static const char *const bulk_keys[] = {"opening_area", "discharge_coefficient", NULL};
     static const char *const vent_keys[] = {"chamber", "count", "area", "discharge_coefficient", NULL};
@@ -264,6 +265,10 @@ cu_status cu_cushion_from_node(const cu_ynode *node, cu_cushion *c, cu_error *er
     TRY(cu_ymap_quantity(&size, "height", CU_REQUIRED, CU_DIM_LENGTH, CU_POSITIVE, &c->height_m, err));
     TRY(cu_ymap_quantity(node, "mass", CU_REQUIRED, CU_DIM_MASS, CU_POSITIVE, &c->mass_kg, err));
     TRY(load_chambers(node, c, err));
+    TRY(cu_ymap_quantity(node, "centre_of_mass_height", CU_OPTIONAL, CU_DIM_LENGTH,
+                         CU_RANGE(0.0, c->height_m, CU_MIN_EXCL | CU_MAX_EXCL), &c->com_height_m, err));
+    TRY(cu_ymap_quantity(node, "radius_of_gyration", CU_OPTIONAL, CU_DIM_LENGTH, CU_POSITIVE,
+                         &c->gyration_radius_m, err));
 
     cu_ynode bulk;
     TRY(cu_ymap_get(node, "bulkhead", c->n_chambers > 1 ? CU_REQUIRED : CU_OPTIONAL, &bulk, err));

@@ -26,6 +26,8 @@ void cu_series_free(cu_series *s)
     free(s->v_m_s);
     free(s->clearance_m);
     free(s->stability_margin);
+    free(s->tilt_rad);
+    free(s->tilt_rate_rad_s);
     for (int i = 0; i < CU_ENERGY_PARTS; i++)
         free(s->energy_J[i]);
     for (int i = 0; i < CU_MAX_CHAMBERS; i++)
@@ -218,20 +220,28 @@ cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_res
         goto done;
     if (tip) {
         series.stability_margin = malloc(series.n * sizeof(double));
-        if (!series.stability_margin) {
+        series.tilt_rad = malloc(series.n * sizeof(double));
+        series.tilt_rate_rad_s = malloc(series.n * sizeof(double));
+        if (!series.stability_margin || !series.tilt_rad || !series.tilt_rate_rad_s) {
             st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (stability margin)");
             goto done;
         }
-        double *dp = malloc(series.n * sizeof(double));
-        if (!dp) {
+        double *dp[CU_MAX_CHAMBERS];
+        int ok = 1;
+        for (int i = 0; i < m->n_ch; i++)
+            if (!(dp[i] = malloc(series.n * sizeof(double))))
+                ok = 0;
+            else
+                for (size_t k = 0; k < series.n; k++)
+                    dp[i][k] = series.p_Pa[i][k] - m->p_amb_Pa;
+        if (ok)
+            st = cu_tipover_eval(scene, &m->geom, series.t_s, series.force_N, series.x_m, (const double *const *)dp,
+                                 m->n_ch, series.n, r->end == CU_END_SEPARATED, &r->tip, series.stability_margin,
+                                 series.tilt_rad, series.tilt_rate_rad_s, err);
+        else
             st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (stability margin)");
-            goto done;
-        }
-        for (size_t k = 0; k < series.n; k++)
-            dp[k] = series.p_Pa[0][k] - m->p_amb_Pa;
-        st = cu_tipover_eval(scene, &m->geom, series.t_s, series.force_N, series.x_m, dp, series.n, &r->tip,
-                             series.stability_margin, err);
-        free(dp);
+        for (int i = 0; i < m->n_ch; i++)
+            free(dp[i]);
         if (st)
             goto done;
     } else {

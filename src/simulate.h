@@ -27,7 +27,8 @@ typedef struct {
     double *ground_force_N;  /* what a force plate under the cushion reads, tared with the cushion on it */
     /* only when the time series is asked for: */
     double *x_m, *v_m_s, *clearance_m, *p_Pa[CU_MAX_CHAMBERS];
-    double *stability_margin; /* only for scenes that need the tip-over check */
+    double *stability_margin; /* only for scenes that need the tip-over check: 1 - tilt / tilt of no return */
+    double *tilt_rad, *tilt_rate_rad_s; /* the same scenes: tilt about the pivot edge and its rate */
     /* energy audit parts (J), with the full series, all on the impact's scale: kinetic, potential
      * (-m g x), stored in the gas, vented (above the ambient enthalpy of the air that left);
      * their sum is constant to the audit residual (docs/model.md, Energy audit) */

@@ -1,12 +1,23 @@
-/* tipover.c -- quasi-static moment margin of the cushion about a base edge. */
+/* tipover.c -- the cushion as a rigid body tilting about a base edge and sliding on the ground,
+ * driven by the impact's dense samples (docs/model.md, Sec. 11). */
 #include "tipover.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
+
+/* the tail's RK4 step and how long it may run before the result counts as undecided */
+#define TAIL_STEP_S 1e-3
+#define TAIL_MAX_S 30.0
+#define MAX_SPLITS 12
+/* the load factor's search: relative resolution and range (beyond: "does not tip at any factor") */
+#define LAMBDA_RTOL 1e-7
+#define LAMBDA_MAX 1e6
+#define LAMBDA_MIN 1e-6
 
 int cu_tipover_applicable(const cu_scene *s)
 {
@@ -21,74 +32,681 @@ static int axis_y(const cu_scene *s)
     return fabs(s->pos_y_m) / c->length_m > fabs(s->pos_x_m) / c->width_m;
 }
 
-double cu_tipover_margin(const cu_scene *s, double F, double x, double dp, double A, double e_c, double Fh)
+void cu_tip_body_from_scene(const cu_scene *s, cu_tip_body *b)
 {
     const cu_cushion *c = &s->cushion;
     int ay = axis_y(s);
-    double B = ay ? c->length_m : c->width_m, D = ay ? c->width_m : c->length_m;
-    double We = 0.5 * B, H = c->height_m, a = s->ground_slope_rad, g = s->ambient.gravity_m_s2;
-    double hc = H - (x > 0 ? x : 0.0);
-    if (hc < 0)
-        hc = 0;
-    double Mo = cos(a) * F * e_c + sin(a) * (F * hc + c->mass_kg * g * 0.5 * H) + Fh * hc;
-    double dpp = dp > 0 ? dp : 0.0, Aw = A < B * D ? A : B * D;
-    double M_walls = dpp * (B * D - Aw) * B * (B / 3.0 + D) / (2.0 * (B + D));
-    double rf = 0.5 * c->frame_tube_diameter_m;
-    double M_frame = 0.5 * M_PI * c->frame_pressure_Pa * rf * rf * rf;
-    double Mc = M_walls + c->mass_kg * g * cos(a) * We + M_frame;
-    return 1.0 - Mo / Mc;
+    double B = ay ? c->length_m : c->width_m, D = ay ? c->width_m : c->length_m, H = c->height_m;
+    double M = c->mass_kg, df = c->frame_tube_diameter_m, rf = 0.5 * df;
+    /* Default mass distribution: the fabric of the closed box and of the frame tube with one
+     * areal density (the valves and seams spread with it); the tube's centre line lies r_f
+     * below the top, along the four top edges. */
+    double A_sh = 2.0 * (B * D + B * H + D * H), A_t = M_PI * df * 2.0 * (B + D);
+    double sig = M / (A_sh + A_t), zt = H - rf;
+    double hG = c->com_height_m > 0 ? c->com_height_m : (sig * A_sh * 0.5 * H + sig * A_t * zt) / M;
+    double IG;
+    if (c->gyration_radius_m > 0) {
+        IG = M * c->gyration_radius_m * c->gyration_radius_m;
+    } else {
+        /* thin faces and thin tubes about the horizontal axis through G parallel to the edge;
+         * the tube's own cross-section (m r_f^2 / 2) is left out: a lower bound, the safe side */
+        double mt = sig * B * D, mw = sig * D * H, mp = sig * B * H, mtd = sig * A_t * D / (2.0 * (B + D)),
+               mtb = sig * A_t * B / (2.0 * (B + D));
+        double dz = 0.5 * H - hG, dt = zt - hG;
+        IG = mt * (B * B / 12.0 + (H - hG) * (H - hG)) + mt * (B * B / 12.0 + hG * hG) +
+             2.0 * mw * (H * H / 12.0 + 0.25 * B * B + dz * dz) + 2.0 * mp * ((B * B + H * H) / 12.0 + dz * dz) +
+             2.0 * mtd * (0.25 * B * B + dt * dt) + 2.0 * mtb * (B * B / 12.0 + dt * dt);
+    }
+    /* The contained gas moves with the envelope: at least its mass at the box's centroid (its
+     * rotational inertia about its own centroid is left out: lower bound).  Its weight is borne
+     * by the buoyancy of the ambient air it displaces, to the overpressure's few per cent. */
+    double rho = (s->ambient.pressure_Pa + c->initial_overpressure_Pa) / (s->ambient.gas_constant_J_kgK * s->ambient.temperature_K);
+    double Mgas = rho * B * D * H;
+    memset(b, 0, sizeof *b);
+    b->half_base_m = 0.5 * B;
+    b->com_height_m = hG;
+    b->mass_kg = M;
+    b->slide_mass_kg = M + Mgas;
+    b->inertia_pivot_kg_m2 = IG + M * (0.25 * B * B + hG * hG) + Mgas * 0.25 * (B * B + H * H);
+    b->jumper_mass_kg = s->impactor.mass_kg;
+    b->friction = s->ground_friction;
+    b->slope_rad = s->ground_slope_rad;
+    b->gravity_m_s2 = s->ambient.gravity_m_s2;
+    b->trip_height_m = fmax(hG, 0.5 * H);
+    b->destab_factor = 1.0;
 }
 
-cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *t, const double *F, const double *x,
-                          const double *dp, size_t n, cu_tip_result *res, double *margin, cu_error *err)
+/* Every moment about P is a sum of terms; the ones that tilt (> 0) are multiplied by the
+ * factor on the destabilising actions (1 for the real loads; the margin's load factor scales
+ * them, docs/model.md Sec. 11). */
+static double dst(const cu_tip_body *b, double m)
+{
+    return m > 0.0 ? b->destab_factor * m : m;
+}
+
+/* moment of the structure's weight about P: the part of its lever along the ground plane
+ * (h_G sin(th + a)) tilts, the part across (B/2 cos(th + a)) restores */
+static double m_weight(const cu_tip_body *b, double th)
+{
+    double a = b->slope_rad, B2 = b->half_base_m, hG = b->com_height_m, W = b->mass_kg * b->gravity_m_s2;
+    return dst(b, W * hG * sin(th + a)) + dst(b, -W * B2 * cos(th + a));
+}
+
+/* moment of a normal force Fn and a tangential force Ft at body point (d, h) */
+static double m_load(const cu_tip_body *b, double th, double Fn, double Ft, double d, double h)
+{
+    double X = d * cos(th) - h * sin(th), Y = d * sin(th) + h * cos(th);
+    return dst(b, Ft * Y) + dst(b, -Fn * X);
+}
+
+static double m_static(const cu_tip_body *b, double th, double Fn, double Ft, double d, double h, cu_tip_tail mode)
+{
+    double mj = 0.0;
+    if (mode == CU_TIP_TAIL_REST)
+        mj = m_load(b, th, Fn, Ft, d, h);
+    else if (mode == CU_TIP_TAIL_WORSE)
+        mj = fmax(0.0, m_load(b, th, Fn, Ft, d, h));
+    return m_weight(b, th) + mj;
+}
+
+double cu_tip_no_return_rad(const cu_tip_body *b, double Fn, double Ft, double d, double h, cu_tip_tail mode)
+{
+    if (m_static(b, 0.0, Fn, Ft, d, h, mode) >= 0.0)
+        return 0.0;
+    /* scan for the first sign change, then bisect it to rounding */
+    const int N = 1000;
+    double lo = 0.0, hi = NAN;
+    for (int k = 1; k <= N; k++) {
+        double th = 0.5 * M_PI * k / N;
+        if (m_static(b, th, Fn, Ft, d, h, mode) >= 0.0) {
+            hi = th;
+            break;
+        }
+        lo = th;
+    }
+    if (isnan(hi))
+        return 0.5 * M_PI; /* restores all the way onto its side */
+    for (int it = 0; it < 200 && hi - lo > 1e-15; it++) {
+        double mid = 0.5 * (lo + hi);
+        if (m_static(b, mid, Fn, Ft, d, h, mode) >= 0.0)
+            hi = mid;
+        else
+            lo = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+/* ---- integration ------------------------------------------------------------------------ */
+
+typedef struct {
+    double th, om; /* tilt about P, rad; rate, rad/s */
+    double u;      /* jumper's speed along the ground plane, towards P, relative to the ground */
+    double vs, s;  /* base's sliding speed towards P and distance */
+} tstate;
+
+/* The loads over one interval: linear in time between two samples (or constant in the tail). */
+typedef struct {
+    double t0, h;
+    double Fn0, Fn1, d0, d1, hh0, hh1;
+    int jumper;         /* 0: no jumper load (NONE tail, or an absent jumper) */
+    int worse;          /* the jumper's moment only where it tilts */
+    int pinned;         /* on its base: th = om = 0 held by the ground */
+    int jslide, bslide; /* modes frozen over the interval: jumper sliding, base sliding */
+} seg;
+
+typedef struct {
+    const cu_tip_body *b;
+    double thmax, t_thmax, ommax;
+    double th_nr, th_stop;
+    int tipped;
+    double t_tip;
+    int slid;
+    double t_slide;
+    double t_stick;
+} track;
+
+static void seg_at(const seg *g, double tau, double *Fn, double *d, double *h)
+{
+    double f = g->h > 0 ? tau / g->h : 0.0;
+    *Fn = g->Fn0 + f * (g->Fn1 - g->Fn0);
+    *d = g->d0 + f * (g->d1 - g->d0);
+    *h = g->hh0 + f * (g->hh1 - g->hh0);
+    if (!g->jumper)
+        *Fn = 0.0;
+}
+
+static double jumper_ft(const cu_tip_body *b, const seg *g, double Fn)
+{
+    if (!g->jumper)
+        return 0.0;
+    double mu = b->friction, wt = b->jumper_mass_kg * b->gravity_m_s2 * sin(b->slope_rad);
+    return g->jslide ? mu * Fn : fmin(wt, mu * Fn);
+}
+
+static double base_accel(const cu_tip_body *b, const seg *g, double Fn, double Ft)
+{
+    if (!g->bslide)
+        return 0.0;
+    if (g->worse)
+        Fn = Ft = 0.0; /* a rebounded jumper: the base slides as if it were absent (less friction) */
+    double a = b->slope_rad, gr = b->gravity_m_s2;
+    double N = Fn + b->mass_kg * gr * cos(a), D = Ft + b->mass_kg * gr * sin(a);
+    return (D - b->friction * N) / b->slide_mass_kg;
+}
+
+static double moment(const cu_tip_body *b, const seg *g, double th, double Fn, double d, double h, double as)
+{
+    double Ft = jumper_ft(b, g, Fn);
+    double mj = m_load(b, th, Fn, Ft, d, h);
+    if (g->worse)
+        mj = fmax(0.0, mj);
+    /* a base that slides towards P and is braked pushes its top over P (d'Alembert at the
+     * centre of mass); an accelerating base pulls it back, which is left out (safe side) */
+    double trip = as < 0 ? -as * b->slide_mass_kg * (b->half_base_m * sin(th) + b->trip_height_m * cos(th)) : 0.0;
+    return mj + m_weight(b, th) + dst(b, trip);
+}
+
+static void deriv(const cu_tip_body *b, const seg *g, double tau, const tstate *y, tstate *dy)
+{
+    double Fn, d, h;
+    seg_at(g, tau, &Fn, &d, &h);
+    double Ft = jumper_ft(b, g, Fn);
+    double as = base_accel(b, g, Fn, Ft);
+    dy->th = g->pinned ? 0.0 : y->om;
+    dy->om = g->pinned ? 0.0 : moment(b, g, y->th, Fn, d, h, as) / b->inertia_pivot_kg_m2;
+    double gs = b->gravity_m_s2 * sin(b->slope_rad);
+    dy->u = g->jumper && g->jslide ? gs - b->friction * Fn / b->jumper_mass_kg : 0.0;
+    if (!g->jumper)
+        dy->u = 0.0;
+    dy->vs = as;
+    dy->s = y->vs;
+}
+
+static void axpy(tstate *r, const tstate *y, double c, const tstate *k)
+{
+    r->th = y->th + c * k->th;
+    r->om = y->om + c * k->om;
+    r->u = y->u + c * k->u;
+    r->vs = y->vs + c * k->vs;
+    r->s = y->s + c * k->s;
+}
+
+static void rk4(const cu_tip_body *b, const seg *g, double tau, double h, const tstate *y, tstate *out)
+{
+    tstate k1, k2, k3, k4, tmp;
+    deriv(b, g, tau, y, &k1);
+    axpy(&tmp, y, 0.5 * h, &k1);
+    deriv(b, g, tau + 0.5 * h, &tmp, &k2);
+    axpy(&tmp, y, 0.5 * h, &k2);
+    deriv(b, g, tau + 0.5 * h, &tmp, &k3);
+    axpy(&tmp, y, h, &k3);
+    deriv(b, g, tau + h, &tmp, &k4);
+    out->th = y->th + h / 6.0 * (k1.th + 2 * k2.th + 2 * k3.th + k4.th);
+    out->om = y->om + h / 6.0 * (k1.om + 2 * k2.om + 2 * k3.om + k4.om);
+    out->u = y->u + h / 6.0 * (k1.u + 2 * k2.u + 2 * k3.u + k4.u);
+    out->vs = y->vs + h / 6.0 * (k1.vs + 2 * k2.vs + 2 * k3.vs + k4.vs);
+    out->s = y->s + h / 6.0 * (k1.s + 2 * k2.s + 2 * k3.s + k4.s);
+}
+
+/* Set the modes for the state y at seg time tau: which of the jumper, the base and the tilt are
+ * held by friction or by the ground. */
+static void set_modes(const cu_tip_body *b, seg *g, double tau, const tstate *y, double tau_end)
+{
+    double Fn, d, h;
+    seg_at(g, tau, &Fn, &d, &h);
+    double mu = b->friction, a = b->slope_rad, gr = b->gravity_m_s2;
+    g->jslide = g->jumper && (y->u > 0.0 || b->jumper_mass_kg * gr * sin(a) > mu * Fn);
+    double Ft = jumper_ft(b, g, Fn), Fb = g->worse ? 0.0 : Fn, Ftb = g->worse ? 0.0 : Ft;
+    double N = Fb + b->mass_kg * gr * cos(a), D = Ftb + b->mass_kg * gr * sin(a);
+    g->bslide = y->vs > 0.0 || D > mu * N;
+    double as = base_accel(b, g, Fn, Ft);
+    g->pinned = 0;
+    if (y->th <= 0.0 && y->om <= 0.0) {
+        double Fe, de, he;
+        seg_at(g, tau_end, &Fe, &de, &he);
+        double Fte = jumper_ft(b, g, Fe), ase = base_accel(b, g, Fe, Fte);
+        /* held on its base while the moment presses it down at both ends of the piece (the
+         * caller splits the piece where it changes sign) */
+        g->pinned = moment(b, g, 0.0, Fn, d, h, as) <= 0.0 && moment(b, g, 0.0, Fe, de, he, ase) <= 0.0;
+    }
+}
+
+static void note_max(track *k, double t0, double h, const tstate *a, const tstate *e)
+{
+    double th = e->th, t = t0 + h;
+    if (a->om > 0.0 && e->om <= 0.0) {
+        /* the peak inside the step, from the quadratic through the end rates */
+        double al = (e->om - a->om) / h;
+        if (al < 0.0) {
+            double tp = -a->om / al, thp = a->th - a->om * a->om / (2.0 * al);
+            if (thp > th) {
+                th = thp;
+                t = t0 + tp;
+            }
+        }
+    }
+    if (th > k->thmax) {
+        k->thmax = th;
+        k->t_thmax = t;
+    }
+    if (fabs(e->om) > k->ommax)
+        k->ommax = fabs(e->om);
+    if (!k->tipped && e->th >= k->th_nr && k->th_nr > 0.0) {
+        k->tipped = 1;
+        double f = e->th > a->th ? (k->th_nr - a->th) / (e->th - a->th) : 1.0;
+        k->t_tip = t0 + fmin(1.0, fmax(0.0, f)) * h;
+    }
+}
+
+/* One piece [tau, tau + h] of a segment with mode changes located and split off. */
+static void advance(track *k, seg *g, double tau, double h, tstate *y)
+{
+    const cu_tip_body *b = k->b;
+    for (int split = 0; h > 0.0; split++) {
+        set_modes(b, g, tau, y, tau + h);
+        if (!g->pinned && y->th <= 0.0 && y->om <= 0.0 && split < MAX_SPLITS) {
+            /* lifts off inside the piece: find where the moment at th = 0 turns positive */
+            double Fn, d, hh;
+            seg_at(g, tau, &Fn, &d, &hh);
+            double m0 = moment(b, g, 0.0, Fn, d, hh, base_accel(b, g, Fn, jumper_ft(b, g, Fn)));
+            if (m0 <= 0.0) {
+                seg_at(g, tau + h, &Fn, &d, &hh);
+                double m1 = moment(b, g, 0.0, Fn, d, hh, base_accel(b, g, Fn, jumper_ft(b, g, Fn)));
+                double f = m1 > m0 ? -m0 / (m1 - m0) : 1.0;
+                double hp = fmin(h, fmax(0.0, f) * h);
+                g->pinned = 1;
+                tstate e;
+                rk4(b, g, tau, hp, y, &e);
+                e.th = e.om = 0.0;
+                *y = e;
+                tau += hp;
+                h -= hp;
+                g->pinned = 0;
+                if (hp > 0.0)
+                    continue;
+            }
+        }
+        if (!g->pinned && y->th < 0.0)
+            y->th = 0.0;
+        tstate e;
+        rk4(b, g, tau, h, y, &e);
+        /* the earliest zero crossing among the jumper's slip, the base's slide and the tilt */
+        double f = 1.0;
+        int which = 0;
+        if (g->jslide && y->u > 0.0 && e.u < 0.0 && y->u / (y->u - e.u) < f)
+            f = y->u / (y->u - e.u), which = 1;
+        if (g->bslide && y->vs > 0.0 && e.vs < 0.0 && y->vs / (y->vs - e.vs) < f)
+            f = y->vs / (y->vs - e.vs), which = 2;
+        if (!g->pinned && y->th > 0.0 && e.th < 0.0 && y->th / (y->th - e.th) < f)
+            f = y->th / (y->th - e.th), which = 3;
+        if (which == 0 || split >= MAX_SPLITS) {
+            if (e.u < 0.0 && which == 1)
+                e.u = 0.0;
+            if (e.vs < 0.0)
+                e.vs = 0.0;
+            if (e.th < 0.0)
+                e.th = e.om = 0.0;
+            note_max(k, g->t0 + tau, h, y, &e);
+            if (g->bslide && !k->slid && (e.vs > 0.0 || e.s > 0.0)) {
+                k->slid = 1;
+                k->t_slide = g->t0 + tau;
+            }
+            *y = e;
+            return;
+        }
+        /* refine the crossing by secant steps on the re-integrated piece */
+        double hp = f * h;
+        for (int it = 0; it < 3; it++) {
+            rk4(b, g, tau, hp, y, &e);
+            double v0 = which == 1 ? y->u : which == 2 ? y->vs : y->th;
+            double v1 = which == 1 ? e.u : which == 2 ? e.vs : e.th;
+            if (fabs(v1) <= 1e-15 * (fabs(v0) + 1e-30) || v0 == v1)
+                break;
+            hp = fmin(h, fmax(0.0, hp * v0 / (v0 - v1)));
+        }
+        rk4(b, g, tau, hp, y, &e);
+        if (which == 1) {
+            e.u = 0.0;
+            if (k->t_stick != k->t_stick) /* first stick */
+                k->t_stick = g->t0 + tau + hp;
+        } else if (which == 2) {
+            e.vs = 0.0;
+        } else {
+            e.th = 0.0;
+            e.om = 0.0; /* the base lands on the ground and stays: no bounce */
+        }
+        note_max(k, g->t0 + tau, hp, y, &e);
+        if (g->bslide && !k->slid) {
+            k->slid = 1;
+            k->t_slide = g->t0 + tau;
+        }
+        *y = e;
+        tau += hp;
+        h -= hp;
+    }
+}
+
+/* growable history: columns time, tilt, rate */
+typedef struct {
+    double *col[3];
+    size_t n, cap;
+} hist;
+
+static int hist_push(hist *H, double t, double th, double om)
+{
+    if (H->n == H->cap) {
+        size_t nc = H->cap ? 2 * H->cap : 1024;
+        for (int c = 0; c < 3; c++) {
+            double *p = realloc(H->col[c], nc * sizeof *p);
+            if (!p)
+                return -1;
+            H->col[c] = p;
+        }
+        H->cap = nc;
+    }
+    double v[3] = {t, th, om};
+    for (int c = 0; c < 3; c++)
+        H->col[c][H->n] = v[c];
+    H->n++;
+    return 0;
+}
+
+static void hist_resample(const hist *H, cu_tip_result *r)
+{
+    r->n_hist = 0;
+    if (H->n < 2)
+        return;
+    const double *T = H->col[0], *TH = H->col[1], *OM = H->col[2];
+    double t0 = T[0], t1 = T[H->n - 1];
+    size_t j = 0;
+    for (int i = 0; i < CU_TIP_HIST_N; i++) {
+        double t = t0 + (t1 - t0) * i / (CU_TIP_HIST_N - 1);
+        while (j + 2 < H->n && T[j + 1] < t)
+            j++;
+        double dt = T[j + 1] - T[j], f = dt > 0 ? (t - T[j]) / dt : 0.0;
+        f = fmin(1.0, fmax(0.0, f));
+        r->hist_t_s[i] = t;
+        r->hist_tilt_rad[i] = TH[j] + f * (TH[j + 1] - TH[j]);
+        r->hist_rate_rad_s[i] = OM[j] + f * (OM[j + 1] - OM[j]);
+    }
+    r->n_hist = CU_TIP_HIST_N;
+}
+
+cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, double *theta,
+                           double *omega, cu_error *err)
 {
     memset(res, 0, sizeof *res);
-    res->tip_time_s = NAN;
+    res->tip_time_s = res->slide_time_s = res->jumper_stick_time_s = NAN;
+    if (L->n < 1)
+        return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "tip-over: no samples");
+    if (!(b->inertia_pivot_kg_m2 > 0) || !(b->mass_kg > 0) || !(b->slide_mass_kg > 0) || !(b->jumper_mass_kg > 0))
+        return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "tip-over: body without mass or inertia");
+    size_t n = L->n, last = n - 1;
+    double gr = b->gravity_m_s2, a = b->slope_rad, mu = b->friction;
+    /* the static loads after the record decide the tilt of no return */
+    double Fr = b->jumper_mass_kg * gr * cos(a), Ftr = fmin(b->jumper_mass_kg * gr * sin(a), mu * Fr);
+    double th_nr = cu_tip_no_return_rad(b, Fr, Ftr, L->d_m[last], L->h_m[last], L->tail);
+    track k = {b, 0.0, L->t_s[0], 0.0, th_nr, fmin(2.0 * th_nr, 0.5 * M_PI), 0, NAN, 0, NAN, NAN};
+    res->no_return_tilt_rad = th_nr;
+    if (!(th_nr > 0.0)) {
+        /* it does not stand even without the impact */
+        res->tipped = 1;
+        res->tip_time_s = L->t_s[0];
+        res->min_margin = res->tilt_margin = -1.0;
+        res->t_min_margin_s = L->t_s[0];
+        res->end_time_s = L->t_s[0];
+        for (size_t i = 0; i < n; i++) {
+            if (theta)
+                theta[i] = 0.0;
+            if (omega)
+                omega[i] = 0.0;
+        }
+        return CU_OK;
+    }
+    hist H = {0};
+    tstate y = {0.0, 0.0, L->u0_m_s > 0 ? L->u0_m_s : 0.0, 0.0, 0.0};
+    int stopped = 0;
+    cu_status st = CU_OK;
+    if (hist_push(&H, L->t_s[0], 0.0, 0.0))
+        goto nomem;
+    if (theta)
+        theta[0] = 0.0;
+    if (omega)
+        omega[0] = 0.0;
+    for (size_t i = 0; i + 1 < n; i++) {
+        if (!stopped) {
+            seg g = {L->t_s[i], L->t_s[i + 1] - L->t_s[i], L->Fn_N[i], L->Fn_N[i + 1], L->d_m[i], L->d_m[i + 1],
+                     L->h_m[i], L->h_m[i + 1], 1, 0, 0, 0, 0};
+            if (g.h > 0.0)
+                advance(&k, &g, 0.0, g.h, &y);
+            if (k.tipped && y.th >= k.th_stop)
+                stopped = 1;
+        }
+        if (theta)
+            theta[i + 1] = y.th;
+        if (omega)
+            omega[i + 1] = y.om;
+        if (hist_push(&H, L->t_s[i + 1], y.th, y.om))
+            goto nomem;
+    }
+    /* the tail: constant static loads until the cushion is back on its base or has fallen */
+    double t = L->t_s[last], tmax = t + (L->tail_max_s > 0 ? L->tail_max_s : TAIL_MAX_S);
+    double ht = L->tail_step_s > 0 ? L->tail_step_s : TAIL_STEP_S;
+    while (!stopped) {
+        seg g = {t, ht, Fr, Fr, L->d_m[last], L->d_m[last], L->h_m[last], L->h_m[last],
+                 L->tail != CU_TIP_TAIL_NONE, L->tail == CU_TIP_TAIL_WORSE, 0, 0, 0};
+        /* settled: on its base and pressed down.  With constant loads the modes can then only
+         * change from sliding to stuck (jumper or base), which takes a tilting term away (the
+         * braking base's) or makes one smaller (mu F_n -> the weight's share): nothing can tilt
+         * it any more */
+        set_modes(b, &g, 0.0, &y, ht);
+        if (y.th <= 0.0 && y.om <= 0.0 && g.pinned)
+            break;
+        if (t >= tmax) {
+            res->undecided = 1;
+            break;
+        }
+        advance(&k, &g, 0.0, ht, &y);
+        t += ht;
+        if (hist_push(&H, t, y.th, y.om))
+            goto nomem;
+        if (k.tipped && y.th >= k.th_stop)
+            stopped = 1;
+    }
+    res->end_time_s = t;
+    res->max_tilt_rad = k.thmax;
+    res->t_min_margin_s = k.t_thmax;
+    res->max_tilt_rate_rad_s = k.ommax;
+    res->tipped = k.tipped;
+    res->tip_time_s = k.t_tip;
+    res->slid = k.slid;
+    res->slide_time_s = k.t_slide;
+    res->slide_distance_m = y.s;
+    res->jumper_stick_time_s = k.t_stick;
+    res->min_margin = 1.0 - k.thmax / th_nr;
+    if (res->undecided && res->min_margin > 0.0)
+        res->min_margin = 0.0; /* it neither settled nor fell: never a pass */
+    res->tilt_margin = res->min_margin;
+    hist_resample(&H, res);
+    goto out;
+nomem:
+    st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (tilt history)");
+out:
+    for (int c = 0; c < 3; c++)
+        free(H.col[c]);
+    return st;
+}
+
+/* ---- the margin: the factor on the destabilising actions at which it tips ----------------- */
+
+static cu_status tips_at(const cu_tip_body *b0, const cu_tip_loads *L, double lam, int *tips, cu_error *err)
+{
+    cu_tip_body b = *b0;
+    b.destab_factor = lam;
+    cu_tip_result *r = malloc(sizeof *r);
+    if (!r)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (tip-over)");
+    cu_status st = cu_tip_integrate(&b, L, r, NULL, NULL, err);
+    /* lingering on the brink until the tail's end is counted as tipping (safe side) */
+    *tips = r->tipped || r->undecided;
+    free(r);
+    return st;
+}
+
+/* lambda* by doubling and bisection (on log lambda), assuming that more destabilising load never
+ * tips less; the margin is 1 - 1 / lo with lo the largest factor seen not to tip, so the
+ * bisection's own error lies on the safe side. */
+static cu_status load_factor(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, cu_error *err)
+{
+    int t1 = res->tipped || res->undecided, tips = 0;
+    double lo, hi;
+    cu_status st;
+    if (t1) {
+        hi = 1.0, lo = 0.5;
+        for (;;) {
+            if ((st = tips_at(b, L, lo, &tips, err)))
+                return st;
+            if (!tips || lo < LAMBDA_MIN)
+                break;
+            hi = lo, lo *= 0.5;
+        }
+        if (tips)
+            lo = 0.0; /* tips under its own weight alone */
+    } else {
+        lo = 1.0, hi = 2.0;
+        for (;;) {
+            if ((st = tips_at(b, L, hi, &tips, err)))
+                return st;
+            if (tips || hi > LAMBDA_MAX)
+                break;
+            lo = hi, hi *= 2.0;
+        }
+        if (!tips)
+            hi = INFINITY;
+    }
+    while (lo > 0.0 && isfinite(hi) && hi / lo - 1.0 > LAMBDA_RTOL) {
+        double mid = sqrt(lo * hi);
+        if ((st = tips_at(b, L, mid, &tips, err)))
+            return st;
+        if (tips)
+            hi = mid;
+        else
+            lo = mid;
+    }
+    res->load_factor = isfinite(hi) ? lo : INFINITY;
+    double ml = isfinite(hi) ? (lo > 0.0 ? 1.0 - 1.0 / lo : -INFINITY) : 1.0;
+    res->tilt_margin = res->min_margin;
+    if (ml < res->min_margin)
+        res->min_margin = ml;
+    if (res->min_margin < -1e6)
+        res->min_margin = -1e6; /* keep the figure finite for the error bar */
+    return CU_OK;
+}
+
+/* ---- the scene -------------------------------------------------------------------------- */
+
+cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *t, const double *F, const double *x,
+                          const double *const *dp, int n_ch, size_t n, int separated, cu_tip_result *res,
+                          double *margin, double *theta, double *omega, cu_error *err)
+{
+    memset(res, 0, sizeof *res);
     res->applicable = cu_tipover_applicable(s);
     if (n < 1)
         return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "tip-over: no samples");
+    const cu_cushion *c = &s->cushion;
     int ay = axis_y(s);
     double off = ay ? s->pos_y_m : s->pos_x_m;
     double dir = off < 0 ? -1.0 : 1.0; /* towards the pivot edge */
-    double mu = s->ground_friction, m_body = s->impactor.mass_kg;
-    double Mc_g = s->cushion.mass_kg * s->ambient.gravity_m_s2, a = s->ground_slope_rad;
-    double u = fabs(s->horizontal_velocity_m_s); /* the jumper's horizontal speed towards the edge */
-    res->min_margin = INFINITY;
+    cu_tip_body b;
+    cu_tip_body_from_scene(s, &b);
+    double B2 = b.half_base_m, H = c->height_m, rf = 0.5 * c->frame_tube_diameter_m;
+    double D = ay ? c->width_m : c->length_m, B = 2.0 * B2;
+    /* On the tube (centre line on the wall line, the strip within r_f of it): the tube is far
+     * too weak in bending to bridge a body's load to the corners ((pi/2) p_f r_f^3 against
+     * F D / 4), so it bears where the body is; across the tube's width the bearing point is not
+     * known, and its outermost possible place, r_f further out, bounds the lever arm */
+    double to_wall = B2 - fabs(off);
+    int on_tube = to_wall < rf;
+    (void)dp, (void)n_ch; /* the chamber pressures are not needed by the wall check's F / A reading */
+    double *Fn = malloc(n * sizeof *Fn), *d = malloc(n * sizeof *d), *h = malloc(n * sizeof *h);
+    double *th = theta ? theta : malloc(n * sizeof *th), *om = omega ? omega : malloc(n * sizeof *om);
+    if (!Fn || !d || !h || !th || !om) {
+        free(Fn), free(d), free(h);
+        if (!theta)
+            free(th);
+        if (!omega)
+            free(om);
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (tip-over)");
+    }
     for (size_t i = 0; i < n; i++) {
         double Fi = isfinite(F[i]) && F[i] > 0 ? F[i] : 0.0;
         double xi = isfinite(x[i]) ? x[i] : 0.0;
-        double A = 0.0, ex = 0.0, ey = 0.0;
-        if (xi >= 0) {
-            cu_geom_eval(geom, xi, &A, NULL);
+        double ex = 0.0, ey = 0.0;
+        if (xi >= 0)
             cu_geom_centroid(geom, xi, &ex, &ey);
-        }
         double e_c = dir * (ay ? ey : ex);
-        double Fh = 0.0;
-        if (u > 0.0 && Fi > 0.0) {
-            Fh = mu * Fi;
-            /* the base holds only what ground friction allows, less the slope's own pull */
-            double Ntot = Fi + Mc_g;
-            double hold = Ntot * (mu * cos(a) - sin(a));
-            if (Fh > hold)
-                Fh = hold > 0 ? hold : 0.0;
-        }
-        /* The walls are tensioned by the pressure under the impactor: F / A is that pressure's
-         * mean over the wetted area (exactly the chamber pressure for one chamber). */
-        double dpe = A > 0 ? Fi / A : (isfinite(dp[i]) ? dp[i] : 0.0);
-        double mg = cu_tipover_margin(s, Fi, xi, dpe, A, e_c, Fh);
-        if (margin)
-            margin[i] = mg;
-        if (mg < res->min_margin) {
-            res->min_margin = mg;
-            res->t_min_margin_s = t[i];
-        }
-        if (!res->tipped && mg < 0.0) {
-            res->tipped = 1;
-            res->tip_time_s = t[i];
-        }
-        /* the jumper slides until friction has taken its horizontal speed */
-        if (u > 0.0 && i + 1 < n)
-            u = fmax(0.0, u - mu * Fi / m_body * (t[i + 1] - t[i]));
+        Fn[i] = Fi;
+        d[i] = B2 - e_c;
+        if (on_tube && to_wall - rf < d[i])
+            d[i] = to_wall - rf;
+        /* the wetted surface lies between the body's lowest point and the rim: the rim's
+         * height bounds both lever arms from above */
+        h[i] = H;
     }
-    return CU_OK;
+    double u_h = fabs(s->horizontal_velocity_m_s), a = s->ground_slope_rad;
+    cu_tip_loads L = {t, Fn, d, h, n, u_h * cos(a) + s->impact_velocity_m_s * sin(a),
+                      separated ? CU_TIP_TAIL_WORSE : CU_TIP_TAIL_REST, 50.0 * (n > 1 ? (t[n - 1] - t[0]) / (n - 1) : 2e-5),
+                      TAIL_MAX_S};
+    if (L.tail_step_s > TAIL_STEP_S || !(L.tail_step_s > 0))
+        L.tail_step_s = TAIL_STEP_S;
+    int applicable = res->applicable;
+    cu_status st = cu_tip_integrate(&b, &L, res, th, om, err);
+    res->applicable = applicable;
+    res->on_tube = on_tube;
+    if (st == CU_OK)
+        st = load_factor(&b, &L, res, err);
+    if (st == CU_OK) {
+        double Z = B * (B / 3.0 + D) / (2.0 * (B + D)), mu = s->ground_friction;
+        double wt = s->impactor.mass_kg * s->ambient.gravity_m_s2 * sin(a);
+        res->min_wall_margin = INFINITY;
+        res->t_min_wall_margin_s = NAN;
+        double v0 = s->impact_velocity_m_s > 0 ? s->impact_velocity_m_s : 1.0;
+        for (size_t i = 0; i < n; i++) {
+            double nr = res->no_return_tilt_rad;
+            if (margin)
+                margin[i] = nr > 0 ? 1.0 - th[i] / nr : -1.0;
+            double X = d[i] * cos(th[i]) - h[i] * sin(th[i]);
+            if (fabs(om[i] * X) / v0 > res->coupling_rel)
+                res->coupling_rel = fabs(om[i] * X) / v0;
+            if (!(Fn[i] > 0))
+                continue;
+            /* the walls' demand about the base centre: the contact load's offset and the
+             * friction's height; their tension is what the gas pushes up on the top minus F */
+            int sliding = !(t[i] >= res->jumper_stick_time_s);
+            double Ft = sliding && u_h + s->impact_velocity_m_s * sin(a) > 0 ? mu * Fn[i] : fmin(wt, mu * Fn[i]);
+            double A = 0.0;
+            cu_geom_eval(geom, isfinite(x[i]) ? x[i] : 0.0, &A, NULL);
+            if (!(A > 0))
+                continue;
+            /* tension: the mean pressure under the body F / A (a chamber's own pressure for one
+             * chamber) on the unwetted top, which the walls hold down */
+            double T = Fn[i] / A * (B * D - A);
+            double demand = fabs(Fn[i] * (B2 - d[i]) + Ft * h[i]);
+            double wm = T > 0 ? 1.0 - demand / (T * Z) : -INFINITY;
+            if (demand == 0.0)
+                wm = 1.0;
+            if (wm < res->min_wall_margin) {
+                res->min_wall_margin = wm;
+                res->t_min_wall_margin_s = t[i];
+            }
+        }
+        if (!isfinite(res->min_wall_margin) && res->min_wall_margin > 0)
+            res->min_wall_margin = NAN; /* no contact sample */
+    }
+    free(Fn), free(d), free(h);
+    if (!theta)
+        free(th);
+    if (!omega)
+        free(om);
+    return st;
 }

@@ -1,23 +1,21 @@
-/* tipover.h -- stability of the cushion under an impact (docs/model.md, "Tip-over").
+/* tipover.h -- dynamic stability of the cushion under an impact (docs/model.md, Sec. 11).
  *
- * A lumped quasi-static moment balance, evaluated at every sample of the impact, about the
- * base edge the impact point is (relatively) closest to.  The jumper's horizontal speed and the
- * ground's slope are taken towards that same edge (the worst case).
+ * A second pass over the dense samples of the impact: the cushion (fabric, frame, valves and the
+ * gas it contains) is a rigid body that can rotate about the base edge P towards which the
+ * impact point lies, and whose base can slide along the (possibly sloped) ground.  Moments are
+ * taken about P, in the frame of the ground plane, positive when they tilt the cushion over P:
  *
- *   overturning  M_o = cos(a) F e_c + sin(a) (F h_c + M_c g H/2) + F_h h_c
- *                F: contact force, acting at the centroid e_c of the wetted region (its offset
- *                from the base centre towards the edge); h_c = H - x the contact height; F_h the
- *                friction force of the sliding jumper (mu F while its horizontal speed lasts,
- *                capped by what ground friction can hold); a the slope.
- *   capacity     M_c = M_walls + M_c g cos(a) W_e + M_frame
- *                M_walls: the largest moment the side walls can carry in tension before the wall
- *                on the impact side goes slack, Dp (B D - A) B (B/3 + D) / (2 (B + D)) for a
- *                B x D base (B across the edge), Dp = F / A the mean gauge pressure under the
- *                impactor (the chamber pressure for one chamber) and A the wetted area; the cushion's weight about the edge; M_frame = (pi/2) p_f r_f^3, the
- *                wrinkling moment of the inflated frame tube.
- *   margin       1 - M_o / M_c  (1: no overturning load; 0: at the limit; < 0: tips).
+ *   I_P dw/dt = F_t Y(th) - F_n X(th) + M g r_G sin(th + a - phi_G) + M_trip,    th >= 0
  *
- * With no impact on a slope it reduces to the rigid box: tips when tan(a) > 2 W_e / H.
+ *   contact point (d, h) in the body (d inwards from P, h above the base): X = d cos th - h sin th,
+ *   Y = d sin th + h cos th; F_n the contact force normal to the ground plane, F_t the friction
+ *   of the sliding jumper along it; r_G, phi_G the centre of mass's distance from P and its angle
+ *   from the normal; M_trip the inertial moment of a decelerating sliding base (safe side only).
+ *
+ * After the impact record the rotation is followed with the jumper resting at the last contact
+ * point (or, after a rebound, with whichever of "jumper present" / "absent" tilts more) until the
+ * cushion is back on its base, or has passed the tilt of no return th_nr (where the static loads
+ * stop restoring: tipped).  Margin = 1 - th_max / th_nr (> 0 safe).
  */
 #ifndef CU_TIPOVER_H
 #define CU_TIPOVER_H
@@ -28,28 +26,92 @@
 #include "error.h"
 #include "geom.h"
 
+/* tilt history kept in the result (impact and the tail after it, resampled uniformly in time) */
+#define CU_TIP_HIST_N 200
+
 typedef struct {
     int applicable;          /* 0: central impact, level ground, no horizontal speed: cannot tip */
-    double min_margin;       /* dimensionless, see above */
-    double t_min_margin_s;
-    int tipped;              /* margin < 0 at some time */
-    double tip_time_s;       /* first time the margin is negative; NaN if never */
+    double min_margin;       /* stability margin: min(1 - 1 / load_factor, tilt_margin); <= 0: tips */
+    double load_factor;      /* smallest factor on the destabilising actions that tips it (inf: none does) */
+    double tilt_margin;      /* 1 - max tilt / tilt of no return under the real loads (0 if undecided) */
+    double t_min_margin_s;   /* time of the largest tilt */
+    int tipped;              /* the tilt reached the tilt of no return */
+    double tip_time_s;       /* when; NaN if never */
+    int undecided;           /* the tail ran out of time before the cushion settled or fell: margin <= 0 */
+    double max_tilt_rad, max_tilt_rate_rad_s;
+    double no_return_tilt_rad;
+    int slid;                /* the base slipped on the ground */
+    double slide_time_s;     /* first slip; NaN if never */
+    double slide_distance_m; /* how far the base slid (to the end of the tail) */
+    double jumper_stick_time_s; /* the jumper's friction has taken its tangential speed; NaN if never */
+    double end_time_s;       /* end of the tail */
+    /* the inflated structure (Sec. 11): the side walls carry the moment about the base centre in
+     * tension; wall margin 1 - demand / wrinkling moment, its minimum over the impact */
+    double min_wall_margin;
+    double t_min_wall_margin_s;
+    int on_tube;             /* the impact point lies on the frame tube: the load acts there */
+    /* neglected coupling: the top's normal speed from the rotation over the impact speed */
+    double coupling_rel;
+    int n_hist;
+    double hist_t_s[CU_TIP_HIST_N], hist_tilt_rad[CU_TIP_HIST_N], hist_rate_rad_s[CU_TIP_HIST_N];
 } cu_tip_result;
+
+/* The rigid body and its ground, about the pivot edge. */
+typedef struct {
+    double half_base_m;         /* B/2: from the pivot edge to the base centre, across the edge */
+    double com_height_m;        /* h_G of the structure's centre of mass above the base */
+    double mass_kg;             /* structure (fabric, frame, valves): its weight restores */
+    double slide_mass_kg;       /* structure + contained gas: inertia of the base's sliding */
+    double inertia_pivot_kg_m2; /* about the pivot edge: structure + gas */
+    double jumper_mass_kg;
+    double friction;            /* jumper on the sheet and base on the ground */
+    double slope_rad;           /* ground slope, downhill towards the pivot edge */
+    double gravity_m_s2;
+    double trip_height_m;       /* lever of the sliding base's inertial force (its mass's highest centre) */
+    double destab_factor;       /* factor on every tilting moment term: 1 = the real loads */
+} cu_tip_body;
+
+/* What acts after the impact record. */
+typedef enum {
+    CU_TIP_TAIL_NONE = 0, /* nothing: the closed-form checks */
+    CU_TIP_TAIL_REST,     /* the jumper rests at the last contact point */
+    CU_TIP_TAIL_WORSE     /* the jumper rebounded: present or absent, whichever tilts more */
+} cu_tip_tail;
+
+/* Samples of the loads, linear between samples: the contact force F_n (N, normal to the ground
+ * plane) at the point (d, h) of the body; the jumper's tangential speed at t_s[0]. */
+typedef struct {
+    const double *t_s, *Fn_N, *d_m, *h_m;
+    size_t n;
+    double u0_m_s;
+    cu_tip_tail tail;
+    double tail_step_s; /* RK4 step after the record */
+    double tail_max_s;  /* undecided after this long */
+} cu_tip_loads;
 
 /* Does this scene need the tip-over check at all? */
 int cu_tipover_applicable(const cu_scene *s);
 
-/* One instant: the margin for contact force F_N at penetration x_m with top-chamber gauge
- * pressure dp_Pa, wetted area A_m2 whose centroid is e_c_m towards the edge, friction force
- * Fh_N.  Exposed for tests and hand checks. */
-double cu_tipover_margin(const cu_scene *s, double F_N, double x_m, double dp_Pa, double A_m2, double e_c_m,
-                         double Fh_N);
+/* The body of a scene's cushion for the edge the impact is taken towards (docs/model.md, Sec. 11:
+ * centre of mass and moment of inertia from the cushion file, or derived from its geometry). */
+void cu_tip_body_from_scene(const cu_scene *s, cu_tip_body *b);
 
-/* Evaluate over samples of the contact force F (N), penetration x (m) and top-chamber gauge
- * pressure dp (Pa, used only before contact builds a wetted area) at times t; geom gives the wetted area and its centroid.  margin (may be
- * NULL) receives the margin at each sample. */
+/* Tilt of no return for the static loads F_n, F_t at (d, h) (mode: which jumper load is
+ * present): the smallest th in [0, pi/2] where the static moment stops restoring; 0 when it
+ * does not restore even upright (the body tips without any impact). */
+double cu_tip_no_return_rad(const cu_tip_body *b, double Fn_N, double Ft_N, double d_m, double h_m, cu_tip_tail mode);
+
+/* Integrate the rotation and the sliding.  theta, omega (may be NULL) receive the tilt (rad) and
+ * its rate (rad/s) at each load sample. */
+cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, double *theta,
+                           double *omega, cu_error *err);
+
+/* The scene's check over the impact's dense samples: contact force F (N), penetration x (m),
+ * gauge pressure of every chamber dp[i] (Pa) at times t; separated: the body rebounded (the tail
+ * takes the worse of jumper present and absent).  margin, theta, omega (may be NULL) receive
+ * 1 - theta / th_nr, the tilt and its rate at each sample. */
 cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *t_s, const double *F_N,
-                          const double *x_m, const double *dp_Pa, size_t n, cu_tip_result *res, double *margin,
-                          cu_error *err);
+                          const double *x_m, const double *const *dp_Pa, int n_ch, size_t n, int separated,
+                          cu_tip_result *res, double *margin, double *theta, double *omega, cu_error *err);
 
 #endif

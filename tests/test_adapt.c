@@ -117,6 +117,9 @@ TEST(adapt_eq2_respects_the_stability_margin)
     cu_scene s;
     if (wide_scene(&s, 0, 0.25))
         return;
+    /* a vertical load inside the base cannot lift a rigid cushion (docs/model.md Sec. 11): the
+     * jumper's horizontal speed is what tip-over acts on here */
+    s.horizontal_velocity_m_s = 2.0;
     cu_adapt_limits lim;
     cu_adapt_limits_default(&lim);
     cu_adapt_opts o;

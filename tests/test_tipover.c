@@ -1,8 +1,11 @@
-/* test_tipover.c -- the tip-over model behaves as physics says, through the simulation: a central
- * impact without horizontal speed never tips; the stability margin falls as the impact point
- * moves towards a wall, as the horizontal speed and the ground slope grow and as the cushion gets
- * lighter; hand-computed static cases of cu_tipover_margin match.  And the wall effect: the same
- * impact 25 cm from a wall wets less area and goes deeper than at the centre. */
+/* test_tipover.c -- the dynamic tip-over model (docs/model.md Sec. 11) behaves as physics says.
+ * Closed forms on the rigid body: a box kicked by a horizontal impulse tips exactly at the
+ * energy barrier and reaches the energy's largest tilt below it; a box on a slope tips
+ * statically at tan a = B / H and slides at tan a = mu.  Through the simulation: a central
+ * impact without horizontal speed never tips; the margin falls towards the edge, with the
+ * horizontal speed, the slope, a lighter cushion and a narrower base; a heavier jumper on the
+ * edge tips a light cushion more readily; the full-size magnitudes of issue 12.  And the wall
+ * effect: the same impact 25 cm from a wall wets less area and goes deeper than at the centre. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -83,45 +86,54 @@ TEST(tipover_central_impact_never_tips)
     /* evaluated anyway over the whole impact, the margin stays 1: no overturning moment */
     cu_model *m = malloc(sizeof *m);
     CHECK_INT(cu_model_init(m, &s, &err), CU_OK);
-    double *dp = malloc(ser.n * sizeof *dp), *mg = malloc(ser.n * sizeof *mg);
+    double *mg = malloc(ser.n * sizeof *mg), *th = malloc(ser.n * sizeof *th);
+    const double *dp[CU_MAX_CHAMBERS] = {0};
+    cu_tip_result *tr = malloc(sizeof *tr);
+    CHECK_INT(cu_tipover_eval(&s, &m->geom, ser.t_s, ser.force_N, ser.x_m, dp, 0, ser.n, 0, tr, mg, th, NULL, &err),
+              CU_OK);
+    CHECK_INT(tr->tipped, 0);
+    CHECK_INT(tr->slid, 0);
+    CHECK(isinf(tr->load_factor)); /* nothing destabilises it at any factor */
+    CHECK_NEAR(tr->min_margin, 1.0, 1e-12);
+    double thmax = 0;
     for (size_t k = 0; k < ser.n; k++)
-        dp[k] = ser.p_Pa[0][k] - s.ambient.pressure_Pa;
-    cu_tip_result tr;
-    CHECK_INT(cu_tipover_eval(&s, &m->geom, ser.t_s, ser.force_N, ser.x_m, dp, ser.n, &tr, mg, &err), CU_OK);
-    CHECK_INT(tr.tipped, 0);
-    CHECK_NEAR(tr.min_margin, 1.0, 1e-9);
+        thmax = fmax(thmax, fabs(th[k]));
+    CHECK_NEAR(thmax, 0.0, 1e-15); /* pressed onto its base the whole time */
+    free(tr);
+    free(th);
     double peakF = 0;
     for (size_t k = 0; k < ser.n; k++)
         if (ser.force_N[k] > peakF)
             peakF = ser.force_N[k];
     CHECK(peakF > 1e4); /* a real impact, not an empty signal */
-    free(dp);
     free(mg);
     free(m);
     cu_series_free(&ser);
 }
 
-TEST(tipover_margin_falls_towards_the_wall)
+TEST(tipover_margin_falls_towards_the_edge)
 {
     cu_scene s;
     if (base_scene(&s))
         return;
-    const double x[] = {0.25, 0.75, 1.25, 1.5}; /* 1.5 m = 25 cm from the right wall */
-    double m[4];
-    for (int i = 0; i < 4; i++) {
+    s.horizontal_velocity_m_s = 3.0;
+    /* 1.5 m = 25 cm from the right wall; 1.7 m is on the frame tube (r_f = 0.1 m) */
+    const double x[] = {0.0, 0.5, 1.0, 1.5, 1.7};
+    double m[5];
+    for (int i = 0; i < 5; i++) {
         s.pos_x_m = x[i];
         m[i] = min_margin(&s, NULL);
     }
-    check_falls("impact point towards the wall", m, 4);
-    CHECK(m[0] < 1.0);
-    /* the same along the other axis (towards the back wall) */
+    check_falls("impact point towards the edge", m, 5);
+    /* the same along the other axis (towards the back wall): a square cushion, the same margin */
     s.pos_x_m = 0.0;
-    s.pos_y_m = 0.25;
-    double a = min_margin(&s, NULL);
-    s.pos_y_m = 1.5;
-    double b = min_margin(&s, NULL);
-    CHECK(b < a);
-    CHECK_REL(a, m[0], 1e-6); /* a square cushion: the same margin either way */
+    s.pos_y_m = 1.0;
+    CHECK_REL(min_margin(&s, NULL), m[2], 1e-9);
+    /* without horizontal speed on level ground a load inside the base cannot lift it: margin 1 */
+    s.horizontal_velocity_m_s = 0.0;
+    s.pos_y_m = 0.0;
+    s.pos_x_m = 1.5;
+    CHECK_NEAR(min_margin(&s, NULL), 1.0, 0.0);
 }
 
 TEST(tipover_margin_falls_with_horizontal_speed)
@@ -129,7 +141,7 @@ TEST(tipover_margin_falls_with_horizontal_speed)
     cu_scene s;
     if (base_scene(&s))
         return;
-    s.pos_x_m = 0.25;
+    s.pos_x_m = 1.5;
     const double u[] = {0.0, 2.0, 4.0, 6.0};
     double m[4];
     for (int i = 0; i < 4; i++) {
@@ -144,27 +156,13 @@ TEST(tipover_margin_falls_with_horizontal_speed)
     CHECK(min_margin(&s, NULL) < 1.0);
 }
 
-TEST(tipover_margin_falls_with_slope)
-{
-    cu_scene s;
-    if (base_scene(&s))
-        return;
-    s.pos_x_m = 0.25;
-    const double a[] = {0.0, 5.0, 10.0, 20.0};
-    double m[4];
-    for (int i = 0; i < 4; i++) {
-        s.ground_slope_rad = a[i] * DEG;
-        m[i] = min_margin(&s, NULL);
-    }
-    check_falls("ground slope", m, 4);
-}
-
 TEST(tipover_margin_falls_as_the_cushion_gets_lighter)
 {
     cu_scene s;
     if (base_scene(&s))
         return;
     s.pos_x_m = 1.5;
+    s.horizontal_velocity_m_s = 3.0;
     const double mass[] = {55.0, 30.0, 15.0, 5.0};
     double m[4];
     for (int i = 0; i < 4; i++) {
@@ -174,68 +172,243 @@ TEST(tipover_margin_falls_as_the_cushion_gets_lighter)
     check_falls("cushion mass", m, 4);
 }
 
-TEST(tipover_steep_slope_tips_in_the_simulation)
+/* ---- closed forms on the rigid body (cu_tip_integrate) ---------------------------------- */
+
+/* A rigid box B x H (centre of mass at H/2), mass M, I_G = M (B^2 + H^2) / 12 (a solid box). */
+static void box_body(cu_tip_body *b, double B, double H, double M)
 {
+    memset(b, 0, sizeof *b);
+    b->half_base_m = 0.5 * B;
+    b->com_height_m = 0.5 * H;
+    b->mass_kg = M;
+    b->slide_mass_kg = M;
+    b->inertia_pivot_kg_m2 = M * (B * B + H * H) / 12.0 + M * (0.25 * B * B + 0.25 * H * H);
+    b->jumper_mass_kg = 1e12; /* a "jumper" whose sliding speed no friction can take: a pure force */
+    b->friction = 0.5;
+    b->gravity_m_s2 = 9.81;
+    b->trip_height_m = 0.5 * H;
+    b->destab_factor = 1.0;
+}
+
+/* A horizontal impulse J at height h through the pivot's vertical (d = 0), applied as the
+ * friction 0.5 P of a normal force P over tau = 1e-9 s. */
+static int box_kick(const cu_tip_body *b, double J, double h, cu_tip_result *r)
+{
+    double tau = 1e-9, P = J / (b->friction * tau);
+    double t[2] = {0.0, tau}, Fn[2] = {P, P}, d[2] = {0.0, 0.0}, hh[2] = {h, h};
+    cu_tip_loads L = {t, Fn, d, hh, 2, 1.0, CU_TIP_TAIL_NONE, 1e-3, 60.0};
+    cu_error err;
+    if (cu_tip_integrate(b, &L, r, NULL, NULL, &err) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "integration failed: %s", err.message);
+        return -1;
+    }
+    return r->tipped;
+}
+
+TEST(tipover_box_impulse_tips_at_the_energy_barrier)
+{
+    cu_tip_body b;
+    const double B = 3.5, H = 1.7, M = 50.0, h = 1.2;
+    box_body(&b, B, H, M);
+    double r = sqrt(0.25 * B * B + 0.25 * H * H), barrier = M * 9.81 * (r - 0.5 * H);
+    /* tips exactly when (J h)^2 / (2 I_P) > M g (r - H/2) */
+    double J_closed = sqrt(2.0 * b.inertia_pivot_kg_m2 * barrier) / h;
+    cu_tip_result *res = malloc(sizeof *res);
+    CHECK_INT(box_kick(&b, 0.999 * J_closed, h, res), 0);
+    CHECK_INT(box_kick(&b, 1.001 * J_closed, h, res), 1);
+    double lo = 0.9 * J_closed, hi = 1.1 * J_closed;
+    for (int it = 0; it < 40 && hi - lo > 1e-8 * J_closed; it++) {
+        double mid = 0.5 * (lo + hi);
+        if (box_kick(&b, mid, h, res))
+            hi = mid;
+        else
+            lo = mid;
+    }
+    CHECK_REL(0.5 * (lo + hi), J_closed, 1e-6);
+    /* the tilt of no return is the centre of mass over the edge: atan(B / H) */
+    CHECK_NEAR(res->no_return_tilt_rad, atan(B / H), 1e-9);
+
+    /* below it, the largest tilt from energy: M g r (cos(phi - th) - cos phi) = (J h)^2 / (2 I_P) */
+    double J = 0.6 * J_closed, phi = atan(B / H), w0 = J * h / b.inertia_pivot_kg_m2;
+    double th_closed = phi - acos(cos(phi) + b.inertia_pivot_kg_m2 * w0 * w0 / (2.0 * M * 9.81 * r));
+    CHECK_INT(box_kick(&b, J, h, res), 0);
+    CHECK_NEAR(res->max_tilt_rad, th_closed, 1e-6);
+    CHECK_NEAR(res->max_tilt_rate_rad_s, w0, 1e-6 * w0);
+    CHECK_NEAR(res->tilt_margin, 1.0 - th_closed / phi, 1e-6);
+    CHECK(res->t_min_margin_s > 0.05); /* the peak comes long after the kick */
+    CHECK_INT(res->slid, 0);           /* friction 0.5 on the ground holds the kick's 0.5 P */
+    free(res);
+}
+
+TEST(tipover_box_on_a_slope_tips_and_slides_at_the_closed_forms)
+{
+    cu_tip_body b;
+    const double B = 3.5, H = 1.7, M = 50.0;
+    box_body(&b, B, H, M);
+    /* static tip-over: the centre of mass passes over the downhill edge when tan a > B / H */
+    double ac = atan(B / H);
+    b.slope_rad = ac * (1.0 - 1e-6);
+    double nr = cu_tip_no_return_rad(&b, 0, 0, 0, 0, CU_TIP_TAIL_NONE);
+    CHECK(nr > 0.0);
+    CHECK_NEAR(nr, ac - b.slope_rad, 1e-12);
+    b.slope_rad = ac * (1.0 + 1e-6);
+    CHECK_NEAR(cu_tip_no_return_rad(&b, 0, 0, 0, 0, CU_TIP_TAIL_NONE), 0.0, 0.0);
+    b.slope_rad = 20.0 * DEG;
+    CHECK_NEAR(cu_tip_no_return_rad(&b, 0, 0, 0, 0, CU_TIP_TAIL_NONE), ac - 20.0 * DEG, 1e-12);
+
+    /* sliding: the base slips when tan a > mu (nothing else acts) */
+    double t[2] = {0.0, 0.01}, z[2] = {0.0, 0.0}, hh[2] = {H, H};
+    cu_tip_loads L = {t, z, z, hh, 2, 0.0, CU_TIP_TAIL_NONE, 1e-3, 1.0};
+    cu_tip_result *r = malloc(sizeof *r);
+    cu_error err;
+    b.friction = 0.3;
+    b.slope_rad = atan(0.3) * (1.0 - 1e-6);
+    CHECK_INT(cu_tip_integrate(&b, &L, r, NULL, NULL, &err), CU_OK);
+    CHECK_INT(r->slid, 0);
+    CHECK_INT(r->tipped, 0);
+    CHECK_NEAR(r->slide_distance_m, 0.0, 0.0);
+    b.slope_rad = atan(0.3) * (1.0 + 1e-6);
+    CHECK_INT(cu_tip_integrate(&b, &L, r, NULL, NULL, &err), CU_OK);
+    CHECK_INT(r->slid, 1);
+    CHECK_NEAR(r->slide_time_s, 0.0, 0.0);
+    CHECK_INT(r->tipped, 0);
+    /* and it slides as a block on a plane: s = g (sin a - mu cos a) t^2 / 2 over the record */
+    b.slope_rad = 25.0 * DEG;
+    L.tail_max_s = 1e-9;
+    CHECK_INT(cu_tip_integrate(&b, &L, r, NULL, NULL, &err), CU_OK);
+    double acc = 9.81 * (sin(b.slope_rad) - 0.3 * cos(b.slope_rad));
+    CHECK(r->slide_distance_m >= 0.5 * acc * 0.01 * 0.01 * (1.0 - 1e-9));
+    /* on a slope steeper than tan a = B / H the box tips with no load at all */
+    b.slope_rad = ac * 1.01;
+    CHECK_INT(cu_tip_integrate(&b, &L, r, NULL, NULL, &err), CU_OK);
+    CHECK_INT(r->tipped, 1);
+    CHECK(r->min_margin <= 0.0);
+    free(r);
+}
+
+TEST(tipover_load_factor_is_the_static_overturning_factor)
+{
+    /* A box on a slope, nothing else: the destabilising action is its weight's component along
+     * the slope; it tips when lambda h_G sin a = (B/2) cos a, so 1 - 1/lambda* = 1 - tan a H / B. */
     cu_scene s;
-    if (base_scene(&s))
-        return;
-    /* The cushion's own weight on a steep slope: with the frame's moment the SP 16 example holds
-     * at 60 deg (margin 1 - M_o/M_c = 0.235 by hand before the impact) and tips at 75 deg
-     * (margin -0.52), before the impact builds any wall tension. */
+    memset(&s, 0, sizeof s);
+    cu_tip_body b;
+    box_body(&b, 3.5, 1.7, 50.0);
+    b.slope_rad = 10.0 * DEG;
+    double t[2] = {0.0, 0.01}, z[2] = {0.0, 0.0}, hh[2] = {1.7, 1.7};
+    /* the factor at which it tips statically, by hand: */
+    double lam = 1.75 / (0.85 * tan(b.slope_rad));
+    cu_tip_result *r = malloc(sizeof *r);
+    cu_error err;
+    cu_tip_loads L = {t, z, z, hh, 2, 0.0, CU_TIP_TAIL_NONE, 1e-3, 5.0};
+    b.destab_factor = lam * (1.0 - 1e-6);
+    CHECK_INT(cu_tip_integrate(&b, &L, r, NULL, NULL, &err), CU_OK);
+    CHECK_INT(r->tipped, 0);
+    b.destab_factor = lam * (1.0 + 1e-6);
+    CHECK_INT(cu_tip_integrate(&b, &L, r, NULL, NULL, &err), CU_OK);
+    CHECK_INT(r->tipped, 1);
+    free(r);
+}
+
+/* ---- trends through the simulation ------------------------------------------------------- */
+
+static cu_tip_result sim_tip(const cu_scene *s)
+{
     cu_sim_result r;
     cu_error err;
     cu_sim_opts o = {0, 0.0};
-    s.ground_slope_rad = 60.0 * DEG;
-    CHECK_INT(cu_simulate(&s, &o, &r, NULL, &err), CU_OK);
-    CHECK_INT(r.tip.applicable, 1);
-    CHECK_INT(r.tip.tipped, 0);
-    CHECK(isnan(r.tip.tip_time_s));
-    CHECK_NEAR(r.tip.min_margin, 0.2350706, 1e-7);
-    s.ground_slope_rad = 75.0 * DEG;
-    CHECK_INT(cu_simulate(&s, &o, &r, NULL, &err), CU_OK);
-    CHECK_INT(r.tip.tipped, 1);
-    CHECK(r.tip.min_margin < -0.5);
-    CHECK(isfinite(r.tip.tip_time_s) && r.tip.tip_time_s >= 0.0 && r.tip.tip_time_s <= r.duration_s);
+    if (cu_simulate(s, &o, &r, NULL, &err) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "simulation failed: %s", err.message);
+        r.tip.min_margin = NAN;
+    }
+    return r.tip;
 }
 
-TEST(tipover_static_hand_computed)
+TEST(tipover_margin_falls_with_slope)
 {
     cu_scene s;
     if (base_scene(&s))
         return;
-    s.pos_x_m = 1.0; /* any off-centre point: the edge is the right one */
-    /* No impact, on a slope: the rigid box.  Frame pressure 0: tips when tan(a) > 2 W_e / H with
-     * W_e = B / 2, i.e. tan(a) > B / H = 3.5 / 1.7. */
-    s.cushion.frame_pressure_Pa = 0.0;
-    double ac = atan(3.5 / 1.7);
-    s.ground_slope_rad = ac * 0.99;
-    CHECK(cu_tipover_margin(&s, 0, 0, 0, 0, 0, 0) > 0.0);
-    s.ground_slope_rad = ac * 1.01;
-    CHECK(cu_tipover_margin(&s, 0, 0, 0, 0, 0, 0) < 0.0);
-    s.ground_slope_rad = ac;
-    CHECK_NEAR(cu_tipover_margin(&s, 0, 0, 0, 0, 0, 0), 0.0, 1e-12);
-    s.ground_slope_rad = 30.0 * DEG;
-    CHECK_NEAR(cu_tipover_margin(&s, 0, 0, 0, 0, 0, 0), 1.0 - tan(30.0 * DEG) * 1.7 / 3.5, 1e-12);
+    s.pos_x_m = 0.25;
+    const double a[] = {0.0, 5.0, 10.0, 15.0};
+    double m[4];
+    for (int i = 0; i < 4; i++) {
+        s.ground_slope_rad = a[i] * DEG;
+        m[i] = min_margin(&s, NULL);
+    }
+    check_falls("ground slope", m, 4);
+}
 
-    /* With the frame (0.3 bar, tube 0.2 m), 30 deg, no impact, by hand:
-     *   M_o = sin 30 * 55 kg * 9.81 * 1.7 m / 2              = 229.30875 N m
-     *   M_frame = (pi/2) * 30000 Pa * (0.1 m)^3               =  47.12389 N m
-     *   M_c = 55 * 9.81 * cos 30 * 1.75 m + M_frame           = 864.83590 N m
-     *   margin = 1 - M_o / M_c                                =   0.7348529 */
-    s.cushion.frame_pressure_Pa = 30000.0;
-    CHECK_NEAR(cu_tipover_margin(&s, 0, 0, 0, 0, 0, 0), 0.7348529, 1e-7);
+TEST(tipover_margin_falls_as_the_cushion_gets_taller_than_wide)
+{
+    cu_scene s;
+    if (base_scene(&s))
+        return;
+    s.horizontal_velocity_m_s = 3.0;
+    /* the same 1.7 m height on a narrower base, 25 cm from the right wall */
+    const double w[] = {4.5, 3.5, 2.8, 2.2};
+    double m[4];
+    for (int i = 0; i < 4; i++) {
+        s.cushion.width_m = s.cushion.length_m = w[i];
+        s.pos_x_m = 0.5 * w[i] - 0.25;
+        m[i] = min_margin(&s, NULL);
+    }
+    check_falls("height over width", m, 4);
+}
 
-    /* An impact on level ground: F = 20 kN at penetration 0.5 m, wetted area 0.8 m^2 whose
-     * centroid is 1 m towards the edge, no friction.  By hand (B = D = 3.5 m):
-     *   M_o = 20000 N * 1 m                                    = 20000 N m
-     *   M_walls = (F/A) (B D - A) B (B/3 + D) / (2 (B + D))    = 333958.33 N m
-     *   M_c = M_walls + 55 * 9.81 * 1.75 + M_frame             = 334949.67 N m
-     *   margin                                                 = 0.9402895 */
-    s.ground_slope_rad = 0.0;
-    CHECK_NEAR(cu_tipover_margin(&s, 20000.0, 0.5, 20000.0 / 0.8, 0.8, 1.0, 0.0), 0.9402895, 1e-7);
-    /* friction of a sliding jumper adds F_h (H - x) to the overturning moment */
-    double with_fh = cu_tipover_margin(&s, 20000.0, 0.5, 20000.0 / 0.8, 0.8, 1.0, 6000.0);
-    CHECK_NEAR(with_fh, 1.0 - (20000.0 + 6000.0 * 1.2) / 334949.66972, 1e-7);
+TEST(tipover_heavier_jumper_at_the_edge_tips_a_light_cushion_more_readily)
+{
+    cu_scene s;
+    if (base_scene(&s))
+        return;
+    s.cushion.mass_kg = 10.0;
+    s.pos_x_m = 0.5 * s.cushion.width_m; /* on the wall line: on the frame tube */
+    s.impactor.mass_kg = 50.0;
+    cu_tip_result a = sim_tip(&s);
+    s.impactor.mass_kg = 150.0;
+    cu_tip_result b = sim_tip(&s);
+    CHECK_INT(a.on_tube, 1);
+    CHECK(b.min_margin < a.min_margin);
+    CHECK(b.load_factor < a.load_factor);
+    CHECK(b.no_return_tilt_rad < a.no_return_tilt_rad); /* the heavier one raises the combined centre */
+    /* and on the tube the light cushion does tip under the heavy jumper */
+    CHECK_INT(b.tipped, 1);
+    CHECK(b.min_margin < 0.0);
+    CHECK(isfinite(b.tip_time_s) && b.tip_time_s > 0.0);
+}
+
+/* The full-size case of issue 12: 150 kg, 25 cm from the wall, 2-4 m/s horizontal, cushion mass
+ * 5-200 kg.  The figures are in docs/model.md Sec. 11; here: finite, ordered, and the mass
+ * dependence strong (the load factor more than doubles from 5 to 200 kg). */
+TEST(tipover_full_size_magnitudes)
+{
+    cu_scene s;
+    if (base_scene(&s))
+        return;
+    s.impactor.mass_kg = 150.0;
+    s.vent_area_m2 = 0.5;
+    s.pos_x_m = 1.5;
+    const double u[] = {2.0, 3.0, 4.0};
+    double m[3];
+    for (int i = 0; i < 3; i++) {
+        s.horizontal_velocity_m_s = u[i];
+        cu_tip_result t = sim_tip(&s);
+        m[i] = t.min_margin;
+        CHECK_INT(t.tipped, 0);
+        CHECK(t.min_margin > 0.3 && t.min_margin < 0.95);
+    }
+    check_falls("full size, horizontal speed", m, 3);
+    s.horizontal_velocity_m_s = 3.0;
+    const double M[] = {200.0, 100.0, 50.0, 20.0, 5.0};
+    double mm[5], lf[5];
+    for (int i = 0; i < 5; i++) {
+        s.cushion.mass_kg = M[i];
+        cu_tip_result t = sim_tip(&s);
+        mm[i] = t.min_margin;
+        lf[i] = t.load_factor;
+    }
+    check_falls("full size, cushion mass", mm, 5);
+    CHECK(lf[0] > 2.0 * lf[4]);
 }
 
 TEST(tipover_wall_effect_less_area_deeper_penetration)
