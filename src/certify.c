@@ -289,6 +289,13 @@ static void decide_check(const cu_standard *std, const cu_std_limit *l, cu_cert_
     ck->margin_rel = scale > 0 ? ck->margin / scale : NAN;
     if (!forced)
         ck->verdict = cu_verdict_rule(ck->margin, ck->error, std->error_factor.value);
+    /* the stability margin is a rigid body's: where the walls wrinkle the cushion no longer keeps
+     * its shape and nothing backs a PASS (docs/model.md Sec. 11.4) */
+    if (l->kind == CU_LIM_STABILITY && ck->verdict == CU_VERDICT_PASS && r->tip.min_wall_margin < 0.0) {
+        ck->verdict = CU_VERDICT_INCONCLUSIVE;
+        set_text(ck->note, sizeof ck->note, "side walls wrinkle at t = %.4f s (wall margin %.3g): not a rigid body",
+                 r->tip.t_min_wall_margin_s, r->tip.min_wall_margin);
+    }
 }
 
 static double rel_or_worst(double r)

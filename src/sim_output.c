@@ -12,6 +12,56 @@ static void num_or_null(cu_json *j, const char *key, int present, double v)
         cu_json_kv_null(j, key);
 }
 
+/* a number, or null when it is NaN or infinite (then "why" says which, as a string) */
+static void num_inf(cu_json *j, const char *k, double v)
+{
+    if (isinf(v))
+        cu_json_kv_string(j, k, v > 0 ? "inf" : "-inf");
+    else
+        num_or_null(j, k, !isnan(v), v);
+}
+
+/* The dynamic tip-over result (docs/model.md Sec. 11), with the tilt over the impact and the
+ * tail after it. */
+static void tip_json(cu_json *j, const cu_tip_result *t)
+{
+    cu_json_key(j, "tip_over");
+    cu_json_begin_object(j);
+    num_inf(j, "stability_margin", t->min_margin);
+    num_inf(j, "load_factor", t->load_factor);
+    num_inf(j, "lift_factor", t->lift_factor);
+    num_inf(j, "tilt_margin", t->tilt_margin);
+    cu_json_kv_number(j, "max_tilt_rad", t->max_tilt_rad);
+    cu_json_kv_number(j, "max_tilt_time_s", t->t_min_margin_s);
+    cu_json_kv_number(j, "max_tilt_rate_rad_s", t->max_tilt_rate_rad_s);
+    cu_json_kv_number(j, "no_return_tilt_rad", t->no_return_tilt_rad);
+    cu_json_kv_bool(j, "tipped", t->tipped);
+    num_inf(j, "tip_time_s", t->tip_time_s);
+    cu_json_kv_bool(j, "undecided", t->undecided);
+    cu_json_kv_bool(j, "slid", t->slid);
+    num_inf(j, "slide_time_s", t->slide_time_s);
+    cu_json_kv_number(j, "slide_distance_m", t->slide_distance_m);
+    num_inf(j, "jumper_stick_time_s", t->jumper_stick_time_s);
+    cu_json_kv_bool(j, "on_frame_tube", t->on_tube);
+    num_inf(j, "min_wall_margin", t->min_wall_margin);
+    num_inf(j, "min_wall_margin_time_s", t->t_min_wall_margin_s);
+    cu_json_kv_number(j, "coupling_rel", t->coupling_rel);
+    cu_json_kv_number(j, "end_time_s", t->end_time_s);
+    const char *keys[3] = {"t_s", "tilt_rad", "tilt_rate_rad_s"};
+    const double *vals[3] = {t->hist_t_s, t->hist_tilt_rad, t->hist_rate_rad_s};
+    cu_json_key(j, "history");
+    cu_json_begin_object(j);
+    for (int a = 0; a < 3; a++) {
+        cu_json_key(j, keys[a]);
+        cu_json_begin_array(j);
+        for (int k = 0; k < t->n_hist; k++)
+            cu_json_number(j, vals[a][k]);
+        cu_json_end_array(j);
+    }
+    cu_json_end_object(j);
+    cu_json_end_object(j);
+}
+
 void cu_sim_result_json_members(cu_json *j, const cu_sim_result *r)
 {
     cu_json_kv_string(j, "scene", r->scene);
@@ -57,6 +107,8 @@ void cu_sim_result_json_members(cu_json *j, const cu_sim_result *r)
     num_or_null(j, "min_stability_margin", r->tip.applicable, r->tip.min_margin);
     cu_json_kv_bool(j, "tipped", r->tip.tipped);
     num_or_null(j, "tip_time_s", r->tip.tipped, r->tip.tip_time_s);
+    if (r->tip.applicable)
+        tip_json(j, &r->tip);
     cu_json_kv_number(j, "energy_residual_rel", r->energy_residual_rel);
     cu_json_kv_string(j, "end_reason", cu_end_reason_name(r->end));
     cu_json_kv_number(j, "duration_s", r->duration_s);
@@ -151,8 +203,10 @@ void cu_sim_print_summary(FILE *fp, const cu_sim_result *r, const cu_sim_errors 
                 (r->peak_pressure_Pa[i] - r->ambient_pressure_Pa) / 1000.0);
     if (r->tip.applicable) {
         vfmt(b, sizeof b, "%10.4f", r->tip.min_margin, e, e ? e->min_stability_margin : NAN);
-        fprintf(fp, "  stability margin       %s (min at t = %.4f s)%s\n", b, r->tip.t_min_margin_s,
-                r->tip.tipped ? "  TIPPED OVER" : "");
+        fprintf(fp, "  stability margin       %s (largest tilt %.3g rad at t = %.4f s of %.3g rad no return)%s\n", b,
+                r->tip.max_tilt_rad, r->tip.t_min_margin_s, r->tip.no_return_tilt_rad, r->tip.tipped ? "  TIPPED OVER" : "");
+        fprintf(fp, "  tip-over load factor   %10.4g%s%s\n", r->tip.load_factor, r->tip.slid ? "  base SLID" : "",
+                r->tip.min_wall_margin < 0 ? "  side walls WRINKLE" : "");
     }
     fprintf(fp, "  energy residual        %10.2e of the impact energy\n", r->energy_residual_rel);
     fprintf(fp, "  end                    %s at t = %.4f s\n", cu_end_reason_name(r->end), r->duration_s);
@@ -209,6 +263,10 @@ void cu_series_json(cu_json *j, const cu_series *s, const cu_sim_result *r, size
     }
     if (s->stability_margin)
         array_of(j, "stability_margin", s->stability_margin, idx, m);
+    if (s->tilt_rad) {
+        array_of(j, "tilt_rad", s->tilt_rad, idx, m);
+        array_of(j, "tilt_rate_rad_s", s->tilt_rate_rad_s, idx, m);
+    }
     if (s->energy_J[0]) {
         static const char *names[CU_ENERGY_PARTS] = {"kinetic", "potential (-m g x)", "stored in the gas",
                                                      "vented (above ambient enthalpy)"};

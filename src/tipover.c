@@ -15,7 +15,7 @@
 #define TAIL_MAX_S 30.0
 #define MAX_SPLITS 12
 /* the load factor's search: relative resolution and range (beyond: "does not tip at any factor") */
-#define LAMBDA_RTOL 1e-7
+#define LAMBDA_RTOL 1e-6
 #define LAMBDA_MAX 1e6
 #define LAMBDA_MIN 1e-6
 
@@ -163,6 +163,7 @@ typedef struct {
     int slid;
     double t_slide;
     double t_stick;
+    double lam_lift; /* the smallest R / D at th = 0 seen: below this factor the base cannot lift */
 } track;
 
 static void seg_at(const seg *g, double tau, double *Fn, double *d, double *h)
@@ -204,6 +205,26 @@ static double moment(const cu_tip_body *b, const seg *g, double th, double Fn, d
      * centre of mass); an accelerating base pulls it back, which is left out (safe side) */
     double trip = as < 0 ? -as * b->slide_mass_kg * (b->half_base_m * sin(th) + b->trip_height_m * cos(th)) : 0.0;
     return mj + m_weight(b, th) + dst(b, trip);
+}
+
+/* The factor at which the moment at th = 0 would turn positive at seg time tau: restoring over
+ * destabilising terms, neither scaled (the modes, and so F_t and the base's braking, do not
+ * depend on the tilt or the factor).  After a rebound the jumper's restoring part is left out,
+ * which can only lower the factor: still a factor at which nothing lifts. */
+static double lift_factor(const cu_tip_body *b, const seg *g, double tau)
+{
+    double Fn, d, h;
+    seg_at(g, tau, &Fn, &d, &h);
+    double Ft = jumper_ft(b, g, Fn), as = base_accel(b, g, Fn, Ft);
+    double W = b->mass_kg * b->gravity_m_s2, a = b->slope_rad;
+    double Dm = Ft * h + W * b->com_height_m * sin(a), R = W * b->half_base_m * cos(a);
+    if (d < 0)
+        Dm += -Fn * d;
+    else if (!g->worse)
+        R += Fn * d;
+    if (as < 0)
+        Dm += -as * b->slide_mass_kg * b->trip_height_m;
+    return Dm > 0 ? R / Dm : INFINITY;
 }
 
 static void deriv(const cu_tip_body *b, const seg *g, double tau, const tstate *y, tstate *dy)
@@ -304,6 +325,7 @@ static void advance(track *k, seg *g, double tau, double h, tstate *y)
     const cu_tip_body *b = k->b;
     for (int split = 0; h > 0.0; split++) {
         set_modes(b, g, tau, y, tau + h);
+        k->lam_lift = fmin(k->lam_lift, fmin(lift_factor(b, g, tau), lift_factor(b, g, tau + h)));
         if (!g->pinned && y->th <= 0.0 && y->om <= 0.0 && split < MAX_SPLITS) {
             /* lifts off inside the piece: find where the moment at th = 0 turns positive */
             double Fn, d, hh;
@@ -446,7 +468,7 @@ cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_r
     /* the static loads after the record decide the tilt of no return */
     double Fr = b->jumper_mass_kg * gr * cos(a), Ftr = fmin(b->jumper_mass_kg * gr * sin(a), mu * Fr);
     double th_nr = cu_tip_no_return_rad(b, Fr, Ftr, L->d_m[last], L->h_m[last], L->tail);
-    track k = {b, 0.0, L->t_s[0], 0.0, th_nr, fmin(2.0 * th_nr, 0.5 * M_PI), 0, NAN, 0, NAN, NAN};
+    track k = {b, 0.0, L->t_s[0], 0.0, th_nr, fmin(2.0 * th_nr, 0.5 * M_PI), 0, NAN, 0, NAN, NAN, INFINITY};
     res->no_return_tilt_rad = th_nr;
     if (!(th_nr > 0.0)) {
         /* it does not stand even without the impact */
@@ -500,6 +522,7 @@ cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_r
          * braking base's) or makes one smaller (mu F_n -> the weight's share): nothing can tilt
          * it any more */
         set_modes(b, &g, 0.0, &y, ht);
+        k.lam_lift = fmin(k.lam_lift, lift_factor(b, &g, 0.0));
         if (y.th <= 0.0 && y.om <= 0.0 && g.pinned)
             break;
         if (t >= tmax) {
@@ -523,6 +546,7 @@ cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_r
     res->slide_time_s = k.t_slide;
     res->slide_distance_m = y.s;
     res->jumper_stick_time_s = k.t_stick;
+    res->lift_factor = k.lam_lift;
     res->min_margin = 1.0 - k.thmax / th_nr;
     if (res->undecided && res->min_margin > 0.0)
         res->min_margin = 0.0; /* it neither settled nor fell: never a pass */
@@ -572,14 +596,28 @@ static cu_status load_factor(const cu_tip_body *b, const cu_tip_loads *L, cu_tip
         }
         if (tips)
             lo = 0.0; /* tips under its own weight alone */
+    } else if (!(res->lift_factor < LAMBDA_MAX)) {
+        lo = hi = INFINITY; /* no destabilising action at all, or none that could ever lift it */
     } else {
-        lo = 1.0, hi = 2.0;
-        for (;;) {
-            if ((st = tips_at(b, L, hi, &tips, err)))
+        /* below the lift factor nothing lifts; start the search there (checked, since the
+         * factor is taken at the sample ends only) */
+        lo = fmax(1.0, res->lift_factor * (1.0 - 1e-6));
+        int bracketed = 0;
+        if (lo > 1.0) {
+            if ((st = tips_at(b, L, lo, &tips, err)))
                 return st;
-            if (tips || hi > LAMBDA_MAX)
-                break;
-            lo = hi, hi *= 2.0;
+            if (tips)
+                hi = lo, lo = 1.0, bracketed = 1;
+        }
+        if (!bracketed) {
+            hi = 2.0 * lo;
+            for (;;) {
+                if ((st = tips_at(b, L, hi, &tips, err)))
+                    return st;
+                if (tips || hi > LAMBDA_MAX)
+                    break;
+                lo = hi, hi *= 2.0;
+            }
         }
         if (!tips)
             hi = INFINITY;

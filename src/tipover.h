@@ -33,6 +33,7 @@ typedef struct {
     int applicable;          /* 0: central impact, level ground, no horizontal speed: cannot tip */
     double min_margin;       /* stability margin: min(1 - 1 / load_factor, tilt_margin); <= 0: tips */
     double load_factor;      /* smallest factor on the destabilising actions that tips it (inf: none does) */
+    double lift_factor;      /* below this factor the base cannot even lift (restoring / destabilising at th = 0) */
     double tilt_margin;      /* 1 - max tilt / tilt of no return under the real loads (0 if undecided) */
     double t_min_margin_s;   /* time of the largest tilt */
     int tipped;              /* the tilt reached the tilt of no return */
