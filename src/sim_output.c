@@ -12,6 +12,21 @@ static void num_or_null(cu_json *j, const char *key, int present, double v)
         cu_json_kv_null(j, key);
 }
 
+/* an object of three equally long number arrays */
+static void columns_json(cu_json *j, const char *name, const char *const keys[3], const double *const vals[3], int n)
+{
+    cu_json_key(j, name);
+    cu_json_begin_object(j);
+    for (int a = 0; a < 3; a++) {
+        cu_json_key(j, keys[a]);
+        cu_json_begin_array(j);
+        for (int k = 0; k < n; k++)
+            cu_json_number(j, vals[a][k]);
+        cu_json_end_array(j);
+    }
+    cu_json_end_object(j);
+}
+
 /* a number, or null when it is NaN or infinite (then "why" says which, as a string) */
 static void num_inf(cu_json *j, const char *k, double v)
 {
@@ -49,16 +64,7 @@ static void tip_json(cu_json *j, const cu_tip_result *t)
     cu_json_kv_number(j, "end_time_s", t->end_time_s);
     const char *keys[3] = {"t_s", "tilt_rad", "tilt_rate_rad_s"};
     const double *vals[3] = {t->hist_t_s, t->hist_tilt_rad, t->hist_rate_rad_s};
-    cu_json_key(j, "history");
-    cu_json_begin_object(j);
-    for (int a = 0; a < 3; a++) {
-        cu_json_key(j, keys[a]);
-        cu_json_begin_array(j);
-        for (int k = 0; k < t->n_hist; k++)
-            cu_json_number(j, vals[a][k]);
-        cu_json_end_array(j);
-    }
-    cu_json_end_object(j);
+    columns_json(j, "history", keys, vals, t->n_hist);
     cu_json_end_object(j);
 }
 
@@ -86,18 +92,9 @@ void cu_sim_result_json_members(cu_json *j, const cu_sim_result *r)
     num_or_null(j, "ground_contact_velocity_m_s", r->ground_contact, r->ground_contact_velocity_m_s);
     num_or_null(j, "rebound_velocity_m_s", r->end == CU_END_SEPARATED, r->rebound_velocity_m_s);
     if (r->n_clip > 0) {
-        cu_json_key(j, "clip_curve");
-        cu_json_begin_object(j);
         const char *keys[3] = {"durations_s", "continuous_g", "cumulative_g"};
         const double *vals[3] = {r->clip_T_s, r->clip_cont_g, r->clip_cum_g};
-        for (int a = 0; a < 3; a++) {
-            cu_json_key(j, keys[a]);
-            cu_json_begin_array(j);
-            for (int k = 0; k < r->n_clip; k++)
-                cu_json_number(j, vals[a][k]);
-            cu_json_end_array(j);
-        }
-        cu_json_end_object(j);
+        columns_json(j, "clip_curve", keys, vals, r->n_clip);
     }
     cu_json_key(j, "peak_pressure_Pa");
     cu_json_begin_object(j);

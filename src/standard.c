@@ -740,6 +740,31 @@ static cu_status load_positions(const cu_ynode *pl, cu_standard *s, cu_error *er
     return CU_OK;
 }
 
+/* matrix.edge_distance: an impact that close to the right wall joins the positions as "edge"
+ * (jumpers land on the frame tube or within a hand's width of it; docs/model.md Sec. 11) */
+static cu_status load_edge(const cu_ynode *mx, cu_standard *s, cu_error *err)
+{
+    int present = 0;
+    TRY(read_value(mx, "edge_distance", CU_OPTIONAL, CU_DIM_LENGTH, CU_NONNEG, &s->edge_distance, &present, err));
+    s->has_edge = present;
+    if (!present)
+        return CU_OK;
+    cu_ynode at = cu_ymap_find(mx, "edge_distance");
+    if (s->n_positions >= CU_STD_MAX_AXIS)
+        return cu_ynode_error(&at, err, "expected at most %d positions with the edge, got %d and the edge",
+                              CU_STD_MAX_AXIS, s->n_positions);
+    cu_std_position *P = &s->positions[s->n_positions];
+    memset(P, 0, sizeof *P);
+    P->pos.kind = CU_POS_FROM_WALL;
+    P->pos.distance_m = s->edge_distance.value;
+    P->pos.side = CU_SIDE_RIGHT;
+    P->prov = s->edge_distance.prov;
+    snprintf(P->name, sizeof P->name, "edge");
+    TRY(unique_name(&at, P->name, &s->positions[0].name, sizeof s->positions[0], s->n_positions, err));
+    s->n_positions++;
+    return CU_OK;
+}
+
 static cu_status load_impactors(const cu_ynode *il, cu_standard *s, cu_error *err)
 {
     static const char *const shapes[] = {"sphere", "plate", NULL};
@@ -790,13 +815,14 @@ static void default_value(cu_std_value *v, double value, const char *source)
 static cu_status load_matrix(const cu_ynode *mx, cu_standard *s, cu_error *err)
 {
     static const char *const keys[] = {"masses", "drops", "loads", "positions", "impactors", "horizontal_velocity",
-                                       "ground_slope", "ground_friction", NULL};
+                                       "ground_slope", "ground_friction", "edge_distance", NULL};
     TRY(cu_ynode_expect(mx, CU_YMAPPING, err));
     TRY(cu_ymap_check_keys(mx, keys, err));
     TRY(load_loads(mx, s, err));
     cu_ynode pl, il;
     TRY(cu_ymap_get(mx, "positions", CU_REQUIRED, &pl, err));
     TRY(load_positions(&pl, s, err));
+    TRY(load_edge(mx, s, err));
     TRY(cu_ymap_get(mx, "impactors", CU_REQUIRED, &il, err));
     TRY(load_impactors(&il, s, err));
     default_value(&s->horizontal_velocity, 0.0, "Cushion default: no horizontal speed (docs/input.md)");

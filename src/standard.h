@@ -173,6 +173,8 @@ typedef struct {
     cu_std_value horizontal_velocity; /* m/s, default 0 */
     cu_std_value ground_slope;        /* rad, default 0 */
     cu_std_value ground_friction;     /* default 0.3 */
+    int has_edge;                     /* matrix.edge_distance given: positions[] ends with "edge" */
+    cu_std_value edge_distance;       /* m from the right wall */
 
     /* numerical-verdict policy */
     cu_std_value energy_residual_max; /* relative */

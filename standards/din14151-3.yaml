@@ -132,6 +132,7 @@ standard:
         width: {value: 0.5 m, source: "the paper, Sec. 4.2, compares a plate impactor; its size is assumed", status: assumed}
         length: {value: 0.5 m, source: "as width", status: assumed}
     ground_friction: {value: 0.3, source: "the paper: friction coefficient 0.3 between cushion and ground", status: secondary}
+    edge_distance: {value: 0 m, source: "issue 12: jumpers land on the frame tube or within a hand's width of it, and the mat of the 2024 hotel fire flipped after the first jumper hit its edge; 0 m = on the wall line, on the frame tube (docs/model.md Sec. 11). Not a value of DIN 14151-3", status: assumed}
 
   numerics:
     energy_residual_max: {value: 1e-6, source: "Cushion policy: a run whose energy audit residual (docs/model.md Sec. 7) exceeds 1e-6 of the impact energy is not trusted", status: assumed}

@@ -118,6 +118,7 @@ standard:
         shape: sphere
         radius: {value: 0.1 m, source: "a ball as in the paper's drop tests (Sec. 3.2.3); the radius is assumed (as cases/demonstrator)", status: assumed}
     ground_friction: {value: 0.3, source: "the paper: friction coefficient 0.3", status: secondary}
+    edge_distance: {value: 0 m, source: "as DIN 14151-3 (issue 12): on the wall line, on the frame tube; the paper's FEM case 25 cm from the side wall is the wall position", status: assumed}
 
   numerics:
     energy_residual_max: {value: 1e-6, source: "Cushion policy (as standards/din14151-3.yaml)", status: assumed}

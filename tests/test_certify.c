@@ -541,9 +541,9 @@ TEST(cli_certify_jobs_1_and_2_byte_identical)
     tmp_path(d1, sizeof d1, "sp16-j1");
     tmp_path(d2, sizeof d2, "sp16-j2");
     int rc1 = tst_run(buf, sizeof buf, "'%s' certify cases/sp16/certify.yaml --jobs 1 --out '%s'", tst_cushion_bin(), d1);
-    CHECK_INT(rc1, 1); /* every scene passes; the declared cushion mass (old edition's 50 kg) does not */
+    CHECK_INT(rc1, 1); /* the 150 kg sphere on the edge reaches the ground (docs/certify.md) */
     CHECK(strstr(buf, "overall: FAIL") != NULL);
-    CHECK(strstr(buf, "18 PASS, 0 FAIL, 0 INCONCLUSIVE") != NULL);
+    CHECK(strstr(buf, "20 PASS, 1 FAIL, 3 INCONCLUSIVE") != NULL);
     int rc2 = tst_run(buf, sizeof buf, "'%s' certify cases/sp16/certify.yaml --jobs 2 --out '%s' --quiet", tst_cushion_bin(),
                       d2);
     CHECK_INT(rc2, 1);
@@ -556,7 +556,7 @@ TEST(cli_certify_jobs_1_and_2_byte_identical)
     snprintf(p, sizeof p, "%s/results.json", d1);
     CHECK(file_size(p) > 100000);
     snprintf(p, sizeof p, "%s/results.csv", d1);
-    CHECK_INT(count_lines(p), 19);
+    CHECK_INT(count_lines(p), 25); /* a header and the 24 scenes */
     snprintf(p, sizeof p, "%s/timing.json", d2);
     CHECK(file_size(p) > 0);
     /* the timing file differs in its jobs entry: it is not part of the results */

@@ -296,7 +296,16 @@ TEST(standard_din_contents)
     cu_standard *s = calloc(1, sizeof *s);
     cu_error err;
     CHECK_INT(cu_standard_load("standards/din14151-3.yaml", s, &err), CU_OK);
-    CHECK_INT(cu_standard_matrix_size(s), 18); /* 3 masses x 1 drop x 3 positions x 2 impactors */
+    CHECK_INT(cu_standard_matrix_size(s), 24); /* 3 masses x 1 drop x (3 positions + the edge) x 2 impactors */
+    /* matrix.edge_distance: the edge joins the positions, on the right wall line, with its provenance */
+    CHECK_INT(s->has_edge, 1);
+    CHECK_INT(s->n_positions, 4);
+    CHECK(strcmp(s->positions[3].name, "edge") == 0);
+    CHECK_INT(s->positions[3].pos.kind, CU_POS_FROM_WALL);
+    CHECK_INT(s->positions[3].pos.side, CU_SIDE_RIGHT);
+    CHECK_NEAR(s->positions[3].pos.distance_m, 0.0, 0.0);
+    CHECK_INT(s->positions[3].prov.status, CU_PROV_ASSUMED);
+    CHECK(strstr(s->positions[3].prov.source, "frame tube") != NULL);
     CHECK_INT(s->clip_kind, CU_CLIP_CONTINUOUS);
     CHECK_NEAR(s->clip_duration.value, 3e-3, 1e-15);
     int ih = cu_standard_find_limit(s, "clip_acceleration.head"), ic = cu_standard_find_limit(s, "clip_acceleration.chest"),
@@ -317,5 +326,44 @@ TEST(standard_din_contents)
     CHECK(s->declared[0].has_max && s->declared[0].max.value == 50.0 && s->declared[0].max.prov.status == CU_PROV_SECONDARY);
     CHECK_NEAR(s->loads[0].drop.value, 16.0, 0.0);
     CHECK_NEAR(s->loads[1].mass.value, 75.0, 0.0);
+    free(s);
+}
+
+/* matrix.edge_distance adds an "edge" position on the right wall line, with its provenance; a
+ * bare number without provenance, or a position already named "edge", is bad input. */
+TEST(standard_edge_distance_adds_the_edge_position)
+{
+    static const char *imp = "    impactors: [{shape: sphere, radius: {value: 0.3 m, source: test, status: assumed}}]";
+    char repl[512];
+    cu_standard *s = calloc(1, sizeof *s);
+    cu_error err;
+    snprintf(repl, sizeof repl, "%s\n    edge_distance: {value: 5 cm, source: edge test, status: secondary}", imp);
+    char *t = text_with2(28, repl, 0, NULL);
+    cu_status st = load_text(t, s, &err);
+    if (st)
+        tst_fail(__FILE__, __LINE__, "%s:%d:%d: %s", err.file, err.line, err.column, err.message);
+    CHECK_INT(st, CU_OK);
+    CHECK_INT(s->has_edge, 1);
+    CHECK_INT(s->n_positions, 3);
+    CHECK(strcmp(s->positions[2].name, "edge") == 0);
+    CHECK_NEAR(s->positions[2].pos.distance_m, 0.05, 1e-15);
+    CHECK_INT(s->positions[2].prov.status, CU_PROV_SECONDARY);
+    CHECK(strcmp(s->positions[2].prov.source, "edge test") == 0);
+    CHECK_INT(cu_standard_matrix_size(s), 6); /* 2 masses x 3 positions x 1 impactor */
+    free(t);
+
+    snprintf(repl, sizeof repl, "%s\n    edge_distance: 5 cm", imp);
+    t = text_with2(28, repl, 0, NULL);
+    CHECK_INT(load_text(t, s, &err), CU_EINPUT);
+    CHECK_INT(err.line, 29);
+    CHECK(strstr(err.message, "provenance") != NULL);
+    free(t);
+
+    snprintf(repl, sizeof repl, "%s\n    edge_distance: {value: 0 m, source: test, status: assumed}", imp);
+    t = text_with2(28, repl, 27,
+                   "    positions: [{name: edge, from_wall: {value: 10 cm, source: test, status: assumed}}]");
+    CHECK_INT(load_text(t, s, &err), CU_EINPUT);
+    CHECK(strstr(err.message, "not used before") != NULL);
+    free(t);
     free(s);
 }
