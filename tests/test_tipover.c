@@ -438,3 +438,34 @@ TEST(tipover_wall_effect_less_area_deeper_penetration)
     CHECK(rw.peak_accel_g < rc.peak_accel_g);
     CHECK(rw.tip.applicable && !rc.tip.applicable);
 }
+
+/* The cushion file's tip-over keys: given, they replace the derived centre of mass and inertia;
+ * the defaults follow the geometry (a box shell with the tube on top: centre above H/2). */
+TEST(tipover_body_keys_and_derived_defaults)
+{
+    cu_scene s;
+    if (base_scene(&s))
+        return;
+    s.pos_x_m = 1.5;
+    cu_tip_body b;
+    cu_tip_body_from_scene(&s, &b);
+    double H = s.cushion.height_m, B = s.cushion.width_m, M = s.cushion.mass_kg;
+    CHECK(b.com_height_m > 0.5 * H && b.com_height_m < H);
+    CHECK_NEAR(b.half_base_m, 0.5 * B, 0.0);
+    /* the gas: rho V at ambient (no overpressure), rho = p / (R T) */
+    double Mgas = s.ambient.pressure_Pa / (s.ambient.gas_constant_J_kgK * s.ambient.temperature_K) * B * B * H;
+    CHECK_REL(b.slide_mass_kg, M + Mgas, 1e-12);
+    /* I_P exceeds the point masses' part: the structure has its own inertia about G */
+    CHECK(b.inertia_pivot_kg_m2 > M * (0.25 * B * B + b.com_height_m * b.com_height_m) + Mgas * 0.25 * (B * B + H * H));
+    s.cushion.com_height_m = 0.5;
+    s.cushion.gyration_radius_m = 1.2;
+    cu_tip_body_from_scene(&s, &b);
+    CHECK_NEAR(b.com_height_m, 0.5, 0.0);
+    CHECK_REL(b.inertia_pivot_kg_m2, M * 1.44 + M * (0.25 * B * B + 0.25) + Mgas * 0.25 * (B * B + H * H), 1e-12);
+    /* a lower centre of mass restores more: the margin of a tipping-prone case rises */
+    s.horizontal_velocity_m_s = 3.0;
+    s.cushion.com_height_m = s.cushion.gyration_radius_m = 0.0;
+    double m_def = min_margin(&s, NULL);
+    s.cushion.com_height_m = 0.3;
+    CHECK(min_margin(&s, NULL) > m_def);
+}
