@@ -1,7 +1,8 @@
 /* report_scene.c -- one subsection per scene: what was dropped how, every criterion with its
  * margin, and the time histories (acceleration with the limits, the 3 ms clip window and the
  * HIC window; contact force and chamber pressures; penetration and clearance with the ground
- * line; the stability margin of scenes that can tip; the energy audit). */
+ * line; the tilt over time next to the acceleration for scenes whose stability is checked; the
+ * energy audit). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -114,7 +115,8 @@ static double time_end_ms(const scene_series *ss)
     return t > 0 && t < tend ? t : tend;
 }
 
-static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series *ss, double tend, cu_error *err)
+static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series *ss, double tend, cu_chart *right,
+                             const char *right_cap, cu_error *err)
 {
     cu_chart *c = cu_rp_chart(r, err);
     if (!c)
@@ -194,6 +196,13 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
              "(dashed)%s; between the vertical dashed lines: the HIC15 window.%s",
              cu_rp_esc(r, s->id), dur, dur, h15,
              located ? " The windows were located on the plotted (decimated) series." : "");
+    if (right) {
+        /* the tilt next to the acceleration: how the cushion moved while the body was stopped */
+        size_t l = strlen(cap);
+        snprintf(cap + l, sizeof cap - l, "%s", right_cap);
+        snprintf(buf, sizeof buf, "scene-%s-acceleration-tilt", s->id);
+        return cu_rp_figure_pair(r, c, right, 220, buf, cap, err);
+    }
     snprintf(buf, sizeof buf, "scene-%s-acceleration", s->id);
     return cu_rp_figure(r, c, 220, buf, cap, err);
 }
@@ -291,50 +300,69 @@ static cu_status penetration_chart(cu_rp *r, const cu_rp_scene *s, const scene_s
     return cu_rp_figure(r, c, 185, buf, cap, err);
 }
 
-static cu_status stability_chart(cu_rp *r, const cu_rp_scene *s, const scene_series *ss, cu_error *err)
+/* Does the scene check stability?  Its result has the tip-over object (the check applies) and,
+ * when the scene has criteria, one of them is the stability margin. */
+static const cu_jval *checked_tip(const cu_rp_scene *s)
 {
-    cu_chart *c = cu_rp_chart(r, err);
-    if (!c)
-        return err->status;
-    cu_status st;
-    char buf[512], cap[1536];
-    snprintf(buf, sizeof buf, "Stability margin, %s", s->name);
-    if ((st = cu_chart_title(c, buf, err)) || (st = cu_chart_axis(c, CU_AXIS_X, "Time t", "ms", 0, err)) ||
-        (st = cu_chart_axis(c, CU_AXIS_Y, "Stability margin 1 \xe2\x88\x92 M\xe2\x82\x92/M\xe1\xb5\xa3", "", 0, err)) ||
-        (st = cu_chart_line(c, "stability margin", ss->t_ms, ss->margin, ss->n, NULL, err)))
-        return st;
-    /* the margin rests at 1 when no load acts: keep that line off the frame */
-    double ylo = 0, yhi = 1;
-    for (size_t i = 0; i < ss->n; i++)
-        if (isfinite(ss->margin[i])) {
-            ylo = fmin(ylo, ss->margin[i]);
-            yhi = fmax(yhi, ss->margin[i]);
-        }
-    double pad = 0.08 * (yhi - ylo);
-    if ((st = cu_chart_axis_range(c, CU_AXIS_Y, ylo - pad, yhi + pad, err)))
-        return st;
-    cu_chart_legend(c, CU_LEGEND_NONE);
-    double lim = 0.0;
+    const cu_jval *t = cu_jv_get(s->result, "tip_over");
+    if (!t)
+        return NULL;
+    if (s->ncrit == 0)
+        return t;
     for (int k = 0; k < s->ncrit; k++)
-        if (s->crit[k].is_min && !*s->crit[k].unit && strstr(s->crit[k].key, "stab") && isfinite(s->crit[k].limit))
-            lim = s->crit[k].limit;
-    if ((st = cu_chart_hline(c, 0.0, "tip-over", CU_REF_LIMIT, err)))
-        return st;
-    if (lim > 0) {
-        char n[32];
-        snprintf(buf, sizeof buf, "limit %s", cu_rp_num(n, sizeof n, lim, 3));
-        if ((st = cu_chart_hline(c, lim, buf, CU_REF_LIMIT, err)))
-            return st;
+        if (strstr(s->crit[k].key, "stab"))
+            return t;
+    return NULL;
+}
+
+/* The cushion's tilt about its base edge over the impact and the rotation's tail after it
+ * (result.tip_over.history), with the tilt of no return; cap receives the caption's sentences. */
+static cu_chart *tilt_chart(cu_rp *r, const cu_rp_scene *s, const cu_jval *tip, char *cap, size_t capn,
+                            cu_error *err)
+{
+    const cu_jval *h = cu_jv_get(tip, "history");
+    size_t n = 0, k = 0;
+    double *t = h ? cu_rp_series(r, h, "t_s", &n, err) : NULL;
+    double *th = h ? cu_rp_series(r, h, "tilt_rad", &k, err) : NULL;
+    if (!t || !th || n < 2 || k != n)
+        return NULL;
+    const double DEG = 180.0 / 3.14159265358979323846;
+    double *tms = scaled(r, t, n, 1e3, err), *deg = scaled(r, th, n, DEG, err);
+    if (!tms || !deg)
+        return NULL;
+    double nr = cu_jv_get_number(tip, "no_return_tilt_rad") * DEG;
+    char buf[512], a[32], b[32], c2[32];
+    cu_chart *c = cu_rp_chart(r, err);
+    snprintf(buf, sizeof buf, "Tilt about the base edge, %s", s->name);
+    if (!c || cu_chart_title(c, buf, err) || cu_chart_axis(c, CU_AXIS_X, "Time t", "ms", 0, err) ||
+        cu_chart_axis(c, CU_AXIS_Y, "Tilt", "deg", 0, err) || cu_chart_line(c, "tilt", tms, deg, n, NULL, err))
+        return NULL;
+    double yhi = isfinite(nr) ? 1.1 * nr : 1.0;
+    for (size_t i = 0; i < n; i++)
+        yhi = fmax(yhi, deg[i]);
+    if (cu_chart_axis_range(c, CU_AXIS_Y, 0.0, yhi, err))
+        return NULL;
+    cu_chart_legend(c, CU_LEGEND_NONE);
+    if (isfinite(nr)) {
+        snprintf(buf, sizeof buf, "tilt of no return %s deg", cu_rp_num(a, sizeof a, nr, 3));
+        if (cu_chart_hline(c, nr, buf, CU_REF_LIMIT, err))
+            return NULL;
     }
-    char lv[32];
-    snprintf(cap, sizeof cap,
-             "Stability margin of the cushion against tipping over, scene %s: 1 minus the ratio of the "
-             "overturning to the restoring moment about the base edge (docs/model.md); the cushion tips when it "
-             "reaches 0. Smallest margin %s%s.",
-             cu_rp_esc(r, s->id), cu_rp_num(lv, sizeof lv, res(s, "min_stability_margin"), 3),
-             cu_jv_bool(cu_jv_get(s->result, "tipped"), 0) ? ": the cushion <b>tipped over</b>" : "");
-    snprintf(buf, sizeof buf, "scene-%s-stability", s->id);
-    return cu_rp_figure(r, c, 165, buf, cap, err);
+    int tipped = cu_jv_bool(cu_jv_get(tip, "tipped"), 0);
+    snprintf(cap, capn,
+             " Right: the cushion's tilt about the base edge nearest the impact (rigid body, docs/model.md Sec. 11), "
+             "over the impact and after it until it is back on its base or has fallen; largest tilt %s deg, "
+             "stability margin %s (factor %s on the destabilising actions tips it)%s%s.",
+             cu_rp_num(a, sizeof a, cu_jv_get_number(tip, "max_tilt_rad") * DEG, 3),
+             cu_rp_num(b, sizeof b, cu_jv_get_number(tip, "stability_margin"), 3),
+             cu_jv_is(cu_jv_get(tip, "load_factor"), CU_JNUMBER)
+                 ? cu_rp_num(c2, sizeof c2, cu_jv_get_number(tip, "load_factor"), 3)
+                 : "no",
+             tipped ? ": the cushion <b>tipped over</b>" : "",
+             cu_jv_get_number(tip, "min_wall_margin") < 0 ? "; the side walls wrinkle, so the rigid-body margin is not "
+                                                            "backed"
+                                                          : "");
+    return c;
 }
 
 /* The energy audit over time when the series carries its parts (series.energy_J: {part: [...]}). */
@@ -687,8 +715,20 @@ cu_status cu_rp_scenes(cu_rp *r, const cu_ynode *sec, const char *title, int *pr
             continue;
         }
         double tend = time_end_ms(&ss);
-        if (want[CH_ACCEL] && ss.a_g && (st = accel_chart(r, s, &ss, tend, err)))
-            return st;
+        const cu_jval *tip = want[CH_STABILITY] ? checked_tip(s) : NULL;
+        char tcap[768] = "";
+        cu_chart *tc = tip ? tilt_chart(r, s, tip, tcap, sizeof tcap, err) : NULL;
+        if (tip && !tc && err->status)
+            return err->status;
+        if (want[CH_ACCEL] && ss.a_g) {
+            if ((st = accel_chart(r, s, &ss, tend, tc, tcap, err)))
+                return st;
+        } else if (tc) {
+            char nm[128];
+            snprintf(nm, sizeof nm, "scene-%s-tilt", s->id);
+            if ((st = cu_rp_figure(r, tc, 200, nm, tcap + 1, err)))
+                return st;
+        }
         cu_chart *fc = want[CH_FORCE] && ss.F_kN ? force_chart(r, s, &ss, tend, err) : NULL;
         if (want[CH_FORCE] && ss.F_kN && !fc)
             return err->status;
@@ -713,8 +753,6 @@ cu_status cu_rp_scenes(cu_rp *r, const cu_ynode *sec, const char *title, int *pr
         if (want[CH_PENETRATION] && (ss.x_m || ss.c_m) && (st = penetration_chart(r, s, &ss, tend, err)))
             return st;
         if (want[CH_ENVELOPE] && (st = envelope_chart(r, s, err)))
-            return st;
-        if (want[CH_STABILITY] && ss.margin && s->off_centre && (st = stability_chart(r, s, &ss, err)))
             return st;
         if (want[CH_ENERGY]) {
             if (cu_jv_get(s->series, "energy_J")) {

@@ -219,8 +219,14 @@ TEST(report_certification_dossier)
         snprintf(first, sizeof first, "%.20s", sha ? sha : "?");
         CHECK(strstr(text, first) != NULL);
     }
-    /* an off-centre scene: the stability margin over time is shown */
-    CHECK(strstr(text, "Stability margin") != NULL);
+    /* an off-centre scene: the tilt over time is shown next to the acceleration (a scene page,
+     * beyond what the whole text's buffer may hold) */
+    int tilt_page = 0;
+    for (int pg = 1; pg <= pages && !tilt_page; pg++)
+        if (strstr(pdf_text(pdf, pg), "tilt about the base edge"))
+            tilt_page = pg;
+    CHECK(tilt_page > 0);
+    text = pdf_text(pdf, 0);
     /* no data for these */
     CHECK(strstr(text, "Validation against drop tests") == NULL);
     CHECK(strstr(text, "Adaptive vent settings") == NULL);
@@ -236,10 +242,10 @@ TEST(report_certification_dossier)
     snprintf(p, sizeof p, "%s/scene-150kg-16m-centre-sphere-acceleration.png", png);
     CHECK(exists(p));
     CHECK(ink(p) > 0.02);
-    snprintf(p, sizeof p, "%s/scene-150kg-16m-off-centre-sphere-stability.png", png);
+    snprintf(p, sizeof p, "%s/scene-150kg-16m-off-centre-sphere-acceleration-tilt-b.png", png);
     CHECK(exists(p));
-    snprintf(p, sizeof p, "%s/scene-150kg-16m-centre-sphere-stability.png", png);
-    CHECK(!exists(p));
+    snprintf(p, sizeof p, "%s/scene-150kg-16m-centre-sphere-acceleration-tilt-b.png", png);
+    CHECK(!exists(p)); /* a central impact on level ground without horizontal speed: not checked */
 
     /* every page has something on it; the scene pages carry charts */
     char pre[1400];
