@@ -226,22 +226,9 @@ cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_res
             st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (stability margin)");
             goto done;
         }
-        double *dp[CU_MAX_CHAMBERS];
-        int ok = 1;
-        for (int i = 0; i < m->n_ch; i++)
-            if (!(dp[i] = malloc(series.n * sizeof(double))))
-                ok = 0;
-            else
-                for (size_t k = 0; k < series.n; k++)
-                    dp[i][k] = series.p_Pa[i][k] - m->p_amb_Pa;
-        if (ok)
-            st = cu_tipover_eval(scene, &m->geom, series.t_s, series.force_N, series.x_m, (const double *const *)dp,
-                                 m->n_ch, series.n, r->end == CU_END_SEPARATED, &r->tip, series.stability_margin,
-                                 series.tilt_rad, series.tilt_rate_rad_s, err);
-        else
-            st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (stability margin)");
-        for (int i = 0; i < m->n_ch; i++)
-            free(dp[i]);
+        st = cu_tipover_eval(scene, &m->geom, series.t_s, series.force_N, series.x_m, series.n,
+                             r->end == CU_END_SEPARATED, &r->tip, series.stability_margin, series.tilt_rad,
+                             series.tilt_rate_rad_s, err);
         if (st)
             goto done;
     } else {

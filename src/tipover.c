@@ -644,8 +644,8 @@ static cu_status load_factor(const cu_tip_body *b, const cu_tip_loads *L, cu_tip
 /* ---- the scene -------------------------------------------------------------------------- */
 
 cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *t, const double *F, const double *x,
-                          const double *const *dp, int n_ch, size_t n, int separated, cu_tip_result *res,
-                          double *margin, double *theta, double *omega, cu_error *err)
+                          size_t n, int separated, cu_tip_result *res, double *margin, double *theta, double *omega,
+                          cu_error *err)
 {
     memset(res, 0, sizeof *res);
     res->applicable = cu_tipover_applicable(s);
@@ -665,7 +665,6 @@ cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *
      * known, and its outermost possible place, r_f further out, bounds the lever arm */
     double to_wall = B2 - fabs(off);
     int on_tube = to_wall < rf;
-    (void)dp, (void)n_ch; /* the chamber pressures are not needed by the wall check's F / A reading */
     double *Fn = malloc(n * sizeof *Fn), *d = malloc(n * sizeof *d), *h = malloc(n * sizeof *h);
     double *th = theta ? theta : malloc(n * sizeof *th), *om = omega ? omega : malloc(n * sizeof *om);
     if (!Fn || !d || !h || !th || !om) {

@@ -107,12 +107,12 @@ double cu_tip_no_return_rad(const cu_tip_body *b, double Fn_N, double Ft_N, doub
 cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, double *theta,
                            double *omega, cu_error *err);
 
-/* The scene's check over the impact's dense samples: contact force F (N), penetration x (m),
- * gauge pressure of every chamber dp[i] (Pa) at times t; separated: the body rebounded (the tail
- * takes the worse of jumper present and absent).  margin, theta, omega (may be NULL) receive
- * 1 - theta / th_nr, the tilt and its rate at each sample. */
+/* The scene's check over the impact's dense samples: contact force F (N) and penetration x (m)
+ * at times t; separated: the body rebounded (the tail takes the worse of jumper present and
+ * absent).  margin, theta, omega (may be NULL) receive 1 - theta / th_nr, the tilt and its rate
+ * at each sample. */
 cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *t_s, const double *F_N,
-                          const double *x_m, const double *const *dp_Pa, int n_ch, size_t n, int separated,
-                          cu_tip_result *res, double *margin, double *theta, double *omega, cu_error *err);
+                          const double *x_m, size_t n, int separated, cu_tip_result *res, double *margin,
+                          double *theta, double *omega, cu_error *err);
 
 #endif

@@ -87,9 +87,8 @@ TEST(tipover_central_impact_never_tips)
     cu_model *m = malloc(sizeof *m);
     CHECK_INT(cu_model_init(m, &s, &err), CU_OK);
     double *mg = malloc(ser.n * sizeof *mg), *th = malloc(ser.n * sizeof *th);
-    const double *dp[CU_MAX_CHAMBERS] = {0};
     cu_tip_result *tr = malloc(sizeof *tr);
-    CHECK_INT(cu_tipover_eval(&s, &m->geom, ser.t_s, ser.force_N, ser.x_m, dp, 0, ser.n, 0, tr, mg, th, NULL, &err),
+    CHECK_INT(cu_tipover_eval(&s, &m->geom, ser.t_s, ser.force_N, ser.x_m, ser.n, 0, tr, mg, th, NULL, &err),
               CU_OK);
     CHECK_INT(tr->tipped, 0);
     CHECK_INT(tr->slid, 0);
