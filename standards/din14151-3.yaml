@@ -92,7 +92,7 @@ standard:
 
     tip_over:
       allowed: false
-      min_stability_margin: {value: 0, source: "issue 3: the cushion must not tip over; 0 is the tip-over limit of the dimensionless margin 1 - M_o/M_c (src/tipover.h)", status: assumed}
+      min_stability_margin: {value: 0, source: "issue 3: the cushion must not tip over; 0 is the tip-over limit of the dynamic stability margin min(1 - 1/lambda*, 1 - max tilt / tilt of no return), docs/model.md Sec. 11", status: assumed}
 
   declared:
     - quantity: cushion_mass
