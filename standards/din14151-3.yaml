@@ -98,7 +98,7 @@ standard:
 
     tip_over:
       allowed: false
-      min_stability_margin: {value: 0, source: "issue 3: the cushion must not tip over; 0 is the tip-over limit of the dimensionless margin 1 - M_o/M_c (src/tipover.h)", status: assumed, by: "Cushion project (issue 3)"}
+      min_stability_margin: {value: 0, source: "issue 3: the cushion must not tip over; 0 is the tip-over limit of the dynamic stability margin min(1 - 1/lambda*, 1 - max tilt / tilt of no return), docs/model.md Sec. 11", status: assumed, by: "Cushion project (issue 3)"}
 
   declared:
     - quantity: cushion_mass
@@ -139,6 +139,7 @@ standard:
         width: {value: 0.5 m, source: "the paper, Sec. 4.2, compares a plate impactor; its size is assumed", status: assumed, by: "Cushion project"}
         length: {value: 0.5 m, source: "as width", status: assumed, by: "Cushion project"}
     ground_friction: {value: 0.3, source: "the paper, Sec. 3.2: the FEM's Coulomb friction coefficient, 'chosen arbitrarily to be equal to 0.3'; not a value of the standard", status: assumed, by: "the paper's authors (Sec. 3.2)"}
+    edge_distance: {value: 0 m, source: "issue 12: jumpers land on the frame tube or within a hand's width of it, and the mat of the 2024 hotel fire flipped after the first jumper hit its edge; 0 m = on the wall line, on the frame tube (docs/model.md Sec. 11). Not a value of DIN 14151-3", status: assumed, by: "Cushion project (issue 12)"}
 
   numerics:
     energy_residual_max: {value: 1e-6, source: "Cushion policy: a run whose energy audit residual (docs/model.md Sec. 7) exceeds 1e-6 of the impact energy is not trusted", status: assumed, by: "Cushion project"}

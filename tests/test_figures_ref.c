@@ -6,8 +6,11 @@
  *
  * Where the reference comes from: it was written by this same test, run with
  * CUSHION_RECORD_FIGURES=tests/data/figures_ref.txt, on main at 0754ada (before any speed
- * change).  It is a regression check, not a statement of truth: when a change is meant to move
- * figures (a model fix), re-record it in that commit and say so.
+ * change), and re-recorded when the dynamic tip-over model (issue 12) and the 44 kg SP 16 example
+ * cushion came in: only the tip-over figures moved then (the 8 tip_* lines of the scenes that need
+ * the check), every other figure was unchanged to 1e-9.  It is a regression check, not a statement
+ * of truth: when a change is meant to move figures (a model fix), re-record it in that commit and
+ * say so.
  *
  * Values whose scale is not their own (a time near 0, a margin crossing 0) are compared to
  * 1e-9 of a scale: max(|ref|, scale of the quantity). */

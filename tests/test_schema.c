@@ -389,25 +389,40 @@ static int violations_after_edit(const char *schema_path, const char *path, cons
     FILE *f = fopen(path, "rb");
     if (!f)
         return -1;
-    static char text[1 << 23], edited[(1 << 23) + 256];
-    size_t n = fread(text, 1, sizeof text - 1, f);
+    fseek(f, 0, SEEK_END);
+    long size = ftell(f);
+    rewind(f);
+    char *text = size >= 0 ? malloc((size_t)size + 1) : NULL;
+    char *edited = size >= 0 ? malloc((size_t)size + strlen(to) + 1) : NULL;
+    size_t n = text ? fread(text, 1, (size_t)size, f) : 0;
     fclose(f);
+    if (!text || !edited || n != (size_t)size) {
+        free(text), free(edited);
+        tst_fail(__FILE__, __LINE__, "cannot read %s", path);
+        return -1;
+    }
     text[n] = '\0';
     char *hit = strstr(text, from);
     if (!hit) {
         tst_fail(__FILE__, __LINE__, "'%s' not in %s", from, path);
+        free(text), free(edited);
         return -1;
     }
     size_t pre = (size_t)(hit - text);
-    snprintf(edited, sizeof edited, "%.*s%s%s", (int)pre, text, to, hit + strlen(from));
+    memcpy(edited, text, pre);
+    strcpy(edited + pre, to);
+    strcat(edited + pre, hit + strlen(from));
+    free(text);
     cu_jdoc *doc = NULL;
     cu_error e;
     if (cu_jdoc_parse(edited, strlen(edited), path, &doc, &e) != CU_OK) {
         tst_fail(__FILE__, __LINE__, "edited %s: %s", path, e.message);
+        free(edited);
         return -1;
     }
     int v = check_against(schema_path, cu_jdoc_root(doc), path, 0);
     cu_jdoc_free(doc);
+    free(edited);
     return v;
 }
 
