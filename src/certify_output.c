@@ -896,14 +896,23 @@ cu_status cu_cert_write_outputs(const cu_certification *cert, const cu_cert_inpu
                 cu_atomic_abort(&af[f]);
         return st;
     }
+    /* the first failure is the error; the others are named in it, not lost behind the last */
+    char others[512] = "";
     for (int f = 0; f < F_N; f++) {
         if (!opened[f])
             continue;
-        cu_status cst = cu_atomic_commit(&af[f], err);
+        cu_error e2;
+        cu_status cst = cu_atomic_commit(&af[f], st ? &e2 : err);
+        if (cst && st) {
+            size_t n = strlen(others);
+            snprintf(others + n, sizeof others - n, "%s%.200s", n ? ", " : "", paths[f]);
+        }
         if (cst && !st)
             st = cst;
-        if (cst)
-            cu_atomic_abort(&af[f]);
+    }
+    if (st && others[0]) {
+        size_t n = strlen(err->message);
+        snprintf(err->message + n, sizeof err->message - n, " (not written either: %s)", others);
     }
     return st;
 }

@@ -7,6 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+
+#include "units.h"
 
 #define CSV_MAX_COLS 256
 
@@ -22,8 +25,9 @@ static int is_blank(char c)
 }
 
 /* Split line at sep into cells (blanks trimmed); returns the number of cells, or -1 when there
- * are more than max. */
-static int split(const char *line, char sep, cell *cells, int max)
+ * are more than max -- then *extra_col (when not NULL) is the 1-based position of the first
+ * cell beyond max.  cells has room for max entries and no more is ever written. */
+static int split(const char *line, char sep, cell *cells, int max, int *extra_col)
 {
     int n = 0;
     const char *p = line;
@@ -36,8 +40,11 @@ static int split(const char *line, char sep, cell *cells, int max)
             b++;
         while (e > b && is_blank(e[-1]))
             e--;
-        if (n >= max)
+        if (n >= max) {
+            if (extra_col)
+                *extra_col = (int)(b - line) + 1;
             return -1;
+        }
         /* an all-blank cell points at its start for the message */
         cells[n].b = b;
         cells[n].e = e;
@@ -161,13 +168,42 @@ static double time_factor(const char *u)
 }
 
 /* Read the header row: names, units, separator, time factor. */
+/* 1-based character position of the first byte that is not valid UTF-8 in s, or 0. */
+static int bad_utf8(const char *s)
+{
+    const unsigned char *p = (const unsigned char *)s;
+    int col = 1;
+    while (*p) {
+        int n = *p < 0x80 ? 0 : (*p & 0xE0) == 0xC0 ? 1 : (*p & 0xF0) == 0xE0 ? 2 : (*p & 0xF8) == 0xF0 ? 3 : -1;
+        if (n < 0 || (n == 1 && *p < 0xC2) || (n == 3 && *p > 0xF4))
+            return col;
+        for (int k = 1; k <= n; k++)
+            if ((p[k] & 0xC0) != 0x80)
+                return col;
+        /* overlong three- and four-byte forms, surrogates, beyond U+10FFFF */
+        if ((n == 2 && *p == 0xE0 && p[1] < 0xA0) || (n == 2 && *p == 0xED && p[1] >= 0xA0) ||
+            (n == 3 && *p == 0xF0 && p[1] < 0x90) || (n == 3 && *p == 0xF4 && p[1] >= 0x90))
+            return col;
+        p += n + 1;
+        col++;
+    }
+    return 0;
+}
+
 static cu_status read_header(cu_csv *csv, char *line, int lineno, cell *cells, char *sep,
                              double *tfac, cu_error *err)
 {
+    /* names go into JSON and PDF text: they must be valid UTF-8 */
+    int bad = bad_utf8(line);
+    if (bad)
+        return fail(csv, err, CU_EINPUT, lineno, bad,
+                    "the header is not valid UTF-8 here: expected column names in UTF-8 (or ASCII)");
     *sep = strchr(line, ',') ? ',' : strchr(line, ';') ? ';' : strchr(line, '\t') ? '\t' : ',';
-    int nc = split(line, *sep, cells, CSV_MAX_COLS);
+    int extra = 1;
+    int nc = split(line, *sep, cells, CSV_MAX_COLS, &extra);
     if (nc < 0)
-        return fail(csv, err, CU_EINPUT, lineno, 1, "more than %d columns", CSV_MAX_COLS);
+        return fail(csv, err, CU_EINPUT, lineno, extra, "the header has more than %d columns (the limit is %d)",
+                    CSV_MAX_COLS, CSV_MAX_COLS);
     if (nc < 2)
         return fail(csv, err, CU_EINPUT, lineno, 1,
                     "the header has one column: expected the time and at least one signal, "
@@ -222,10 +258,11 @@ static cu_status grow(cu_csv *csv, size_t *cap)
 static cu_status read_row(cu_csv *csv, const char *line, int lineno, cell *cells, char sep,
                           double tfac, cu_error *err)
 {
-    int nc = split(line, sep, cells, CSV_MAX_COLS);
-    if (nc < 0 || nc > (int)csv->n_cols)
-        return fail(csv, err, CU_EINPUT, lineno, cells[csv->n_cols].col,
-                    "row has more cells than the header's %zu", csv->n_cols);
+    /* split no further than the header's width: cell n_cols is where the row goes on */
+    int extra = 1;
+    int nc = split(line, sep, cells, (int)csv->n_cols, &extra);
+    if (nc < 0)
+        return fail(csv, err, CU_EINPUT, lineno, extra, "row has more cells than the header's %zu", csv->n_cols);
     if (nc < (int)csv->n_cols)
         return fail(csv, err, CU_EINPUT, lineno, (int)strlen(line) + 1,
                     "row has %d cells, the header has %zu", nc, csv->n_cols);
@@ -244,8 +281,13 @@ static cu_status read_row(cu_csv *csv, const char *line, int lineno, cell *cells
         num[len] = '\0';
         char *endp;
         double v = strtod(num, &endp);
-        if (*endp != '\0' || endp == num)
-            return fail(csv, err, CU_EINPUT, lineno, c->col, "not a number: '%s' (column '%s')", num,
+        if (*endp == '\0' && endp != num && !isfinite(v))
+            return fail(csv, err, CU_EINPUT, lineno, c->col, "'%s' is not a finite number (column '%s')",
+                        num, cname);
+        /* the YAML reader's number syntax (units.h): strtod alone would take 0x1E */
+        if (cu_units_number_length(num) != len)
+            return fail(csv, err, CU_EINPUT, lineno, c->col,
+                        "not a number: '%s' (column '%s'): expected a decimal number such as 9.81 or -2.5e-3", num,
                         cname);
         if (!isfinite(v))
             return fail(csv, err, CU_EINPUT, lineno, c->col, "'%s' is not a finite number (column '%s')",
@@ -274,10 +316,15 @@ cu_status cu_csv_read(const char *path, cu_csv *csv, cu_error *err)
 {
     memset(csv, 0, sizeof *csv);
     snprintf(csv->path, sizeof csv->path, "%s", path);
+    /* a bad path is bad input (exit 2), named with the reason */
     FILE *fp = fopen(path, "r");
     if (!fp)
-        return cu_error_set(err, errno == ENOENT ? CU_EINPUT : CU_EIO, path, 0, 0, NULL,
-                            "cannot read: %s", strerror(errno));
+        return cu_error_set(err, CU_EINPUT, path, 0, 0, NULL, "cannot read the CSV file: %s", strerror(errno));
+    struct stat sb;
+    if (fstat(fileno(fp), &sb) == 0 && S_ISDIR(sb.st_mode)) {
+        fclose(fp);
+        return cu_error_set(err, CU_EINPUT, path, 0, 0, NULL, "cannot read the CSV file: it is a directory");
+    }
     cell *cells = malloc(CSV_MAX_COLS * sizeof *cells);
     if (!cells) {
         fclose(fp);
@@ -290,6 +337,7 @@ cu_status cu_csv_read(const char *path, cu_csv *csv, cu_error *err)
     double tfac = 1.0;
     cu_status st = CU_OK;
 
+    errno = 0;
     while (st == CU_OK && getline(&buf, &bufsize, fp) != -1) {
         lineno++;
         char *line = buf;
@@ -310,7 +358,8 @@ cu_status cu_csv_read(const char *path, cu_csv *csv, cu_error *err)
         st = read_row(csv, line, lineno, cells, sep, tfac, err);
     }
     if (st == CU_OK && ferror(fp))
-        st = fail(csv, err, CU_EIO, lineno, 0, "read error");
+        st = fail(csv, err, CU_EINPUT, lineno, 0, "cannot read the CSV file after line %d: %s", lineno,
+                  strerror(errno ? errno : EIO));
     else if (st == CU_OK && !csv->col)
         st = fail(csv, err, CU_EINPUT, lineno > 0 ? lineno : 1, 1,
                   "%s: expected a header row and data rows",

@@ -1,28 +1,144 @@
-/* fsutil.c -- atomic output files, mkdir -p, SHA-256 of input files (FIPS 180-4). */
+/* fsutil.c -- atomic output files and sets, cleanup on signals, mkdir -p, SHA-256 (FIPS 180-4). */
 #include "fsutil.h"
 
+#include <dirent.h>
 #include <errno.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-cu_status cu_mkdir_p(const char *dir, cu_error *err)
+/* ---- the cleanup table ------------------------------------------------------------------
+ *
+ * Paths a signal handler must remove: temporaries being written (FILE), staging directories
+ * (STAGE), and what was moved or created inside a staging directory (FILE, DIR).  The handler
+ * reads a slot only when its state says it is complete; writers fill a slot under a mutex and
+ * publish it with an atomic store, so the handler never waits for a lock. */
+
+#define CLEAN_SLOTS 512
+enum { SLOT_FREE = 0, SLOT_FILE = 1, SLOT_DIR = 2, SLOT_STAGE = 3 };
+
+typedef struct {
+    atomic_int kind;
+    char path[CU_ERR_PATH + 64];
+} clean_slot;
+
+static clean_slot clean_table[CLEAN_SLOTS];
+static pthread_mutex_t clean_lock = PTHREAD_MUTEX_INITIALIZER;
+
+static void clean_add(const char *path, int kind)
+{
+    pthread_mutex_lock(&clean_lock);
+    for (int i = 0; i < CLEAN_SLOTS; i++)
+        if (atomic_load(&clean_table[i].kind) == SLOT_FREE) {
+            snprintf(clean_table[i].path, sizeof clean_table[i].path, "%s", path);
+            atomic_store(&clean_table[i].kind, kind);
+            break;
+        }
+    /* a full table only means a temporary may survive a signal: named so it is harmless */
+    pthread_mutex_unlock(&clean_lock);
+}
+
+/* Forget path, or (prefix = 1) everything under the directory path. */
+static void clean_forget(const char *path, int prefix)
+{
+    size_t n = strlen(path);
+    pthread_mutex_lock(&clean_lock);
+    for (int i = 0; i < CLEAN_SLOTS; i++) {
+        if (atomic_load(&clean_table[i].kind) == SLOT_FREE)
+            continue;
+        const char *q = clean_table[i].path;
+        if (!strcmp(q, path) || (prefix && !strncmp(q, path, n) && q[n] == '/'))
+            atomic_store(&clean_table[i].kind, SLOT_FREE);
+    }
+    pthread_mutex_unlock(&clean_lock);
+}
+
+/* 1 when path lies inside a registered staging directory. */
+static int clean_in_stage(const char *path)
+{
+    int in = 0;
+    pthread_mutex_lock(&clean_lock);
+    for (int i = 0; i < CLEAN_SLOTS && !in; i++) {
+        if (atomic_load(&clean_table[i].kind) != SLOT_STAGE)
+            continue;
+        size_t n = strlen(clean_table[i].path);
+        in = !strncmp(path, clean_table[i].path, n) && path[n] == '/';
+    }
+    pthread_mutex_unlock(&clean_lock);
+    return in;
+}
+
+static void on_signal(int sig)
+{
+    int saved = errno;
+    for (int i = 0; i < CLEAN_SLOTS; i++)
+        if (atomic_load(&clean_table[i].kind) == SLOT_FILE)
+            unlink(clean_table[i].path);
+    /* directories empty from the inside out: a few passes cover any nesting the runs make */
+    for (int pass = 0; pass < 8; pass++)
+        for (int i = CLEAN_SLOTS - 1; i >= 0; i--) {
+            int k = atomic_load(&clean_table[i].kind);
+            if ((k == SLOT_DIR || k == SLOT_STAGE) && rmdir(clean_table[i].path) == 0)
+                atomic_store(&clean_table[i].kind, SLOT_FREE);
+        }
+    errno = saved;
+    /* SA_RESETHAND restored the default action; the signal is delivered when we return */
+    raise(sig);
+}
+
+void cu_cleanup_on_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
+    signal(SIGXFSZ, SIG_IGN);
+}
+
+/* ---- directories and atomic files --------------------------------------------------------- */
+
+/* mkdir -p that reports the directories it made (when made != NULL) in order. */
+static cu_status mkdir_p_noting(const char *dir, cu_outset *made, cu_error *err)
 {
     char buf[CU_ERR_PATH];
     if (snprintf(buf, sizeof buf, "%s", dir) >= (int)sizeof buf)
         return cu_error_set(err, CU_EIO, dir, 0, 0, NULL, "path too long");
-    for (char *p = buf + 1; *p; p++) {
-        if (*p != '/')
+    size_t n = strlen(buf);
+    for (char *p = buf + 1; p <= buf + n; p++) {
+        if (*p != '/' && *p != '\0')
             continue;
+        char c = *p;
         *p = '\0';
-        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+        if (mkdir(buf, 0777) == 0) {
+            if (made && made->n_created < CU_OUTSET_MAX_CREATED) {
+                snprintf(made->created[made->n_created++], CU_ERR_PATH, "%s", buf);
+                clean_add(buf, SLOT_DIR);
+            } else if (clean_in_stage(buf)) {
+                clean_add(buf, SLOT_DIR);
+            }
+        } else if (errno != EEXIST) {
             return cu_error_set(err, CU_EIO, buf, 0, 0, NULL, "cannot create directory: %s", strerror(errno));
-        *p = '/';
+        }
+        *p = c;
     }
-    if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-        return cu_error_set(err, CU_EIO, buf, 0, 0, NULL, "cannot create directory: %s", strerror(errno));
+    struct stat sb;
+    if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode))
+        return cu_error_set(err, CU_EIO, dir, 0, 0, NULL, "cannot create directory: %s",
+                            "a file of that name is in the way");
     return CU_OK;
+}
+
+cu_status cu_mkdir_p(const char *dir, cu_error *err)
+{
+    return mkdir_p_noting(dir, NULL, err);
 }
 
 cu_status cu_atomic_open(cu_atomic_file *af, const char *path, cu_error *err)
@@ -40,9 +156,13 @@ cu_status cu_atomic_open(cu_atomic_file *af, const char *path, cu_error *err)
             return st;
     }
     snprintf(af->tmp_path, sizeof af->tmp_path, "%s.tmp.%ld", path, (long)getpid());
+    clean_add(af->tmp_path, SLOT_FILE);
     af->fp = fopen(af->tmp_path, "wb");
-    if (!af->fp)
-        return cu_error_set(err, CU_EIO, path, 0, 0, NULL, "cannot write: %s", strerror(errno));
+    if (!af->fp) {
+        int e = errno;
+        clean_forget(af->tmp_path, 0);
+        return cu_error_set(err, CU_EIO, path, 0, 0, NULL, "cannot write: %s", strerror(e));
+    }
     return CU_OK;
 }
 
@@ -50,21 +170,29 @@ cu_status cu_atomic_commit(cu_atomic_file *af, cu_error *err)
 {
     if (!af->fp)
         return cu_error_set(err, CU_EIO, af->final_path, 0, 0, NULL, "file was not open");
-    int bad = ferror(af->fp);
-    if (fflush(af->fp) != 0)
-        bad = 1;
-    if (fclose(af->fp) != 0)
-        bad = 1;
+    int e = ferror(af->fp) ? EIO : 0;
+    errno = 0;
+    if (fflush(af->fp) != 0 && !e)
+        e = errno ? errno : EIO;
+    if (fclose(af->fp) != 0 && !e)
+        e = errno ? errno : EIO;
     af->fp = NULL;
-    if (bad) {
+    if (e) {
         unlink(af->tmp_path);
-        return cu_error_set(err, CU_EIO, af->final_path, 0, 0, NULL, "write failed");
+        clean_forget(af->tmp_path, 0);
+        return cu_error_set(err, CU_EIO, af->final_path, 0, 0, NULL, "write failed: %s",
+                            e == EIO ? "not all data could be written (disk full or file size limit?)" : strerror(e));
     }
+    /* inside a staging directory the finished file is still the run's to remove on a signal */
+    if (clean_in_stage(af->final_path))
+        clean_add(af->final_path, SLOT_FILE);
     if (rename(af->tmp_path, af->final_path) != 0) {
-        int e = errno;
+        e = errno;
         unlink(af->tmp_path);
+        clean_forget(af->tmp_path, 0);
         return cu_error_set(err, CU_EIO, af->final_path, 0, 0, NULL, "cannot rename: %s", strerror(e));
     }
+    clean_forget(af->tmp_path, 0);
     return CU_OK;
 }
 
@@ -74,7 +202,254 @@ void cu_atomic_abort(cu_atomic_file *af)
         fclose(af->fp);
         af->fp = NULL;
         unlink(af->tmp_path);
+        clean_forget(af->tmp_path, 0);
     }
+}
+
+/* ---- output sets ------------------------------------------------------------------------- */
+
+#define STAGE_PREFIX ".cushion-staging."
+
+/* rm -r of a tree this program made (no symlinks are followed: lstat). */
+static void remove_tree(const char *path)
+{
+    struct stat sb;
+    if (lstat(path, &sb) != 0)
+        return;
+    if (S_ISDIR(sb.st_mode)) {
+        DIR *d = opendir(path);
+        if (d) {
+            struct dirent *e;
+            while ((e = readdir(d)) != NULL) {
+                if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
+                    continue;
+                char sub[CU_ERR_PATH + 320];
+                snprintf(sub, sizeof sub, "%s/%s", path, e->d_name);
+                remove_tree(sub);
+            }
+            closedir(d);
+        }
+        rmdir(path);
+    } else {
+        unlink(path);
+    }
+}
+
+/* The pid in "<prefix><digits>" at the end of name, or 0. */
+static long trailing_pid(const char *name, const char *marker)
+{
+    const char *m = strstr(name, marker);
+    if (!m)
+        return 0;
+    const char *p = m + strlen(marker);
+    if (!*p)
+        return 0;
+    long pid = 0;
+    for (; *p; p++) {
+        if (*p < '0' || *p > '9' || pid > 100000000L)
+            return 0;
+        pid = pid * 10 + (*p - '0');
+    }
+    return pid;
+}
+
+/* Remove what killed runs left in dir: staging directories and temporaries whose process is
+ * gone (a live pid may be another run writing there right now). */
+static void remove_stale(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return;
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        long pid = !strncmp(e->d_name, STAGE_PREFIX, strlen(STAGE_PREFIX)) ? trailing_pid(e->d_name, STAGE_PREFIX)
+                                                                             : trailing_pid(e->d_name, ".tmp.");
+        if (pid <= 0 || pid == (long)getpid() || !(kill((pid_t)pid, 0) != 0 && errno == ESRCH))
+            continue;
+        char sub[CU_ERR_PATH + 320];
+        snprintf(sub, sizeof sub, "%s/%s", dir, e->d_name);
+        remove_tree(sub);
+    }
+    closedir(d);
+}
+
+void cu_outset_begin(cu_outset *set)
+{
+    memset(set, 0, sizeof *set);
+}
+
+cu_status cu_outset_add_dir(cu_outset *set, const char *dir, char *staged, size_t size, cu_error *err)
+{
+    if (!dir || !*dir)
+        dir = ".";
+    for (int i = 0; i < set->n; i++)
+        if (!strcmp(set->area[i].final_dir, dir)) {
+            snprintf(staged, size, "%s", set->area[i].stage);
+            return CU_OK;
+        }
+    if (set->n >= CU_OUTSET_MAX)
+        return cu_error_set(err, CU_EINTERNAL, dir, 0, 0, NULL, "more than %d output directories in one run",
+                            CU_OUTSET_MAX);
+    if (strlen(dir) + 48 >= size || strlen(dir) >= CU_ERR_PATH)
+        return cu_error_set(err, CU_EIO, dir, 0, 0, NULL, "path too long");
+    cu_status st = mkdir_p_noting(dir, set, err);
+    if (st)
+        return st;
+    remove_stale(dir);
+    char *stage = set->area[set->n].stage;
+    snprintf(set->area[set->n].final_dir, CU_ERR_PATH, "%s", dir);
+    snprintf(stage, CU_ERR_PATH + 48, "%s/" STAGE_PREFIX "%ld", dir, (long)getpid());
+    remove_tree(stage); /* our own pid's leftover: a previous run of a reused pid */
+    clean_add(stage, SLOT_STAGE);
+    if (mkdir(stage, 0777) != 0) {
+        int e = errno;
+        clean_forget(stage, 0);
+        return cu_error_set(err, CU_EIO, dir, 0, 0, NULL, "cannot write in this directory: %s", strerror(e));
+    }
+    set->n++;
+    snprintf(staged, size, "%s", stage);
+    return CU_OK;
+}
+
+cu_status cu_outset_add(cu_outset *set, const char *path, char *staged, size_t size, cu_error *err)
+{
+    char dir[CU_ERR_PATH];
+    if (snprintf(dir, sizeof dir, "%s", path) >= (int)sizeof dir)
+        return cu_error_set(err, CU_EIO, path, 0, 0, NULL, "path too long");
+    char *slash = strrchr(dir, '/');
+    const char *base = path;
+    if (slash) {
+        base = path + (slash - dir) + 1;
+        if (slash == dir)
+            slash[1] = '\0';
+        else
+            *slash = '\0';
+    } else {
+        snprintf(dir, sizeof dir, ".");
+    }
+    if (!*base)
+        return cu_error_set(err, CU_EINPUT, path, 0, 0, NULL, "expected a file name, got a directory");
+    char stage[CU_ERR_PATH + 48];
+    cu_status st = cu_outset_add_dir(set, dir, stage, sizeof stage, err);
+    if (st)
+        return st;
+    if (snprintf(staged, size, "%s/%s", stage, base) >= (int)size)
+        return cu_error_set(err, CU_EIO, path, 0, 0, NULL, "path too long");
+    return CU_OK;
+}
+
+cu_status cu_outset_write(cu_outset *set, const char *path, void (*fn)(FILE *fp, const void *user),
+                          const void *user, cu_error *err)
+{
+    char staged[CU_ERR_PATH + 64];
+    cu_status st = cu_outset_add(set, path, staged, sizeof staged, err);
+    if (st)
+        return st;
+    cu_atomic_file af;
+    if ((st = cu_atomic_open(&af, staged, err)) != CU_OK) {
+        cu_outset_unstage(set, err);
+        return st;
+    }
+    fn(af.fp, user);
+    st = cu_atomic_commit(&af, err);
+    if (st)
+        cu_outset_unstage(set, err);
+    return st;
+}
+
+/* Check (move = 0) or do (move = 1) the moves of the tree src onto dst. */
+static cu_status move_tree(const char *src, const char *dst, int move, cu_error *err)
+{
+    DIR *d = opendir(src);
+    if (!d)
+        return cu_error_set(err, CU_EIO, src, 0, 0, NULL, "cannot read the staged outputs: %s", strerror(errno));
+    cu_status st = CU_OK;
+    struct dirent *e;
+    while (st == CU_OK && (e = readdir(d)) != NULL) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
+            continue;
+        char s[CU_ERR_PATH + 320], t[CU_ERR_PATH + 320];
+        snprintf(s, sizeof s, "%s/%s", src, e->d_name);
+        snprintf(t, sizeof t, "%s/%s", dst, e->d_name);
+        struct stat ss, ts;
+        if (lstat(s, &ss) != 0)
+            continue;
+        int have = lstat(t, &ts) == 0;
+        if (S_ISDIR(ss.st_mode)) {
+            if (have && !S_ISDIR(ts.st_mode))
+                st = cu_error_set(err, CU_EIO, t, 0, 0, NULL, "cannot write: a file is in the way of this directory");
+            else if (move && !have && mkdir(t, 0777) != 0)
+                st = cu_error_set(err, CU_EIO, t, 0, 0, NULL, "cannot create directory: %s", strerror(errno));
+            if (!st && (have || move))
+                st = move_tree(s, t, move, err);
+        } else if (have && S_ISDIR(ts.st_mode)) {
+            st = cu_error_set(err, CU_EIO, t, 0, 0, NULL, "cannot write: a directory of that name is in the way");
+        } else if (move && rename(s, t) != 0) {
+            st = cu_error_set(err, CU_EIO, t, 0, 0, NULL, "cannot rename: %s", strerror(errno));
+        }
+    }
+    closedir(d);
+    return st;
+}
+
+cu_status cu_outset_commit(cu_outset *set, cu_error *err)
+{
+    cu_status st = CU_OK;
+    for (int i = 0; i < set->n && !st; i++)
+        st = move_tree(set->area[i].stage, set->area[i].final_dir, 0, err);
+    for (int i = 0; i < set->n && !st; i++)
+        st = move_tree(set->area[i].stage, set->area[i].final_dir, 1, err);
+    if (st) {
+        cu_outset_abort(set);
+        return st;
+    }
+    for (int i = 0; i < set->n; i++) {
+        remove_tree(set->area[i].stage);
+        clean_forget(set->area[i].stage, 1);
+        clean_forget(set->area[i].stage, 0);
+    }
+    for (int i = 0; i < set->n_created; i++)
+        clean_forget(set->created[i], 0);
+    set->n = set->n_created = 0;
+    return CU_OK;
+}
+
+static void replace_all(char *text, size_t size, const char *from, const char *to)
+{
+    size_t fl = strlen(from), tl = strlen(to);
+    char *p = text;
+    while (fl && (p = strstr(p, from)) != NULL) {
+        size_t rest = strlen(p + fl);
+        if ((size_t)(p - text) + tl + rest + 1 > size)
+            return;
+        memmove(p + tl, p + fl, rest + 1);
+        memcpy(p, to, tl);
+        p += tl;
+    }
+}
+
+void cu_outset_unstage(const cu_outset *set, cu_error *err)
+{
+    if (!err)
+        return;
+    for (int i = 0; i < set->n; i++) {
+        replace_all(err->file, sizeof err->file, set->area[i].stage, set->area[i].final_dir);
+        replace_all(err->message, sizeof err->message, set->area[i].stage, set->area[i].final_dir);
+    }
+}
+
+void cu_outset_abort(cu_outset *set)
+{
+    for (int i = 0; i < set->n; i++) {
+        remove_tree(set->area[i].stage);
+        clean_forget(set->area[i].stage, 1);
+        clean_forget(set->area[i].stage, 0);
+    }
+    for (int i = set->n_created - 1; i >= 0; i--) {
+        rmdir(set->created[i]); /* only when empty: someone else may have written there */
+        clean_forget(set->created[i], 0);
+    }
+    set->n = set->n_created = 0;
 }
 
 /* ---- SHA-256 ---------------------------------------------------------------------------- */

@@ -1,6 +1,7 @@
 /* pdfdoc.c -- A4 PDF documents with flowing text, charts, tables and bookmarks (pdfdoc.h). */
 #include "pdfdoc.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -870,10 +871,33 @@ static void draw_document(cu_pdfdoc *d, cairo_surface_t *s, cairo_t *cr)
     }
 }
 
+/* cairo 1.16 asserts (aborts the process) when a stream callback reports a write error in the
+ * middle of a PDF, so the callback never reports one: it remembers the first failure, drops
+ * every later write, and the caller fails after cairo has finished. */
+typedef struct {
+    FILE *fp;
+    int failed;
+    int errno_value;
+} sink;
+
 static cairo_status_t write_stream(void *closure, const unsigned char *data, unsigned int length)
 {
-    FILE *fp = closure;
-    return fwrite(data, 1, length, fp) == length ? CAIRO_STATUS_SUCCESS : CAIRO_STATUS_WRITE_ERROR;
+    sink *k = closure;
+    if (k->failed)
+        return CAIRO_STATUS_SUCCESS;
+    errno = 0;
+    if (fwrite(data, 1, length, k->fp) != length) {
+        k->failed = 1;
+        k->errno_value = errno ? errno : EIO;
+    }
+    return CAIRO_STATUS_SUCCESS;
+}
+
+static cu_status sink_failure(const sink *k, cu_atomic_file *af, const char *what, cu_error *err)
+{
+    cu_atomic_abort(af);
+    return cu_error_set(err, CU_EIO, af->final_path, 0, 0, NULL, "cannot write the %s: %s", what,
+                        strerror(k->errno_value));
 }
 
 static void set_meta(cairo_surface_t *s, cairo_pdf_metadata_t key, const char *value)
@@ -895,7 +919,8 @@ cu_status cu_pdfdoc_write(cu_pdfdoc *d, const char *path, int *pages, cu_error *
     cu_status st = cu_atomic_open(&af, path, err);
     if (st)
         return st;
-    cairo_surface_t *s = cairo_pdf_surface_create_for_stream(write_stream, af.fp, CU_A4_WIDTH_PT, CU_A4_HEIGHT_PT);
+    sink k = {af.fp, 0, 0};
+    cairo_surface_t *s = cairo_pdf_surface_create_for_stream(write_stream, &k, CU_A4_WIDTH_PT, CU_A4_HEIGHT_PT);
     cairo_t *cr = cairo_create(s);
     set_meta(s, CAIRO_PDF_METADATA_TITLE, d->title);
     set_meta(s, CAIRO_PDF_METADATA_AUTHOR, d->author);
@@ -922,6 +947,8 @@ cu_status cu_pdfdoc_write(cu_pdfdoc *d, const char *path, int *pages, cu_error *
         cu_atomic_abort(&af);
         return cu_error_set(err, CU_ENOMEM, path, 0, 0, NULL, "out of memory while laying out the document");
     }
+    if (k.failed)
+        return sink_failure(&k, &af, "PDF", err);
     if (cst != CAIRO_STATUS_SUCCESS) {
         cu_atomic_abort(&af);
         return cu_error_set(err, cst == CAIRO_STATUS_WRITE_ERROR ? CU_EIO : CU_EINTERNAL, path, 0, 0, NULL,
@@ -963,8 +990,11 @@ cu_status cu_png_write(const char *path, double w_pt, double h_pt, double dpi, c
         cairo_surface_destroy(img);
         return st;
     }
-    cst = cairo_surface_write_to_png_stream(img, write_stream, af.fp);
+    sink k = {af.fp, 0, 0};
+    cst = cairo_surface_write_to_png_stream(img, write_stream, &k);
     cairo_surface_destroy(img);
+    if (k.failed)
+        return sink_failure(&k, &af, "PNG", err);
     if (cst != CAIRO_STATUS_SUCCESS) {
         cu_atomic_abort(&af);
         return cu_error_set(err, CU_EIO, path, 0, 0, NULL, "PNG output failed: %s", cairo_status_to_string(cst));

@@ -316,6 +316,8 @@ static cu_status add_source(cu_rp *r, const char *path, const char *role, cu_err
     cu_rp_source *s = &r->src[r->nsrc];
     memset(s, 0, sizeof *s);
     snprintf(s->path, sizeof s->path, "%s", path);
+    const char *base = strrchr(path, '/');
+    snprintf(s->shown, sizeof s->shown, "%s", base ? base + 1 : path);
     snprintf(s->role, sizeof s->role, "%s", role);
     cu_status st = cu_jdoc_load(path, &s->doc, err);
     if (st)
@@ -638,6 +640,8 @@ cu_status cu_report_write_opts(const char *results_json, const cu_report_opts *o
     char out[CU_ERR_PATH];
     if (o->out_pdf)
         snprintf(out, sizeof out, "%s", o->out_pdf);
+    else if (o->out_dir)
+        snprintf(out, sizeof out, "%s/%s", o->out_dir, placard ? "placard.pdf" : "dossier.pdf");
     else
         cu_report_default_out(results_json, placard ? "placard.pdf" : "dossier.pdf", out, sizeof out);
     int pages = 0;

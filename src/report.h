@@ -24,6 +24,7 @@
 typedef struct {
     const char *template_path; /* NULL: templates/manufacturer-dossier.yaml (see cu_report_find_template) */
     const char *out_pdf;       /* NULL: dossier.pdf (placard.pdf for a placard) next to the results */
+    const char *out_dir;       /* with out_pdf NULL: the default file name in this directory instead */
     const char *png_dir;       /* NULL: no PNGs; else every chart also as DIR/<name>.png */
     const char *date;          /* NULL: from the input; "now": the clock; else an ISO 8601 date */
     const char *with[CU_REPORT_MAX_WITH]; /* companion JSON files, NULL-terminated or n_with */

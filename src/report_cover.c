@@ -67,7 +67,7 @@ cu_table *cu_rp_inputs_table(cu_rp *r, cu_error *err)
         int row = cu_table_add_row(t);
         char role[96];
         snprintf(role, sizeof role, "%s (read by the report)", r->src[i].role);
-        if (row < 0 || cu_table_set(t, row, 0, role, err) || cu_table_set(t, row, 1, short_path(r->src[i].path), err) ||
+        if (row < 0 || cu_table_set(t, row, 0, role, err) || cu_table_set(t, row, 1, r->src[i].shown, err) ||
             cu_table_set(t, row, 2, r->src[i].sha256, err))
             return NULL;
     }

@@ -28,6 +28,9 @@ typedef struct {
     cu_jdoc *doc;
     const cu_jval *root;
     char path[CU_ERR_PATH];
+    /* as printed: the file name alone, so the same inputs give the same PDF whatever folder the
+     * run wrote to (and the staging directory of an output set never shows) */
+    char shown[256];
     char sha256[65];
     char role[48]; /* "results", "convergence", "adaptation maps", ... (what it was read as) */
 } cu_rp_source;

@@ -381,6 +381,11 @@ static size_t scan_number(const char *s)
     return i;
 }
 
+size_t cu_units_number_length(const char *s)
+{
+    return scan_number(s);
+}
+
 /* ---- public parsers -------------------------------------------------------------------- */
 
 typedef struct {

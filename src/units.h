@@ -74,4 +74,8 @@ cu_status cu_units_parse_any(const char *text, double *value, cu_dim *dim, char 
  * carry their unit; a bare number there is an error, not SI by default.) */
 int cu_units_is_plain_number(const char *text);
 
+/* Length of the decimal number at the start of s (sign, digits, point, exponent), 0 when there
+ * is none: the one number syntax of every input (hex, inf and nan are not numbers). */
+size_t cu_units_number_length(const char *s);
+
 #endif

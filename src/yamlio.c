@@ -200,12 +200,48 @@ static cu_status check_tree(const cu_ydoc *d, int id, const char *path, int dept
     return CU_OK;
 }
 
+/* The nesting limit, enforced on the event stream before the document is built: libyaml's
+ * scanner checks every open flow level on every token, so a document of 10^5 nested '[' costs
+ * O(n^2) (tens of seconds) to load.  Stopping at the first event beyond MAX_DEPTH bounds the
+ * work to O(MAX_DEPTH * tokens read).  Syntax errors are left to the loader, which reports
+ * them the same way. */
+static cu_status depth_scan(const char *text, size_t len, const char *name, cu_error *err)
+{
+    yaml_parser_t p;
+    if (!yaml_parser_initialize(&p))
+        return cu_error_set(err, CU_ENOMEM, name, 0, 0, "", "out of memory");
+    yaml_parser_set_input_string(&p, (const unsigned char *)text, len);
+    cu_status st = CU_OK;
+    int depth = 0;
+    for (;;) {
+        yaml_event_t ev;
+        if (!yaml_parser_parse(&p, &ev))
+            break;
+        yaml_event_type_t t = ev.type;
+        if (t == YAML_SEQUENCE_START_EVENT || t == YAML_MAPPING_START_EVENT) {
+            if (++depth > MAX_DEPTH)
+                st = cu_error_set(err, CU_EINPUT, name, (int)ev.start_mark.line + 1, (int)ev.start_mark.column + 1, "",
+                                  "nested deeper than %d levels", MAX_DEPTH);
+        } else if (t == YAML_SEQUENCE_END_EVENT || t == YAML_MAPPING_END_EVENT) {
+            depth--;
+        }
+        yaml_event_delete(&ev);
+        if (st || t == YAML_STREAM_END_EVENT)
+            break;
+    }
+    yaml_parser_delete(&p);
+    return st;
+}
+
 cu_status cu_yaml_load_string(const char *text, size_t len, const char *name, cu_ydoc **out,
                               cu_error *err)
 {
     *out = NULL;
     if (!name)
         name = "";
+    cu_status dst = depth_scan(text, len, name, err);
+    if (dst)
+        return dst;
     cu_ydoc *d = calloc(1, sizeof *d);
     if (!d)
         return cu_error_set(err, CU_ENOMEM, name, 0, 0, "", "out of memory");

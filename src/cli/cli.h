@@ -1,6 +1,7 @@
 /* cli.h -- the verbs of the cushion program.  Each verb is a function taking the arguments
  * after the verb name (argv[0] is the verb) and returning the exit status:
- * 0 ok, 1 a check failed, 2 bad input or usage. */
+ * 0 ok, 1 a check failed, 2 bad input or usage, 3 solver failure, 4 an output could not be
+ * written.  Every verb writes its outputs as one set (fsutil.h cu_outset): all or none. */
 #ifndef CU_CLI_H
 #define CU_CLI_H
 
@@ -23,7 +24,7 @@ int cu_cmd_verify(int argc, char **argv);
 int cu_cli_operand(const char *arg, const char **slot, const char *noun, char *msg, size_t size);
 
 /* Print an error record as "cushion: file:line:col: field 'f': message" on stderr and return
- * the exit status that goes with it (2 for input errors, 1 otherwise). */
+ * the exit status that goes with it (2 input, 3 solver, 4 I/O, 1 otherwise). */
 int cu_cli_report_error(const cu_error *err);
 
 #endif

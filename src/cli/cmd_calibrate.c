@@ -128,52 +128,57 @@ int cu_cmd_calibrate(int argc, char **argv)
     }
     cu_cal_print_summary(stdout, &vc, &res);
 
-    char json_path[CU_PATH_MAX * 2], yaml_path[CU_PATH_MAX * 2];
+    /* the results, the calibrated cushion, the overlays and the PDF are one output set
+     * (fsutil.h): written into a staging directory, moved together at the end */
+    char json_path[CU_PATH_MAX * 2], yaml_path[CU_PATH_MAX * 2], stage[CU_PATH_MAX + 64];
     snprintf(json_path, sizeof json_path, "%s/%s.json", out, stem);
     snprintf(yaml_path, sizeof yaml_path, "%s/%s-cushion.yaml", out, stem);
-    int rc = 0;
+    cu_outset set;
+    cu_outset_begin(&set);
+    cu_status st = cu_outset_add_dir(&set, out, stage, sizeof stage, &err);
+    char sjson[CU_PATH_MAX * 3], path[CU_PATH_MAX * 3];
+    snprintf(sjson, sizeof sjson, "%s/%s.json", stage, stem);
     cu_atomic_file af;
-    if (cu_atomic_open(&af, yaml_path, &err) == CU_OK) {
-        cu_cal_write_cushion_yaml(af.fp, &vc, &res);
-        if (cu_atomic_commit(&af, &err) != CU_OK)
-            rc = cu_cli_report_error(&err);
-    } else {
-        rc = cu_cli_report_error(&err);
+    if (!st) {
+        snprintf(path, sizeof path, "%s/%s-cushion.yaml", stage, stem);
+        if (!(st = cu_atomic_open(&af, path, &err))) {
+            cu_cal_write_cushion_yaml(af.fp, &vc, &res);
+            st = cu_atomic_commit(&af, &err);
+        }
     }
-    for (size_t i = 0; i < vc.n_tests && !rc; i++) {
-        char name[CU_NAME_MAX], path[CU_PATH_MAX * 3];
+    for (size_t i = 0; i < vc.n_tests && !st; i++) {
+        char name[CU_NAME_MAX];
         safe_name(vc.test[i].name, name, sizeof name);
-        snprintf(path, sizeof path, "%s/%s-overlay/%s.csv", out, stem, name);
-        if (cu_atomic_open(&af, path, &err) != CU_OK) {
-            rc = cu_cli_report_error(&err);
-            break;
-        }
-        cu_cal_write_overlay_csv(af.fp, &vc, &res, i);
-        if (cu_atomic_commit(&af, &err) != CU_OK)
-            rc = cu_cli_report_error(&err);
-    }
-    if (!rc) {
-        /* the results last: their presence says the rest is there */
-        if (cu_atomic_open(&af, json_path, &err) == CU_OK) {
-            cu_cal_write_json(af.fp, &vc, &res, yaml_path, 300);
-            if (cu_atomic_commit(&af, &err) != CU_OK)
-                rc = cu_cli_report_error(&err);
-        } else {
-            rc = cu_cli_report_error(&err);
+        snprintf(path, sizeof path, "%s/%s-overlay/%s.csv", stage, stem, name);
+        if (!(st = cu_atomic_open(&af, path, &err))) {
+            cu_cal_write_overlay_csv(af.fp, &vc, &res, i);
+            st = cu_atomic_commit(&af, &err);
         }
     }
-    if (!rc) {
+    if (!st && !(st = cu_atomic_open(&af, sjson, &err))) {
+        /* the JSON names the cushion file by the path it will have */
+        cu_cal_write_json(af.fp, &vc, &res, yaml_path, 300);
+        st = cu_atomic_commit(&af, &err);
+    }
+    char pdf_path[CU_PATH_MAX * 2];
+    snprintf(pdf_path, sizeof pdf_path, "%s/%s.pdf", out, stem);
+    if (!st && pdf) {
+        /* the dossier (report.h) draws its validation section from the results just written */
+        snprintf(path, sizeof path, "%s/%s.pdf", stage, stem);
+        st = cu_report_write(sjson, NULL, path, NULL, &err);
+    }
+    if (!st)
+        st = cu_outset_commit(&set, &err);
+    int rc = 0;
+    if (st) {
+        cu_outset_unstage(&set, &err);
+        rc = cu_cli_report_error(&err);
+    } else {
         printf("\nwrote %s\n      %s\n      %s/%s-overlay/*.csv\n", json_path, yaml_path, out, stem);
-        if (pdf) {
-            /* the dossier (report.h) draws its validation section from the results just written */
-            char pdf_path[CU_PATH_MAX * 2];
-            snprintf(pdf_path, sizeof pdf_path, "%s/%s.pdf", out, stem);
-            if (cu_report_write(json_path, NULL, pdf_path, NULL, &err) != CU_OK)
-                rc = cu_cli_report_error(&err);
-            else
-                printf("      %s\n", pdf_path);
-        }
+        if (pdf)
+            printf("      %s\n", pdf_path);
     }
+    cu_outset_abort(&set);
     cu_cal_result_free(&res);
     cu_validation_free(&vc);
     return rc;

@@ -9,6 +9,7 @@
 #include "certify.h"
 #include "certify_output.h"
 #include "cli.h"
+#include "fsutil.h"
 #include "report.h"
 
 #define USAGE "usage: cushion certify CASE.yaml [--jobs N] [--out DIR] [--json FILE|-] [--quiet] [--pdf]\n"
@@ -68,6 +69,8 @@ int cu_cmd_certify(int argc, char **argv)
         return 1;
     }
     int rc = 0;
+    cu_outset set;
+    cu_outset_begin(&set);
     cu_certification cert;
     memset(&cert, 0, sizeof cert);
     cu_cert_inputs *inputs = calloc(1, sizeof *inputs);
@@ -82,18 +85,41 @@ int cu_cmd_certify(int argc, char **argv)
         goto done;
     }
     FILE *table = json_path && !strcmp(json_path, "-") ? stderr : stdout;
+    char dir[CU_PATH_MAX + 8];
+    if (out_dir)
+        snprintf(dir, sizeof dir, "%s", out_dir);
+    else
+        snprintf(dir, sizeof dir, "out/%s", cs->id);
+    /* staged from the start, so that an interrupted run has its staging directory to remove */
+    char stage[CU_PATH_MAX + 64], json_stage[CU_PATH_MAX + 64];
+    const char *json_file = json_path;
+    if (cu_outset_add_dir(&set, dir, stage, sizeof stage, &err) != CU_OK) {
+        rc = cu_cli_report_error(&err);
+        goto done;
+    }
+    if (json_path && strcmp(json_path, "-")) {
+        if (cu_outset_add(&set, json_path, json_stage, sizeof json_stage, &err) != CU_OK) {
+            rc = cu_cli_report_error(&err);
+            goto done;
+        }
+        json_file = json_stage;
+    }
     if (!quiet)
         fprintf(table, "certify: %zu scenes on %d thread%s ...\n", cert.n_scenes, jobs, jobs == 1 ? "" : "s");
     if (cu_certify_run(&cert, jobs, &err) != CU_OK) {
         rc = cu_cli_report_error(&err);
         goto done;
     }
-    char dir[CU_PATH_MAX + 8];
-    if (out_dir)
-        snprintf(dir, sizeof dir, "%s", out_dir);
-    else
-        snprintf(dir, sizeof dir, "out/%s", cs->id);
-    if (cu_cert_write_outputs(&cert, inputs, dir, json_path, &err) != CU_OK) {
+    cu_status st = cu_cert_write_outputs(&cert, inputs, stage, json_file, &err);
+    if (!st && pdf) {
+        char results[CU_PATH_MAX + 96];
+        snprintf(results, sizeof results, "%s/results.json", stage);
+        st = cu_report_write(results, NULL, NULL, NULL, &err);
+    }
+    if (!st)
+        st = cu_outset_commit(&set, &err);
+    if (st) {
+        cu_outset_unstage(&set, &err);
         rc = cu_cli_report_error(&err);
         goto done;
     }
@@ -101,24 +127,14 @@ int cu_cmd_certify(int argc, char **argv)
         cu_cert_print_table(table, &cert);
         cu_cert_print_timing(table, &cert);
         fprintf(table, "results: %s/results.json, %s/results.csv (timings: %s/timing.json)\n", dir, dir, dir);
+        if (pdf)
+            fprintf(table, "dossier: %s/dossier.pdf\n", dir);
     }
     if (json_path && !strcmp(json_path, "-"))
         cu_cert_results_json(stdout, &cert, inputs);
-    if (pdf) {
-        char results[CU_PATH_MAX + 32];
-        snprintf(results, sizeof results, "%s/results.json", dir);
-        if (cu_report_write(results, NULL, NULL, NULL, &err) != CU_OK) {
-            rc = cu_cli_report_error(&err);
-            goto done;
-        }
-        if (!quiet) {
-            char pdf_path[CU_PATH_MAX + 64];
-            cu_report_default_out(results, "dossier.pdf", pdf_path, sizeof pdf_path);
-            fprintf(table, "dossier: %s\n", pdf_path);
-        }
-    }
     rc = cert.overall == CU_VERDICT_PASS ? 0 : 1;
 done:
+    cu_outset_abort(&set);
     cu_certification_free(&cert);
     cu_case_free(cs);
     free(cs);

@@ -33,7 +33,7 @@ static void default_out(const char *scene_path, char *buf, size_t size)
 
 static cu_status write_file(const char *dir, const char *name, const cu_conv_study *s, int kind, cu_error *err)
 {
-    char path[CU_PATH_MAX + 64];
+    char path[CU_PATH_MAX + 160];
     snprintf(path, sizeof path, "%s/%s", dir, name);
     if (kind == 2)
         return cu_convergence_png(s, path, err);
@@ -128,10 +128,21 @@ int cu_cmd_convergence(int argc, char **argv)
         snprintf(dir, sizeof dir, "%s", out);
     else
         default_out(scene_path, dir, sizeof dir);
+    /* the three files are one output set (fsutil.h): all or none */
     static const char *names[3] = {"convergence.json", "convergence.csv", "work-precision.png"};
-    for (int k = 0; k < 3 && !rc; k++)
-        if (write_file(dir, names[k], study, k, &err))
-            rc = cu_cli_report_error(&err);
+    cu_outset set;
+    cu_outset_begin(&set);
+    char stage[CU_PATH_MAX + 64];
+    cu_status st = cu_outset_add_dir(&set, dir, stage, sizeof stage, &err);
+    for (int k = 0; k < 3 && !st; k++)
+        st = write_file(stage, names[k], study, k, &err);
+    if (!st)
+        st = cu_outset_commit(&set, &err);
+    if (st) {
+        cu_outset_unstage(&set, &err);
+        rc = cu_cli_report_error(&err);
+    }
+    cu_outset_abort(&set);
     if (!rc)
         printf("wrote %s/{convergence.json,convergence.csv,work-precision.png}\n", dir);
     free(study);

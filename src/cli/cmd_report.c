@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "fsutil.h"
 #include "report.h"
 
 #define USAGE                                                                                                \
@@ -68,15 +69,51 @@ int cu_cmd_report(int argc, char **argv)
             return cu_cli_report_error(&err);
         o.template_path = tbuf;
     }
+    /* the PDF and the PNGs are one output set (fsutil.h) */
+    char out_stage[1100], png_stage[1100];
+    const char *png_dir = o.png_dir;
+    cu_outset set;
+    cu_outset_begin(&set);
+    cu_status st;
+    if (o.out_pdf) {
+        st = cu_outset_add(&set, o.out_pdf, out_stage, sizeof out_stage, &err);
+        o.out_pdf = out_stage;
+    } else {
+        char dir[1024];
+        cu_report_default_out(results, "", dir, sizeof dir);
+        size_t n = strlen(dir);
+        if (n > 1 && dir[n - 1] == '/')
+            dir[n - 1] = '\0';
+        st = cu_outset_add_dir(&set, dir, out_stage, sizeof out_stage, &err);
+        o.out_dir = out_stage;
+    }
+    if (!st && png_dir) {
+        st = cu_outset_add_dir(&set, png_dir, png_stage, sizeof png_stage, &err);
+        o.png_dir = png_stage;
+    }
     cu_report_info info;
-    if (cu_report_write_opts(results, &o, &info, &err) != CU_OK)
+    if (!st)
+        st = cu_report_write_opts(results, &o, &info, &err);
+    if (!st) {
+        /* what was written, by its final name */
+        cu_error pe;
+        snprintf(pe.file, sizeof pe.file, "%s", info.pdf);
+        pe.message[0] = '\0';
+        cu_outset_unstage(&set, &pe);
+        snprintf(info.pdf, sizeof info.pdf, "%s", pe.file);
+        st = cu_outset_commit(&set, &err);
+    }
+    if (st) {
+        cu_outset_unstage(&set, &err);
+        cu_outset_abort(&set);
         return cu_cli_report_error(&err);
+    }
     printf("wrote %s (%d page%s, %d section%s, %d figure%s, %d table%s)\n", info.pdf, info.pages,
            info.pages == 1 ? "" : "s", info.sections, info.sections == 1 ? "" : "s", info.figures,
            info.figures == 1 ? "" : "s", info.tables, info.tables == 1 ? "" : "s");
     if (info.omitted[0])
         printf("left out for want of data: %s\n", info.omitted);
     if (o.png_dir)
-        printf("wrote %d PNG%s to %s\n", info.pngs, info.pngs == 1 ? "" : "s", o.png_dir);
+        printf("wrote %d PNG%s to %s\n", info.pngs, info.pngs == 1 ? "" : "s", png_dir);
     return 0;
 }

@@ -16,6 +16,24 @@ static int usage(const char *msg)
     return 2;
 }
 
+typedef struct {
+    const cu_sim_result *res;
+    const cu_sim_errors *errs;
+    const cu_series *series;
+} sim_files;
+
+static void write_json(FILE *fp, const void *user)
+{
+    const sim_files *f = user;
+    cu_sim_result_json(fp, f->res, f->errs);
+}
+
+static void write_csv(FILE *fp, const void *user)
+{
+    const sim_files *f = user;
+    cu_series_write_csv(fp, f->series, f->res);
+}
+
 int cu_cmd_simulate(int argc, char **argv)
 {
     const char *scene_path = NULL, *json_path = NULL, *csv_path = NULL, *out_dir = NULL;
@@ -78,11 +96,10 @@ int cu_cmd_simulate(int argc, char **argv)
         return cu_cli_report_error(&err);
     }
 
-    /* All files go to temporaries first and are renamed together at the end. */
-    cu_atomic_file files[4];
-    int nf = 0, rc = 0;
+    /* The files are one output set: all of them or none (fsutil.h). */
+    sim_files sf = {&res, with_errors ? &errs : NULL, &series};
     const char *paths[4];
-    int kinds[4]; /* 0 json, 1 csv */
+    int kinds[4], nf = 0, rc = 0; /* 0 json, 1 csv */
     if (json_path && strcmp(json_path, "-")) {
         paths[nf] = json_path;
         kinds[nf++] = 0;
@@ -99,25 +116,17 @@ int cu_cmd_simulate(int argc, char **argv)
         paths[nf] = out_csv;
         kinds[nf++] = 1;
     }
-    int opened = 0;
-    for (int i = 0; i < nf; i++) {
-        if (cu_atomic_open(&files[i], paths[i], &err) != CU_OK) {
-            rc = cu_cli_report_error(&err);
-            break;
-        }
-        opened++;
-        if (kinds[i] == 0)
-            cu_sim_result_json(files[i].fp, &res, with_errors ? &errs : NULL);
-        else
-            cu_series_write_csv(files[i].fp, &series, &res);
-    }
-    if (rc) {
-        for (int i = 0; i < opened; i++)
-            cu_atomic_abort(&files[i]);
-    } else {
-        for (int i = 0; i < nf; i++)
-            if (cu_atomic_commit(&files[i], &err) != CU_OK && !rc)
-                rc = cu_cli_report_error(&err);
+    cu_outset set;
+    cu_outset_begin(&set);
+    st = CU_OK;
+    for (int i = 0; i < nf && !st; i++)
+        st = cu_outset_write(&set, paths[i], kinds[i] ? write_csv : write_json, &sf, &err);
+    if (!st)
+        st = cu_outset_commit(&set, &err);
+    cu_outset_abort(&set);
+    if (st) {
+        cu_series_free(&series);
+        return cu_cli_report_error(&err);
     }
     if (json_path && !strcmp(json_path, "-"))
         cu_sim_result_json(stdout, &res, with_errors ? &errs : NULL);

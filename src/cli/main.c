@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "fsutil.h"
 #include "version.h"
 
 typedef struct {
@@ -68,7 +69,16 @@ int cu_cli_report_error(const cu_error *err)
     char buf[2048];
     cu_error_format(err, buf, sizeof buf);
     fprintf(stderr, "cushion: %s\n", buf);
-    return err->status == CU_EINPUT ? 2 : (err->status == CU_ESOLVER ? 3 : 1);
+    switch (err->status) {
+    case CU_EINPUT:
+        return 2;
+    case CU_ESOLVER:
+        return 3;
+    case CU_EIO:
+        return 4; /* apart from a FAIL (1): a run that could not write its outputs proved nothing */
+    default:
+        return 1;
+    }
 }
 
 static void print_help(FILE *f)
@@ -77,7 +87,8 @@ static void print_help(FILE *f)
     fprintf(f, "usage: cushion VERB [ARGS]   (cushion help VERB for details)\n\nverbs:\n");
     for (int i = 0; i < n_verbs; i++)
         fprintf(f, "  %-12s %s\n", verbs[i].name, verbs[i].summary);
-    fprintf(f, "\noptions: --help, --version\nexit status: 0 ok, 1 a check failed, 2 bad input or usage\n");
+    fprintf(f, "\noptions: --help, --version\nexit status: 0 ok, 1 a check failed, 2 bad input or usage, 3 solver failure,\n"
+            "             4 an output could not be written (no output of the run is left)\n");
 }
 
 static const verb *find_verb(const char *name)
@@ -92,6 +103,8 @@ int main(int argc, char **argv)
 {
     /* GSL's default handler aborts the process; the library checks every return code instead. */
     gsl_set_error_handler_off();
+    /* an interrupted run removes its temporaries and staging directories (fsutil.h) */
+    cu_cleanup_on_signals();
     if (argc < 2) {
         print_help(stderr);
         return 2;
