@@ -113,3 +113,62 @@ TEST(csv_errors_have_line_and_column)
     CHECK_INT(cu_csv_read(path, &csv, &err), CU_EINPUT);
     CHECK(strstr(err.message, "cannot read") != NULL);
 }
+
+/* ---- issue 16 -------------------------------------------------------------------------------- */
+
+TEST(csv_limits_syntax_and_encoding)
+{
+    /* 256 header cells and a row of 257: refused at the cell beyond, never read past the cells */
+    char text[8192];
+    size_t n = 0;
+    for (int i = 0; i < 256; i++)
+        n += (size_t)snprintf(text + n, sizeof text - n, "%sc%d", i ? "," : "", i);
+    n += (size_t)snprintf(text + n, sizeof text - n, "\n");
+    for (int i = 0; i < 257; i++)
+        n += (size_t)snprintf(text + n, sizeof text - n, "%s1", i ? "," : "");
+    snprintf(text + n, sizeof text - n, "\n");
+    expect_error("wide.csv", text, 2, 2 * 256 + 1, "more cells than the header's 256");
+    /* 257 header cells: the limit is named */
+    n = 0;
+    int col257 = 0;
+    for (int i = 0; i < 257; i++) {
+        if (i == 256)
+            col257 = (int)n + 2; /* after the comma, 1-based */
+        n += (size_t)snprintf(text + n, sizeof text - n, "%sc%d", i ? "," : "", i);
+    }
+    snprintf(text + n, sizeof text - n, "\n0,1\n");
+    expect_error("wider.csv", text, 1, col257, "the limit is 256");
+    /* one number syntax with the YAML reader */
+    expect_error("hex.csv", "t,a\n0,0x1E\n0.001,1\n", 2, 3, "not a number: '0x1E'");
+    expect_error("hexfloat.csv", "t,a\n0,1\n0x1p-3,1\n", 3, 1, "not a number");
+    /* the names go into JSON: UTF-8 or refused, at the offending character */
+    expect_error("utf8.csv", "t,\xc3\xa4\xff\n0,1\n0.001,2\n", 1, 4, "not valid UTF-8");
+    expect_error("overlong.csv", "t,\xc0\xaf\n0,1\n0.001,2\n", 1, 3, "not valid UTF-8");
+    /* a valid UTF-8 header still reads */
+    char path[512];
+    write_file(path, sizeof path, "umlaut.csv", "t,Kraft \xc3\xa4 [N]\n0,1\n0.001,2\n");
+    cu_csv csv;
+    cu_error err;
+    CHECK_INT(cu_csv_read(path, &csv, &err), CU_OK);
+    cu_csv_free(&csv);
+    /* a directory is bad input with the reason */
+    CHECK_INT(cu_csv_read(tst_tmpdir(), &csv, &err), CU_EINPUT);
+    CHECK(strstr(err.message, "directory") != NULL);
+    CHECK(!strcmp(err.file, tst_tmpdir()));
+}
+
+TEST(csv_regression_inputs_are_refused_cleanly)
+{
+    static const char *const files[] = {"csv-256-columns-longer-row.csv", "csv-300-columns.csv", "csv-hex-number.csv",
+                                        "csv-invalid-utf8-header.csv"};
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+        char path[512];
+        snprintf(path, sizeof path, "tests/data/regress/%s", files[i]);
+        cu_csv csv;
+        cu_error err;
+        cu_error_clear(&err);
+        CHECK_INT(cu_csv_read(path, &csv, &err), CU_EINPUT);
+        CHECK(err.line >= 1 && err.column >= 1);
+        CHECK(csv.col == NULL);
+    }
+}
