@@ -28,7 +28,8 @@ const char *cu_verdict_name(cu_verdict v)
 
 cu_verdict cu_verdict_rule(double margin, double error, double k)
 {
-    if (isnan(margin) || isnan(error) || !isfinite(error) || error < 0 || !(k >= 1.0) || !isfinite(k))
+    /* a non-finite figure decides nothing: an infinite margin is no PASS (nor FAIL) */
+    if (!isfinite(margin) || isnan(error) || !isfinite(error) || error < 0 || !(k >= 1.0) || !isfinite(k))
         return CU_VERDICT_INCONCLUSIVE;
     double band = k * error;
     if (margin > band)

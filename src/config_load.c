@@ -6,6 +6,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "validity.h"
+
 #define TRY(expr)                                                                                   \
     do {                                                                                            \
         cu_status try_st_ = (expr);                                                                 \
@@ -111,6 +113,16 @@ static cu_status optional_map(const cu_ynode *parent, const char *key, cu_ynode 
     return expect_map_or_absent(out, err);
 }
 
+/* The value of map.key inside the model's validity domain (validity.h), or an error at the key. */
+static cu_status in_domain(const cu_ynode *map, const char *key, cu_valid_what what, double value, cu_error *err)
+{
+    char msg[CU_ERR_TEXT - 64];
+    if (cu_validity_check(what, value, msg, sizeof msg) == 0)
+        return CU_OK;
+    cu_ynode n = cu_ymap_find(map, key);
+    return cu_ynode_error(cu_ynode_present(&n) ? &n : map, err, "%s", msg);
+}
+
 static cu_status nonempty_name(const cu_ynode *map, const char *key, cu_yneed need, char *buf, size_t size,
                                cu_error *err)
 {
@@ -131,8 +143,10 @@ cu_status cu_ambient_from_node(const cu_ynode *node, cu_ambient *amb, cu_error *
     TRY(expect_map_or_absent(node, err));
     TRY(cu_ymap_check_keys(node, keys, err));
     TRY(cu_ymap_quantity(node, "pressure", CU_OPTIONAL, CU_DIM_PRESSURE, CU_POSITIVE, &amb->pressure_Pa, err));
+    TRY(in_domain(node, "pressure", CU_VALID_AMBIENT_PRESSURE, amb->pressure_Pa, err));
     TRY(cu_ymap_quantity(node, "temperature", CU_OPTIONAL, CU_DIM_TEMPERATURE, CU_POSITIVE,
                          &amb->temperature_K, err));
+    TRY(in_domain(node, "temperature", CU_VALID_TEMPERATURE, amb->temperature_K, err));
     TRY(cu_ymap_quantity(node, "gravity", CU_OPTIONAL, CU_DIM_ACCEL, CU_POSITIVE, &amb->gravity_m_s2, err));
     TRY(cu_ymap_number(node, "gamma", CU_OPTIONAL, CU_RANGE(1.0, INFINITY, CU_MIN_EXCL), &amb->gamma, err));
     TRY(cu_ymap_quantity(node, "gas_constant", CU_OPTIONAL, CU_DIM_GAS_CONSTANT, CU_POSITIVE,
@@ -222,6 +236,7 @@ static cu_status load_chambers(const cu_ynode *cmap, cu_cushion *c, cu_error *er
                                       cc->name);
             }
         TRY(cu_ymap_quantity(&ch, "height", CU_REQUIRED, CU_DIM_LENGTH, CU_POSITIVE, &cc->height_m, err));
+        TRY(in_domain(&ch, "height", CU_VALID_CUSHION_HEIGHT, cc->height_m, err));
         double vol = c->width_m * c->length_m * cc->height_m;
         cc->dead_volume_m3 = DEAD_VOLUME_FRACTION * vol;
         TRY(cu_ymap_quantity(&ch, "dead_volume", CU_OPTIONAL, CU_DIM_VOLUME, CU_RANGE(0.0, vol, CU_MIN_EXCL | CU_MAX_EXCL),
@@ -262,7 +277,11 @@ cu_status cu_cushion_from_node(const cu_ynode *node, cu_cushion *c, cu_error *er
     TRY(cu_ymap_quantity(&size, "width", CU_REQUIRED, CU_DIM_LENGTH, CU_POSITIVE, &c->width_m, err));
     TRY(cu_ymap_quantity(&size, "length", CU_REQUIRED, CU_DIM_LENGTH, CU_POSITIVE, &c->length_m, err));
     TRY(cu_ymap_quantity(&size, "height", CU_REQUIRED, CU_DIM_LENGTH, CU_POSITIVE, &c->height_m, err));
+    TRY(in_domain(&size, "width", CU_VALID_CUSHION_SIZE, c->width_m, err));
+    TRY(in_domain(&size, "length", CU_VALID_CUSHION_SIZE, c->length_m, err));
+    TRY(in_domain(&size, "height", CU_VALID_CUSHION_HEIGHT, c->height_m, err));
     TRY(cu_ymap_quantity(node, "mass", CU_REQUIRED, CU_DIM_MASS, CU_POSITIVE, &c->mass_kg, err));
+    TRY(in_domain(node, "mass", CU_VALID_CUSHION_MASS, c->mass_kg, err));
     TRY(load_chambers(node, c, err));
 
     cu_ynode bulk;
@@ -323,10 +342,12 @@ cu_status cu_cushion_from_node(const cu_ynode *node, cu_cushion *c, cu_error *er
                          CU_RANGE(0.0, fmin(half_side, c->height_m), CU_MIN_EXCL | CU_MAX_EXCL),
                          &c->frame_tube_diameter_m, err));
     TRY(cu_ymap_quantity(&frame, "pressure", CU_REQUIRED, CU_DIM_PRESSURE, CU_POSITIVE, &c->frame_pressure_Pa, err));
+    TRY(in_domain(&frame, "pressure", CU_VALID_FRAME_PRESSURE, c->frame_pressure_Pa, err));
 
     c->initial_overpressure_Pa = 0.0;
     TRY(cu_ymap_quantity(node, "initial_overpressure", CU_OPTIONAL, CU_DIM_PRESSURE, CU_NONNEG,
                          &c->initial_overpressure_Pa, err));
+    TRY(in_domain(node, "initial_overpressure", CU_VALID_OVERPRESSURE, c->initial_overpressure_Pa, err));
     c->fabric_thickness_m = 1e-3;
     TRY(cu_ymap_quantity(node, "fabric_thickness", CU_OPTIONAL, CU_DIM_LENGTH, CU_NONNEG,
                          &c->fabric_thickness_m, err));
@@ -438,11 +459,15 @@ cu_status cu_impactor_from_node(const cu_ynode *node, cu_impactor *imp, cu_error
     imp->shape = (cu_shape)shape;
     TRY(cu_ymap_check_keys(node, imp->shape == CU_SHAPE_SPHERE ? sphere_keys : plate_keys, err));
     TRY(cu_ymap_quantity(node, "mass", CU_REQUIRED, CU_DIM_MASS, CU_POSITIVE, &imp->mass_kg, err));
+    TRY(in_domain(node, "mass", CU_VALID_BODY_MASS, imp->mass_kg, err));
     if (imp->shape == CU_SHAPE_SPHERE) {
         TRY(cu_ymap_quantity(node, "radius", CU_REQUIRED, CU_DIM_LENGTH, CU_POSITIVE, &imp->radius_m, err));
+        TRY(in_domain(node, "radius", CU_VALID_BODY_SIZE, imp->radius_m, err));
     } else {
         TRY(cu_ymap_quantity(node, "width", CU_REQUIRED, CU_DIM_LENGTH, CU_POSITIVE, &imp->width_m, err));
         TRY(cu_ymap_quantity(node, "length", CU_REQUIRED, CU_DIM_LENGTH, CU_POSITIVE, &imp->length_m, err));
+        TRY(in_domain(node, "width", CU_VALID_BODY_SIZE, imp->width_m, err));
+        TRY(in_domain(node, "length", CU_VALID_BODY_SIZE, imp->length_m, err));
     }
     return CU_OK;
 }
@@ -610,8 +635,14 @@ static cu_status load_drop(const cu_ynode *scene, cu_scene *s, cu_error *err)
     s->horizontal_velocity_m_s = 0.0;
     TRY(cu_ymap_quantity(&drop, "horizontal_velocity", CU_OPTIONAL, CU_DIM_VELOCITY, CU_NONNEG,
                          &s->horizontal_velocity_m_s, err));
+    TRY(in_domain(&drop, "horizontal_velocity", CU_VALID_HORIZONTAL_SPEED, s->horizontal_velocity_m_s, err));
     s->impact_velocity_m_s = cu_drop_impact_velocity(s->drop_kind, s->drop_value, s->cushion.height_m,
                                                      s->ambient.gravity_m_s2);
+    char msg[CU_ERR_TEXT - 96];
+    if (cu_validity_check(CU_VALID_IMPACT_SPEED, s->impact_velocity_m_s, msg, sizeof msg))
+        return s->drop_kind == CU_DROP_VELOCITY
+                   ? cu_ynode_error(&v, err, "%s", msg)
+                   : cu_ynode_error(&v, err, "the impact speed of this drop is %s", msg);
     return CU_OK;
 }
 

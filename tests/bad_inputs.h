@@ -138,6 +138,21 @@ static const bad_case bad_cases[] = {
      "  frame: {tube_diameter: 0.2 m, pressure: 0.3 m}\n",
      1, 8, "0.3 m", 0, "cushion.frame.pressure", "expected a pressure (Pa), got '0.3 m' (a length)"},
     {"cushion_syntax_error", GOOD_SCENE, "cushion:\n  name: x: y\n", 1, 2, NULL, 10, "", "YAML syntax error"},
+    /* outside the model's validity domain (issue 16, docs/model.md section 14) */
+    {"outside_speed", S1 S2 S3 S4 "  drop: {impact_velocity: 1e6 m/s}\n" S6, GOOD_CUSHION, 0, 5, "1e6", 0,
+     "scene.drop.impact_velocity", "1e+06 m/s: outside the model's validity domain for the impact speed, 0 to 100 m/s"},
+    {"outside_speed_from_height", S1 S2 S3 S4 "  drop: {height: 1e6 m}\n" S6, GOOD_CUSHION, 0, 5, "1e6", 0,
+     "scene.drop.height", "the impact speed of this drop is 4429.4"},
+    {"outside_body_mass", S1 S2 S3 "  impactor: {shape: sphere, mass: 1e9 kg, radius: 0.3 m}\n" S5 S6, GOOD_CUSHION, 0,
+     4, "1e9", 0, "scene.impactor.mass", "1e+09 kg: outside the model's validity domain for the body mass, 0.5 to 1000 kg"},
+    {"outside_temperature", GOOD_SCENE "  ambient: {temperature: 2000 K}\n", GOOD_CUSHION, 0, 7, "2000", 0,
+     "scene.ambient.temperature", "for the ambient temperature, 200 to 400 K"},
+    {"outside_cushion_size",  GOOD_SCENE,
+     "cushion:\n  name: c\n  size: {width: 1 nm, length: 3.5 m, height: 1.7 m}\n  mass: 55 kg\n"
+     "  chambers:\n    - {name: upper, height: 1.7 m}\n"
+     "  vents: {chamber: upper, count: 8, area: {min: 0 m^2, max: 1.0 m^2}, discharge_coefficient: 0.6}\n"
+     "  frame: {tube_diameter: 0.2 m, pressure: 0.3 bar}\n",
+     1, 3, "1 nm", 0, "cushion.size.width", "1e-09 m: outside the model's validity domain for the cushion width"},
 };
 static const int n_bad_cases = (int)(sizeof bad_cases / sizeof bad_cases[0]);
 

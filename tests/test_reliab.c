@@ -6,6 +6,7 @@
  * runs the child under a generous CPU limit (RLIMIT_CPU) and asserts where the parser stopped.
  */
 #include <dirent.h>
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,6 +18,9 @@
 
 #include "bad_inputs.h"
 #include "tst.h"
+#include "certify.h"
+#include "config.h"
+#include "validity.h"
 #include "yamlio.h"
 
 static int exists(const char *path) { return access(path, F_OK) == 0; }
@@ -301,4 +305,59 @@ TEST(reliab_depth_limit_counts_structure_not_text)
     CHECK_INT(cu_yaml_load("tests/data/regress/yaml-nested-200-mappings.yaml", NULL, &d, &err), CU_EINPUT);
     CHECK(strstr(err.message, "nested deeper") != NULL);
     CHECK_INT(err.line, 201);
+}
+
+/* ---- item 8: the validity domain and non-finite figures ------------------------------------ */
+
+TEST(reliab_validity_domain_of_built_scenes_and_verdicts)
+{
+    /* a scene built in code (as certification builds its matrix) is checked the same way */
+    char dir[1100], path[1200];
+    snprintf(dir, sizeof dir, "%s/validity", tst_tmpdir());
+    mkdir(dir, 0777);
+    snprintf(path, sizeof path, "%s/cushion.yaml", dir);
+    CHECK_INT(bad_write_file(path, GOOD_CUSHION), 0);
+    snprintf(path, sizeof path, "%s/scene.yaml", dir);
+    CHECK_INT(bad_write_file(path, GOOD_SCENE), 0);
+    cu_scene s;
+    cu_error err;
+    CHECK_INT(cu_scene_load(path, &s, &err), CU_OK);
+    CHECK_INT(cu_validity_scene(&s, &err), CU_OK);
+    cu_scene heavy = s;
+    heavy.impactor.mass_kg = 1e9;
+    CHECK_INT(cu_validity_scene(&heavy, &err), CU_EINPUT);
+    CHECK(!strcmp(err.field, "scene.impactor.mass"));
+    CHECK(strstr(err.message, "0.5 to 1000 kg") != NULL);
+    CHECK(!strcmp(err.file, path));
+    cu_scene fast = s;
+    fast.impact_velocity_m_s = NAN;
+    CHECK_INT(cu_validity_scene(&fast, &err), CU_EINPUT);
+    CHECK(!strcmp(err.field, "scene.drop"));
+    cu_scene tiny = s;
+    tiny.cushion.width_m = 1e-9;
+    CHECK_INT(cu_validity_scene(&tiny, &err), CU_EINPUT);
+    CHECK(!strcmp(err.field, "cushion.size.width"));
+    CHECK(strstr(err.file, "cushion.yaml") != NULL);
+    /* the domain's edges belong to it */
+    char msg[256];
+    const cu_valid_range *r = cu_validity_range(CU_VALID_BODY_MASS);
+    CHECK(r != NULL);
+    CHECK_INT(cu_validity_check(CU_VALID_BODY_MASS, r->max, msg, sizeof msg), 0);
+    CHECK_INT(cu_validity_check(CU_VALID_BODY_MASS, nextafter(r->max, INFINITY), msg, sizeof msg), -1);
+    CHECK_INT(cu_validity_check(CU_VALID_BODY_MASS, INFINITY, msg, sizeof msg), -1);
+    /* a non-finite figure decides nothing */
+    CHECK_INT(cu_verdict_rule(-INFINITY, 0.1, 1.0), CU_VERDICT_INCONCLUSIVE);
+    CHECK_INT(cu_verdict_rule(INFINITY, 0.1, 1.0), CU_VERDICT_INCONCLUSIVE);
+    CHECK_INT(cu_verdict_rule(NAN, 0.1, 1.0), CU_VERDICT_INCONCLUSIVE);
+    CHECK_INT(cu_verdict_rule(1.0, 0.1, 1.0), CU_VERDICT_PASS);
+
+    /* the example through the program: refused, no "nan" printed, no output written */
+    char buf[4096], out[1200];
+    snprintf(path, sizeof path, "%s/fast.yaml", dir);
+    CHECK_INT(bad_write_file(path, S1 S2 S3 S4 "  drop: {impact_velocity: 1e6 m/s}\n" S6), 0);
+    snprintf(out, sizeof out, "%s/fast-out", dir);
+    CHECK_INT(tst_run(buf, sizeof buf, "'%s' simulate '%s' --out '%s'", tst_cushion_bin(), path, out), 2);
+    CHECK(strstr(buf, "nan") == NULL);
+    CHECK(strstr(buf, "validity domain") != NULL);
+    CHECK(!exists(out));
 }

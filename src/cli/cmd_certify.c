@@ -11,6 +11,7 @@
 #include "cli.h"
 #include "fsutil.h"
 #include "report.h"
+#include "validity.h"
 
 #define USAGE "usage: cushion certify CASE.yaml [--jobs N] [--out DIR] [--json FILE|-] [--quiet] [--pdf]\n"
 
@@ -84,6 +85,12 @@ int cu_cmd_certify(int argc, char **argv)
         rc = cu_cli_report_error(&err);
         goto done;
     }
+    /* the scenes of the test matrix are built from the standard: each inside the model's domain */
+    for (size_t i = 0; i < cert.n_scenes; i++)
+        if (cu_validity_scene(&cert.scenes[i].scene, &err) != CU_OK) {
+            rc = cu_cli_report_error(&err);
+            goto done;
+        }
     FILE *table = json_path && !strcmp(json_path, "-") ? stderr : stdout;
     char dir[CU_PATH_MAX + 8];
     if (out_dir)

@@ -1,4 +1,5 @@
 /* cmd_simulate.c -- `cushion simulate SCENE.yaml [--json FILE|-] [--csv FILE] [--out DIR]` */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -95,6 +96,22 @@ int cu_cmd_simulate(int argc, char **argv)
             snprintf(err.file, sizeof err.file, "%s", scene_path);
         return cu_cli_report_error(&err);
     }
+
+    /* A figure that is not a number is no result: inside the validity domain it means the
+     * numerics failed, and it is reported as that instead of printed as "nan". */
+    const struct {
+        const char *name;
+        double v;
+    } fig[] = {{"peak acceleration", res.peak_accel_g},   {"3 ms clip acceleration", res.clip3ms_accel_g},
+               {"peak force", res.peak_force_N},          {"minimum clearance", res.min_clearance_m},
+               {"maximum penetration", res.max_penetration_m}, {"HIC15", res.has_hic ? res.hic15 : 0.0}};
+    for (size_t i = 0; i < sizeof fig / sizeof fig[0]; i++)
+        if (!isfinite(fig[i].v)) {
+            cu_series_free(&series);
+            cu_error_set(&err, CU_ESOLVER, scene_path, 0, 0, NULL,
+                         "the run gave no finite %s (%g): no result is printed", fig[i].name, fig[i].v);
+            return cu_cli_report_error(&err);
+        }
 
     /* The files are one output set: all of them or none (fsutil.h). */
     sim_files sf = {&res, with_errors ? &errs : NULL, &series};
