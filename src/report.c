@@ -306,6 +306,8 @@ cu_status cu_report_find_template(const char *name, char *path, size_t size, cu_
 
 /* ---- sources ---------------------------------------------------------------------------- */
 
+static cu_status check_format(const cu_rp_source *s, cu_error *err);
+
 static cu_status add_source(cu_rp *r, const char *path, const char *role, cu_error *err)
 {
     for (int i = 0; i < r->nsrc; i++)
@@ -333,8 +335,64 @@ static cu_status add_source(cu_rp *r, const char *path, const char *role, cu_err
         cu_jdoc_free(s->doc);
         return CU_EINPUT;
     }
+    if ((st = check_format(s, err)) != CU_OK) {
+        cu_jdoc_free(s->doc);
+        return st;
+    }
     r->nsrc++;
     return CU_OK;
+}
+
+/* Only JSON that cushion wrote, of a format this version reads: a dossier drawn from other data
+ * would look like a certificate without being one.  Certification results carry "format" and
+ * "format_version", validation results "kind"; the other writers are known by their top keys. */
+static cu_status check_format(const cu_rp_source *s, cu_error *err)
+{
+    const cu_jval *v = s->root;
+    const cu_jval *f = cu_jv_get(v, "format");
+    if (f) {
+        const char *t = cu_jv_string(f);
+        if (!t || strcmp(t, "cushion-certify-results"))
+            return cu_jv_error(s->doc, f, "format", err,
+                               "expected the format 'cushion-certify-results' (a file of `cushion certify`), got "
+                               "'%.60s'",
+                               t ? t : cu_jv_describe(f));
+        const cu_jval *fv = cu_jv_get(v, "format_version");
+        if (!cu_jv_is_number(fv) || cu_jv_number(fv) != 1.0)
+        {
+            char got[64];
+            if (cu_jv_is_number(fv))
+                snprintf(got, sizeof got, "%.6g", cu_jv_number(fv));
+            else
+                snprintf(got, sizeof got, "%s", fv ? cu_jv_describe(fv) : "none");
+            return cu_jv_error(s->doc, fv ? fv : f, "format_version", err,
+                               "expected format_version 1 (the version this program reads), got %s", got);
+        }
+        return CU_OK;
+    }
+    const cu_jval *k = cu_jv_get(v, "kind");
+    if (k) {
+        const char *t = cu_jv_string(k);
+        if (!t || strcmp(t, "cushion-validation"))
+            return cu_jv_error(s->doc, k, "kind", err,
+                               "expected the kind 'cushion-validation' (a file of `cushion calibrate`), got '%.60s'",
+                               t ? t : cu_jv_describe(k));
+        return CU_OK;
+    }
+    static const char *const MARKS[] = {"adaptation", "maps", "areas", "sensitivity", "verification", "validation",
+                                        "calibration", NULL};
+    for (const char *const *m = MARKS; *m; m++)
+        if (cu_jv_is(cu_jv_get(v, *m), CU_JOBJECT) || cu_jv_is(cu_jv_get(v, *m), CU_JARRAY))
+            return CU_OK;
+    if (cu_jv_get(v, "runs") && cu_jv_get(v, "reference"))
+        return CU_OK;
+    /* `cushion simulate --json`: one scene's figures */
+    if (cu_jv_is(cu_jv_get(v, "scene"), CU_JSTRING) && cu_jv_is_number(cu_jv_get(v, "peak_accel_g")))
+        return CU_OK;
+    return cu_jv_error(s->doc, v, NULL, err,
+                       "not a file of cushion: expected certification results (\"format\": "
+                       "\"cushion-certify-results\") or the JSON of simulate, convergence, adapt, verify or "
+                       "calibrate");
 }
 
 /* What a companion file is, from its keys (for the list of inputs). */
@@ -476,8 +534,31 @@ static cu_status resolve_date(cu_rp *r, const char *given, cu_error *err)
         snprintf(r->date_text, sizeof r->date_text, "%.10s (clock time of the run)", r->date);
         return CU_OK;
     }
-    if (strlen(d) >= sizeof r->date)
-        return cu_error_set(err, CU_EINPUT, r->tpl_path, 0, 0, "document.date", "date '%.60s' is too long", d);
+    /* checked here, where it is known whose date it is: the command line's, the template's or
+     * the results' (pdfdoc would refuse it later without knowing) */
+    cu_pdfdoc *probe = NULL;
+    cu_pdfdoc_meta pm;
+    memset(&pm, 0, sizeof pm);
+    pm.date = d;
+    cu_error e;
+    cu_error_clear(&e);
+    int bad = strlen(d) >= sizeof r->date || cu_pdfdoc_new(&pm, &probe, &e) != CU_OK;
+    cu_pdfdoc_free(probe);
+    if (bad) {
+        char why[CU_ERR_TEXT];
+        if (strlen(d) >= sizeof r->date)
+            snprintf(why, sizeof why, "date '%.60s...' is too long", d);
+        else
+            snprintf(why, sizeof why, "%s", e.message);
+        if (given)
+            return cu_error_set(err, CU_EINPUT, "", 0, 0, "--date", "%s (given on the command line)", why);
+        if (cu_ynode_present(&dn))
+            return cu_ynode_error(&dn, err, "%s", why);
+        const cu_jval *jv = cu_jv_path(r->R, "case.date");
+        if (!jv)
+            jv = cu_jv_get(r->R, "date");
+        return cu_jv_error(r->src[0].doc, jv, jv == cu_jv_get(r->R, "date") ? "date" : "case.date", err, "%s", why);
+    }
     snprintf(r->date, sizeof r->date, "%s", d);
     snprintf(r->date_text, sizeof r->date_text, "%.10s", d);
     return CU_OK;

@@ -361,3 +361,73 @@ TEST(reliab_validity_domain_of_built_scenes_and_verdicts)
     CHECK(strstr(buf, "validity domain") != NULL);
     CHECK(!exists(out));
 }
+
+/* ---- items 6, 9, 10: report inputs, messages, determinism ---------------------------------- */
+
+TEST(reliab_report_refuses_foreign_json_and_blames_the_right_place)
+{
+    char cs[1100], out[1100], res[1200], buf[8192], path[1200], pdf[1200];
+    small_case(cs, sizeof cs);
+    snprintf(out, sizeof out, "%s/report-in", tst_tmpdir());
+    int rc = tst_run(buf, sizeof buf, "'%s' certify '%s' --out '%s' --quiet", tst_cushion_bin(), cs, out);
+    CHECK(rc == 0 || rc == 1);
+    snprintf(res, sizeof res, "%s/results.json", out);
+    snprintf(pdf, sizeof pdf, "%s/foreign.pdf", out);
+    static const struct {
+        const char *text, *where, *what;
+    } bad[] = {
+        {"{\"format\": \"something-else\"}", ":1:12: ", "got 'something-else'"},
+        {"{\"format\": \"cushion-certify-results\", \"format_version\": 2}", ":1:57: ", "expected format_version 1 (the version this program reads), got 2"},
+        {"{\"kind\": \"cushion-other\"}", ":1:10: ", "expected the kind 'cushion-validation'"},
+        {"{\"a\": 1}", ":1:1: ", "not a file of cushion"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        snprintf(path, sizeof path, "%s/foreign-%zu.json", out, i);
+        CHECK_INT(bad_write_file(path, bad[i].text), 0);
+        CHECK_INT(tst_run(buf, sizeof buf, "'%s' report '%s' --out '%s'", tst_cushion_bin(), path, pdf), 2);
+        CHECK(strstr(buf, bad[i].where) != NULL);
+        CHECK(strstr(buf, bad[i].what) != NULL);
+        CHECK(!exists(pdf));
+    }
+    /* timing.json is cushion's, but not a results file */
+    snprintf(path, sizeof path, "%s/timing.json", out);
+    CHECK_INT(tst_run(buf, sizeof buf, "'%s' report '%s' --out '%s'", tst_cushion_bin(), path, pdf), 2);
+    CHECK(strstr(buf, "cushion-certify-timing") != NULL);
+
+    /* a bad --date is the command line's fault, a bad template date the template's */
+    CHECK_INT(tst_run(buf, sizeof buf, "'%s' report '%s' --date 2026-02-30 --out '%s'", tst_cushion_bin(), res, pdf), 2);
+    CHECK(strstr(buf, "field '--date'") != NULL);
+    CHECK(strstr(buf, "command line") != NULL);
+    CHECK(strstr(buf, ".yaml") == NULL);
+    snprintf(path, sizeof path, "%s/bad-date.yaml", out);
+    CHECK_INT(bad_write_file(path, "template: {name: t, kind: dossier}\ndocument: {date: 2026-02-30}\nsections: [cover]\n"),
+              0);
+    CHECK_INT(tst_run(buf, sizeof buf, "'%s' report '%s' --template '%s' --out '%s'", tst_cushion_bin(), res, path, pdf),
+              2);
+    char want[1300];
+    snprintf(want, sizeof want, "%s:2:18: field 'document.date'", path);
+    CHECK(strstr(buf, want) != NULL);
+    CHECK(!exists(pdf));
+}
+
+TEST(reliab_dossier_bytes_do_not_depend_on_the_output_folder)
+{
+    char cs[1100], a[1100], b[1100], pa[1200], pb[1200], buf[8192];
+    small_case(cs, sizeof cs);
+    snprintf(a, sizeof a, "%s/det-a", tst_tmpdir());
+    snprintf(b, sizeof b, "%s/det-b/deeper/folder", tst_tmpdir());
+    int rc = tst_run(buf, sizeof buf, "'%s' certify '%s' --out '%s' --quiet --pdf", tst_cushion_bin(), cs, a);
+    CHECK(rc == 0 || rc == 1);
+    rc = tst_run(buf, sizeof buf, "'%s' certify '%s' --out '%s' --quiet --pdf --jobs 2", tst_cushion_bin(), cs, b);
+    CHECK(rc == 0 || rc == 1);
+    snprintf(pa, sizeof pa, "%s/dossier.pdf", a);
+    snprintf(pb, sizeof pb, "%s/dossier.pdf", b);
+    CHECK(file_size(pa) > 0);
+    CHECK_INT(tst_run(buf, sizeof buf, "cmp '%s' '%s'", pa, pb), 0);
+    /* and the report verb on the same results writes the same bytes */
+    char res[1200], pc[1200];
+    snprintf(res, sizeof res, "%s/results.json", b);
+    snprintf(pc, sizeof pc, "%s/det-c.pdf", tst_tmpdir());
+    CHECK_INT(tst_run(buf, sizeof buf, "'%s' report '%s' --out '%s'", tst_cushion_bin(), res, pc), 0);
+    CHECK_INT(tst_run(buf, sizeof buf, "cmp '%s' '%s'", pa, pc), 0);
+}
