@@ -437,6 +437,9 @@ cu_status cu_adapt_table_save(const char *path, const cu_adapt_table *t, cu_erro
     cu_status st = cu_adapt_table_write(af.fp, t, err);
     if (st) {
         cu_atomic_abort(&af);
+        /* the writer knows only its stream: name the file */
+        if (err && !err->file[0])
+            snprintf(err->file, sizeof err->file, "%s", path);
         return st;
     }
     return cu_atomic_commit(&af, err);

@@ -431,3 +431,19 @@ TEST(reliab_dossier_bytes_do_not_depend_on_the_output_folder)
     CHECK_INT(tst_run(buf, sizeof buf, "'%s' report '%s' --out '%s'", tst_cushion_bin(), res, pc), 0);
     CHECK_INT(tst_run(buf, sizeof buf, "cmp '%s' '%s'", pa, pc), 0);
 }
+
+TEST(reliab_adapt_write_error_names_the_file_and_leaves_nothing)
+{
+    char out[1100], buf[8192];
+    snprintf(out, sizeof out, "%s/adapt-full/sub", tst_tmpdir());
+    int rc = tst_run(buf, sizeof buf,
+                     "ulimit -f 1; '%s' adapt cases/demonstrator/adapt-wide-vents.yaml --areas 1x1 --jobs 2 --out '%s' "
+                     "--no-maps --no-sensitivity --quiet",
+                     tst_cushion_bin(), out);
+    CHECK_INT(rc, 4);
+    char want[1200];
+    snprintf(want, sizeof want, "%s/adaptation.yaml", out);
+    CHECK(strstr(buf, want) != NULL);
+    CHECK(!exists(out));
+    CHECK_INT(leftovers(tst_tmpdir()), 0);
+}

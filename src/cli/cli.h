@@ -8,6 +8,7 @@
 #include <stddef.h>
 
 #include "error.h"
+#include "fsutil.h"
 
 int cu_cmd_simulate(int argc, char **argv);
 int cu_cmd_metrics(int argc, char **argv);
@@ -26,5 +27,9 @@ int cu_cli_operand(const char *arg, const char **slot, const char *noun, char *m
 /* Print an error record as "cushion: file:line:col: field 'f': message" on stderr and return
  * the exit status that goes with it (2 input, 3 solver, 4 I/O, 1 otherwise). */
 int cu_cli_report_error(const cu_error *err);
+
+/* The same for an error of a run writing into an output set: the staged paths in the message
+ * are replaced by the final ones first. */
+int cu_cli_report_staged(const cu_outset *set, cu_error *err);
 
 #endif

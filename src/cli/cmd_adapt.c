@@ -112,6 +112,8 @@ int cu_cmd_adapt(int argc, char **argv)
     memset(&maps, 0, sizeof maps);
     memset(sens, 0, sizeof sens);
     int n_sens = 0, rc = 0;
+    cu_outset set; /* every file of the run, all or none (fsutil.h) */
+    cu_outset_begin(&set);
     if (!c || !t) {
         free(c);
         free(t);
@@ -127,29 +129,33 @@ int cu_cmd_adapt(int argc, char **argv)
     }
     if (!maps_on)
         c->map_nm = c->map_nv = 0;
-    char dir[CU_PATH_MAX + 8], path[CU_PATH_MAX + 64], sha[65] = "";
+    char dir[CU_PATH_MAX + 8], path[CU_PATH_MAX + 160], sha[65] = "", wdir[CU_PATH_MAX + 64];
     if (out_dir)
         snprintf(dir, sizeof dir, "%s", out_dir);
     else
         snprintf(dir, sizeof dir, "out/%s", c->id);
+    if (cu_outset_add_dir(&set, dir, wdir, sizeof wdir, &err)) {
+        rc = cu_cli_report_error(&err);
+        goto done;
+    }
 
     if (!quiet)
         fprintf(stderr, "adapt: %d x %d areas on %d thread%s ...\n", t->n_mass_areas, t->n_vel_areas, jobs,
                 jobs == 1 ? "" : "s");
     if (cu_adapt_compute_table(c, t, jobs, progress, &ps, &err)) {
-        rc = cu_cli_report_error(&err);
+        rc = cu_cli_report_staged(&set, &err);
         goto done;
     }
     t_table = now_s() - t0;
-    snprintf(path, sizeof path, "%s/adaptation.yaml", dir);
+    snprintf(path, sizeof path, "%s/adaptation.yaml", wdir);
     if (cu_adapt_table_save(path, t, &err) || cu_sha256_file(path, sha, &err)) {
-        rc = cu_cli_report_error(&err);
+        rc = cu_cli_report_staged(&set, &err);
         goto done;
     }
     if (c->map_nm > 0) {
         double t1 = now_s();
         if (cu_adapt_compute_maps(c, t, jobs, progress, &ps, &maps, &err)) {
-            rc = cu_cli_report_error(&err);
+            rc = cu_cli_report_staged(&set, &err);
             goto done;
         }
         t_maps = now_s() - t1;
@@ -160,29 +166,29 @@ int cu_cmd_adapt(int argc, char **argv)
             if (alt_pos ? !c->has_alt_position : !c->has_alt_impactor)
                 continue;
             if (cu_adapt_compute_sensitivity(c, t, alt_pos, jobs, progress, &ps, &sens[n_sens], &err)) {
-                rc = cu_cli_report_error(&err);
+                rc = cu_cli_report_staged(&set, &err);
                 goto done;
             }
             n_sens++;
         }
         t_sens = now_s() - t1;
     }
-    snprintf(path, sizeof path, "%s/adaptation.json", dir);
+    snprintf(path, sizeof path, "%s/adaptation.json", wdir);
     if (write_file(path, 0, t, sha, maps.nm ? &maps : NULL, sens, n_sens, &err)) {
-        rc = cu_cli_report_error(&err);
+        rc = cu_cli_report_staged(&set, &err);
         goto done;
     }
     if (maps.nm) {
-        snprintf(path, sizeof path, "%s/maps.csv", dir);
+        snprintf(path, sizeof path, "%s/maps.csv", wdir);
         if (write_file(path, 1, t, sha, &maps, sens, n_sens, &err)) {
-            rc = cu_cli_report_error(&err);
+            rc = cu_cli_report_staged(&set, &err);
             goto done;
         }
     }
     if (n_sens) {
-        snprintf(path, sizeof path, "%s/sensitivity.csv", dir);
+        snprintf(path, sizeof path, "%s/sensitivity.csv", wdir);
         if (write_file(path, 2, t, sha, &maps, sens, n_sens, &err)) {
-            rc = cu_cli_report_error(&err);
+            rc = cu_cli_report_staged(&set, &err);
             goto done;
         }
     }
@@ -211,15 +217,20 @@ int cu_cmd_adapt(int argc, char **argv)
     /* --pdf: the dossier and the fire-service placard of this run, from adaptation.json (report.h) */
     if (pdf) {
         char tpl[CU_PATH_MAX];
-        snprintf(path, sizeof path, "%s/adaptation.json", dir);
+        snprintf(path, sizeof path, "%s/adaptation.json", wdir);
         if (cu_report_write(path, NULL, NULL, NULL, &err) != CU_OK ||
             cu_report_find_template("fire-service-placard", tpl, sizeof tpl, &err) != CU_OK ||
-            cu_report_write(path, tpl, NULL, NULL, &err) != CU_OK)
-            rc = cu_cli_report_error(&err);
-        else if (!quiet)
+            cu_report_write(path, tpl, NULL, NULL, &err) != CU_OK) {
+            rc = cu_cli_report_staged(&set, &err);
+            goto done;
+        }
+        if (!quiet)
             printf("dossier: %s/dossier.pdf, placard: %s/placard.pdf\n", dir, dir);
     }
+    if (cu_outset_commit(&set, &err))
+        rc = cu_cli_report_staged(&set, &err);
 done:
+    cu_outset_abort(&set);
     cu_adapt_maps_free(&maps);
     for (int i = 0; i < n_sens; i++)
         cu_adapt_sens_free(&sens[i]);

@@ -171,8 +171,7 @@ int cu_cmd_calibrate(int argc, char **argv)
         st = cu_outset_commit(&set, &err);
     int rc = 0;
     if (st) {
-        cu_outset_unstage(&set, &err);
-        rc = cu_cli_report_error(&err);
+        rc = cu_cli_report_staged(&set, &err);
     } else {
         printf("\nwrote %s\n      %s\n      %s/%s-overlay/*.csv\n", json_path, yaml_path, out, stem);
         if (pdf)

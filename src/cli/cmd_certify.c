@@ -126,8 +126,7 @@ int cu_cmd_certify(int argc, char **argv)
     if (!st)
         st = cu_outset_commit(&set, &err);
     if (st) {
-        cu_outset_unstage(&set, &err);
-        rc = cu_cli_report_error(&err);
+        rc = cu_cli_report_staged(&set, &err);
         goto done;
     }
     if (!quiet) {

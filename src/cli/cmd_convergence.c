@@ -139,8 +139,7 @@ int cu_cmd_convergence(int argc, char **argv)
     if (!st)
         st = cu_outset_commit(&set, &err);
     if (st) {
-        cu_outset_unstage(&set, &err);
-        rc = cu_cli_report_error(&err);
+        rc = cu_cli_report_staged(&set, &err);
     }
     cu_outset_abort(&set);
     if (!rc)

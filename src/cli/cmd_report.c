@@ -104,9 +104,9 @@ int cu_cmd_report(int argc, char **argv)
         st = cu_outset_commit(&set, &err);
     }
     if (st) {
-        cu_outset_unstage(&set, &err);
+        int rc = cu_cli_report_staged(&set, &err);
         cu_outset_abort(&set);
-        return cu_cli_report_error(&err);
+        return rc;
     }
     printf("wrote %s (%d page%s, %d section%s, %d figure%s, %d table%s)\n", info.pdf, info.pages,
            info.pages == 1 ? "" : "s", info.sections, info.sections == 1 ? "" : "s", info.figures,

@@ -78,7 +78,9 @@ int cu_cmd_verify(int argc, char **argv)
         return cu_cli_report_error(&err);
     }
     cu_verify_result r;
-    int rc;
+    int rc, wfail = 0;
+    cu_outset set;
+    cu_outset_begin(&set);
     if (!quiet)
         fprintf(stderr, "verify: %d areas, %d x %d grid each, on %d thread%s ...\n", t->n_mass_areas * t->n_vel_areas,
                 o.grid, o.grid, o.jobs, o.jobs == 1 ? "" : "s");
@@ -94,19 +96,24 @@ int cu_cmd_verify(int argc, char **argv)
         int n = slash ? (int)(slash - table) : 0;
         snprintf(path, sizeof path, "%.*s%sverification.json", n, table, slash ? "/" : "");
     }
+    /* verification.json, the --json copy and the PDF are one output set (fsutil.h) */
+    char staged[2][CU_PATH_MAX + 160];
     const char *targets[2] = {path, json && strcmp(json, "-") ? json : NULL};
     rc = r.verdict == CU_VERIFY_PASS ? 0 : 1;
     for (int k = 0; k < 2; k++) {
         if (!targets[k])
             continue;
         cu_atomic_file af;
-        if (cu_atomic_open(&af, targets[k], &err)) {
-            rc = cu_cli_report_error(&err);
+        if (cu_outset_add(&set, targets[k], staged[k], sizeof staged[k], &err) ||
+            cu_atomic_open(&af, staged[k], &err)) {
+            rc = cu_cli_report_staged(&set, &err);
+            wfail = 1;
             break;
         }
         cu_verify_write_json(af.fp, t, table, sha, &r);
         if (cu_atomic_commit(&af, &err)) {
-            rc = cu_cli_report_error(&err);
+            rc = cu_cli_report_staged(&set, &err);
+            wfail = 1;
             break;
         }
     }
@@ -116,16 +123,21 @@ int cu_cmd_verify(int argc, char **argv)
         cu_verify_print(stdout, t, &r);
     cu_verify_result_free(&r);
     /* --pdf: the inspector's verification report next to verification.json (report.h) */
-    if (pdf) {
-        char tpl[CU_PATH_MAX], out[CU_PATH_MAX + 64];
+    if (pdf && !wfail) {
+        char tpl[CU_PATH_MAX], out[CU_PATH_MAX + 64], sout[CU_PATH_MAX + 200];
         cu_report_default_out(path, "verification.pdf", out, sizeof out);
+        cu_report_default_out(staged[0], "verification.pdf", sout, sizeof sout);
         if (cu_report_find_template("inspector-verification", tpl, sizeof tpl, &err) != CU_OK ||
-            cu_report_write(path, tpl, out, NULL, &err) != CU_OK)
-            rc = cu_cli_report_error(&err);
-        else if (!quiet)
+            cu_report_write(staged[0], tpl, sout, NULL, &err) != CU_OK) {
+            rc = cu_cli_report_staged(&set, &err);
+            wfail = 1;
+        } else if (!quiet)
             fprintf(stderr, "report: %s\n", out);
     }
+    if (!wfail && cu_outset_commit(&set, &err))
+        rc = cu_cli_report_staged(&set, &err);
 done:
+    cu_outset_abort(&set);
     cu_adapt_table_free(t);
     free(t);
     return rc;

@@ -81,6 +81,12 @@ int cu_cli_report_error(const cu_error *err)
     }
 }
 
+int cu_cli_report_staged(const cu_outset *set, cu_error *err)
+{
+    cu_outset_unstage(set, err);
+    return cu_cli_report_error(err);
+}
+
 static void print_help(FILE *f)
 {
     fprintf(f, "cushion %s -- safety certification calculator for pneumatic rescue cushions\n\n", CU_VERSION);
