@@ -5,6 +5,7 @@
 #   make test      build and run the test suite (last line: "N passed, N failed")
 #   make sanitize  the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make bench     benchmark figures (never asserted by tests)
+#   make fuzz      libFuzzer on every input loader, FUZZ_SECONDS each (clang; tests/fuzz/README)
 
 CC      ?= cc
 PKGS    := gsl nlopt cairo pangocairo fontconfig yaml-0.1
@@ -27,7 +28,7 @@ TEST_OBJ := $(TEST_SRC:%.c=$(BUILD)/%.o)
 BENCH_OBJ:= $(BENCH_SRC:%.c=$(BUILD)/%.o)
 BIN      ?= cushion
 
-.PHONY: all run test sanitize bench deps clean
+.PHONY: all run test sanitize bench deps clean fuzz fuzz-build
 all: $(BIN)
 
 $(BUILD)/%.o: %.c $(wildcard src/*.h src/cli/*.h tests/*.h)
@@ -73,5 +74,49 @@ sanitize:
 bench: $(BIN) $(BUILD)/run-bench
 	CUSHION_BIN=./$(BIN) ./$(BUILD)/run-bench
 
+# One libFuzzer binary per loader (tests/fuzz/fuzz_target.c -DCU_FUZZ_<NAME>), the library built
+# with clang under ASan/UBSan into build-fuzz/; seeds are the bundled files of each kind.
+FUZZ_SECONDS ?= 60
+FUZZ_CC      ?= clang
+FUZZ_FLAGS   := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+FUZZ_TARGETS := yaml scene cushion case standard adapt_case adapt_table validation csv json
+seeds_yaml        := $(wildcard cases/*/*.yaml standards/*.yaml templates/*.yaml tests/extreme/*.yaml tests/data/regress/*.yaml)
+seeds_scene       := $(wildcard cases/sp16/*-16m.yaml tests/extreme/*.yaml)
+seeds_cushion     := $(wildcard cases/*/cushion*.yaml)
+seeds_case        := $(wildcard cases/*/certify.yaml)
+seeds_standard    := $(wildcard standards/*.yaml)
+seeds_adapt_case  := $(wildcard cases/*/adapt*.yaml)
+seeds_adapt_table := $(wildcard out/*/adaptation.yaml)
+seeds_validation  := $(wildcard cases/demonstrator/validation.yaml)
+seeds_csv         := $(wildcard cases/demonstrator/droptests/*.csv tests/data/*.csv tests/data/regress/*.csv)
+seeds_json        := $(wildcard out/*/results.json out/*/adaptation.json)
+
+fuzz-build:
+	$(MAKE) BUILD=build-fuzz CC=$(FUZZ_CC) OPT="$(FUZZ_FLAGS) -fsanitize=fuzzer-no-link" build-fuzz/libcushion.a
+	@for t in $(FUZZ_TARGETS); do \
+	  T=$$(echo $$t | tr a-z A-Z); \
+	  echo "fuzz target $$t"; \
+	  $(FUZZ_CC) -std=c11 -Wall -Wextra $(FUZZ_FLAGS) -fsanitize=fuzzer -D_POSIX_C_SOURCE=200809L -Isrc $(PKG_CFLAGS) \
+	    -DCU_FUZZ_$$T tests/fuzz/fuzz_target.c build-fuzz/libcushion.a -o build-fuzz/fuzz-$$t $(LDLIBS) || exit 1; \
+	done
+
+# Each target runs FUZZ_SECONDS on a corpus seeded from the bundled files; a crash stops the run
+# and leaves its reproducer as build-fuzz/crash-* (add it to tests/data/regress/).
+fuzz: fuzz-build
+	@for t in $(FUZZ_TARGETS); do \
+	  mkdir -p build-fuzz/corpus-$$t; \
+	  case $$t in \
+	    yaml) s="$(seeds_yaml)";; scene) s="$(seeds_scene)";; cushion) s="$(seeds_cushion)";; \
+	    case) s="$(seeds_case)";; standard) s="$(seeds_standard)";; adapt_case) s="$(seeds_adapt_case)";; \
+	    adapt_table) s="$(seeds_adapt_table)";; validation) s="$(seeds_validation)";; \
+	    csv) s="$(seeds_csv)";; json) s="$(seeds_json)";; \
+	  esac; \
+	  for f in $$s; do cp "$$f" build-fuzz/corpus-$$t/ 2>/dev/null; done; \
+	  echo "== fuzz $$t for $(FUZZ_SECONDS) s"; \
+	  ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp \
+	    ./build-fuzz/fuzz-$$t -max_total_time=$(FUZZ_SECONDS) -max_len=262144 -timeout=10 -rss_limit_mb=2048 \
+	      -artifact_prefix=build-fuzz/ build-fuzz/corpus-$$t || exit 1; \
+	done
+
 clean:
-	rm -rf build build-san $(BIN)
+	rm -rf build build-san build-fuzz $(BIN)
