@@ -9,6 +9,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "json.h"
 #include "units.h"
 
 #define CSV_MAX_COLS 256
@@ -172,20 +173,11 @@ static double time_factor(const char *u)
 static int bad_utf8(const char *s)
 {
     const unsigned char *p = (const unsigned char *)s;
-    int col = 1;
-    while (*p) {
-        int n = *p < 0x80 ? 0 : (*p & 0xE0) == 0xC0 ? 1 : (*p & 0xF0) == 0xE0 ? 2 : (*p & 0xF8) == 0xF0 ? 3 : -1;
-        if (n < 0 || (n == 1 && *p < 0xC2) || (n == 3 && *p > 0xF4))
+    for (int col = 1; *p; col++) {
+        size_t n = cu_utf8_sequence(p);
+        if (n == 0)
             return col;
-        for (int k = 1; k <= n; k++)
-            if ((p[k] & 0xC0) != 0x80)
-                return col;
-        /* overlong three- and four-byte forms, surrogates, beyond U+10FFFF */
-        if ((n == 2 && *p == 0xE0 && p[1] < 0xA0) || (n == 2 && *p == 0xED && p[1] >= 0xA0) ||
-            (n == 3 && *p == 0xF0 && p[1] < 0x90) || (n == 3 && *p == 0xF4 && p[1] >= 0x90))
-            return col;
-        p += n + 1;
-        col++;
+        p += n;
     }
     return 0;
 }

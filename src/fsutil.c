@@ -253,8 +253,9 @@ static long trailing_pid(const char *name, const char *marker)
     return pid;
 }
 
-/* Remove what killed runs left in dir: staging directories and temporaries whose process is
- * gone (a live pid may be another run writing there right now). */
+/* Remove what killed runs left in dir: staging directories whose process is gone (a live pid
+ * may be another run writing there right now).  Only ".cushion-staging." names: a file of the
+ * user's that merely looks like a temporary is never touched. */
 static void remove_stale(const char *dir)
 {
     DIR *d = opendir(dir);
@@ -262,8 +263,7 @@ static void remove_stale(const char *dir)
         return;
     struct dirent *e;
     while ((e = readdir(d)) != NULL) {
-        long pid = !strncmp(e->d_name, STAGE_PREFIX, strlen(STAGE_PREFIX)) ? trailing_pid(e->d_name, STAGE_PREFIX)
-                                                                             : trailing_pid(e->d_name, ".tmp.");
+        long pid = !strncmp(e->d_name, STAGE_PREFIX, strlen(STAGE_PREFIX)) ? trailing_pid(e->d_name, STAGE_PREFIX) : 0;
         if (pid <= 0 || pid == (long)getpid() || !(kill((pid_t)pid, 0) != 0 && errno == ESRCH))
             continue;
         char sub[CU_ERR_PATH + 320];

@@ -32,9 +32,11 @@ void cu_atomic_abort(cu_atomic_file *af);
  * any output directory the set created, so a failed run leaves the tree as it found it.
  * Library writers need not know: they are given the staged path.
  *
- * Leftovers of a killed run (SIGKILL cannot be handled) are "*.tmp.<pid>" files and
- * ".cushion-staging.<pid>/" directories: their names never collide with an output, and the next
- * set staged in the same directory removes those whose process no longer exists. */
+ * Leftovers of a killed run (SIGKILL cannot be handled) are ".cushion-staging.<pid>/"
+ * directories (the temporaries are inside them): the name never collides with an output, and
+ * the next set staged in the same directory removes those whose process no longer exists.  A
+ * single file written outside a set (cu_atomic_open alone) may leave "<path>.tmp.<pid>", which
+ * shadows nothing and is replaced by the next write of the same path from that pid. */
 
 #define CU_OUTSET_MAX 8
 #define CU_OUTSET_MAX_CREATED 16

@@ -62,6 +62,23 @@ void cu_json_end_object(cu_json *j) { close_(j, '}'); }
 void cu_json_begin_array(cu_json *j) { open(j, '['); }
 void cu_json_end_array(cu_json *j) { close_(j, ']'); }
 
+size_t cu_utf8_sequence(const unsigned char *p)
+{
+    if (*p < 0x80)
+        return 1;
+    int n = (*p & 0xE0) == 0xC0 ? 1 : (*p & 0xF0) == 0xE0 ? 2 : (*p & 0xF8) == 0xF0 ? 3 : -1;
+    if (n < 0 || (n == 1 && *p < 0xC2) || (n == 3 && *p > 0xF4))
+        return 0;
+    for (int k = 1; k <= n; k++)
+        if ((p[k] & 0xC0) != 0x80)
+            return 0;
+    /* overlong three- and four-byte forms, surrogates, beyond U+10FFFF */
+    if ((n == 2 && *p == 0xE0 && p[1] < 0xA0) || (n == 2 && *p == 0xED && p[1] >= 0xA0) ||
+        (n == 3 && *p == 0xF0 && p[1] < 0x90) || (n == 3 && *p == 0xF4 && p[1] >= 0x90))
+        return 0;
+    return (size_t)n + 1;
+}
+
 static void write_string(FILE *fp, const char *s)
 {
     fputc('"', fp);
@@ -73,10 +90,18 @@ static void write_string(FILE *fp, const char *s)
         case '\r': fputs("\\r", fp); break;
         case '\t': fputs("\\t", fp); break;
         default:
-            if (*p < 0x20)
+            if (*p < 0x20) {
                 fprintf(fp, "\\u%04x", *p);
-            else
-                fputc(*p, fp);
+            } else {
+                /* a byte that is not UTF-8 (a file name, say) becomes U+FFFD: the JSON stays valid */
+                size_t n = cu_utf8_sequence(p);
+                if (n == 0)
+                    fputs("\xef\xbf\xbd", fp);
+                else
+                    fwrite(p, 1, n, fp);
+                if (n > 1)
+                    p += n - 1;
+            }
         }
     }
     fputc('"', fp);

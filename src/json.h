@@ -38,4 +38,8 @@ void cu_json_kv_string(cu_json *j, const char *key, const char *s);
 void cu_json_kv_bool(cu_json *j, const char *key, int b);
 void cu_json_kv_null(cu_json *j, const char *key);
 
+/* Length of the valid UTF-8 sequence at p (1 for ASCII, 2-4), 0 when p starts no valid one
+ * (overlong forms, surrogates and code points beyond U+10FFFF are not valid). */
+size_t cu_utf8_sequence(const unsigned char *p);
+
 #endif

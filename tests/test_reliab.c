@@ -19,6 +19,8 @@
 #include "bad_inputs.h"
 #include "tst.h"
 #include "certify.h"
+#include "json.h"
+#include "jsonread.h"
 #include "config.h"
 #include "validity.h"
 #include "yamlio.h"
@@ -446,4 +448,42 @@ TEST(reliab_adapt_write_error_names_the_file_and_leaves_nothing)
     CHECK(strstr(buf, want) != NULL);
     CHECK(!exists(out));
     CHECK_INT(leftovers(tst_tmpdir()), 0);
+}
+
+/* ---- item 7: every JSON written is valid UTF-8 ---------------------------------------------- */
+
+TEST(reliab_json_writer_never_writes_invalid_utf8)
+{
+    char path[1100];
+    snprintf(path, sizeof path, "%s/utf8.json", tst_tmpdir());
+    FILE *f = fopen(path, "w+");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    cu_json j;
+    cu_json_init(&j, f, 0);
+    cu_json_begin_object(&j);
+    cu_json_kv_string(&j, "bad", "a\xff" "b\xc3");          /* a stray byte, a cut sequence */
+    cu_json_kv_string(&j, "overlong", "\xc0\xaf\xed\xa0\x80"); /* overlong '/', a surrogate */
+    cu_json_kv_string(&j, "good", "Kraft \xc3\xa4 \xe2\x80\x94 \xf0\x9f\x98\x80");
+    cu_json_end_object(&j);
+    fflush(f);
+    rewind(f);
+    char text[512];
+    size_t n = fread(text, 1, sizeof text - 1, f);
+    fclose(f);
+    text[n] = '\0';
+    CHECK(strstr(text, "\"a\xef\xbf\xbd" "b\xef\xbf\xbd\"") != NULL);
+    CHECK(strstr(text, "Kraft \xc3\xa4 \xe2\x80\x94 \xf0\x9f\x98\x80") != NULL);
+    for (const unsigned char *p = (const unsigned char *)text; *p;) {
+        size_t k = cu_utf8_sequence(p);
+        CHECK(k > 0);
+        if (!k)
+            break;
+        p += k;
+    }
+    cu_jdoc *d = NULL;
+    cu_error err;
+    CHECK_INT(cu_jdoc_parse(text, n, "utf8.json", &d, &err), CU_OK);
+    cu_jdoc_free(d);
 }

@@ -295,6 +295,21 @@ static cu_status compute(const cu_signal *acc, const cu_signal *force, int want_
     return st;
 }
 
+typedef struct {
+    const metrics_args *a;
+    const cu_csv *csv;
+    size_t col;
+    const char *unit;
+    double mass, g0;
+    const metrics_out *m;
+} json_job;
+
+static void write_json_job(FILE *fp, const void *user)
+{
+    const json_job *k = user;
+    write_json(fp, k->a, k->csv, k->col, k->unit, k->mass, k->g0, k->m);
+}
+
 int cu_cmd_metrics(int argc, char **argv)
 {
     metrics_args a;
@@ -414,16 +429,18 @@ int cu_cmd_metrics(int argc, char **argv)
         write_json(stdout, &a, &csv, col, unit, mass, g0, &m);
     } else {
         if (a.json) {
-            cu_atomic_file af;
-            if (cu_atomic_open(&af, a.json, &err) != CU_OK) {
-                rc = cu_cli_report_error(&err);
+            /* a set of one file, so that a killed run leaves only a staging directory (fsutil.h) */
+            json_job job = {&a, &csv, col, unit, mass, g0, &m};
+            cu_outset set;
+            cu_outset_begin(&set);
+            cu_status st = cu_outset_write(&set, a.json, write_json_job, &job, &err);
+            if (!st)
+                st = cu_outset_commit(&set, &err);
+            if (st)
+                rc = cu_cli_report_staged(&set, &err);
+            cu_outset_abort(&set);
+            if (st)
                 goto done;
-            }
-            write_json(af.fp, &a, &csv, col, unit, mass, g0, &m);
-            if (cu_atomic_commit(&af, &err) != CU_OK) {
-                rc = cu_cli_report_error(&err);
-                goto done;
-            }
         }
         print_table(stdout, &a, &csv, col, unit, mass, &m);
     }
