@@ -88,6 +88,9 @@ int cu_cmd_certify(int argc, char **argv)
     /* the scenes of the test matrix are built from the standard: each inside the model's domain */
     for (size_t i = 0; i < cert.n_scenes; i++)
         if (cu_validity_scene(&cert.scenes[i].scene, &err) != CU_OK) {
+            /* a scene of the matrix has no file of its own: the case made it */
+            if (!err.file[0])
+                snprintf(err.file, sizeof err.file, "%s", case_path);
             rc = cu_cli_report_error(&err);
             goto done;
         }
