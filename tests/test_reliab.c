@@ -487,3 +487,23 @@ TEST(reliab_json_writer_never_writes_invalid_utf8)
     CHECK_INT(cu_jdoc_parse(text, n, "utf8.json", &d, &err), CU_OK);
     cu_jdoc_free(d);
 }
+
+TEST(reliab_simulate_outputs_are_one_set)
+{
+    char out[1100], json[1200], buf[8192];
+    snprintf(out, sizeof out, "%s/sim-set/out", tst_tmpdir());
+    snprintf(json, sizeof json, "%s/sim-set/extra/copy.json", tst_tmpdir());
+    /* the time series does not fit under 20 KB, the JSON does: neither file may appear */
+    int rc = tst_run(buf, sizeof buf, "ulimit -f 20; '%s' simulate cases/sp16/central-150kg-16m.yaml --no-error-bars "
+                     "--out '%s' --json '%s'", tst_cushion_bin(), out, json);
+    CHECK_INT(rc, 4);
+    CHECK(strstr(buf, "timeseries.csv") != NULL);
+    CHECK(!exists(out));
+    CHECK(!exists(json));
+    CHECK_INT(leftovers(tst_tmpdir()), 0);
+    rc = tst_run(buf, sizeof buf, "'%s' simulate cases/sp16/central-150kg-16m.yaml --no-error-bars --out '%s' --json '%s'",
+                 tst_cushion_bin(), out, json);
+    CHECK_INT(rc, 0);
+    CHECK(exists(json));
+    CHECK_INT(leftovers(tst_tmpdir()), 0);
+}
