@@ -1,4 +1,5 @@
 /* cmd_simulate.c -- `cushion simulate SCENE.yaml [--json FILE|-] [--csv FILE] [--out DIR]` */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -14,6 +15,24 @@ static int usage(const char *msg)
     fprintf(stderr, "cushion simulate: %s\nusage: cushion simulate SCENE.yaml [--json FILE|-] [--csv FILE] [--out DIR] [--no-error-bars]\n",
             msg);
     return 2;
+}
+
+typedef struct {
+    const cu_sim_result *res;
+    const cu_sim_errors *errs;
+    const cu_series *series;
+} sim_files;
+
+static void write_json(FILE *fp, const void *user)
+{
+    const sim_files *f = user;
+    cu_sim_result_json(fp, f->res, f->errs);
+}
+
+static void write_csv(FILE *fp, const void *user)
+{
+    const sim_files *f = user;
+    cu_series_write_csv(fp, f->series, f->res);
 }
 
 int cu_cmd_simulate(int argc, char **argv)
@@ -78,11 +97,26 @@ int cu_cmd_simulate(int argc, char **argv)
         return cu_cli_report_error(&err);
     }
 
-    /* All files go to temporaries first and are renamed together at the end. */
-    cu_atomic_file files[4];
-    int nf = 0, rc = 0;
+    /* A figure that is not a number is no result: inside the validity domain it means the
+     * numerics failed, and it is reported as that instead of printed as "nan". */
+    const struct {
+        const char *name;
+        double v;
+    } fig[] = {{"peak acceleration", res.peak_accel_g},   {"3 ms clip acceleration", res.clip3ms_accel_g},
+               {"peak force", res.peak_force_N},          {"minimum clearance", res.min_clearance_m},
+               {"maximum penetration", res.max_penetration_m}, {"HIC15", res.has_hic ? res.hic15 : 0.0}};
+    for (size_t i = 0; i < sizeof fig / sizeof fig[0]; i++)
+        if (!isfinite(fig[i].v)) {
+            cu_series_free(&series);
+            cu_error_set(&err, CU_ESOLVER, scene_path, 0, 0, NULL,
+                         "the run gave no finite %s (%g): no result is printed", fig[i].name, fig[i].v);
+            return cu_cli_report_error(&err);
+        }
+
+    /* The files are one output set: all of them or none (fsutil.h). */
+    sim_files sf = {&res, with_errors ? &errs : NULL, &series};
     const char *paths[4];
-    int kinds[4]; /* 0 json, 1 csv */
+    int kinds[4], nf = 0, rc = 0; /* 0 json, 1 csv */
     if (json_path && strcmp(json_path, "-")) {
         paths[nf] = json_path;
         kinds[nf++] = 0;
@@ -99,25 +133,17 @@ int cu_cmd_simulate(int argc, char **argv)
         paths[nf] = out_csv;
         kinds[nf++] = 1;
     }
-    int opened = 0;
-    for (int i = 0; i < nf; i++) {
-        if (cu_atomic_open(&files[i], paths[i], &err) != CU_OK) {
-            rc = cu_cli_report_error(&err);
-            break;
-        }
-        opened++;
-        if (kinds[i] == 0)
-            cu_sim_result_json(files[i].fp, &res, with_errors ? &errs : NULL);
-        else
-            cu_series_write_csv(files[i].fp, &series, &res);
-    }
-    if (rc) {
-        for (int i = 0; i < opened; i++)
-            cu_atomic_abort(&files[i]);
-    } else {
-        for (int i = 0; i < nf; i++)
-            if (cu_atomic_commit(&files[i], &err) != CU_OK && !rc)
-                rc = cu_cli_report_error(&err);
+    cu_outset set;
+    cu_outset_begin(&set);
+    st = CU_OK;
+    for (int i = 0; i < nf && !st; i++)
+        st = cu_outset_write(&set, paths[i], kinds[i] ? write_csv : write_json, &sf, &err);
+    if (!st)
+        st = cu_outset_commit(&set, &err);
+    cu_outset_abort(&set);
+    if (st) {
+        cu_series_free(&series);
+        return cu_cli_report_error(&err);
     }
     if (json_path && !strcmp(json_path, "-"))
         cu_sim_result_json(stdout, &res, with_errors ? &errs : NULL);

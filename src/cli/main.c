@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "fsutil.h"
 #include "version.h"
 
 typedef struct {
@@ -41,7 +42,7 @@ static const verb verbs[] = {
      "of N repeats (default 3) after a warm-up, steps, right-hand-side evaluations, the error of\n"
      "every deciding figure and the energy residual.  Writes convergence.json, convergence.csv and\n"
      "work-precision.png to DIR (default out/<scene>).  Exit 1 when the reference is not confirmed.\n"},
-    {"certify", cu_cmd_certify, "run a standard's test matrix on a cushion: fail-safe verdicts", "usage: cushion certify CASE.yaml [--jobs N] [--out DIR] [--json FILE|-] [--quiet] [--pdf]\n\nRuns every scene of the standard's test matrix named by the case file (docs/certify.md) with\nerror bars and decides each: PASS only when every deciding criterion holds by more than its\nnumerical error, FAIL when violated beyond it, INCONCLUSIVE otherwise (also when a run did not\nfinish or its energy audit fails).  --jobs N runs N scenes in parallel (results identical for\nany N).  Writes results.json, results.csv and timing.json to DIR (default out/<case directory>-<case file name>);\n--json also writes the results to FILE (\"-\": stdout, the table goes to stderr); --quiet prints\nno table; --pdf adds the dossier (cushion report).  Exit 0 PASS, 1 FAIL or INCONCLUSIVE,\n2 bad input.\n"},
+    {"certify", cu_cmd_certify, "run a standard's test matrix on a cushion: fail-safe verdicts", "usage: cushion certify CASE.yaml [--jobs N] [--out DIR] [--json FILE|-] [--quiet] [--pdf]\n\nRuns every scene of the standard's test matrix named by the case file (docs/certify.md) with\nerror bars and decides each: PASS only when every deciding criterion holds by more than its\nnumerical error, FAIL when violated beyond it, INCONCLUSIVE otherwise (also when a run did not\nfinish or its energy audit fails).  --jobs N runs N scenes in parallel (results identical for\nany N).  Writes results.json, results.csv and timing.json to DIR (default out/<case directory>-<case file name>);\n--json also writes the results to FILE (\"-\": stdout, the table goes to stderr); --quiet prints\nno table; --pdf adds the dossier (cushion report).  All files or none (README, Promises).\nExit 0 PASS, 1 FAIL or INCONCLUSIVE, 2 bad input, 3 solver failure, 4 an output could not be written.\n"},
     {"adapt", cu_cmd_adapt, "robust adaptive vent settings table (paper Eq. 2-4)", "usage: cushion adapt CASE.yaml [--areas KxL] [--jobs N] [--out DIR] [--no-maps] [--no-sensitivity] [--quiet] [--pdf]\n\nComputes the passive reference, the robust vent setting of every adaptation area (Eq. 3; the\nlookup rule is Eq. 4), the maps passive vs optimal (Eq. 2) vs robust and the sensitivity studies\nof the case (docs/adaptation.md).  Writes adaptation.yaml (the settings table), adaptation.json,\nmaps.csv and sensitivity.csv to DIR (default out/<case directory>-<case file name>).  --jobs N\nthreads (results identical for any N); a progress bar on stderr when it is a terminal.  Exit 0 ok,\n1 an area has no safe setting, 2 bad input.  --pdf adds dossier.pdf and the fire-service\nplacard.pdf.\n"},
     {"verify", cu_cmd_verify, "check a settings table independently (the inspector)", "usage: cushion verify TABLE.yaml --cushion FILE [--standard FILE] [--grid N] [--jobs N] [--out DIR] [--json FILE|-] [--quiet] [--pdf]\n\nChecks every area of the table with its stated vent setting, independently of how the table was\nmade: an N x N grid (default 7) over its enlarged box refined by a compass search of its own, for\nthe worst clip acceleration, the smallest clearance and stability margin, re-run with error bars;\nPASS, FAIL or INCONCLUSIVE per area.  Also: the areas cover the domain without gaps, the cushion\nfile's SHA-256 matches the table's, the overlap rule (Eq. 4) is safe, the table does not understate\nits worst cases.  Limits: the standard's when --standard is given, else the table's.  Writes\nverification.json to DIR (default: the table's directory); --pdf adds verification.pdf (the\ninspector's report).  Exit 0 PASS, 1 otherwise, 2 bad input.\n"},
 
@@ -69,7 +70,22 @@ int cu_cli_report_error(const cu_error *err)
     char buf[2048];
     cu_error_format(err, buf, sizeof buf);
     fprintf(stderr, "cushion: %s\n", buf);
-    return err->status == CU_EINPUT ? 2 : (err->status == CU_ESOLVER ? 3 : 1);
+    switch (err->status) {
+    case CU_EINPUT:
+        return 2;
+    case CU_ESOLVER:
+        return 3;
+    case CU_EIO:
+        return 4; /* apart from a FAIL (1): a run that could not write its outputs proved nothing */
+    default:
+        return 1;
+    }
+}
+
+int cu_cli_report_staged(const cu_outset *set, cu_error *err)
+{
+    cu_outset_unstage(set, err);
+    return cu_cli_report_error(err);
 }
 
 static void print_help(FILE *f)
@@ -78,7 +94,8 @@ static void print_help(FILE *f)
     fprintf(f, "usage: cushion VERB [ARGS]   (cushion help VERB for details)\n\nverbs:\n");
     for (int i = 0; i < n_verbs; i++)
         fprintf(f, "  %-12s %s\n", verbs[i].name, verbs[i].summary);
-    fprintf(f, "\noptions: --help, --version\nexit status: 0 ok, 1 a check failed, 2 bad input or usage\n");
+    fprintf(f, "\noptions: --help, --version\nexit status: 0 ok, 1 a check failed, 2 bad input or usage, 3 solver failure,\n"
+            "             4 an output could not be written (no output of the run is left)\n");
 }
 
 static const verb *find_verb(const char *name)
@@ -93,6 +110,8 @@ int main(int argc, char **argv)
 {
     /* GSL's default handler aborts the process; the library checks every return code instead. */
     gsl_set_error_handler_off();
+    /* an interrupted run removes its temporaries and staging directories (fsutil.h) */
+    cu_cleanup_on_signals();
     if (argc < 2) {
         print_help(stderr);
         return 2;
