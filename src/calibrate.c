@@ -286,12 +286,17 @@ static double objective(unsigned n, const double *u, double *grad, void *data)
 
 /* ---- statistics at the optimum ------------------------------------------------------------------ */
 
-/* Integrated autocorrelation time (samples) of r[0..n) with Sokal's window. */
-static double autocorr_time(const double *r, size_t n)
+/* Autocovariance of r[0..n) (products not centred: a misfit that persists over the window is
+ * an error the interval has to carry, not a mean to remove) up to Sokal's automatic window:
+ * gam[0..*m] with *m the smallest lag M >= SOKAL_C tau(M), at most n / 4.  gam has n / 4 + 1
+ * entries.  Returns tau = 1 + 2 sum_{l=1..M} gam[l] / gam[0] (at least 1). */
+static double autocovariance(const double *r, size_t n, double *gam, size_t *m)
 {
     double c0 = 0.0;
     for (size_t k = 0; k < n; k++)
         c0 += r[k] * r[k];
+    gam[0] = c0 / (double)n;
+    *m = 0;
     if (!(c0 > 0.0) || n < 8)
         return 1.0;
     size_t mmax = n / 4;
@@ -300,6 +305,8 @@ static double autocorr_time(const double *r, size_t n)
         double cl = 0.0;
         for (size_t k = 0; k + l < n; k++)
             cl += r[k] * r[k + l];
+        gam[l] = cl / (double)n;
+        *m = l;
         tau += 2.0 * cl / c0;
         if ((double)l >= SOKAL_C * tau)
             break;
@@ -380,34 +387,92 @@ static cu_status uncertainty(objective_ctx *c, cu_cal_result *r, const double *r
         for (long k = 0; k < N; k++)
             J[k * p + j] = (rp[k] - rm[k]) / (up - dn);
     }
-    /* A = J^T J, B = sum_t tau_t s_t^2 J_t^T J_t; scaled by the parameter scales for the
-     * condition number. */
+    /* A = J^T J and B = J^T Cov(dr) J (docs/validation.md, "The confidence interval"): per test,
+     * the residuals' autocovariance gam up to Sokal's window over the window's sample pairs, plus
+     * the error of the subtracted baseline mean, which is one offset on every sample of the test.
+     * Everything in the parameter scales, for the condition number. */
     double A[CU_CAL_NPARAM][CU_CAL_NPARAM] = {{0}}, B[CU_CAL_NPARAM][CU_CAL_NPARAM] = {{0}};
     long m = 0;
     double ssr = 0.0, neff = 0.0;
+    size_t gcap = 1;
+    for (size_t i = 0; i < r->n_tests; i++)
+        gcap = (size_t)r->n_win[i] + 1 > gcap ? (size_t)r->n_win[i] + 1 : gcap;
+    double *gam = malloc(gcap * sizeof *gam), *Js = malloc((size_t)N * (size_t)p * sizeof *Js);
+    if (!gam || !Js) {
+        free(gam);
+        free(Js);
+        st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (covariance)");
+        goto out;
+    }
+    for (long k = 0; k < N; k++)
+        for (int a = 0; a < p; a++)
+            Js[k * p + a] = J[k * p + a] * r->scale[a];
     for (size_t i = 0; i < r->n_tests; i++) {
-        long nw = r->n_win[i];
-        double s2 = 0.0;
-        for (long k = 0; k < nw; k++)
-            s2 += r0[m + k] * r0[m + k];
-        ssr += s2;
-        s2 /= (double)nw;
-        r->resid_sd[i] = sqrt(s2);
-        r->tau[i] = autocorr_time(r0 + m, (size_t)nw);
+        const long nw = r->n_win[i];
+        const double *Jt = Js + m * p;
+        size_t Ms;
+        r->tau[i] = autocovariance(r0 + m, (size_t)nw, gam, &Ms);
+        /* the covariance sums the autocovariance over every lag the window has, not only up to
+         * Sokal's window: a narrow-band error (mains hum) correlates samples a period apart,
+         * and only the full sample autocovariance (1/n, not centred) is positive semi-definite */
+        const size_t M = (size_t)nw - 1;
+        for (size_t l = Ms + 1; l <= M; l++) {
+            double cl = 0.0;
+            for (size_t k = 0; k + l < (size_t)nw; k++)
+                cl += r0[m + (long)k] * r0[m + (long)(k + l)];
+            gam[l] = cl / (double)nw;
+        }
+        ssr += gam[0] * (double)nw;
+        r->resid_sd[i] = sqrt(gam[0]);
         neff += (double)nw / r->tau[i];
         double Bt[CU_CAL_NPARAM][CU_CAL_NPARAM] = {{0}};
-        for (long k = m; k < m + nw; k++)
+        for (long k = 0; k < nw; k++) {
             for (int a = 0; a < p; a++)
-                for (int b = 0; b < p; b++) {
-                    double v = J[k * p + a] * J[k * p + b] * r->scale[a] * r->scale[b];
-                    A[a][b] += v;
-                    Bt[a][b] += v;
+                for (int b = 0; b < p; b++)
+                    A[a][b] += Jt[k * p + a] * Jt[k * p + b];
+            long l0 = k - (long)M < 0 ? 0 : k - (long)M, l1 = k + (long)M >= nw ? nw - 1 : k + (long)M;
+            for (long l = l0; l <= l1; l++) {
+                double g = gam[l > k ? l - k : k - l];
+                for (int a = 0; a < p; a++)
+                    for (int b = 0; b < p; b++)
+                        Bt[a][b] += Jt[k * p + a] * g * Jt[l * p + b];
+            }
+        }
+        /* the baseline mean, one offset on every sample: Var = (1/nb^2) sum_{j,j' < nb}
+         * gam(j - j'), its covariance with window sample K (record index) (1/nb) sum_{j < nb}
+         * gam(K - j), both from the window's noise (stationary noise assumed) */
+        const cu_dt_record *rc = &c->rec[i];
+        const size_t nb = rc->n_baseline;
+        r->baseline_se[i] = 0.0;
+        if (nb > 0) {
+            double vb = gam[0];
+            for (size_t l = 1; l <= M && l < nb; l++)
+                vb += 2.0 * (1.0 - (double)l / (double)nb) * gam[l];
+            vb = fmax(vb, 0.0) / (double)nb;
+            r->baseline_se[i] = sqrt(vb) * test_weight(c->vc, rc);
+            double g[CU_CAL_NPARAM] = {0}, h[CU_CAL_NPARAM] = {0};
+            for (long k = 0; k < nw; k++) {
+                size_t K = rc->w0 + (size_t)k;
+                double ck = 0.0;
+                for (size_t j = K > M ? K - M : 0; j < nb && j <= K + M; j++)
+                    ck += gam[K > j ? K - j : j - K];
+                ck /= (double)nb;
+                for (int a = 0; a < p; a++) {
+                    g[a] += Jt[k * p + a];
+                    h[a] += Jt[k * p + a] * ck;
                 }
+            }
+            for (int a = 0; a < p; a++)
+                for (int b = 0; b < p; b++)
+                    Bt[a][b] += vb * g[a] * g[b] - h[a] * g[b] - g[a] * h[b];
+        }
         for (int a = 0; a < p; a++)
             for (int b = 0; b < p; b++)
-                B[a][b] += r->tau[i] * s2 * Bt[a][b];
+                B[a][b] += Bt[a][b];
         m += nw;
     }
+    free(gam);
+    free(Js);
     double Ai[CU_CAL_NPARAM][CU_CAL_NPARAM] = {{0}}, Ac[CU_CAL_NPARAM][CU_CAL_NPARAM];
     memcpy(Ac, A, sizeof Ac);
     r->condition = sym_inverse(p, Ac, Ai);
@@ -565,6 +630,7 @@ void cu_cal_result_free(cu_cal_result *r)
     free(r->final_eval);
     free(r->tau);
     free(r->resid_sd);
+    free(r->baseline_se);
     free(r->n_win);
     memset(r, 0, sizeof *r);
 }
@@ -606,13 +672,12 @@ static const char *nlopt_reason(int code)
     }
 }
 
-cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_result *r, cu_error *err)
+/* The parameters, their boxes, the options and the per-test arrays; r->rec is allocated when
+ * own_records (cu_calibrate reads into it). */
+static cu_status setup_result(const cu_validation *vc, const cu_cal_opts *opts, int own_records, cu_cal_result *r,
+                              cu_error *err)
 {
-    double t_start = now_s();
     memset(r, 0, sizeof *r);
-    cu_cal_opts def = {0};
-    if (!opts)
-        opts = &def;
     r->n = opts->n_fit > 0 ? opts->n_fit : 1;
     if (opts->n_fit > 0)
         memcpy(r->param, opts->fit, (size_t)opts->n_fit * sizeof *opts->fit);
@@ -628,16 +693,53 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
     r->max_eval = opts->max_eval > 0 ? opts->max_eval : 40 + 40 * r->n;
     size_t nt = vc->n_tests;
     r->n_tests = nt;
-    r->rec = calloc(nt, sizeof *r->rec);
+    if (own_records)
+        r->rec = calloc(nt, sizeof *r->rec);
     r->nominal_eval = calloc(nt, sizeof *r->nominal_eval);
     r->final_eval = calloc(nt, sizeof *r->final_eval);
     r->tau = calloc(nt, sizeof *r->tau);
     r->resid_sd = calloc(nt, sizeof *r->resid_sd);
+    r->baseline_se = calloc(nt, sizeof *r->baseline_se);
     r->n_win = calloc(nt, sizeof *r->n_win);
-    if (!r->rec || !r->nominal_eval || !r->final_eval || !r->tau || !r->resid_sd || !r->n_win) {
+    if ((own_records && !r->rec) || !r->nominal_eval || !r->final_eval || !r->tau || !r->resid_sd ||
+        !r->baseline_se || !r->n_win) {
         cu_cal_result_free(r);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
     }
+    return CU_OK;
+}
+
+static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_cal_result *r, cu_error *err);
+
+cu_status cu_cal_fit(const cu_validation *vc, const cu_dt_record *rec, const cu_cal_opts *opts, cu_cal_result *r,
+                     cu_error *err)
+{
+    double t_start = now_s();
+    cu_cal_opts def = {0};
+    if (!opts)
+        opts = &def;
+    TRY(setup_result(vc, opts, 0, r, err));
+    for (size_t i = 0; i < vc->n_tests; i++) {
+        r->n_win[i] = (long)(rec[i].w1 - rec[i].w0);
+        r->n_resid += r->n_win[i];
+    }
+    cu_status st = fit(vc, rec, opts->threads, r, err);
+    if (st) {
+        cu_cal_result_free(r);
+        return st;
+    }
+    r->run_time_s = now_s() - t_start;
+    return CU_OK;
+}
+
+cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_result *r, cu_error *err)
+{
+    double t_start = now_s();
+    cu_cal_opts def = {0};
+    if (!opts)
+        opts = &def;
+    TRY(setup_result(vc, opts, 1, r, err));
+    size_t nt = vc->n_tests;
     cu_status st = CU_OK;
     for (size_t i = 0; i < nt && !st; i++) {
         st = cu_droptest_read(vc, i, &r->rec[i], err);
@@ -659,15 +761,31 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
             st = cu_error_set(err, CU_EINPUT, vc->path, vc->test[i].where.line, vc->test[i].where.column,
                               vc->test[i].where.field, "the nominal model fails on test '%s': %s", vc->test[i].name,
                               r->nominal_eval[i].error);
+    if (!st)
+        st = fit(vc, r->rec, threads, r, err);
+    if (!st)
+        st = cu_cal_evaluate(vc, r->rec, &r->calibrated, threads, r->final_eval, err);
+    for (size_t i = 0; i < nt && !st; i++)
+        if (!r->final_eval[i].ok)
+            st = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, NULL, "the calibrated model fails on test '%s': %s",
+                              vc->test[i].name, r->final_eval[i].error);
     if (st) {
         cu_cal_result_free(r);
         return st;
     }
+    r->run_time_s = now_s() - t_start;
+    return CU_OK;
+}
 
+/* Minimise, then the covariance and the intervals at the optimum, and r->calibrated. */
+static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_cal_result *r, cu_error *err)
+{
+    size_t nt = vc->n_tests;
+    cu_status st = CU_OK;
     objective_ctx ctx;
     memset(&ctx, 0, sizeof ctx);
     ctx.vc = vc;
-    ctx.rec = r->rec;
+    ctx.rec = rec;
     ctx.r = r;
     ctx.threads = threads;
     ctx.n_resid = r->n_resid;
@@ -730,11 +848,6 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
     if (st)
         goto out;
     cu_cal_apply(&vc->cushion, r->param, r->value, r->n, &r->calibrated);
-    st = cu_cal_evaluate(vc, r->rec, &r->calibrated, threads, r->final_eval, err);
-    for (size_t i = 0; i < nt && !st; i++)
-        if (!r->final_eval[i].ok)
-            st = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, NULL, "the calibrated model fails on test '%s': %s",
-                              vc->test[i].name, r->final_eval[i].error);
 out:
     if (opt)
         nlopt_destroy(opt);
@@ -746,12 +859,7 @@ out:
     free(ctx.err);
     free(ctx.resid);
     free(r0);
-    if (st) {
-        cu_cal_result_free(r);
-        return st;
-    }
-    r->run_time_s = now_s() - t_start;
-    return CU_OK;
+    return st;
 }
 
 /* ---- output ------------------------------------------------------------------------------------------ */

@@ -107,6 +107,7 @@ typedef struct {
     cu_dt_record *rec;
     cu_cal_eval *nominal_eval, *final_eval;
     double *tau, *resid_sd;           /* autocorrelation time (samples) and rms of the weighted residuals */
+    double *baseline_se;              /* standard error of the subtracted baseline mean, fit channel SI */
     long *n_win;
     cu_cushion calibrated;            /* the model's cushion at the optimum (coefficients may exceed 1 internally) */
     double run_time_s;
@@ -115,6 +116,12 @@ typedef struct {
 /* Read every record, fit, estimate the confidence intervals, rate. */
 cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_result *r, cu_error *err);
 void cu_cal_result_free(cu_cal_result *r);
+
+/* The fit and its intervals alone, on records the caller read or made (cu_droptest_process),
+ * one per test of vc; no ratings (nominal_eval, final_eval stay empty) and r->rec stays NULL:
+ * the records remain the caller's.  For studies of the estimator itself (coverage tests). */
+cu_status cu_cal_fit(const cu_validation *vc, const cu_dt_record *rec, const cu_cal_opts *opts, cu_cal_result *r,
+                     cu_error *err);
 
 /* The calibrated cushion as a cushion file (cushion: + ambient:), loadable by cu_cushion_load.
  * A vent discharge coefficient above 1 (a large exhaust_scale) is written as coefficient 1 and

@@ -605,27 +605,73 @@ cu_status cu_droptest_read(const cu_validation *vc, size_t i, cu_dt_record *rec,
         return st;
     }
     const size_t n = csv.n_rows;
+    const double *raw[CU_DT_MAX_CH] = {0};
+    double *conv[CU_DT_MAX_CH] = {0};
+    for (int ch = 0; ch < nch && !st; ch++) {
+        if (!rec->has[ch])
+            continue;
+        conv[ch] = malloc(n * sizeof(double));
+        if (!conv[ch]) {
+            st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
+            break;
+        }
+        for (size_t k = 0; k < n; k++)
+            conv[ch][k] = csv.col[index[ch]].v[k] * factor[ch];
+        raw[ch] = conv[ch];
+    }
+    char note[sizeof rec->note];
+    memcpy(note, rec->note, sizeof note);
+    if (!st)
+        st = cu_droptest_process(vc, i, csv.col[0].v[0], dt, n, raw, t->data_path, csv.line, rec, err);
+    if (!st)
+        memcpy(rec->note, note, sizeof note);
+    for (int ch = 0; ch < CU_DT_MAX_CH; ch++)
+        free(conv[ch]);
+    cu_csv_free(&csv);
+    return st;
+}
+
+/* Line of sample k in messages: the CSV's line when known, else 0 (in-memory records). */
+static int line_of(const int *line, size_t k) { return line ? line[k] : 0; }
+
+cu_status cu_droptest_process(const cu_validation *vc, size_t i, double t0_s, double dt, size_t n,
+                              const double *const raw_in[CU_DT_MAX_CH], const char *src, const int *line,
+                              cu_dt_record *rec, cu_error *err)
+{
+    const cu_droptest *t = &vc->test[i];
+    const int nch = cu_dt_channel_count(vc);
+    cu_status st = CU_OK;
+    memset(rec, 0, sizeof *rec);
+    for (int ch = 0; ch < nch; ch++)
+        rec->has[ch] = raw_in[ch] != NULL;
+    if (!rec->has[vc->fit_channel])
+        return cu_error_set(err, CU_EINPUT, vc->path, t->where.line, t->where.column, t->where.field,
+                            "test '%s': the fit channel is not recorded", t->name);
+    if (n < 2 * MIN_WINDOW_SAMPLES)
+        return cu_error_set(err, CU_EINPUT, src, line_of(line, n ? n - 1 : 0), 1, NULL,
+                            "only %zu samples: a drop-test record needs at least %d", n, 2 * MIN_WINDOW_SAMPLES);
     rec->n = n;
-    rec->t0_s = csv.col[0].v[0];
+    rec->t0_s = t0_s;
     rec->dt_s = dt;
     size_t nb = vc->baseline_s > 0 ? (size_t)floor(vc->baseline_s / dt + 1e-9) : 0;
     if (nb > n / 2) {
         st = cu_error_set(err, CU_EINPUT, vc->path, 0, 0, "validation.baseline",
                           "the baseline (%.6g s) is longer than half the record '%s' (%.6g s)", vc->baseline_s,
-                          t->data_path, dt * (double)(n - 1));
-        cu_csv_free(&csv);
+                          src, dt * (double)(n - 1));
+        memset(rec, 0, sizeof *rec);
         return st;
     }
     if (vc->baseline_s > 0 && nb < MIN_BASELINE_SAMPLES) {
         st = cu_error_set(err, CU_EINPUT, vc->path, 0, 0, "validation.baseline",
                           "the baseline (%.6g s) holds only %zu samples of '%s' (step %.6g s); at least %d are needed",
-                          vc->baseline_s, nb, t->data_path, dt, MIN_BASELINE_SAMPLES);
-        cu_csv_free(&csv);
+                          vc->baseline_s, nb, src, dt, MIN_BASELINE_SAMPLES);
+        memset(rec, 0, sizeof *rec);
         return st;
     }
+    rec->n_baseline = nb;
     double *raw = malloc(n * sizeof *raw);
     if (!raw) {
-        cu_csv_free(&csv);
+        memset(rec, 0, sizeof *rec);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
     }
     for (int ch = 0; ch < nch && !st; ch++) {
@@ -636,18 +682,18 @@ cu_status cu_droptest_read(const cu_validation *vc, size_t i, cu_dt_record *rec,
             st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
             break;
         }
-        const double *v = csv.col[index[ch]].v;
+        const double *v = raw_in[ch];
         double mean = 0.0;
         for (size_t k = 0; k < nb; k++)
-            mean += v[k] * factor[ch];
+            mean += v[k];
         rec->baseline[ch] = nb ? mean / (double)nb : 0.0;
         for (size_t k = 0; k < n; k++)
-            raw[k] = v[k] * factor[ch] - rec->baseline[ch];
+            raw[k] = v[k] - rec->baseline[ch];
         if (vc->cfc > 0) {
             if (cu_cfc_filter(raw, n, dt, vc->cfc, vc->padding, rec->y[ch], err) != CU_OK) {
                 char msg[CU_ERR_TEXT];
                 snprintf(msg, sizeof msg, "%s", err->message);
-                st = cu_error_set(err, CU_EINPUT, t->data_path, 0, 0, NULL, "filtering column '%s' with CFC %g: %s",
+                st = cu_error_set(err, CU_EINPUT, src, 0, 0, NULL, "filtering column '%s' with CFC %g: %s",
                                   t->col[ch], vc->cfc, msg);
             }
         } else {
@@ -665,7 +711,6 @@ cu_status cu_droptest_read(const cu_validation *vc, size_t i, cu_dt_record *rec,
     }
     free(raw);
     if (st) {
-        cu_csv_free(&csv);
         cu_dt_record_free(rec);
         return st;
     }
@@ -683,7 +728,7 @@ cu_status cu_droptest_read(const cu_validation *vc, size_t i, cu_dt_record *rec,
     const char *funit = cu_dt_channel_unit(f);
     rec->threshold = fmax(vc->onset_fraction * rec->peak, vc->onset_noise_factor * rec->noise_sd[f]);
     if (!(rec->peak > 0.0) || rec->threshold >= rec->peak) {
-        st = cu_error_set(err, CU_EINPUT, t->data_path, csv.line[ip], 1, NULL,
+        st = cu_error_set(err, CU_EINPUT, src, line_of(line, ip), 1, NULL,
                           "the %s never rises clearly above the noise: peak %.6g %s, %g x the baseline's noise "
                           "sd = %.6g %s", fname, rec->peak, funit, vc->onset_noise_factor,
                           vc->onset_noise_factor * rec->noise_sd[f], funit);
@@ -691,14 +736,14 @@ cu_status cu_droptest_read(const cu_validation *vc, size_t i, cu_dt_record *rec,
     }
     double kon = first_crossing_up(y, 0, ip + 1, rec->threshold);
     if (y[0] >= rec->threshold || kon < 0) {
-        st = cu_error_set(err, CU_EINPUT, t->data_path, csv.line[0], 1, NULL,
+        st = cu_error_set(err, CU_EINPUT, src, line_of(line, 0), 1, NULL,
                           "the record starts above the onset threshold (%.6g %s): it needs pre-trigger data "
                           "before the impact", rec->threshold, funit);
         goto out;
     }
     rec->onset_s = rec->t0_s + kon * dt;
     if (nb && kon < (double)nb) {
-        st = cu_error_set(err, CU_EINPUT, t->data_path, csv.line[(size_t)kon], 1, NULL,
+        st = cu_error_set(err, CU_EINPUT, src, line_of(line, (size_t)kon), 1, NULL,
                           "the impact (onset at t = %.6g s) begins inside the baseline (the first %.6g s of the "
                           "record): record more pre-trigger data or shorten validation.baseline",
                           rec->onset_s, vc->baseline_s);
@@ -721,12 +766,11 @@ cu_status cu_droptest_read(const cu_validation *vc, size_t i, cu_dt_record *rec,
     rec->w0 = a < 0 ? 0 : (size_t)a;
     rec->w1 = b > (double)n ? n : (size_t)b;
     if (rec->w1 < rec->w0 + MIN_WINDOW_SAMPLES)
-        st = cu_error_set(err, CU_EINPUT, t->data_path, csv.line[rec->w0], 1, NULL,
+        st = cu_error_set(err, CU_EINPUT, src, line_of(line, rec->w0), 1, NULL,
                           "the comparison window holds only %zu samples (from t = %.6g s); at least %d are needed",
                           rec->w1 > rec->w0 ? rec->w1 - rec->w0 : 0, rec->t0_s + (double)rec->w0 * dt,
                           MIN_WINDOW_SAMPLES);
 out:
-    cu_csv_free(&csv);
     if (st)
         cu_dt_record_free(rec);
     return st;
@@ -986,19 +1030,15 @@ void cu_dt_synth_opts_default(cu_dt_synth_opts *o)
         o->decimals[c] = 6;
 }
 
-cu_status cu_droptest_synthesize(const cu_validation *vc, size_t i, const cu_cushion *truth,
-                                 const cu_dt_synth_opts *o, const char *note, double *contact_s, cu_error *err)
+/* The model part of a synthetic record: simulated, offsets, hum and noise added, SI units. */
+cu_status cu_droptest_synth_raw(const cu_validation *vc, size_t i, const cu_cushion *truth,
+                                const cu_dt_synth_opts *o, size_t n, double *const raw[CU_DT_MAX_CH],
+                                double *contact_s, cu_error *err)
 {
     const cu_droptest *t = &vc->test[i];
     if (!(o->rate_Hz > 0) || !(o->length_s > o->pre_s) || !(o->pre_s >= 0))
         return cu_error_set(err, CU_EINPUT, NULL, 0, 0, NULL, "synthetic record: bad rate or lengths");
     const int nch = cu_dt_channel_count(vc);
-    double factor[CU_DT_MAX_CH];
-    for (int ch = 0; ch < nch; ch++) {
-        factor[ch] = 1.0;
-        if (t->col[ch][0] && o->unit[ch][0])
-            TRY(cu_dt_unit_factor(ch, o->unit[ch], &factor[ch], NULL, 0, 0, err));
-    }
     gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
     if (!rng)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
@@ -1015,16 +1055,62 @@ cu_status cu_droptest_synthesize(const cu_validation *vc, size_t i, const cu_cus
     cu_droptest_scene(vc, i, truth, &scene);
     cu_sim_result res;
     cu_series ser;
-    cu_status st = run_scene(&scene, o->length_s - o->pre_s + dt, &res, &ser, err);
+    cu_status st = run_scene(&scene, (double)n * dt - o->pre_s + dt, &res, &ser, err);
     if (st) {
         gsl_rng_free(rng);
         return st;
     }
+    size_t hint[CU_DT_MAX_CH] = {0};
+    double p_amb_gauge = scene.cushion.initial_overpressure_Pa; /* transducers read gauge pressure */
+    /* sample by sample, channels inside: the order the generator's draws have always had, so a
+     * seed keeps giving the same record */
+    for (size_t k = 0; k < n; k++) {
+        double tk = (double)k * dt, tau = tk - contact;
+        for (int ch = 0; ch < nch; ch++) {
+            if (!t->col[ch][0] || !raw[ch])
+                continue;
+            double v = model_at(&ser, ch, tau, t->impactor.mass_kg, &hint[ch]);
+            if (ch >= CU_DT_PRESSURE)
+                v += p_amb_gauge;
+            v += o->offset[ch] + o->hum_amp[ch] * sin(2.0 * PI * o->hum_Hz * tk + phase[ch]);
+            if (o->noise_sd[ch] > 0)
+                v += gsl_ran_gaussian(rng, o->noise_sd[ch]);
+            raw[ch][k] = v;
+        }
+    }
+    cu_series_free(&ser);
+    gsl_rng_free(rng);
+    return CU_OK;
+}
+
+cu_status cu_droptest_synthesize(const cu_validation *vc, size_t i, const cu_cushion *truth,
+                                 const cu_dt_synth_opts *o, const char *note, double *contact_s, cu_error *err)
+{
+    const cu_droptest *t = &vc->test[i];
+    if (!(o->rate_Hz > 0) || !(o->length_s > o->pre_s) || !(o->pre_s >= 0))
+        return cu_error_set(err, CU_EINPUT, NULL, 0, 0, NULL, "synthetic record: bad rate or lengths");
+    const int nch = cu_dt_channel_count(vc);
+    double factor[CU_DT_MAX_CH];
+    for (int ch = 0; ch < nch; ch++) {
+        factor[ch] = 1.0;
+        if (t->col[ch][0] && o->unit[ch][0])
+            TRY(cu_dt_unit_factor(ch, o->unit[ch], &factor[ch], NULL, 0, 0, err));
+    }
+    double dt = 1.0 / o->rate_Hz;
+    size_t n = (size_t)floor(o->length_s * o->rate_Hz + 0.5);
+    double *raw[CU_DT_MAX_CH] = {0};
+    cu_status st = CU_OK;
+    for (int ch = 0; ch < nch && !st; ch++)
+        if (t->col[ch][0] && !(raw[ch] = malloc(n * sizeof(double))))
+            st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
+    if (!st)
+        st = cu_droptest_synth_raw(vc, i, truth, o, n, raw, contact_s, err);
     cu_atomic_file af;
-    st = cu_atomic_open(&af, t->data_path, err);
+    if (!st)
+        st = cu_atomic_open(&af, t->data_path, err);
     if (st) {
-        cu_series_free(&ser);
-        gsl_rng_free(rng);
+        for (int ch = 0; ch < CU_DT_MAX_CH; ch++)
+            free(raw[ch]);
         return st;
     }
     FILE *fp = af.fp;
@@ -1043,27 +1129,15 @@ cu_status cu_droptest_synthesize(const cu_validation *vc, size_t i, const cu_cus
         if (t->col[ch][0])
             fprintf(fp, ",%s [%s]", t->col[ch], o->unit[ch][0] ? o->unit[ch] : cu_dt_channel_unit(ch));
     fprintf(fp, "\n");
-    size_t n = (size_t)floor(o->length_s * o->rate_Hz + 0.5);
-    size_t hint[CU_DT_MAX_CH] = {0};
-    double p_amb_gauge = scene.cushion.initial_overpressure_Pa; /* transducers read gauge pressure */
     for (size_t k = 0; k < n; k++) {
-        double tk = (double)k * dt, tau = tk - contact;
-        fprintf(fp, "%.6f", tk);
-        for (int ch = 0; ch < nch; ch++) {
-            if (!t->col[ch][0])
-                continue;
-            double v = model_at(&ser, ch, tau, t->impactor.mass_kg, &hint[ch]);
-            if (ch >= CU_DT_PRESSURE)
-                v += p_amb_gauge;
-            v += o->offset[ch] + o->hum_amp[ch] * sin(2.0 * PI * o->hum_Hz * tk + phase[ch]);
-            if (o->noise_sd[ch] > 0)
-                v += gsl_ran_gaussian(rng, o->noise_sd[ch]);
-            fprintf(fp, ",%.*f", (int)o->decimals[ch], v / factor[ch]);
-        }
+        fprintf(fp, "%.6f", (double)k * dt);
+        for (int ch = 0; ch < nch; ch++)
+            if (t->col[ch][0])
+                fprintf(fp, ",%.*f", (int)o->decimals[ch], raw[ch][k] / factor[ch]);
         fprintf(fp, "\n");
     }
-    cu_series_free(&ser);
-    gsl_rng_free(rng);
+    for (int ch = 0; ch < CU_DT_MAX_CH; ch++)
+        free(raw[ch]);
     if (ferror(fp)) {
         cu_atomic_abort(&af);
         return cu_error_set(err, CU_EIO, t->data_path, 0, 0, NULL, "write error");

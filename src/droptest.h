@@ -126,6 +126,7 @@ typedef struct {
     double end_s;                    /* end of the pulse (record time) */
     int end_found;                   /* 0: the pulse did not end in the record (end_s = last sample) */
     size_t w0, w1;                   /* comparison window [w0, w1) in samples */
+    size_t n_baseline;               /* samples whose mean was subtracted (0: none) */
     char note[2048];                 /* the file's leading comment lines, joined by '\n' */
 } cu_dt_record;
 
@@ -133,6 +134,14 @@ typedef struct {
  * (and the line) or the case file's entry; CU_ENOMEM; CU_EIO. */
 cu_status cu_droptest_read(const cu_validation *vc, size_t i, cu_dt_record *rec, cu_error *err);
 void cu_dt_record_free(cu_dt_record *rec);
+
+/* What cu_droptest_read does once the CSV is parsed, on channels already in SI on the uniform
+ * grid t_k = t0_s + k dt_s: baseline, filter, noise, onset, peak, pulse end, window.  raw[ch] is
+ * NULL for a channel not recorded.  src names the data in messages; line[k] is the line of
+ * sample k (NULL: 0, for records made in memory).  rec->note is left empty. */
+cu_status cu_droptest_process(const cu_validation *vc, size_t i, double t0_s, double dt_s, size_t n,
+                              const double *const raw[CU_DT_MAX_CH], const char *src, const int *line,
+                              cu_dt_record *rec, cu_error *err);
 
 /* The scene of test i on this cushion (the case's ambient and solver settings; max_time as
  * given).  Vents at the test's area; the impact velocity is the measured one. */
@@ -187,6 +196,13 @@ void cu_dt_synth_opts_default(cu_dt_synth_opts *o);
  * (atomically), every channel the test names, with `note` (lines separated by '\n') as the
  * comment header ("# " is prepended to each line).  The contact time in the record is
  * pre_s plus a sub-sample offset drawn from the generator.  *contact_s (may be NULL) gets it. */
+/* The same record in memory, in SI: raw[ch] (n samples each, allocated by the caller; NULL for
+ * channels not wanted) gets channel ch of every channel the test names.  Same seed, same values
+ * as the file (before its rounding to o->decimals). */
+cu_status cu_droptest_synth_raw(const cu_validation *vc, size_t i, const cu_cushion *truth,
+                                const cu_dt_synth_opts *o, size_t n, double *const raw[CU_DT_MAX_CH],
+                                double *contact_s, cu_error *err);
+
 cu_status cu_droptest_synthesize(const cu_validation *vc, size_t i, const cu_cushion *truth,
                                  const cu_dt_synth_opts *o, const char *note, double *contact_s,
                                  cu_error *err);
