@@ -495,6 +495,10 @@ static cu_status uncertainty(objective_ctx *c, cu_cal_result *r, const double *r
                     s += Ai[a][x] * B[x][y] * Ai[y][b];
             r->cov[a][b] = r->identifiable ? corr_np * s * r->scale[a] * r->scale[b] : NAN;
         }
+    /* the sandwich is symmetric in exact arithmetic; make it so in floating point */
+    for (int a = 0; a < p; a++)
+        for (int b = 0; b < a; b++)
+            r->cov[a][b] = r->cov[b][a] = 0.5 * (r->cov[a][b] + r->cov[b][a]);
     for (int a = 0; a < p; a++) {
         double se = sqrt(r->cov[a][a]);
         double se_iid = r->identifiable ? r->sigma_iid * sqrt(Ai[a][a]) * r->scale[a] : NAN;
@@ -862,9 +866,35 @@ out:
     return st;
 }
 
+/* Above this |correlation| two parameters trade off: the data fix mainly one combination. */
+#define TRADEOFF_CORR 0.95
+
+int cu_cal_warnings(const cu_cal_result *r, char (*out)[320], int max)
+{
+    int n = 0;
+    if (!r->identifiable && n < max)
+        snprintf(out[n++], sizeof out[0],
+                 "the tests do not identify the parameters: J^T J has condition number %.3g (limit %.0e), no interval "
+                 "is given; fit fewer parameters or add tests that move them differently", r->condition, COND_MAX);
+    for (int a = 0; a < r->n && r->identifiable; a++)
+        for (int b = a + 1; b < r->n; b++)
+            if (fabs(r->corr[a][b]) > TRADEOFF_CORR && n < max)
+                snprintf(out[n++], sizeof out[0],
+                         "%s and %s trade off (correlation %.3f): the tests fix mainly one combination of them, "
+                         "each alone is known only to its wide interval", param_names[r->param[a]],
+                         param_names[r->param[b]], r->corr[a][b]);
+    for (int a = 0; a < r->n; a++)
+        if (r->at_bound[a] && n < max)
+            snprintf(out[n++], sizeof out[0], "%s ended on its bound (%.6g): its interval means little",
+                     param_names[r->param[a]], r->value[a]);
+    if (!r->converged && n < max)
+        snprintf(out[n++], sizeof out[0], "the minimiser did not converge (%s)", r->stop_reason);
+    return n;
+}
+
 /* ---- output ------------------------------------------------------------------------------------------ */
 
-static void yaml_string(FILE *fp, const char *s)
+void cu_cal_write_yaml_string(FILE *fp, const char *s)
 {
     fputc('"', fp);
     for (; *s; s++) {
@@ -876,6 +906,45 @@ static void yaml_string(FILE *fp, const char *s)
             fputc(*s, fp);
     }
     fputc('"', fp);
+}
+
+void cu_cal_write_cushion_mapping(FILE *fp, const char *key, const cu_cushion *c, const char *name)
+{
+    fprintf(fp, "%s:\n  name: ", key);
+    cu_cal_write_yaml_string(fp, name);
+    fprintf(fp, "\n");
+    if (c->manufacturer[0]) {
+        fprintf(fp, "  manufacturer: ");
+        cu_cal_write_yaml_string(fp, c->manufacturer);
+        fprintf(fp, "\n");
+    }
+    fprintf(fp, "  size: {width: %.10g m, length: %.10g m, height: %.10g m}\n", c->width_m, c->length_m, c->height_m);
+    fprintf(fp, "  mass: %.10g kg\n  chambers:\n", c->mass_kg);
+    for (int i = 0; i < c->n_chambers; i++) {
+        fprintf(fp, "    - {name: ");
+        cu_cal_write_yaml_string(fp, c->chamber[i].name);
+        fprintf(fp, ", height: %.10g m, dead_volume: %.10g m^3}\n", c->chamber[i].height_m,
+                c->chamber[i].dead_volume_m3);
+    }
+    if (c->n_chambers > 1)
+        fprintf(fp, "  bulkhead: {opening_area: %.10g m^2, discharge_coefficient: %.10g}\n", c->bulkhead_area_m2,
+                c->bulkhead_cd);
+    fprintf(fp, "  vents:\n    chamber: ");
+    cu_cal_write_yaml_string(fp, c->chamber[c->vent_chamber].name);
+    fprintf(fp, "\n    count: %d\n    area: {min: %.10g m^2, max: %.10g m^2}\n    discharge_coefficient: %.10g\n",
+            c->vent_count, c->vent_area_min_m2, c->vent_area_max_m2, c->vent_cd);
+    if (c->has_leakage)
+        fprintf(fp, "  leakage: {effective_area: %.10g m^2}\n", c->leakage_area_m2);
+    if (c->has_inlet) {
+        fprintf(fp, "  inlet_valves: {area: %.10g m^2, discharge_coefficient: %.10g, chamber: ", c->inlet_area_m2,
+                c->inlet_cd);
+        cu_cal_write_yaml_string(fp, c->chamber[c->inlet_chamber].name);
+        fprintf(fp, "}\n");
+    }
+    fprintf(fp, "  frame: {tube_diameter: %.10g m, pressure: %.10g Pa}\n", c->frame_tube_diameter_m,
+            c->frame_pressure_Pa);
+    fprintf(fp, "  initial_overpressure: %.10g Pa\n  fabric_thickness: %.10g m\n  top_sheet: {funnel_slope: %.10g}\n",
+            c->initial_overpressure_Pa, c->fabric_thickness_m, c->funnel_slope);
 }
 
 void cu_cal_write_cushion_yaml(FILE *fp, const cu_validation *vc, const cu_cal_result *r)
@@ -902,41 +971,11 @@ void cu_cal_write_cushion_yaml(FILE *fp, const cu_validation *vc, const cu_cal_r
                     "# gives vents.area must scale its area by the same factor.\n", c->vent_cd);
     char name[CU_NAME_MAX + 16];
     snprintf(name, sizeof name, "%s (calibrated)", c->name);
-    fprintf(fp, "cushion:\n  name: ");
-    yaml_string(fp, name);
-    fprintf(fp, "\n");
-    if (c->manufacturer[0]) {
-        fprintf(fp, "  manufacturer: ");
-        yaml_string(fp, c->manufacturer);
-        fprintf(fp, "\n");
-    }
-    fprintf(fp, "  size: {width: %.10g m, length: %.10g m, height: %.10g m}\n", c->width_m, c->length_m, c->height_m);
-    fprintf(fp, "  mass: %.10g kg\n  chambers:\n", c->mass_kg);
-    for (int i = 0; i < c->n_chambers; i++) {
-        fprintf(fp, "    - {name: ");
-        yaml_string(fp, c->chamber[i].name);
-        fprintf(fp, ", height: %.10g m, dead_volume: %.10g m^3}\n", c->chamber[i].height_m,
-                c->chamber[i].dead_volume_m3);
-    }
-    if (c->n_chambers > 1)
-        fprintf(fp, "  bulkhead: {opening_area: %.10g m^2, discharge_coefficient: %.10g}\n", c->bulkhead_area_m2,
-                c->bulkhead_cd);
-    fprintf(fp, "  vents:\n    chamber: ");
-    yaml_string(fp, c->chamber[c->vent_chamber].name);
-    fprintf(fp, "\n    count: %d\n    area: {min: %.10g m^2, max: %.10g m^2}\n    discharge_coefficient: %.10g\n",
-            c->vent_count, amin, amax, cd);
-    if (c->has_leakage)
-        fprintf(fp, "  leakage: {effective_area: %.10g m^2}\n", c->leakage_area_m2);
-    if (c->has_inlet) {
-        fprintf(fp, "  inlet_valves: {area: %.10g m^2, discharge_coefficient: %.10g, chamber: ", c->inlet_area_m2,
-                c->inlet_cd);
-        yaml_string(fp, c->chamber[c->inlet_chamber].name);
-        fprintf(fp, "}\n");
-    }
-    fprintf(fp, "  frame: {tube_diameter: %.10g m, pressure: %.10g Pa}\n", c->frame_tube_diameter_m,
-            c->frame_pressure_Pa);
-    fprintf(fp, "  initial_overpressure: %.10g Pa\n  fabric_thickness: %.10g m\n  top_sheet: {funnel_slope: %.10g}\n",
-            c->initial_overpressure_Pa, c->fabric_thickness_m, c->funnel_slope);
+    cu_cushion w = *c;
+    w.vent_cd = cd;
+    w.vent_area_min_m2 = amin;
+    w.vent_area_max_m2 = amax;
+    cu_cal_write_cushion_mapping(fp, "cushion", &w, name);
     const cu_ambient *a = &vc->ambient;
     fprintf(fp, "ambient: {pressure: %.10g Pa, temperature: %.10g K, gravity: %.10g m/s^2, gamma: %.10g, "
                 "gas_constant: %.10g J/(kg*K)}\n",
@@ -1143,6 +1182,15 @@ void cu_cal_write_json(FILE *fp, const cu_validation *vc, const cu_cal_result *r
     json_matrix(&j, "correlation", r->corr, r->n, r->identifiable);
     cu_json_kv_bool(&j, "identifiable", r->identifiable);
     cu_json_kv_number(&j, "condition_number", r->condition);
+    {
+        char warn[2 * CU_CAL_NPARAM * CU_CAL_NPARAM + 4][320];
+        int nw = cu_cal_warnings(r, warn, (int)(sizeof warn / sizeof warn[0]));
+        cu_json_key(&j, "warnings");
+        cu_json_begin_array(&j);
+        for (int k = 0; k < nw; k++)
+            cu_json_string(&j, warn[k]);
+        cu_json_end_array(&j);
+    }
     cu_json_kv_number(&j, "ci_level", r->ci_level);
     cu_json_kv_number(&j, "dof_effective", r->dof_eff);
     cu_json_kv_number(&j, "t_quantile", r->t_quantile);
@@ -1236,6 +1284,7 @@ void cu_cal_write_json(FILE *fp, const cu_validation *vc, const cu_cal_result *r
         cu_json_end_array(&j);
         cu_json_kv_int(&j, "window_samples", (long)nw);
         cu_json_kv_number(&j, "weighted_residual_rms", r->resid_sd[i]);
+        cu_json_kv_number(&j, "baseline_mean_std_error", r->baseline_se[i]);
         cu_json_kv_number(&j, "autocorrelation_time_samples", r->tau[i]);
         json_model(&j, "nominal_model", en, rec);
         json_model(&j, "calibrated_model", ef, rec);
@@ -1362,6 +1411,10 @@ void cu_cal_print_summary(FILE *fp, const cu_validation *vc, const cu_cal_result
         fprintf(fp, "\n");
     }
     fprintf(fp, "effective dof    %.1f (t = %.3f); condition of J^T J %.3g\n", r->dof_eff, r->t_quantile, r->condition);
+    char warn[2 * CU_CAL_NPARAM * CU_CAL_NPARAM + 4][320];
+    int nw = cu_cal_warnings(r, warn, (int)(sizeof warn / sizeof warn[0]));
+    for (int k = 0; k < nw; k++)
+        fprintf(fp, "WARNING          %s\n", warn[k]);
 
     fprintf(fp, "\nISO/TS 18571 rating of the %s, nominal -> calibrated (Z corridor, P phase, M magnitude, S slope):\n",
             cu_dt_channel_name(vc, f, chn, sizeof chn));

@@ -128,6 +128,20 @@ cu_status cu_cal_fit(const cu_validation *vc, const cu_dt_record *rec, const cu_
  * vent areas scaled up by the excess, with a comment saying so. */
 void cu_cal_write_cushion_yaml(FILE *fp, const cu_validation *vc, const cu_cal_result *r);
 
+/* s as a double-quoted YAML scalar (quotes and backslashes escaped, control characters as \xNN). */
+void cu_cal_write_yaml_string(FILE *fp, const char *s);
+
+/* A cushion as the mapping under `key:` at the top level of a YAML file (the keys of a cushion
+ * file, docs/input.md), with `name` as its name; values as they are (no clipping of a
+ * coefficient above 1). */
+void cu_cal_write_cushion_mapping(FILE *fp, const char *key, const cu_cushion *c, const char *name);
+
+/* Plain warnings about the fit a user should read before trusting the intervals: parameters
+ * that trade off (|correlation| above 0.95), parameters the data do not identify, a parameter on
+ * its bound, a minimiser that did not converge.  Up to max lines of 320 characters; returns the
+ * number written. */
+int cu_cal_warnings(const cu_cal_result *r, char (*out)[320], int max);
+
 /* The results object (keys: docs/validation.md).  calibrated_path: the cushion file written
  * (NULL: none).  max_points: overlay samples per curve in the JSON (decimated). */
 void cu_cal_write_json(FILE *fp, const cu_validation *vc, const cu_cal_result *r, const char *calibrated_path,

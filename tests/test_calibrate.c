@@ -9,6 +9,8 @@
 #include <unistd.h>
 
 #include "calibrate.h"
+#include "calibrated.h"
+#include "fsutil.h"
 #include "config.h"
 #include "jsonread.h"
 #include "tst.h"
@@ -295,4 +297,151 @@ TEST(calibrate_cli)
     CHECK(strstr(buf, "nonsense") != NULL);
     rc = tst_run(buf, sizeof buf, "'%s' calibrate '%s/missing.yaml' 2>&1", tst_cushion_bin(), dir);
     CHECK_INT(rc, 2);
+}
+
+/* Issue 13: exhaust scale and funnel slope fitted jointly.  The funnel slope sets how fast the
+ * contact area grows with the penetration, the exhaust how fast the pressure falls: the four
+ * conditions (two masses, vents open and closed) move them differently, so both are identified
+ * and recovered inside their intervals.  Then the calibrated model file: written with the
+ * provenance, loaded back (cu_calibrated_load) to the same estimates, covariance and cushion. */
+TEST(calibrate_joint_exhaust_and_funnel_and_model_file_round_trip)
+{
+    char dir[PATH_MAX], path[PATH_MAX + 32];
+    cal_dir("cal-joint", dir, sizeof dir);
+    cu_cal_param p[2] = {CU_CAL_EXHAUST, CU_CAL_FUNNEL};
+    double truth[2] = {1.3, 0.8};
+    cu_validation vc;
+    if (synth_case(dir, FOUR_TESTS, p, truth, 2, 4321, &vc, path, sizeof path))
+        return;
+    cu_cal_opts o;
+    memset(&o, 0, sizeof o);
+    CHECK_INT(cu_cal_parse_list("exhaust,funnel", o.fit, &o.n_fit, NULL), CU_OK);
+    cu_dt_record rec[4];
+    cu_error err;
+    size_t nread = 0;
+    for (; nread < vc.n_tests; nread++)
+        if (cu_droptest_read(&vc, nread, &rec[nread], &err) != CU_OK) {
+            tst_fail(__FILE__, __LINE__, "read: %s", err.message);
+            break;
+        }
+    cu_cal_result r;
+    if (nread != vc.n_tests || cu_cal_fit(&vc, rec, &o, &r, &err) != CU_OK) {
+        if (nread == vc.n_tests)
+            tst_fail(__FILE__, __LINE__, "fit: %s", err.message);
+        for (size_t i = 0; i < nread; i++)
+            cu_dt_record_free(&rec[i]);
+        cu_validation_free(&vc);
+        return;
+    }
+    CHECK(r.converged && r.identifiable);
+    CHECK(r.condition > 1.0 && r.condition < 1e6);
+    check_inside(&r, 0, truth[0], 0.02);
+    check_inside(&r, 1, truth[1], 0.05);
+    CHECK(fabs(r.corr[0][1]) < 0.95);
+    CHECK_NEAR(r.corr[0][1], r.cov[0][1] / sqrt(r.cov[0][0] * r.cov[1][1]), 1e-12);
+    char warn[8][320];
+    CHECK_INT(cu_cal_warnings(&r, warn, 8), 0);
+
+    char mpath[PATH_MAX + 32];
+    snprintf(mpath, sizeof mpath, "%s/calibrated.yaml", dir);
+    FILE *fp = fopen(mpath, "w");
+    CHECK(fp != NULL);
+    if (fp) {
+        CHECK_INT(cu_calibrated_write(fp, &vc, &r, &err), CU_OK);
+        fclose(fp);
+        cu_calibrated m;
+        if (cu_calibrated_load(mpath, &m, &err) != CU_OK) {
+            tst_fail(__FILE__, __LINE__, "load: %s:%d:%d: %s", err.file, err.line, err.column, err.message);
+        } else {
+            CHECK_INT(m.n, 2);
+            CHECK_INT(m.param[0], CU_CAL_EXHAUST);
+            CHECK_INT(m.param[1], CU_CAL_FUNNEL);
+            CHECK(m.identifiable);
+            for (int a = 0; a < 2; a++) {
+                CHECK(m.value[a] == r.value[a]);
+                CHECK(m.std_error[a] == r.std_error[a]);
+                for (int b = 0; b < 2; b++)
+                    CHECK(m.cov[a][b] == r.cov[a][b]);
+            }
+            CHECK_INT((int)m.n_data, 4);
+            char sha[65];
+            CHECK_INT(cu_sha256_file(vc.test[2].data_path, sha, &err), CU_OK);
+            CHECK(!strcmp(m.data[2].sha256, sha));
+            CHECK(!strcmp(m.data[2].test, "c"));
+            CHECK_INT(cu_sha256_file(vc.cushion_path, sha, &err), CU_OK);
+            CHECK(!strcmp(m.nominal_cushion_sha256, sha));
+            /* the cushion the file stands for is the fitted one */
+            CHECK_REL(m.cushion.vent_cd, r.calibrated.vent_cd, 1e-9);
+            CHECK_REL(m.cushion.leakage_area_m2, r.calibrated.leakage_area_m2, 1e-9);
+            CHECK_REL(m.cushion.funnel_slope, truth[1], 0.05);
+            CHECK(m.cushion.funnel_slope == r.value[1]);
+            CHECK_REL(m.nominal_cushion.chamber[1].dead_volume_m3, vc.cushion.chamber[1].dead_volume_m3, 1e-9);
+            CHECK_NEAR(m.ambient.gravity_m_s2, vc.ambient.gravity_m_s2, 1e-12);
+            cu_calibrated_free(&m);
+        }
+    }
+    cu_cal_result_free(&r);
+    for (size_t i = 0; i < nread; i++)
+        cu_dt_record_free(&rec[i]);
+    cu_validation_free(&vc);
+}
+
+/* Two parameters that trade off get a plain warning; so does a fit the data cannot identify. */
+TEST(calibrate_warns_when_parameters_trade_off)
+{
+    cu_cal_result r;
+    memset(&r, 0, sizeof r);
+    r.n = 2;
+    r.param[0] = CU_CAL_EXHAUST;
+    r.param[1] = CU_CAL_FUNNEL;
+    r.identifiable = 1;
+    r.converged = 1;
+    r.corr[0][0] = r.corr[1][1] = 1.0;
+    r.corr[0][1] = r.corr[1][0] = -0.97;
+    char warn[8][320];
+    CHECK_INT(cu_cal_warnings(&r, warn, 8), 1);
+    CHECK(strstr(warn[0], "exhaust_scale and funnel_slope trade off") != NULL);
+    r.corr[0][1] = r.corr[1][0] = 0.5;
+    CHECK_INT(cu_cal_warnings(&r, warn, 8), 0);
+    r.identifiable = 0;
+    r.condition = 1e12;
+    CHECK_INT(cu_cal_warnings(&r, warn, 8), 1);
+    CHECK(strstr(warn[0], "do not identify") != NULL);
+}
+
+/* A malformed model file is refused at the offending line. */
+TEST(calibrated_load_rejects_bad_files)
+{
+    char dir[PATH_MAX], path[PATH_MAX + 32];
+    cal_dir("cal-bad", dir, sizeof dir);
+    snprintf(path, sizeof path, "%s/bad.yaml", dir);
+    static const char *const bad[] = {
+        "  parameters:\n    - {name: exhaust_scale, nominal: 1, value: 1.4, lower: 0.1, upper: 10}\n"
+        "    - {name: flux, nominal: 1, value: 1, lower: 0.1, upper: 10}\n"
+        "  identifiable: false\n",
+        "  parameters:\n    - {name: exhaust_scale, nominal: 1, value: 1.4, lower: 0.1, upper: 10}\n"
+        "    - {name: funnel_slope, nominal: 1, value: 1, lower: 0.1, upper: 10}\n"
+        "  identifiable: true\n  covariance: [[1e-6, 2e-7], [3e-7, 1e-6]]\n",
+        "  parameters:\n    - {name: exhaust_scale, nominal: 1, value: 12, lower: 0.1, upper: 10}\n"
+        "  identifiable: true\n  covariance: [[1e-6]]\n",
+        "  parameters:\n    - {name: exhaust_scale, nominal: 1, value: 1.4, lower: 0.1, upper: 10}\n"
+        "  identifiable: true\n",
+    };
+    static const char *const why[] = {"unknown parameter 'flux'", "not symmetric", "value", "needs its covariance"};
+    for (size_t k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        FILE *fp = fopen(path, "w");
+        CHECK(fp != NULL);
+        if (!fp)
+            return;
+        fprintf(fp, "calibration:\n  case: x\n  case_file: x.yaml\n  case_sha256: \"0\"\n  data: []\n%s"
+                    "nominal_cushion: {}\n", bad[k]);
+        fclose(fp);
+        cu_calibrated m;
+        cu_error err;
+        CHECK_INT(cu_calibrated_load(path, &m, &err), CU_EINPUT);
+        CHECK(err.line > 1);
+        if (!strstr(err.message, why[k]) && !strstr(err.field, why[k]))
+            tst_fail(__FILE__, __LINE__, "case %zu: '%s' (field %s) does not say '%s'", k, err.message, err.field,
+                     why[k]);
+    }
 }

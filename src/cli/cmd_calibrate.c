@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "calibrate.h"
+#include "calibrated.h"
 #include "cli.h"
 #include "fsutil.h"
 #include "report.h"
@@ -140,6 +141,19 @@ int cu_cmd_calibrate(int argc, char **argv)
     } else {
         rc = cu_cli_report_error(&err);
     }
+    /* the calibrated model (estimates, covariance, provenance) for `model: ...` in other cases */
+    char model_path[CU_PATH_MAX * 2];
+    snprintf(model_path, sizeof model_path, "%s/%s-calibrated.yaml", out, stem);
+    if (!rc && cu_atomic_open(&af, model_path, &err) == CU_OK) {
+        if (cu_calibrated_write(af.fp, &vc, &res, &err) != CU_OK) {
+            cu_atomic_abort(&af);
+            rc = cu_cli_report_error(&err);
+        } else if (cu_atomic_commit(&af, &err) != CU_OK) {
+            rc = cu_cli_report_error(&err);
+        }
+    } else if (!rc) {
+        rc = cu_cli_report_error(&err);
+    }
     for (size_t i = 0; i < vc.n_tests && !rc; i++) {
         char name[CU_NAME_MAX], path[CU_PATH_MAX * 3];
         safe_name(vc.test[i].name, name, sizeof name);
@@ -163,7 +177,8 @@ int cu_cmd_calibrate(int argc, char **argv)
         }
     }
     if (!rc) {
-        printf("\nwrote %s\n      %s\n      %s/%s-overlay/*.csv\n", json_path, yaml_path, out, stem);
+        printf("\nwrote %s\n      %s\n      %s\n      %s/%s-overlay/*.csv\n", json_path, yaml_path, model_path, out,
+               stem);
         if (pdf) {
             /* the dossier (report.h) draws its validation section from the results just written */
             char pdf_path[CU_PATH_MAX * 2];
