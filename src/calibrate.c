@@ -445,10 +445,21 @@ static cu_status uncertainty(objective_ctx *c, cu_cal_result *r, const double *r
         const size_t nb = rc->n_baseline;
         r->baseline_se[i] = 0.0;
         if (nb > 0) {
-            double vb = gam[0];
-            for (size_t l = 1; l <= M && l < nb; l++)
-                vb += 2.0 * (1.0 - (double)l / (double)nb) * gam[l];
-            vb = fmax(vb, 0.0) / (double)nb;
+            /* lags below nb take the lag-unbiased autocovariance, gam(l) n / (n - l): then the
+             * Fejer-weighted sum estimates Var without bias, and a hum whose period divides the
+             * baseline cancels in it as it does in the true variance.  Only while nb <= n / 2,
+             * so that the factor stays below 2 (the long lags' products are the noisiest), and
+             * only when the sum comes out positive (unlike the 1/n one it need not be): else
+             * the 1/n sum, which cannot be negative. */
+            double vb = gam[0], vb_psd = gam[0];
+            for (size_t l = 1; l <= M && l < nb; l++) {
+                double w = 2.0 * (1.0 - (double)l / (double)nb) * gam[l];
+                vb += w * (double)nw / (double)(nw - (long)l);
+                vb_psd += w;
+            }
+            if (!(2 * nb <= (size_t)nw && vb > 0.0))
+                vb = fmax(vb_psd, 0.0);
+            vb /= (double)nb;
             r->baseline_se[i] = sqrt(vb) * test_weight(c->vc, rc);
             double g[CU_CAL_NPARAM] = {0}, h[CU_CAL_NPARAM] = {0};
             for (long k = 0; k < nw; k++) {
@@ -695,6 +706,7 @@ static cu_status setup_result(const cu_validation *vc, const cu_cal_opts *opts, 
     r->xtol = opts->xtol > 0 ? opts->xtol : 1e-6;
     r->ftol_rel = opts->ftol_rel > 0 ? opts->ftol_rel : 1e-12;
     r->max_eval = opts->max_eval > 0 ? opts->max_eval : 40 + 40 * r->n;
+    r->initial_step = opts->initial_step > 0 ? opts->initial_step : 0.1;
     size_t nt = vc->n_tests;
     r->n_tests = nt;
     if (own_records)
@@ -808,7 +820,7 @@ static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threa
         u[j] = r->nominal[j] / r->scale[j];
         lb[j] = r->lower[j] / r->scale[j];
         ub[j] = r->upper[j] / r->scale[j];
-        step[j] = fmin(0.1, 0.5 * fmax(ub[j] - u[j], u[j] - lb[j]));
+        step[j] = fmin(r->initial_step, 0.5 * fmax(ub[j] - u[j], u[j] - lb[j]));
         xtol[j] = r->xtol;
     }
     if (eval_theta(&ctx, r->nominal, ctx.resid)) {

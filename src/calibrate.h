@@ -76,6 +76,7 @@ typedef struct {
     double xtol;                      /* on the scaled parameters; 0: 1e-6 */
     double ftol_rel;                  /* 0: 1e-12 */
     int max_eval;                     /* 0: 40 + 40 n_fit */
+    double initial_step;              /* BOBYQA's first step on the scaled parameters; 0: 0.1 */
 } cu_cal_opts;
 
 typedef struct {
@@ -98,7 +99,7 @@ typedef struct {
     int nlopt_code;
     char stop_reason[96];
     int converged;
-    double xtol, ftol_rel;
+    double xtol, ftol_rel, initial_step;
     int max_eval;
     long n_resid;
     double cost_initial, cost_final;  /* 1/2 sum r^2 */

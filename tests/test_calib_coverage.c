@@ -4,8 +4,9 @@
  * random phase, sensor offset, sub-sample contact time), made in memory from the model with a
  * known exhaust scale; each is calibrated alone (cu_cal_fit: the fit and its interval, no
  * ratings) and the interval must hold the truth in 92-98 % of them (binomial sd at 95 % and 200
- * trials: 1.5 %).  Kept cheap: records of 0.15 s, solver rtol 1e-5, xtol 1e-4 (a twentieth of a
- * standard error), and the minimiser starts near the truth. */
+ * trials: 1.5 %).  Kept cheap (about 25 s of CPU): records of 0.15 s, solver rtol 1e-5, xtol
+ * 1e-4 (a twentieth of a standard error), and the minimiser starts near the truth with a small
+ * first step (the interval is taken at the optimum, wherever the search began). */
 #include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -60,6 +61,7 @@ TEST(calibrate_interval_covers_the_truth_in_95_percent)
     cu_cal_opts opts = {0};
     opts.threads = 1;
     opts.xtol = 1e-4;
+    opts.initial_step = 0.02; /* the start is 1.5 % from the truth */
     int covered = 0, covered_iid = 0, fitted = 0;
     double sum_z2 = 0.0;
     for (int s = 0; s < N_RECORDS && raw[CU_DT_GROUND_FORCE]; s++) {
