@@ -8,11 +8,12 @@
  * BOBYQA (bounded, derivative-free) on the parameters divided by their scales.  At the optimum
  * the Jacobian of the residuals is taken by central differences and the covariance is
  *
- *     C = (J^T J)^-1 [ sum_t tau_t s_t^2 J_t^T J_t ] (J^T J)^-1
+ *     C = (J^T J)^-1 [ sum_t J_t^T Sigma_t J_t ] (J^T J)^-1
  *
- * with s_t^2 the mean squared residual of test t and tau_t the integrated autocorrelation time
- * of its residuals (filtered samples are not independent).  For independent residuals of one
- * variance (tau_t = 1, s_t = s) this is the textbook s^2 (J^T J)^-1, which is reported as well.
+ * with Sigma_t the covariance of test t's errors over its window: the residuals' sample
+ * autocovariance at every lag (filtered samples, and mains hum, are not independent) plus the
+ * error of the subtracted baseline mean, one offset on every sample.  For independent residuals
+ * of one variance and no baseline this is the textbook s^2 (J^T J)^-1, reported as well.
  * docs/validation.md has the rules, the stopping criteria and the output keys.
  *
  * Each test is rated with ISO/TS 18571 (iso18571.h) on every channel it has, with the nominal
