@@ -286,12 +286,17 @@ static double objective(unsigned n, const double *u, double *grad, void *data)
 
 /* ---- statistics at the optimum ------------------------------------------------------------------ */
 
-/* Integrated autocorrelation time (samples) of r[0..n) with Sokal's window. */
-static double autocorr_time(const double *r, size_t n)
+/* Autocovariance of r[0..n) (products not centred: a misfit that persists over the window is
+ * an error the interval has to carry, not a mean to remove) up to Sokal's automatic window:
+ * gam[0..*m] with *m the smallest lag M >= SOKAL_C tau(M), at most n / 4.  gam has n / 4 + 1
+ * entries.  Returns tau = 1 + 2 sum_{l=1..M} gam[l] / gam[0] (at least 1). */
+static double autocovariance(const double *r, size_t n, double *gam, size_t *m)
 {
     double c0 = 0.0;
     for (size_t k = 0; k < n; k++)
         c0 += r[k] * r[k];
+    gam[0] = c0 / (double)n;
+    *m = 0;
     if (!(c0 > 0.0) || n < 8)
         return 1.0;
     size_t mmax = n / 4;
@@ -300,6 +305,8 @@ static double autocorr_time(const double *r, size_t n)
         double cl = 0.0;
         for (size_t k = 0; k + l < n; k++)
             cl += r[k] * r[k + l];
+        gam[l] = cl / (double)n;
+        *m = l;
         tau += 2.0 * cl / c0;
         if ((double)l >= SOKAL_C * tau)
             break;
@@ -380,34 +387,103 @@ static cu_status uncertainty(objective_ctx *c, cu_cal_result *r, const double *r
         for (long k = 0; k < N; k++)
             J[k * p + j] = (rp[k] - rm[k]) / (up - dn);
     }
-    /* A = J^T J, B = sum_t tau_t s_t^2 J_t^T J_t; scaled by the parameter scales for the
-     * condition number. */
+    /* A = J^T J and B = J^T Cov(dr) J (docs/validation.md, "The confidence interval"): per test,
+     * the residuals' autocovariance gam up to Sokal's window over the window's sample pairs, plus
+     * the error of the subtracted baseline mean, which is one offset on every sample of the test.
+     * Everything in the parameter scales, for the condition number. */
     double A[CU_CAL_NPARAM][CU_CAL_NPARAM] = {{0}}, B[CU_CAL_NPARAM][CU_CAL_NPARAM] = {{0}};
     long m = 0;
     double ssr = 0.0, neff = 0.0;
+    size_t gcap = 1;
+    for (size_t i = 0; i < r->n_tests; i++)
+        gcap = (size_t)r->n_win[i] + 1 > gcap ? (size_t)r->n_win[i] + 1 : gcap;
+    double *gam = malloc(gcap * sizeof *gam), *Js = malloc((size_t)N * (size_t)p * sizeof *Js);
+    if (!gam || !Js) {
+        free(gam);
+        free(Js);
+        st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (covariance)");
+        goto out;
+    }
+    for (long k = 0; k < N; k++)
+        for (int a = 0; a < p; a++)
+            Js[k * p + a] = J[k * p + a] * r->scale[a];
     for (size_t i = 0; i < r->n_tests; i++) {
-        long nw = r->n_win[i];
-        double s2 = 0.0;
-        for (long k = 0; k < nw; k++)
-            s2 += r0[m + k] * r0[m + k];
-        ssr += s2;
-        s2 /= (double)nw;
-        r->resid_sd[i] = sqrt(s2);
-        r->tau[i] = autocorr_time(r0 + m, (size_t)nw);
+        const long nw = r->n_win[i];
+        const double *Jt = Js + m * p;
+        size_t Ms;
+        r->tau[i] = autocovariance(r0 + m, (size_t)nw, gam, &Ms);
+        /* the covariance sums the autocovariance over every lag the window has, not only up to
+         * Sokal's window: a narrow-band error (mains hum) correlates samples a period apart,
+         * and only the full sample autocovariance (1/n, not centred) is positive semi-definite */
+        const size_t M = (size_t)nw - 1;
+        for (size_t l = Ms + 1; l <= M; l++) {
+            double cl = 0.0;
+            for (size_t k = 0; k + l < (size_t)nw; k++)
+                cl += r0[m + (long)k] * r0[m + (long)(k + l)];
+            gam[l] = cl / (double)nw;
+        }
+        ssr += gam[0] * (double)nw;
+        r->resid_sd[i] = sqrt(gam[0]);
         neff += (double)nw / r->tau[i];
         double Bt[CU_CAL_NPARAM][CU_CAL_NPARAM] = {{0}};
-        for (long k = m; k < m + nw; k++)
+        for (long k = 0; k < nw; k++) {
             for (int a = 0; a < p; a++)
-                for (int b = 0; b < p; b++) {
-                    double v = J[k * p + a] * J[k * p + b] * r->scale[a] * r->scale[b];
-                    A[a][b] += v;
-                    Bt[a][b] += v;
+                for (int b = 0; b < p; b++)
+                    A[a][b] += Jt[k * p + a] * Jt[k * p + b];
+            long l0 = k - (long)M < 0 ? 0 : k - (long)M, l1 = k + (long)M >= nw ? nw - 1 : k + (long)M;
+            for (long l = l0; l <= l1; l++) {
+                double g = gam[l > k ? l - k : k - l];
+                for (int a = 0; a < p; a++)
+                    for (int b = 0; b < p; b++)
+                        Bt[a][b] += Jt[k * p + a] * g * Jt[l * p + b];
+            }
+        }
+        /* the baseline mean, one offset on every sample: Var = (1/nb^2) sum_{j,j' < nb}
+         * gam(j - j'), its covariance with window sample K (record index) (1/nb) sum_{j < nb}
+         * gam(K - j), both from the window's noise (stationary noise assumed) */
+        const cu_dt_record *rc = &c->rec[i];
+        const size_t nb = rc->n_baseline;
+        r->baseline_se[i] = 0.0;
+        if (nb > 0) {
+            /* lags below nb take the lag-unbiased autocovariance, gam(l) n / (n - l): then the
+             * Fejer-weighted sum estimates Var without bias, and a hum whose period divides the
+             * baseline cancels in it as it does in the true variance.  Only while nb <= n / 2,
+             * so that the factor stays below 2 (the long lags' products are the noisiest), and
+             * only when the sum comes out positive (unlike the 1/n one it need not be): else
+             * the 1/n sum, which cannot be negative. */
+            double vb = gam[0], vb_psd = gam[0];
+            for (size_t l = 1; l <= M && l < nb; l++) {
+                double w = 2.0 * (1.0 - (double)l / (double)nb) * gam[l];
+                vb += w * (double)nw / (double)(nw - (long)l);
+                vb_psd += w;
+            }
+            if (!(2 * nb <= (size_t)nw && vb > 0.0))
+                vb = fmax(vb_psd, 0.0);
+            vb /= (double)nb;
+            r->baseline_se[i] = sqrt(vb) * test_weight(c->vc, rc);
+            double g[CU_CAL_NPARAM] = {0}, h[CU_CAL_NPARAM] = {0};
+            for (long k = 0; k < nw; k++) {
+                size_t K = rc->w0 + (size_t)k;
+                double ck = 0.0;
+                for (size_t j = K > M ? K - M : 0; j < nb && j <= K + M; j++)
+                    ck += gam[K > j ? K - j : j - K];
+                ck /= (double)nb;
+                for (int a = 0; a < p; a++) {
+                    g[a] += Jt[k * p + a];
+                    h[a] += Jt[k * p + a] * ck;
                 }
+            }
+            for (int a = 0; a < p; a++)
+                for (int b = 0; b < p; b++)
+                    Bt[a][b] += vb * g[a] * g[b] - h[a] * g[b] - g[a] * h[b];
+        }
         for (int a = 0; a < p; a++)
             for (int b = 0; b < p; b++)
-                B[a][b] += r->tau[i] * s2 * Bt[a][b];
+                B[a][b] += Bt[a][b];
         m += nw;
     }
+    free(gam);
+    free(Js);
     double Ai[CU_CAL_NPARAM][CU_CAL_NPARAM] = {{0}}, Ac[CU_CAL_NPARAM][CU_CAL_NPARAM];
     memcpy(Ac, A, sizeof Ac);
     r->condition = sym_inverse(p, Ac, Ai);
@@ -430,6 +506,10 @@ static cu_status uncertainty(objective_ctx *c, cu_cal_result *r, const double *r
                     s += Ai[a][x] * B[x][y] * Ai[y][b];
             r->cov[a][b] = r->identifiable ? corr_np * s * r->scale[a] * r->scale[b] : NAN;
         }
+    /* the sandwich is symmetric in exact arithmetic; make it so in floating point */
+    for (int a = 0; a < p; a++)
+        for (int b = 0; b < a; b++)
+            r->cov[a][b] = r->cov[b][a] = 0.5 * (r->cov[a][b] + r->cov[b][a]);
     for (int a = 0; a < p; a++) {
         double se = sqrt(r->cov[a][a]);
         double se_iid = r->identifiable ? r->sigma_iid * sqrt(Ai[a][a]) * r->scale[a] : NAN;
@@ -565,6 +645,7 @@ void cu_cal_result_free(cu_cal_result *r)
     free(r->final_eval);
     free(r->tau);
     free(r->resid_sd);
+    free(r->baseline_se);
     free(r->n_win);
     memset(r, 0, sizeof *r);
 }
@@ -606,13 +687,12 @@ static const char *nlopt_reason(int code)
     }
 }
 
-cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_result *r, cu_error *err)
+/* The parameters, their boxes, the options and the per-test arrays; r->rec is allocated when
+ * own_records (cu_calibrate reads into it). */
+static cu_status setup_result(const cu_validation *vc, const cu_cal_opts *opts, int own_records, cu_cal_result *r,
+                              cu_error *err)
 {
-    double t_start = now_s();
     memset(r, 0, sizeof *r);
-    cu_cal_opts def = {0};
-    if (!opts)
-        opts = &def;
     r->n = opts->n_fit > 0 ? opts->n_fit : 1;
     if (opts->n_fit > 0)
         memcpy(r->param, opts->fit, (size_t)opts->n_fit * sizeof *opts->fit);
@@ -626,18 +706,56 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
     r->xtol = opts->xtol > 0 ? opts->xtol : 1e-6;
     r->ftol_rel = opts->ftol_rel > 0 ? opts->ftol_rel : 1e-12;
     r->max_eval = opts->max_eval > 0 ? opts->max_eval : 40 + 40 * r->n;
+    r->initial_step = opts->initial_step > 0 ? opts->initial_step : 0.1;
     size_t nt = vc->n_tests;
     r->n_tests = nt;
-    r->rec = calloc(nt, sizeof *r->rec);
+    if (own_records)
+        r->rec = calloc(nt, sizeof *r->rec);
     r->nominal_eval = calloc(nt, sizeof *r->nominal_eval);
     r->final_eval = calloc(nt, sizeof *r->final_eval);
     r->tau = calloc(nt, sizeof *r->tau);
     r->resid_sd = calloc(nt, sizeof *r->resid_sd);
+    r->baseline_se = calloc(nt, sizeof *r->baseline_se);
     r->n_win = calloc(nt, sizeof *r->n_win);
-    if (!r->rec || !r->nominal_eval || !r->final_eval || !r->tau || !r->resid_sd || !r->n_win) {
+    if ((own_records && !r->rec) || !r->nominal_eval || !r->final_eval || !r->tau || !r->resid_sd ||
+        !r->baseline_se || !r->n_win) {
         cu_cal_result_free(r);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
     }
+    return CU_OK;
+}
+
+static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_cal_result *r, cu_error *err);
+
+cu_status cu_cal_fit(const cu_validation *vc, const cu_dt_record *rec, const cu_cal_opts *opts, cu_cal_result *r,
+                     cu_error *err)
+{
+    double t_start = now_s();
+    cu_cal_opts def = {0};
+    if (!opts)
+        opts = &def;
+    TRY(setup_result(vc, opts, 0, r, err));
+    for (size_t i = 0; i < vc->n_tests; i++) {
+        r->n_win[i] = (long)(rec[i].w1 - rec[i].w0);
+        r->n_resid += r->n_win[i];
+    }
+    cu_status st = fit(vc, rec, opts->threads, r, err);
+    if (st) {
+        cu_cal_result_free(r);
+        return st;
+    }
+    r->run_time_s = now_s() - t_start;
+    return CU_OK;
+}
+
+cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_result *r, cu_error *err)
+{
+    double t_start = now_s();
+    cu_cal_opts def = {0};
+    if (!opts)
+        opts = &def;
+    TRY(setup_result(vc, opts, 1, r, err));
+    size_t nt = vc->n_tests;
     cu_status st = CU_OK;
     for (size_t i = 0; i < nt && !st; i++) {
         st = cu_droptest_read(vc, i, &r->rec[i], err);
@@ -659,15 +777,31 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
             st = cu_error_set(err, CU_EINPUT, vc->path, vc->test[i].where.line, vc->test[i].where.column,
                               vc->test[i].where.field, "the nominal model fails on test '%s': %s", vc->test[i].name,
                               r->nominal_eval[i].error);
+    if (!st)
+        st = fit(vc, r->rec, threads, r, err);
+    if (!st)
+        st = cu_cal_evaluate(vc, r->rec, &r->calibrated, threads, r->final_eval, err);
+    for (size_t i = 0; i < nt && !st; i++)
+        if (!r->final_eval[i].ok)
+            st = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, NULL, "the calibrated model fails on test '%s': %s",
+                              vc->test[i].name, r->final_eval[i].error);
     if (st) {
         cu_cal_result_free(r);
         return st;
     }
+    r->run_time_s = now_s() - t_start;
+    return CU_OK;
+}
 
+/* Minimise, then the covariance and the intervals at the optimum, and r->calibrated. */
+static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_cal_result *r, cu_error *err)
+{
+    size_t nt = vc->n_tests;
+    cu_status st = CU_OK;
     objective_ctx ctx;
     memset(&ctx, 0, sizeof ctx);
     ctx.vc = vc;
-    ctx.rec = r->rec;
+    ctx.rec = rec;
     ctx.r = r;
     ctx.threads = threads;
     ctx.n_resid = r->n_resid;
@@ -686,7 +820,7 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
         u[j] = r->nominal[j] / r->scale[j];
         lb[j] = r->lower[j] / r->scale[j];
         ub[j] = r->upper[j] / r->scale[j];
-        step[j] = fmin(0.1, 0.5 * fmax(ub[j] - u[j], u[j] - lb[j]));
+        step[j] = fmin(r->initial_step, 0.5 * fmax(ub[j] - u[j], u[j] - lb[j]));
         xtol[j] = r->xtol;
     }
     if (eval_theta(&ctx, r->nominal, ctx.resid)) {
@@ -730,11 +864,6 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
     if (st)
         goto out;
     cu_cal_apply(&vc->cushion, r->param, r->value, r->n, &r->calibrated);
-    st = cu_cal_evaluate(vc, r->rec, &r->calibrated, threads, r->final_eval, err);
-    for (size_t i = 0; i < nt && !st; i++)
-        if (!r->final_eval[i].ok)
-            st = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, NULL, "the calibrated model fails on test '%s': %s",
-                              vc->test[i].name, r->final_eval[i].error);
 out:
     if (opt)
         nlopt_destroy(opt);
@@ -746,17 +875,38 @@ out:
     free(ctx.err);
     free(ctx.resid);
     free(r0);
-    if (st) {
-        cu_cal_result_free(r);
-        return st;
-    }
-    r->run_time_s = now_s() - t_start;
-    return CU_OK;
+    return st;
+}
+
+/* Above this |correlation| two parameters trade off: the data fix mainly one combination. */
+#define TRADEOFF_CORR 0.95
+
+int cu_cal_warnings(const cu_cal_result *r, char (*out)[320], int max)
+{
+    int n = 0;
+    if (!r->identifiable && n < max)
+        snprintf(out[n++], sizeof out[0],
+                 "the tests do not identify the parameters: J^T J has condition number %.3g (limit %.0e), no interval "
+                 "is given; fit fewer parameters or add tests that move them differently", r->condition, COND_MAX);
+    for (int a = 0; a < r->n && r->identifiable; a++)
+        for (int b = a + 1; b < r->n; b++)
+            if (fabs(r->corr[a][b]) > TRADEOFF_CORR && n < max)
+                snprintf(out[n++], sizeof out[0],
+                         "%s and %s trade off (correlation %.3f): the tests fix mainly one combination of them, "
+                         "each alone is known only to its wide interval", param_names[r->param[a]],
+                         param_names[r->param[b]], r->corr[a][b]);
+    for (int a = 0; a < r->n; a++)
+        if (r->at_bound[a] && n < max)
+            snprintf(out[n++], sizeof out[0], "%s ended on its bound (%.6g): its interval means little",
+                     param_names[r->param[a]], r->value[a]);
+    if (!r->converged && n < max)
+        snprintf(out[n++], sizeof out[0], "the minimiser did not converge (%s)", r->stop_reason);
+    return n;
 }
 
 /* ---- output ------------------------------------------------------------------------------------------ */
 
-static void yaml_string(FILE *fp, const char *s)
+void cu_cal_write_yaml_string(FILE *fp, const char *s)
 {
     fputc('"', fp);
     for (; *s; s++) {
@@ -768,6 +918,45 @@ static void yaml_string(FILE *fp, const char *s)
             fputc(*s, fp);
     }
     fputc('"', fp);
+}
+
+void cu_cal_write_cushion_mapping(FILE *fp, const char *key, const cu_cushion *c, const char *name)
+{
+    fprintf(fp, "%s:\n  name: ", key);
+    cu_cal_write_yaml_string(fp, name);
+    fprintf(fp, "\n");
+    if (c->manufacturer[0]) {
+        fprintf(fp, "  manufacturer: ");
+        cu_cal_write_yaml_string(fp, c->manufacturer);
+        fprintf(fp, "\n");
+    }
+    fprintf(fp, "  size: {width: %.10g m, length: %.10g m, height: %.10g m}\n", c->width_m, c->length_m, c->height_m);
+    fprintf(fp, "  mass: %.10g kg\n  chambers:\n", c->mass_kg);
+    for (int i = 0; i < c->n_chambers; i++) {
+        fprintf(fp, "    - {name: ");
+        cu_cal_write_yaml_string(fp, c->chamber[i].name);
+        fprintf(fp, ", height: %.10g m, dead_volume: %.10g m^3}\n", c->chamber[i].height_m,
+                c->chamber[i].dead_volume_m3);
+    }
+    if (c->n_chambers > 1)
+        fprintf(fp, "  bulkhead: {opening_area: %.10g m^2, discharge_coefficient: %.10g}\n", c->bulkhead_area_m2,
+                c->bulkhead_cd);
+    fprintf(fp, "  vents:\n    chamber: ");
+    cu_cal_write_yaml_string(fp, c->chamber[c->vent_chamber].name);
+    fprintf(fp, "\n    count: %d\n    area: {min: %.10g m^2, max: %.10g m^2}\n    discharge_coefficient: %.10g\n",
+            c->vent_count, c->vent_area_min_m2, c->vent_area_max_m2, c->vent_cd);
+    if (c->has_leakage)
+        fprintf(fp, "  leakage: {effective_area: %.10g m^2}\n", c->leakage_area_m2);
+    if (c->has_inlet) {
+        fprintf(fp, "  inlet_valves: {area: %.10g m^2, discharge_coefficient: %.10g, chamber: ", c->inlet_area_m2,
+                c->inlet_cd);
+        cu_cal_write_yaml_string(fp, c->chamber[c->inlet_chamber].name);
+        fprintf(fp, "}\n");
+    }
+    fprintf(fp, "  frame: {tube_diameter: %.10g m, pressure: %.10g Pa}\n", c->frame_tube_diameter_m,
+            c->frame_pressure_Pa);
+    fprintf(fp, "  initial_overpressure: %.10g Pa\n  fabric_thickness: %.10g m\n  top_sheet: {funnel_slope: %.10g}\n",
+            c->initial_overpressure_Pa, c->fabric_thickness_m, c->funnel_slope);
 }
 
 void cu_cal_write_cushion_yaml(FILE *fp, const cu_validation *vc, const cu_cal_result *r)
@@ -794,41 +983,11 @@ void cu_cal_write_cushion_yaml(FILE *fp, const cu_validation *vc, const cu_cal_r
                     "# gives vents.area must scale its area by the same factor.\n", c->vent_cd);
     char name[CU_NAME_MAX + 16];
     snprintf(name, sizeof name, "%s (calibrated)", c->name);
-    fprintf(fp, "cushion:\n  name: ");
-    yaml_string(fp, name);
-    fprintf(fp, "\n");
-    if (c->manufacturer[0]) {
-        fprintf(fp, "  manufacturer: ");
-        yaml_string(fp, c->manufacturer);
-        fprintf(fp, "\n");
-    }
-    fprintf(fp, "  size: {width: %.10g m, length: %.10g m, height: %.10g m}\n", c->width_m, c->length_m, c->height_m);
-    fprintf(fp, "  mass: %.10g kg\n  chambers:\n", c->mass_kg);
-    for (int i = 0; i < c->n_chambers; i++) {
-        fprintf(fp, "    - {name: ");
-        yaml_string(fp, c->chamber[i].name);
-        fprintf(fp, ", height: %.10g m, dead_volume: %.10g m^3}\n", c->chamber[i].height_m,
-                c->chamber[i].dead_volume_m3);
-    }
-    if (c->n_chambers > 1)
-        fprintf(fp, "  bulkhead: {opening_area: %.10g m^2, discharge_coefficient: %.10g}\n", c->bulkhead_area_m2,
-                c->bulkhead_cd);
-    fprintf(fp, "  vents:\n    chamber: ");
-    yaml_string(fp, c->chamber[c->vent_chamber].name);
-    fprintf(fp, "\n    count: %d\n    area: {min: %.10g m^2, max: %.10g m^2}\n    discharge_coefficient: %.10g\n",
-            c->vent_count, amin, amax, cd);
-    if (c->has_leakage)
-        fprintf(fp, "  leakage: {effective_area: %.10g m^2}\n", c->leakage_area_m2);
-    if (c->has_inlet) {
-        fprintf(fp, "  inlet_valves: {area: %.10g m^2, discharge_coefficient: %.10g, chamber: ", c->inlet_area_m2,
-                c->inlet_cd);
-        yaml_string(fp, c->chamber[c->inlet_chamber].name);
-        fprintf(fp, "}\n");
-    }
-    fprintf(fp, "  frame: {tube_diameter: %.10g m, pressure: %.10g Pa}\n", c->frame_tube_diameter_m,
-            c->frame_pressure_Pa);
-    fprintf(fp, "  initial_overpressure: %.10g Pa\n  fabric_thickness: %.10g m\n  top_sheet: {funnel_slope: %.10g}\n",
-            c->initial_overpressure_Pa, c->fabric_thickness_m, c->funnel_slope);
+    cu_cushion w = *c;
+    w.vent_cd = cd;
+    w.vent_area_min_m2 = amin;
+    w.vent_area_max_m2 = amax;
+    cu_cal_write_cushion_mapping(fp, "cushion", &w, name);
     const cu_ambient *a = &vc->ambient;
     fprintf(fp, "ambient: {pressure: %.10g Pa, temperature: %.10g K, gravity: %.10g m/s^2, gamma: %.10g, "
                 "gas_constant: %.10g J/(kg*K)}\n",
@@ -1035,6 +1194,15 @@ void cu_cal_write_json(FILE *fp, const cu_validation *vc, const cu_cal_result *r
     json_matrix(&j, "correlation", r->corr, r->n, r->identifiable);
     cu_json_kv_bool(&j, "identifiable", r->identifiable);
     cu_json_kv_number(&j, "condition_number", r->condition);
+    {
+        char warn[2 * CU_CAL_NPARAM * CU_CAL_NPARAM + 4][320];
+        int nw = cu_cal_warnings(r, warn, (int)(sizeof warn / sizeof warn[0]));
+        cu_json_key(&j, "warnings");
+        cu_json_begin_array(&j);
+        for (int k = 0; k < nw; k++)
+            cu_json_string(&j, warn[k]);
+        cu_json_end_array(&j);
+    }
     cu_json_kv_number(&j, "ci_level", r->ci_level);
     cu_json_kv_number(&j, "dof_effective", r->dof_eff);
     cu_json_kv_number(&j, "t_quantile", r->t_quantile);
@@ -1128,6 +1296,7 @@ void cu_cal_write_json(FILE *fp, const cu_validation *vc, const cu_cal_result *r
         cu_json_end_array(&j);
         cu_json_kv_int(&j, "window_samples", (long)nw);
         cu_json_kv_number(&j, "weighted_residual_rms", r->resid_sd[i]);
+        cu_json_kv_number(&j, "baseline_mean_std_error", r->baseline_se[i]);
         cu_json_kv_number(&j, "autocorrelation_time_samples", r->tau[i]);
         json_model(&j, "nominal_model", en, rec);
         json_model(&j, "calibrated_model", ef, rec);
@@ -1254,6 +1423,10 @@ void cu_cal_print_summary(FILE *fp, const cu_validation *vc, const cu_cal_result
         fprintf(fp, "\n");
     }
     fprintf(fp, "effective dof    %.1f (t = %.3f); condition of J^T J %.3g\n", r->dof_eff, r->t_quantile, r->condition);
+    char warn[2 * CU_CAL_NPARAM * CU_CAL_NPARAM + 4][320];
+    int nw = cu_cal_warnings(r, warn, (int)(sizeof warn / sizeof warn[0]));
+    for (int k = 0; k < nw; k++)
+        fprintf(fp, "WARNING          %s\n", warn[k]);
 
     fprintf(fp, "\nISO/TS 18571 rating of the %s, nominal -> calibrated (Z corridor, P phase, M magnitude, S slope):\n",
             cu_dt_channel_name(vc, f, chn, sizeof chn));

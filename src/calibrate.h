@@ -8,11 +8,12 @@
  * BOBYQA (bounded, derivative-free) on the parameters divided by their scales.  At the optimum
  * the Jacobian of the residuals is taken by central differences and the covariance is
  *
- *     C = (J^T J)^-1 [ sum_t tau_t s_t^2 J_t^T J_t ] (J^T J)^-1
+ *     C = (J^T J)^-1 [ sum_t J_t^T Sigma_t J_t ] (J^T J)^-1
  *
- * with s_t^2 the mean squared residual of test t and tau_t the integrated autocorrelation time
- * of its residuals (filtered samples are not independent).  For independent residuals of one
- * variance (tau_t = 1, s_t = s) this is the textbook s^2 (J^T J)^-1, which is reported as well.
+ * with Sigma_t the covariance of test t's errors over its window: the residuals' sample
+ * autocovariance at every lag (filtered samples, and mains hum, are not independent) plus the
+ * error of the subtracted baseline mean, one offset on every sample.  For independent residuals
+ * of one variance and no baseline this is the textbook s^2 (J^T J)^-1, reported as well.
  * docs/validation.md has the rules, the stopping criteria and the output keys.
  *
  * Each test is rated with ISO/TS 18571 (iso18571.h) on every channel it has, with the nominal
@@ -76,6 +77,7 @@ typedef struct {
     double xtol;                      /* on the scaled parameters; 0: 1e-6 */
     double ftol_rel;                  /* 0: 1e-12 */
     int max_eval;                     /* 0: 40 + 40 n_fit */
+    double initial_step;              /* BOBYQA's first step on the scaled parameters; 0: 0.1 */
 } cu_cal_opts;
 
 typedef struct {
@@ -98,7 +100,7 @@ typedef struct {
     int nlopt_code;
     char stop_reason[96];
     int converged;
-    double xtol, ftol_rel;
+    double xtol, ftol_rel, initial_step;
     int max_eval;
     long n_resid;
     double cost_initial, cost_final;  /* 1/2 sum r^2 */
@@ -107,6 +109,7 @@ typedef struct {
     cu_dt_record *rec;
     cu_cal_eval *nominal_eval, *final_eval;
     double *tau, *resid_sd;           /* autocorrelation time (samples) and rms of the weighted residuals */
+    double *baseline_se;              /* standard error of the subtracted baseline mean, fit channel SI */
     long *n_win;
     cu_cushion calibrated;            /* the model's cushion at the optimum (coefficients may exceed 1 internally) */
     double run_time_s;
@@ -116,10 +119,30 @@ typedef struct {
 cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_result *r, cu_error *err);
 void cu_cal_result_free(cu_cal_result *r);
 
+/* The fit and its intervals alone, on records the caller read or made (cu_droptest_process),
+ * one per test of vc; no ratings (nominal_eval, final_eval stay empty) and r->rec stays NULL:
+ * the records remain the caller's.  For studies of the estimator itself (coverage tests). */
+cu_status cu_cal_fit(const cu_validation *vc, const cu_dt_record *rec, const cu_cal_opts *opts, cu_cal_result *r,
+                     cu_error *err);
+
 /* The calibrated cushion as a cushion file (cushion: + ambient:), loadable by cu_cushion_load.
  * A vent discharge coefficient above 1 (a large exhaust_scale) is written as coefficient 1 and
  * vent areas scaled up by the excess, with a comment saying so. */
 void cu_cal_write_cushion_yaml(FILE *fp, const cu_validation *vc, const cu_cal_result *r);
+
+/* s as a double-quoted YAML scalar (quotes and backslashes escaped, control characters as \xNN). */
+void cu_cal_write_yaml_string(FILE *fp, const char *s);
+
+/* A cushion as the mapping under `key:` at the top level of a YAML file (the keys of a cushion
+ * file, docs/input.md), with `name` as its name; values as they are (no clipping of a
+ * coefficient above 1). */
+void cu_cal_write_cushion_mapping(FILE *fp, const char *key, const cu_cushion *c, const char *name);
+
+/* Plain warnings about the fit a user should read before trusting the intervals: parameters
+ * that trade off (|correlation| above 0.95), parameters the data do not identify, a parameter on
+ * its bound, a minimiser that did not converge.  Up to max lines of 320 characters; returns the
+ * number written. */
+int cu_cal_warnings(const cu_cal_result *r, char (*out)[320], int max);
 
 /* The results object (keys: docs/validation.md).  calibrated_path: the cushion file written
  * (NULL: none).  max_points: overlay samples per curve in the JSON (decimated). */

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "calibrate.h"
+#include "calibrated.h"
 #include "cli.h"
 #include "fsutil.h"
 #include "report.h"
@@ -146,6 +147,18 @@ int cu_cmd_calibrate(int argc, char **argv)
             st = cu_atomic_commit(&af, &err);
         }
     }
+    /* the calibrated model (estimates, covariance, provenance) for `model: ...` in other cases */
+    char model_path[CU_PATH_MAX * 2];
+    snprintf(model_path, sizeof model_path, "%s/%s-calibrated.yaml", out, stem);
+    if (!st) {
+        snprintf(path, sizeof path, "%s/%s-calibrated.yaml", stage, stem);
+        if (!(st = cu_atomic_open(&af, path, &err))) {
+            if ((st = cu_calibrated_write(af.fp, &vc, &res, &err)))
+                cu_atomic_abort(&af);
+            else
+                st = cu_atomic_commit(&af, &err);
+        }
+    }
     for (size_t i = 0; i < vc.n_tests && !st; i++) {
         char name[CU_NAME_MAX];
         safe_name(vc.test[i].name, name, sizeof name);
@@ -173,7 +186,8 @@ int cu_cmd_calibrate(int argc, char **argv)
     if (st) {
         rc = cu_cli_report_staged(&set, &err);
     } else {
-        printf("\nwrote %s\n      %s\n      %s/%s-overlay/*.csv\n", json_path, yaml_path, out, stem);
+        printf("\nwrote %s\n      %s\n      %s\n      %s/%s-overlay/*.csv\n", json_path, yaml_path, model_path, out,
+               stem);
         if (pdf)
             printf("      %s\n", pdf_path);
     }
