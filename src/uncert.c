@@ -32,7 +32,11 @@ typedef struct {
 } slot;
 
 #define OFF(member) offsetof(cu_scene, member)
+/* not a field: a factor on the vents' discharge coefficient and the leakage area together (the
+ * effective exhaust area Cd_v A_v + A_leak, calibrate.h's exhaust_scale) */
+#define EXHAUST_SLOT ((size_t)-1)
 static const slot SLOTS[] = {
+    {"cushion.exhaust_scale", EXHAUST_SLOT, CU_DIM_NONE, "", 0.0, INFINITY, 1},
     {"cushion.top_sheet.funnel_slope", OFF(cushion.funnel_slope), CU_DIM_NONE, "", 0.0, INFINITY, 1},
     {"cushion.vents.discharge_coefficient", OFF(cushion.vent_cd), CU_DIM_NONE, "", 0.0, 1.0, 1},
     {"cushion.bulkhead.discharge_coefficient", OFF(cushion.bulkhead_cd), CU_DIM_NONE, "", 0.0, 1.0, 1},
@@ -62,6 +66,11 @@ const char *cu_uparam_key(size_t i)
 void cu_uparam_apply(const cu_uparam *p, cu_scene *s, double x)
 {
     const slot *sl = &SLOTS[p->slot];
+    if (sl->offset == EXHAUST_SLOT) {
+        s->cushion.vent_cd *= x;
+        s->cushion.leakage_area_m2 *= x;
+        return;
+    }
     if (p->relative) {
         double v;
         memcpy(&v, (char *)s + sl->offset, sizeof v);
@@ -75,6 +84,8 @@ void cu_uparam_apply(const cu_uparam *p, cu_scene *s, double x)
 
 double cu_uparam_get(const cu_uparam *p, const cu_scene *s)
 {
+    if (SLOTS[p->slot].offset == EXHAUST_SLOT)
+        return 1.0; /* a factor: 1 is the scene as it is */
     double x;
     memcpy(&x, (const char *)s + SLOTS[p->slot].offset, sizeof x);
     return x;
@@ -274,6 +285,8 @@ static cu_status read_param(const cu_ynode *it, const cu_scene *base, cu_uparam 
     cu_ynode rl = cu_ymap_find(it, "relative");
     if (cu_ynode_present(&rl))
         TRY(cu_ynode_bool(&rl, &p->relative, err));
+    if (sl->offset == EXHAUST_SLOT)
+        p->relative = 1; /* a factor by its nature */
     /* the jumper and the impact differ from scene to scene of a matrix: only a factor on each
      * scene's own value is meaningful there */
     if (!p->relative && (!strncmp(p->key, "impactor.", 9) || !strncmp(p->key, "impact.", 7)))
@@ -362,6 +375,32 @@ static cu_status read_param(const cu_ynode *it, const cu_scene *base, cu_uparam 
     return CU_OK;
 }
 
+/* The Cholesky factor of the correlation matrix; fails when it is not positive definite
+ * (inconsistent correlations).  at: where to report that (may be absent). */
+static cu_status factor(cu_uncert *u, const cu_ynode *cn, cu_error *err)
+{
+    gsl_matrix *m = gsl_matrix_alloc((size_t)u->n, (size_t)u->n);
+    if (!m)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
+    for (int i = 0; i < u->n; i++)
+        for (int j = 0; j < u->n; j++)
+            gsl_matrix_set(m, (size_t)i, (size_t)j, u->corr[i][j]);
+    int rc = gsl_linalg_cholesky_decomp1(m);
+    if (rc) {
+        gsl_matrix_free(m);
+        if (cu_ynode_present(cn))
+            return cu_ynode_error(cn, err, "the correlations are inconsistent: the correlation matrix is not "
+                                  "positive definite");
+        return cu_error_set(err, CU_EINPUT, u->path, u->line, u->column, "model",
+                            "the calibrated parameters' correlation matrix is not positive definite");
+    }
+    for (int i = 0; i < u->n; i++)
+        for (int j = 0; j < u->n; j++)
+            u->chol[i][j] = j <= i ? gsl_matrix_get(m, (size_t)i, (size_t)j) : 0.0;
+    gsl_matrix_free(m);
+    return CU_OK;
+}
+
 static cu_status read_correlations(const cu_ynode *cn, cu_uncert *u, cu_error *err)
 {
     for (size_t k = 0; k < cu_yseq_size(cn); k++) {
@@ -393,31 +432,14 @@ static cu_status read_correlations(const cu_ynode *cn, cu_uncert *u, cu_error *e
         u->corr[idx[0]][idx[1]] = u->corr[idx[1]][idx[0]] = rho;
         u->correlated = 1;
     }
-    /* Cholesky: fails when the matrix is not positive definite (inconsistent correlations) */
-    gsl_matrix *m = gsl_matrix_alloc((size_t)u->n, (size_t)u->n);
-    if (!m)
-        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
-    for (int i = 0; i < u->n; i++)
-        for (int j = 0; j < u->n; j++)
-            gsl_matrix_set(m, (size_t)i, (size_t)j, u->corr[i][j]);
-    int rc = gsl_linalg_cholesky_decomp1(m);
-    if (rc) {
-        gsl_matrix_free(m);
-        return cu_ynode_error(cn, err, "the correlations are inconsistent: the correlation matrix is not positive "
-                              "definite");
-    }
-    for (int i = 0; i < u->n; i++)
-        for (int j = 0; j < u->n; j++)
-            u->chol[i][j] = j <= i ? gsl_matrix_get(m, (size_t)i, (size_t)j) : 0.0;
-    gsl_matrix_free(m);
-    return CU_OK;
+    return factor(u, cn, err);
 }
 
 cu_status cu_uncert_load(const cu_ynode *node, const cu_scene *base, cu_uncert *u, cu_error *err)
 {
     static const char *const keys[] = {"parameters", "correlations", "target_failure_probability", "confidence",
                                        "samples", "seed", "robust", NULL};
-    memset(u, 0, sizeof *u);
+    cu_uncert_defaults(u);
     u->line = node->line;
     u->column = node->column;
     TRY(cu_ynode_expect(node, CU_YMAPPING, err));
@@ -447,13 +469,6 @@ cu_status cu_uncert_load(const cu_ynode *node, const cu_scene *base, cu_uncert *
         TRY(cu_ynode_expect(&cn, CU_YSEQUENCE, err));
     TRY(read_correlations(&cn, u, err));
 
-    u->target_pf = 1e-3;
-    u->confidence = 0.95;
-    u->samples = 400;
-    u->seed = 1;
-    u->robust_levels = 3;
-    u->robust_local_evals = 24;
-    u->robust_tail = 1e-4;
     cu_ynode t = cu_ymap_find(node, "target_failure_probability");
     if (cu_ynode_present(&t))
         TRY(cu_ynode_number(&t, CU_RANGE(0.0, 1.0, CU_MIN_EXCL | CU_MAX_EXCL), &u->target_pf, err));
@@ -497,4 +512,83 @@ cu_status cu_uncert_load(const cu_ynode *node, const cu_scene *base, cu_uncert *
                               grid, u->robust_levels, u->n);
     }
     return CU_OK;
+}
+
+/* ---- parameters from a calibration ------------------------------------------------------ */
+
+static int find_slot(const char *key)
+{
+    for (size_t i = 0; i < N_SLOTS; i++)
+        if (!strcmp(SLOTS[i].key, key))
+            return (int)i;
+    return -1;
+}
+
+cu_status cu_uncert_add_normal(cu_uncert *u, const char *key, double mean, double sd, double lo, double hi,
+                               cu_uprov prov, const char *reason, cu_error *err)
+{
+    int s = find_slot(key);
+    if (s < 0)
+        return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "'%s' cannot be uncertain", key);
+    if (u->n >= CU_UNC_MAX_PARAMS)
+        return cu_error_set(err, CU_EINPUT, u->path, u->line, u->column, "uncertainty",
+                            "at most %d uncertain parameters, with the calibrated ones", CU_UNC_MAX_PARAMS);
+    for (int i = 0; i < u->n; i++)
+        if (u->p[i].slot == s)
+            return cu_error_set(err, CU_EINPUT, u->path, u->p[i].line, u->p[i].column, "uncertainty",
+                                "'%s' is both calibrated (model:) and listed here: the calibration gives its "
+                                "distribution, leave it out of the block",
+                                key);
+    if (!(sd > 0) || !isfinite(mean) || !(hi > lo))
+        return cu_error_set(err, CU_EINPUT, u->path, u->line, u->column, "model",
+                            "the calibrated '%s' has no usable distribution (mean %g, sd %g)", key, mean, sd);
+    cu_uparam *p = &u->p[u->n];
+    memset(p, 0, sizeof *p);
+    snprintf(p->key, sizeof p->key, "%s", key);
+    p->slot = s;
+    p->relative = SLOTS[s].offset == EXHAUST_SLOT;
+    snprintf(p->unit, sizeof p->unit, "%s", p->relative ? "" : SLOTS[s].unit);
+    p->dist = CU_DIST_NORMAL;
+    p->a = p->mean = mean;
+    p->b = p->sd = sd;
+    p->lo = lo;
+    p->hi = hi;
+    p->lo_given = p->hi_given = 0; /* the bounds are the fit's, not a box: tails decide the box */
+    p->nominal = mean;
+    p->prov = prov;
+    snprintf(p->reason, sizeof p->reason, "%s", reason);
+    p->line = u->line;
+    p->column = u->column;
+    for (int i = 0; i <= u->n; i++)
+        u->corr[u->n][i] = u->corr[i][u->n] = i == u->n;
+    u->n++;
+    return CU_OK;
+}
+
+cu_status cu_uncert_set_correlation(cu_uncert *u, int i, int j, double rho, cu_error *err)
+{
+    if (i < 0 || j < 0 || i >= u->n || j >= u->n || i == j || !(fabs(rho) < 1.0))
+        return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "bad correlation %d, %d, %g", i, j, rho);
+    u->corr[i][j] = u->corr[j][i] = rho;
+    u->correlated = 1;
+    return CU_OK;
+}
+
+cu_status cu_uncert_finish(cu_uncert *u, cu_error *err)
+{
+    cu_ynode none;
+    memset(&none, 0, sizeof none);
+    return factor(u, &none, err);
+}
+
+void cu_uncert_defaults(cu_uncert *u)
+{
+    memset(u, 0, sizeof *u);
+    u->target_pf = 1e-3;
+    u->confidence = 0.95;
+    u->samples = 400;
+    u->seed = 1;
+    u->robust_levels = 3;
+    u->robust_local_evals = 24;
+    u->robust_tail = 1e-4;
 }

@@ -70,6 +70,19 @@ typedef struct {
  * report and for checking that the nominal lies in the support).  CU_EINPUT with position. */
 cu_status cu_uncert_load(const cu_ynode *node, const cu_scene *base, cu_uncert *u, cu_error *err);
 
+/* Defaults of the verdict rules (no parameters): what an `uncertainty:` block without those keys
+ * means, and the start of a block made from a calibration alone. */
+void cu_uncert_defaults(cu_uncert *u);
+
+/* Add a normal parameter (truncated to [lo, hi]) from a calibration: mean = the fitted value,
+ * sd = its standard error; cushion.exhaust_scale is a factor on the scene as it is (its mean is
+ * then the factor relative to the fitted cushion).  Then cu_uncert_set_correlation for each pair
+ * and cu_uncert_finish to factor the correlation matrix. */
+cu_status cu_uncert_add_normal(cu_uncert *u, const char *key, double mean, double sd, double lo, double hi,
+                               cu_uprov prov, const char *reason, cu_error *err);
+cu_status cu_uncert_set_correlation(cu_uncert *u, int i, int j, double rho, cu_error *err);
+cu_status cu_uncert_finish(cu_uncert *u, cu_error *err);
+
 /* The i-th key that can be uncertain; NULL past the last. */
 const char *cu_uparam_key(size_t i);
 
