@@ -5,6 +5,7 @@
 #include <math.h>
 #include <nlopt.h>
 #include <stdlib.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "errest.h"
@@ -237,6 +238,7 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
         o.end = (int)r.end;
         o.clear_ok = !r.ground_contact && o.clearance_m >= w->lim.clearance_margin_m && isfinite(o.clip_force_N);
         o.tip_ok = !w->can_tip || (!r.tip.tipped && r.tip.min_margin >= w->lim.stability_margin);
+        o.accel_ok = !isfinite(w->lim.accel_limit_g) || (isfinite(o.clip_accel_g) && o.clip_accel_g <= w->lim.accel_limit_g);
         if (level == CU_ADAPT_FINAL) {
             o.err_force_N = e.clip3ms_force_N;
             o.err_accel_g = (own_clip ? a_own_err : w->lim.clip_cumulative ? e.clip3ms_cumulative_accel_g : e.clip3ms_accel_g) * gs;
@@ -249,7 +251,39 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
     return cache_push(w, &o, err);
 }
 
+/* The constraints that bound the vent from above (clearance, tip-over: they fall as A grows). */
 static int eval_feasible(const cu_adapt_eval *e) { return e->status == CU_OK && e->clear_ok && e->tip_ok; }
+/* ... and the acceleration limit too: every deciding criterion. */
+static int eval_all_ok(const cu_adapt_eval *e) { return eval_feasible(e) && e->accel_ok; }
+
+/* The acceleration a point counts with against the limit: a failed run as infinitely bad. */
+static double accel_of(const cu_adapt_eval *e)
+{
+    return e->status == CU_OK && isfinite(e->clip_accel_g) ? e->clip_accel_g : INFINITY;
+}
+
+static const char *const viol_names[CU_VIOL_COUNT] = {"ground_contact", "clearance_margin", "tip_over",
+                                                      "clip_acceleration"};
+
+const char *cu_adapt_viol_name(int i) { return i >= 0 && i < CU_VIOL_COUNT ? viol_names[i] : "unknown"; }
+
+void cu_adapt_viol_text(int bits, char *buf, size_t size)
+{
+    size_t n = 0;
+    if (size)
+        buf[0] = '\0';
+    for (int b = 0; b < CU_VIOL_COUNT; b++)
+        if (bits & (1 << b)) {
+            int k = snprintf(buf + n, n < size ? size - n : 0, "%s%s", n ? ", " : "", viol_names[b]);
+            if (k > 0)
+                n += (size_t)k;
+        }
+}
+
+void cu_adapt_printed_text(const cu_adapt_printed *p, char *buf, size_t size)
+{
+    snprintf(buf, size, "%.*f %%", p->digits, p->percent);
+}
 
 static cu_adapt_gov violation_kind(const cu_adapt_eval *e)
 {
@@ -258,6 +292,15 @@ static cu_adapt_gov violation_kind(const cu_adapt_eval *e)
     if (!e->clear_ok)
         return CU_GOV_CLEARANCE;
     return CU_GOV_TIP;
+}
+
+/* CU_VIOL_* bits of one evaluation. */
+static int viol_bits(const cu_adapt_eval *e)
+{
+    if (e->status != CU_OK)
+        return CU_VIOL_GROUND;
+    return (e->ground_contact ? CU_VIOL_GROUND : 0) | (!e->ground_contact && !e->clear_ok ? CU_VIOL_CLEARANCE : 0) |
+           (!e->tip_ok ? CU_VIOL_TIP : 0) | (!e->accel_ok ? CU_VIOL_ACCEL : 0);
 }
 
 /* ---- sample sets ------------------------------------------------------------------------- */
@@ -312,12 +355,13 @@ static void ptset_promote(ptset *s, int pos)
     s->order[0] = k;
 }
 
-/* Are all points of S feasible at A?  *J gets the largest clip force when they are; *kind the
+/* Do all points of S keep the upper-bound constraints (clearance, tip-over) at A?  *J gets the
+ * largest clip force when they do, *amax (may be NULL) the largest clip acceleration; *kind the
  * violated constraint when not. */
-static cu_status all_feasible(cu_adapt_ws *w, double A, ptset *S, int *ok, double *J, cu_adapt_gov *kind,
-                              cu_error *err)
+static cu_status all_feasible(cu_adapt_ws *w, double A, ptset *S, int *ok, double *J, double *amax,
+                              cu_adapt_gov *kind, cu_error *err)
 {
-    double jm = -INFINITY;
+    double jm = -INFINITY, am = -INFINITY;
     for (int pos = 0; pos < S->n; pos++) {
         int k = S->order[pos];
         cu_adapt_eval e;
@@ -333,11 +377,20 @@ static cu_status all_feasible(cu_adapt_ws *w, double A, ptset *S, int *ok, doubl
         }
         if (e.clip_force_N > jm)
             jm = e.clip_force_N;
+        if (accel_of(&e) > am)
+            am = accel_of(&e);
     }
     *ok = 1;
     if (J)
         *J = jm;
+    if (amax)
+        *amax = am;
     return CU_OK;
+}
+
+static int accel_within(const cu_adapt_ws *w, double amax)
+{
+    return !isfinite(w->lim.accel_limit_g) || amax <= w->lim.accel_limit_g;
 }
 
 /* ---- refinement: min t s.t. F_s(A) <= t, constraints, A in [lo, hi] (COBYLA) -------------- */
@@ -394,9 +447,11 @@ static void refine_con(unsigned mc, double *res, unsigned n, const double *x, do
         double F = isfinite(e.clip_force_N) ? e.clip_force_N : 10.0 * c->fscale;
         res[i] = F / c->fscale - x[1];
         res[c->nact + i] = e.clear_ok ? (w->lim.clearance_margin_m - e.clearance_m) / H : VIOLATED;
+        double alim = w->lim.accel_limit_g;
+        res[2 * c->nact + i] = !isfinite(alim) ? -VIOLATED : isfinite(accel_of(&e)) ? (accel_of(&e) - alim) / alim : VIOLATED;
         if (w->can_tip)
-            res[2 * c->nact + i] = e.tip_ok ? w->lim.stability_margin - e.stability_margin : VIOLATED;
-        if (!eval_feasible(&e))
+            res[3 * c->nact + i] = e.tip_ok ? w->lim.stability_margin - e.stability_margin : VIOLATED;
+        if (!eval_all_ok(&e))
             feas = 0;
         if (F > J)
             J = F;
@@ -439,7 +494,7 @@ static cu_status refine(cu_adapt_ws *w, ptset *S, double lo, double hi, double A
     }
     for (int pass = 0; pass < 4 && nact > 0; pass++) {
         refine_ctx c = {w, S, act, nact, lo, hi, J0, NULL, CU_OK, err, 0, 0.0, 0.0};
-        unsigned mc = (unsigned)nact * (w->can_tip ? 3u : 2u);
+        unsigned mc = (unsigned)nact * (w->can_tip ? 4u : 3u);
         nlopt_opt opt = nlopt_create(NLOPT_LN_COBYLA, 2);
         if (!opt) {
             st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (NLopt)");
@@ -477,10 +532,10 @@ static cu_status refine(cu_adapt_ws *w, ptset *S, double lo, double hi, double A
             break;
         /* re-check the best point against every sample, not only the active ones */
         int ok;
-        double Jf;
-        if ((st = all_feasible(w, c.best_A, S, &ok, &Jf, NULL, err)))
+        double Jf, af;
+        if ((st = all_feasible(w, c.best_A, S, &ok, &Jf, &af, NULL, err)))
             goto out;
-        if (!ok)
+        if (!ok || !accel_within(w, af))
             break; /* feasible for the active set only: keep the bracket point */
         if (Jf > c.best_J) {
             /* another sample governs there: make it active and refine again */
@@ -521,10 +576,27 @@ typedef struct {
     int feasible;
     double A, J, A_ub;
     cu_adapt_gov gov;
+    int violated; /* CU_VIOL_* at A when infeasible */
     /* where the safe interval ends: the first failing vent area and the sample that failed */
     int fail_found;
     double fail_A, fail_m, fail_v;
 } dsol;
+
+/* The criteria the front sample of S (the one that failed last) violates at A. */
+static cu_status front_violation(cu_adapt_ws *w, double A, const ptset *S, int *bits, cu_error *err)
+{
+    cu_adapt_eval e;
+    cu_status st = cu_adapt_evaluate(w, A, S->m[S->order[0]], S->v[S->order[0]], CU_ADAPT_INNER, &e, err);
+    *bits = st ? 0 : viol_bits(&e);
+    if (!st && !*bits)
+        *bits = CU_VIOL_GROUND;
+    return st;
+}
+
+/* Candidates of the scan: vent, worst force over S, worst acceleration over S. */
+typedef struct {
+    double A, J, amax;
+} cand;
 
 static cu_status discrete_solve(cu_adapt_ws *w, ptset *S, dsol *out, cu_error *err)
 {
@@ -534,32 +606,32 @@ static cu_status discrete_solve(cu_adapt_ws *w, ptset *S, dsol *out, cu_error *e
     memset(out, 0, sizeof *out);
     if (!(range > 0)) {
         int ok;
-        double J = NAN;
+        double J = NAN, am = NAN;
         cu_adapt_gov kind = CU_GOV_GROUND;
-        if ((st = all_feasible(w, w->a_min, S, &ok, &J, &kind, err)))
+        if ((st = all_feasible(w, w->a_min, S, &ok, &J, &am, &kind, err)))
             return st;
-        out->feasible = ok;
         out->A = out->A_ub = w->a_min;
+        out->feasible = ok && accel_within(w, am);
         out->J = ok ? J : NAN;
-        out->gov = ok ? CU_GOV_OPEN : CU_GOV_INFEASIBLE;
+        out->gov = out->feasible ? CU_GOV_OPEN : CU_GOV_INFEASIBLE;
+        if (!ok)
+            return front_violation(w, w->a_min, S, &out->violated, err);
+        out->violated = out->feasible ? 0 : CU_VIOL_ACCEL;
         return CU_OK;
     }
-    double *cA = malloc((N + 1) * sizeof *cA), *cJ = malloc((N + 1) * sizeof *cJ);
-    if (!cA || !cJ) {
-        free(cA);
-        free(cJ);
+    cand *c = malloc((N + 1) * sizeof *c);
+    if (!c)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (scan)");
-    }
     int nc = 0, fail = -1;
-    for (int i = 0; i <= N; i++)
-        cA[i] = cJ[i] = NAN;
     cu_adapt_gov kind = CU_GOV_GROUND;
-    /* Coarse scan upwards from A_min; the first failing level ends the safe interval. */
+    /* Coarse scan upwards from A_min; the first vent that fails an upper-bound constraint
+     * (clearance, tip-over) ends the safe interval.  The acceleration limit does not end it: a
+     * stiffer vent is usually the harder one, so it cuts candidates instead (from below). */
     for (int i = 0; i < N; i++) {
         double A = i == N - 1 ? w->a_max : w->a_min + range * i / (N - 1);
         int ok;
-        double J;
-        if ((st = all_feasible(w, A, S, &ok, &J, &kind, err)))
+        double J, am;
+        if ((st = all_feasible(w, A, S, &ok, &J, &am, &kind, err)))
             goto out;
         if (!ok) {
             fail = i;
@@ -569,16 +641,14 @@ static cu_status discrete_solve(cu_adapt_ws *w, ptset *S, dsol *out, cu_error *e
             out->fail_v = S->v[S->order[0]];
             break;
         }
-        cA[nc] = A;
-        cJ[nc] = J;
-        nc++;
+        c[nc++] = (cand){A, J, am};
     }
     if (fail == 0) {
         out->feasible = 0;
         out->A = out->A_ub = w->a_min;
         out->J = NAN;
         out->gov = CU_GOV_INFEASIBLE;
-        st = CU_OK;
+        st = front_violation(w, w->a_min, S, &out->violated, err);
         goto out;
     }
     out->feasible = 1;
@@ -586,14 +656,14 @@ static cu_status discrete_solve(cu_adapt_ws *w, ptset *S, dsol *out, cu_error *e
     out->A_ub = w->a_max;
     if (fail > 0) {
         /* bisect the boundary; lo stays feasible */
-        double lo = cA[nc - 1], hi = out->fail_A;
+        double lo = c[nc - 1].A, hi = out->fail_A;
         bound_kind = kind;
         for (int k = 0; k < w->opt.bisect_steps && hi - lo > 0.5 * w->opt.xtol * range; k++) {
             double mid = 0.5 * (lo + hi);
             int ok;
             double J;
             cu_adapt_gov kk = kind;
-            if ((st = all_feasible(w, mid, S, &ok, &J, &kk, err)))
+            if ((st = all_feasible(w, mid, S, &ok, &J, NULL, &kk, err)))
                 goto out;
             if (ok) {
                 lo = mid;
@@ -609,55 +679,71 @@ static cu_status discrete_solve(cu_adapt_ws *w, ptset *S, dsol *out, cu_error *e
         /* The actuator may open up to its tolerance more than set: the setting must stay that
          * far below the boundary.  The candidates are cut there, the cut itself is one. */
         double top = lo - w->opt.actuator_tol_m2;
-        while (nc > 0 && cA[nc - 1] > top)
+        while (nc > 0 && c[nc - 1].A > top)
             nc--;
         if (top < w->a_min) {
             out->feasible = 0;
             out->A = w->a_min;
             out->J = NAN;
             out->gov = CU_GOV_INFEASIBLE;
+            out->violated = bound_kind == CU_GOV_TIP ? CU_VIOL_TIP : bound_kind == CU_GOV_CLEARANCE ? CU_VIOL_CLEARANCE
+                                                                                                     : CU_VIOL_GROUND;
             st = CU_OK;
             goto out;
         }
-        if (nc == 0 || top > cA[nc - 1]) {
+        if (nc == 0 || top > c[nc - 1].A) {
             int ok;
-            double J;
+            double J, am;
             cu_adapt_gov kk = kind;
-            if ((st = all_feasible(w, top, S, &ok, &J, &kk, err)))
+            if ((st = all_feasible(w, top, S, &ok, &J, &am, &kk, err)))
                 goto out;
-            if (ok) {
-                cA[nc] = top;
-                cJ[nc] = J;
-                nc++;
-            }
+            if (ok)
+                c[nc++] = (cand){top, J, am};
         }
     }
     if (nc < 1) {
         st = cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "adaptation: empty scan");
         goto out;
     }
-    /* The best candidates: discrete local minima, best first; refine the two best. */
-    int best = 0;
-    for (int j = 1; j < nc; j++)
-        if (cJ[j] < cJ[best])
+    /* The best candidates among those within the acceleration limit: discrete local minima, best
+     * first; refine the two best.  None within the limit: infeasible, and the least-bad vent is
+     * the one with the lowest worst-case acceleration. */
+    int best = -1;
+    for (int j = 0; j < nc; j++)
+        if (accel_within(w, c[j].amax) && (best < 0 || c[j].J < c[best].J))
             best = j;
+    if (best < 0) {
+        int lb = 0;
+        for (int j = 1; j < nc; j++)
+            if (c[j].amax < c[lb].amax)
+                lb = j;
+        out->feasible = 0;
+        out->A = c[lb].A;
+        out->J = c[lb].J;
+        out->gov = CU_GOV_INFEASIBLE;
+        out->violated = CU_VIOL_ACCEL;
+        st = CU_OK;
+        goto out;
+    }
+#define CJ(j) (accel_within(w, c[j].amax) ? c[j].J : INFINITY)
     int second = -1;
     for (int j = 0; j < nc; j++) {
-        if (j == best)
+        if (j == best || !accel_within(w, c[j].amax))
             continue;
-        int lm = (j == 0 || cJ[j] <= cJ[j - 1]) && (j == nc - 1 || cJ[j] <= cJ[j + 1]);
-        if (lm && (second < 0 || cJ[j] < cJ[second]))
+        int lm = (j == 0 || CJ(j) <= CJ(j - 1)) && (j == nc - 1 || CJ(j) <= CJ(j + 1));
+        if (lm && (second < 0 || c[j].J < c[second].J))
             second = j;
     }
-    double A = cA[best], J = cJ[best];
+#undef CJ
+    double A = c[best].A, J = c[best].J;
     int picks[2] = {best, second};
     for (int q = 0; q < 2; q++) {
         int j = picks[q];
         if (j < 0)
             continue;
-        double lo = j > 0 ? cA[j - 1] : cA[j], hi = j < nc - 1 ? cA[j + 1] : cA[j];
+        double lo = j > 0 ? c[j - 1].A : c[j].A, hi = j < nc - 1 ? c[j + 1].A : c[j].A;
         double Ar, Jr;
-        if ((st = refine(w, S, lo, hi, cA[j], cJ[j], &Ar, &Jr, err)))
+        if ((st = refine(w, S, lo, hi, c[j].A, c[j].J, &Ar, &Jr, err)))
             goto out;
         /* a refinement must beat the scan by more than the loops' own noise: otherwise the
          * simpler answer (a scan vent, the boundary, fully open) stands */
@@ -679,8 +765,7 @@ static cu_status discrete_solve(cu_adapt_ws *w, ptset *S, dsol *out, cu_error *e
         out->gov = CU_GOV_OBJECTIVE;
     st = CU_OK;
 out:
-    free(cA);
-    free(cJ);
+    free(c);
     return st;
 }
 
@@ -691,18 +776,26 @@ static double con_area(const cu_adapt_ws *w, double A)
     return Ac < w->a_max ? Ac : w->a_max;
 }
 
-/* Safe at the scene's settings, error bars included? */
-static int final_safe(const cu_adapt_ws *w, const cu_adapt_eval *e, int check_clear, int check_tip)
+/* The criteria violated at the scene's settings, error bars included (CU_VIOL_* bits; 0: safe).
+ * A run that did not finish or whose check run ended differently cannot show a constraint holds:
+ * it counts as violating the criteria asked for. */
+static int final_viol(const cu_adapt_ws *w, const cu_adapt_eval *e, int check_clear, int check_tip, int check_accel)
 {
-    if (e->status != CU_OK || !e->consistent)
-        return 0;
-    if (check_clear && (e->ground_contact || !(e->clearance_m - e->err_clearance_m >= w->lim.clearance_margin_m)))
-        return 0;
-    if (check_tip && w->can_tip &&
-        !(e->stability_margin - e->err_stability >= w->lim.stability_margin))
-        return 0;
-    return 1;
+    int v = 0;
+    int bad_run = e->status != CU_OK || !e->consistent;
+    if (check_clear && (bad_run || e->ground_contact))
+        v |= CU_VIOL_GROUND;
+    else if (check_clear && !(e->clearance_m - e->err_clearance_m >= w->lim.clearance_margin_m))
+        v |= CU_VIOL_CLEARANCE;
+    if (check_tip && w->can_tip && (bad_run || !(e->stability_margin - e->err_stability >= w->lim.stability_margin)))
+        v |= CU_VIOL_TIP;
+    if (check_accel && isfinite(w->lim.accel_limit_g) &&
+        (bad_run || !(e->clip_accel_g + e->err_accel_g <= w->lim.accel_limit_g)))
+        v |= CU_VIOL_ACCEL;
+    return v;
 }
+
+
 
 /* ---- Eq. 2 ------------------------------------------------------------------------------- */
 
@@ -728,10 +821,16 @@ cu_status cu_adapt_optimal(cu_adapt_ws *w, double m, double v, cu_adapt_optimum 
             if ((st = cu_adapt_evaluate(w, A, m, v, CU_ADAPT_FINAL, &r->final, err)) ||
                 (st = cu_adapt_evaluate(w, con_area(w, A), m, v, CU_ADAPT_FINAL, &r->final_con, err)))
                 return st;
-            r->final_safe = final_safe(w, &r->final_con, 1, 1);
-            if (!d.feasible || r->final_safe || k >= BACKOFF_TRIES || A <= w->a_min)
+            int v = final_viol(w, &r->final_con, 1, 1, 0) | final_viol(w, &r->final, 0, 0, 1);
+            r->final_safe = v == 0;
+            r->violated = d.feasible ? v : d.violated;
+            /* clearance and tip-over are kept by less vent, the acceleration limit by more; both
+             * at once cannot be mended by moving */
+            int down = v & ~CU_VIOL_ACCEL, up = v & CU_VIOL_ACCEL;
+            if (!d.feasible || r->final_safe || (down && up) || k >= BACKOFF_TRIES || (down && A <= w->a_min) ||
+                (up && A >= w->a_max))
                 break;
-            A = fmax(w->a_min, A - step);
+            A = down ? fmax(w->a_min, A - step) : fmin(w->a_max, A + step);
             step *= BACKOFF_GROWTH;
             r->backoffs = k + 1;
             if ((st = cu_adapt_evaluate(w, A, m, v, CU_ADAPT_INNER, &r->at, err)))
@@ -740,7 +839,9 @@ cu_status cu_adapt_optimal(cu_adapt_ws *w, double m, double v, cu_adapt_optimum 
     }
     r->area_m2 = A;
     r->opening = cu_adapt_opening(&w->base.cushion, A);
-    r->feasible = d.feasible;
+    r->feasible = d.feasible && (!w->opt.final_check || r->final_safe);
+    if (!w->opt.final_check)
+        r->violated = d.feasible ? 0 : d.violated;
     r->governing = d.gov;
     r->bound_m2 = d.A_ub;
     r->sims = w->sims - s0;
@@ -973,35 +1074,118 @@ static cu_status add_point(ptset *S, double m, double v, int *added, cu_error *e
 }
 
 /* Re-evaluate the worst points, and the point where the constraint boundary was found, at the
- * scene's settings with error bars (constraints at the vent plus the actuator tolerance). */
-static cu_status final_worst(cu_adapt_ws *w, cu_adapt_robust_result *r, int *safe, cu_error *err)
+ * scene's settings with error bars (constraints at the vent plus the actuator tolerance; the
+ * acceleration at the vent itself, the stiffer end of what the actuator does).  *viol gets the
+ * CU_VIOL_* bits; without final checks the inner-level figures of the search decide. */
+static cu_status check_worst(cu_adapt_ws *w, cu_adapt_robust_result *r, int *viol, cu_error *err)
 {
     cu_adapt_worst *ws[4] = {&r->force, &r->accel, &r->clearance, &r->stability};
     double Ac = con_area(w, r->area_m2);
-    *safe = 1;
+    cu_adapt_level lv = w->opt.final_check ? CU_ADAPT_FINAL : CU_ADAPT_INNER;
+    *viol = 0;
     for (int q = 0; q < 4; q++) {
         if (q == Q_TIP && !w->can_tip)
             continue;
         cu_adapt_eval e;
-        cu_status st = cu_adapt_evaluate(w, q >= Q_CLEAR ? Ac : r->area_m2, ws[q]->mass_kg, ws[q]->velocity_m_s,
-                                         CU_ADAPT_FINAL, &e, err);
+        cu_status st = cu_adapt_evaluate(w, q >= Q_CLEAR ? Ac : r->area_m2, ws[q]->mass_kg, ws[q]->velocity_m_s, lv,
+                                         &e, err);
         if (st)
             return st;
-        set_worst(ws[q], &e, q);
-        ws[q]->error = q == Q_FORCE ? e.err_force_N : q == Q_ACCEL ? e.err_accel_g
-                     : q == Q_CLEAR ? e.err_clearance_m : e.err_stability;
-        if ((q == Q_CLEAR && !final_safe(w, &e, 1, 0)) || (q == Q_TIP && !final_safe(w, &e, 0, 1)))
-            *safe = 0;
+        if (lv == CU_ADAPT_FINAL) {
+            set_worst(ws[q], &e, q);
+            ws[q]->error = q == Q_FORCE ? e.err_force_N : q == Q_ACCEL ? e.err_accel_g
+                         : q == Q_CLEAR ? e.err_clearance_m : e.err_stability;
+            *viol |= final_viol(w, &e, q == Q_CLEAR, q == Q_TIP, q == Q_ACCEL);
+        } else {
+            int b = viol_bits(&e);
+            *viol |= q == Q_ACCEL ? b & CU_VIOL_ACCEL : q == Q_FORCE ? 0 : b & ~CU_VIOL_ACCEL;
+        }
     }
     if (r->boundary_found) {
         cu_adapt_eval e;
-        cu_status st = cu_adapt_evaluate(w, Ac, r->boundary_mass_kg, r->boundary_velocity_m_s, CU_ADAPT_FINAL, &e, err);
+        cu_status st = cu_adapt_evaluate(w, Ac, r->boundary_mass_kg, r->boundary_velocity_m_s, lv, &e, err);
         if (st)
             return st;
-        if (!final_safe(w, &e, 1, 1))
-            *safe = 0;
+        *viol |= lv == CU_ADAPT_FINAL ? final_viol(w, &e, 1, 1, 0) : viol_bits(&e) & ~CU_VIOL_ACCEL;
     }
     return CU_OK;
+}
+
+/* The worst case over the box at A and its check (both cached: a revisit costs nothing). */
+static cu_status check_setting(cu_adapt_ws *w, double A, const cu_adapt_box *b, cu_adapt_robust_result *r, int *viol,
+                               cu_error *err)
+{
+    cu_status st = cu_adapt_worst_case(w, A, b, r, err);
+    return st ? st : check_worst(w, r, viol, err);
+}
+
+double cu_adapt_printed_area(const cu_cushion *c, double percent)
+{
+    double A = c->vent_area_min_m2 + percent / 100.0 * (c->vent_area_max_m2 - c->vent_area_min_m2);
+    return fmin(fmax(A, c->vent_area_min_m2), c->vent_area_max_m2);
+}
+
+/* The printed setting (section "Rounding toward the safe side" of docs/adaptation.md).  The
+ * opening is printed in per cent with as few decimals as possible; the two neighbouring printed
+ * values at that resolution are tried, the one on the side of the governing constraint first
+ * (less vent when clearance or tip-over bounds it, the nearer one otherwise), and the first whose
+ * own worst-case search and check pass becomes the setting.  Neither: one decimal more.  Nothing
+ * up to CU_ADAPT_PRINT_DIGITS_MAX decimals: no printable safe setting (printed.ok = 0), the
+ * exact setting stays in the table and the area counts as infeasible. */
+static cu_status snap_printed(cu_adapt_ws *w, const cu_adapt_box *b, cu_adapt_robust_result *r, cu_error *err)
+{
+    const cu_cushion *cu = &w->base.cushion;
+    double A0 = r->area_m2, pct = 100.0 * cu_adapt_opening(cu, A0);
+    cu_adapt_printed *p = &r->printed;
+    memset(p, 0, sizeof *p);
+    if (!(w->a_max > w->a_min)) {
+        p->ok = r->feasible;
+        return CU_OK;
+    }
+    p->digits = 1;
+    p->percent = round(pct * 10.0) / 10.0; /* informative only when not ok */
+    if (!r->feasible)
+        return CU_OK;
+    int down_first = r->governing == CU_GOV_GROUND || r->governing == CU_GOV_CLEARANCE || r->governing == CU_GOV_TIP;
+    for (int d = 0; d <= CU_ADAPT_PRINT_DIGITS_MAX; d++) {
+        double sc = pow(10.0, d), x = pct * sc;
+        double lo = floor(x + 1e-9) / sc, hi = ceil(x - 1e-9) / sc;
+        double c2[2];
+        int n = 0;
+        if (lo == hi)
+            c2[n++] = lo;
+        else if (down_first || pct - lo <= hi - pct) {
+            c2[n++] = lo;
+            c2[n++] = hi;
+        } else {
+            c2[n++] = hi;
+            c2[n++] = lo;
+        }
+        for (int k = 0; k < n; k++) {
+            if (c2[k] < 0.0 || c2[k] > 100.0)
+                continue;
+            double A = cu_adapt_printed_area(cu, c2[k]);
+            int viol;
+            cu_status st = check_setting(w, A, b, r, &viol, err);
+            if (st)
+                return st;
+            if (!viol) {
+                r->area_m2 = A;
+                r->opening = cu_adapt_opening(cu, A);
+                p->ok = 1;
+                p->digits = d;
+                p->percent = c2[k];
+                return CU_OK;
+            }
+        }
+    }
+    /* back to the exact setting's worst case (cached) */
+    int viol = 0;
+    cu_status st = check_setting(w, A0, b, r, &viol, err);
+    r->feasible = 0;
+    r->governing = CU_GOV_INFEASIBLE;
+    r->violated = viol ? viol : CU_VIOL_ACCEL | CU_VIOL_CLEARANCE;
+    return st;
 }
 
 cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *b, cu_adapt_robust_result *r, cu_error *err)
@@ -1038,6 +1222,12 @@ cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *b, cu_adapt_robust
         if (r->force.value > d.J * (1.0 + w->opt.ftol_rel))
             if ((st = add_point(&S, r->force.mass_kg, r->force.velocity_m_s, &added, err)))
                 goto out;
+        /* the acceleration limit is a constraint like the others: a point of the box above it
+         * joins the samples */
+        if ((st = cu_adapt_evaluate(w, d.A, r->accel.mass_kg, r->accel.velocity_m_s, CU_ADAPT_INNER, &e, err)))
+            goto out;
+        if (!e.accel_ok && (st = add_point(&S, e.mass_kg, e.velocity_m_s, &added, err)))
+            goto out;
         if ((st = cu_adapt_evaluate(w, Ac, r->clearance.mass_kg, r->clearance.velocity_m_s, CU_ADAPT_INNER, &e, err)))
             goto out;
         if (!eval_feasible(&e) && (st = add_point(&S, e.mass_kg, e.velocity_m_s, &added, err)))
@@ -1058,26 +1248,51 @@ cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *b, cu_adapt_robust
         r->rounds = w->opt.max_rounds;
     r->feasible = d.feasible;
     r->governing = d.gov;
+    r->violated = d.feasible ? 0 : d.violated;
     r->bound_m2 = d.A_ub;
     r->boundary_found = d.fail_found;
     r->boundary_fail_m2 = d.fail_A;
     r->boundary_mass_kg = d.fail_m;
     r->boundary_velocity_m_s = d.fail_v;
     r->samples = S.n;
-    if (w->opt.final_check) {
-        int safe;
-        if ((st = final_worst(w, r, &safe, err)))
+    {
+        /* The check of the setting found (at the scene's settings when final_check): less vent
+         * mends clearance and tip-over, more vent the acceleration; both at once cannot be
+         * mended by moving the vent. */
+        int viol;
+        if ((st = check_worst(w, r, &viol, err)))
             goto out;
         double A = r->area_m2, range = w->a_max - w->a_min, step = BACKOFF_STEP * range;
-        for (int k = 0; d.feasible && !safe && k < BACKOFF_TRIES && A > w->a_min; k++) {
-            A = fmax(w->a_min, A - step);
+        for (int k = 0; d.feasible && viol && k < BACKOFF_TRIES; k++) {
+            int down = viol & ~CU_VIOL_ACCEL, up = viol & CU_VIOL_ACCEL;
+            if (down && up)
+                break;
+            /* the acceleration fails with the vents fully open: a little less vent may still
+             * pass (a run that could not be confirmed at the end of the range) -- every try is
+             * checked in full, so trying costs safety nothing */
+            if (up && A >= w->a_max)
+                up = 0, down = 1;
+            if (down && A <= w->a_min)
+                break;
+            A = down ? fmax(w->a_min, A - step) : fmin(w->a_max, A + step);
             step *= BACKOFF_GROWTH;
             r->backoffs = k + 1;
-            if ((st = cu_adapt_worst_case(w, A, b, r, err)) || (st = final_worst(w, r, &safe, err)))
+            if ((st = check_setting(w, A, b, r, &viol, err)))
                 goto out;
         }
-        r->final_safe = safe;
+        r->final_safe = viol == 0;
+        if (d.feasible && viol) {
+            r->feasible = 0;
+            r->violated = viol;
+        }
+        if (!r->feasible && !r->violated)
+            r->violated = viol ? viol : CU_VIOL_GROUND;
+        if (!r->feasible)
+            r->governing = CU_GOV_INFEASIBLE;
     }
+    if ((st = snap_printed(w, b, r, err)))
+        goto out;
+    r->final_safe = r->feasible;
     r->opening = cu_adapt_opening(&w->base.cushion, r->area_m2);
 out:
     r->sims = w->sims - s0;

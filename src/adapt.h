@@ -37,6 +37,8 @@
 #ifndef CU_ADAPT_H
 #define CU_ADAPT_H
 
+#include <stddef.h>
+
 #include "config.h"
 #include "error.h"
 
@@ -87,10 +89,36 @@ typedef struct {
     int ground_contact;
     int end;                   /* cu_end_reason */
     int clear_ok, tip_ok;      /* the constraints hold at this point */
+    int accel_ok;              /* clip_accel_g <= the limit (1 without a limit) */
     /* error bars, FINAL level only (NaN at INNER) */
     double err_force_N, err_accel_g, err_clearance_m, err_stability;
     int consistent;            /* FINAL: the check run ended the same way */
 } cu_adapt_eval;
+
+/* Criteria a setting can violate (bit flags of the `violated` members and the table's list). */
+enum {
+    CU_VIOL_GROUND = 1,    /* ground contact (or a run that did not finish) */
+    CU_VIOL_CLEARANCE = 2, /* clearance below the margin */
+    CU_VIOL_TIP = 4,       /* stability margin below its limit */
+    CU_VIOL_ACCEL = 8      /* clip acceleration above the limit (the envelope folds into it, adapt_case.c) */
+};
+#define CU_VIOL_COUNT 4
+const char *cu_adapt_viol_name(int bit_index); /* "ground_contact", "clearance_margin", "tip_over", "clip_acceleration" */
+
+/* "clearance_margin, clip_acceleration" ("" for none). */
+void cu_adapt_viol_text(int bits, char *buf, size_t size);
+
+/* The printed setting: the opening in per cent with `digits` decimals, exactly the vent area
+ * of the result (area = A_min + percent / 100 (A_max - A_min)); chosen so that this printed value
+ * itself keeps every constraint (docs/adaptation.md, "Rounding toward the safe side"). */
+typedef struct {
+    int ok;                    /* a printable setting passed the checks; 0: "no safe setting" */
+    int digits;                /* decimals of the per cent value, 0..CU_ADAPT_PRINT_DIGITS_MAX */
+    double percent;            /* a multiple of 10^-digits */
+} cu_adapt_printed;
+#define CU_ADAPT_PRINT_DIGITS_MAX 3
+/* "42 %" / "41.9 %" into buf. */
+void cu_adapt_printed_text(const cu_adapt_printed *p, char *buf, size_t size);
 
 /* What decided a setting. */
 typedef enum {
@@ -135,8 +163,9 @@ typedef struct {
     cu_adapt_eval at;          /* inner-level evaluation at the optimum */
     cu_adapt_eval final;       /* scene-level evaluation with error bars (opts.final_check) */
     cu_adapt_eval final_con;   /* the same at A + actuator tolerance, where the constraints are held */
-    int final_safe;            /* final_con keeps the constraints, error bars included */
-    int backoffs;              /* steps the setting was moved down to pass the final check */
+    int final_safe;            /* final_con keeps the constraints, final the acceleration limit, error bars included */
+    int backoffs;              /* steps the setting was moved to pass the final check */
+    int violated;              /* CU_VIOL_* bits at the setting (0 when feasible) */
     long sims;                 /* simulations this call ran */
 } cu_adapt_optimum;
 
@@ -168,7 +197,9 @@ typedef struct {
     double boundary_fail_m2;   /* smallest vent area found to fail ... */
     double boundary_mass_kg, boundary_velocity_m_s; /* ... and the point where it fails */
     int final_safe;            /* the final check passed (error bars included) */
-    int backoffs;              /* steps the setting was moved down to pass the final check */
+    int backoffs;              /* steps the setting was moved (down for clearance, up for acceleration) */
+    int violated;              /* CU_VIOL_* bits at the setting (0 when feasible): the least-bad setting's */
+    cu_adapt_printed printed;  /* the setting as printed (placard, lookup, dossier) */
     /* the worst-case search grid at the chosen vent (inner level), [i mass][j velocity] */
     int grid_n;
     double grid_mass_kg[CU_ADAPT_GRID_MAX], grid_velocity_m_s[CU_ADAPT_GRID_MAX];
@@ -186,6 +217,10 @@ cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *box, cu_adapt_robu
  * worst-case and grid members of r (area_m2 is set to A); nothing else. */
 cu_status cu_adapt_worst_case(cu_adapt_ws *w, double area_m2, const cu_adapt_box *box,
                               cu_adapt_robust_result *r, cu_error *err);
+
+/* The vent area of a printed opening (per cent of [A_min, A_max]); the one formula adapt, verify
+ * and lookup share, so a printed value and its area agree bit for bit. */
+double cu_adapt_printed_area(const cu_cushion *c, double percent);
 
 /* Opening fraction of a vent area on this cushion. */
 double cu_adapt_opening(const cu_cushion *c, double area_m2);

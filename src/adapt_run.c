@@ -667,6 +667,13 @@ void cu_adapt_write_json(FILE *fp, const cu_adapt_table *t, const char *table_sh
         jnum(&j, "opening", r->opening);
         cu_json_kv_string(&j, "governing", cu_adapt_gov_name(r->governing));
         cu_json_kv_bool(&j, "feasible", r->feasible);
+        /* the setting as printed (placard, dossier): exactly area_m2 when placard_safe */
+        char txt[64];
+        cu_adapt_printed_text(&r->printed, txt, sizeof txt);
+        cu_json_kv_string(&j, "printed_opening", txt);
+        cu_json_kv_bool(&j, "placard_safe", r->printed.ok && r->feasible);
+        cu_adapt_viol_text(r->violated, txt, sizeof txt);
+        cu_json_kv_string(&j, "violated", txt);
         jnum(&j, "worst_clip_force_N", r->force.value);
         jnum(&j, "worst_clip_accel_g", r->accel.value);
         jnum(&j, "worst_clearance_m", r->clearance.value);
@@ -861,9 +868,14 @@ void cu_adapt_print_table(FILE *f, const cu_adapt_table *t)
         snprintf(id, sizeof id, "%d,%d", a->k + 1, a->l + 1);
         snprintf(ms, sizeof ms, "%.4g-%.4g", a->m_lo, a->m_hi);
         snprintf(vs, sizeof vs, "%.4g-%.4g", a->v_lo, a->v_hi);
-        fprintf(f, "  %-7s %-15s %-13s %10.5g %7.1f%%  %-18s %10.5g %10.4g %10.4g %6ld%s\n", id, ms, vs, r->area_m2,
-                100 * r->opening, cu_adapt_gov_name(r->governing), r->force.value, r->accel.value, r->clearance.value,
-                r->sims, r->feasible ? "" : "  INFEASIBLE");
+        char op[32], viol[128] = "";
+        cu_adapt_printed_text(&r->printed, op, sizeof op);
+        if (!r->feasible)
+            cu_adapt_viol_text(r->violated, viol, sizeof viol);
+        fprintf(f, "  %-7s %-15s %-13s %10.5g %8s  %-18s %10.5g %10.4g %10.4g %6ld%s%s%s\n", id, ms, vs, r->area_m2,
+                r->feasible ? op : "none", cu_adapt_gov_name(r->governing), r->force.value, r->accel.value,
+                r->clearance.value, r->sims, r->feasible ? "" : "  NO SAFE SETTING, least bad violates: ", viol,
+                r->feasible ? "" : "");
     }
     fprintf(f, "  simulations: %ld (%.1f per area)\n", t->sims_total, na > 0 ? (double)(t->sims_total - p->sims) / na : 0.0);
 }

@@ -413,6 +413,13 @@ cu_status cu_adapt_table_write(FILE *f, const cu_adapt_table *t, cu_error *err)
         wworst(f, 6, "min_clearance", "value_m", "error_m", &r->clearance);
         wworst(f, 6, "min_stability_margin", "value", "error", &r->stability);
         fprintf(f, "      final_check: {safe: %s, backoffs: %d}\n", tf(r->final_safe), r->backoffs);
+        char viol[128];
+        cu_adapt_viol_text(r->violated, viol, sizeof viol);
+        fprintf(f, "      violated: [%s]\n", viol);
+        /* the setting as printed: vent_area_m2 is exactly this value (cu_adapt_printed_area) */
+        fprintf(f, "      placard_setting: {safe: %s, opening_percent: ", tf(r->printed.ok));
+        wnum(f, r->printed.percent);
+        fprintf(f, ", digits: %d}\n", r->printed.digits);
         fprintf(f, "      rounds: %d\n      samples: %d\n      simulations: %ld\n", r->rounds, r->samples, r->sims);
         fputs("      grid:\n        mass_kg: ", f);
         wlist(f, r->grid_mass_kg, r->grid_n);
@@ -611,12 +618,47 @@ static cu_status rfinal(const cu_ynode *map, int *safe, int *backoffs, cu_error 
     return rinteger(&n, "backoffs", 0, 1000, backoffs, err);
 }
 
+static cu_status rviolated(const cu_ynode *map, int *bits, cu_error *err)
+{
+    cu_ynode l;
+    TRY(cu_ymap_get(map, "violated", CU_REQUIRED, &l, err));
+    TRY(cu_ynode_expect(&l, CU_YSEQUENCE, err));
+    *bits = 0;
+    for (size_t i = 0; i < cu_yseq_size(&l); i++) {
+        cu_ynode it = cu_yseq_item(&l, i);
+        const char *txt = cu_ynode_text(&it);
+        int b = 0;
+        while (b < CU_VIOL_COUNT && !(txt && !strcmp(txt, cu_adapt_viol_name(b))))
+            b++;
+        if (b == CU_VIOL_COUNT)
+            return cu_ynode_error(&it, err, "unknown criterion '%s'", txt ? txt : "");
+        *bits |= 1 << b;
+    }
+    return CU_OK;
+}
+
+static cu_status rprinted(const cu_ynode *map, cu_adapt_printed *p, cu_error *err)
+{
+    static const char *const keys[] = {"safe", "opening_percent", "digits", NULL};
+    cu_ynode n;
+    TRY(rmap(map, "placard_setting", keys, &n, err));
+    TRY(cu_ymap_bool(&n, "safe", CU_REQUIRED, &p->ok, err));
+    TRY(rnum(&n, "opening_percent", &p->percent, err));
+    TRY(rinteger(&n, "digits", 0, CU_ADAPT_PRINT_DIGITS_MAX, &p->digits, err));
+    if (!(p->percent >= 0.0 && p->percent <= 100.0)) {
+        cu_ynode x = cu_ymap_find(&n, "opening_percent");
+        return cu_ynode_error(&x, err, "expected an opening of 0 to 100 %%");
+    }
+    return CU_OK;
+}
+
 static cu_status read_area(const cu_ynode *n, const cu_adapt_table *t, cu_adapt_area *a, cu_error *err)
 {
     static const char *const keys[] = {"index", "mass_kg", "velocity_m_s", "box_mass_kg", "box_velocity_m_s",
                                        "vent_area_m2", "opening", "feasible", "converged", "governing",
                                        "bound_m2", "boundary", "worst_clip_force", "worst_clip_accel",
-                                       "min_clearance", "min_stability_margin", "final_check", "rounds",
+                                       "min_clearance", "min_stability_margin", "final_check", "violated",
+                                       "placard_setting", "rounds",
                                        "samples", "simulations", "grid", NULL};
     static const char *const bkeys[] = {"fails_at_m2", "mass_kg", "velocity_m_s", NULL};
     static const char *const gkeys[] = {"mass_kg", "velocity_m_s", "clip_force_N", "clip_accel_g", "clearance_m",
@@ -659,6 +701,8 @@ static cu_status read_area(const cu_ynode *n, const cu_adapt_table *t, cu_adapt_
     TRY(rworst(n, "min_clearance", "value_m", "error_m", &r->clearance, err));
     TRY(rworst(n, "min_stability_margin", "value", "error", &r->stability, err));
     TRY(rfinal(n, &r->final_safe, &r->backoffs, err));
+    TRY(rviolated(n, &r->violated, err));
+    TRY(rprinted(n, &r->printed, err));
     TRY(rinteger(n, "rounds", 0, 1000, &r->rounds, err));
     TRY(rinteger(n, "samples", 0, 1000000, &r->samples, err));
     long sims;
@@ -928,36 +972,11 @@ static double interp(const cu_adapt_robust_result *r, double g[][CU_ADAPT_GRID_M
     return (1 - s) * (1 - u) * g[i][j] + s * (1 - u) * g[i + 1][j] + (1 - s) * u * g[i][j + 1] + s * u * g[i + 1][j + 1];
 }
 
-/* Extremes of the bilinear interpolant over [m0, m1] x [v0, v1] (inside the grid): they lie at
- * the rectangle's corners or where its edges cross grid lines, or at grid nodes inside it. */
-static void extremes(const cu_adapt_robust_result *r, double g[][CU_ADAPT_GRID_MAX], double m0, double m1, double v0,
-                     double v1, double *lo, double *hi)
+/* A bound from a worst case with its error bar (up: the bad side is larger). */
+static double bound_of(const cu_adapt_worst *w, int up)
 {
-    double ms[CU_ADAPT_GRID_MAX + 2], vs[CU_ADAPT_GRID_MAX + 2];
-    int nm = 0, nv = 0;
-    ms[nm++] = m0;
-    for (int i = 0; i < r->grid_n; i++)
-        if (r->grid_mass_kg[i] > m0 && r->grid_mass_kg[i] < m1)
-            ms[nm++] = r->grid_mass_kg[i];
-    ms[nm++] = m1;
-    vs[nv++] = v0;
-    for (int j = 0; j < r->grid_n; j++)
-        if (r->grid_velocity_m_s[j] > v0 && r->grid_velocity_m_s[j] < v1)
-            vs[nv++] = r->grid_velocity_m_s[j];
-    vs[nv++] = v1;
-    *lo = INFINITY;
-    *hi = -INFINITY;
-    int nan = 0;
-    for (int i = 0; i < nm; i++)
-        for (int j = 0; j < nv; j++) {
-            double x = interp(r, g, ms[i], vs[j]);
-            if (isnan(x))
-                nan = 1;
-            *lo = fmin(*lo, x);
-            *hi = fmax(*hi, x);
-        }
-    if (nan)
-        *lo = *hi = NAN;
+    double e = isfinite(w->error) ? w->error : 0.0;
+    return up ? w->value + e : w->value - e;
 }
 
 int cu_adapt_table_lookup(const cu_adapt_table *t, double m, double v, cu_adapt_lookup_result *r)
@@ -1000,19 +1019,22 @@ int cu_adapt_table_lookup(const cu_adapt_table *t, double m, double v, cu_adapt_
     const cu_adapt_box *b = &c->box;
     double m0 = m - t->delta_kg, m1 = m + t->delta_kg, v0 = v - t->epsilon_m_s, v1 = v + t->epsilon_m_s;
     r->error_box_inside = m0 >= b->m_lo && m1 <= b->m_hi && v0 >= b->v_lo && v1 <= b->v_hi;
-    m0 = fmax(m0, b->m_lo);
-    m1 = fmin(m1, b->m_hi);
-    v0 = fmax(v0, b->v_lo);
-    v1 = fmin(v1, b->v_hi);
-    double lo, hi;
-    extremes(c, gf, m0, m1, v0, v1, &lo, &hi);
-    r->worst_force_N = hi;
-    extremes(c, ga, m0, m1, v0, v1, &lo, &hi);
-    r->worst_accel_g = hi;
-    extremes(c, gc, m0, m1, v0, v1, &lo, &hi);
-    r->worst_clearance_m = lo;
-    extremes(c, gs, m0, m1, v0, v1, &lo, &hi);
-    r->worst_stability = lo;
+    /* The worst case within the estimation error is a bound, not an interpolation: the chosen
+     * area's worst case over its whole box (found by the exchange method, re-run at the scene's
+     * settings) plus its error bar.  An interpolant between grid nodes can sit on either side of
+     * the truth; the box's worst case cannot be beaten inside the box without `verify` failing
+     * the table's claims. */
+    r->worst_force_N = bound_of(&c->force, 1);
+    r->worst_accel_g = bound_of(&c->accel, 1);
+    r->worst_clearance_m = bound_of(&c->clearance, 0);
+    r->worst_stability = bound_of(&c->stability, 0);
+    /* Safe to act on: the chosen area's printed setting passed its checks, and every area whose
+     * box holds the estimate (among them the one whose core does) has a safe setting. */
+    r->printed = c->printed;
+    r->safe = c->printed.ok && c->feasible;
+    for (int i = 0; i < n; i++)
+        if (in_box(&t->areas[i].box, m, v) && !(t->areas[i].r.feasible && t->areas[i].r.printed.ok))
+            r->safe = 0;
     return 0;
 }
 

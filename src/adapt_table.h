@@ -105,10 +105,13 @@ typedef struct {
     double area_m2, opening;
     /* at the estimate, interpolated in the chosen area's grid */
     double force_N, accel_g, clearance_m, stability;
-    /* worst over the error box (estimate +- delta, epsilon) within the chosen area's box */
+    /* a bound on the worst over the error box (estimate +- delta, epsilon) within the chosen
+     * area's box: that area's worst case over its box with its error bar */
     double worst_force_N, worst_accel_g, worst_clearance_m, worst_stability;
     int error_box_inside;              /* the whole error box lies in the chosen area's box */
     double fallback_area_m2;           /* the smallest vent area of the table */
+    cu_adapt_printed printed;          /* the setting as printed (exactly area_m2) */
+    int safe;                          /* 0: "no safe setting" (an area holding the estimate has none) */
 } cu_adapt_lookup_result;
 
 /* 0: in the domain, r filled; -1: outside the domain (r->in_domain = 0, fallback set). */

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "adapt_case.h"
+#include "adapt.h"
 #include "adapt_run.h"
 #include "errest.h"
 #include "fsutil.h"
@@ -267,6 +268,24 @@ static cu_status verify_area(void *data, int i, cu_error *err)
                  A, c->vent_area_min_m2, c->vent_area_max_m2);
         return CU_OK;
     }
+    /* The table's own word: an area it calls infeasible has no safe setting, and a setting that
+     * is not exactly the printed one is not the one a crew sets. */
+    if (!a->r.feasible || !a->r.printed.ok) {
+        o->verdict = CU_VERIFY_FAIL;
+        char v[128];
+        cu_adapt_viol_text(a->r.violated, v, sizeof v);
+        snprintf(o->reason, sizeof o->reason, "the table gives no safe setting for this area (violated: %s)",
+                 v[0] ? v : "none stated");
+        return CU_OK;
+    }
+    double pscaled = pow(10.0, a->r.printed.digits) * a->r.printed.percent;
+    if (A != cu_adapt_printed_area(c, a->r.printed.percent) || fabs(pscaled - round(pscaled)) > 1e-6) {
+        o->verdict = CU_VERIFY_FAIL;
+        snprintf(o->reason, sizeof o->reason,
+                 "the setting %.17g m^2 is not the printed opening %.*f %% (%.17g m^2)", A, a->r.printed.digits,
+                 a->r.printed.percent, cu_adapt_printed_area(c, a->r.printed.percent));
+        return CU_OK;
+    }
     double Ac = fmin(A + t->opts.actuator_tol_m2, c->vent_area_max_m2);
     cu_verify_point w[3];
     memset(w, 0, sizeof w);
@@ -324,23 +343,32 @@ static cu_status verify_area(void *data, int i, cu_error *err)
         double Alc = fmin(Alow + t->opts.actuator_tol_m2, c->vent_area_max_m2);
         cu_verify_point wl[3];
         memset(wl, 0, sizeof wl);
-        if ((st = search_box(x, Alc, Alc, &a->box, OVERLAP_GRID, 0, wl, &sims, &o->failed_runs, err)))
+        /* the acceleration at the smaller vent itself (stiffer: the harder case for the limit),
+         * the constraints at it plus the actuator tolerance */
+        if ((st = search_box(x, Alow, Alc, &a->box, OVERLAP_GRID, 0, wl, &sims, &o->failed_runs, err)))
             return st;
-        /* also at the worst constraint points of the stated setting */
+        /* also at the worst points of the stated setting */
         cu_verify_point p;
-        for (int q = QC; q <= QS; q++) {
+        for (int q = QA; q <= QS; q++) {
             if (q == QS && !x->can_tip)
                 continue;
-            const cu_verify_point *src = q == QC ? &o->clearance : &o->stability;
-            if ((st = run(x, Alc, src->mass_kg, src->velocity_m_s, 0, &p, &sims, err)))
+            const cu_verify_point *src = q == QA ? &o->accel : q == QC ? &o->clearance : &o->stability;
+            if ((st = run(x, q == QA ? Alow : Alc, src->mass_kg, src->velocity_m_s, 0, &p, &sims, err)))
                 return st;
             if (bad(&p, q) > bad(&wl[q], q))
                 wl[q] = p;
         }
-        cu_verify_point pc, ps;
+        cu_verify_point pc, ps, pa;
         if ((st = run(x, Alc, wl[QC].mass_kg, wl[QC].velocity_m_s, 1, &pc, &sims, err)))
             return st;
         o->v_overlap = judge_clear(x, &pc);
+        if (isfinite(x->lim.accel_limit_g)) {
+            if ((st = run(x, Alow, wl[QA].mass_kg, wl[QA].velocity_m_s, 1, &pa, &sims, err)))
+                return st;
+            o->v_overlap = worse(o->v_overlap, !pa.ok ? CU_VERIFY_INCONCLUSIVE
+                                                      : judge(pa.accel_g, pa.err_accel_g, x->lim.accel_limit_g, 0,
+                                                              x->o.error_factor, pa.consistent));
+        }
         if (x->can_tip) {
             if ((st = run(x, Alc, wl[QS].mass_kg, wl[QS].velocity_m_s, 1, &ps, &sims, err)))
                 return st;

@@ -218,7 +218,11 @@ static void synthetic_settings(cu_adapt_table *t)
     for (int i = 0; i < na; i++) {
         cu_adapt_area *a = &t->areas[i];
         cu_adapt_robust_result *r = &a->r;
-        r->area_m2 = 0.1 + 0.01 * a->k + 0.003 * a->l + 0.0001 * ((a->k * 7 + a->l * 3) % 5);
+        /* printed openings with one decimal (the wide-vent cushion: 0-0.4 m^2) */
+        r->printed.ok = 1;
+        r->printed.digits = 1;
+        r->printed.percent = 25.0 + 2.5 * a->k + 0.7 * a->l + 0.1 * ((a->k * 7 + a->l * 3) % 5);
+        r->area_m2 = 0.4 * r->printed.percent / 100.0;
         r->opening = r->area_m2 / 0.4;
         r->feasible = r->converged = r->final_safe = 1;
         r->governing = CU_GOV_OBJECTIVE;
@@ -441,11 +445,17 @@ TEST(adapt_verify_catches_a_tampered_table)
     CHECK_INT(cu_adapt_table_read(tab, &t, &err), CU_OK);
     const cu_adapt_robust_result *r = &t.areas[0].r;
     CHECK_INT(r->governing, CU_GOV_GROUND); /* so venting more than stated reaches the ground */
-    double A = r->area_m2, A2 = 1.1 * A;
-    CHECK(A2 < t.vent_area_max_m2);
+    /* the tampered setting is a printed one, so only the physics can catch it */
+    cu_cushion cu;
+    cu_ambient amb;
+    cu_ambient_default(&amb);
+    CHECK_INT(cu_cushion_load(WIDE, &cu, &amb, &err), CU_OK);
+    double A = r->area_m2, p2 = round(1.1 * r->printed.percent), A2 = cu_adapt_printed_area(&cu, p2);
+    CHECK(r->printed.ok && A2 < t.vent_area_max_m2 && A2 > A);
     CHECK_INT(tst_run(buf, sizeof buf, "mkdir -p '%s/t1' '%s/t2'", dir, dir), 0);
     /* 1: one area made to vent 10 % more, by hand */
     CHECK_INT(edit_first(tab, bad, "vent_area_m2", A, A2), 0);
+    CHECK_INT(edit_first(bad, bad, "opening_percent", r->printed.percent, p2), 0);
     cu_adapt_table u;
     CHECK_INT(cu_adapt_table_read(bad, &u, &err), CU_OK);
     CHECK(u.areas[0].r.area_m2 == A2); /* the edit took */

@@ -154,8 +154,11 @@ int cu_cmd_lookup(int argc, char **argv)
         goto done;
     }
     const cu_adapt_area *c = &t->areas[r.chosen];
-    char id[32], core[32];
+    char id[32], core[32], printed[64];
     area_id(t, r.chosen, id, sizeof id);
+    cu_adapt_printed_text(&r.printed, printed, sizeof printed);
+    if (!r.safe)
+        rc = 1; /* the table has no safe setting for this estimate: nothing to act on */
     area_id(t, r.core, core, sizeof core);
     if (json) {
         cu_json j;
@@ -166,6 +169,11 @@ int cu_cmd_lookup(int argc, char **argv)
         cu_json_kv_number(&j, "velocity_m_s", v);
         cu_json_kv_number(&j, "area_m2", r.area_m2);
         cu_json_kv_number(&j, "opening", r.opening);
+        cu_json_kv_bool(&j, "safe", r.safe);
+        if (r.safe)
+            cu_json_kv_string(&j, "printed_opening", printed);
+        else
+            cu_json_kv_null(&j, "printed_opening");
         cu_json_kv_string(&j, "chosen_area", id);
         cu_json_kv_string(&j, "core_area", core);
         cu_json_key(&j, "areas");
@@ -201,7 +209,12 @@ int cu_cmd_lookup(int argc, char **argv)
     printf("estimate: %.4g kg at %.4g m/s", m, v);
     if (hs)
         printf(" (free fall from %.4g m onto the %.4g m cushion)", h, t->cushion_height_m);
-    printf("\nsetting:  vent area %.5g m^2 = opening %.1f %% (area %s)\n", r.area_m2, 100 * r.opening, id);
+    if (r.safe)
+        printf("\nsetting:  opening %s = vent area %.6g m^2 (area %s)\n", printed, r.area_m2, id);
+    else
+        printf("\nsetting:  NO SAFE SETTING -- the table has none for an area holding this estimate (least-bad vent "
+               "area %.6g m^2, area %s); do not rely on the cushion for this jumper\n",
+               r.area_m2, id);
     printf("areas holding the estimate (enlarged by +-%.3g kg, +-%.3g m/s): %d:", t->delta_kg, t->epsilon_m_s, r.n_in);
     for (int i = 0; i < r.n_in && i < CU_ADAPT_LOOKUP_MAX; i++) {
         char b[32];
@@ -216,16 +229,18 @@ int cu_cmd_lookup(int argc, char **argv)
     printf(", 3 ms clip force %.5g N, clearance %.4g m", r.force_N, r.clearance_m);
     if (isfinite(r.stability))
         printf(", stability margin %.3g", r.stability);
-    printf("\nworst case within the estimation error (+-%.3g kg, +-%.3g m/s):\n", t->delta_kg, t->epsilon_m_s);
+    printf("\nworst case within the estimation error (+-%.3g kg, +-%.3g m/s), a bound: area %s's worst case over its\n"
+           "whole box with its error bar:\n",
+           t->delta_kg, t->epsilon_m_s, id);
     printf("  clip acceleration %.4g g, 3 ms clip force %.5g N, clearance %.4g m", r.worst_accel_g, r.worst_force_N,
            r.worst_clearance_m);
     if (isfinite(r.worst_stability))
         printf(", stability margin %.3g", r.worst_stability);
     printf("\n");
     if (!r.error_box_inside)
-        printf("  (the error box reaches beyond area %s's box: shown for the part inside it; the rest lies in area %s,\n"
-               "   whose setting %.5g m^2 is not smaller, and every vent up to an area's setting is safe in its box)\n",
-               id, core, t->areas[r.core].r.area_m2);
+        printf("  (the error box reaches beyond area %s's box: bounded for the part inside it; the rest lies in area\n"
+               "   %s's box, where `cushion verify` checks this smaller vent (the overlap rule))\n",
+               id, core);
     printf("  area %s's verified worst case over its whole box: %.4g g at %.4g kg, %.4g m/s; clearance %.4g m\n", id,
            c->r.accel.value, c->r.accel.mass_kg, c->r.accel.velocity_m_s, c->r.clearance.value);
     printf("table %s (%s); lookup %.3f ms, reading the table %.1f ms\n", table, t->position_text, t_lookup, t_read);
