@@ -263,7 +263,7 @@ static double accel_of(const cu_adapt_eval *e)
 }
 
 static const char *const viol_names[CU_VIOL_COUNT] = {"ground_contact", "clearance_margin", "tip_over",
-                                                      "clip_acceleration"};
+                                                      "clip_acceleration", "overlap_rule"};
 
 const char *cu_adapt_viol_name(int i) { return i >= 0 && i < CU_VIOL_COUNT ? viol_names[i] : "unknown"; }
 
@@ -307,7 +307,8 @@ static int viol_bits(const cu_adapt_eval *e)
 
 typedef struct {
     double *m, *v;
-    int *order; /* evaluation order: the point that failed last comes first (short-circuit) */
+    int *order;      /* evaluation order: the point that failed last comes first (short-circuit) */
+    int *accel_only; /* 1: a point of the acceleration box outside the box: the limit only */
     int n, cap;
 } ptset;
 
@@ -316,11 +317,12 @@ static void ptset_free(ptset *s)
     free(s->m);
     free(s->v);
     free(s->order);
+    free(s->accel_only);
     memset(s, 0, sizeof *s);
 }
 
 /* 1 added, 0 already there, -1 out of memory */
-static int ptset_add(ptset *s, double m, double v)
+static int ptset_add(ptset *s, double m, double v, int accel_only)
 {
     for (int i = 0; i < s->n; i++)
         if (s->m[i] == m && s->v[i] == v)
@@ -339,10 +341,15 @@ static int ptset_add(ptset *s, double m, double v)
         if (!no)
             return -1;
         s->order = no;
+        int *na = realloc(s->accel_only, cap * sizeof *na);
+        if (!na)
+            return -1;
+        s->accel_only = na;
         s->cap = cap;
     }
     s->m[s->n] = m;
     s->v[s->n] = v;
+    s->accel_only[s->n] = accel_only;
     s->order[s->n] = s->n;
     s->n++;
     return 1;
@@ -368,6 +375,11 @@ static cu_status all_feasible(cu_adapt_ws *w, double A, ptset *S, int *ok, doubl
         cu_status st = cu_adapt_evaluate(w, A, S->m[k], S->v[k], CU_ADAPT_INNER, &e, err);
         if (st)
             return st;
+        if (S->accel_only[k]) {
+            if (accel_of(&e) > am)
+                am = accel_of(&e);
+            continue;
+        }
         if (!eval_feasible(&e)) {
             *ok = 0;
             if (kind)
@@ -487,7 +499,7 @@ static cu_status refine(cu_adapt_ws *w, ptset *S, double lo, double hi, double A
         cu_adapt_eval e;
         if ((st = cu_adapt_evaluate(w, A0, S->m[k], S->v[k], CU_ADAPT_INNER, &e, err)))
             goto out;
-        if (e.clip_force_N >= (1.0 - ACTIVE_SLACK) * J0) {
+        if (!S->accel_only[k] && e.clip_force_N >= (1.0 - ACTIVE_SLACK) * J0) {
             act[nact++] = k;
             in[k] = 1;
         }
@@ -544,7 +556,7 @@ static cu_status refine(cu_adapt_ws *w, ptset *S, double lo, double hi, double A
                 cu_adapt_eval e;
                 if ((st = cu_adapt_evaluate(w, c.best_A, S->m[k], S->v[k], CU_ADAPT_INNER, &e, err)))
                     goto out;
-                if (!in[k] && e.clip_force_N > c.best_J) {
+                if (!in[k] && !S->accel_only[k] && e.clip_force_N > c.best_J) {
                     act[nact++] = k;
                     in[k] = 1;
                     added = 1;
@@ -805,7 +817,7 @@ cu_status cu_adapt_optimal(cu_adapt_ws *w, double m, double v, cu_adapt_optimum 
     long s0 = w->sims;
     ptset S;
     memset(&S, 0, sizeof S);
-    if (ptset_add(&S, m, v) < 0)
+    if (ptset_add(&S, m, v, 0) < 0)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
     dsol d;
     cu_status st = discrete_solve(w, &S, &d, err);
@@ -966,9 +978,13 @@ cu_status cu_adapt_worst_case(cu_adapt_ws *w, double A, const cu_adapt_box *b, c
 {
     int n = w->opt.inner_grid;
     double Ac = con_area(w, A);
-    evlist L[2]; /* [0]: at A (force, acceleration), [1]: at Ac (clearance, stability) */
+    /* [0]: at A (force, acceleration), [1]: at Ac (clearance, stability), [2]: at A over the
+     * acceleration box when it is larger than the box (acceleration only) */
+    evlist L[3];
     memset(L, 0, sizeof L);
     int two = Ac != A;
+    const cu_adapt_box *ab = &r->accel_box;
+    int wide = ab->m_hi > 0 && (ab->m_lo < b->m_lo || ab->m_hi > b->m_hi || ab->v_lo < b->v_lo || ab->v_hi > b->v_hi);
     cu_status st = CU_OK;
     r->area_m2 = A;
     r->grid_n = n;
@@ -996,12 +1012,25 @@ cu_status cu_adapt_worst_case(cu_adapt_ws *w, double A, const cu_adapt_box *b, c
                     r->grid_stability[i][j] = e.stability_margin;
                 }
             }
+    for (int i = 0; wide && i < n; i++)
+        for (int j = 0; j < n; j++) {
+            cu_adapt_eval e;
+            double m = i == n - 1 ? ab->m_hi : ab->m_lo + (ab->m_hi - ab->m_lo) * i / (n - 1);
+            double v = j == n - 1 ? ab->v_hi : ab->v_lo + (ab->v_hi - ab->v_lo) * j / (n - 1);
+            if ((st = cu_adapt_evaluate(w, A, m, v, CU_ADAPT_INNER, &e, err)))
+                goto out;
+            if (evlist_push(&L[2], &e)) {
+                st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (worst-case search)");
+                goto out;
+            }
+        }
     int dm = b->m_hi > b->m_lo, dv = b->v_hi > b->v_lo, dim = dm + dv;
     for (int q = 0; q < Q_COUNT && dim > 0; q++) {
         if (q == Q_TIP && !w->can_tip)
             continue;
         int li = q >= Q_CLEAR;
-        evlist *l = &L[li];
+        evlist *l = &L[q == Q_ACCEL && wide ? 2 : li];
+        const cu_adapt_box *sb = q == Q_ACCEL && wide ? ab : b;
         /* Starts: the worst grid point; for the constraints also the worst one not next to it
          * (their landscapes have pockets: a bounce more or less, the sheet reaching the bulkhead). */
         int starts[2], ns = 0;
@@ -1013,7 +1042,7 @@ cu_status cu_adapt_worst_case(cu_adapt_ws *w, double A, const cu_adapt_box *b, c
         }
         for (int si = 0; si < ns; si++) {
             const cu_adapt_eval s0 = l->e[starts[si]];
-            inner_ctx c = {w, li ? Ac : A, b, q, dm, dv, l, NULL, CU_OK, err};
+            inner_ctx c = {w, li ? Ac : A, sb, q, dm, dv, l, NULL, CU_OK, err};
             /* BOBYQA needs two variables; one free coordinate is refined by COBYLA (no constraints). */
             nlopt_opt opt = nlopt_create(dim == 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA, (unsigned)dim);
             if (!opt) {
@@ -1024,11 +1053,11 @@ cu_status cu_adapt_worst_case(cu_adapt_ws *w, double A, const cu_adapt_box *b, c
             double x[2], lb[2] = {0, 0}, ub[2] = {1, 1}, step[2];
             int k = 0;
             if (dm) {
-                x[k] = (s0.mass_kg - b->m_lo) / (b->m_hi - b->m_lo);
+                x[k] = (s0.mass_kg - sb->m_lo) / (sb->m_hi - sb->m_lo);
                 step[k++] = 0.5 / (n - 1);
             }
             if (dv) {
-                x[k] = (s0.velocity_m_s - b->v_lo) / (b->v_hi - b->v_lo);
+                x[k] = (s0.velocity_m_s - sb->v_lo) / (sb->v_hi - sb->v_lo);
                 step[k++] = 0.5 / (n - 1);
             }
             nlopt_set_lower_bounds(opt, lb);
@@ -1045,7 +1074,12 @@ cu_status cu_adapt_worst_case(cu_adapt_ws *w, double A, const cu_adapt_box *b, c
         }
     }
     set_worst(&r->force, &L[0].e[worst_index(&L[0], Q_FORCE)], Q_FORCE);
-    set_worst(&r->accel, &L[0].e[worst_index(&L[0], Q_ACCEL)], Q_ACCEL);
+    {
+        const cu_adapt_eval *ea = &L[0].e[worst_index(&L[0], Q_ACCEL)];
+        if (wide && badness(&L[2].e[worst_index(&L[2], Q_ACCEL)], Q_ACCEL) > badness(ea, Q_ACCEL))
+            ea = &L[2].e[worst_index(&L[2], Q_ACCEL)];
+        set_worst(&r->accel, ea, Q_ACCEL);
+    }
     set_worst(&r->clearance, &L[1].e[worst_index(&L[1], Q_CLEAR)], Q_CLEAR);
     if (w->can_tip)
         set_worst(&r->stability, &L[1].e[worst_index(&L[1], Q_TIP)], Q_TIP);
@@ -1058,14 +1092,20 @@ cu_status cu_adapt_worst_case(cu_adapt_ws *w, double A, const cu_adapt_box *b, c
 out:
     free(L[0].e);
     free(L[1].e);
+    free(L[2].e);
     return st;
 }
 
 /* ---- Eq. 3 ------------------------------------------------------------------------------- */
 
-static cu_status add_point(ptset *S, double m, double v, int *added, cu_error *err)
+static int in_box(const cu_adapt_box *b, double m, double v)
 {
-    int a = ptset_add(S, m, v);
+    return m >= b->m_lo && m <= b->m_hi && v >= b->v_lo && v <= b->v_hi;
+}
+
+static cu_status add_point(ptset *S, double m, double v, int accel_only, int *added, cu_error *err)
+{
+    int a = ptset_add(S, m, v, accel_only);
     if (a < 0)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
     if (a > 0)
@@ -1188,10 +1228,12 @@ static cu_status snap_printed(cu_adapt_ws *w, const cu_adapt_box *b, cu_adapt_ro
     return st;
 }
 
-cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *b, cu_adapt_robust_result *r, cu_error *err)
+cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *b, const cu_adapt_box *ab, cu_adapt_robust_result *r,
+                          cu_error *err)
 {
     memset(r, 0, sizeof *r);
     r->box = *b;
+    r->accel_box = ab ? *ab : *b;
     long s0 = w->sims;
     ptset S;
     memset(&S, 0, sizeof S);
@@ -1203,7 +1245,16 @@ cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *b, cu_adapt_robust
     double vs[3] = {b->v_lo, 0.5 * (b->v_lo + b->v_hi), b->v_hi};
     for (int i = 2; i >= 0; i--)
         for (int j = 2; j >= 0; j--)
-            if ((st = add_point(&S, ms[i], vs[j], &dummy, err)))
+            if ((st = add_point(&S, ms[i], vs[j], 0, &dummy, err)))
+                goto out;
+    /* the acceleration box's corners, for the acceleration only (the light, fast corner is its
+     * usual worst case) */
+    const cu_adapt_box *xb = &r->accel_box;
+    double xm[2] = {xb->m_lo, xb->m_hi}, xv[2] = {xb->v_lo, xb->v_hi};
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++)
+            if (!(xm[i] >= b->m_lo && xm[i] <= b->m_hi && xv[j] >= b->v_lo && xv[j] <= b->v_hi) &&
+                (st = add_point(&S, xm[i], xv[j], 1, &dummy, err)))
                 goto out;
     dsol d;
     memset(&d, 0, sizeof d);
@@ -1220,23 +1271,24 @@ cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *b, cu_adapt_robust
         cu_adapt_eval e;
         double Ac = con_area(w, d.A);
         if (r->force.value > d.J * (1.0 + w->opt.ftol_rel))
-            if ((st = add_point(&S, r->force.mass_kg, r->force.velocity_m_s, &added, err)))
+            if ((st = add_point(&S, r->force.mass_kg, r->force.velocity_m_s, 0, &added, err)))
                 goto out;
         /* the acceleration limit is a constraint like the others: a point of the box above it
          * joins the samples */
         if ((st = cu_adapt_evaluate(w, d.A, r->accel.mass_kg, r->accel.velocity_m_s, CU_ADAPT_INNER, &e, err)))
             goto out;
-        if (!e.accel_ok && (st = add_point(&S, e.mass_kg, e.velocity_m_s, &added, err)))
+        if (!e.accel_ok && (st = add_point(&S, e.mass_kg, e.velocity_m_s, !in_box(b, e.mass_kg, e.velocity_m_s), &added,
+                                           err)))
             goto out;
         if ((st = cu_adapt_evaluate(w, Ac, r->clearance.mass_kg, r->clearance.velocity_m_s, CU_ADAPT_INNER, &e, err)))
             goto out;
-        if (!eval_feasible(&e) && (st = add_point(&S, e.mass_kg, e.velocity_m_s, &added, err)))
+        if (!eval_feasible(&e) && (st = add_point(&S, e.mass_kg, e.velocity_m_s, 0, &added, err)))
             goto out;
         if (w->can_tip) {
             if ((st = cu_adapt_evaluate(w, Ac, r->stability.mass_kg, r->stability.velocity_m_s, CU_ADAPT_INNER, &e,
                                         err)))
                 goto out;
-            if (!eval_feasible(&e) && (st = add_point(&S, e.mass_kg, e.velocity_m_s, &added, err)))
+            if (!eval_feasible(&e) && (st = add_point(&S, e.mass_kg, e.velocity_m_s, 0, &added, err)))
                 goto out;
         }
         if (!added) {

@@ -100,10 +100,11 @@ enum {
     CU_VIOL_GROUND = 1,    /* ground contact (or a run that did not finish) */
     CU_VIOL_CLEARANCE = 2, /* clearance below the margin */
     CU_VIOL_TIP = 4,       /* stability margin below its limit */
-    CU_VIOL_ACCEL = 8      /* clip acceleration above the limit (the envelope folds into it, adapt_case.c) */
+    CU_VIOL_ACCEL = 8,     /* clip acceleration above the limit (the envelope folds into it, adapt_case.c) */
+    CU_VIOL_OVERLAP = 16   /* a smaller vent the lookup rule hands to this area's estimates fails in its box */
 };
-#define CU_VIOL_COUNT 4
-const char *cu_adapt_viol_name(int bit_index); /* "ground_contact", "clearance_margin", "tip_over", "clip_acceleration" */
+#define CU_VIOL_COUNT 5
+const char *cu_adapt_viol_name(int bit_index); /* "ground_contact", ..., "clip_acceleration", "overlap_rule" */
 
 /* "clearance_margin, clip_acceleration" ("" for none). */
 void cu_adapt_viol_text(int bits, char *buf, size_t size);
@@ -183,6 +184,7 @@ typedef struct {
 
 typedef struct {
     cu_adapt_box box;
+    cu_adapt_box accel_box;    /* where the acceleration limit must hold: box enlarged once more (Eq. 4) */
     double area_m2, opening;
     int feasible, converged, rounds;
     cu_adapt_gov governing;
@@ -210,11 +212,17 @@ typedef struct {
     long sims;
 } cu_adapt_robust_result;
 
-cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *box, cu_adapt_robust_result *r, cu_error *err);
+/* accel_box (NULL: box) is where the acceleration limit must hold: the lookup rule hands this
+ * setting to every estimate in box, so true values lie up to one more estimation error outside
+ * it (docs/adaptation.md, "The acceleration limit and Eq. 4"); the other constraints and the
+ * objective are over box. */
+cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *box, const cu_adapt_box *accel_box,
+                          cu_adapt_robust_result *r, cu_error *err);
 
 /* The worst case over box at a fixed vent area (the inner problem of Eq. 3): an n x n grid
- * (opts.inner_grid) refined by BOBYQA for each quantity, at the inner level.  Fills the
- * worst-case and grid members of r (area_m2 is set to A); nothing else. */
+ * (opts.inner_grid) refined by BOBYQA for each quantity, at the inner level; the acceleration
+ * also over r->accel_box when that is set and larger.  Fills the worst-case and grid members of
+ * r (area_m2 is set to A); nothing else. */
 cu_status cu_adapt_worst_case(cu_adapt_ws *w, double area_m2, const cu_adapt_box *box,
                               cu_adapt_robust_result *r, cu_error *err);
 

@@ -20,7 +20,7 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-void cu_adapt_limits_from_standard(const cu_standard *std, cu_adapt_limits *l)
+cu_status cu_adapt_limits_from_standard(const cu_standard *std, cu_adapt_limits *l, cu_error *err)
 {
     cu_adapt_limits_default(l);
     l->gravity_m_s2 = std->gravity.value;
@@ -39,6 +39,37 @@ void cu_adapt_limits_from_standard(const cu_standard *std, cu_adapt_limits *l)
         else if (x->kind == CU_LIM_STABILITY && isfinite(x->value))
             l->stability_margin = x->value;
     }
+    /* Every other deciding criterion must be held too.  A deciding envelope curve is held through
+     * the clip limit: the clip curve c(T) does not increase with T (envelope.h), so for every T at
+     * or above the clip duration c(T) <= c(T_clip) <= the limit; the curve holds when the limit is
+     * at most the curve's lowest level (a sufficient condition, exact for the flat step curves of
+     * the bundled standards).  The continuous clip never exceeds the cumulative one, so a
+     * cumulative limit also holds a continuous curve, not the other way round.  What cannot be
+     * held that way is refused rather than left out. */
+    for (int i = 0; i < std->n_limits; i++) {
+        const cu_std_limit *x = &std->limits[i];
+        if (!cu_std_limit_decides(x))
+            continue;
+        if (x->kind == CU_LIM_HIC15 || x->kind == CU_LIM_HIC36)
+            return cu_error_set(err, CU_EINPUT, std->path, x->prov.line, x->prov.column, NULL,
+                                "the standard's deciding criterion %s cannot be held by an adaptive setting yet "
+                                "(adapt holds the clip acceleration, the envelope, ground contact and tip-over)",
+                                x->id);
+        if (x->kind != CU_LIM_ENVELOPE || x->curve < 0 || x->curve >= std->n_curves)
+            continue;
+        const cu_limit_curve *cv = &std->curves[x->curve].curve;
+        int env_cum = std->envelope_clip_kind == CU_CLIP_CUMULATIVE;
+        if (cv->n < 1 || cv->T_s[0] < l->clip_duration_s * (1.0 - 1e-9) || (env_cum && !l->clip_cumulative))
+            return cu_error_set(err, CU_EINPUT, std->path, x->prov.line, x->prov.column, NULL,
+                                "the deciding envelope curve %s (from %.4g ms, %s clip) is not implied by a %s "
+                                "%.4g ms clip limit, the only form in which adapt holds an envelope",
+                                x->id, 1e3 * (cv->n ? cv->T_s[0] : NAN), env_cum ? "cumulative" : "continuous",
+                                l->clip_cumulative ? "cumulative" : "continuous", 1e3 * l->clip_duration_s);
+        for (size_t k = 0; k < cv->n; k++)
+            if (cv->level[k] < l->accel_limit_g)
+                l->accel_limit_g = cv->level[k];
+    }
+    return CU_OK;
 }
 
 void cu_adapt_describe_impactor(const cu_impactor *imp, char *buf, size_t size)
@@ -281,7 +312,7 @@ static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *
         TRY(cu_sha256_file(c->standard_path, c->standard_sha256, err));
         snprintf(c->standard_name, sizeof c->standard_name, "%s", std->name);
         snprintf(c->standard_edition, sizeof c->standard_edition, "%s", std->edition);
-        cu_adapt_limits_from_standard(std, &c->limits);
+        TRY(cu_adapt_limits_from_standard(std, &c->limits, err));
         s->ambient.gravity_m_s2 = std->gravity.value; /* as a certification case does */
         snprintf(c->limits_source, sizeof c->limits_source, "the standard (%.200s)", std->name);
         have_std = 1;

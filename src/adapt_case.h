@@ -71,8 +71,10 @@ typedef struct {
 /* CU_EINPUT with file:line:col on any problem. */
 cu_status cu_adapt_case_load(const char *path, cu_adapt_case *c, cu_error *err);
 
-/* The limits a standard imposes on an adaptive setting (see above). */
-void cu_adapt_limits_from_standard(const cu_standard *std, cu_adapt_limits *l);
+/* The limits a standard imposes on an adaptive setting (see above): the lowest deciding clip
+ * limit, the envelope curves folded into it, the margins.  CU_EINPUT when a deciding criterion
+ * cannot be held by the adaptation (a deciding HIC, an envelope curve the clip does not imply). */
+cu_status cu_adapt_limits_from_standard(const cu_standard *std, cu_adapt_limits *l, cu_error *err);
 
 /* "sphere r = 0.1 m", "plate 0.25 m x 0.25 m" */
 void cu_adapt_describe_impactor(const cu_impactor *imp, char *buf, size_t size);

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "adapt_verify.h"
 #include "json.h"
 #include "solver.h"
 
@@ -106,7 +107,17 @@ static cu_status table_task(void *data, int i, cu_error *err)
     cu_status st;
     if (i < na) {
         cu_adapt_area *a = &x->t->areas[i];
-        st = cu_adapt_robust(w, &a->box, &a->r, err);
+        /* The lookup rule hands this area's setting to every estimate of the domain in its box,
+         * whose true value lies up to one more estimation error away: the acceleration limit
+         * must hold over (box within the domain) enlarged by the errors (docs/adaptation.md).
+         * The clearance needs only the box: a smaller vent than an area's own is safe for it
+         * (the safe interval). */
+        const cu_adapt_table *t = x->t;
+        double m0 = fmax(a->box.m_lo, t->mass_min_kg), m1 = fmin(a->box.m_hi, t->mass_max_kg);
+        double v0 = fmax(a->box.v_lo, t->vel_min_m_s), v1 = fmin(a->box.v_hi, t->vel_max_m_s);
+        cu_adapt_box ab = {fmax(m0 - t->delta_kg, 1e-3 * m0), m1 + t->delta_kg, fmax(v0 - t->epsilon_m_s, 1e-3 * v0),
+                           v1 + t->epsilon_m_s};
+        st = cu_adapt_robust(w, &a->box, &ab, &a->r, err);
     } else {
         cu_adapt_passive *p = &x->t->passive;
         p->mass_kg = x->t->mass_max_kg;
@@ -115,6 +126,70 @@ static cu_status table_task(void *data, int i, cu_error *err)
     }
     cu_adapt_ws_free(w);
     return st;
+}
+
+static void worst_from_point(cu_adapt_worst *w, const cu_verify_point *p, double value, double error)
+{
+    w->value = value;
+    w->error = error;
+    w->mass_kg = p->mass_kg;
+    w->velocity_m_s = p->velocity_m_s;
+    w->end = p->end;
+}
+
+/* The inspector's sampler on the table before it is written.  Two samplers of one box can
+ * disagree; the worse finding wins: a worst case it finds beyond the table's becomes the table's
+ * (with its error bar), and an area whose setting it cannot confirm -- a criterion FAIL or
+ * INCONCLUSIVE, the overlap rule, runs that did not finish -- has no safe setting.  So `cushion
+ * verify` with its default sampler repeats exactly what was found here. */
+static cu_status inspect_table(const cu_adapt_case *c, cu_adapt_table *t, int jobs, cu_error *err)
+{
+    if (!t->opts.final_check)
+        return CU_OK; /* a loop-tolerance table (tests, drafts) claims nothing at the scene's settings */
+    cu_verify_opts vo;
+    cu_verify_opts_default(&vo);
+    vo.jobs = jobs;
+    cu_verify_result vr;
+    cu_status st = cu_adapt_verify_areas(t, &c->base.cushion, &vo, &vr, err);
+    if (st) {
+        cu_verify_result_free(&vr);
+        return st;
+    }
+    int na = t->n_mass_areas * t->n_vel_areas;
+    for (int i = 0; i < na; i++) {
+        cu_adapt_robust_result *r = &t->areas[i].r;
+        const cu_verify_area *v = &vr.areas[i];
+        t->sims_total += v->sims;
+        r->sims += v->sims;
+        if (!r->feasible || !r->printed.ok)
+            continue;
+        if (v->accel.ok && isfinite(v->accel.accel_g) && !(v->accel.accel_g <= r->accel.value))
+            worst_from_point(&r->accel, &v->accel, v->accel.accel_g, v->accel.err_accel_g);
+        if (v->clearance.ok && !(v->clearance.clearance_m >= r->clearance.value))
+            worst_from_point(&r->clearance, &v->clearance, v->clearance.clearance_m, v->clearance.err_clearance_m);
+        if (v->stability.ok && isfinite(v->stability.stability) && !(v->stability.stability >= r->stability.value))
+            worst_from_point(&r->stability, &v->stability, v->stability.stability, v->stability.err_stability);
+        int bits = 0;
+        if (v->v_accel != CU_VERIFY_PASS)
+            bits |= CU_VIOL_ACCEL;
+        if (v->v_clearance != CU_VERIFY_PASS)
+            bits |= v->clearance.ground_contact || !v->clearance.ok ? CU_VIOL_GROUND : CU_VIOL_CLEARANCE;
+        if (v->v_stability != CU_VERIFY_PASS)
+            bits |= CU_VIOL_TIP;
+        if (v->v_overlap != CU_VERIFY_PASS)
+            bits |= CU_VIOL_OVERLAP;
+        if (v->failed_runs && !bits)
+            bits |= CU_VIOL_GROUND; /* a run that did not finish shows nothing holds */
+        if (bits) {
+            r->feasible = 0;
+            r->final_safe = 0;
+            r->printed.ok = 0;
+            r->governing = CU_GOV_INFEASIBLE;
+            r->violated = bits;
+        }
+    }
+    cu_verify_result_free(&vr);
+    return CU_OK;
 }
 
 cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int jobs, cu_adapt_progress_fn progress,
@@ -129,7 +204,7 @@ cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int 
     t->sims_total = t->passive.opt.sims;
     for (int i = 0; i < na; i++)
         t->sims_total += t->areas[i].r.sims;
-    return CU_OK;
+    return inspect_table(c, t, jobs, err);
 }
 
 /* ---- maps -------------------------------------------------------------------------------- */
@@ -160,7 +235,7 @@ static cu_status maps_task(void *data, int k, cu_error *err)
     M->passive_force_N[k] = e.clip_force_N;
     M->passive_accel_g[k] = e.clip_accel_g;
     M->passive_clearance_m[k] = e.clearance_m;
-    M->passive_ok[k] = e.status == CU_OK && e.clear_ok && e.tip_ok;
+    M->passive_ok[k] = e.status == CU_OK && e.clear_ok && e.tip_ok && e.accel_ok;
     cu_adapt_optimum o;
     if ((st = cu_adapt_optimal(w, m, v, &o, err)))
         goto out;
@@ -180,7 +255,7 @@ static cu_status maps_task(void *data, int k, cu_error *err)
     M->robust_force_N[k] = e.clip_force_N;
     M->robust_accel_g[k] = e.clip_accel_g;
     M->robust_clearance_m[k] = e.clearance_m;
-    M->robust_ok[k] = e.status == CU_OK && e.clear_ok && e.tip_ok;
+    M->robust_ok[k] = e.status == CU_OK && e.clear_ok && e.tip_ok && e.accel_ok;
     if ((st = cu_adapt_evaluate(w, x->t->vent_area_min_m2, m, v, CU_ADAPT_INNER, &e, err)))
         goto out;
     M->closed_force_N[k] = e.clip_force_N;

@@ -392,6 +392,8 @@ cu_status cu_adapt_table_write(FILE *f, const cu_adapt_table *t, cu_error *err)
         wpair(f, 6, "velocity_m_s", a->v_lo, a->v_hi);
         wpair(f, 6, "box_mass_kg", a->box.m_lo, a->box.m_hi);
         wpair(f, 6, "box_velocity_m_s", a->box.v_lo, a->box.v_hi);
+        wpair(f, 6, "accel_box_mass_kg", r->accel_box.m_lo, r->accel_box.m_hi);
+        wpair(f, 6, "accel_box_velocity_m_s", r->accel_box.v_lo, r->accel_box.v_hi);
         wkv(f, 6, "vent_area_m2", r->area_m2);
         wkv(f, 6, "opening", r->opening);
         fprintf(f, "      feasible: %s\n      converged: %s\n      governing: %s\n", tf(r->feasible),
@@ -655,6 +657,7 @@ static cu_status rprinted(const cu_ynode *map, cu_adapt_printed *p, cu_error *er
 static cu_status read_area(const cu_ynode *n, const cu_adapt_table *t, cu_adapt_area *a, cu_error *err)
 {
     static const char *const keys[] = {"index", "mass_kg", "velocity_m_s", "box_mass_kg", "box_velocity_m_s",
+                                       "accel_box_mass_kg", "accel_box_velocity_m_s",
                                        "vent_area_m2", "opening", "feasible", "converged", "governing",
                                        "bound_m2", "boundary", "worst_clip_force", "worst_clip_accel",
                                        "min_clearance", "min_stability_margin", "final_check", "violated",
@@ -679,6 +682,8 @@ static cu_status read_area(const cu_ynode *n, const cu_adapt_table *t, cu_adapt_
     TRY(rpair(n, "velocity_m_s", &a->v_lo, &a->v_hi, err));
     TRY(rpair(n, "box_mass_kg", &a->box.m_lo, &a->box.m_hi, err));
     TRY(rpair(n, "box_velocity_m_s", &a->box.v_lo, &a->box.v_hi, err));
+    TRY(rpair(n, "accel_box_mass_kg", &r->accel_box.m_lo, &r->accel_box.m_hi, err));
+    TRY(rpair(n, "accel_box_velocity_m_s", &r->accel_box.v_lo, &r->accel_box.v_hi, err));
     r->box = a->box;
     TRY(rnum(n, "vent_area_m2", &r->area_m2, err));
     TRY(rnum(n, "opening", &r->opening, err));

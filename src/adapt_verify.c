@@ -71,6 +71,7 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
     p->mass_kg = m;
     p->velocity_m_s = v;
     p->err_accel_g = p->err_clearance_m = p->err_stability = NAN;
+    p->end = -1;
     cu_sim_opts so = {0, 0.0};
     cu_sim_result r;
     cu_sim_errors e;
@@ -88,6 +89,7 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
         p->ground_contact = r.ground_contact;
         p->clearance_m = r.ground_contact ? 0.0 : r.min_clearance_m;
         p->stability = x->can_tip ? r.tip.min_margin : NAN;
+        p->end = (int)r.end;
         cu_series_free(&ser);
         if (with_errors) {
             p->consistent = e.consistent;
@@ -343,27 +345,42 @@ static cu_status verify_area(void *data, int i, cu_error *err)
         double Alc = fmin(Alow + t->opts.actuator_tol_m2, c->vent_area_max_m2);
         cu_verify_point wl[3];
         memset(wl, 0, sizeof wl);
-        /* the acceleration at the smaller vent itself (stiffer: the harder case for the limit),
-         * the constraints at it plus the actuator tolerance */
-        if ((st = search_box(x, Alow, Alc, &a->box, OVERLAP_GRID, 0, wl, &sims, &o->failed_runs, err)))
+        /* the constraints that a smaller vent keeps (clearance, tip-over: the safe interval)
+         * at the smallest such vent plus the actuator tolerance, over the whole box */
+        if ((st = search_box(x, Alc, Alc, &a->box, OVERLAP_GRID, 0, wl, &sims, &o->failed_runs, err)))
             return st;
         /* also at the worst points of the stated setting */
         cu_verify_point p;
-        for (int q = QA; q <= QS; q++) {
+        for (int q = QC; q <= QS; q++) {
             if (q == QS && !x->can_tip)
                 continue;
-            const cu_verify_point *src = q == QA ? &o->accel : q == QC ? &o->clearance : &o->stability;
-            if ((st = run(x, q == QA ? Alow : Alc, src->mass_kg, src->velocity_m_s, 0, &p, &sims, err)))
+            const cu_verify_point *src = q == QC ? &o->clearance : &o->stability;
+            if ((st = run(x, Alc, src->mass_kg, src->velocity_m_s, 0, &p, &sims, err)))
                 return st;
             if (bad(&p, q) > bad(&wl[q], q))
                 wl[q] = p;
         }
-        cu_verify_point pc, ps, pa;
+        cu_verify_point pc, ps;
         if ((st = run(x, Alc, wl[QC].mass_kg, wl[QC].velocity_m_s, 1, &pc, &sims, err)))
             return st;
         o->v_overlap = judge_clear(x, &pc);
-        if (isfinite(x->lim.accel_limit_g)) {
-            if ((st = run(x, Alow, wl[QA].mass_kg, wl[QA].velocity_m_s, 1, &pa, &sims, err)))
+        /* The acceleration limit is not kept by a smaller vent: every smaller vent handed out is
+         * checked itself, over where its estimates' true values lie -- the part of this core
+         * inside that area's box, enlarged by the estimation errors (masses and speeds > 0). */
+        for (int j = 0; j < na && isfinite(x->lim.accel_limit_g); j++) {
+            const cu_adapt_area *b = &t->areas[j];
+            int meets = b->box.m_lo <= a->m_hi && b->box.m_hi >= a->m_lo && b->box.v_lo <= a->v_hi && b->box.v_hi >= a->v_lo;
+            if (!meets || !(b->r.area_m2 < A))
+                continue;
+            double m0 = fmax(a->m_lo, b->box.m_lo), m1 = fmin(a->m_hi, b->box.m_hi);
+            double v0 = fmax(a->v_lo, b->box.v_lo), v1 = fmin(a->v_hi, b->box.v_hi);
+            cu_adapt_box R = {fmax(m0 - t->delta_kg, 1e-3 * m0), m1 + t->delta_kg, fmax(v0 - t->epsilon_m_s, 1e-3 * v0),
+                              v1 + t->epsilon_m_s};
+            cu_verify_point wa[3], pa;
+            memset(wa, 0, sizeof wa);
+            double Aj = b->r.area_m2;
+            if ((st = search_box(x, Aj, Aj, &R, OVERLAP_GRID, 0, wa, &sims, &o->failed_runs, err)) ||
+                (st = run(x, Aj, wa[QA].mass_kg, wa[QA].velocity_m_s, 1, &pa, &sims, err)))
                 return st;
             o->v_overlap = worse(o->v_overlap, !pa.ok ? CU_VERIFY_INCONCLUSIVE
                                                       : judge(pa.accel_g, pa.err_accel_g, x->lim.accel_limit_g, 0,
@@ -461,6 +478,9 @@ static void check_coverage(const cu_adapt_table *t, cu_verify_result *r)
     }
 }
 
+static cu_status verify_areas(const cu_adapt_table *t, const cu_cushion *cushion, vctx *xp, cu_verify_result *r,
+                              cu_error *err);
+
 cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, const char *standard_path,
                           const cu_verify_opts *o, cu_verify_result *r, cu_error *err)
 {
@@ -506,7 +526,10 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
             free(std);
             return st;
         }
-        cu_adapt_limits_from_standard(std, &x.lim);
+        if ((st = cu_adapt_limits_from_standard(std, &x.lim, err))) {
+            free(std);
+            return st;
+        }
         x.o.error_factor = std->error_factor.value > 0 ? std->error_factor.value : o->error_factor;
         snprintf(r->limits_note, sizeof r->limits_note, "limits of the standard %.150s%s", std->name,
                  t->standard_sha256[0] && strcmp(sha, t->standard_sha256) ? " (not the standard file the table names)" : "");
@@ -516,8 +539,36 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
                  !t->standard_sha256[0] ? "given, the table names none"
                  : strcmp(sha, t->standard_sha256) ? "differs from the table's" : "as in the table");
     }
+    return verify_areas(t, &cushion, &x, r, err);
+}
+
+cu_status cu_adapt_verify_areas(const cu_adapt_table *t, const cu_cushion *cushion, const cu_verify_opts *o,
+                                cu_verify_result *r, cu_error *err)
+{
+    memset(r, 0, sizeof *r);
+    vctx x;
+    memset(&x, 0, sizeof x);
+    x.t = t;
+    x.o = *o;
+    if (x.o.grid < 2)
+        x.o.grid = 2;
+    if (x.o.grid > GRID_MAX)
+        x.o.grid = GRID_MAX;
+    x.lim = t->limits;
+    r->provenance_ok = 1;
+    snprintf(r->provenance_note, sizeof r->provenance_note, "the cushion the table was computed for");
+    snprintf(r->limits_note, sizeof r->limits_note, "limits as stated in the table");
+    return verify_areas(t, cushion, &x, r, err);
+}
+
+/* The part of the verification after the cushion and the limits are settled (x->lim, x->o). */
+static cu_status verify_areas(const cu_adapt_table *t, const cu_cushion *cushion, vctx *xp, cu_verify_result *r,
+                              cu_error *err)
+{
+    vctx x = *xp;
+    cu_status st;
     r->limits = x.lim;
-    cu_adapt_table_scene(t, &cushion, &x.base);
+    cu_adapt_table_scene(t, cushion, &x.base);
     x.base.ambient.gravity_m_s2 = t->ambient.gravity_m_s2;
     x.can_tip = cu_tipover_applicable(&x.base);
     check_coverage(t, r);

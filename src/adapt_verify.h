@@ -44,6 +44,7 @@ typedef struct {
     double clearance_m, err_clearance_m;
     int ground_contact;
     double stability, err_stability; /* NaN when the scene cannot tip */
+    int end;                    /* cu_end_reason of the run, -1 when it did not finish */
 } cu_verify_point;
 
 typedef struct {
@@ -72,6 +73,13 @@ typedef struct {
 cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, const char *standard_path,
                           const cu_verify_opts *o, cu_verify_result *r, cu_error *err);
 void cu_verify_result_free(cu_verify_result *r);
+
+/* The areas' checks (and coverage, overlap) of a table still in memory, for the cushion it was
+ * made for and against its own limits: what `cushion adapt` runs on its own table so that the
+ * inspector's sampler has had its say before the table is written (adapt_run.c).  Provenance is
+ * not checked (no file). */
+cu_status cu_adapt_verify_areas(const cu_adapt_table *t, const cu_cushion *cushion, const cu_verify_opts *o,
+                                cu_verify_result *r, cu_error *err);
 
 /* verification.json ({"verification": {...}}, docs/adaptation.md) */
 void cu_verify_write_json(FILE *fp, const cu_adapt_table *t, const char *table_path, const char *table_sha256,

@@ -88,8 +88,33 @@ static cu_chart *map_chart(cu_rp *r, const grid *g, const double *z, const char 
 /* The adaptation areas: [m_lo, m_hi] x [v_lo, v_hi] and the opening of each. */
 typedef struct {
     double m0, m1, v0, v1, opening, area_m2, worst_g, worst_clear_m;
-    const char *governing;
+    const char *governing, *printed, *violated;
+    int safe;
 } area;
+
+/* x rounded to `digits` significant digits toward the safe side: up for a figure that must stay
+ * below a limit (acceleration), down for one that must stay above (clearance). */
+static double round_safe(double x, int digits, int up)
+{
+    if (!isfinite(x) || x == 0.0)
+        return x;
+    double p = pow(10.0, floor(log10(fabs(x))) - digits + 1);
+    double q = x / p;
+    /* a quotient within rounding noise of a whole number is that number (no 1-ulp step away) */
+    if (fabs(q - round(q)) < 1e-9 * fabs(q))
+        q = round(q);
+    return (up ? ceil(q) : floor(q)) * p;
+}
+
+/* The worst case with its error bar from an area's "worst_*" object (value, error). */
+static double worst_bound(const cu_jval *it, const char *key, int up)
+{
+    const cu_jval *w = cu_jv_get(it, key);
+    double v = cu_jv_get_number(w, "value"), e = cu_jv_get_number(w, "error");
+    if (!isfinite(e))
+        e = 0.0;
+    return up ? v + e : v - e;
+}
 
 static int read_areas(cu_rp *r, const cu_jval *a, area **out, cu_error *err)
 {
@@ -112,9 +137,12 @@ static int read_areas(cu_rp *r, const cu_jval *a, area **out, cu_error *err)
         x.v1 = cu_jv_number(cu_jv_item(v, 1));
         x.opening = cu_jv_get_number(it, "opening");
         x.area_m2 = cu_jv_get_number(it, "area_m2");
-        x.worst_g = cu_jv_get_number(it, "worst_clip_accel_g");
-        x.worst_clear_m = cu_jv_get_number(it, "worst_clearance_m");
+        x.worst_g = worst_bound(it, "worst_accel", 1);
+        x.worst_clear_m = worst_bound(it, "worst_clearance", 0);
         x.governing = cu_jv_get_string(it, "governing");
+        x.printed = cu_jv_get_string(it, "printed_opening");
+        x.violated = cu_jv_get_string(it, "violated");
+        x.safe = cu_jv_bool(cu_jv_get(it, "placard_safe"), 0); /* absent (an older file): not shown as safe */
         if (!isfinite(x.m0) || !isfinite(x.m1) || !isfinite(x.v0) || !isfinite(x.v1) || !isfinite(x.opening))
             continue;
         ar[k++] = x;
@@ -159,18 +187,25 @@ static cu_status areas_table(cu_rp *r, const area *ar, int n, double delta, doub
         int row = cu_table_add_row(t);
         if (row < 0)
             return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
-        char a[32], b[32], gov[64];
-        snprintf(gov, sizeof gov, "%s", ar[k].governing ? ar[k].governing : "\xe2\x80\x94");
+        char gov[160];
+        if (ar[k].safe)
+            snprintf(gov, sizeof gov, "%s", ar[k].governing ? ar[k].governing : "\xe2\x80\x94");
+        else
+            snprintf(gov, sizeof gov, "NO SAFE SETTING (violates %s)",
+                     ar[k].violated && *ar[k].violated ? ar[k].violated : "a criterion");
         for (char *p = gov; *p; p++)
             if (*p == '_')
                 *p = ' ';
         if ((st = cu_table_setf(t, row, 0, err, "%.4g \xe2\x80\x93 %.4g", ar[k].m0, ar[k].m1)) ||
             (st = cu_table_setf(t, row, 1, err, "%.3g \xe2\x80\x93 %.3g", ar[k].v0, ar[k].v1)) ||
-            (st = cu_table_setf(t, row, 2, err, "%.0f %%", 100.0 * ar[k].opening)) ||
-            (st = isfinite(ar[k].worst_g) ? cu_table_setf(t, row, 3, err, "%s g", cu_rp_num(a, 32, ar[k].worst_g, 3))
+            (st = ar[k].safe && ar[k].printed ? cu_table_set(t, row, 2, ar[k].printed, err)
+                                              : cu_table_set(t, row, 2, "none", err)) ||
+            /* bounds (error bar included), rounded toward the unsafe figure: up for the
+             * acceleration, down for the clearance */
+            (st = isfinite(ar[k].worst_g) ? cu_table_setf(t, row, 3, err, "%.3g g", round_safe(ar[k].worst_g, 3, 1))
                                           : cu_table_set(t, row, 3, "n/a", err)) ||
             (st = isfinite(ar[k].worst_clear_m)
-                      ? cu_table_setf(t, row, 4, err, "%s m", cu_rp_num(b, 32, ar[k].worst_clear_m, 3))
+                      ? cu_table_setf(t, row, 4, err, "%.3g m", round_safe(ar[k].worst_clear_m, 3, 0))
                       : cu_table_set(t, row, 4, "n/a", err)) ||
             (st = cu_table_set(t, row, 5, gov, err)))
             return st;

@@ -184,7 +184,7 @@ cu_status cu_rp_placard(cu_rp *r, const cu_ynode *sec, const char *title, int *p
         if ((st = cu_table_column(t, j + 1, head, 1.0, CU_ALIGN_CENTER, 1, err)))
             return st;
     }
-    int outside = 0;
+    int outside = 0, unsafe = 0;
     for (int i = 0; i < nm; i++) {
         int row = cu_table_add_row(t);
         if (row < 0)
@@ -203,8 +203,21 @@ cu_status cu_rp_placard(cu_rp *r, const cu_ynode *sec, const char *title, int *p
                     return st;
                 continue;
             }
+            if (!lk.safe) {
+                /* an area holding this estimate has no setting that keeps every criterion */
+                unsafe = 1;
+                if ((st = cu_table_set(t, row, j + 1, "no safe\nsetting", err)) ||
+                    (st = cu_table_bold(t, row, j + 1, 1, err)) ||
+                    (st = cu_table_fill(t, row, j + 1, (cu_rgb){1.0, 0.80, 0.80}, err)))
+                    return st;
+                continue;
+            }
+            /* the printed value is the table's setting itself, chosen so that this very number
+             * passes the checks (adapt.c, snap_printed): never a rounding of it */
             double o = lk.opening;
-            if ((st = cu_table_setf(t, row, j + 1, err, "%.0f %%", 100.0 * o)) ||
+            char txt[64];
+            cu_adapt_printed_text(&lk.printed, txt, sizeof txt);
+            if ((st = cu_table_set(t, row, j + 1, txt, err)) ||
                 (st = cu_table_bold(t, row, j + 1, 1, err)) ||
                 (st = cu_table_fill(t, row, j + 1, cu_tint(cu_viridis(o), 0.85), err)))
                 return st;
@@ -231,9 +244,10 @@ cu_status cu_rp_placard(cu_rp *r, const cu_ynode *sec, const char *title, int *p
         const char *instr = cu_rp_opt_text(
             sec, "instruction",
             "Estimate the jumper's body mass and the height they will jump from. Find the row of the mass and the "
-            "column of the height, and set the vent control to the opening printed in that cell (0 % = vents "
-            "closed, 100 % = vents fully open) before the jump. Between two rows or two columns, set the smaller "
-            "of the neighbouring openings.");
+            "column of the height, and set the vent control to the opening printed in that cell, exactly as "
+            "printed (0 % = vents closed, 100 % = vents fully open), before the jump. Do not round it and do not "
+            "interpolate between cells: a setting between two printed ones has not been checked. \"No safe "
+            "setting\": the cushion cannot catch this jumper within its limits.");
         if ((st = cu_rp_para(r, err, "<span size=\"12288\">%s</span>", cu_rp_esc(r, instr))))
             return st;
     }
@@ -253,6 +267,11 @@ cu_status cu_rp_placard(cu_rp *r, const cu_ynode *sec, const char *title, int *p
                              ? " <b>\xe2\x80\x94</b> = outside the table: the table gives no setting for this "
                                "jumper; do not extrapolate."
                              : "")))
+        return st;
+    if (unsafe && (st = cu_rp_para(r, err,
+                                   "<b>No safe setting</b> = the settings table found no vent opening that keeps "
+                                   "every criterion of the standard (ground contact, tip-over, acceleration) for "
+                                   "such a jumper.")))
         return st;
     const char *warn = cu_rp_opt_text(sec, "warning", NULL);
     if (warn && (st = cu_rp_para(r, err, "<b>%s</b>", cu_rp_esc(r, warn))))

@@ -162,7 +162,7 @@ TEST(adapt_robust_setting_never_reaches_the_ground_in_its_box)
     cu_adapt_box b = {19.5, 25.5, 12.5, 15.5};
     cu_adapt_robust_result r;
     cu_error err;
-    CHECK_INT(cu_adapt_robust(w, &b, &r, &err), CU_OK);
+    CHECK_INT(cu_adapt_robust(w, &b, NULL, &r, &err), CU_OK);
     CHECK(r.feasible && r.converged && r.final_safe);
     CHECK_INT(r.governing, CU_GOV_GROUND); /* the heavy fast corner bounds the vent */
     cu_adapt_ws_free(w);

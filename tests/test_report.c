@@ -490,6 +490,11 @@ static int write_adaptation(const char *dir, char *table_path, size_t size, cu_a
         cu_adapt_area *a = &t->areas[i];
         double o = opening_of(a->k, a->l);
         a->r.box = a->box;
+        /* the setting is its printed opening (one decimal), as adapt writes it */
+        a->r.printed.ok = 1;
+        a->r.printed.digits = 1;
+        a->r.printed.percent = round(1000.0 * o) / 10.0;
+        o = a->r.printed.percent / 100.0;
         a->r.opening = o;
         a->r.area_m2 = t->vent_area_min_m2 + o * (t->vent_area_max_m2 - t->vent_area_min_m2);
         a->r.feasible = 1;
@@ -625,7 +630,7 @@ TEST(report_placard_and_adaptation)
             if (cu_adapt_table_lookup(&rt, mkg, v, &lk) != 0)
                 continue;
             char cell[32];
-            snprintf(cell, sizeof cell, "%.0f %%", 100 * lk.opening);
+            cu_adapt_printed_text(&lk.printed, cell, sizeof cell); /* exactly the table's printed setting */
             if (!strstr(text, cell))
                 tst_fail(__FILE__, __LINE__, "placard lacks '%s' (%g kg, floor %d)", cell, mkg, fl);
             checked++;
