@@ -481,18 +481,23 @@ static void check_coverage(const cu_adapt_table *t, cu_verify_result *r)
 static cu_status verify_areas(const cu_adapt_table *t, const cu_cushion *cushion, vctx *xp, cu_verify_result *r,
                               cu_error *err);
 
+static void vctx_init(vctx *x, const cu_adapt_table *t, const cu_verify_opts *o, cu_verify_result *r)
+{
+    memset(r, 0, sizeof *r);
+    memset(x, 0, sizeof *x);
+    x->t = t;
+    x->o = *o;
+    if (x->o.grid < 2)
+        x->o.grid = 2;
+    if (x->o.grid > GRID_MAX)
+        x->o.grid = GRID_MAX;
+}
+
 cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, const char *standard_path,
                           const cu_verify_opts *o, cu_verify_result *r, cu_error *err)
 {
-    memset(r, 0, sizeof *r);
     vctx x;
-    memset(&x, 0, sizeof x);
-    x.t = t;
-    x.o = *o;
-    if (x.o.grid < 2)
-        x.o.grid = 2;
-    if (x.o.grid > GRID_MAX)
-        x.o.grid = GRID_MAX;
+    vctx_init(&x, t, o, r);
     cu_cushion cushion;
     cu_ambient amb;
     cu_ambient_default(&amb);
@@ -545,15 +550,8 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
 cu_status cu_adapt_verify_areas(const cu_adapt_table *t, const cu_cushion *cushion, const cu_verify_opts *o,
                                 cu_verify_result *r, cu_error *err)
 {
-    memset(r, 0, sizeof *r);
     vctx x;
-    memset(&x, 0, sizeof x);
-    x.t = t;
-    x.o = *o;
-    if (x.o.grid < 2)
-        x.o.grid = 2;
-    if (x.o.grid > GRID_MAX)
-        x.o.grid = GRID_MAX;
+    vctx_init(&x, t, o, r);
     x.lim = t->limits;
     r->provenance_ok = 1;
     snprintf(r->provenance_note, sizeof r->provenance_note, "the cushion the table was computed for");

@@ -14,10 +14,11 @@
 #include "adapt_table.h"
 #include "simulate.h"
 #include "tst.h"
+#include "tst_adapt.h"
 
 #define WIDE "cases/demonstrator/cushion-wide-vents.yaml"
 
-static int wide_scene(cu_scene *s, int plate, double from_wall_m)
+int tst_adapt_wide_scene(cu_scene *s, int plate, double from_wall_m)
 {
     memset(s, 0, sizeof *s);
     cu_ambient_default(&s->ambient);
@@ -76,7 +77,7 @@ TEST(adapt_eq2_optimum_matches_dense_scan)
     } pts[] = {{0, 25, 15, 1}, {0, 10, 8, 0}, {1, 12, 7, 0}, {1, 5, 15, 0}};
     for (size_t k = 0; k < sizeof pts / sizeof pts[0]; k++) {
         cu_scene s;
-        if (wide_scene(&s, pts[k].plate, 0))
+        if (tst_adapt_wide_scene(&s, pts[k].plate, 0))
             return;
         cu_adapt_limits lim;
         cu_adapt_limits_default(&lim);
@@ -115,7 +116,7 @@ TEST(adapt_eq2_respects_the_stability_margin)
     /* 25 cm from the wall: choose the stability limit between the margins at the two ends of
      * the vent range, so that tip-over decides, and check the optimum keeps it */
     cu_scene s;
-    if (wide_scene(&s, 0, 0.25))
+    if (tst_adapt_wide_scene(&s, 0, 0.25))
         return;
     cu_adapt_limits lim;
     cu_adapt_limits_default(&lim);
@@ -152,7 +153,7 @@ TEST(adapt_eq2_respects_the_stability_margin)
 TEST(adapt_robust_setting_never_reaches_the_ground_in_its_box)
 {
     cu_scene s;
-    if (wide_scene(&s, 0, 0))
+    if (tst_adapt_wide_scene(&s, 0, 0))
         return;
     cu_adapt_limits lim;
     cu_adapt_limits_default(&lim);
@@ -195,7 +196,7 @@ static void synthetic_case(cu_adapt_case *c)
     memset(c, 0, sizeof *c);
     snprintf(c->name, sizeof c->name, "synthetic");
     snprintf(c->path, sizeof c->path, "synthetic.yaml");
-    if (wide_scene(&c->base, 1, 0))
+    if (tst_adapt_wide_scene(&c->base, 1, 0))
         return;
     cu_adapt_limits_default(&c->limits);
     c->limits.accel_limit_g = 60;

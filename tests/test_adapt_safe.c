@@ -12,6 +12,7 @@
 #include "adapt_verify.h"
 #include "simulate.h"
 #include "tst.h"
+#include "tst_adapt.h"
 
 /* `cushion adapt CASE --areas AREAS` into a fresh directory; the table read back.  Returns the
  * exit status (or -1 when the table cannot be read). */
@@ -105,35 +106,13 @@ TEST(adapt_tables_of_every_bundled_case_pass_verify)
     adapt_then_verify("cases/demonstrator/adapt.yaml", NULL, "bundled-full");
 }
 
-/* The wide-vent demonstrator scene for the library calls below. */
-static int wide_scene(cu_scene *s)
-{
-    memset(s, 0, sizeof *s);
-    cu_ambient_default(&s->ambient);
-    cu_solver_default(&s->solver);
-    cu_error err;
-    if (cu_cushion_load("cases/demonstrator/cushion-wide-vents.yaml", &s->cushion, &s->ambient, &err) != CU_OK) {
-        tst_fail(__FILE__, __LINE__, "cannot load the cushion: %s", err.message);
-        return -1;
-    }
-    snprintf(s->name, sizeof s->name, "test");
-    s->impactor.shape = CU_SHAPE_SPHERE;
-    s->impactor.radius_m = 0.1;
-    s->impactor.mass_kg = 20.0;
-    s->drop_kind = CU_DROP_VELOCITY;
-    s->drop_value = s->impact_velocity_m_s = 14.0;
-    s->vent_area_m2 = s->cushion.vent_area_min_m2;
-    s->ground_friction = 0.3;
-    return 0;
-}
-
 /* A ground-bound setting whose largest safe opening has a fraction of a per cent of at least
  * one half: the printed "%.0f %%" of any setting close to that bound would round up, past the
  * bound.  The printed setting must stay below it, and the naive one must fail. */
 TEST(adapt_printed_setting_rounds_toward_safety)
 {
     cu_scene s;
-    if (wide_scene(&s))
+    if (tst_adapt_wide_scene(&s, 0, 0))
         return;
     cu_adapt_opts o;
     cu_adapt_opts_default(&o);
