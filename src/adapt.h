@@ -4,13 +4,15 @@
  * impact speed v.  Three problems, all over A in [A_min, A_max] of the cushion:
  *
  *   Eq. 2  optimal:  minimise F(A; m, v), the continuous 3 ms clip of the contact force, for a
- *                    known (m, v), subject to no ground contact (clearance >= margin) and no
- *                    tip-over (stability margin >= margin, for scenes that can tip).
+ *                    known (m, v), subject to every deciding criterion: no ground contact
+ *                    (clearance >= margin), no tip-over (stability margin >= margin, for scenes
+ *                    that can tip) and the limits' clip acceleration <= the limit (the envelope
+ *                    folded into it, adapt_case.h); at the final check each with its error bar.
  *   Eq. 3  robust:   minimise max over a box B = [m_lo, m_hi] x [v_lo, v_hi] of F(A; m, v),
  *                    subject to the constraints holding everywhere in B.
  *   passive:         Eq. 2 at the domain's worst case (heaviest mass, highest speed).
  *
- * Feasible set.  The constraints are read with their physical structure: a larger vent lets
+ * Feasible set.  Clearance and tip-over are read with their physical structure: a larger vent lets
  * more air out, so the cushion is softer and the body goes deeper; clearance (and, in the
  * tip-over model, the stability margin) fall as A grows.  The feasible set is therefore taken
  * as the interval [A_min, A_ub], A_ub being the smallest vent area at which some constraint
@@ -18,7 +20,10 @@
  * is feasible again above a failing one (a body that bounces is declared "at rest" and its later
  * sinking is not simulated, see docs/adaptation.md), that vent is *not* used: every setting
  * chosen here is safe together with every smaller vent area.  The lookup rule (Eq. 4, the
- * smallest vent among overlapping areas) relies on exactly this.
+ * smallest vent among overlapping areas) relies on exactly this.  The acceleration limit, which a
+ * smaller vent does not keep, cuts candidates out of that interval, and in Eq. 3 it is held over
+ * the larger box the lookup rule really serves (cu_adapt_robust's accel_box).  The setting is
+ * finally moved to a printable opening that itself passes every check (cu_adapt_printed).
  *
  * Method (docs/adaptation.md explains why it finds the global optimum): a coarse scan of A
  * brackets the minimum of the objective over [A_min, A_ub]; NLopt's COBYLA refines around the

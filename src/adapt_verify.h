@@ -8,8 +8,10 @@
  * (errest.h).  Each criterion is PASS when it holds by more than error_factor x its error, FAIL
  * when it is violated by more than that, INCONCLUSIVE otherwise (or when a run did not finish).
  * An area also FAILs when the table understates its own worst case, when its setting lies outside
- * the cushion's vent range, or when a smaller vent that the overlap rule (Eq. 4) hands to estimates
- * in its core violates a constraint in its box.
+ * the cushion's vent range, when the table itself gives it no safe setting or its setting is not
+ * exactly its printed opening, or when a smaller vent that the overlap rule (Eq. 4) hands to
+ * estimates in its core violates a constraint in its box (clearance and tip-over at the smallest
+ * such vent; the acceleration at every such vent, where its estimates' true values lie).
  *
  * Table-wide: the cores tile the domain without gaps or overlaps and every box is its core
  * enlarged by the stated errors (coverage); the cushion file's SHA-256 and data match the table's

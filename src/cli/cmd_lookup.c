@@ -68,8 +68,9 @@ static void refuse(const cu_adapt_table *t, const char *why, int json)
     }
     fprintf(stderr,
             "cushion lookup: REFUSED: %s\n"
-            "  the table does not extrapolate.  Safe fallback: the smallest vent area of the table, %.5g m^2\n"
-            "  (opening %.1f %%; the stiffest setting of any area), or the passive setting %.5g m^2 (opening %.1f %%).\n"
+            "  the table does not extrapolate and gives no setting.  Unverified fallbacks: the smallest vent area of\n"
+            "  the table, %.5g m^2 (opening %.1f %%; the stiffest setting of any area: least likely to reach the\n"
+            "  ground, harshest on the acceleration), or the passive setting %.5g m^2 (opening %.1f %%).\n"
             "  Neither is verified for this impact.\n",
             why, fb, range > 0 ? 100 * (fb - t->vent_area_min_m2) / range : 0.0, t->passive.opt.area_m2,
             100 * t->passive.opt.opening);
