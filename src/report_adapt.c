@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "adapt.h"
 #include "report_int.h"
 
 /* ---- finding the data ------------------------------------------------------------------- */
@@ -91,20 +92,6 @@ typedef struct {
     const char *governing, *printed, *violated;
     int safe;
 } area;
-
-/* x rounded to `digits` significant digits toward the safe side: up for a figure that must stay
- * below a limit (acceleration), down for one that must stay above (clearance). */
-static double round_safe(double x, int digits, int up)
-{
-    if (!isfinite(x) || x == 0.0)
-        return x;
-    double p = pow(10.0, floor(log10(fabs(x))) - digits + 1);
-    double q = x / p;
-    /* a quotient within rounding noise of a whole number is that number (no 1-ulp step away) */
-    if (fabs(q - round(q)) < 1e-9 * fabs(q))
-        q = round(q);
-    return (up ? ceil(q) : floor(q)) * p;
-}
 
 /* The worst case with its error bar from an area's "worst_*" object (value, error). */
 static double worst_bound(const cu_jval *it, const char *key, int up)
@@ -202,10 +189,10 @@ static cu_status areas_table(cu_rp *r, const area *ar, int n, double delta, doub
                                               : cu_table_set(t, row, 2, "none", err)) ||
             /* bounds (error bar included), rounded toward the unsafe figure: up for the
              * acceleration, down for the clearance */
-            (st = isfinite(ar[k].worst_g) ? cu_table_setf(t, row, 3, err, "%.3g g", round_safe(ar[k].worst_g, 3, 1))
+            (st = isfinite(ar[k].worst_g) ? cu_table_setf(t, row, 3, err, "%.3g g", cu_adapt_round_safe(ar[k].worst_g, 3, 1))
                                           : cu_table_set(t, row, 3, "n/a", err)) ||
             (st = isfinite(ar[k].worst_clear_m)
-                      ? cu_table_setf(t, row, 4, err, "%.3g m", round_safe(ar[k].worst_clear_m, 3, 0))
+                      ? cu_table_setf(t, row, 4, err, "%.3g m", cu_adapt_round_safe(ar[k].worst_clear_m, 3, 0))
                       : cu_table_set(t, row, 4, "n/a", err)) ||
             (st = cu_table_set(t, row, 5, gov, err)))
             return st;

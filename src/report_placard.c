@@ -204,9 +204,10 @@ cu_status cu_rp_placard(cu_rp *r, const cu_ynode *sec, const char *title, int *p
                 continue;
             }
             if (!lk.safe) {
-                /* an area holding this estimate has no setting that keeps every criterion */
+                /* an area holding this estimate has no setting that keeps every criterion: NONE,
+                 * explained in the note below (the long phrase does not fit a cell) */
                 unsafe = 1;
-                if ((st = cu_table_set(t, row, j + 1, "no safe\nsetting", err)) ||
+                if ((st = cu_table_set(t, row, j + 1, "NONE", err)) ||
                     (st = cu_table_bold(t, row, j + 1, 1, err)) ||
                     (st = cu_table_fill(t, row, j + 1, (cu_rgb){1.0, 0.80, 0.80}, err)))
                     return st;
@@ -245,9 +246,8 @@ cu_status cu_rp_placard(cu_rp *r, const cu_ynode *sec, const char *title, int *p
             sec, "instruction",
             "Estimate the jumper's body mass and the height they will jump from. Find the row of the mass and the "
             "column of the height, and set the vent control to the opening printed in that cell, exactly as "
-            "printed (0 % = vents closed, 100 % = vents fully open), before the jump. Do not round it and do not "
-            "interpolate between cells: a setting between two printed ones has not been checked. \"No safe "
-            "setting\": the cushion cannot catch this jumper within its limits.");
+            "printed (0 % = vents closed, 100 % = vents fully open), before the jump. Do not round it or "
+            "interpolate: only the printed settings are checked. NONE: no safe setting for that jumper.");
         if ((st = cu_rp_para(r, err, "<span size=\"12288\">%s</span>", cu_rp_esc(r, instr))))
             return st;
     }
@@ -268,10 +268,9 @@ cu_status cu_rp_placard(cu_rp *r, const cu_ynode *sec, const char *title, int *p
                                "jumper; do not extrapolate."
                              : "")))
         return st;
-    if (unsafe && (st = cu_rp_para(r, err,
-                                   "<b>No safe setting</b> = the settings table found no vent opening that keeps "
-                                   "every criterion of the standard (ground contact, tip-over, acceleration) for "
-                                   "such a jumper.")))
+    if (unsafe && (st = cu_rp_note(r, err,
+                                   "<b>NONE</b> = no safe setting: no vent opening keeps every criterion of the "
+                                   "standard (ground contact, tip-over, acceleration) for such a jumper.")))
         return st;
     const char *warn = cu_rp_opt_text(sec, "warning", NULL);
     if (warn && (st = cu_rp_para(r, err, "<b>%s</b>", cu_rp_esc(r, warn))))

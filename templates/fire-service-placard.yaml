@@ -20,8 +20,8 @@ sections:
     instruction:
       - Estimate the jumper's body mass and the floor they will jump from.
       - Find the row of the mass and the column of the floor.
-      - Before the jump, turn the vent control to the opening printed in that cell (0 % = vents closed,
-        100 % = vents fully open).
-      - If the jumper is between two rows or two columns, set the smaller of the neighbouring openings.
+      - Before the jump, turn the vent control to the opening printed in that cell, exactly as printed
+        (0 % = vents closed, 100 % = vents fully open). Do not round it or interpolate between cells.
+      - "A red cell marked NONE has no safe setting: the cushion cannot catch that jumper within its limits."
     warning: >-
       A grey cell marked with a dash is outside the settings table: there is no setting for that jumper.

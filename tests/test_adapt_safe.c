@@ -37,7 +37,7 @@ static int adapt_case(const char *case_path, const char *areas, const char *tag,
 /* adapt, then the inspector on the same table: every area adapt calls feasible passes, every
  * other one fails, adapt's exit status says whether there were infeasible areas, and every
  * feasible setting is exactly its printed opening. */
-static void adapt_then_verify(const char *case_path, const char *areas, const char *tag)
+static void adapt_then_verify(const char *case_path, const char *areas, const char *tag, int placard)
 {
     cu_adapt_table *t = calloc(1, sizeof *t);
     char tab[1300];
@@ -88,6 +88,36 @@ static void adapt_then_verify(const char *case_path, const char *areas, const ch
         }
     }
     CHECK_INT(vr.verdict, infeasible ? CU_VERIFY_FAIL : CU_VERIFY_PASS);
+    if (placard) {
+        /* the placard of this table: "no safe setting" where the table has none, and every
+         * printed opening is one of the table's printed settings */
+        char dir[1300], json[1400], pdf[1400], *txt = malloc(65536);
+        snprintf(dir, sizeof dir, "%s", tab);
+        char *slash = strrchr(dir, '/');
+        if (slash)
+            *slash = '\0';
+        snprintf(json, sizeof json, "%.1300s/adaptation.json", dir);
+        snprintf(pdf, sizeof pdf, "%.1300s/placard.pdf", dir);
+        CHECK_INT(tst_run(txt, 65536, "'%s' report '%s' --template fire-service-placard --out '%s' 2>&1",
+                          tst_cushion_bin(), json, pdf),
+                  0);
+        CHECK_INT(tst_run(txt, 65536, "pdftotext '%s' -", pdf), 0);
+        CHECK((strstr(txt, "NONE") != NULL && strstr(txt, "no safe setting") != NULL) == (infeasible > 0));
+        for (char *q = strstr(txt, " %"); q; q = strstr(q + 2, " %")) {
+            char *b = q;
+            while (b > txt && (b[-1] == '.' || (b[-1] >= '0' && b[-1] <= '9')))
+                b--;
+            double p;
+            if (b == q || sscanf(b, "%lf", &p) != 1)
+                continue;
+            int known = p == 0.0 || p == 100.0; /* "0 % = vents closed" in the instruction */
+            for (int i = 0; i < na && !known; i++)
+                known = t->areas[i].r.printed.ok && t->areas[i].r.printed.percent == p;
+            if (!known)
+                tst_fail(__FILE__, __LINE__, "placard prints %g %%, not a setting of the table", p);
+        }
+        free(txt);
+    }
     cu_verify_result_free(&vr);
     cu_adapt_table_free(t);
     free(t);
@@ -100,10 +130,10 @@ TEST(adapt_tables_of_every_bundled_case_pass_verify)
     char tag[32];
     for (int i = 0; i < 4; i++) {
         snprintf(tag, sizeof tag, "bundled-%d", i);
-        adapt_then_verify(cases[i], "2x1", tag);
+        adapt_then_verify(cases[i], "2x1", tag, 0);
     }
     /* once the bundled configuration itself (5 x 5 areas), the cheapest case */
-    adapt_then_verify("cases/demonstrator/adapt.yaml", NULL, "bundled-full");
+    adapt_then_verify("cases/demonstrator/adapt.yaml", NULL, "bundled-full", 1);
 }
 
 /* A ground-bound setting whose largest safe opening has a fraction of a per cent of at least

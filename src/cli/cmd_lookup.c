@@ -233,10 +233,11 @@ int cu_cmd_lookup(int argc, char **argv)
     printf("\nworst case within the estimation error (+-%.3g kg, +-%.3g m/s), a bound: area %s's worst case over its\n"
            "whole box with its error bar:\n",
            t->delta_kg, t->epsilon_m_s, id);
-    printf("  clip acceleration %.4g g, 3 ms clip force %.5g N, clearance %.4g m", r.worst_accel_g, r.worst_force_N,
-           r.worst_clearance_m);
+    /* bounds, rounded toward the unsafe figure so the printed number is still one */
+    printf("  clip acceleration %.4g g, 3 ms clip force %.5g N, clearance %.4g m", cu_adapt_round_safe(r.worst_accel_g, 4, 1),
+           cu_adapt_round_safe(r.worst_force_N, 5, 1), cu_adapt_round_safe(r.worst_clearance_m, 4, 0));
     if (isfinite(r.worst_stability))
-        printf(", stability margin %.3g", r.worst_stability);
+        printf(", stability margin %.3g", cu_adapt_round_safe(r.worst_stability, 3, 0));
     printf("\n");
     if (!r.error_box_inside)
         printf("  (the error box reaches beyond area %s's box: bounded for the part inside it; the rest lies in area\n"
