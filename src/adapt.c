@@ -199,6 +199,10 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
         if (level == CU_ADAPT_FINAL) {
             s->solver.rtol = fmax(s->solver.rtol / 100.0, 1e-13); /* the check run of errest.h */
             s->solver.max_steps *= 4;
+            /* a step cap that governs would give both runs the same steps and hide the error
+             * (issue 11, section 1): the check run halves it too */
+            if (s->solver.max_step_s > 0)
+                s->solver.max_step_s *= 0.5;
             cu_sim_result r2;
             cu_error e3;
             cu_error_clear(&e3);

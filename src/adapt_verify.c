@@ -97,6 +97,10 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
             p->err_stability = x->can_tip ? e.min_stability_margin : NAN;
             s->solver.rtol = fmax(s->solver.rtol / 100.0, 1e-13);
             s->solver.max_steps *= 4;
+            /* a step cap that governs would give both runs the same steps and hide the error
+             * (issue 11, section 1): the check run halves it too */
+            if (s->solver.max_step_s > 0)
+                s->solver.max_step_s *= 0.5;
             cu_sim_result r2;
             cu_error e3;
             cu_error_clear(&e3);
