@@ -4,13 +4,15 @@
  * impact speed v.  Three problems, all over A in [A_min, A_max] of the cushion:
  *
  *   Eq. 2  optimal:  minimise F(A; m, v), the continuous 3 ms clip of the contact force, for a
- *                    known (m, v), subject to no ground contact (clearance >= margin) and no
- *                    tip-over (stability margin >= margin, for scenes that can tip).
+ *                    known (m, v), subject to every deciding criterion: no ground contact
+ *                    (clearance >= margin), no tip-over (stability margin >= margin, for scenes
+ *                    that can tip) and the limits' clip acceleration <= the limit (the envelope
+ *                    folded into it, adapt_case.h); at the final check each with its error bar.
  *   Eq. 3  robust:   minimise max over a box B = [m_lo, m_hi] x [v_lo, v_hi] of F(A; m, v),
  *                    subject to the constraints holding everywhere in B.
  *   passive:         Eq. 2 at the domain's worst case (heaviest mass, highest speed).
  *
- * Feasible set.  The constraints are read with their physical structure: a larger vent lets
+ * Feasible set.  Clearance and tip-over are read with their physical structure: a larger vent lets
  * more air out, so the cushion is softer and the body goes deeper; clearance (and, in the
  * tip-over model, the stability margin) fall as A grows.  The feasible set is therefore taken
  * as the interval [A_min, A_ub], A_ub being the smallest vent area at which some constraint
@@ -18,7 +20,10 @@
  * is feasible again above a failing one (a body that bounces is declared "at rest" and its later
  * sinking is not simulated, see docs/adaptation.md), that vent is *not* used: every setting
  * chosen here is safe together with every smaller vent area.  The lookup rule (Eq. 4, the
- * smallest vent among overlapping areas) relies on exactly this.
+ * smallest vent among overlapping areas) relies on exactly this.  The acceleration limit, which a
+ * smaller vent does not keep, cuts candidates out of that interval, and in Eq. 3 it is held over
+ * the larger box the lookup rule really serves (cu_adapt_robust's accel_box).  The setting is
+ * finally moved to a printable opening that itself passes every check (cu_adapt_printed).
  *
  * Method (docs/adaptation.md explains why it finds the global optimum): a coarse scan of A
  * brackets the minimum of the objective over [A_min, A_ub]; NLopt's COBYLA refines around the
@@ -36,6 +41,8 @@
  */
 #ifndef CU_ADAPT_H
 #define CU_ADAPT_H
+
+#include <stddef.h>
 
 #include "config.h"
 #include "error.h"
@@ -87,10 +94,42 @@ typedef struct {
     int ground_contact;
     int end;                   /* cu_end_reason */
     int clear_ok, tip_ok;      /* the constraints hold at this point */
+    int accel_ok;              /* clip_accel_g <= the limit (1 without a limit) */
     /* error bars, FINAL level only (NaN at INNER) */
     double err_force_N, err_accel_g, err_clearance_m, err_stability;
     int consistent;            /* FINAL: the check run ended the same way */
 } cu_adapt_eval;
+
+/* Criteria a setting can violate (bit flags of the `violated` members and the table's list). */
+enum {
+    CU_VIOL_GROUND = 1,    /* ground contact (or a run that did not finish) */
+    CU_VIOL_CLEARANCE = 2, /* clearance below the margin */
+    CU_VIOL_TIP = 4,       /* stability margin below its limit */
+    CU_VIOL_ACCEL = 8,     /* clip acceleration above the limit (the envelope folds into it, adapt_case.c) */
+    CU_VIOL_OVERLAP = 16   /* a smaller vent the lookup rule hands to this area's estimates fails in its box */
+};
+#define CU_VIOL_COUNT 5
+const char *cu_adapt_viol_name(int bit_index); /* "ground_contact", ..., "clip_acceleration", "overlap_rule" */
+
+/* x rounded to `digits` significant digits toward the safe side: up for a figure that must stay
+ * below a limit (acceleration, force), down for one that must stay above (clearance, margin).
+ * Print the result with "%.<digits>g". */
+double cu_adapt_round_safe(double x, int digits, int up);
+
+/* "clearance_margin, clip_acceleration" ("" for none). */
+void cu_adapt_viol_text(int bits, char *buf, size_t size);
+
+/* The printed setting: the opening in per cent with `digits` decimals, exactly the vent area
+ * of the result (area = A_min + percent / 100 (A_max - A_min)); chosen so that this printed value
+ * itself keeps every constraint (docs/adaptation.md, "Rounding toward the safe side"). */
+typedef struct {
+    int ok;                    /* a printable setting passed the checks; 0: "no safe setting" */
+    int digits;                /* decimals of the per cent value, 0..CU_ADAPT_PRINT_DIGITS_MAX */
+    double percent;            /* a multiple of 10^-digits */
+} cu_adapt_printed;
+#define CU_ADAPT_PRINT_DIGITS_MAX 3
+/* "42 %" / "41.9 %" into buf. */
+void cu_adapt_printed_text(const cu_adapt_printed *p, char *buf, size_t size);
 
 /* What decided a setting. */
 typedef enum {
@@ -135,8 +174,9 @@ typedef struct {
     cu_adapt_eval at;          /* inner-level evaluation at the optimum */
     cu_adapt_eval final;       /* scene-level evaluation with error bars (opts.final_check) */
     cu_adapt_eval final_con;   /* the same at A + actuator tolerance, where the constraints are held */
-    int final_safe;            /* final_con keeps the constraints, error bars included */
-    int backoffs;              /* steps the setting was moved down to pass the final check */
+    int final_safe;            /* final_con keeps the constraints, final the acceleration limit, error bars included */
+    int backoffs;              /* steps the setting was moved to pass the final check */
+    int violated;              /* CU_VIOL_* bits at the setting (0 when feasible) */
     long sims;                 /* simulations this call ran */
 } cu_adapt_optimum;
 
@@ -154,6 +194,7 @@ typedef struct {
 
 typedef struct {
     cu_adapt_box box;
+    cu_adapt_box accel_box;    /* where the acceleration limit must hold: box enlarged once more (Eq. 4) */
     double area_m2, opening;
     int feasible, converged, rounds;
     cu_adapt_gov governing;
@@ -168,7 +209,9 @@ typedef struct {
     double boundary_fail_m2;   /* smallest vent area found to fail ... */
     double boundary_mass_kg, boundary_velocity_m_s; /* ... and the point where it fails */
     int final_safe;            /* the final check passed (error bars included) */
-    int backoffs;              /* steps the setting was moved down to pass the final check */
+    int backoffs;              /* steps the setting was moved (down for clearance, up for acceleration) */
+    int violated;              /* CU_VIOL_* bits at the setting (0 when feasible): the least-bad setting's */
+    cu_adapt_printed printed;  /* the setting as printed (placard, lookup, dossier) */
     /* the worst-case search grid at the chosen vent (inner level), [i mass][j velocity] */
     int grid_n;
     double grid_mass_kg[CU_ADAPT_GRID_MAX], grid_velocity_m_s[CU_ADAPT_GRID_MAX];
@@ -179,13 +222,23 @@ typedef struct {
     long sims;
 } cu_adapt_robust_result;
 
-cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *box, cu_adapt_robust_result *r, cu_error *err);
+/* accel_box (NULL: box) is where the acceleration limit must hold: the lookup rule hands this
+ * setting to every estimate in box, so true values lie up to one more estimation error outside
+ * it (docs/adaptation.md, "The acceleration limit and Eq. 4"); the other constraints and the
+ * objective are over box. */
+cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *box, const cu_adapt_box *accel_box,
+                          cu_adapt_robust_result *r, cu_error *err);
 
 /* The worst case over box at a fixed vent area (the inner problem of Eq. 3): an n x n grid
- * (opts.inner_grid) refined by BOBYQA for each quantity, at the inner level.  Fills the
- * worst-case and grid members of r (area_m2 is set to A); nothing else. */
+ * (opts.inner_grid) refined by BOBYQA for each quantity, at the inner level; the acceleration
+ * also over r->accel_box when that is set and larger.  Fills the worst-case and grid members of
+ * r (area_m2 is set to A); nothing else. */
 cu_status cu_adapt_worst_case(cu_adapt_ws *w, double area_m2, const cu_adapt_box *box,
                               cu_adapt_robust_result *r, cu_error *err);
+
+/* The vent area of a printed opening (per cent of [A_min, A_max]); the one formula adapt, verify
+ * and lookup share, so a printed value and its area agree bit for bit. */
+double cu_adapt_printed_area(const cu_cushion *c, double percent);
 
 /* Opening fraction of a vent area on this cushion. */
 double cu_adapt_opening(const cu_cushion *c, double area_m2);

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "adapt_case.h"
+#include "adapt.h"
 #include "adapt_run.h"
 #include "errest.h"
 #include "fsutil.h"
@@ -70,6 +71,7 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
     p->mass_kg = m;
     p->velocity_m_s = v;
     p->err_accel_g = p->err_clearance_m = p->err_stability = NAN;
+    p->end = -1;
     cu_sim_opts so = {0, 0.0};
     cu_sim_result r;
     cu_sim_errors e;
@@ -87,6 +89,7 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
         p->ground_contact = r.ground_contact;
         p->clearance_m = r.ground_contact ? 0.0 : r.min_clearance_m;
         p->stability = x->can_tip ? r.tip.min_margin : NAN;
+        p->end = (int)r.end;
         cu_series_free(&ser);
         if (with_errors) {
             p->consistent = e.consistent;
@@ -94,6 +97,10 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
             p->err_stability = x->can_tip ? e.min_stability_margin : NAN;
             s->solver.rtol = fmax(s->solver.rtol / 100.0, 1e-13);
             s->solver.max_steps *= 4;
+            /* a step cap that governs would give both runs the same steps and hide the error
+             * (issue 11, section 1): the check run halves it too */
+            if (s->solver.max_step_s > 0)
+                s->solver.max_step_s *= 0.5;
             cu_sim_result r2;
             cu_error e3;
             cu_error_clear(&e3);
@@ -267,6 +274,24 @@ static cu_status verify_area(void *data, int i, cu_error *err)
                  A, c->vent_area_min_m2, c->vent_area_max_m2);
         return CU_OK;
     }
+    /* The table's own word: an area it calls infeasible has no safe setting, and a setting that
+     * is not exactly the printed one is not the one a crew sets. */
+    if (!a->r.feasible || !a->r.printed.ok) {
+        o->verdict = CU_VERIFY_FAIL;
+        char v[128];
+        cu_adapt_viol_text(a->r.violated, v, sizeof v);
+        snprintf(o->reason, sizeof o->reason, "the table gives no safe setting for this area (violated: %s)",
+                 v[0] ? v : "none stated");
+        return CU_OK;
+    }
+    double pscaled = pow(10.0, a->r.printed.digits) * a->r.printed.percent;
+    if (A != cu_adapt_printed_area(c, a->r.printed.percent) || fabs(pscaled - round(pscaled)) > 1e-6) {
+        o->verdict = CU_VERIFY_FAIL;
+        snprintf(o->reason, sizeof o->reason,
+                 "the setting %.17g m^2 is not the printed opening %.*f %% (%.17g m^2)", A, a->r.printed.digits,
+                 a->r.printed.percent, cu_adapt_printed_area(c, a->r.printed.percent));
+        return CU_OK;
+    }
     double Ac = fmin(A + t->opts.actuator_tol_m2, c->vent_area_max_m2);
     cu_verify_point w[3];
     memset(w, 0, sizeof w);
@@ -324,9 +349,11 @@ static cu_status verify_area(void *data, int i, cu_error *err)
         double Alc = fmin(Alow + t->opts.actuator_tol_m2, c->vent_area_max_m2);
         cu_verify_point wl[3];
         memset(wl, 0, sizeof wl);
+        /* the constraints that a smaller vent keeps (clearance, tip-over: the safe interval)
+         * at the smallest such vent plus the actuator tolerance, over the whole box */
         if ((st = search_box(x, Alc, Alc, &a->box, OVERLAP_GRID, 0, wl, &sims, &o->failed_runs, err)))
             return st;
-        /* also at the worst constraint points of the stated setting */
+        /* also at the worst points of the stated setting */
         cu_verify_point p;
         for (int q = QC; q <= QS; q++) {
             if (q == QS && !x->can_tip)
@@ -341,6 +368,28 @@ static cu_status verify_area(void *data, int i, cu_error *err)
         if ((st = run(x, Alc, wl[QC].mass_kg, wl[QC].velocity_m_s, 1, &pc, &sims, err)))
             return st;
         o->v_overlap = judge_clear(x, &pc);
+        /* The acceleration limit is not kept by a smaller vent: every smaller vent handed out is
+         * checked itself, over where its estimates' true values lie -- the part of this core
+         * inside that area's box, enlarged by the estimation errors (masses and speeds > 0). */
+        for (int j = 0; j < na && isfinite(x->lim.accel_limit_g); j++) {
+            const cu_adapt_area *b = &t->areas[j];
+            int meets = b->box.m_lo <= a->m_hi && b->box.m_hi >= a->m_lo && b->box.v_lo <= a->v_hi && b->box.v_hi >= a->v_lo;
+            if (!meets || !(b->r.area_m2 < A))
+                continue;
+            double m0 = fmax(a->m_lo, b->box.m_lo), m1 = fmin(a->m_hi, b->box.m_hi);
+            double v0 = fmax(a->v_lo, b->box.v_lo), v1 = fmin(a->v_hi, b->box.v_hi);
+            cu_adapt_box R = {fmax(m0 - t->delta_kg, 1e-3 * m0), m1 + t->delta_kg, fmax(v0 - t->epsilon_m_s, 1e-3 * v0),
+                              v1 + t->epsilon_m_s};
+            cu_verify_point wa[3], pa;
+            memset(wa, 0, sizeof wa);
+            double Aj = b->r.area_m2;
+            if ((st = search_box(x, Aj, Aj, &R, OVERLAP_GRID, 0, wa, &sims, &o->failed_runs, err)) ||
+                (st = run(x, Aj, wa[QA].mass_kg, wa[QA].velocity_m_s, 1, &pa, &sims, err)))
+                return st;
+            o->v_overlap = worse(o->v_overlap, !pa.ok ? CU_VERIFY_INCONCLUSIVE
+                                                      : judge(pa.accel_g, pa.err_accel_g, x->lim.accel_limit_g, 0,
+                                                              x->o.error_factor, pa.consistent));
+        }
         if (x->can_tip) {
             if ((st = run(x, Alc, wl[QS].mass_kg, wl[QS].velocity_m_s, 1, &ps, &sims, err)))
                 return st;
@@ -433,18 +482,26 @@ static void check_coverage(const cu_adapt_table *t, cu_verify_result *r)
     }
 }
 
+static cu_status verify_areas(const cu_adapt_table *t, const cu_cushion *cushion, vctx *xp, cu_verify_result *r,
+                              cu_error *err);
+
+static void vctx_init(vctx *x, const cu_adapt_table *t, const cu_verify_opts *o, cu_verify_result *r)
+{
+    memset(r, 0, sizeof *r);
+    memset(x, 0, sizeof *x);
+    x->t = t;
+    x->o = *o;
+    if (x->o.grid < 2)
+        x->o.grid = 2;
+    if (x->o.grid > GRID_MAX)
+        x->o.grid = GRID_MAX;
+}
+
 cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, const char *standard_path,
                           const cu_verify_opts *o, cu_verify_result *r, cu_error *err)
 {
-    memset(r, 0, sizeof *r);
     vctx x;
-    memset(&x, 0, sizeof x);
-    x.t = t;
-    x.o = *o;
-    if (x.o.grid < 2)
-        x.o.grid = 2;
-    if (x.o.grid > GRID_MAX)
-        x.o.grid = GRID_MAX;
+    vctx_init(&x, t, o, r);
     cu_cushion cushion;
     cu_ambient amb;
     cu_ambient_default(&amb);
@@ -478,7 +535,10 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
             free(std);
             return st;
         }
-        cu_adapt_limits_from_standard(std, &x.lim);
+        if ((st = cu_adapt_limits_from_standard(std, &x.lim, err))) {
+            free(std);
+            return st;
+        }
         x.o.error_factor = std->error_factor.value > 0 ? std->error_factor.value : o->error_factor;
         snprintf(r->limits_note, sizeof r->limits_note, "limits of the standard %.150s%s", std->name,
                  t->standard_sha256[0] && strcmp(sha, t->standard_sha256) ? " (not the standard file the table names)" : "");
@@ -488,8 +548,29 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
                  !t->standard_sha256[0] ? "given, the table names none"
                  : strcmp(sha, t->standard_sha256) ? "differs from the table's" : "as in the table");
     }
+    return verify_areas(t, &cushion, &x, r, err);
+}
+
+cu_status cu_adapt_verify_areas(const cu_adapt_table *t, const cu_cushion *cushion, const cu_verify_opts *o,
+                                cu_verify_result *r, cu_error *err)
+{
+    vctx x;
+    vctx_init(&x, t, o, r);
+    x.lim = t->limits;
+    r->provenance_ok = 1;
+    snprintf(r->provenance_note, sizeof r->provenance_note, "the cushion the table was computed for");
+    snprintf(r->limits_note, sizeof r->limits_note, "limits as stated in the table");
+    return verify_areas(t, cushion, &x, r, err);
+}
+
+/* The part of the verification after the cushion and the limits are settled (x->lim, x->o). */
+static cu_status verify_areas(const cu_adapt_table *t, const cu_cushion *cushion, vctx *xp, cu_verify_result *r,
+                              cu_error *err)
+{
+    vctx x = *xp;
+    cu_status st;
     r->limits = x.lim;
-    cu_adapt_table_scene(t, &cushion, &x.base);
+    cu_adapt_table_scene(t, cushion, &x.base);
     x.base.ambient.gravity_m_s2 = t->ambient.gravity_m_s2;
     x.can_tip = cu_tipover_applicable(&x.base);
     check_coverage(t, r);

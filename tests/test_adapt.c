@@ -14,10 +14,11 @@
 #include "adapt_table.h"
 #include "simulate.h"
 #include "tst.h"
+#include "tst_adapt.h"
 
 #define WIDE "cases/demonstrator/cushion-wide-vents.yaml"
 
-static int wide_scene(cu_scene *s, int plate, double from_wall_m)
+int tst_adapt_wide_scene(cu_scene *s, int plate, double from_wall_m)
 {
     memset(s, 0, sizeof *s);
     cu_ambient_default(&s->ambient);
@@ -76,7 +77,7 @@ TEST(adapt_eq2_optimum_matches_dense_scan)
     } pts[] = {{0, 25, 15, 1}, {0, 10, 8, 0}, {1, 12, 7, 0}, {1, 5, 15, 0}};
     for (size_t k = 0; k < sizeof pts / sizeof pts[0]; k++) {
         cu_scene s;
-        if (wide_scene(&s, pts[k].plate, 0))
+        if (tst_adapt_wide_scene(&s, pts[k].plate, 0))
             return;
         cu_adapt_limits lim;
         cu_adapt_limits_default(&lim);
@@ -115,7 +116,7 @@ TEST(adapt_eq2_respects_the_stability_margin)
     /* 25 cm from the wall: choose the stability limit between the margins at the two ends of
      * the vent range, so that tip-over decides, and check the optimum keeps it */
     cu_scene s;
-    if (wide_scene(&s, 0, 0.25))
+    if (tst_adapt_wide_scene(&s, 0, 0.25))
         return;
     /* a vertical load inside the base cannot lift a rigid cushion (docs/model.md Sec. 11): the
      * jumper's horizontal speed is what tip-over acts on here */
@@ -155,7 +156,7 @@ TEST(adapt_eq2_respects_the_stability_margin)
 TEST(adapt_robust_setting_never_reaches_the_ground_in_its_box)
 {
     cu_scene s;
-    if (wide_scene(&s, 0, 0))
+    if (tst_adapt_wide_scene(&s, 0, 0))
         return;
     cu_adapt_limits lim;
     cu_adapt_limits_default(&lim);
@@ -165,7 +166,7 @@ TEST(adapt_robust_setting_never_reaches_the_ground_in_its_box)
     cu_adapt_box b = {19.5, 25.5, 12.5, 15.5};
     cu_adapt_robust_result r;
     cu_error err;
-    CHECK_INT(cu_adapt_robust(w, &b, &r, &err), CU_OK);
+    CHECK_INT(cu_adapt_robust(w, &b, NULL, &r, &err), CU_OK);
     CHECK(r.feasible && r.converged && r.final_safe);
     CHECK_INT(r.governing, CU_GOV_GROUND); /* the heavy fast corner bounds the vent */
     cu_adapt_ws_free(w);
@@ -198,7 +199,7 @@ static void synthetic_case(cu_adapt_case *c)
     memset(c, 0, sizeof *c);
     snprintf(c->name, sizeof c->name, "synthetic");
     snprintf(c->path, sizeof c->path, "synthetic.yaml");
-    if (wide_scene(&c->base, 1, 0))
+    if (tst_adapt_wide_scene(&c->base, 1, 0))
         return;
     cu_adapt_limits_default(&c->limits);
     c->limits.accel_limit_g = 60;
@@ -221,7 +222,11 @@ static void synthetic_settings(cu_adapt_table *t)
     for (int i = 0; i < na; i++) {
         cu_adapt_area *a = &t->areas[i];
         cu_adapt_robust_result *r = &a->r;
-        r->area_m2 = 0.1 + 0.01 * a->k + 0.003 * a->l + 0.0001 * ((a->k * 7 + a->l * 3) % 5);
+        /* printed openings with one decimal (the wide-vent cushion: 0-0.4 m^2) */
+        r->printed.ok = 1;
+        r->printed.digits = 1;
+        r->printed.percent = 25.0 + 2.5 * a->k + 0.7 * a->l + 0.1 * ((a->k * 7 + a->l * 3) % 5);
+        r->area_m2 = 0.4 * r->printed.percent / 100.0;
         r->opening = r->area_m2 / 0.4;
         r->feasible = r->converged = r->final_safe = 1;
         r->governing = CU_GOV_OBJECTIVE;
@@ -444,11 +449,17 @@ TEST(adapt_verify_catches_a_tampered_table)
     CHECK_INT(cu_adapt_table_read(tab, &t, &err), CU_OK);
     const cu_adapt_robust_result *r = &t.areas[0].r;
     CHECK_INT(r->governing, CU_GOV_GROUND); /* so venting more than stated reaches the ground */
-    double A = r->area_m2, A2 = 1.1 * A;
-    CHECK(A2 < t.vent_area_max_m2);
+    /* the tampered setting is a printed one, so only the physics can catch it */
+    cu_cushion cu;
+    cu_ambient amb;
+    cu_ambient_default(&amb);
+    CHECK_INT(cu_cushion_load(WIDE, &cu, &amb, &err), CU_OK);
+    double A = r->area_m2, p2 = round(1.1 * r->printed.percent), A2 = cu_adapt_printed_area(&cu, p2);
+    CHECK(r->printed.ok && A2 < t.vent_area_max_m2 && A2 > A);
     CHECK_INT(tst_run(buf, sizeof buf, "mkdir -p '%s/t1' '%s/t2'", dir, dir), 0);
     /* 1: one area made to vent 10 % more, by hand */
     CHECK_INT(edit_first(tab, bad, "vent_area_m2", A, A2), 0);
+    CHECK_INT(edit_first(bad, bad, "opening_percent", r->printed.percent, p2), 0);
     cu_adapt_table u;
     CHECK_INT(cu_adapt_table_read(bad, &u, &err), CU_OK);
     CHECK(u.areas[0].r.area_m2 == A2); /* the edit took */
