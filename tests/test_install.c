@@ -571,9 +571,10 @@ TEST(install_into_destdir_runs_from_elsewhere_links_and_uninstalls)
     CHECK_INT(rc, 0);
     if (rc != 0)
         tst_fail(__FILE__, __LINE__, "building the example: %s", buf);
-    /* a one-area settings table for the lookup, by the installed program */
+    /* a one-area settings table for the lookup, by the installed program (the wide-vent
+     * demonstrator: the narrow-vent one has no safe setting for the whole domain) */
     rc = tst_run(buf, sizeof buf,
-                 "cd '%s' && %s '%s/bin/cushion' adapt '%s/cases/demonstrator/adapt.yaml' --areas 1x1 --no-maps "
+                 "cd '%s' && %s '%s/bin/cushion' adapt '%s/cases/demonstrator/adapt-wide-vents.yaml' --areas 1x1 --no-maps "
                  "--no-sensitivity --quiet --out ad",
                  here, clean, pre, share);
     CHECK_INT(rc, 0);

@@ -462,8 +462,9 @@ TEST(schema_results_json_of_every_bundled_certification)
 TEST(schema_adaptation_table_json_and_verification_of_every_bundled_adaptation)
 {
     static const char *const cases[][2] = {
-        {"cases/demonstrator/adapt.yaml", "cases/demonstrator/cushion.yaml"},
+        /* first: a table with a feasible area (the narrow-vent demonstrator has none at 1 x 1) */
         {"cases/demonstrator/adapt-wide-vents.yaml", "cases/demonstrator/cushion-wide-vents.yaml"},
+        {"cases/demonstrator/adapt.yaml", "cases/demonstrator/cushion.yaml"},
         {"cases/sp16/adapt.yaml", "cases/sp16/cushion.yaml"},
         {"cases/sp16/adapt-wide-vents.yaml", "cases/sp16/cushion-wide-vents.yaml"}};
     char out[1024], f[1100];
