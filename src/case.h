@@ -8,6 +8,7 @@
  *     vents: {area: 0.3 m^2}                   # or {opening: 40 %}, or {table: adaptation.yaml}
  *     solver: {method: auto, rtol: 1e-8}       # optional, as in a scene file
  *     restrict: {masses: [150 kg], positions: [centre, wall], impactors: [sphere], loads: [..]}
+ *     model: calibrated.yaml                   # optional: the fitted parameters of `cushion calibrate`
  *     uncertainty: {parameters: [...], ...}   # optional: uncert.h, docs/uncertainty.md
  *     overrides:
  *       - {limit: clip_acceleration.chest, value: 55 g, reason: "..."}
@@ -108,6 +109,8 @@ typedef struct {
     int n_overrides;
     cu_case_override overrides[CU_CASE_MAX_OVERRIDES];
     cu_uncert *uncert;               /* owned; NULL when the case has no `uncertainty:` block */
+    char model_path[CU_PATH_MAX];    /* `model:` -- a calibrated model file (calibrated.h), "" when none:
+                                      * its fitted values are in `cushion`, their distribution in `uncert` */
 } cu_case;
 
 /* Load a case file and the files it names (cushion, standard, vent table).  hooks may be NULL.

@@ -40,6 +40,8 @@ cu_status cu_cert_hash_inputs(const cu_case *cs, cu_cert_inputs *out, cu_error *
         st = add_input(out, "cushion", cs->cushion_path, err);
     if (!st && cs->vents.kind == CU_VENTS_TABLE)
         st = add_input(out, "vent_table", cs->vents.path, err);
+    if (!st && cs->model_path[0])
+        st = add_input(out, "calibrated_model", cs->model_path, err);
     return st;
 }
 

@@ -353,3 +353,184 @@ TEST(uncert_results_identical_for_any_jobs)
     CHECK_INT(tst_run(buf, sizeof buf, "cmp '%s/results.json' '%s/results.json'", d1, d2), 0);
     CHECK_INT(tst_run(buf, sizeof buf, "grep -c '\"robust_verdict\"' '%s/results.json'", d1), 0);
 }
+
+/* ---- calibrate -> certify ------------------------------------------------------------------ */
+
+static int certify_verdicts(const char *case_path, cu_verdict *nominal, cu_verdict *robust, cu_verdict *prob,
+                            int *n)
+{
+    cu_case *cs = calloc(1, sizeof *cs);
+    cu_certification cert;
+    memset(&cert, 0, sizeof cert);
+    cu_error err;
+    cu_error_clear(&err);
+    cu_status st = cu_case_load(case_path, NULL, cs, &err);
+    if (!st)
+        st = cu_certify_prepare(cs, &cert, &err);
+    if (!st)
+        st = cu_certify_run(&cert, 2, &err);
+    cu_unc_result *r = calloc(1, sizeof *r);
+    if (!st && cs->uncert)
+        st = cu_uncert_run(&cert, cs->uncert, 2, r, &err);
+    if (st)
+        tst_fail(__FILE__, __LINE__, "%s: %s:%d: %s", case_path, err.file, err.line, err.message);
+    *n = st ? 0 : (int)cert.n_scenes;
+    for (int i = 0; i < *n && i < 8; i++) {
+        nominal[i] = cert.scenes[i].verdict;
+        robust[i] = cs->uncert ? r->sc[i].robust : cert.scenes[i].verdict;
+        prob[i] = cs->uncert ? r->sc[i].prob : cert.scenes[i].verdict;
+    }
+    cu_unc_result_free(r);
+    free(r);
+    cu_certification_free(&cert);
+    cu_case_free(cs);
+    free(cs);
+    return st;
+}
+
+static void write_text_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    if (f) {
+        fputs(text, f);
+        fclose(f);
+    }
+}
+
+TEST(uncert_calibrate_then_certify_round_trip)
+{
+    /* The bundled demonstrator records are synthetic with a known exhaust scale of 1.4.  Calibrated
+     * on them, a certification with `model:` must reach the verdicts of a certification of the true
+     * cushion (vents' coefficient and leakage x 1.4), nominal and robust: good data decide.  With the
+     * calibration's uncertainty inflated as a far noisier data set would leave it, no scene that
+     * does not pass for the truth may pass (the safe side). */
+    char cwd[900], dir[1200], buf[8192], path[1400], text[4096];
+    if (!getcwd(cwd, sizeof cwd))
+        return;
+    snprintf(dir, sizeof dir, "%s/roundtrip", tst_tmpdir());
+    int rc = tst_run(buf, sizeof buf, "'%s' calibrate cases/demonstrator/validation.yaml --out '%s'", tst_cushion_bin(),
+                     dir);
+    CHECK_INT(rc, 0);
+    /* the true cushion: the nominal one with the generator's exhaust scale */
+    snprintf(path, sizeof path, "%s/cases/demonstrator/cushion.yaml", cwd);
+    FILE *f = fopen(path, "r");
+    size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
+    if (f)
+        fclose(f);
+    text[n] = '\0';
+    CHECK(strstr(text, "vents:") != NULL);
+    cu_cushion c;
+    cu_ambient amb;
+    cu_error err;
+    CHECK_INT(cu_cushion_load(path, &c, &amb, &err), CU_OK);
+    char true_cushion[1400];
+    snprintf(true_cushion, sizeof true_cushion, "%s/true-cushion.yaml", dir);
+    /* the same file with the two coefficients scaled: written from the loaded values */
+    snprintf(buf, sizeof buf,
+             "cushion:\n  name: true demonstrator\n  size: {width: %.17g m, length: %.17g m, height: %.17g m}\n"
+             "  mass: %.17g kg\n  chambers:\n    - {name: upper, height: %.17g m, dead_volume: %.17g m^3}\n"
+             "    - {name: lower, height: %.17g m, dead_volume: %.17g m^3}\n"
+             "  bulkhead: {opening_area: %.17g m^2, discharge_coefficient: %.17g}\n"
+             "  vents: {chamber: upper, count: %d, area: {min: %.17g m^2, max: %.17g m^2}, discharge_coefficient: "
+             "%.17g}\n  leakage: {effective_area: %.17g m^2}\n"
+             "  frame: {tube_diameter: %.17g m, pressure: %.17g Pa}\n  initial_overpressure: %.17g Pa\n"
+             "  fabric_thickness: %.17g m\n  top_sheet: {funnel_slope: %.17g}\n",
+             c.width_m, c.length_m, c.height_m, c.mass_kg, c.chamber[0].height_m, c.chamber[0].dead_volume_m3,
+             c.chamber[1].height_m, c.chamber[1].dead_volume_m3, c.bulkhead_area_m2, c.bulkhead_cd, c.vent_count,
+             c.vent_area_min_m2, c.vent_area_max_m2, c.vent_cd * 1.4, c.leakage_area_m2 * 1.4,
+             c.frame_tube_diameter_m, c.frame_pressure_Pa, c.initial_overpressure_Pa, c.fabric_thickness_m,
+             c.funnel_slope);
+    CHECK(!c.has_inlet); /* the file above has no inlet valves */
+    write_text_file(true_cushion, buf);
+    const char *common = "  standard: %s/standards/paper-demonstrator.yaml\n  vents: {opening: 50 %%}\n"
+                         "  solver: {method: auto, rtol: 1e-6}\n"
+                         "  restrict: {positions: [centre], impactors: [sphere], loads: [m5-v15, m25-v5, m15-v10]}\n";
+    char tail[2048];
+    snprintf(tail, sizeof tail, common, cwd);
+    char c_true[1400], c_cal[1400], c_noisy[1400];
+    snprintf(c_true, sizeof c_true, "%s/certify-true.yaml", dir);
+    snprintf(buf, sizeof buf, "certify:\n  name: true\n  cushion: %s\n%s", true_cushion, tail);
+    write_text_file(c_true, buf);
+    snprintf(c_cal, sizeof c_cal, "%s/certify-cal.yaml", dir);
+    snprintf(buf, sizeof buf,
+             "certify:\n  name: calibrated\n  cushion: %s/cases/demonstrator/cushion.yaml\n  model: "
+             "validation-calibrated.yaml\n%s  uncertainty:\n    samples: 60\n    robust: {levels: 5, "
+             "local_evaluations: 4}\n    parameters: []\n",
+             cwd, tail);
+    /* an empty parameter list is refused; the calibration brings the parameters */
+    char *pl = strstr(buf, "  uncertainty:");
+    if (pl)
+        *pl = '\0';
+    write_text_file(c_cal, buf);
+
+    cu_verdict tn[8], tr[8], tp[8], cn[8], cr[8], cp[8];
+    int nt = 0, nc = 0;
+    CHECK_INT(certify_verdicts(c_true, tn, tr, tp, &nt), CU_OK);
+    CHECK_INT(certify_verdicts(c_cal, cn, cr, cp, &nc), CU_OK);
+    CHECK_INT(nt, 3);
+    CHECK_INT(nc, nt);
+    int differs_from_uncalibrated = 0;
+    for (int i = 0; i < nt && i < nc; i++) {
+        CHECK_INT(cn[i], tn[i]);
+        CHECK_INT(cr[i], tn[i]);
+    }
+    /* the calibration matters: the uncalibrated cushion (exhaust 1) decides some scene otherwise,
+     * or at least is not identical in all (checked on the verdicts) */
+    {
+        char c_nom[1400];
+        snprintf(c_nom, sizeof c_nom, "%s/certify-nominal.yaml", dir);
+        snprintf(buf, sizeof buf, "certify:\n  name: nominal\n  cushion: %s/cases/demonstrator/cushion.yaml\n%s", cwd,
+                 tail);
+        write_text_file(c_nom, buf);
+        cu_verdict un[8], ur[8], up[8];
+        int nu = 0;
+        CHECK_INT(certify_verdicts(c_nom, un, ur, up, &nu), CU_OK);
+        for (int i = 0; i < nu && i < nt; i++)
+            differs_from_uncalibrated += un[i] != tn[i];
+    }
+    if (!differs_from_uncalibrated)
+        printf("  note: the uncalibrated cushion reaches the same verdicts on these scenes\n");
+
+    /* noisy data: the same estimate with a standard error 300x larger (a data set far too noisy to
+     * tell exhaust 1.0 from 1.4); written by editing the model file's error and covariance */
+    snprintf(path, sizeof path, "%s/validation-calibrated.yaml", dir);
+    f = fopen(path, "r");
+    static char model[1 << 16];
+    n = f ? fread(model, 1, sizeof model - 1, f) : 0;
+    if (f)
+        fclose(f);
+    model[n] = '\0';
+    char *se = strstr(model, "std_error: "), *cov = strstr(model, "covariance:\n    - [");
+    CHECK(se && cov);
+    if (!se || !cov)
+        return;
+    double s0 = atof(se + 11), v0 = atof(cov + 19);
+    char noisy[1 << 16];
+    int k = snprintf(noisy, sizeof noisy, "%.*s", (int)(se - model), model);
+    char *se_end = strchr(se, ',');
+    k += snprintf(noisy + k, sizeof noisy - k, "std_error: %.17g%.*s", 300 * s0, (int)(cov + 19 - se_end), se_end);
+    char *cov_end = strchr(cov + 19, ']');
+    k += snprintf(noisy + k, sizeof noisy - k, "%.17g%s", 9e4 * v0, cov_end);
+    char noisy_path[1400];
+    snprintf(noisy_path, sizeof noisy_path, "%s/noisy-calibrated.yaml", dir);
+    write_text_file(noisy_path, noisy);
+    snprintf(c_noisy, sizeof c_noisy, "%s/certify-noisy.yaml", dir);
+    snprintf(buf, sizeof buf,
+             "certify:\n  name: noisy\n  cushion: %s/cases/demonstrator/cushion.yaml\n  model: noisy-calibrated.yaml\n%s"
+             "  uncertainty:\n    samples: 60\n    robust: {levels: 3, local_evaluations: 4}\n"
+             "    parameters:\n      - {key: scene.ground.friction, distribution: uniform, min: 0.29, max: 0.31, "
+             "provenance: assumed, reason: 'a second parameter for the grid'}\n",
+             cwd, tail);
+    write_text_file(c_noisy, buf);
+    int nn = 0;
+    CHECK_INT(certify_verdicts(c_noisy, cn, cr, cp, &nn), CU_OK);
+    CHECK_INT(nn, nt);
+    for (int i = 0; i < nn && i < nt; i++) {
+        /* never a PASS the data cannot back: a scene that fails for the truth never passes */
+        if (tn[i] != CU_VERDICT_PASS)
+            CHECK(cr[i] != CU_VERDICT_PASS && cp[i] != CU_VERDICT_PASS);
+        /* and the robust verdict over the wide box is never better than the truth's */
+        if (tn[i] == CU_VERDICT_FAIL)
+            CHECK_INT(cr[i], CU_VERDICT_FAIL);
+    }
+}
