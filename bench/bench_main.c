@@ -78,18 +78,28 @@ static double thread_cpu_s(void)
 /* Median wall time (ms) of SCENE_RUNS in-process runs of cu_simulate_ws after one warm-up, and
  * the median thread CPU time in *cpu_ms (less sensitive to a loaded machine); -1 on failure.
  * ws NULL: every run allocates its own metrics workspace, as cu_simulate does. */
+static double scene_median_ms_gc(const cu_scene *s, unsigned what, cu_metrics_ws *ws, cu_geom_cache *gc,
+                                 double *cpu_ms);
+
 static double scene_median_ms(const cu_scene *s, unsigned what, cu_metrics_ws *ws, double *cpu_ms)
+{
+    return scene_median_ms_gc(s, what, ws, NULL, cpu_ms);
+}
+
+/* The same with the geometry cache gc as well (NULL: tables built per run). */
+static double scene_median_ms_gc(const cu_scene *s, unsigned what, cu_metrics_ws *ws, cu_geom_cache *gc,
+                                 double *cpu_ms)
 {
     cu_sim_opts o = {what, 0.0};
     cu_sim_result r;
     cu_error e;
     *cpu_ms = -1.0;
-    if (cu_simulate_ws(s, &o, ws, &r, NULL, &e) != CU_OK)
+    if (cu_simulate_cached(s, &o, ws, gc, &r, NULL, &e) != CU_OK)
         return -1.0;
     double w[SCENE_RUNS], c[SCENE_RUNS];
     for (int i = 0; i < SCENE_RUNS; i++) {
         double t0 = now_s(), c0 = thread_cpu_s();
-        if (cu_simulate_ws(s, &o, ws, &r, NULL, &e) != CU_OK)
+        if (cu_simulate_cached(s, &o, ws, gc, &r, NULL, &e) != CU_OK)
             return -1.0;
         c[i] = 1e3 * (thread_cpu_s() - c0);
         w[i] = 1e3 * (now_s() - t0);
@@ -111,6 +121,13 @@ static void scene_cost(const cu_scene *s)
         double w = scene_median_ms(s, CU_SIM_HIC | CU_SIM_CLIP_CURVE, ws, &cpu);
         printf("  the same with one metrics workspace kept across scenes (cu_simulate_ws) %.3f ms (CPU %.3f ms)\n", w,
                cpu);
+        cu_geom_cache *gc = cu_geom_cache_alloc();
+        if (gc) {
+            w = scene_median_ms_gc(s, CU_SIM_HIC | CU_SIM_CLIP_CURVE, ws, gc, &cpu);
+            printf("  the same with the geometry cache kept too (cu_simulate_cached) %.3f ms (CPU %.3f ms)\n", w,
+                   cpu);
+            cu_geom_cache_free(gc);
+        }
         cu_metrics_ws_free(ws);
     }
     double w = scene_median_ms(s, CU_SIM_HIC, NULL, &cpu);

@@ -98,9 +98,17 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
     cu_series *ser = series ? series : &own;
     cu_sim_opts o1 = opts ? *opts : (cu_sim_opts){CU_SIM_HIC, 0.0};
     o1.what |= CU_SIM_DENSE_CHECK;
-    cu_status st = cu_simulate(scene, &o1, r, ser, err);
-    if (st)
+    /* The check run changes only the numerics, not the geometry: its tables are the main run's
+     * (issue 14).  No cache when out of memory: the runs then build their own. */
+    /* One metrics workspace for both runs, too (NULL: each run allocates its own). */
+    cu_geom_cache *gc = cu_geom_cache_alloc();
+    cu_metrics_ws *mws = cu_metrics_ws_alloc();
+    cu_status st = cu_simulate_cached(scene, &o1, mws, gc, r, ser, err);
+    if (st) {
+        cu_geom_cache_free(gc);
+        cu_metrics_ws_free(mws);
         return st;
+    }
     /* what the resampling adds: the linear interpolation between samples and the cubic Hermite
      * between steps (measured at the midpoints, where its error is largest) */
     double samp = ser->sampling_bound_accel_g + ser->interp_bound_accel_g;
@@ -119,7 +127,10 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
     cu_sim_result *r2 = malloc(sizeof *r2);
     cu_error e2;
     cu_error_clear(&e2);
-    if (!r2 || cu_simulate(&tight, &o2, r2, NULL, &e2) != CU_OK) {
+    cu_status st2 = r2 ? cu_simulate_cached(&tight, &o2, mws, gc, r2, NULL, &e2) : CU_ENOMEM;
+    cu_geom_cache_free(gc);
+    cu_metrics_ws_free(mws);
+    if (st2 != CU_OK) {
         /* the check run failed: nothing can be claimed about the error */
         free(r2);
         all_infinite(e);

@@ -4,6 +4,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* The level set {phi < x} is the set of points within distance r of a "core" set S: the
@@ -384,4 +385,62 @@ void cu_geom_eval(const cu_geom *g, double x, double *A_out, double *V_out)
     *A_out = a0 + t * (d0 + t * (c2 + t * c3));
     if (V_out)
         *V_out = g->V[k] + dx * t * (a0 + t * (d0 / 2.0 + t * (c2 / 3.0 + t * c3 / 4.0)));
+}
+
+/* Every input of cu_geom_build (see level sets and make_level_set: the cushion's width, length
+ * and funnel slope, the impactor's shape and sizes, the landing point and the table's depth).
+ * A new input of the geometry must be added here, or a hit would return stale tables. */
+typedef struct {
+    double W_m, L_m, slope, x_max_m;
+    int shape;
+    double radius_m, width_m, length_m, px_m, py_m;
+} geom_key;
+
+#define CU_GEOM_CACHE_SLOTS 8 /* a certification's landing points (centre, edges, corners) */
+
+struct cu_geom_cache {
+    int n, next;
+    geom_key key[CU_GEOM_CACHE_SLOTS];
+    cu_geom g[CU_GEOM_CACHE_SLOTS];
+};
+
+cu_geom_cache *cu_geom_cache_alloc(void)
+{
+    return calloc(1, sizeof(cu_geom_cache));
+}
+
+void cu_geom_cache_free(cu_geom_cache *cache)
+{
+    free(cache);
+}
+
+static int key_eq(const geom_key *a, const geom_key *b)
+{
+    /* field by field (no memcmp: padding), == so that only identical inputs match */
+    return a->W_m == b->W_m && a->L_m == b->L_m && a->slope == b->slope && a->x_max_m == b->x_max_m &&
+           a->shape == b->shape && a->radius_m == b->radius_m && a->width_m == b->width_m &&
+           a->length_m == b->length_m && a->px_m == b->px_m && a->py_m == b->py_m;
+}
+
+cu_status cu_geom_build_cached(cu_geom_cache *cache, cu_geom *g, const cu_cushion *c, const cu_impactor *imp,
+                               double px, double py, double x_max, cu_error *err)
+{
+    if (!cache)
+        return cu_geom_build(g, c, imp, px, py, x_max, err);
+    geom_key k = {c->width_m, c->length_m, c->funnel_slope, x_max, (int)imp->shape, imp->radius_m,
+                  imp->width_m, imp->length_m, px, py};
+    for (int i = 0; i < cache->n; i++)
+        if (key_eq(&cache->key[i], &k)) {
+            *g = cache->g[i];
+            return CU_OK;
+        }
+    cu_status st = cu_geom_build(g, c, imp, px, py, x_max, err);
+    if (st)
+        return st; /* a failed build is not remembered */
+    int slot = cache->n < CU_GEOM_CACHE_SLOTS ? cache->n++ : cache->next;
+    if (cache->n == CU_GEOM_CACHE_SLOTS)
+        cache->next = (slot + 1) % CU_GEOM_CACHE_SLOTS; /* oldest first once full */
+    cache->key[slot] = k;
+    cache->g[slot] = *g;
+    return CU_OK;
 }

@@ -36,6 +36,21 @@ typedef struct {
 cu_status cu_geom_build(cu_geom *g, const cu_cushion *c, const cu_impactor *imp, double pos_x_m,
                         double pos_y_m, double x_max_m, cu_error *err);
 
+/* Tables already built, kept by a caller that runs many scenes (issue 14: building one is
+ * ~0.85 M instructions, 5 % of a scene, and every scene of a certification or of an error
+ * bar's check run at one landing point has the same).  An explicit object, used by one thread at
+ * a time like every workspace; a lookup compares every input the tables depend on (the
+ * cushion's width, length, funnel slope and height, the impactor's shape and sizes, the landing
+ * point), exactly, so a hit returns the very tables cu_geom_build would build. */
+typedef struct cu_geom_cache cu_geom_cache;
+
+cu_geom_cache *cu_geom_cache_alloc(void);
+void cu_geom_cache_free(cu_geom_cache *cache);
+
+/* cu_geom_build through the cache (NULL: no cache, a plain build). */
+cu_status cu_geom_build_cached(cu_geom_cache *cache, cu_geom *g, const cu_cushion *c, const cu_impactor *imp,
+                               double pos_x_m, double pos_y_m, double x_max_m, cu_error *err);
+
 /* Wetted area A(x) (m^2) and displaced volume Vd(x) (m^3); both 0 for x < 0 (no contact).
  * Vd may be NULL. */
 void cu_geom_eval(const cu_geom *g, double x_m, double *A_m2, double *Vd_m3);

@@ -885,14 +885,19 @@ static double hic_pair_bound2(const hic_blk *bk, const double *t, size_t n, doub
     return bd * (1.0 + 1e-9);
 }
 
-cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, double *hic,
-                           double *t1, double *t2)
+/* What HIC's search needs of the signal, whatever the window: the running integrals and the
+ * block summaries.  HIC15 and HIC36 of one signal share them (issue 14). */
+typedef struct {
+    const double *t, *y;
+    size_t n, nblk;
+    const double *C, *P, *Csub;
+    const hic_blk *bk;
+} hic_prefix;
+
+static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_prefix *h)
 {
-    if (!signal_ok(s) || !isfinite(W_s) || !(W_s > 0))
-        return CU_EINPUT;
     const double *t = s->t, *y = s->y;
     const size_t n = s->n;
-    const double W = W_s;
     const size_t nblk = (n + HIC_BLOCK - 1) / HIC_BLOCK;
 
     const size_t nsub = (n + HIC_SUB - 1) / HIC_SUB;
@@ -927,6 +932,17 @@ cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, do
             m = C[j] > m ? C[j] : m;
         Csub[q] = m;
     }
+    *h = (hic_prefix){t, y, n, nblk, C, P, Csub, bk};
+    return CU_OK;
+}
+
+/* The largest HIC over windows up to W_s on the prepared signal. */
+static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1, double *t2)
+{
+    const double *t = h->t, *y = h->y, *C = h->C, *P = h->P, *Csub = h->Csub;
+    const hic_blk *bk = h->bk;
+    const size_t n = h->n, nblk = h->nblk;
+    const double W = W_s;
     hic_best b = {0.0, 0.0, t[0], t[0]};
 
     /* A first best from windows centred on the peak sample (ends at samples), so that the
@@ -1026,5 +1042,29 @@ cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, do
         *t1 = b.t1;
     if (t2)
         *t2 = b.t2;
+}
+
+cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, double *hic,
+                           double *t1, double *t2)
+{
+    if (!signal_ok(s) || !isfinite(W_s) || !(W_s > 0))
+        return CU_EINPUT;
+    hic_prefix h;
+    if (hic_prefix_build(ws, s, &h) != CU_OK)
+        return CU_ENOMEM;
+    hic_search(&h, W_s, hic, t1, t2);
+    return CU_OK;
+}
+
+cu_status cu_metric_hic_pair_ws(cu_metrics_ws *ws, const cu_signal *s, double W1_s, double W2_s,
+                                double r1[3], double r2[3])
+{
+    if (!signal_ok(s) || !isfinite(W1_s) || !(W1_s > 0) || !isfinite(W2_s) || !(W2_s > 0))
+        return CU_EINPUT;
+    hic_prefix h;
+    if (hic_prefix_build(ws, s, &h) != CU_OK)
+        return CU_ENOMEM;
+    hic_search(&h, W1_s, &r1[0], &r1[1], &r1[2]);
+    hic_search(&h, W2_s, &r2[0], &r2[1], &r2[2]);
     return CU_OK;
 }

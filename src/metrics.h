@@ -54,6 +54,10 @@ cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, do
                                        double *level);
 cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, double *hic,
                            double *t1, double *t2);
+/* HIC at two window limits (HIC15 and HIC36) of one signal: {hic, t1, t2} of each into r1, r2,
+ * the same numbers as two cu_metric_hic_ws calls, with the running integrals built once. */
+cu_status cu_metric_hic_pair_ws(cu_metrics_ws *ws, const cu_signal *s, double W1_s, double W2_s,
+                                double r1[3], double r2[3]);
 cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
                            double *continuous, double *cumulative);
 

@@ -19,6 +19,11 @@ static void add_path(cu_model *m, cu_path_kind kind, int a, int b, double cda, i
 
 cu_status cu_model_init(cu_model *m, const cu_scene *s, cu_error *err)
 {
+    return cu_model_init_cached(m, s, NULL, err);
+}
+
+cu_status cu_model_init_cached(cu_model *m, const cu_scene *s, cu_geom_cache *cache, cu_error *err)
+{
     const cu_cushion *c = &s->cushion;
     memset(m, 0, sizeof *m);
     if (c->n_chambers < 1 || c->n_chambers > CU_MAX_CHAMBERS)
@@ -93,7 +98,7 @@ cu_status cu_model_init(cu_model *m, const cu_scene *s, cu_error *err)
         m->y0[m->iE] = 0.0;
         m->scale[m->iE] = m->energy_ref_J;
     }
-    return cu_geom_build(&m->geom, c, &s->impactor, s->pos_x_m, s->pos_y_m, c->height_m, err);
+    return cu_geom_build_cached(cache, &m->geom, c, &s->impactor, s->pos_x_m, s->pos_y_m, c->height_m, err);
 }
 
 /* Gas state of every chamber at a state vector; -dV_i/dx into mdvdx. */
@@ -209,6 +214,28 @@ int cu_model_jac(double t, const double y[], double *dfdy, double dfdt[], void *
     return GSL_SUCCESS;
 }
 
+/* The same force and pressures as chambers() + force_of(), operation for operation (so the
+ * figures do not move by a rounding), without what the force does not need: temperatures,
+ * masses and the observation's other fields.  The resampling calls this at every sample. */
+double cu_model_force_p(const cu_model *m, const double y[], double p_Pa[])
+{
+    double x = y[m->ix];
+    double A[CU_MAX_CHAMBERS + 1], Vd[CU_MAX_CHAMBERS + 1];
+    for (int i = 0; i <= m->n_ch; i++)
+        cu_geom_eval(&m->geom, x - m->depth_m[i], &A[i], &Vd[i]);
+    double F = 0.0;
+    for (int i = 0; i < m->n_ch; i++) {
+        double V = m->vol0_m3[i] - (Vd[i] - Vd[i + 1]);
+        double Vmin = 1e-9 * m->vol0_m3[i];
+        V = V > Vmin ? V : Vmin;
+        double U = y[m->iU[i]];
+        U = U > 1e-9 ? U : 1e-9;
+        p_Pa[i] = (m->gas.gamma - 1.0) * U / V;
+        F += (p_Pa[i] - m->p_amb_Pa) * (A[i] - A[i + 1]);
+    }
+    return F;
+}
+
 double cu_model_force(const cu_model *m, const double y[])
 {
     gas_state g;
@@ -247,4 +274,13 @@ void cu_model_observe(const cu_model *m, const double y[], cu_obs *o)
     o->ambient_work_J = m->p_amb_Pa * V;
     o->vented_J = m->iE >= 0 ? y[m->iE] : 0.0;
     o->energy_J = o->kinetic_J + o->potential_J + o->gas_J + o->ambient_work_J + o->vented_J;
+}
+
+int cu_model_force_state(const cu_model *m, int idx[CU_MAX_STATE])
+{
+    int n = 0;
+    idx[n++] = m->ix;
+    for (int i = 0; i < m->n_ch; i++)
+        idx[n++] = m->iU[i];
+    return n;
 }

@@ -77,6 +77,8 @@ typedef struct {
 /* Set the model up for a scene (builds the geometry tables).  Fails with CU_EINPUT on
  * inconsistent data the loader could not see (e.g. a built-in scene). */
 cu_status cu_model_init(cu_model *m, const cu_scene *scene, cu_error *err);
+/* The same with the geometry tables from cache (geom.h; NULL: built here).  Same model. */
+cu_status cu_model_init_cached(cu_model *m, const cu_scene *scene, cu_geom_cache *cache, cu_error *err);
 
 /* GSL-compatible right-hand side and finite-difference Jacobian; params = cu_model *. */
 int cu_model_rhs(double t, const double y[], double dydt[], void *params);
@@ -86,5 +88,14 @@ void cu_model_observe(const cu_model *m, const double y[], cu_obs *o);
 
 /* Contact force only (cheaper than a full observation). */
 double cu_model_force(const cu_model *m, const double y[]);
+
+/* Contact force (N, the return value) and every chamber's absolute pressure (p_Pa[n_ch]): the
+ * same numbers as cu_model_observe's, bit for bit, from the state components x and U_i only
+ * (cu_model_force_state lists them).  For the dense resampling, which needs nothing else. */
+double cu_model_force_p(const cu_model *m, const double y[], double p_Pa[]);
+
+/* The state components cu_model_force_p reads (x, then U of each chamber) into idx; returns
+ * their count.  A caller interpolating the state may interpolate only these. */
+int cu_model_force_state(const cu_model *m, int idx[CU_MAX_STATE]);
 
 #endif

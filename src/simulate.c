@@ -62,6 +62,20 @@ static int series_alloc(cu_series *s, size_t n, int n_ch, int full)
 static void sample(const cu_model *m, cu_series *s, size_t j, double t, const double *y, int full,
                    double *peak_p)
 {
+    if (!full) {
+        /* The metrics read force and acceleration only: the force-only evaluation gives the same
+         * numbers without the full observation (issue 14: the resampling was a fifth of a scene). */
+        double p[CU_MAX_CHAMBERS];
+        double F = cu_model_force_p(m, y, p);
+        s->t_s[j] = t;
+        s->force_N[j] = F;
+        s->accel_g[j] = F / (m->body_mass_kg * m->gravity_m_s2);
+        s->ground_force_N[j] = F; /* the plate reads the contact force (cu_model_observe) */
+        for (int i = 0; i < m->n_ch; i++)
+            if (p[i] > peak_p[i])
+                peak_p[i] = p[i];
+        return;
+    }
     cu_obs o;
     cu_model_observe(m, y, &o);
     s->t_s[j] = t;
@@ -109,6 +123,8 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
     if (series_alloc(s, n, m->n_ch, full))
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (time series)");
     double y[CU_MAX_STATE];
+    /* Without the full series only the force's inputs need interpolating. */
+    int idx[CU_MAX_STATE], n_idx = cu_model_force_state(m, idx);
     size_t j = 0;
     sample(m, s, j++, tr->t[0], tr->y, full, peak_p);
     for (size_t k = 0; k + 1 < tr->n; k++) {
@@ -127,18 +143,19 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
             double t = i == q ? tr->t[k + 1] : t0 + h * i / q;
             if (i == q)
                 memcpy(y, tr->y + (k + 1) * tr->dim, tr->dim * sizeof *y);
-            else
+            else if (full)
                 cu_traj_interp(tr, k, t, y);
+            else
+                cu_traj_interp_some(tr, k, t, idx, n_idx, y);
             sample(m, s, j++, t, y, full, peak_p);
         }
         if (tr->ymid) {
             /* the dense output's own error, at the midpoint where the cubic Hermite's is largest */
-            cu_obs oi, ot;
+            double p[CU_MAX_CHAMBERS], W = m->body_mass_kg * m->gravity_m_s2;
             cu_traj_interp(tr, k, t0 + 0.5 * h, y);
-            cu_model_observe(m, y, &oi);
-            cu_model_observe(m, tr->ymid + k * tr->dim, &ot);
-            s->interp_bound_accel_g = fmax(s->interp_bound_accel_g, fabs(oi.accel_g - ot.accel_g));
-            s->interp_bound_force_N = fmax(s->interp_bound_force_N, fabs(oi.force_N - ot.force_N));
+            double Fi = cu_model_force_p(m, y, p), Ft = cu_model_force_p(m, tr->ymid + k * tr->dim, p);
+            s->interp_bound_accel_g = fmax(s->interp_bound_accel_g, fabs(Fi / W - Ft / W));
+            s->interp_bound_force_N = fmax(s->interp_bound_force_N, fabs(Fi - Ft));
         }
         for (size_t c = first + 1; c + 1 < j; c++) { /* second differences centred inside the step */
             double da = fabs(s->accel_g[c + 1] - 2.0 * s->accel_g[c] + s->accel_g[c - 1]) / 8.0;
@@ -184,6 +201,12 @@ cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_res
 cu_status cu_simulate_ws(const cu_scene *scene, const cu_sim_opts *opts, cu_metrics_ws *mws, cu_sim_result *r,
                          cu_series *out_series, cu_error *err)
 {
+    return cu_simulate_cached(scene, opts, mws, NULL, r, out_series, err);
+}
+
+cu_status cu_simulate_cached(const cu_scene *scene, const cu_sim_opts *opts, cu_metrics_ws *mws,
+                             cu_geom_cache *gcache, cu_sim_result *r, cu_series *out_series, cu_error *err)
+{
     cu_metrics_ws *own_ws = NULL;
     cu_sim_opts def = {CU_SIM_HIC, 0.0};
     if (!opts)
@@ -197,7 +220,7 @@ cu_status cu_simulate_ws(const cu_scene *scene, const cu_sim_opts *opts, cu_metr
     cu_model *m = malloc(sizeof *m);
     if (!m)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (model)");
-    cu_status st = cu_model_init(m, scene, err);
+    cu_status st = cu_model_init_cached(m, scene, gcache, err);
     if (st) {
         free(m);
         return st;
@@ -304,10 +327,14 @@ cu_status cu_simulate_ws(const cu_scene *scene, const cu_sim_opts *opts, cu_metr
     }
     if (opts->what & CU_SIM_HIC) {
         r->has_hic = 1;
-        if (cu_metric_hic_ws(mws, &sa, 15e-3, &r->hic15, &r->hic15_t1_s, &r->hic15_t2_s) != CU_OK)
-            r->hic15 = NAN;
-        if (cu_metric_hic_ws(mws, &sa, 36e-3, &r->hic36, &r->hic36_t1_s, &r->hic36_t2_s) != CU_OK)
-            r->hic36 = NAN;
+        /* both windows on one set of running integrals */
+        double h15[3], h36[3];
+        if (cu_metric_hic_pair_ws(mws, &sa, 15e-3, 36e-3, h15, h36) == CU_OK) {
+            r->hic15 = h15[0], r->hic15_t1_s = h15[1], r->hic15_t2_s = h15[2];
+            r->hic36 = h36[0], r->hic36_t1_s = h36[1], r->hic36_t2_s = h36[2];
+        } else {
+            r->hic15 = r->hic36 = NAN;
+        }
     }
 done:
     cu_metrics_ws_free(own_ws);

@@ -101,4 +101,10 @@ cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_res
 cu_status cu_simulate_ws(const cu_scene *scene, const cu_sim_opts *opts, cu_metrics_ws *ws, cu_sim_result *res,
                          cu_series *series, cu_error *err);
 
+/* The same with the geometry tables from gcache as well (geom.h: the caller keeps it across
+ * scenes that share the cushion, the impactor's shape and the landing point; NULL: built for
+ * this call).  Same results, bit for bit. */
+cu_status cu_simulate_cached(const cu_scene *scene, const cu_sim_opts *opts, cu_metrics_ws *ws,
+                             cu_geom_cache *gcache, cu_sim_result *res, cu_series *series, cu_error *err);
+
 #endif

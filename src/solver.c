@@ -90,6 +90,22 @@ void cu_traj_interp(const cu_traj *tr, size_t k, double t, double *y)
         y[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
 }
 
+void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, int n_idx, double *y)
+{
+    int d = tr->dim;
+    if (k + 1 >= tr->n) {
+        for (int j = 0; j < n_idx; j++)
+            y[idx[j]] = tr->y[k * d + idx[j]];
+        return;
+    }
+    double t0 = tr->t[k], h = tr->t[k + 1] - t0, s = h > 0 ? (t - t0) / h : 0.0;
+    const double *y0 = tr->y + k * d, *y1 = y0 + d, *f0 = tr->f + k * d, *f1 = f0 + d;
+    for (int j = 0; j < n_idx; j++) {
+        int i = idx[j];
+        y[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
+    }
+}
+
 /* CPU time of the calling thread: certify and adapt run scenes on several threads, and clock()
  * would charge each scene with all of them. */
 static double thread_cpu_s(void)

@@ -35,6 +35,9 @@ void cu_traj_init(cu_traj *tr, int dim);
 void cu_traj_free(cu_traj *tr);
 /* Cubic Hermite interpolation of the state at time t inside step k (t[k] <= t <= t[k+1]). */
 void cu_traj_interp(const cu_traj *tr, size_t k, double t, double *y);
+/* The same for the n_idx components idx[] only (the others of y are left as they are): the same
+ * values, bit for bit, for a caller that reads only those (the force-only resampling). */
+void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, int n_idx, double *y);
 
 typedef enum { CU_END_REST = 0, CU_END_SEPARATED, CU_END_GROUND, CU_END_MAX_TIME } cu_end_reason;
 const char *cu_end_reason_name(cu_end_reason r);

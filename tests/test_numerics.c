@@ -231,3 +231,59 @@ TEST(energy_parts_sum_to_the_impact_energy)
     CHECK(vented_end > 0.5 * E0); /* with open vents most of the impact energy leaves with the air */
     cu_series_free(&se);
 }
+
+/* Issue 14's shortcuts change no number: the force-only resampling (no CU_SIM_SERIES) gives the
+ * force and acceleration series of the full observation, the geometry cache (a miss, then hits,
+ * also for an off-centre scene sharing the cache) and the HIC pair give the plain run's figures,
+ * all bit for bit. */
+TEST(force_only_resampling_and_caches_change_no_bit)
+{
+    cu_scene s;
+    if (tst_load_scene("cases/sp16/central-150kg-16m.yaml", &s))
+        return;
+    cu_error e;
+    cu_error_clear(&e);
+    cu_sim_opts full = {CU_SIM_SERIES | CU_SIM_HIC, 0.0}, lean = {CU_SIM_HIC | CU_SIM_CLIP_CURVE, 0.0};
+    cu_sim_result rf, rl, rc;
+    cu_series sf, sl;
+    CHECK(cu_simulate(&s, &full, &rf, &sf, &e) == CU_OK);
+    CHECK(cu_simulate(&s, &lean, &rl, &sl, &e) == CU_OK);
+    CHECK_INT((int)sf.n, (int)sl.n);
+    int same = sf.n == sl.n;
+    for (size_t k = 0; same && k < sf.n; k++)
+        same = sf.t_s[k] == sl.t_s[k] && sf.force_N[k] == sl.force_N[k] && sf.accel_g[k] == sl.accel_g[k] &&
+               sf.ground_force_N[k] == sl.ground_force_N[k];
+    CHECK(same);
+    CHECK(rf.peak_pressure_Pa[0] == rl.peak_pressure_Pa[0]);
+    CHECK(rf.hic15 == rl.hic15 && rf.hic36 == rl.hic36 && rf.hic36_t1_s == rl.hic36_t1_s);
+    double h15, h36, a1, a2;
+    cu_signal sa = {sl.t_s, sl.accel_g, sl.n};
+    CHECK(cu_metric_hic(&sa, 15e-3, &h15, &a1, &a2) == CU_OK);
+    CHECK(h15 == rl.hic15 && a1 == rl.hic15_t1_s && a2 == rl.hic15_t2_s);
+    CHECK(cu_metric_hic(&sa, 36e-3, &h36, &a1, &a2) == CU_OK);
+    CHECK(h36 == rl.hic36 && a1 == rl.hic36_t1_s && a2 == rl.hic36_t2_s);
+    cu_series_free(&sf);
+    cu_series_free(&sl);
+
+    cu_geom_cache *gc = cu_geom_cache_alloc();
+    CHECK(gc != NULL);
+    cu_scene off = s;
+    off.pos_x_m = 0.5;
+    cu_sim_result ro, roc;
+    CHECK(cu_simulate(&off, &lean, &ro, NULL, &e) == CU_OK);
+    cu_scene heavier = s; /* another mass, the same geometry: a hit in the centre's tables */
+    heavier.impactor.mass_kg = 1.3 * s.impactor.mass_kg;
+    cu_sim_result rh, rhc;
+    CHECK(cu_simulate(&heavier, &lean, &rh, NULL, &e) == CU_OK);
+    for (int rep = 0; rep < 3; rep++) {
+        CHECK(cu_simulate_cached(&s, &lean, NULL, gc, &rc, NULL, &e) == CU_OK);
+        CHECK(rc.peak_force_N == rl.peak_force_N && rc.clip3ms_accel_g == rl.clip3ms_accel_g);
+        CHECK(rc.hic36 == rl.hic36 && rc.n_clip == rl.n_clip && rc.run.rhs_evals == rl.run.rhs_evals);
+        CHECK(cu_simulate_cached(&heavier, &lean, NULL, gc, &rhc, NULL, &e) == CU_OK);
+        CHECK(rhc.peak_force_N == rh.peak_force_N && rhc.hic15 == rh.hic15 && rhc.clip_cum_g[5] == rh.clip_cum_g[5]);
+        CHECK(cu_simulate_cached(&off, &lean, NULL, gc, &roc, NULL, &e) == CU_OK);
+        CHECK(roc.peak_force_N == ro.peak_force_N && roc.clip3ms_accel_g == ro.clip3ms_accel_g);
+        CHECK(roc.peak_force_N != rl.peak_force_N); /* the off-centre tables, not the centre's */
+    }
+    cu_geom_cache_free(gc);
+}
