@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "certify_series.h"
 #include "fsutil.h"
 #include "json.h"
 #include "sim_output.h"
@@ -561,13 +562,11 @@ static void json_scene(cu_json *j, const cu_certification *cert, const cu_cert_s
         cu_json_begin_object(j);
         cu_sim_errors_json_members(j, &sc->errs);
         cu_json_end_object(j);
-        cu_json_key(j, "series");
-        cu_series_json(j, &sc->series, &sc->res, CU_CERT_SERIES_POINTS);
     } else {
         cu_json_kv_null(j, "summary");
         cu_json_kv_null(j, "numerical_error");
-        cu_json_kv_null(j, "series");
     }
+    /* the time series are in series.json (certify_series.h) */
     cu_json_end_object(j);
 }
 
@@ -872,14 +871,15 @@ void cu_cert_print_table(FILE *fp, const cu_certification *cert)
 cu_status cu_cert_write_outputs(const cu_certification *cert, const cu_cert_inputs *inputs, const char *dir,
                                 const char *json_path, cu_error *err)
 {
-    enum { F_JSON, F_CSV, F_TIMING, F_EXTRA, F_N };
+    enum { F_JSON, F_CSV, F_TIMING, F_SERIES, F_EXTRA, F_N };
     char paths[F_N][CU_PATH_MAX + 32];
     int want[F_N] = {0};
     if (dir && dir[0]) {
         snprintf(paths[F_JSON], sizeof paths[F_JSON], "%s/results.json", dir);
         snprintf(paths[F_CSV], sizeof paths[F_CSV], "%s/results.csv", dir);
         snprintf(paths[F_TIMING], sizeof paths[F_TIMING], "%s/timing.json", dir);
-        want[F_JSON] = want[F_CSV] = want[F_TIMING] = 1;
+        snprintf(paths[F_SERIES], sizeof paths[F_SERIES], "%s/series.json", dir);
+        want[F_JSON] = want[F_CSV] = want[F_TIMING] = want[F_SERIES] = 1;
     }
     if (json_path && json_path[0] && strcmp(json_path, "-")) {
         snprintf(paths[F_EXTRA], sizeof paths[F_EXTRA], "%s", json_path);
@@ -899,6 +899,8 @@ cu_status cu_cert_write_outputs(const cu_certification *cert, const cu_cert_inpu
             cu_cert_results_json(af[f].fp, cert, inputs);
         else if (f == F_CSV)
             cu_cert_results_csv(af[f].fp, cert);
+        else if (f == F_SERIES)
+            cu_cert_series_json(af[f].fp, cert);
         else
             cu_cert_timing_json(af[f].fp, cert);
     }

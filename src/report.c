@@ -47,7 +47,7 @@ static const section_def SECTIONS[] = {
 /* Companion files looked for next to the results (docs/report.md). */
 static const char *const COMPANIONS[] = {"maps.json",        "adaptation.json", "sensitivity.json",
                                          "verification.json", "convergence.json", "calibration.json",
-                                         "validation.json",   NULL};
+                                         "validation.json",   "series.json",      NULL};
 
 /* ---- ownership and small helpers -------------------------------------------------------- */
 
@@ -340,7 +340,10 @@ static cu_status add_source(cu_rp *r, const char *path, const char *role, cu_err
 static void name_role(cu_rp_source *s)
 {
     const cu_jval *v = s->root;
-    if (cu_jv_get(v, "runs") && cu_jv_get(v, "reference"))
+    const char *fmt = cu_jv_string(cu_jv_get(v, "format"));
+    if (fmt && !strcmp(fmt, "cushion-series"))
+        snprintf(s->role, sizeof s->role, "time series");
+    else if (cu_jv_get(v, "runs") && cu_jv_get(v, "reference"))
         snprintf(s->role, sizeof s->role, "convergence study");
     else if (cu_jv_get(v, "adaptation") || cu_jv_get(v, "maps") || cu_jv_get(v, "areas"))
         snprintf(s->role, sizeof s->role, "adaptation results");

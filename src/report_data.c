@@ -403,7 +403,8 @@ static void describe_position(const cu_jval *pos, cu_rp_scene *s)
         s->off_centre = (isfinite(x) && x != 0) || (isfinite(y) && y != 0);
 }
 
-static void read_scene(const cu_jval *root, const cu_jval *o, int index, cu_rp_scene *s)
+static void read_scene(const cu_jval *root, const cu_jval *o, int index, const cu_jval *ext_series,
+                       cu_rp_scene *s)
 {
     memset(s, 0, sizeof *s);
     s->obj = o;
@@ -417,6 +418,8 @@ static void read_scene(const cu_jval *root, const cu_jval *o, int index, cu_rp_s
     s->series = cu_jv_get(o, "series");
     if (!cu_jv_is(s->series, CU_JOBJECT))
         s->series = cu_jv_get(s->result, "series");
+    if (!cu_jv_is(s->series, CU_JOBJECT))
+        s->series = ext_series; /* certify writes them to series.json (certify_series.h) */
     if (!cu_jv_is(s->series, CU_JOBJECT) || !cu_jv_get(s->series, "t_s"))
         s->series = NULL;
     s->numerr = cu_jv_get(o, "numerical_error");
@@ -489,6 +492,22 @@ static void read_scene(const cu_jval *root, const cu_jval *o, int index, cu_rp_s
     }
 }
 
+/* The series of scene i of the results in a series.json found next to them (a companion with
+ * format "cushion-series"): the entry at the same place, if it names the same scene. */
+static const cu_jval *series_of(const cu_rp *r, const cu_jval *scene, size_t i)
+{
+    for (int k = 0; k < r->nsrc; k++) {
+        const char *fmt = cu_jv_string(cu_jv_get(r->src[k].root, "format"));
+        if (!fmt || strcmp(fmt, "cushion-series"))
+            continue;
+        const cu_jval *e = cu_jv_item(cu_jv_get(r->src[k].root, "scenes"), i);
+        const char *a = cu_jv_string(cu_jv_get(e, "id")), *b = cu_jv_string(cu_jv_get(scene, "id"));
+        if (a && b && !strcmp(a, b))
+            return cu_jv_get(e, "series");
+    }
+    return NULL;
+}
+
 cu_status cu_rp_read_scenes(cu_rp *r, cu_error *err)
 {
     const cu_jval *list = cu_jv_get(r->R, "scenes");
@@ -511,7 +530,7 @@ cu_status cu_rp_read_scenes(cu_rp *r, cu_error *err)
         if (!cu_jv_is(o, CU_JOBJECT))
             return cu_jv_error(r->src[0].doc, o, "scenes", err, "scene %zu: expected an object, got %s", i,
                                cu_jv_describe(o));
-        read_scene(r->R, o, (int)i, &r->scenes[r->nscenes++]);
+        read_scene(r->R, o, (int)i, series_of(r, o, i), &r->scenes[r->nscenes++]);
     }
     return CU_OK;
 }

@@ -549,12 +549,18 @@ TEST(cli_certify_jobs_1_and_2_byte_identical)
     CHECK_INT(rc2, 1);
     CHECK(strstr(buf, "overall") == NULL); /* --quiet */
     char cmd[5000];
-    snprintf(cmd, sizeof cmd, "cmp '%s/results.json' '%s/results.json' && cmp '%s/results.csv' '%s/results.csv'", d1, d2,
-             d1, d2);
+    snprintf(cmd, sizeof cmd,
+             "cmp '%s/results.json' '%s/results.json' && cmp '%s/results.csv' '%s/results.csv' && "
+             "cmp '%s/series.json' '%s/series.json'",
+             d1, d2, d1, d2, d1, d2);
     CHECK_INT(tst_run(buf, sizeof buf, "%s", cmd), 0);
     char p[1300];
     snprintf(p, sizeof p, "%s/results.json", d1);
     CHECK(file_size(p) > 100000);
+    CHECK(file_size(p) < 1000000); /* the time series are in series.json (issue 14) */
+    snprintf(p, sizeof p, "%s/series.json", d1);
+    CHECK(file_size(p) > 1000000);
+    CHECK_INT(tst_run(buf, sizeof buf, "grep -c '\"t_s\"' '%s/results.json'", d1), 1); /* none: grep -c prints 0, exits 1 */
     snprintf(p, sizeof p, "%s/results.csv", d1);
     CHECK_INT(count_lines(p), 19);
     snprintf(p, sizeof p, "%s/timing.json", d2);
