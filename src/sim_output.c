@@ -182,12 +182,22 @@ void cu_sim_print_summary(FILE *fp, const cu_sim_result *r, const cu_sim_errors 
                 e->ref_rtol, 1e3 * e->check_max_step_s, 1e6 * e->check_sample_interval_s);
 }
 
+/* One number of a series; in compact output a line break after every 16th, because readers
+ * (jsonread.c) find a value's column by scanning its line: one line of megabytes would make
+ * reading quadratic.  Whitespace between tokens is valid JSON. */
+static void series_number(cu_json *j, double v, size_t i)
+{
+    cu_json_number(j, v);
+    if (!j->pretty && i % 16 == 15)
+        fputc('\n', j->fp);
+}
+
 static void array_of(cu_json *j, const char *key, const double *v, const size_t *idx, size_t n)
 {
     cu_json_key(j, key);
     cu_json_begin_array(j);
     for (size_t i = 0; i < n; i++)
-        cu_json_number(j, v[idx[i]]);
+        series_number(j, v[idx[i]], i);
     cu_json_end_array(j);
 }
 
@@ -239,14 +249,14 @@ void cu_series_json(cu_json *j, const cu_series *s, const cu_sim_result *r, size
                 cu_json_begin_array(j);
                 for (size_t i = 0; i < m; i++) {
                     sum[i] += s->energy_J[p][idx[i]];
-                    cu_json_number(j, s->energy_J[p][idx[i]]);
+                    series_number(j, s->energy_J[p][idx[i]], i);
                 }
                 cu_json_end_array(j);
             }
             cu_json_key(j, "sum");
             cu_json_begin_array(j);
             for (size_t i = 0; i < m; i++)
-                cu_json_number(j, sum[i]);
+                series_number(j, sum[i], i);
             cu_json_end_array(j);
             cu_json_end_object(j);
         }
