@@ -1,6 +1,8 @@
 /* report.c -- the dossier: sources, template, document, sections (report.h). */
 #include "report.h"
 
+#include "certify_series.h"
+
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -351,11 +353,12 @@ static cu_status check_format(const cu_rp_source *s, cu_error *err)
     const cu_jval *f = cu_jv_get(v, "format");
     if (f) {
         const char *t = cu_jv_string(f);
-        if (!t || strcmp(t, "cushion-certify-results"))
+        /* certify's results, or the time series it writes next to them (certify_series.h) */
+        if (!t || (strcmp(t, "cushion-certify-results") && strcmp(t, CU_SERIES_FORMAT)))
             return cu_jv_error(s->doc, f, "format", err,
-                               "expected the format 'cushion-certify-results' (a file of `cushion certify`), got "
-                               "'%.60s'",
-                               t ? t : cu_jv_describe(f));
+                               "expected the format 'cushion-certify-results' (a file of `cushion certify`) or '%s' "
+                               "(its time series), got '%.60s'",
+                               CU_SERIES_FORMAT, t ? t : cu_jv_describe(f));
         const cu_jval *fv = cu_jv_get(v, "format_version");
         if (!cu_jv_is_number(fv) || cu_jv_number(fv) != 1.0)
         {

@@ -548,7 +548,7 @@ TEST(cli_certify_jobs_1_and_2_byte_identical)
                       d2);
     CHECK_INT(rc2, 1);
     CHECK(strstr(buf, "overall") == NULL); /* --quiet */
-    char cmd[5000];
+    char cmd[8000];
     snprintf(cmd, sizeof cmd,
              "cmp '%s/results.json' '%s/results.json' && cmp '%s/results.csv' '%s/results.csv' && "
              "cmp '%s/series.json' '%s/series.json'",
@@ -560,7 +560,10 @@ TEST(cli_certify_jobs_1_and_2_byte_identical)
     CHECK(file_size(p) < 1000000); /* the time series are in series.json (issue 14) */
     snprintf(p, sizeof p, "%s/series.json", d1);
     CHECK(file_size(p) > 1000000);
-    CHECK_INT(tst_run(buf, sizeof buf, "grep -c '\"t_s\"' '%s/results.json'", d1), 1); /* none: grep -c prints 0, exits 1 */
+    /* the impact's series are not in the results (the tip-over summary keeps its short tilt
+     * history): no acceleration series there, one per scene in series.json */
+    CHECK_INT(tst_run(buf, sizeof buf, "grep -c '\"accel_g\": *\\[' '%s/results.json'", d1), 1); /* none: exit 1 */
+    CHECK_INT(tst_run(buf, sizeof buf, "grep -q '\"accel_g\":\\[' '%s/series.json'", d1), 0);
     snprintf(p, sizeof p, "%s/results.csv", d1);
     CHECK_INT(count_lines(p), 25); /* a header and the 24 scenes */
     snprintf(p, sizeof p, "%s/timing.json", d2);
