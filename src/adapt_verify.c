@@ -511,6 +511,8 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
     char sha[65];
     if ((st = cu_sha256_file(cushion_path, sha, err)))
         return st;
+    snprintf(r->cushion_path, sizeof r->cushion_path, "%s", cushion_path);
+    snprintf(r->cushion_sha256, sizeof r->cushion_sha256, "%s", sha);
     char msg[256];
     r->provenance_ok = 1;
     int mism = cu_adapt_table_cushion_matches(t, &cushion, msg, sizeof msg);
@@ -535,6 +537,8 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
             free(std);
             return st;
         }
+        snprintf(r->standard_path, sizeof r->standard_path, "%s", standard_path);
+        snprintf(r->standard_sha256, sizeof r->standard_sha256, "%s", sha);
         if ((st = cu_adapt_limits_from_standard(std, &x.lim, err))) {
             free(std);
             return st;
@@ -678,6 +682,22 @@ void cu_verify_write_json(FILE *fp, const cu_adapt_table *t, const char *table_p
     cu_json_kv_string(&j, "name", t->name);
     cu_json_kv_string(&j, "written_by", t->program_version);
     cu_json_end_object(&j);
+    /* every file the verdict rests on, with its full SHA-256 */
+    cu_json_key(&j, "inputs");
+    cu_json_begin_array(&j);
+    const char *const roles[3] = {"settings table", "cushion", "standard"};
+    const char *paths[3] = {table_path, r->cushion_path, r->standard_path};
+    const char *shas[3] = {table_sha256, r->cushion_sha256, r->standard_sha256};
+    for (int k = 0; k < 3; k++) {
+        if (!paths[k] || !paths[k][0])
+            continue;
+        cu_json_begin_object(&j);
+        cu_json_kv_string(&j, "role", roles[k]);
+        cu_json_kv_string(&j, "path", paths[k]);
+        cu_json_kv_string(&j, "sha256", shas[k]);
+        cu_json_end_object(&j);
+    }
+    cu_json_end_array(&j);
     jcheck(&j, "coverage", r->coverage_ok, r->coverage_note);
     jcheck(&j, "provenance", r->provenance_ok, r->provenance_note);
     jcheck(&j, "overlap", r->overlap_ok, r->overlap_note);

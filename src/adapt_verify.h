@@ -63,6 +63,8 @@ typedef struct {
     cu_verify_verdict verdict;
     int coverage_ok, provenance_ok, overlap_ok;
     char coverage_note[320], provenance_note[512], overlap_note[320];
+    /* what was verified against, with full SHA-256 (the report's cover lists them) */
+    char cushion_path[CU_PATH_MAX], cushion_sha256[65], standard_path[CU_PATH_MAX], standard_sha256[65];
     char limits_note[320];
     cu_adapt_limits limits;    /* what the areas were judged against */
     int n_areas;
