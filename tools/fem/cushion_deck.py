@@ -242,7 +242,7 @@ class Mesh:
             part["elems"].append(tuple(seen))
 
 
-def build_mesh(s, h):
+def build_mesh(s, h, t_pre):
     W, L, H = s["W"], s["L"], s["H"]
     r = s["frame_d"] / 2
     m = Mesh()
@@ -322,7 +322,12 @@ def build_mesh(s, h):
     # impactor (rigid): sphere as a projected cube, plate as a flat square
     imp = s["impactor"]
     xc, yc = W / 2 + s["xp"], L / 2 + s["yp"]
-    gap0 = 0.005                                   # initial clearance above the top sheet
+    # start t_pre before first contact: free fall under gravity to the impact
+    # speed, so the record has pre-trigger data (the cushion at rest, loaded by
+    # its own weight) and the contact speed is the scene's
+    gap0 = s["v0"] * t_pre - 0.5 * s["g"] * t_pre * t_pre
+    if gap0 < 0.002:
+        gap0 = 0.002
     pi_ = m.part("impactor", "impactor")
     if imp["shape"] == "sphere":
         R = imp["radius"]
@@ -357,7 +362,8 @@ def build_mesh(s, h):
         inertia = (M * l * l / 12, M * w * w / 12, M * (w * w + l * l) / 12)
     master = len(m.nodes) + 1
     m.nodes.append(centre)                         # rigid-body main node (not merged)
-    return m, {"nfabric": nfabric, "master": master, "inertia": inertia, "zb": zb,
+    v_start = math.sqrt(max(0.0, s["v0"] ** 2 - 2 * s["g"] * gap0))
+    return m, {"v_start": v_start, "t_contact": (s["v0"] - v_start) / s["g"], "nfabric": nfabric, "master": master, "inertia": inertia, "zb": zb,
                "xs": xs, "ys": ys, "zs": zs_walls, "nphi": nphi, "gap0": gap0}
 
 
@@ -591,7 +597,7 @@ def write_deck(s, m, info, outdir, name, t_end, th_dt, meta):
     a(i10(1) + "Z".rjust(10) + i10(0) + i10(0) + i10(4) + " " * 10 + f20(0) + f20(-s["g"]))
     a("/INIVEL/TRA/1")
     a("impact velocity")
-    a(f20(0) + f20(0) + f20(-s["v0"]) + i10(3) + i10(0))
+    a(f20(0) + f20(0) + f20(-info["v_start"]) + i10(3) + i10(0))
     a(f20(0) + i10(0))
     for iid, (sec, main, title, fric) in enumerate(
             [(1, 1, "impactor on fabric", 0.3), (1, 2, "fabric self contact", 0.3)], 1):
@@ -605,40 +611,39 @@ def write_deck(s, m, info, outdir, name, t_end, th_dt, meta):
         a(f20(1.0) + f20(fric) + f20(t) + f20(0) + f20(0))
         a("       000" + " " * 20 + i10(0) + f20(0) + f20(0) + f20(0))
         a(i10(0) + i10(0) + f20(0) + i10(0) + i10(0) + i10(0) + f20(0) + i10(0))
-    # --- time histories
-    a("/TH/RWALL/1")
-    a("ground reaction")
-    a("DEF")
-    a(i10(1))
-    a("/TH/INTER/2")
-    a("contact forces")
-    a("DEF")
-    a(i10(1) + i10(2))
-    a("/TH/MONV/3")
-    a("chambers and frame")
-    a("DEF")
-    L_ += idlist(range(1, nch + 2))
-    a("/TH/RBODY/4")
-    a("impactor rigid body")
-    a("DEF")
-    a(i10(1))
-    # impactor main node and the cushion's eight corners (rigid-body motion, tilt)
+    # --- time histories: one group per variable, so that every column of the
+    # T01 file is named by its group title (th_to_csv labels columns by group
+    # title and object, not by variable)
     xs, ys = info["xs"], info["ys"]
     corner_nodes = []
     for zc in (0.0, H):
         for (x, y) in ((0, 0), (W, 0), (W, L), (0, L)):
             corner_nodes.append(m.key[(round(x * 1e6), round(y * 1e6), round(zc * 1e6))])
-    a("/TH/NODE/5")
-    a("impactor and cushion corners")
-    a("DEF       ")
-    a("#  node_ID   skew_ID")
-    a(i10(info["master"]) + i10(0))
-    for n in corner_nodes:
-        a(i10(n) + i10(0))
+    gid = [100]
+
+    def th(kind, var, objs, nodes=False):
+        gid[0] += 1
+        a("/TH/%s/%d" % (kind, gid[0]))
+        a("TH_%s_%s" % (kind, var))
+        a(var.ljust(10))
+        if nodes:
+            a("#  node_ID   skew_ID")
+            for n in objs:
+                a(i10(n) + i10(0))
+        else:
+            L_.extend(idlist(objs))
+    for v in ("FNX", "FNY", "FNZ", "FTX", "FTY", "FTZ"):
+        th("RWALL", v, [1])                      # ground: impulses (force = d/dt)
+    for v in ("FNZ", "FTZ"):
+        th("INTER", v, [1, 2])                   # impactor contact, self contact
+    for v in ("P", "VOL", "T", "MASS"):
+        th("MONV", v, list(range(1, nch + 2)))   # chambers, frame
+    for v in ("DX", "DY", "DZ", "VZ", "AZ"):
+        th("NODE", v, [info["master"]] + corner_nodes, nodes=True)
     a("/END")
     with open(os.path.join(outdir, name + "_0000.rad"), "w") as f:
         f.write("\n".join(L_) + "\n")
-    eng = ["/RUN/%s/1" % name, f20(t_end).strip(), "/TFILE/3", f20(th_dt).strip(),
+    eng = ["/RUN/%s/1" % name, f20(t_end).strip(), "/TFILE/4", f20(th_dt).strip(),
            "/PRINT/-200", "/ANIM/DT", f20(0).strip() + " " + f20(0.05).strip(),
            "/ANIM/VECT/DISP", "/MON/ON", "/END"]
     with open(os.path.join(outdir, name + "_0001.rad"), "w") as f:
@@ -666,15 +671,17 @@ def main(argv=None):
     ap.add_argument("outdir")
     ap.add_argument("--mesh", type=float, default=0.05, help="fabric element size, m (default 0.05)")
     ap.add_argument("--name", default="CUSHION", help="deck name (default CUSHION)")
-    ap.add_argument("--end", type=float, default=0.4, help="simulated time, s (default 0.4)")
+    ap.add_argument("--end", type=float, default=0.43, help="simulated time, s (default 0.43)")
     ap.add_argument("--fabric-mass", type=float, default=None,
                     help="mass of the fabric, kg (default: the cushion's mass; the paper's "
                          "demonstrator: 10.4 kg of fabric, 8.8 kg valves)")
+    ap.add_argument("--pre-contact", type=float, default=0.03,
+                    help="free fall before first contact, s (default 0.03: pre-trigger data)")
     ap.add_argument("--th-dt", type=float, default=1e-4, help="time-history interval, s (default 1e-4)")
     a = ap.parse_args(argv)
     s = read_scene(a.scene)
     s["fabric_mass"] = a.fabric_mass if a.fabric_mass is not None else s["cushion_mass"]
-    m, info = build_mesh(s, a.mesh)
+    m, info = build_mesh(s, a.mesh, a.pre_contact)
     meta = {"scene": os.path.relpath(a.scene), "cushion": os.path.relpath(s["cushion_file"]),
             "mesh_size_m": a.mesh, "impact_velocity_m_s": "%.6g" % s["v0"],
             "vent_area_m2": "%.6g" % s["vent_area"], "fabric_mass_kg": s["fabric_mass"]}
@@ -682,7 +689,11 @@ def main(argv=None):
     nel = sum(len(p["elems"]) for p in m.parts.values())
     summary = dict(meta)
     summary.update({"nodes": len(m.nodes), "elements": nel, "rigid_body_main_node": info["master"],
-                    "impactor_initial_gap_m": info["gap0"], "corner_nodes": props["corner_nodes"],
+                    "impactor_initial_gap_m": info["gap0"], "impactor_initial_speed_m_s": info["v_start"],
+                    "first_contact_time_s": info["t_contact"],
+                    "impactor_lowest_point_z0_m": s["H"] + info["gap0"],
+                    "width_m": s["W"], "length_m": s["L"], "height_m": s["H"], "p_amb_Pa": s["p_amb"],
+                    "impactor": s["impactor"], "position_m": [s["xp"], s["yp"]], "corner_nodes": props["corner_nodes"],
                     "fabric": {k: props[k] for k in ("E11_Pa", "E22_Pa", "G12_Pa", "rho_kg_m3", "fabric_area_m2")},
                     "impactor_mass_kg": s["impactor"]["mass"], "g": s["g"],
                     "chambers": [n for n, _ in s["chambers"]], "end_time_s": a.end})
