@@ -88,11 +88,13 @@ def listing_facts(path):
     errs = []
     for line in txt.splitlines():
         p = line.split()
-        if len(p) >= 6 and p[0].isdigit():
-            try:
-                errs.append(float(p[4].rstrip("%")))
-            except ValueError:
-                pass
+        if len(p) >= 8 and p[0].isdigit() and p[3] in ("NODE", "SHELL", "SH_3N", "INTER", "RBODY"):
+            pct = [q for q in p if q.endswith("%")]
+            if pct:
+                try:
+                    errs.append(float(pct[0].rstrip("%")))
+                except ValueError:
+                    pass
     if errs:
         facts["max_abs_energy_error_percent"] = max(abs(e) for e in errs)
     return facts
