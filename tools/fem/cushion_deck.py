@@ -251,9 +251,11 @@ def build_mesh(s, h, t_pre):
     for _, hc in s["chambers"][:-1]:
         z -= hc
         zb.append(z)
-    zs_walls = grid(0.0, H, h, fixed=zb + [H - r])
-    xs = grid(0.0, W, h, fixed=[r, W - r])
-    ys = grid(0.0, L, h, fixed=[r, L - r])
+    delta = 3 * s["t_fabric"]                 # frame tube clearance from the walls
+    e = r + delta
+    zs_walls = grid(0.0, H, h, fixed=zb)
+    xs = grid(0.0, W, h, fixed=[e, W - e])
+    ys = grid(0.0, L, h, fixed=[e, L - e])
     nch = len(s["chambers"])
     ztop = [H] + zb                            # top of chamber i
     zbot = zb + [0.0]
@@ -285,39 +287,43 @@ def build_mesh(s, h, t_pre):
                 for xc in (0.0, W):
                     m.quad(py, [m.node(xc, ys[j], zz[k]), m.node(xc, ys[j + 1], zz[k]),
                                 m.node(xc, ys[j + 1], zz[k + 1]), m.node(xc, ys[j], zz[k + 1])])
-    # frame tube: inside the top edges, tangent to the top sheet (line y = r etc.)
-    # and to the walls (line z = H - r); mitred at the corners.  Stations along
-    # the closed path: (axis point, outward horizontal vector, side)
-    st = []
-    corners = [((r, r), (-1.0, -1.0)), ((W - r, r), (1.0, -1.0)),
-               ((W - r, L - r), (1.0, 1.0)), ((r, L - r), (-1.0, 1.0))]
-    sides = [  # from corner k to corner k+1: coordinates along, outward normal, warp direction
-        ([x for x in xs if r < x < W - r], lambda t: (t, r), (0.0, -1.0), (1.0, 0.0, 0.0)),
-        ([y for y in ys if r < y < L - r], lambda t: (W - r, t), (1.0, 0.0), (0.0, 1.0, 0.0)),
-        ([x for x in reversed(xs) if r < x < W - r], lambda t: (t, L - r), (0.0, 1.0), (1.0, 0.0, 0.0)),
-        ([y for y in reversed(ys) if r < y < L - r], lambda t: (r, t), (-1.0, 0.0), (0.0, 1.0, 0.0)),
-    ]
-    for k in range(4):
-        (cx, cy), o = corners[k]
-        st.append(((cx, cy), o, sides[k][3]))
-        for t in sides[k][0]:
-            st.append((sides[k][1](t), sides[k][2], sides[k][3]))
+    # frame tube: along the inside of the top edges, axis at e = r + delta from
+    # the walls and r below the top, so it is tangent to the top sheet (sewn to it
+    # along the grid lines x = e, W - e, y = e, L - e) and clears the walls by
+    # delta (no initial penetration in the fabric self-contact); mitred at the
+    # corners.  For the generator at angle phi (0: towards the wall, pi/2: the
+    # top) the mitre lies at e - r cos(phi) from both walls; the stations of a
+    # side are spread linearly between the two mitres, so at phi = pi/2 they are
+    # exactly the top sheet's grid nodes.
+    e = r + delta
     nphi = 8 if h >= 0.04 else 12
-    phis = [2 * math.pi * q / nphi for q in range(nphi)]   # phi = 0: wall tangent, pi/2: top tangent
+    phis = [2 * math.pi * q / nphi for q in range(nphi)]
+    fx = [(x - e) / (W - 2 * e) for x in xs if e - 1e-12 <= x <= W - e + 1e-12]
+    fy = [(y - e) / (L - 2 * e) for y in ys if e - 1e-12 <= y <= L - e + 1e-12]
 
-    def ring(stn):
-        (ax, ay), (ox, oy), _ = stn
-        return [m.node(ax + r * math.cos(f) * ox, ay + r * math.cos(f) * oy,
-                       H - r + r * math.sin(f)) for f in phis]
-    rings = [ring(x) for x in st]
+    def gen(side, f, phi):
+        c = e - r * math.cos(phi)              # mitre distance from both walls
+        zq = H - r + r * math.sin(phi)
+        if side == 0:                          # y = e side, x rising
+            return (c + f * (W - 2 * c), c, zq)
+        if side == 1:                          # x = W - e side, y rising
+            return (W - c, c + f * (L - 2 * c), zq)
+        if side == 2:                          # y = L - e side, x falling
+            return (W - c - f * (W - 2 * c), L - c, zq)
+        return (c, L - c - f * (L - 2 * c), zq)  # x = e side, y falling
+    rings, warp = [], []
+    for side, fs in enumerate((fx, fy, fx, fy)):
+        for f in fs[:-1]:                      # the last station is the next side's first
+            rings.append([m.node(*gen(side, f, phi)) for phi in phis])
+            warp.append(side % 2)
     tx = m.part("frame_x", "frame", (1.0, 0.0, 0.0))
     ty = m.part("frame_y", "frame", (0.0, 1.0, 0.0))
-    for a in range(len(st)):
-        b = (a + 1) % len(st)
-        p = tx if st[a][2][0] == 1.0 else ty
+    for a_ in range(len(rings)):
+        b_ = (a_ + 1) % len(rings)
+        p = ty if warp[a_] else tx
         for q in range(nphi):
             q2 = (q + 1) % nphi
-            m.quad(p, [rings[a][q], rings[b][q], rings[b][q2], rings[a][q2]])
+            m.quad(p, [rings[a_][q], rings[b_][q], rings[b_][q2], rings[a_][q2]])
     nfabric = len(m.nodes)
     # impactor (rigid): sphere as a projected cube, plate as a flat square
     imp = s["impactor"]
@@ -364,7 +370,8 @@ def build_mesh(s, h, t_pre):
     m.nodes.append(centre)                         # rigid-body main node (not merged)
     v_start = math.sqrt(max(0.0, s["v0"] ** 2 - 2 * s["g"] * gap0))
     return m, {"v_start": v_start, "t_contact": (s["v0"] - v_start) / s["g"], "nfabric": nfabric, "master": master, "inertia": inertia, "zb": zb,
-               "xs": xs, "ys": ys, "zs": zs_walls, "nphi": nphi, "gap0": gap0}
+               "xs": xs, "ys": ys, "zs": zs_walls, "nphi": nphi, "gap0": gap0,
+               "frame_axis_offset": e}
 
 
 # ---------------------------------------------------------------------------
