@@ -606,12 +606,18 @@ def write_deck(s, m, info, outdir, name, t_end, th_dt, meta):
     a("impact velocity")
     a(f20(0) + f20(0) + f20(-info["v_start"]) + i10(3) + i10(0))
     a(f20(0) + i10(0))
-    for iid, (sec, main, title, fric) in enumerate(
-            [(1, 1, "impactor on fabric", 0.3), (1, 2, "fabric self contact", 0.3)], 1):
+    # contacts, both ways between impactor and fabric (a node-to-surface contact
+    # alone lets the other side's nodes pass between its nodes).  Stiffness: the
+    # smaller of both sides' (Istf 4), or the main side's (Istf 1000) where the
+    # secondary nodes are the rigid impactor's (its elements are deactivated).
+    for iid, (sec, main, title, fric, istf) in enumerate(
+            [(1, 1, "fabric nodes on impactor", 0.3, 4),
+             (2, 2, "impactor nodes on fabric", 0.3, 1000),
+             (1, 2, "fabric self contact", 0.3, 4)], 1):
         a("/INTER/TYPE7/%d" % iid)
         a(title)
         a("# grnod_id   surf_id      Istf      Ithe      Igap                Ibag      Idel     Icurv      Iadm")
-        a(i10(sec) + i10(main) + i10(4) + i10(0) + i10(0) + " " * 10 + i10(0) + i10(0) + i10(0) + i10(0))
+        a(i10(sec) + i10(main) + i10(istf) + i10(0) + i10(0) + " " * 10 + i10(0) + i10(0) + i10(0) + i10(0))
         a(f20(0) + f20(0) + f20(0) + " " * 20 + i10(0) + i10(0))
         a(f20(0) + f20(0) + f20(0) + f20(0) + i10(0) + i10(0))
         a("#              Stfac                Fric              GAPmin              Tstart               Tstop")
@@ -642,7 +648,7 @@ def write_deck(s, m, info, outdir, name, t_end, th_dt, meta):
     for v in ("FNX", "FNY", "FNZ", "FTX", "FTY", "FTZ"):
         th("RWALL", v, [1])                      # ground: impulses (force = d/dt)
     for v in ("FNZ", "FTZ"):
-        th("INTER", v, [1, 2])                   # impactor contact, self contact
+        th("INTER", v, [1, 2, 3])                # impactor contact (both ways), self contact
     for v in ("P", "VOL", "T", "MASS"):
         th("MONV", v, list(range(1, nch + 2)))   # chambers, frame
     for v in ("DX", "DY", "DZ", "VZ", "AZ"):
