@@ -698,6 +698,8 @@ def main(argv=None):
     meta = {"scene": os.path.relpath(a.scene), "cushion": os.path.relpath(s["cushion_file"]),
             "mesh_size_m": a.mesh, "impact_velocity_m_s": "%.6g" % s["v0"],
             "vent_area_m2": "%.6g" % s["vent_area"], "fabric_mass_kg": s["fabric_mass"]}
+    if s["inlet"]:
+        meta["not_modelled"] = "inlet valves of the cushion file (OpenRadioss vents only let gas out)"
     props = write_deck(s, m, info, a.outdir, a.name, a.end, a.th_dt, meta)
     nel = sum(len(p["elems"]) for p in m.parts.values())
     summary = dict(meta)
