@@ -562,7 +562,9 @@ def write_deck(s, m, info, outdir, name, t_end, th_dt, meta):
         a(i10(len(vents)) + i10(0))
         for vname, aeff in vents:
             a("# surf_IDv     Iform               Avent               Bvent                              vent_title")
-            a(i10(0) + i10(1) + f20(aeff) + f20(0) + " " * 20 + vname.ljust(20))
+            # Iform 4: isentropic flow both ways (in when the chamber is below
+            # ambient), like the lumped model's vents and leakage
+            a(i10(0) + i10(4) + f20(aeff) + f20(0) + " " * 20 + vname.ljust(20))
             a("#             Tstart               Tstop               dPdef              dtPdef             IdtPdef")
             a(f20(0) + f20(0) + f20(0) + f20(0) + " " * 10 + i10(0))
             a(i10(0) * 3 + " " * 10 + f20(0) * 3)
@@ -699,7 +701,7 @@ def main(argv=None):
             "mesh_size_m": a.mesh, "impact_velocity_m_s": "%.6g" % s["v0"],
             "vent_area_m2": "%.6g" % s["vent_area"], "fabric_mass_kg": s["fabric_mass"]}
     if s["inlet"]:
-        meta["not_modelled"] = "inlet valves of the cushion file (OpenRadioss vents only let gas out)"
+        meta["not_modelled"] = "inlet valves of the cushion file (one-way valves; no such vent in the deck)"
     props = write_deck(s, m, info, a.outdir, a.name, a.end, a.th_dt, meta)
     nel = sum(len(p["elems"]) for p in m.parts.values())
     summary = dict(meta)
