@@ -40,25 +40,44 @@ def die(msg):
 
 
 def read_th_csv(path):
+    """th_to_csv output: a header of labels and rows of numbers (each row ends
+    with a comma).  Returns (labels, columns of numbers).  th_to_csv prints a
+    fixed list of global-variable names, which can be longer than the number
+    of globals the T01 file holds (older files: 12); the TH-group labels end
+    in "var N" with N the column's index in the row, which is what `column`
+    uses, so the groups are found exactly either way."""
     with open(path) as f:
         rows = list(csv.reader(f))
-    head = [h.strip() for h in rows[0]]
+    head = [h.strip() for h in rows[0] if h.strip() != ""]
     data = [[float(x) for x in r if x.strip() != ""] for r in rows[1:] if r]
-    n = len(head)
-    data = [r[:n] for r in data if len(r) >= n]
     if not data:
         die("%s: no data rows" % path)
-    cols = list(zip(*data))
-    return head, [list(c) for c in cols]
+    n = min(len(r) for r in data)
+    cols = [list(c) for c in zip(*[r[:n] for r in data])]
+    return head, cols
 
 
 def column(head, cols, group, obj):
     """The column of TH group title `group` and object id `obj`."""
-    pat = re.compile(r"^%s\s+%d(\s|$)" % (re.escape(group), obj))
-    hits = [i for i, h in enumerate(head) if pat.match(h)]
+    pat = re.compile(r"^%s\s+%d(\s.*)?\svar (\d+)$" % (re.escape(group), obj))
+    hits = [pat.match(h) for h in head]
+    hits = [h for h in hits if h]
     if len(hits) != 1:
         die("column %s object %d: %d matches in the time history" % (group, obj, len(hits)))
-    return cols[hits[0]]
+    k = int(hits[0].group(2))
+    if k >= len(cols):
+        die("column %s object %d: index %d beyond the %d columns" % (group, obj, k, len(cols)))
+    return cols[k]
+
+
+def globals_by_name(head, cols):
+    """Global variables by name, when the header's global block matches the data."""
+    ngroup = sum(1 for h in head if re.search(r"\svar \d+$", h))
+    nglob_labels = len(head) - 1 - ngroup
+    nglob_data = len(cols) - 1 - ngroup
+    if nglob_labels != nglob_data:
+        return {}
+    return {head[i].upper(): cols[i] for i in range(1, 1 + nglob_data)}
 
 
 def diff_mean(t, y):
@@ -144,6 +163,19 @@ def main(argv=None):
         return out
     tb, tt = tilt(corners[:4]), tilt(corners[4:])
     facts = listing_facts(os.path.join(R, a.name + "_0001.out"))
+    # energy balance from the global columns of the time history:
+    # d(IE + KE + rotation + contact + hourglass) = external work (gravity, gas pressure)
+    allg = globals_by_name(head, cols)
+    gl = {key: allg[key] for key in ("INTERNAL ENERGY", "KINETIC ENERGY", "ROTATION ENERGY",
+                                     "EXTERNAL WORK", "CONTACT ENERGY", "HOURGLASS ENERGY")
+          if key in allg}
+    if "INTERNAL ENERGY" in gl and "KINETIC ENERGY" in gl and "EXTERNAL WORK" in gl:
+        def stored(k):
+            return sum(gl[q][k] for q in gl if q != "EXTERNAL WORK")
+        ref = max(gl["KINETIC ENERGY"]) or 1.0
+        res = max(abs(stored(k) - stored(0) - (gl["EXTERNAL WORK"][k] - gl["EXTERNAL WORK"][0]))
+                  for k in range(len(t)))
+        facts["energy_balance_residual_of_max_KE"] = "%.3g" % (res / ref)
     with open(a.out, "w") as f:
         f.write("# FEM RECORD -- OpenRadioss explicit FEM of the cushion, NOT a measurement (issue 17).\n")
         f.write("# Made by tools/fem/fem_extract.py from a deck of tools/fem/cushion_deck.py:\n")

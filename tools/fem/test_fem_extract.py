@@ -40,7 +40,7 @@ with tempfile.TemporaryDirectory() as d:
     heads = ["time"]
 
     def lab(group, obj, k):
-        return "%-40s%10d name%30s var %d" % (group, obj, "", k)
+        return "%-40s %10d name%30s var %d" % (group, obj, "", k)
     cols = {}
     F0, decel, v0, tilt_rate = 1000.0, 50.0, -5.0, 0.01     # N/s... see below
     groups = [("TH_RWALL_FNZ", 1, lambda t: -(F0 * t + 2e4 * t * t))]   # force = -(F0 + 4e4 t), sign flipped by the wall
@@ -51,16 +51,23 @@ with tempfile.TemporaryDirectory() as d:
     # bottom corners 1..4 at (0,0), (W,0), (W,L), (0,L): the x = W edge lifts
     for node, lift in ((1, 0), (2, 1), (3, 1), (4, 0), (5, 0), (6, 0), (7, 0), (8, 0)):
         groups.append(("TH_NODE_DZ", node, (lambda lf: lambda t: lf * tilt_rate * t * W)(lift)))
-    k = 17
+    # the layout th_to_csv writes for the QA reference RBPLIT01: 15 global
+    # labels but 12 global values per row, then the groups, labelled
+    # "... var N" with N the index in the row; every row ends with a comma
+    heads += ["INTERNAL ENERGY", "KINETIC ENERGY", "X-MOMENTUM", "Y-MOMENTUM", "Z-MOMENTUM", "MASS",
+              "TIME STEP", "ROTATION ENERGY", "EXTERNAL WORK", "SPRING ENERGY", "CONTACT ENERGY",
+              "HOURGLASS ENERGY", "ELASTIC CONTACT ENERGY", "FRICTIONAL CONTACT ENERGY",
+              "DAMPING CONTACT ENERGY"]
+    k = 13
     for gname, obj, f in groups:
         heads.append(lab(gname, obj, k))
         k += 1
     with open(os.path.join(d, "CUSHIONT01.csv"), "w") as f:
-        w = csv.writer(f)
-        w.writerow(heads)
+        f.write(",".join('"%s"' % h for h in heads) + "\n")
         for i in range(n):
             t = i * dt
-            w.writerow(["%.9e" % t] + ["%.12e" % gg[2](t) for gg in groups] + [""])
+            f.write(",".join(["%.6e" % t] + ["%.6e" % (7.0 + q) for q in range(12)] +
+                             ["%.12e" % gg[2](t) for gg in groups]) + ",\n")
     out = os.path.join(d, "rec.csv")
     fx.main([d, out])
     rows = [r for r in csv.reader(open(out)) if r and not r[0].startswith("#")]
