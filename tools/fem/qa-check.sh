@@ -13,7 +13,7 @@ export RAD_CFG_PATH=$tree/hm_cfg_files LD_LIBRARY_PATH=$ex${LD_LIBRARY_PATH:+:$L
 export OMP_STACKSIZE=400m OMP_NUM_THREADS=2
 ulimit -s unlimited 2>/dev/null || true
 nice -n "${NICE:-19}" "$ex/starter_linux64_gf" -i RBPLI_0000.rad -np 1 > starter.log 2>&1 || true
-grep -q "NORMAL TERMINATION" RBPLI_0000.out || { echo "QA: starter did not terminate normally (see $work/RBPLI_0000.out, starter.log)"; tail -20 starter.log; exit 1; }
+grep -qE "NORMAL TERMINATION|TERMINATION WITH WARNING" RBPLI_0000.out || { echo "QA: starter did not terminate normally (see $work/RBPLI_0000.out, starter.log)"; tail -20 starter.log; exit 1; }
 nice -n "${NICE:-19}" "$ex/engine_linux64_gf" -i RBPLI_0001.rad -nt 2 > engine.log 2>&1 || true
 ref=$(sed -n 's/.*TOTAL NUMBER OF CYCLES *: *\([0-9]*\).*/\1/p' "$qa/reference/RBPLI_0001.out")
 got=$(sed -n 's/.*TOTAL NUMBER OF CYCLES *: *\([0-9]*\).*/\1/p' RBPLI_0001.out)

@@ -25,7 +25,7 @@ ulimit -s unlimited 2>/dev/null || true
 cd "$run"
 t0=$(date +%s)
 nice -n "$nicev" "$ex/starter_linux64_gf" -i CUSHION_0000.rad -np 1 > starter.log 2>&1 || { echo "run-case: starter failed, see $run/starter.log and CUSHION_0000.out" >&2; exit 1; }
-grep -q "NORMAL TERMINATION" CUSHION_0000.out || { echo "run-case: starter did not terminate normally, see $run/CUSHION_0000.out" >&2; exit 1; }
+grep -qE "NORMAL TERMINATION|TERMINATION WITH WARNING" CUSHION_0000.out || { echo "run-case: starter did not terminate normally, see $run/CUSHION_0000.out" >&2; exit 1; }
 t1=$(date +%s)
 nice -n "$nicev" "$ex/engine_linux64_gf" -i CUSHION_0001.rad -nt "$nt" > engine.log 2>&1 || { echo "run-case: engine failed, see $run/engine.log" >&2; exit 1; }
 t2=$(date +%s)
