@@ -1,6 +1,8 @@
 /* adapt_case.c -- loading an adaptation case file. */
 #include "adapt_case.h"
 
+#include "validity.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -393,6 +395,19 @@ static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *
     TRY(cu_ymap_check_keys(&en, ekeys, err));
     TRY(cu_ymap_quantity(&en, "mass", CU_OPTIONAL, CU_DIM_MASS, CU_NONNEG, &c->delta_kg, err));
     TRY(cu_ymap_quantity(&en, "velocity", CU_OPTIONAL, CU_DIM_VELOCITY, CU_NONNEG, &c->epsilon_m_s, err));
+    /* every body the table serves, with the estimation errors around the domain, lies inside the
+     * model's validity domain (validity.h): the search runs over the enlarged box */
+    {
+        const double ends[4] = {c->mass_min_kg - c->delta_kg, c->mass_max_kg + c->delta_kg,
+                                c->vel_min_m_s - c->epsilon_m_s, c->vel_max_m_s + c->epsilon_m_s};
+        for (int k = 0; k < 4; k++) {
+            char msg[400];
+            if (cu_validity_check(k < 2 ? CU_VALID_BODY_MASS : CU_VALID_IMPACT_SPEED, ends[k], msg, sizeof msg)) {
+                const cu_ynode *at = cu_ynode_present(&dn) ? &dn : &a;
+                return cu_ynode_error(at, err, "the adaptation domain enlarged by its errors reaches %s", msg);
+            }
+        }
+    }
 
     static const char *const akeys[] = {"mass", "velocity", NULL};
     cu_ynode an;
