@@ -296,6 +296,7 @@ static cu_status run_one(evaluator *ev, cu_unc_scene *s)
         if (failed && in_box(u, xk)) {
             s->mc_fail_in_box++;
             note_point(s, std, xk, n, &o); /* the worse case wins: it is part of the robust search */
+            s->robust_evals--;            /* counted as a Monte Carlo run, reported apart */
         }
         for (int c = 0; c < s->n_crit; c++) {
             cu_unc_crit *kc = &s->crit[c];
