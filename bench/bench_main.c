@@ -279,6 +279,24 @@ int main(void)
         snprintf(cmd, sizeof cmd, "%s certify cases/sp16/certify.yaml --jobs 2 --out /tmp/cushion-bench-c2 >/dev/null 2>&1", bin);
         t2 = timed(cmd);
         printf("  --jobs 1 %.2f s, --jobs 2 %.2f s, speed-up %.2f\n", t1, t2, t2 > 0 ? t1 / t2 : 0.0);
+        /* issue 13: the robust + probabilistic certification of the bundled example (goal: under a
+         * minute on 2 cores); the simulation count is read back from its results */
+        printf("\n== certify with uncertainty: cases/sp16/certify-uncertainty.yaml, --jobs 2\n");
+        snprintf(cmd, sizeof cmd,
+                 "%s certify cases/sp16/certify-uncertainty.yaml --jobs 2 --out /tmp/cushion-bench-cu >/dev/null 2>&1",
+                 bin);
+        double tu = timed(cmd);
+        long sims = -1;
+        FILE *rf = fopen("/tmp/cushion-bench-cu/results.json", "r");
+        if (rf) {
+            char line[512];
+            while (fgets(line, sizeof line, rf))
+                if (sscanf(line, " \"simulations\": %ld", &sims) == 1)
+                    break;
+            fclose(rf);
+        }
+        printf("  %.2f s wall, %ld simulations (robust + Monte Carlo + sensitivity)\n", tu, sims);
+        printf("uncertainty_certify_s: %.2f\n", tu);
     }
     if (has_verb(bin, "adapt")) {
         printf("\n== adapt: robust tables (wall time, --jobs 2)\n");
