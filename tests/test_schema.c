@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <yaml.h>
 
 #include "jsonread.h"
@@ -435,6 +436,39 @@ static int run(const char *fmt, const char *a, const char *b, const char *c)
     if (rc != 0 && rc != 1)
         tst_fail(__FILE__, __LINE__, "%s: exit %d: %.500s", cmd, rc, buf);
     return rc;
+}
+
+TEST(schema_results_json_with_uncertainty)
+{
+    /* the uncertainty member (docs/uncertainty.md) on a small case: one scene, two parameters */
+    char cwd[900], path[1200], out[1200], results[1300];
+    if (!getcwd(cwd, sizeof cwd))
+        return;
+    snprintf(path, sizeof path, "%s/schema-unc.yaml", tst_tmpdir());
+    FILE *f = fopen(path, "w");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fprintf(f,
+            "certify:\n  name: schema\n  cushion: %s/cases/sp16/cushion.yaml\n  standard: %s/standards/din14151-3.yaml\n"
+            "  vents: {area: 0.5 m^2}\n  solver: {method: auto, rtol: 1e-6}\n"
+            "  restrict: {masses: [75 kg], positions: [wall], impactors: [sphere]}\n"
+            "  uncertainty:\n    samples: 16\n    robust: {levels: 2, local_evaluations: 0}\n    parameters:\n"
+            "      - {key: cushion.vents.discharge_coefficient, distribution: normal, mean: 0.6, sd: 0.03, "
+            "provenance: assumed, reason: r}\n"
+            "      - {key: scene.ground.friction, distribution: uniform, min: 0.25, max: 0.4, provenance: assumed, "
+            "reason: r}\n    correlations:\n"
+            "      - {between: [cushion.vents.discharge_coefficient, scene.ground.friction], rho: 0.3}\n",
+            cwd, cwd);
+    fclose(f);
+    snprintf(out, sizeof out, "%s/schema-unc", tst_tmpdir());
+    run("'%s' certify '%s' --quiet --out '%s'%s", path, out, "");
+    snprintf(results, sizeof results, "%s/results.json", out);
+    check_file("schemas/results.schema.json", results);
+    CHECK(violations_after_edit("schemas/results.schema.json", results, "\"probabilistic_verdict\": \"",
+                                "\"probabilistic_verdict\": \"X") > 0);
+    CHECK(violations_after_edit("schemas/results.schema.json", results, "\"distribution\": \"normal\"",
+                                "\"distribution\": \"cauchy\"") > 0);
 }
 
 TEST(schema_results_json_of_every_bundled_certification)
