@@ -377,7 +377,9 @@ static cu_status run_one(evaluator *ev, cu_unc_scene *s)
                  s->robust_evals, u->robust_levels);
     }
     s->pf_upper = s->pf_hi;
-    if (s->robust == CU_VERDICT_PASS && s->outside_box < s->pf_upper)
+    /* the box bound holds only as far as the search found the worst case: samples that contradict
+     * it (more failures than the mass outside the box can carry) leave the Monte Carlo bound alone */
+    if (s->robust == CU_VERDICT_PASS && s->outside_box < s->pf_upper && s->pf_lo <= s->outside_box)
         s->pf_upper = s->outside_box;
     if (s->pf_upper < u->target_pf) {
         s->prob = CU_VERDICT_PASS;
