@@ -2,6 +2,7 @@
 #include "json.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 void cu_json_init(cu_json *j, FILE *fp, int pretty)
 {
@@ -122,8 +123,17 @@ void cu_json_number(cu_json *j, double v)
         fputs("null", j->fp);
     else if (v == 0.0)
         fputs("0", j->fp); /* also folds -0 so output does not depend on the sign of zero */
-    else
-        fprintf(j->fp, "%.15g", v);
+    else {
+        /* the shortest of 15, 16, 17 significant digits that reads back to the same double, so a
+         * re-read value is the computed one (17 always round-trips a binary64) */
+        char buf[40];
+        for (int d = 15; d <= 17; d++) {
+            snprintf(buf, sizeof buf, "%.*g", d, v);
+            if (strtod(buf, NULL) == v)
+                break;
+        }
+        fputs(buf, j->fp);
+    }
 }
 
 void cu_json_int(cu_json *j, long v)

@@ -119,6 +119,9 @@ typedef struct cu_rp {
     size_t nowned, capowned;
 } cu_rp;
 
+/* limit curves drawn in one envelope chart (the standard allows CU_STD_MAX_CURVES) */
+#define CU_RP_MAX_CURVE_GROUPS 16
+
 typedef cu_status (*cu_rp_section_fn)(cu_rp *r, const cu_ynode *sec, const char *title, int *present,
                                       cu_error *err);
 

@@ -624,48 +624,80 @@ static cu_status envelope_chart(cu_rp *r, const cu_rp_scene *s, cu_error *err)
         return st;
     if (cum && nq == ng && (st = cu_chart_line(c, "clip curve (cumulative)", Tms, cum, ng, NULL, err)))
         return st;
-    int informative = 2;
-    double done[16];
-    int nd = 0;
-    for (size_t k = 0; k < cu_jv_size(curves); k++) {
+    /* Every limit curve is drawn and named.  Curves with exactly the same points (DIN's chest and
+     * pelvis) are one line whose legend names them all; a curve is never dropped because it merely
+     * shares its first point or its length with another.  Deciding curves get distinct dash
+     * patterns and palette colours (the palette is colour-blind safe, chart.c) and a heavier line. */
+    enum { MAXG = CU_RP_MAX_CURVE_GROUPS };
+    struct {
+        double *t, *a;
+        size_t n;
+        int step, deciding;
+        char label[400];
+    } g[MAXG];
+    int ng_ = 0;
+    for (size_t k = 0; k < cu_jv_size(curves) && ng_ < MAXG; k++) {
         const cu_jval *lc = cu_jv_item(curves, k);
         size_t n1, n2;
         double *lt = cu_rp_numbers(r, cu_jv_get(lc, "T_s"), &n1), *la = cu_rp_numbers(r, cu_jv_get(lc, "level_g"), &n2);
         if (!lt || !la || n1 != n2 || n1 < 1)
             continue;
-        int deciding = cu_jv_bool(cu_jv_get(lc, "deciding"), 0);
-        /* region curves with the same points (chest and pelvis) are drawn once */
-        double key = la[0] * 1e3 + lt[0] + (double)n1;
-        int dup = 0;
-        for (int j = 0; j < nd; j++)
-            dup |= fabs(done[j] - key) < 1e-9;
-        if (dup || nd >= 16)
-            continue;
-        done[nd++] = key;
         const char *interp = cu_jv_get_string(lc, "interpolation");
+        int step = interp && !strcmp(interp, "step"), deciding = cu_jv_bool(cu_jv_get(lc, "deciding"), 0);
+        const char *name = cu_jv_get_string(lc, "name");
+        if (!name)
+            name = cu_jv_get_string(lc, "id");
+        int same = -1;
+        for (int j = 0; j < ng_ && same < 0; j++) {
+            if (g[j].n != n1 || g[j].step != step || g[j].deciding != deciding)
+                continue;
+            int eq = 1;
+            for (size_t i = 0; i < n1 && eq; i++)
+                eq = fabs(g[j].t[i] - lt[i]) <= 1e-12 && fabs(g[j].a[i] - la[i]) <= 1e-9;
+            if (eq)
+                same = j;
+        }
+        if (same >= 0) {
+            size_t len = strlen(g[same].label);
+            snprintf(g[same].label + len, sizeof g[same].label - len, "; %s", name ? name : "?");
+            continue;
+        }
+        g[ng_].t = lt;
+        g[ng_].a = la;
+        g[ng_].n = n1;
+        g[ng_].step = step;
+        g[ng_].deciding = deciding;
+        snprintf(g[ng_].label, sizeof g[ng_].label, "%s", name ? name : "?");
+        ng_++;
+    }
+    int n_dec = 0, n_inf = 0;
+    for (int j = 0; j < ng_; j++) {
         double *x, *y;
-        size_t m = curve_points(r, lt, la, n1, interp && !strcmp(interp, "step"), &x, &y, err);
+        size_t m = curve_points(r, g[j].t, g[j].a, g[j].n, g[j].step, &x, &y, err);
         if (!m)
             return err->status;
         cu_series_style sty = cu_series_default(0);
-        if (deciding) {
-            sty.colour = 6;
-            sty.dash = 3;
-            sty.width_pt = 1.1;
+        if (g[j].deciding) {
+            /* colours after the two clip curves' (0, 1); dash-dot family for the deciding ones */
+            sty.colour = 2 + n_dec;
+            sty.dash = (int[]){3, 5, 4, 2}[n_dec % 4];
+            sty.width_pt = 1.4;
+            n_dec++;
         } else {
-            sty.colour = informative++;
+            sty.colour = 2 + n_dec + n_inf;
             sty.dash = 1;
-            sty.width_pt = 0.9;
+            sty.width_pt = 0.8;
+            n_inf++;
         }
-        const char *name = cu_jv_get_string(lc, "name");
-        if ((st = cu_chart_line(c, name ? name : cu_jv_get_string(lc, "id"), x, y, m, &sty, err)))
+        if ((st = cu_chart_line(c, g[j].label, x, y, m, &sty, err)))
             return st;
     }
     cu_chart_legend(c, CU_LEGEND_BELOW);
     char cap[768];
     snprintf(cap, sizeof cap,
              "Scene %s: the clip curve, the highest acceleration held for a duration T, against the limit curves "
-             "of the standard (black dash-dot: deciding; coloured dashes: informative). The scene holds a curve "
+             "of the standard (heavy dash-dot lines: deciding, one style per region; thin dashes: informative; curves "
+             "with the same points share one line and one legend entry). The scene holds a curve "
              "while its clip curve stays below it.",
              cu_rp_esc(r, s->id));
     snprintf(buf, sizeof buf, "scene-%s-envelope", s->id);
