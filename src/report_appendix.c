@@ -6,7 +6,7 @@
 
 #include "report_int.h"
 
-static const char *const PARTS[] = {"inputs", "standard", "cushion", "settings", NULL};
+static const char *const PARTS[] = {"inputs", "standard", "cushion", "settings", "scenes", NULL};
 
 /* The standard's values with provenance: an array of {id|name, value, unit, source, status}. */
 static const cu_jval *standard_values(const cu_rp *r)
@@ -261,16 +261,64 @@ static cu_status standard_table(cu_rp *r, const cu_jval *vals, cu_error *err)
         }
     }
     if ((st = cu_rp_para(r, err,
-                         "Every number of the standard file carries its provenance: <i>verified</i> against the "
-                         "standard's own text, <i>secondary</i> when taken from a source that cites the standard, "
-                         "<i>assumed</i> when it is a choice of the program or the project.")))
+                             "Every number of the standard file carries its provenance: <i>verified</i> against the "
+                             "standard's own text, <i>secondary</i> when a third party cites the standard for it, "
+                             "<i>assumed</i> when it is a modelling or engineering choice -- then the table names "
+                             "whose choice it is.")))
         return st;
     return cu_rp_table_block(r, t, "Values of the standard with their provenance", err);
 }
 
+/* Every input that decides a scene: the test position of the matrix and the load, impactor, speed,
+ * ground and vent setting it was run with (issue 15: an inspector re-runs exactly these). */
+static cu_status scenes_table(cu_rp *r, cu_error *err)
+{
+    cu_table *t = cu_rp_table(r, 7, err);
+    if (!t)
+        return err->status;
+    cu_status st;
+    if ((st = cu_table_column(t, 0, "Scene", 2.3, CU_ALIGN_LEFT, 0, err)) ||
+        (st = cu_table_column(t, 1, "Body", 1.5, CU_ALIGN_LEFT, 0, err)) ||
+        (st = cu_table_column(t, 2, "Test position (x, y from the centre)", 2.0, CU_ALIGN_LEFT, 0, err)) ||
+        (st = cu_table_column(t, 3, "Impact speed", 0.9, CU_ALIGN_RIGHT, 1, err)) ||
+        (st = cu_table_column(t, 4, "Horizontal speed", 0.9, CU_ALIGN_RIGHT, 1, err)) ||
+        (st = cu_table_column(t, 5, "Ground (slope, friction)", 1.1, CU_ALIGN_LEFT, 0, err)) ||
+        (st = cu_table_column(t, 6, "Vent area", 0.8, CU_ALIGN_RIGHT, 1, err)))
+        return st;
+    cu_table_font_size(t, 7.2);
+    for (int i = 0; i < r->nscenes; i++) {
+        const cu_jval *o = r->scenes[i].obj;
+        const cu_jval *imp = cu_jv_get(o, "impactor"), *pos = cu_jv_get(o, "position");
+        const char *shape = cu_jv_get_string(imp, "shape"), *desc = cu_jv_get_string(pos, "description");
+        char body[96], size[48], a[32], b[32], c[32], d[32], e[32], f[32], g[32];
+        double rad = cu_jv_get_number(imp, "radius_m");
+        if (shape && !strcmp(shape, "plate"))
+            snprintf(size, sizeof size, "plate %s x %s m", cu_rp_num(a, sizeof a, cu_jv_get_number(imp, "width_m"), 3),
+                     cu_rp_num(b, sizeof b, cu_jv_get_number(imp, "length_m"), 3));
+        else
+            snprintf(size, sizeof size, "%s r %s m", shape ? shape : "?", cu_rp_num(a, sizeof a, rad, 3));
+        snprintf(body, sizeof body, "%s kg, %s", cu_rp_num(c, sizeof c, cu_jv_get_number(o, "mass_kg"), 4), size);
+        int row = cu_table_add_row(t);
+        if (row < 0)
+            return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
+        if ((st = cu_table_set(t, row, 0, r->scenes[i].id, err)) || (st = cu_table_set(t, row, 1, body, err)) ||
+            (st = cu_table_setf(t, row, 2, err, "%s (%s, %s m)", desc ? desc : "?",
+                                cu_rp_num(a, sizeof a, cu_jv_get_number(pos, "x_m"), 4),
+                                cu_rp_num(b, sizeof b, cu_jv_get_number(pos, "y_m"), 4))) ||
+            (st = cu_table_setf(t, row, 3, err, "%s m/s", cu_rp_num(d, sizeof d, cu_jv_get_number(o, "impact_velocity_m_s"), 5))) ||
+            (st = cu_table_setf(t, row, 4, err, "%s m/s",
+                                cu_rp_num(e, sizeof e, cu_jv_get_number(o, "horizontal_velocity_m_s"), 3))) ||
+            (st = cu_table_setf(t, row, 5, err, "%s rad, %s", cu_rp_num(f, sizeof f, cu_jv_get_number(o, "ground_slope_rad"), 3),
+                                cu_rp_num(g, sizeof g, cu_jv_get_number(o, "ground_friction"), 3))) ||
+            (st = cu_table_setf(t, row, 6, err, "%s m\xc2\xb2", cu_rp_num(a, sizeof a, cu_jv_get_number(o, "vent_area_m2"), 4))))
+            return st;
+    }
+    return cu_rp_table_block(r, t, "The scenes of the test matrix and every input that decides them", err);
+}
+
 cu_status cu_rp_appendix(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err)
 {
-    int want[4] = {1, 1, 1, 1};
+    int want[5] = {1, 1, 1, 1, 1};
     cu_status st;
     cu_ynode list = sec ? cu_ymap_find(sec, "parts") : (cu_ynode){0};
     if (cu_ynode_present(&list)) {
@@ -299,7 +347,8 @@ cu_status cu_rp_appendix(cu_rp *r, const cu_ynode *sec, const char *title, int *
     if (cu_jv_size(ambient))
         settings[nset++] = ambient;
     int has_cushion = cu_jv_size(cushion) > 2; /* more than name and manufacturer */
-    *present = want[0] || (want[1] && vals) || (want[2] && has_cushion) || (want[3] && nset);
+    int has_scenes = r->nscenes > 0 && cu_jv_get(r->scenes[0].obj, "impactor") != NULL;
+    *present = want[0] || (want[1] && vals) || (want[2] && has_cushion) || (want[3] && nset) || (want[4] && has_scenes);
     if (!*present)
         return CU_OK;
     if ((st = cu_rp_section_start(r, title, err)))
@@ -313,6 +362,10 @@ cu_status cu_rp_appendix(cu_rp *r, const cu_ynode *sec, const char *title, int *
                              "The SHA-256 checksum of a file identifies its content: an inspector who re-runs the "
                              "assessment checks that the files in hand have these checksums.")) ||
             (st = cu_rp_table_block(r, in, "Input files of the run and of this report", err)))
+            return st;
+    }
+    if (want[4] && has_scenes) {
+        if ((st = cu_pdfdoc_heading(r->doc, 2, "Scenes", err)) || (st = scenes_table(r, err)))
             return st;
     }
     if (want[1] && vals) {

@@ -42,4 +42,8 @@ TEST(envelope_chart_names_every_limit_curve)
     CHECK(strstr(buf, "chest; DIN 14151-3 3 ms rule, pelvis") != NULL);
     CHECK(strstr(buf, "3 ms rule, head") != NULL);
     CHECK(strstr(buf, "human tolerance") != NULL);
+    /* the appendix lists the scenes with every input that decides them */
+    CHECK(strstr(buf, "The scenes of the test matrix and every input that decides them") != NULL);
+    CHECK(strstr(buf, "centre (0, 0 m)") != NULL);
+    CHECK(strstr(buf, "assumed by test") != NULL);
 }
