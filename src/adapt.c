@@ -197,21 +197,18 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
         a_own = own_clip_level(&ser, w->lim.clip_duration_s, w->lim.clip_cumulative);
         cu_series_free(&ser);
         if (level == CU_ADAPT_FINAL) {
-            s->solver.rtol = fmax(s->solver.rtol / 100.0, 1e-13); /* the check run of errest.h */
-            s->solver.max_steps *= 4;
-            /* a step cap that governs would give both runs the same steps and hide the error
-             * (issue 11, section 1): the check run halves it too */
-            if (s->solver.max_step_s > 0)
-                s->solver.max_step_s *= 0.5;
+            /* errest.h's check run (every discretisation refined) and its bar rule */
+            cu_scene chk;
+            cu_sim_opts co;
+            cu_sim_check_settings(s, &so, &chk, &co);
             cu_sim_result r2;
             cu_error e3;
             cu_error_clear(&e3);
-            cu_status st2 = cu_simulate(s, &so, &r2, &ser, &e3);
+            cu_status st2 = cu_simulate(&chk, &co, &r2, &ser, &e3);
             w->sims += 1;
             if (st2 == CU_OK) {
                 double a2 = own_clip_level(&ser, w->lim.clip_duration_s, w->lim.clip_cumulative);
-                a_own_err = e.consistent && isfinite(a_own) && isfinite(a2) ? 2.0 * fabs(a_own - a2) + e.sampling_accel_g
-                                                                            : INFINITY;
+                a_own_err = cu_sim_accel_error_g(a_own, a2, &e);
                 cu_series_free(&ser);
             } else {
                 a_own_err = INFINITY;

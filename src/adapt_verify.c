@@ -95,19 +95,17 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
             p->consistent = e.consistent;
             p->err_clearance_m = e.min_clearance_m;
             p->err_stability = x->can_tip ? e.min_stability_margin : NAN;
-            s->solver.rtol = fmax(s->solver.rtol / 100.0, 1e-13);
-            s->solver.max_steps *= 4;
-            /* a step cap that governs would give both runs the same steps and hide the error
-             * (issue 11, section 1): the check run halves it too */
-            if (s->solver.max_step_s > 0)
-                s->solver.max_step_s *= 0.5;
+            /* errest.h's check run (every discretisation refined) and its bar rule */
+            cu_scene chk;
+            cu_sim_opts co;
+            cu_sim_check_settings(s, &so, &chk, &co);
             cu_sim_result r2;
             cu_error e3;
             cu_error_clear(&e3);
             *sims += 1;
-            if (cu_simulate(s, &so, &r2, &ser, &e3) == CU_OK) {
+            if (cu_simulate(&chk, &co, &r2, &ser, &e3) == CU_OK) {
                 double a2 = clip_level(&ser, &x->lim) * gs;
-                p->err_accel_g = e.consistent ? 2.0 * fabs(p->accel_g - a2) + e.sampling_accel_g * gs : INFINITY;
+                p->err_accel_g = cu_sim_accel_error_g(p->accel_g / gs, a2 / gs, &e) * gs;
                 cu_series_free(&ser);
             } else {
                 p->err_accel_g = INFINITY;

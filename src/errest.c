@@ -34,6 +34,13 @@ void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_sc
     check_opts->what &= ~(unsigned)CU_SIM_SERIES;
 }
 
+double cu_sim_accel_error_g(double f, double f_check, const cu_sim_errors *e)
+{
+    if (!e->consistent || !isfinite(f) || !isfinite(f_check))
+        return INFINITY;
+    return CU_ERR_FACTOR * fabs(f - f_check) + e->sampling_accel_g + e->floor_accel_g;
+}
+
 static double d2(double a, double b)
 {
     if (isnan(a) && isnan(b))

@@ -47,6 +47,13 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
  * that every check run refines the same knobs). */
 void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_scene *check, cu_sim_opts *check_opts);
 
+/* The bar of an acceleration figure (g) that a caller computes itself from the run's samples
+ * (e.g. a clip at another duration than 3 ms), f in the run and f_check in the check run of
+ * cu_sim_check_settings: the rule above -- 2 |f - f_check| + the run's sampling bound + the
+ * tolerance floor -- so it is never 0; INFINITY when either is not finite or the runs ended
+ * differently. */
+double cu_sim_accel_error_g(double f, double f_check, const cu_sim_errors *e);
+
 /* The bar on every level of the clip curve (the envelope's margin): clip_curve_g, and never
  * below the peak and 3 ms bars; INFINITY when the acceleration bars are missing (NaN). */
 double cu_sim_errors_curve(const cu_sim_errors *e);
