@@ -48,17 +48,6 @@ cu_status cu_cert_hash_inputs(const cu_case *cs, cu_cert_inputs *out, cu_error *
 
 /* ---- JSON helpers ----------------------------------------------------------------------- */
 
-/* NaN -> null, +-inf -> "inf"/"-inf" (as in the numerical_error object of errest.h). */
-static void kv_num(cu_json *j, const char *k, double v)
-{
-    if (isnan(v))
-        cu_json_kv_null(j, k);
-    else if (isinf(v))
-        cu_json_kv_string(j, k, v > 0 ? "inf" : "-inf");
-    else
-        cu_json_kv_number(j, k, v);
-}
-
 static void kv_prov(cu_json *j, const cu_provenance *p)
 {
     cu_json_kv_string(j, "source", p->source);
@@ -71,7 +60,7 @@ static void kv_value(cu_json *j, const char *key, const cu_std_value *v)
 {
     cu_json_key(j, key);
     cu_json_begin_object(j);
-    kv_num(j, "value", v->value);
+    cu_json_kv_real(j, "value", v->value);
     kv_prov(j, &v->prov);
     cu_json_end_object(j);
 }
@@ -239,7 +228,7 @@ static void json_limits(cu_json *j, const cu_standard *s)
         cu_json_kv_bool(j, "applies", l->applies);
         cu_json_kv_bool(j, "decides", cu_std_limit_decides(l));
         cu_json_kv_string(j, "bound", l->lower ? "lower" : "upper");
-        kv_num(j, "value", l->value);
+        cu_json_kv_real(j, "value", l->value);
         cu_json_kv_string(j, "unit", l->unit);
         if (l->region >= 0)
             cu_json_kv_string(j, "region", s->region_name[l->region]);
@@ -252,7 +241,7 @@ static void json_limits(cu_json *j, const cu_standard *s)
         kv_prov(j, &l->prov);
         cu_json_kv_bool(j, "overridden", l->overridden);
         if (l->overridden) {
-            kv_num(j, "original_value", l->original_value);
+            cu_json_kv_real(j, "original_value", l->original_value);
             cu_json_kv_bool(j, "original_deciding", l->original_deciding);
             cu_json_kv_string(j, "original_source", l->original_prov.source);
             cu_json_kv_string(j, "original_status", cu_prov_status_name(l->original_prov.status));
@@ -373,8 +362,8 @@ static void json_case(cu_json *j, const cu_case *cs, const cu_cert_inputs *input
         cu_json_kv_string(j, "limit", o->target);
         if (o->has_value) {
             cu_json_kv_string(j, "field", o->field);
-            kv_num(j, "old_value", o->old_value);
-            kv_num(j, "new_value", o->new_value);
+            cu_json_kv_real(j, "old_value", o->old_value);
+            cu_json_kv_real(j, "new_value", o->new_value);
         }
         if (o->has_deciding) {
             cu_json_kv_bool(j, "old_deciding", o->old_deciding);
@@ -409,9 +398,9 @@ static void json_declared(cu_json *j, const cu_certification *cert)
             kv_value(j, "max", &d->max);
         else
             cu_json_kv_null(j, "max");
-        kv_num(j, "margin_min", r->margin_min);
-        kv_num(j, "margin_max", r->margin_max);
-        kv_num(j, "margin_rel", r->margin_rel);
+        cu_json_kv_real(j, "margin_min", r->margin_min);
+        cu_json_kv_real(j, "margin_max", r->margin_max);
+        cu_json_kv_real(j, "margin_rel", r->margin_rel);
         cu_json_kv_string(j, "verdict", cu_verdict_name(r->verdict));
         cu_json_end_object(j);
     }
@@ -432,7 +421,7 @@ static void json_scene(cu_json *j, const cu_certification *cert, const cu_cert_s
     cu_json_begin_object(j);
     cu_json_kv_string(j, "kind", drop_kind_name(x->drop_kind));
     cu_json_kv_number(j, "value", x->drop_value);
-    kv_num(j, "height_m", x->drop_kind == CU_DROP_HEIGHT ? x->drop_value : NAN);
+    cu_json_kv_real(j, "height_m", x->drop_kind == CU_DROP_HEIGHT ? x->drop_value : NAN);
     cu_json_end_object(j);
     cu_json_kv_number(j, "impact_velocity_m_s", x->impact_velocity_m_s);
     cu_json_kv_number(j, "horizontal_velocity_m_s", x->horizontal_velocity_m_s);
@@ -472,7 +461,7 @@ static void json_scene(cu_json *j, const cu_certification *cert, const cu_cert_s
         cu_json_kv_string(j, "message", sc->sim_message);
     cu_json_kv_bool(j, "finished", sc->finished);
     cu_json_kv_bool(j, "check_consistent", sc->consistent);
-    kv_num(j, "energy_residual_rel", sc->sim_status == CU_OK ? sc->res.energy_residual_rel : NAN);
+    cu_json_kv_real(j, "energy_residual_rel", sc->sim_status == CU_OK ? sc->res.energy_residual_rel : NAN);
     cu_json_kv_bool(j, "energy_ok", sc->energy_ok);
     cu_json_end_object(j);
 
@@ -485,7 +474,7 @@ static void json_scene(cu_json *j, const cu_certification *cert, const cu_cert_s
         cu_json_kv_null(j, "definition");
         cu_json_kv_null(j, "duration_s");
     }
-    kv_num(j, "level_g", sc->clip_figure);
+    cu_json_kv_real(j, "level_g", sc->clip_figure);
     cu_json_end_object(j);
 
     cu_json_key(j, "checks");
@@ -501,13 +490,13 @@ static void json_scene(cu_json *j, const cu_certification *cert, const cu_cert_s
         cu_json_kv_bool(j, "deciding", cu_std_limit_decides(l));
         cu_json_kv_bool(j, "applicable", ck->applicable);
         cu_json_kv_bool(j, "lower", l->lower);
-        kv_num(j, "value", ck->figure);
-        kv_num(j, "error", ck->error);
-        kv_num(j, "limit", ck->limit);
+        cu_json_kv_real(j, "value", ck->figure);
+        cu_json_kv_real(j, "error", ck->error);
+        cu_json_kv_real(j, "limit", ck->limit);
         cu_json_kv_string(j, "unit", l->unit);
-        kv_num(j, "margin", ck->margin);
-        kv_num(j, "margin_rel", ck->margin_rel);
-        kv_num(j, "at_T_s", ck->at_T_s);
+        cu_json_kv_real(j, "margin", ck->margin);
+        cu_json_kv_real(j, "margin_rel", ck->margin_rel);
+        cu_json_kv_real(j, "at_T_s", ck->at_T_s);
         cu_json_kv_string(j, "verdict", cu_verdict_name(ck->verdict));
         cu_json_kv_bool(j, "governs", sc->governing == i);
         cu_json_kv_string(j, "note", ck->note);
@@ -527,12 +516,12 @@ static void json_scene(cu_json *j, const cu_certification *cert, const cu_cert_s
         cu_json_kv_string(j, "curve", s->curves[c].id);
         cu_json_kv_bool(j, "evaluated", sc->env_ok[c]);
         if (sc->env_ok[c]) {
-            kv_num(j, "min_margin_g", v->min_margin);
-            kv_num(j, "min_margin_T_s", v->min_margin_T_s);
-            kv_num(j, "limit_at_min_g", v->limit_at_min);
-            kv_num(j, "level_at_min_g", v->level_at_min);
-            kv_num(j, "min_margin_rel", v->min_margin_rel);
-            kv_num(j, "min_margin_rel_T_s", v->min_margin_rel_T_s);
+            cu_json_kv_real(j, "min_margin_g", v->min_margin);
+            cu_json_kv_real(j, "min_margin_T_s", v->min_margin_T_s);
+            cu_json_kv_real(j, "limit_at_min_g", v->limit_at_min);
+            cu_json_kv_real(j, "level_at_min_g", v->level_at_min);
+            cu_json_kv_real(j, "min_margin_rel", v->min_margin_rel);
+            cu_json_kv_real(j, "min_margin_rel_T_s", v->min_margin_rel_T_s);
             cu_json_kv_int(j, "checked", (long)v->checked);
             cu_json_kv_int(j, "uncovered", (long)v->uncovered);
             cu_json_kv_bool(j, "exact", v->exact);
@@ -721,8 +710,8 @@ void cu_cert_timing_json(FILE *fp, const cu_certification *cert)
         cu_json_begin_object(&j);
         cu_json_kv_string(&j, "id", sc->id);
         cu_json_kv_number(&j, "wall_s", sc->wall_s);
-        kv_num(&j, "solver_cpu_s", sc->cpu_s);
-        kv_num(&j, "check_run_cpu_s", sc->sim_status == CU_OK ? sc->errs.cpu_s : NAN);
+        cu_json_kv_real(&j, "solver_cpu_s", sc->cpu_s);
+        cu_json_kv_real(&j, "check_run_cpu_s", sc->sim_status == CU_OK ? sc->errs.cpu_s : NAN);
         cu_json_kv_int(&j, "steps", sc->sim_status == CU_OK ? sc->res.run.steps : 0);
         cu_json_end_object(&j);
     }

@@ -203,38 +203,28 @@ double cu_sim_errors_curve(const cu_sim_errors *e)
     return fmax(fmax(fmax(e->peak_accel_g, e->clip3ms_accel_g), e->clip3ms_cumulative_accel_g), e->clip_curve_g);
 }
 
-static void kv(cu_json *j, const char *k, double v)
-{
-    if (isnan(v))
-        cu_json_kv_null(j, k);
-    else if (isinf(v))
-        cu_json_kv_string(j, k, "inf");
-    else
-        cu_json_kv_number(j, k, v);
-}
-
 void cu_sim_errors_json_members(cu_json *j, const cu_sim_errors *e)
 {
     cu_json_kv_string(j, "method", "2 |f(run) - f(check)| + sampling bound + tolerance floor; check: rtol/100, "
                                    "max_step/2, sample interval/2");
     cu_json_kv_number(j, "check_rtol", e->ref_rtol);
-    kv(j, "check_max_step_s", e->check_max_step_s);
-    kv(j, "check_sample_interval_s", e->check_sample_interval_s);
+    cu_json_kv_real(j, "check_max_step_s", e->check_max_step_s);
+    cu_json_kv_real(j, "check_sample_interval_s", e->check_sample_interval_s);
     cu_json_kv_bool(j, "consistent", e->consistent);
-    kv(j, "peak_force_N", e->peak_force_N);
-    kv(j, "clip3ms_force_N", e->clip3ms_force_N);
-    kv(j, "clip3ms_cumulative_force_N", e->clip3ms_cumulative_force_N);
-    kv(j, "peak_accel_g", e->peak_accel_g);
-    kv(j, "clip3ms_accel_g", e->clip3ms_accel_g);
-    kv(j, "clip3ms_cumulative_accel_g", e->clip3ms_cumulative_accel_g);
-    kv(j, "clip_curve_g", e->clip_curve_g);
-    kv(j, "hic15", e->hic15);
-    kv(j, "hic36", e->hic36);
-    kv(j, "max_penetration_m", e->max_penetration_m);
-    kv(j, "min_clearance_m", e->min_clearance_m);
-    kv(j, "rebound_velocity_m_s", e->rebound_velocity_m_s);
-    kv(j, "min_stability_margin", e->min_stability_margin);
-    kv(j, "sampling_accel_g", e->sampling_accel_g);
-    kv(j, "floor_accel_g", e->floor_accel_g);
-    kv(j, "floor_length_m", e->floor_length_m);
+    cu_json_kv_real(j, "peak_force_N", e->peak_force_N);
+    cu_json_kv_real(j, "clip3ms_force_N", e->clip3ms_force_N);
+    cu_json_kv_real(j, "clip3ms_cumulative_force_N", e->clip3ms_cumulative_force_N);
+    cu_json_kv_real(j, "peak_accel_g", e->peak_accel_g);
+    cu_json_kv_real(j, "clip3ms_accel_g", e->clip3ms_accel_g);
+    cu_json_kv_real(j, "clip3ms_cumulative_accel_g", e->clip3ms_cumulative_accel_g);
+    cu_json_kv_real(j, "clip_curve_g", e->clip_curve_g);
+    cu_json_kv_real(j, "hic15", e->hic15);
+    cu_json_kv_real(j, "hic36", e->hic36);
+    cu_json_kv_real(j, "max_penetration_m", e->max_penetration_m);
+    cu_json_kv_real(j, "min_clearance_m", e->min_clearance_m);
+    cu_json_kv_real(j, "rebound_velocity_m_s", e->rebound_velocity_m_s);
+    cu_json_kv_real(j, "min_stability_margin", e->min_stability_margin);
+    cu_json_kv_real(j, "sampling_accel_g", e->sampling_accel_g);
+    cu_json_kv_real(j, "floor_accel_g", e->floor_accel_g);
+    cu_json_kv_real(j, "floor_length_m", e->floor_length_m);
 }

@@ -165,3 +165,13 @@ void cu_json_kv_int(cu_json *j, const char *key, long v) { cu_json_key(j, key); 
 void cu_json_kv_string(cu_json *j, const char *key, const char *s) { cu_json_key(j, key); cu_json_string(j, s); }
 void cu_json_kv_bool(cu_json *j, const char *key, int b) { cu_json_key(j, key); cu_json_bool(j, b); }
 void cu_json_kv_null(cu_json *j, const char *key) { cu_json_key(j, key); cu_json_null(j); }
+
+void cu_json_kv_real(cu_json *j, const char *key, double v)
+{
+    if (isnan(v))
+        cu_json_kv_null(j, key);
+    else if (isinf(v))
+        cu_json_kv_string(j, key, v > 0 ? "inf" : "-inf");
+    else
+        cu_json_kv_number(j, key, v);
+}

@@ -37,6 +37,9 @@ void cu_json_kv_int(cu_json *j, const char *key, long v);
 void cu_json_kv_string(cu_json *j, const char *key, const char *s);
 void cu_json_kv_bool(cu_json *j, const char *key, int b);
 void cu_json_kv_null(cu_json *j, const char *key);
+/* A real that may not be finite: NaN -> null (unknown), +-inf -> the strings "inf" / "-inf" (an
+ * error bar that cannot be trusted, an unbounded margin), else the number. */
+void cu_json_kv_real(cu_json *j, const char *key, double v);
 
 /* Length of the valid UTF-8 sequence at p (1 for ASCII, 2-4), 0 when p starts no valid one
  * (overlong forms, surrogates and code points beyond U+10FFFF are not valid). */

@@ -28,39 +28,30 @@ static void columns_json(cu_json *j, const char *name, const char *const keys[3]
     cu_json_end_object(j);
 }
 
-/* a number, or null when it is NaN or infinite (then "why" says which, as a string) */
-static void num_inf(cu_json *j, const char *k, double v)
-{
-    if (isinf(v))
-        cu_json_kv_string(j, k, v > 0 ? "inf" : "-inf");
-    else
-        num_or_null(j, k, !isnan(v), v);
-}
-
 /* The dynamic tip-over result (docs/model.md Sec. 11), with the tilt over the impact and the
  * tail after it. */
 static void tip_json(cu_json *j, const cu_tip_result *t)
 {
     cu_json_key(j, "tip_over");
     cu_json_begin_object(j);
-    num_inf(j, "stability_margin", t->min_margin);
-    num_inf(j, "load_factor", t->load_factor);
-    num_inf(j, "lift_factor", t->lift_factor);
-    num_inf(j, "tilt_margin", t->tilt_margin);
+    cu_json_kv_real(j, "stability_margin", t->min_margin);
+    cu_json_kv_real(j, "load_factor", t->load_factor);
+    cu_json_kv_real(j, "lift_factor", t->lift_factor);
+    cu_json_kv_real(j, "tilt_margin", t->tilt_margin);
     cu_json_kv_number(j, "max_tilt_rad", t->max_tilt_rad);
     cu_json_kv_number(j, "max_tilt_time_s", t->t_min_margin_s);
     cu_json_kv_number(j, "max_tilt_rate_rad_s", t->max_tilt_rate_rad_s);
     cu_json_kv_number(j, "no_return_tilt_rad", t->no_return_tilt_rad);
     cu_json_kv_bool(j, "tipped", t->tipped);
-    num_inf(j, "tip_time_s", t->tip_time_s);
+    cu_json_kv_real(j, "tip_time_s", t->tip_time_s);
     cu_json_kv_bool(j, "undecided", t->undecided);
     cu_json_kv_bool(j, "slid", t->slid);
-    num_inf(j, "slide_time_s", t->slide_time_s);
+    cu_json_kv_real(j, "slide_time_s", t->slide_time_s);
     cu_json_kv_number(j, "slide_distance_m", t->slide_distance_m);
-    num_inf(j, "jumper_stick_time_s", t->jumper_stick_time_s);
+    cu_json_kv_real(j, "jumper_stick_time_s", t->jumper_stick_time_s);
     cu_json_kv_bool(j, "on_frame_tube", t->on_tube);
-    num_inf(j, "min_wall_margin", t->min_wall_margin);
-    num_inf(j, "min_wall_margin_time_s", t->t_min_wall_margin_s);
+    cu_json_kv_real(j, "min_wall_margin", t->min_wall_margin);
+    cu_json_kv_real(j, "min_wall_margin_time_s", t->t_min_wall_margin_s);
     cu_json_kv_number(j, "coupling_rel", t->coupling_rel);
     cu_json_kv_number(j, "end_time_s", t->end_time_s);
     const char *keys[3] = {"t_s", "tilt_rad", "tilt_rate_rad_s"};

@@ -498,16 +498,6 @@ void cu_unc_result_free(cu_unc_result *res)
 
 /* ---- JSON ---------------------------------------------------------------------------------- */
 
-static void num(cu_json *j, const char *k, double v)
-{
-    if (isnan(v))
-        cu_json_kv_null(j, k);
-    else if (isinf(v))
-        cu_json_kv_string(j, k, v > 0 ? "inf" : "-inf");
-    else
-        cu_json_kv_number(j, k, v);
-}
-
 static void num_array(cu_json *j, const char *k, const double *v, int n)
 {
     if (k)
@@ -529,13 +519,13 @@ void cu_unc_result_json(cu_json *j, const cu_unc_result *r, const cu_certificati
     cu_json_begin_object(j);
     cu_json_kv_string(j, "robust_verdict", cu_verdict_name(r->robust));
     cu_json_kv_string(j, "probabilistic_verdict", cu_verdict_name(r->prob));
-    num(j, "target_failure_probability", u->target_pf);
-    num(j, "confidence", u->confidence);
+    cu_json_kv_real(j, "target_failure_probability", u->target_pf);
+    cu_json_kv_real(j, "confidence", u->confidence);
     cu_json_kv_int(j, "samples_per_scene", u->samples);
     cu_json_kv_int(j, "seed", (long)u->seed);
     cu_json_kv_int(j, "robust_levels", u->robust_levels);
     cu_json_kv_int(j, "robust_local_evaluations", u->robust_local_evals);
-    num(j, "robust_tail", u->robust_tail);
+    cu_json_kv_real(j, "robust_tail", u->robust_tail);
     cu_json_kv_int(j, "simulations", r->sims);
     cu_json_key(j, "parameters");
     cu_json_begin_array(j);
@@ -547,13 +537,13 @@ void cu_unc_result_json(cu_json *j, const cu_unc_result *r, const cu_certificati
         cu_json_kv_string(j, "key", p->key);
         cu_json_kv_string(j, "unit", p->unit);
         cu_json_kv_string(j, "distribution", cu_dist_kind_name(p->dist));
-        num(j, "mean", p->mean);
-        num(j, "sd", p->sd);
-        num(j, "min", p->lo);
-        num(j, "max", p->hi);
-        num(j, "nominal", p->nominal);
-        num(j, "box_min", lo);
-        num(j, "box_max", hi);
+        cu_json_kv_real(j, "mean", p->mean);
+        cu_json_kv_real(j, "sd", p->sd);
+        cu_json_kv_real(j, "min", p->lo);
+        cu_json_kv_real(j, "max", p->hi);
+        cu_json_kv_real(j, "nominal", p->nominal);
+        cu_json_kv_real(j, "box_min", lo);
+        cu_json_kv_real(j, "box_max", hi);
         cu_json_kv_string(j, "provenance", cu_uprov_name(p->prov));
         cu_json_kv_string(j, "reason", p->reason);
         cu_json_end_object(j);
@@ -577,11 +567,11 @@ void cu_unc_result_json(cu_json *j, const cu_unc_result *r, const cu_certificati
         cu_json_kv_string(j, "robust_reason", sc->robust_reason);
         cu_json_kv_string(j, "probabilistic_verdict", cu_verdict_name(sc->prob));
         cu_json_kv_string(j, "probabilistic_reason", sc->prob_reason);
-        num(j, "failure_probability", sc->pf);
-        num(j, "failure_probability_lower", sc->pf_lo);
-        num(j, "failure_probability_upper", sc->pf_hi);
-        num(j, "failure_probability_bound", sc->pf_upper);
-        num(j, "probability_outside_box", sc->outside_box);
+        cu_json_kv_real(j, "failure_probability", sc->pf);
+        cu_json_kv_real(j, "failure_probability_lower", sc->pf_lo);
+        cu_json_kv_real(j, "failure_probability_upper", sc->pf_hi);
+        cu_json_kv_real(j, "failure_probability_bound", sc->pf_upper);
+        cu_json_kv_real(j, "probability_outside_box", sc->outside_box);
         cu_json_kv_int(j, "failed_samples", sc->mc_fail);
         cu_json_kv_int(j, "robust_simulations", sc->robust_evals);
         cu_json_kv_int(j, "monte_carlo_simulations", sc->mc_evals);
@@ -597,20 +587,20 @@ void cu_unc_result_json(cu_json *j, const cu_unc_result *r, const cu_certificati
             cu_json_begin_object(j);
             cu_json_kv_string(j, "limit", std->limits[k->limit].id);
             cu_json_kv_string(j, "unit", std->limits[k->limit].unit);
-            num(j, "nominal_reserve", k->nominal_reserve);
-            num(j, "worst_reserve", k->worst_reserve);
+            cu_json_kv_real(j, "nominal_reserve", k->nominal_reserve);
+            cu_json_kv_real(j, "worst_reserve", k->worst_reserve);
             cu_json_kv_string(j, "worst_verdict", cu_verdict_name(k->worst_verdict));
             num_array(j, "worst_point", k->worst_x, u->n);
-            num(j, "failure_probability", k->pf);
-            num(j, "failure_probability_lower", k->pf_lo);
-            num(j, "failure_probability_upper", k->pf_hi);
+            cu_json_kv_real(j, "failure_probability", k->pf);
+            cu_json_kv_real(j, "failure_probability_lower", k->pf_lo);
+            cu_json_kv_real(j, "failure_probability_upper", k->pf_hi);
             num_array(j, "tornado_q05", k->tornado_lo, u->n);
             num_array(j, "tornado_q95", k->tornado_hi, u->n);
             num_array(j, "derivative", k->deriv, u->n);
             num_array(j, "sobol_first_order", k->sobol, u->n);
             num_array(j, "reserve_quantiles", k->q, 7);
-            num(j, "histogram_min", k->hist_lo);
-            num(j, "histogram_max", k->hist_hi);
+            cu_json_kv_real(j, "histogram_min", k->hist_lo);
+            cu_json_kv_real(j, "histogram_max", k->hist_hi);
             cu_json_key(j, "histogram");
             cu_json_begin_array(j);
             for (int b = 0; b < CU_UNC_HIST; b++)
