@@ -37,7 +37,18 @@ FABRIC = {
     "strip_width_m": 0.030,         # Sec. 3.2.1: 30 mm breaking width
     "nu12": 0.3,                    # ASSUMED (not measured in the paper)
     "g12_fraction_of_weft": 0.1,    # ASSUMED: in-plane shear modulus = 0.1 x E_weft
-    "compression_reduction": 0.01,  # membrane carries ~no compression (R_E of LAW19)
+    # R_E of LAW19, the factor on the compressive stiffness.  A fabric carries
+    # ~no compression (0.01 would say so), but on these meshes every run with a
+    # reduced value went unstable (trials 2026-12-18, demonstrator m10.7-v5.5-open,
+    # 0.05 m): R_E = 0.01 -- energy error -99.9 % and the time step down from 2e-5
+    # to 1e-7 s within 6 ms, before the impact (the tube at 0.3 bar against the
+    # slack sheets); 0.01 on the box with 1 on the tube -- the same; 0.1 on the box --
+    # -19.5 % at 0.1 s and -99.9 % at 0.14 s.  R_E = 1 ran stable (-4 % at the
+    # peak; the error then grows with the energy the vents carry out).  The
+    # membrane has no bending stiffness, so a wall under compression still buckles;
+    # what R_E = 1 adds is in-plane compressive stiffness before it buckles, which
+    # makes the FEM cushion stiffer than fabric: docs/fem-comparison.md.
+    "compression_reduction": 1.0,
 }
 
 # impactor shell: made rigid by /RBODY; its own mass is negligible

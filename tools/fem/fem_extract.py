@@ -80,6 +80,25 @@ def globals_by_name(head, cols):
     return {head[i].upper(): cols[i] for i in range(1, 1 + nglob_data)}
 
 
+def resample_uniform(cols, dt):
+    """All columns linearly interpolated at t_k = t_0 + k dt up to the last time."""
+    t = cols[0]
+    n = int(math.floor((t[-1] - t[0]) / dt + 1e-9)) + 1
+    grid = [t[0] + k * dt for k in range(n)]
+    out = [grid] + [[0.0] * n for _ in cols[1:]]
+    j = 0
+    for k, tk in enumerate(grid):
+        while j + 2 < len(t) and t[j + 1] < tk:
+            j += 1
+        t0, t1 = t[j], t[j + 1]
+        w = (tk - t0) / (t1 - t0) if t1 > t0 else 0.0
+        w = min(max(w, 0.0), 1.0)
+        for c in range(1, len(cols)):
+            y = cols[c]
+            out[c][k] = y[j] + w * (y[j + 1] - y[j])
+    return out
+
+
 def diff_mean(t, y):
     """Mean rate of y over each sample interval, centred: (y[k+1]-y[k-1])/(t[k+1]-t[k-1])."""
     n = len(t)
@@ -125,12 +144,19 @@ def main(argv=None):
     ap.add_argument("out")
     ap.add_argument("--name", default="CUSHION")
     ap.add_argument("--every", type=int, default=1, help="keep every n-th sample")
+    ap.add_argument("--dt", type=float, default=1e-4, help="uniform sample interval of the record, s (default 1e-4)")
     ap.add_argument("--commit", default="", help="OpenRadioss commit (for the header)")
     ap.add_argument("--command", default="", help="the deck command line (for the header)")
     a = ap.parse_args(argv)
     R = a.rundir
     info = json.load(open(os.path.join(R, a.name + ".json")))
     head, cols = read_th_csv(os.path.join(R, a.name + "T01.csv"))
+    # The engine writes the time history at the first cycle after each interval,
+    # so its times are irregular (steps 0.98-1.2 x the interval); a drop-test
+    # record needs a uniform grid.  Every column is interpolated linearly onto
+    # t_k = k dt; forces and accelerations are then differences of the
+    # interpolated impulse and velocity, i.e. means over each interval.
+    cols = resample_uniform(cols, a.dt)
     t = cols[0]
     H = info["height_m"]
     # ground reaction from the normal impulse on the wall

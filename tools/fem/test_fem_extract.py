@@ -65,17 +65,22 @@ with tempfile.TemporaryDirectory() as d:
     with open(os.path.join(d, "CUSHIONT01.csv"), "w") as f:
         f.write(",".join('"%s"' % h for h in heads) + "\n")
         for i in range(n):
-            t = i * dt
-            f.write(",".join(["%.6e" % t] + ["%.6e" % (7.0 + q) for q in range(12)] +
+            # like the engine: written at the first cycle after each interval, so
+            # the times are irregular (0 .. 0.2 dt late); the record must be uniform
+            t = i * dt + (0.2 * dt * ((i * 7919) % 13) / 13 if i else 0.0)
+            f.write(",".join(["%.12e" % t] + ["%.6e" % (7.0 + q) for q in range(12)] +
                              ["%.12e" % gg[2](t) for gg in groups]) + ",\n")
     out = os.path.join(d, "rec.csv")
     fx.main([d, out])
     rows = [r for r in csv.reader(open(out)) if r and not r[0].startswith("#")]
     head, data = rows[0], [[float(x) for x in r] for r in rows[1:]]
     check(head[:3] == ["t [s]", "F_plate [N]", "a_impactor [g]"], "header %r" % head)
+    steps = [data[k + 1][0] - data[k][0] for k in range(len(data) - 1)]
+    check(max(abs(h - dt) for h in steps) < 1e-9, "uniform record grid (steps %g .. %g)" % (min(steps), max(steps)))
     i = 100
     t = data[i][0]
-    check(abs(data[i][1] - (F0 + 4e4 * t)) < 1e-6 * F0, "ground force %g vs %g" % (data[i][1], F0 + 4e4 * t))
+    # linear interpolation of the quadratic impulse: force error <= 2e4 dt^2 / 8 / dt = 0.25 N
+    check(abs(data[i][1] - (F0 + 4e4 * t)) < 1e-3 * F0, "ground force %g vs %g" % (data[i][1], F0 + 4e4 * t))
     check(abs(data[i][2] - (decel + g) / 9.80665) < 1e-5, "acceleration %g" % data[i][2])
     check(abs(data[i][3] - t) < 1e-9 and abs(data[i][4] - 0.5 * t) < 1e-9, "gauge pressures in kPa")
     zlow = H + 0.01 + (-0.01 + v0 * t + 0.5 * decel * t * t)
