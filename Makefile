@@ -15,12 +15,17 @@ DEBS    := libgsl-dev libnlopt-dev libcairo2-dev libpango1.0-dev libyaml-dev pkg
            fonts-dejavu-core poppler-utils
 BUILD   ?= build
 OPT     ?= -O2 -g
-CFLAGS  += -std=c11 -Wall -Wextra $(OPT) -D_POSIX_C_SOURCE=200809L -Isrc
+# One folder per layer of the library (src/LAYERS); headers are included by name alone
+# (#include "model.h"), so every layer folder is on the include path.  src/ itself holds the
+# public header cushion.h (and, until moved into its layer, a file added flat: it still builds).
+LAYER_DIRS := $(filter-out src/cli,$(patsubst %/,%,$(sort $(dir $(wildcard src/*/*.c src/*/*.h)))))
+LAYER_INC  := -Isrc $(addprefix -I,$(LAYER_DIRS))
+CFLAGS  += -std=c11 -Wall -Wextra $(OPT) -D_POSIX_C_SOURCE=200809L $(LAYER_INC)
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
 LDLIBS  += $(PKG_LIBS) -lm -lpthread
 
-LIB_SRC  := $(sort $(wildcard src/*.c))
+LIB_SRC  := $(sort $(wildcard src/*.c $(addsuffix /*.c,$(LAYER_DIRS))))
 CLI_SRC  := $(sort $(wildcard src/cli/*.c))
 TEST_SRC := $(sort $(wildcard tests/*.c))
 BENCH_SRC:= $(sort $(wildcard bench/*.c))
@@ -39,23 +44,23 @@ DATADIR    ?= $(PREFIX)/share/cushion
 MANDIR     ?= $(PREFIX)/share/man
 DOCDIR     ?= $(PREFIX)/share/doc/cushion
 BASHCOMPDIR?= $(PREFIX)/share/bash-completion/completions
-VERSION    := $(shell sed -n 's/^\#define CU_VERSION "\(.*\)"/\1/p' src/version.h)
+VERSION    := $(shell sed -n 's/^\#define CU_VERSION "\(.*\)"/\1/p' src/base/version.h)
 INSTALL    ?= install
 
 .PHONY: all run test sanitize bench deps clean install uninstall FORCE fuzz fuzz-build
 all: $(BIN)
 
-$(BUILD)/%.o: %.c $(wildcard src/*.h src/cli/*.h tests/*.h)
+$(BUILD)/%.o: %.c $(wildcard src/*.h src/*/*.h tests/*.h)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(PKG_CFLAGS) -c $< -o $@
 
 # The installed share directory is compiled into datapath.o (the last step of the data search path,
-# src/datapath.h); the stamp changes only when DATADIR does, so a new PREFIX rebuilds that object.
+# src/io/datapath.h); the stamp changes only when DATADIR does, so a new PREFIX rebuilds that object.
 $(BUILD)/datadir.stamp: FORCE
 	@mkdir -p $(dir $@)
 	@echo '$(DATADIR)' | cmp -s - $@ || echo '$(DATADIR)' > $@
-$(BUILD)/src/datapath.o: $(BUILD)/datadir.stamp
-$(BUILD)/src/datapath.o: CFLAGS += -DCU_DATADIR='"$(DATADIR)"'
+$(BUILD)/src/io/datapath.o: $(BUILD)/datadir.stamp
+$(BUILD)/src/io/datapath.o: CFLAGS += -DCU_DATADIR='"$(DATADIR)"'
 
 $(BUILD)/libcushion.a: $(LIB_OBJ)
 	@rm -f $@
@@ -108,12 +113,12 @@ bench: $(BIN) $(BUILD)/run-bench
 # ---- installation -------------------------------------------------------------------------
 # The bundled cases go to $(DATADIR)/cases next to standards/ and templates/, so their relative
 # `standard: ../../standards/...` keeps pointing at the installed standards.
-HEADERS  := $(sort $(wildcard src/*.h))
+HEADERS  := $(sort $(wildcard src/*.h $(addsuffix /*.h,$(LAYER_DIRS))))
 DATA_DIRS:= $(wildcard standards templates schemas)
 EXAMPLES := $(wildcard docs/examples/*.c docs/examples/Makefile)
 CASE_FILES := $(sort $(wildcard cases/*/*.yaml cases/*/droptests/*))
 
-$(BUILD)/cushion.pc: cushion.pc.in src/version.h FORCE
+$(BUILD)/cushion.pc: cushion.pc.in src/base/version.h FORCE
 	@mkdir -p $(dir $@)
 	@sed -e 's|@PREFIX@|$(PREFIX)|g' \
 	     -e "s|@INCLUDE_FROM_PC@|$$(realpath -m --relative-to='$(LIBDIR)/pkgconfig' '$(INCLUDEDIR)')|g" \
@@ -166,7 +171,7 @@ fuzz-build:
 	@for t in $(FUZZ_TARGETS); do \
 	  T=$$(echo $$t | tr a-z A-Z); \
 	  echo "fuzz target $$t"; \
-	  $(FUZZ_CC) -std=c11 -Wall -Wextra $(FUZZ_FLAGS) -fsanitize=fuzzer -D_POSIX_C_SOURCE=200809L -Isrc $(PKG_CFLAGS) \
+	  $(FUZZ_CC) -std=c11 -Wall -Wextra $(FUZZ_FLAGS) -fsanitize=fuzzer -D_POSIX_C_SOURCE=200809L $(LAYER_INC) $(PKG_CFLAGS) \
 	    -DCU_FUZZ_$$T tests/fuzz/fuzz_target.c build-fuzz/libcushion.a -o build-fuzz/fuzz-$$t $(LDLIBS) || exit 1; \
 	done
 
