@@ -16,10 +16,11 @@
 #include "error.h"
 #include "jsonread.h"
 #include "pdfdoc.h"
-#include "report.h"
 #include "yamlio.h"
 
-#define CU_RP_MAX_SOURCES (CU_REPORT_MAX_WITH + 8)
+/* the results, the files given with --with (CU_REPORT_MAX_WITH) and the companions found beside
+ * them; a number, not that sum, because this header stays below report.h (report.c checks it) */
+#define CU_RP_MAX_SOURCES 16
 #define CU_RP_MAX_CRIT 24
 #define CU_RP_NAME 256
 
@@ -172,7 +173,7 @@ double *cu_rp_series(cu_rp *r, const cu_jval *series, const char *key, size_t *n
 /* Numbers of an array anywhere; NULL when absent or not numbers.  Owned by r. */
 double *cu_rp_numbers(cu_rp *r, const cu_jval *arr, size_t *n);
 
-/* ---- document helpers (report.c) -------------------------------------------------------- */
+/* ---- owned objects (report_mem.c) ------------------------------------------------------- */
 
 /* Keep p until the report is freed. */
 int cu_rp_own(cu_rp *r, void *p, void (*free_fn)(void *));
@@ -182,6 +183,8 @@ void *cu_rp_alloc(cu_rp *r, size_t bytes, cu_error *err); /* zeroed, owned */
 char *cu_rp_strdup(cu_rp *r, const char *s);
 /* Text escaped for pango markup, owned by r ("" when out of memory). */
 const char *cu_rp_esc(cu_rp *r, const char *text);
+
+/* ---- document helpers (report.c) -------------------------------------------------------- */
 
 /* A chart of the body width with its caption ("Figure N -- caption", markup) under it; with a
  * PNG directory it is also written as <png_dir>/<png_name>.png. */
