@@ -12,7 +12,6 @@
 #include "certify.h"
 
 #define CU_CERT_MAX_INPUTS 8
-#define CU_CERT_SERIES_POINTS 1500
 
 typedef struct {
     char role[32];             /* "case", "standard", "cushion", "vent_table" */

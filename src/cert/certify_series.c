@@ -1,7 +1,6 @@
 /* certify_series.c -- series.json of a certification (certify_series.h). */
 #include "certify_series.h"
 
-#include "certify_output.h"
 #include "json.h"
 #include "sim_output.h"
 

@@ -17,6 +17,7 @@
 
 #define CU_SERIES_FORMAT "cushion-series"
 #define CU_SERIES_FORMAT_VERSION 1
+#define CU_CERT_SERIES_POINTS 1500 /* per scene */
 
 void cu_cert_series_json(FILE *fp, const cu_certification *cert);
 
