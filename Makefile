@@ -47,7 +47,7 @@ BASHCOMPDIR?= $(PREFIX)/share/bash-completion/completions
 VERSION    := $(shell sed -n 's/^\#define CU_VERSION "\(.*\)"/\1/p' src/base/version.h)
 INSTALL    ?= install
 
-.PHONY: all run test sanitize bench deps clean install uninstall FORCE fuzz fuzz-build
+.PHONY: all run test sanitize bench deps clean install uninstall FORCE fuzz fuzz-build check-layers
 all: $(BIN)
 
 $(BUILD)/%.o: %.c $(wildcard src/*.h src/*/*.h tests/*.h)
@@ -92,8 +92,18 @@ run: deps
 
 # CUSHION_BUILD, CUSHION_CC and CUSHION_LDFLAGS let tests/test_install.c install this very build
 # (make install BUILD=... BIN=...) and link the example program the way the library was built.
-test: $(BIN) $(BUILD)/run-tests
+test: check-layers $(BIN) $(BUILD)/run-tests
 	CUSHION_BIN=./$(BIN) CUSHION_BUILD=$(BUILD) CUSHION_CC='$(CC)' CUSHION_LDFLAGS='$(LDFLAGS)' ./$(BUILD)/run-tests
+
+# The include rule of the layers (src/LAYERS, docs/design.md): fails, naming file:line, on an
+# include of a higher layer, an include cycle inside a layer, or a file in no layer's folder.
+# tests/test_layers.c runs the same program on planted trees.
+$(BUILD)/check-layers: tools/check_layers.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -o $@ $< $(LDFLAGS)
+
+check-layers: $(BUILD)/check-layers
+	./$(BUILD)/check-layers src
 
 # fontconfig (loaded by pango) keeps its caches until exit: tests/lsan.supp names those reports.
 sanitize:
