@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""gen_cfc_golden.py -- golden vectors for the SAE J211-1 CFC filters (src/cfc.c).
+"""gen_cfc_golden.py -- golden vectors for the SAE J211-1 CFC filters (src/metrics/cfc.c).
 
 Run once, with Debian's numpy and scipy (apt-get install python3-numpy python3-scipy):
 

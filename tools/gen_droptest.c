@@ -3,7 +3,7 @@
  * For every test of CASE.yaml the Cushion model is run with the case's cushion changed by the
  * --set parameters (the "true" cushion), sampled at 10 kHz with a pre-trigger baseline, and
  * white noise, 50 Hz mains hum and sensor offsets are added (cu_droptest_synthesize,
- * src/droptest.h).  Each file is written to the test's `data:` path and says in its comment
+ * src/valid/droptest.h).  Each file is written to the test's `data:` path and says in its comment
  * header that it is synthetic and how it was made.  Deterministic: test i uses the seed
  * SEED + i with GSL's mt19937.
  *

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """iso18571_reference.py -- an independent, slow numpy rendering of the ISO/TS 18571 rating.
 
-It exists to cross-check src/iso18571.c, which it shares no code with: where the C code carries
+It exists to cross-check src/valid/iso18571.c, which it shares no code with: where the C code carries
 the path sums forward through a two-row DTW, this builds the whole accumulated-cost matrix and
 back-tracks the warping path explicitly.  It prints the scores of the analytic cases that
 tests/test_iso18571.c checks (those expected values were produced by this script):
