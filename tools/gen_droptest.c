@@ -9,8 +9,9 @@
  *
  * Build and run (from the repository root):
  *   make build/libcushion.a
- *   cc -std=c11 -Wall -Wextra -O2 -D_POSIX_C_SOURCE=200809L -Isrc tools/gen_droptest.c \
- *      build/libcushion.a $(pkg-config --libs gsl nlopt yaml-0.1) -lm -lpthread -o build/gen_droptest
+ *   cc -std=c11 -Wall -Wextra -O2 -D_POSIX_C_SOURCE=200809L -Isrc/base -Isrc/io -Isrc/metrics -Isrc/model -Isrc/valid \
+ *      tools/gen_droptest.c build/libcushion.a $(pkg-config --libs gsl nlopt yaml-0.1) -lm -lpthread \
+ *      -o build/gen_droptest
  *   build/gen_droptest cases/demonstrator/validation.yaml --set exhaust_scale=1.4 --seed 20240611
  *
  * Units in the headers: force N, acceleration g, pressures kPa (the case file leaves the units to
