@@ -135,3 +135,49 @@ TEST(layers_check_fails_on_an_unknown_or_twice_named_header)
     CHECK(plant(root, "LAYERS", "low/ high/\n"));
     CHECK_INT(check(root, out, sizeof out), 2);
 }
+
+/* The global symbols an object file defines (want 'D') or needs (want 'U'), one per line in out. */
+static int symbols(const char *object, char want, char *out, size_t size)
+{
+    static const char defined[] = "TDBRCGSV";
+    char buf[65536];
+    if (tst_run(buf, sizeof buf, "nm -P '%s'", object) != 0)
+        return 0;
+    out[0] = '\0';
+    size_t n = 0;
+    char *save = NULL;
+    for (char *line = strtok_r(buf, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        char name[256], type;
+        if (sscanf(line, "%255s %c", name, &type) != 2)
+            continue;
+        int match = want == 'U' ? type == 'U' : strchr(defined, type) != NULL;
+        if (match && n + strlen(name) + 2 < size)
+            n += (size_t)snprintf(out + n, size - n, "%s\n", name);
+    }
+    return 1;
+}
+
+/* The cycle issue 15 named: report.c calls the readers of report_data.c, so those must not call
+ * back into report.c (they own what they make through report_mem.c).  Includes cannot show it --
+ * every report file includes report_int.h -- so the objects are asked. */
+TEST(layers_report_data_calls_nothing_of_the_report_driver)
+{
+    const char *b = getenv("CUSHION_BUILD");
+    char data_o[512], driver_o[512];
+    snprintf(data_o, sizeof data_o, "%s/src/report/report_data.o", b && *b ? b : "build");
+    snprintf(driver_o, sizeof driver_o, "%s/src/report/report.o", b && *b ? b : "build");
+    static char needs[65536], defines[65536];
+    CHECK(symbols(data_o, 'U', needs, sizeof needs));
+    CHECK(symbols(driver_o, 'D', defines, sizeof defines));
+    /* not vacuous: the readers do own memory, and the driver does define the report */
+    CHECK(strstr(needs, "\ncu_rp_own\n") || strncmp(needs, "cu_rp_own\n", 10) == 0);
+    CHECK(strstr(defines, "cu_report_write_opts\n") != NULL);
+    char *save = NULL;
+    for (char *name = strtok_r(needs, "\n", &save); name; name = strtok_r(NULL, "\n", &save)) {
+        char key[300];
+        snprintf(key, sizeof key, "\n%s\n", name);
+        int back = strstr(defines, key) != NULL || (strncmp(defines, key + 1, strlen(key + 1)) == 0);
+        if (back)
+            tst_fail(__FILE__, __LINE__, "report_data.c calls %s of report.c: a cycle (src/report/README.md)", name);
+    }
+}
