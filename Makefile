@@ -4,6 +4,7 @@
 #   make run       install missing Debian packages, build, run the main job on the bundled example
 #   make test      build and run the test suite (last line: "N passed, N failed")
 #   make sanitize  the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make check-layers  includes point down the layers of src/LAYERS (run by make test)
 #   make bench     benchmark figures (never asserted by tests)
 #   make install   the program, man page, data, completion, library, header and cushion.pc
 #                  under $(DESTDIR)$(PREFIX) (PREFIX default /usr/local); make uninstall
