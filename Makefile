@@ -4,6 +4,7 @@
 #   make run       install missing Debian packages, build, run the main job on the bundled example
 #   make test      build and run the test suite (last line: "N passed, N failed")
 #   make sanitize  the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer
+#   make check-layers  includes point down the layers of src/LAYERS (run by make test)
 #   make bench     benchmark figures (never asserted by tests)
 #   make install   the program, man page, data, completion, library, header and cushion.pc
 #                  under $(DESTDIR)$(PREFIX) (PREFIX default /usr/local); make uninstall
@@ -15,12 +16,17 @@ DEBS    := libgsl-dev libnlopt-dev libcairo2-dev libpango1.0-dev libyaml-dev pkg
            fonts-dejavu-core poppler-utils
 BUILD   ?= build
 OPT     ?= -O2 -g
-CFLAGS  += -std=c11 -Wall -Wextra $(OPT) -D_POSIX_C_SOURCE=200809L -Isrc
+# One folder per layer of the library (src/LAYERS); headers are included by name alone
+# (#include "model.h"), so every layer folder is on the include path.  src/ itself holds the
+# public header cushion.h (and, until moved into its layer, a file added flat: it still builds).
+LAYER_DIRS := $(filter-out src/cli,$(patsubst %/,%,$(sort $(dir $(wildcard src/*/*.c src/*/*.h)))))
+LAYER_INC  := -Isrc $(addprefix -I,$(LAYER_DIRS))
+CFLAGS  += -std=c11 -Wall -Wextra $(OPT) -D_POSIX_C_SOURCE=200809L $(LAYER_INC)
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
 LDLIBS  += $(PKG_LIBS) -lm -lpthread
 
-LIB_SRC  := $(sort $(wildcard src/*.c))
+LIB_SRC  := $(sort $(wildcard src/*.c $(addsuffix /*.c,$(LAYER_DIRS))))
 CLI_SRC  := $(sort $(wildcard src/cli/*.c))
 TEST_SRC := $(sort $(wildcard tests/*.c))
 BENCH_SRC:= $(sort $(wildcard bench/*.c))
@@ -39,23 +45,23 @@ DATADIR    ?= $(PREFIX)/share/cushion
 MANDIR     ?= $(PREFIX)/share/man
 DOCDIR     ?= $(PREFIX)/share/doc/cushion
 BASHCOMPDIR?= $(PREFIX)/share/bash-completion/completions
-VERSION    := $(shell sed -n 's/^\#define CU_VERSION "\(.*\)"/\1/p' src/version.h)
+VERSION    := $(shell sed -n 's/^\#define CU_VERSION "\(.*\)"/\1/p' src/base/version.h)
 INSTALL    ?= install
 
-.PHONY: all run test sanitize bench deps clean install uninstall FORCE fuzz fuzz-build
+.PHONY: all run test sanitize bench deps clean install uninstall FORCE fuzz fuzz-build check-layers
 all: $(BIN)
 
-$(BUILD)/%.o: %.c $(wildcard src/*.h src/cli/*.h tests/*.h)
+$(BUILD)/%.o: %.c $(wildcard src/*.h src/*/*.h tests/*.h)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(PKG_CFLAGS) -c $< -o $@
 
 # The installed share directory is compiled into datapath.o (the last step of the data search path,
-# src/datapath.h); the stamp changes only when DATADIR does, so a new PREFIX rebuilds that object.
+# src/io/datapath.h); the stamp changes only when DATADIR does, so a new PREFIX rebuilds that object.
 $(BUILD)/datadir.stamp: FORCE
 	@mkdir -p $(dir $@)
 	@echo '$(DATADIR)' | cmp -s - $@ || echo '$(DATADIR)' > $@
-$(BUILD)/src/datapath.o: $(BUILD)/datadir.stamp
-$(BUILD)/src/datapath.o: CFLAGS += -DCU_DATADIR='"$(DATADIR)"'
+$(BUILD)/src/io/datapath.o: $(BUILD)/datadir.stamp
+$(BUILD)/src/io/datapath.o: CFLAGS += -DCU_DATADIR='"$(DATADIR)"'
 
 $(BUILD)/libcushion.a: $(LIB_OBJ)
 	@rm -f $@
@@ -87,8 +93,18 @@ run: deps
 
 # CUSHION_BUILD, CUSHION_CC and CUSHION_LDFLAGS let tests/test_install.c install this very build
 # (make install BUILD=... BIN=...) and link the example program the way the library was built.
-test: $(BIN) $(BUILD)/run-tests
+test: check-layers $(BIN) $(BUILD)/run-tests
 	CUSHION_BIN=./$(BIN) CUSHION_BUILD=$(BUILD) CUSHION_CC='$(CC)' CUSHION_LDFLAGS='$(LDFLAGS)' ./$(BUILD)/run-tests
+
+# The include rule of the layers (src/LAYERS, docs/design.md): fails, naming file:line, on an
+# include of a higher layer, an include cycle inside a layer, or a file in no layer's folder.
+# tests/test_layers.c runs the same program on planted trees.
+$(BUILD)/check-layers: tools/check_layers.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -o $@ $< $(LDFLAGS)
+
+check-layers: $(BUILD)/check-layers
+	./$(BUILD)/check-layers src
 
 # fontconfig (loaded by pango) keeps its caches until exit: tests/lsan.supp names those reports.
 sanitize:
@@ -108,12 +124,12 @@ bench: $(BIN) $(BUILD)/run-bench
 # ---- installation -------------------------------------------------------------------------
 # The bundled cases go to $(DATADIR)/cases next to standards/ and templates/, so their relative
 # `standard: ../../standards/...` keeps pointing at the installed standards.
-HEADERS  := $(sort $(wildcard src/*.h))
+HEADERS  := $(sort $(wildcard src/*.h $(addsuffix /*.h,$(LAYER_DIRS))))
 DATA_DIRS:= $(wildcard standards templates schemas)
 EXAMPLES := $(wildcard docs/examples/*.c docs/examples/Makefile)
 CASE_FILES := $(sort $(wildcard cases/*/*.yaml cases/*/droptests/*))
 
-$(BUILD)/cushion.pc: cushion.pc.in src/version.h FORCE
+$(BUILD)/cushion.pc: cushion.pc.in src/base/version.h FORCE
 	@mkdir -p $(dir $@)
 	@sed -e 's|@PREFIX@|$(PREFIX)|g' \
 	     -e "s|@INCLUDE_FROM_PC@|$$(realpath -m --relative-to='$(LIBDIR)/pkgconfig' '$(INCLUDEDIR)')|g" \
@@ -166,7 +182,7 @@ fuzz-build:
 	@for t in $(FUZZ_TARGETS); do \
 	  T=$$(echo $$t | tr a-z A-Z); \
 	  echo "fuzz target $$t"; \
-	  $(FUZZ_CC) -std=c11 -Wall -Wextra $(FUZZ_FLAGS) -fsanitize=fuzzer -D_POSIX_C_SOURCE=200809L -Isrc $(PKG_CFLAGS) \
+	  $(FUZZ_CC) -std=c11 -Wall -Wextra $(FUZZ_FLAGS) -fsanitize=fuzzer -D_POSIX_C_SOURCE=200809L $(LAYER_INC) $(PKG_CFLAGS) \
 	    -DCU_FUZZ_$$T tests/fuzz/fuzz_target.c build-fuzz/libcushion.a -o build-fuzz/fuzz-$$t $(LDLIBS) || exit 1; \
 	done
 

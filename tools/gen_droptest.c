@@ -3,14 +3,15 @@
  * For every test of CASE.yaml the Cushion model is run with the case's cushion changed by the
  * --set parameters (the "true" cushion), sampled at 10 kHz with a pre-trigger baseline, and
  * white noise, 50 Hz mains hum and sensor offsets are added (cu_droptest_synthesize,
- * src/droptest.h).  Each file is written to the test's `data:` path and says in its comment
+ * src/valid/droptest.h).  Each file is written to the test's `data:` path and says in its comment
  * header that it is synthetic and how it was made.  Deterministic: test i uses the seed
  * SEED + i with GSL's mt19937.
  *
  * Build and run (from the repository root):
  *   make build/libcushion.a
- *   cc -std=c11 -Wall -Wextra -O2 -D_POSIX_C_SOURCE=200809L -Isrc tools/gen_droptest.c \
- *      build/libcushion.a $(pkg-config --libs gsl nlopt yaml-0.1) -lm -lpthread -o build/gen_droptest
+ *   cc -std=c11 -Wall -Wextra -O2 -D_POSIX_C_SOURCE=200809L -Isrc/base -Isrc/io -Isrc/metrics -Isrc/model -Isrc/valid \
+ *      tools/gen_droptest.c build/libcushion.a $(pkg-config --libs gsl nlopt yaml-0.1) -lm -lpthread \
+ *      -o build/gen_droptest
  *   build/gen_droptest cases/demonstrator/validation.yaml --set exhaust_scale=1.4 --seed 20240611
  *
  * Units in the headers: force N, acceleration g, pressures kPa (the case file leaves the units to
