@@ -8,7 +8,10 @@
  * CUSHION_RECORD_FIGURES=tests/data/figures_ref.txt, on main at 0754ada (before any speed
  * change), and re-recorded when the dynamic tip-over model (issue 12) and the 44 kg SP 16 example
  * cushion came in: only the tip-over figures moved then (the 8 tip_* lines of the scenes that need
- * the check), every other figure was unchanged to 1e-9.  It is a regression check, not a statement
+ * the check), every other figure was unchanged to 1e-9.  Re-recorded again (issue 17) when the
+ * demonstrator cushion took the FEM-calibrated funnel slope 1.07 (was the geometric 1): the
+ * scenes of cases/demonstrator and the demonstrator-based tests/extreme scenes moved (peak force
+ * -5 %, penetration +6 % on m10.7-v5.5-open), the SP 16 scenes did not.  It is a regression check, not a statement
  * of truth: when a change is meant to move figures (a model fix), re-record it in that commit and
  * say so.
  *

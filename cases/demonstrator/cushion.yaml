@@ -27,5 +27,10 @@ cushion:
   vents: {chamber: upper, count: 8, area: {min: 0 m^2, max: 0.08 m^2}, discharge_coefficient: 0.6}  # max assumed
   leakage: {effective_area: 0.003 m^2}         # assumed size
   frame: {tube_diameter: 0.1 m, pressure: 0.3 bar}   # diameter from the paper, pressure assumed
+  # CALIBRATED (was the geometric default 1, an assumption): the funnel slope fitted to the
+  # OpenRadioss FEM records of this cushion with the vents closed, where the force is the chamber
+  # pressure on the wetted area as the model says: 1.072, 95 % interval 0.989 .. 1.155
+  # (cases/fem/demonstrator/validation-closed.yaml, docs/fem-comparison.md; tests/test_fem.c).
+  top_sheet: {funnel_slope: 1.07}
   initial_overpressure: 0 Pa
 ambient: {pressure: 101325 Pa, temperature: 20 degC, gravity: 9.81 m/s^2}

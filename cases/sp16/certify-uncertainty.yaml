@@ -22,9 +22,12 @@ certify:
       - key: cushion.top_sheet.funnel_slope
         distribution: uniform
         min: 0.8
-        max: 1.2
+        max: 1.34
         provenance: assumed
-        reason: "the model's main free parameter (docs/model.md): the sheet's shape around the body was never measured or compared with an FEM; +-20 % around the geometric default 1"
+        # The OpenRadioss FEM of the 1:2 demonstrator (docs/fem-comparison.md) gives 0.99-1.16 on its
+        # closed-vent records and 1.16-1.34 jointly with the exhaust scale (an open-vent gap the model
+        # cannot follow); no FEM of this full-scale cushion yet.
+        reason: "main free parameter (docs/model.md); assumed -20 % below the geometric 1, up to 1.34 above from the demonstrator FEM's joint fit (docs/fem-comparison.md)"
       - key: cushion.vents.discharge_coefficient
         distribution: normal
         mean: 0.6

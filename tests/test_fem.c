@@ -1,0 +1,161 @@
+/* test_fem.c -- the lumped model against the stored OpenRadioss FEM records (issue 17).
+ *
+ * The records in cases/fem/ are results of an explicit FEM of the same cushions (membrane
+ * fabric, uniform-pressure chambers with vents, a rigid impactor; tools/fem/README.md), kept with
+ * their deck command, OpenRadioss commit, mesh and run time in each file's header.  No FEM runs
+ * here: the records are data.  What is checked:
+ *   - every record loads as a drop test and names its provenance;
+ *   - the lumped model, calibrated to all twelve demonstrator records (funnel slope and exhaust
+ *     scale jointly), rates at least "good" (ISO/TS 18571 > 0.80) on each record's ground force,
+ *     except the records docs/fem-comparison.md names with the reason, and calibration lowers
+ *     every record's residual; the exhaust scale ends on its lower bound, the sign of the
+ *     open-vent gap the doc describes (the FEM's fabric carries force the model does not have);
+ *   - on the records where the force is the chamber pressure (vents closed), the funnel slope
+ *     alone: every record "good", and the bundled cushion's funnel slope (the calibrated value
+ *     cases/demonstrator/cushion.yaml carries) inside the fitted 95 % interval. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "calibrate.h"
+#include "droptest.h"
+#include "iso18571.h"
+#include "tst.h"
+
+#define FEM_DEMO "cases/fem/demonstrator/validation.yaml"
+#define FEM_DEMO_CLOSED "cases/fem/demonstrator/validation-closed.yaml"
+
+/* Records whose calibrated rating may stay below "good", with the reason that
+ * docs/fem-comparison.md gives (kept in step by hand: the doc's table lists the same names). */
+static const struct {
+    const char *name, *reason;
+} FEM_EXCEPTIONS[] = {
+    {"m5.7-v3-open-h0.05", "open vents at 3 m/s: the longest, lowest pulse, where the membrane share of the FEM force is largest"},
+    {"m10.7-v3-open-h0.05", "the same at 10.7 kg"},
+    {NULL, NULL},
+};
+
+static int is_exception(const char *name)
+{
+    for (size_t k = 0; FEM_EXCEPTIONS[k].name; k++)
+        if (strcmp(FEM_EXCEPTIONS[k].name, name) == 0)
+            return 1;
+    return 0;
+}
+
+static int load(const char *path, cu_validation *vc)
+{
+    cu_error err;
+    if (cu_validation_load(path, vc, &err) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "%s:%d:%d: %s", err.file, err.line, err.column, err.message);
+        return -1;
+    }
+    return 0;
+}
+
+TEST(fem_records_load_with_their_provenance)
+{
+    cu_validation vc;
+    if (load(FEM_DEMO, &vc))
+        return;
+    CHECK_INT((int)vc.n_tests, 12); /* 5.7 and 10.7 kg x 3, 5.5, 7 m/s x vents open, closed */
+    for (size_t i = 0; i < vc.n_tests; i++) {
+        cu_dt_record rec;
+        cu_error err;
+        if (cu_droptest_read(&vc, i, &rec, &err) != CU_OK) {
+            tst_fail(__FILE__, __LINE__, "%s: %s", vc.test[i].name, err.message);
+            continue;
+        }
+        CHECK(strstr(rec.note, "FEM RECORD") != NULL);
+        CHECK(strstr(rec.note, "OpenRadioss bd4557b") != NULL);
+        CHECK(strstr(rec.note, "mesh 0.05 m") != NULL);
+        CHECK(rec.n > 500 && rec.has[CU_DT_GROUND_FORCE] && rec.has[CU_DT_ACCEL]);
+        /* the impact is resolved in the record: a pulse well above the cushion's weight */
+        CHECK(rec.peak > 200.0);
+        CHECK(rec.t_peak_s > rec.onset_s);
+        cu_dt_record_free(&rec);
+    }
+    cu_validation_free(&vc);
+}
+
+static int fit(const char *path, int n_fit, cu_validation *vc, cu_cal_result *r)
+{
+    if (load(path, vc))
+        return -1;
+    cu_cal_opts o;
+    memset(&o, 0, sizeof o);
+    o.n_fit = n_fit;
+    o.fit[0] = CU_CAL_FUNNEL;
+    o.fit[1] = CU_CAL_EXHAUST;
+    cu_error err;
+    if (cu_calibrate(vc, &o, r, &err) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "calibrate %s: %s", path, err.message);
+        cu_validation_free(vc);
+        return -1;
+    }
+    return 0;
+}
+
+/* Every record rated "good" after calibration unless it is a listed exception; the joint cost
+ * falls and no record's rating drops by more than 0.02. */
+static void check_ratings(const cu_validation *vc, const cu_cal_result *r, int exceptions_allowed)
+{
+    for (size_t i = 0; i < r->n_tests; i++) {
+        const cu_cal_eval *n = &r->nominal_eval[i], *f = &r->final_eval[i];
+        CHECK(n->ok && f->ok && f->rated[CU_DT_GROUND_FORCE]);
+        if (!f->ok || !f->rated[CU_DT_GROUND_FORCE])
+            continue;
+        double after = f->rating[CU_DT_GROUND_FORCE].overall;
+        if (!(exceptions_allowed && is_exception(vc->test[i].name)) && !(after > 0.80))
+            tst_fail(__FILE__, __LINE__, "%s: calibrated ground-force rating %.3f is not good (> 0.80)",
+                     vc->test[i].name, after);
+        /* the fit lowers the joint cost; no single record may lose more than a trace of its rating */
+        double before = n->rating[CU_DT_GROUND_FORCE].overall;
+        if (!(after >= before - 0.02))
+            tst_fail(__FILE__, __LINE__, "%s: calibration lowered the rating %.3f -> %.3f", vc->test[i].name, before,
+                     after);
+    }
+    CHECK(r->cost_final <= r->cost_initial);
+}
+
+TEST(fem_joint_calibration_rates_good_except_the_documented_records)
+{
+    cu_validation vc;
+    cu_cal_result r;
+    if (fit(FEM_DEMO, 2, &vc, &r))
+        return;
+    CHECK(r.converged);
+    CHECK(r.cost_final < 0.5 * r.cost_initial);
+    check_ratings(&vc, &r, 1);
+    /* the exceptions are still below "good" (else the doc's list is stale) */
+    for (size_t i = 0; i < r.n_tests; i++)
+        if (is_exception(vc.test[i].name) && r.final_eval[i].ok)
+            CHECK(r.final_eval[i].rating[CU_DT_GROUND_FORCE].overall <= 0.80);
+    /* the open-vent gap: the fit wants less exhaust than any physical vent, down to its bound */
+    int je = r.param[0] == CU_CAL_EXHAUST ? 0 : 1;
+    CHECK(r.param[je] == CU_CAL_EXHAUST);
+    CHECK(r.at_bound[je]);
+    cu_cal_result_free(&r);
+    cu_validation_free(&vc);
+}
+
+TEST(fem_closed_vents_funnel_slope_holds_the_bundled_value)
+{
+    cu_validation vc;
+    cu_cal_result r;
+    if (fit(FEM_DEMO_CLOSED, 1, &vc, &r))
+        return;
+    CHECK(r.converged);
+    CHECK(r.identifiable);
+    CHECK_INT(r.param[0], CU_CAL_FUNNEL);
+    check_ratings(&vc, &r, 0);
+    double s = vc.cushion.funnel_slope;
+    CHECK(fabs(s - 1.0) > 1e-9); /* the bundled cushion carries the calibrated value, not the geometric 1 */
+    if (!(s >= r.ci_low[0] && s <= r.ci_high[0]))
+        tst_fail(__FILE__, __LINE__, "bundled funnel slope %.4g outside the FEM-calibrated interval %.4g .. %.4g", s,
+                 r.ci_low[0], r.ci_high[0]);
+    /* an informative interval: narrower than the +-20 % the uncertainty cases assumed before */
+    CHECK(r.ci_high[0] - r.ci_low[0] < 0.4);
+    cu_cal_result_free(&r);
+    cu_validation_free(&vc);
+}
