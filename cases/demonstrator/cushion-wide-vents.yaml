@@ -19,5 +19,6 @@ cushion:
   vents: {chamber: upper, count: 8, area: {min: 0 m^2, max: 0.4 m^2}, discharge_coefficient: 0.6}  # max assumed (see above)
   leakage: {effective_area: 0.003 m^2}         # assumed size
   frame: {tube_diameter: 0.1 m, pressure: 0.3 bar}   # diameter from the paper, pressure assumed
+  top_sheet: {funnel_slope: 1.07}   # CALIBRATED against the FEM, as in cushion.yaml
   initial_overpressure: 0 Pa
 ambient: {pressure: 101325 Pa, temperature: 20 degC, gravity: 9.81 m/s^2}
