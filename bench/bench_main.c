@@ -20,6 +20,9 @@
 #include <sys/wait.h>
 #include <time.h>
 
+#include "case.h"
+#include "certify.h"
+#include "certify_output.h"
 #include "config.h"
 #include "convergence.h"
 #include "metrics.h"
@@ -196,12 +199,18 @@ static int has_verb(const char *bin, const char *verb)
     return system(cmd) == 0;
 }
 
+static void certify_scaling(void);
+
 int main(void)
 {
     gsl_set_error_handler_off();
     const char *bin = getenv("CUSHION_BIN");
     if (!bin)
         bin = "./cushion";
+    if (getenv("CUSHION_BENCH_SCALING_ONLY")) { /* the thread-scaling lines alone (speedpar) */
+        certify_scaling();
+        return 0;
+    }
     cu_scene s;
     cu_error e;
     cu_error_clear(&e);
@@ -279,6 +288,7 @@ int main(void)
         snprintf(cmd, sizeof cmd, "%s certify cases/sp16/certify.yaml --jobs 2 --out /tmp/cushion-bench-c2 >/dev/null 2>&1", bin);
         t2 = timed(cmd);
         printf("  --jobs 1 %.2f s, --jobs 2 %.2f s, speed-up %.2f\n", t1, t2, t2 > 0 ? t1 / t2 : 0.0);
+        certify_scaling();
         /* issue 13: the robust + probabilistic certification of the bundled example (goal: under a
          * minute on 2 cores); the simulation count is read back from its results */
         printf("\n== certify with uncertainty: cases/sp16/certify-uncertainty.yaml, --jobs 2\n");
@@ -320,4 +330,73 @@ int main(void)
         }
     }
     return 0;
+}
+
+/* ---- issue 14, the parallel part (speedpar): load-independent thread scaling ------------------ */
+
+/* One in-process certification of the SP 16 matrix on `jobs` threads, outputs written to dir:
+ * wall time, and the CPU time of the critical path -- the calling thread's CPU outside the pool
+ * (prepare, hashing, writing results.json/series.json) plus the busiest pool thread's CPU.  On an
+ * idle machine with `jobs` cores the run lasts that long; unlike wall time, it does not depend
+ * on what else the machine runs.  0 on success. */
+static int certify_once(int jobs, const char *dir, double *wall_s, double *critical_cpu_s, double *cpu_total_s)
+{
+    cu_error e;
+    cu_error_clear(&e);
+    cu_case *cs = calloc(1, sizeof *cs);
+    cu_cert_inputs *in = calloc(1, sizeof *in);
+    cu_certification cert;
+    memset(&cert, 0, sizeof cert);
+    int rc = -1;
+    if (!cs || !in || cu_case_load("cases/sp16/certify.yaml", NULL, cs, &e) != CU_OK)
+        goto done;
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "mkdir -p %s", dir);
+    if (system(cmd) != 0)
+        goto done;
+    double t0 = now_s(), c0 = thread_cpu_s();
+    struct timespec p0;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &p0);
+    if (cu_certify_prepare(cs, &cert, &e) != CU_OK || cu_cert_hash_inputs(cs, in, &e) != CU_OK)
+        goto done;
+    cert.series_in_workers = 1;
+    if (cu_certify_run(&cert, jobs, &e) != CU_OK || cu_cert_write_outputs(&cert, in, dir, NULL, &e) != CU_OK)
+        goto done;
+    struct timespec p1;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &p1);
+    *wall_s = now_s() - t0;
+    *critical_cpu_s = thread_cpu_s() - c0 - cert.pool_cpu_caller_s + cert.pool_cpu_max_s;
+    *cpu_total_s = (double)(p1.tv_sec - p0.tv_sec) + 1e-9 * (double)(p1.tv_nsec - p0.tv_nsec);
+    rc = 0;
+done:
+    if (rc)
+        printf("  certify --jobs %d failed: %s\n", jobs, e.message);
+    cu_certification_free(&cert);
+    if (cs)
+        cu_case_free(cs);
+    free(cs);
+    free(in);
+    return rc;
+}
+
+/* `certify_scaling: X` -- wall(1 thread) / wall(2 threads), measured one after the other, and
+ * `certify_scaling_cpu: X` -- CPU(1 thread) / critical-path CPU(2 threads), the scaling an idle
+ * two-core machine shows (issue 14: >= 1.8). */
+static void certify_scaling(void)
+{
+    double la[3] = {-1, -1, -1};
+    FILE *fp = fopen("/proc/loadavg", "r");
+    if (fp) {
+        if (fscanf(fp, "%lf %lf %lf", &la[0], &la[1], &la[2]) != 3)
+            la[0] = -1;
+        fclose(fp);
+    }
+    printf("\n== certify scaling: SP 16 matrix in-process, 1 and 2 threads (load average %.2f)\n", la[0]);
+    double w1, k1, t1, w2, k2, t2;
+    if (certify_once(1, "/tmp/cushion-bench-s1", &w1, &k1, &t1) || certify_once(2, "/tmp/cushion-bench-s2", &w2, &k2, &t2))
+        return;
+    printf("  1 thread : %.3f s wall, %.3f s CPU\n", w1, t1);
+    printf("  2 threads: %.3f s wall, %.3f s CPU, critical path (serial part + busiest thread) %.3f s CPU\n", w2, t2, k2);
+    printf("certify_scaling: %.2f\n", w2 > 0 ? w1 / w2 : 0.0);
+    printf("certify_scaling_cpu: %.2f\n", k2 > 0 ? t1 / k2 : 0.0);
 }

@@ -1,5 +1,6 @@
 /* certify.c -- the test matrix of a case: scenes, parallel runs, fail-safe verdicts. */
 #include "certify.h"
+#include "certify_series.h"
 #include "pool.h"
 #include "uncert_run.h"
 
@@ -176,6 +177,9 @@ cu_status cu_certify_prepare(const cu_case *cs, cu_certification *cert, cu_error
 void cu_cert_scene_release(cu_cert_scene *sc)
 {
     cu_series_free(&sc->series);
+    free(sc->series_text);
+    sc->series_text = NULL;
+    sc->series_text_len = 0;
     free(sc->clip_cont);
     free(sc->clip_cum);
     sc->clip_cont = sc->clip_cum = NULL;
@@ -475,7 +479,11 @@ static void *ws_init(void *ctx, int *fail)
 static int ws_run(void *ctx, void *ws, size_t i)
 {
     cu_certification *cert = ctx;
-    cu_certify_run_scene(cert->cs->std, &cert->scenes[i], ws);
+    cu_cert_scene *sc = &cert->scenes[i];
+    cu_certify_run_scene(cert->cs->std, sc, ws);
+    /* out of memory here is no error: the writer formats the scene itself */
+    if (cert->series_in_workers)
+        (void)cu_cert_series_format_scene(sc);
     return 0;
 }
 
@@ -495,7 +503,11 @@ cu_status cu_certify_run(cu_certification *cert, int jobs, cu_error *err)
         jobs = 1;
     double t0 = now_s();
     static const cu_pool_fns fns = {ws_init, ws_run, ws_fini};
-    cu_status st = cu_pool_run(cert->n_scenes, jobs, &fns, cert, &cert->jobs, err);
+    cu_pool_stats ps;
+    cu_status st = cu_pool_run_stats(cert->n_scenes, jobs, &fns, cert, &ps, err);
+    cert->jobs = ps.used;
+    cert->pool_cpu_max_s = ps.cpu_max_s;
+    cert->pool_cpu_caller_s = ps.cpu_caller_s;
     if (st)
         return st;
     cert->wall_s = now_s() - t0;

@@ -59,6 +59,8 @@ typedef struct {
     cu_sim_result res;
     cu_sim_errors errs;
     cu_series series;
+    char *series_text;          /* the scene's series.json element when a worker formatted it, or NULL */
+    size_t series_text_len;
     double *clip_cont, *clip_cum; /* the clip curve on the standard's grid (NaN: shorter than T) */
     double clip_figure;         /* clip level at the clip criterion's duration */
     cu_envelope_result env[CU_STD_MAX_CURVES];
@@ -91,7 +93,10 @@ typedef struct {
     size_t n_pass, n_fail, n_inconclusive;
     int n_declared_fail;
     int jobs;
+    int series_in_workers;      /* set before cu_certify_run: workers format series.json (certify_series.h) */
     double wall_s;
+    /* CPU of the run's busiest thread and of the calling thread (pool.h cu_pool_stats): timing */
+    double pool_cpu_max_s, pool_cpu_caller_s;
     struct cu_unc_result *unc;  /* owned; the uncertainty statements (uncert_run.h), NULL without */
 } cu_certification;
 

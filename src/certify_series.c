@@ -1,9 +1,52 @@
 /* certify_series.c -- series.json of a certification (certify_series.h). */
+#define _POSIX_C_SOURCE 200809L /* open_memstream */
 #include "certify_series.h"
+
+#include <stdlib.h>
 
 #include "certify_output.h"
 #include "json.h"
 #include "sim_output.h"
+
+/* One element of the "scenes" array, the same bytes whether a worker formats it beforehand or
+ * cu_cert_series_json formats it in place. */
+static void scene_json(cu_json *j, const cu_cert_scene *sc)
+{
+    cu_json_begin_object(j);
+    cu_json_kv_int(j, "index", (long)sc->index);
+    cu_json_kv_string(j, "id", sc->id);
+    cu_json_kv_string(j, "name", sc->scene.name);
+    if (sc->sim_status == CU_OK) {
+        cu_json_key(j, "series");
+        cu_series_json(j, &sc->series, &sc->res, CU_CERT_SERIES_POINTS);
+    } else {
+        cu_json_kv_null(j, "series");
+    }
+    cu_json_end_object(j);
+}
+
+int cu_cert_series_format_scene(cu_cert_scene *sc)
+{
+    free(sc->series_text);
+    sc->series_text = NULL;
+    sc->series_text_len = 0;
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *fp = open_memstream(&buf, &len);
+    if (!fp)
+        return -1;
+    cu_json j;
+    cu_json_init(&j, fp, 0);
+    scene_json(&j, sc);
+    int bad = ferror(fp);
+    if (fclose(fp) || bad) {
+        free(buf);
+        return -1;
+    }
+    sc->series_text = buf;
+    sc->series_text_len = len;
+    return 0;
+}
 
 void cu_cert_series_json(FILE *fp, const cu_certification *cert)
 {
@@ -16,17 +59,10 @@ void cu_cert_series_json(FILE *fp, const cu_certification *cert)
     cu_json_begin_array(&j);
     for (size_t i = 0; i < cert->n_scenes; i++) {
         const cu_cert_scene *sc = &cert->scenes[i];
-        cu_json_begin_object(&j);
-        cu_json_kv_int(&j, "index", (long)sc->index);
-        cu_json_kv_string(&j, "id", sc->id);
-        cu_json_kv_string(&j, "name", sc->scene.name);
-        if (sc->sim_status == CU_OK) {
-            cu_json_key(&j, "series");
-            cu_series_json(&j, &sc->series, &sc->res, CU_CERT_SERIES_POINTS);
-        } else {
-            cu_json_kv_null(&j, "series");
-        }
-        cu_json_end_object(&j);
+        if (sc->series_text)
+            cu_json_raw(&j, sc->series_text, sc->series_text_len);
+        else
+            scene_json(&j, sc);
     }
     cu_json_end_array(&j);
     cu_json_end_object(&j);

@@ -18,6 +18,14 @@
 #define CU_SERIES_FORMAT "cushion-series"
 #define CU_SERIES_FORMAT_VERSION 1
 
+/* Writes a scene's element from its series_text when a worker formatted it (cu_certify_run with
+ * cert->series_in_workers), else formats it here. */
 void cu_cert_series_json(FILE *fp, const cu_certification *cert);
+
+/* Formats the scene's element of "scenes" into sc->series_text (replacing one made before):
+ * what the workers of cu_certify_run do so that the main thread only copies bytes (issue 14:
+ * formatting 6 MB of numbers was a quarter of the SP 16 run, all of it serial).  0, or -1 when
+ * out of memory (series_text stays NULL and cu_cert_series_json formats the scene itself). */
+int cu_cert_series_format_scene(cu_cert_scene *sc);
 
 #endif

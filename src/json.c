@@ -160,6 +160,12 @@ void cu_json_null(cu_json *j)
     fputs("null", j->fp);
 }
 
+void cu_json_raw(cu_json *j, const char *text, size_t len)
+{
+    before_item(j);
+    fwrite(text, 1, len, j->fp);
+}
+
 void cu_json_kv_number(cu_json *j, const char *key, double v) { cu_json_key(j, key); cu_json_number(j, v); }
 void cu_json_kv_int(cu_json *j, const char *key, long v) { cu_json_key(j, key); cu_json_int(j, v); }
 void cu_json_kv_string(cu_json *j, const char *key, const char *s) { cu_json_key(j, key); cu_json_string(j, s); }

@@ -30,6 +30,10 @@ void cu_json_int(cu_json *j, long v);
 void cu_json_string(cu_json *j, const char *s);
 void cu_json_bool(cu_json *j, int b);
 void cu_json_null(cu_json *j);
+/* A complete value formatted beforehand by another compact writer (pretty = 0, started at depth
+ * 0), e.g. on a worker thread: written as it is, after the separator.  Compact writers only:
+ * a pretty writer would indent the value differently where it lands. */
+void cu_json_raw(cu_json *j, const char *text, size_t len);
 
 /* key + value shorthands */
 void cu_json_kv_number(cu_json *j, const char *key, double v);

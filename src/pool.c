@@ -2,6 +2,8 @@
 #include "pool.h"
 
 #include <pthread.h>
+#include <string.h>
+#include <time.h>
 
 typedef struct {
     size_t n, next;
@@ -10,18 +12,39 @@ typedef struct {
     pthread_mutex_t mu;
     int stop, no_ws;
     size_t failed_task;
+    cu_pool_stats stats;
 } pool;
 
-static void *worker(void *arg)
+static double thread_cpu_s(void)
 {
-    pool *p = arg;
+    struct timespec ts;
+    if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts))
+        return 0.0;
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* The CPU a thread spent in the pool, for the busiest-thread figure (load-independent scaling). */
+static void add_cpu(pool *p, double cpu_s, int caller)
+{
+    pthread_mutex_lock(&p->mu);
+    p->stats.cpu_sum_s += cpu_s;
+    if (cpu_s > p->stats.cpu_max_s)
+        p->stats.cpu_max_s = cpu_s;
+    if (caller)
+        p->stats.cpu_caller_s = cpu_s;
+    pthread_mutex_unlock(&p->mu);
+}
+
+static void work(pool *p, int caller)
+{
+    double c0 = thread_cpu_s();
     int fail = 0;
     void *ws = p->fns->init ? p->fns->init(p->ctx, &fail) : NULL;
     if (fail) {
         pthread_mutex_lock(&p->mu);
         p->no_ws++;
         pthread_mutex_unlock(&p->mu);
-        return NULL; /* the other threads take its share */
+        return; /* the other threads take its share */
     }
     for (;;) {
         pthread_mutex_lock(&p->mu);
@@ -41,11 +64,28 @@ static void *worker(void *arg)
     }
     if (p->fns->fini)
         p->fns->fini(p->ctx, ws);
+    add_cpu(p, thread_cpu_s() - c0, caller);
+}
+
+static void *worker(void *arg)
+{
+    work(arg, 0);
     return NULL;
 }
 
 cu_status cu_pool_run(size_t n, int jobs, const cu_pool_fns *fns, void *ctx, int *used, cu_error *err)
 {
+    cu_pool_stats s;
+    cu_status st = cu_pool_run_stats(n, jobs, fns, ctx, &s, err);
+    if (used)
+        *used = s.used;
+    return st;
+}
+
+cu_status cu_pool_run_stats(size_t n, int jobs, const cu_pool_fns *fns, void *ctx, cu_pool_stats *stats,
+                            cu_error *err)
+{
+    memset(stats, 0, sizeof *stats);
     if (jobs < 1)
         jobs = 1;
     if ((size_t)jobs > n)
@@ -62,12 +102,12 @@ cu_status cu_pool_run(size_t n, int jobs, const cu_pool_fns *fns, void *ctx, int
             break; /* fewer threads: the others (and this one) take the rest */
         started++;
     }
-    worker(&p);
+    work(&p, 1);
     for (int t = 0; t < started; t++)
         pthread_join(tid[t], NULL);
     pthread_mutex_destroy(&p.mu);
-    if (used)
-        *used = started + 1;
+    *stats = p.stats;
+    stats->used = started + 1;
     if (p.no_ws == started + 1)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (no thread could make its workspace)");
     if (p.stop)

@@ -24,4 +24,18 @@ typedef struct {
  * on the calling thread, CU_EINTERNAL when a task stopped the pool (err says which). */
 cu_status cu_pool_run(size_t n, int jobs, const cu_pool_fns *fns, void *ctx, int *used, cu_error *err);
 
+/* CPU time of the threads of a run (CLOCK_THREAD_CPUTIME_ID; timing only, never a result).  The
+ * busiest thread's CPU is the run's length on an idle machine, whatever the load of this one:
+ * `make bench` derives the 1-to-2-thread scaling from it (docs/design.md, "Threads"). */
+typedef struct {
+    int used;             /* threads that ran */
+    double cpu_sum_s;     /* all threads */
+    double cpu_max_s;     /* the busiest thread */
+    double cpu_caller_s;  /* the calling thread's share */
+} cu_pool_stats;
+
+/* cu_pool_run with the CPU figures in *stats (not NULL). */
+cu_status cu_pool_run_stats(size_t n, int jobs, const cu_pool_fns *fns, void *ctx, cu_pool_stats *stats,
+                            cu_error *err);
+
 #endif

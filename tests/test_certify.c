@@ -11,6 +11,7 @@
 #include "case.h"
 #include "certify.h"
 #include "certify_output.h"
+#include "certify_series.h"
 #include "standard.h"
 #include "tst.h"
 
@@ -504,6 +505,49 @@ TEST(certify_real_solver_failure_and_max_time_are_inconclusive)
     CHECK_INT(cert.scenes[0].res.end, CU_END_MAX_TIME);
     CHECK_INT(cert.scenes[0].verdict, CU_VERDICT_INCONCLUSIVE);
     CHECK_INT(cert.overall, CU_VERDICT_INCONCLUSIVE);
+    cu_certification_free(&cert);
+    cu_case_free(cs);
+    free(cs);
+}
+
+/* series.json from the elements the workers formatted (cu_certify_run with series_in_workers) is
+ * byte for byte the file the writer formats itself, also for a scene whose run failed. */
+TEST(certify_series_formatted_on_workers_same_bytes)
+{
+    char path[1200];
+    cu_case *cs = calloc(1, sizeof *cs);
+    cu_error err;
+    write_case(tmp_path(path, sizeof path, "series.yaml"), "standards/din14151-3.yaml",
+               "  vents: {area: 0.5 m^2}\n"
+               "  restrict: {masses: [150 kg, 50 kg], positions: [centre], impactors: [sphere]}\n");
+    CHECK_INT(cu_case_load(path, NULL, cs, &err), CU_OK);
+    cu_certification cert;
+    CHECK_INT(cu_certify_prepare(cs, &cert, &err), CU_OK);
+    cert.series_in_workers = 1;
+    CHECK_INT(cu_certify_run(&cert, 2, &err), CU_OK);
+    CHECK_INT(cert.n_scenes, 2);
+    /* a failed run as the second scene: its element carries "series": null */
+    cert.scenes[1].sim_status = CU_EINTERNAL;
+    CHECK_INT(cu_cert_series_format_scene(&cert.scenes[1]), 0);
+    char *a = NULL, *b = NULL;
+    size_t na = 0, nb = 0;
+    FILE *fa = open_memstream(&a, &na);
+    cu_cert_series_json(fa, &cert);
+    fclose(fa);
+    for (size_t i = 0; i < cert.n_scenes; i++) {
+        CHECK(cert.scenes[i].series_text != NULL);
+        free(cert.scenes[i].series_text);
+        cert.scenes[i].series_text = NULL;
+    }
+    FILE *fb = open_memstream(&b, &nb);
+    cu_cert_series_json(fb, &cert);
+    fclose(fb);
+    CHECK(na > 1000);
+    CHECK_INT(na, nb);
+    CHECK(na == nb && memcmp(a, b, na) == 0);
+    CHECK(strstr(a, "\"series\":null") != NULL);
+    free(a);
+    free(b);
     cu_certification_free(&cert);
     cu_case_free(cs);
     free(cs);

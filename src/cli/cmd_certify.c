@@ -117,6 +117,8 @@ int cu_cmd_certify(int argc, char **argv)
     }
     if (!quiet)
         fprintf(table, "certify: %zu scenes on %d thread%s ...\n", cert.n_scenes, jobs, jobs == 1 ? "" : "s");
+    /* series.json is always written: format it on the workers, not serially afterwards */
+    cert.series_in_workers = 1;
     if (cu_certify_run(&cert, jobs, &err) != CU_OK) {
         rc = cu_cli_report_error(&err);
         goto done;
