@@ -5,20 +5,28 @@
 #   make test      build and run the test suite (last line: "N passed, N failed")
 #   make sanitize  the whole suite under AddressSanitizer + UndefinedBehaviorSanitizer
 #   make bench     benchmark figures (never asserted by tests)
-#   make install   the program, man page, data, completion, library, header and cushion.pc
+#   make install   the program and its drawing module, man page, data, completion, library, header and cushion.pc
 #                  under $(DESTDIR)$(PREFIX) (PREFIX default /usr/local); make uninstall
 #   make fuzz      libFuzzer on every input loader, FUZZ_SECONDS each (clang; tests/fuzz/README)
 
 CC      ?= cc
 PKGS    := gsl nlopt cairo pangocairo fontconfig yaml-0.1
+# The program links only these; the drawing stack (cairo, pango, fontconfig) is in cushion-draw.so,
+# opened by the verbs that draw (src/cli/draw_api.h; docs/design.md, "Start-up").
+CORE_PKGS := gsl nlopt yaml-0.1
 DEBS    := libgsl-dev libnlopt-dev libcairo2-dev libpango1.0-dev libyaml-dev pkg-config \
            fonts-dejavu-core poppler-utils
 BUILD   ?= build
 OPT     ?= -O2 -g
-CFLAGS  += -std=c11 -Wall -Wextra $(OPT) -D_POSIX_C_SOURCE=200809L -Isrc
+# -fPIC: the objects also go into cushion-draw.so; -fno-semantic-interposition keeps the inlining
+# of -fPIE (no symbol of ours is interposed).
+CFLAGS  += -std=c11 -Wall -Wextra $(OPT) -D_POSIX_C_SOURCE=200809L -Isrc -fPIC -fno-semantic-interposition
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
 LDLIBS  += $(PKG_LIBS) -lm -lpthread
+CORE_LIBS = $(shell pkg-config --libs $(CORE_PKGS) 2>/dev/null) -lm -lpthread
+# --as-needed: no library the program does not call is loaded at start-up; -O1: a smaller hash table
+BIN_LDFLAGS := -Wl,--as-needed -Wl,-O1
 
 LIB_SRC  := $(sort $(wildcard src/*.c))
 CLI_SRC  := $(sort $(wildcard src/cli/*.c))
@@ -29,6 +37,11 @@ CLI_OBJ  := $(CLI_SRC:%.c=$(BUILD)/%.o)
 TEST_OBJ := $(TEST_SRC:%.c=$(BUILD)/%.o)
 BENCH_OBJ:= $(BENCH_SRC:%.c=$(BUILD)/%.o)
 BIN      ?= cushion
+# The drawing code: in libcushion.a (for programs of one's own) and in cushion-draw.so, not in the program.
+DRAW_SRC := $(filter src/report%.c src/chart.c src/pdfdoc.c,$(LIB_SRC))
+DRAW_OBJ := $(DRAW_SRC:%.c=$(BUILD)/%.o)
+CORE_OBJ := $(filter-out $(DRAW_OBJ),$(LIB_OBJ))
+DRAW_MOD := $(BUILD)/cushion-draw.so
 
 # Installation directories (GNU names; override any of them on the command line).
 PREFIX     ?= /usr/local
@@ -61,8 +74,26 @@ $(BUILD)/libcushion.a: $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
-$(BIN): $(CLI_OBJ) $(BUILD)/libcushion.a
-	$(CC) $(CFLAGS) -o $@ $^ $(LDFLAGS) $(LDLIBS)
+$(BUILD)/libcushion-core.a: $(CORE_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+# The module: its table, the drawing objects and the core objects they use (its own copies; the
+# library keeps no global state, so two copies do not disagree); the map exports the table alone.
+$(DRAW_MOD): $(BUILD)/src/drawmod/cushion_draw.o $(DRAW_OBJ) $(BUILD)/libcushion-core.a src/drawmod/cushion_draw.map
+	$(CC) $(CFLAGS) -shared -o $@ $(filter %.o %.a,$^) -Wl,--version-script=src/drawmod/cushion_draw.map \
+	  $(BIN_LDFLAGS) $(LDFLAGS) $(LDLIBS)
+
+# Where the program looks for the module besides its own directory and <bindir>/../lib/cushion
+# (src/cli/draw_load.c); the stamp changes only with them, like datadir.stamp.
+$(BUILD)/drawdir.stamp: FORCE
+	@mkdir -p $(dir $@)
+	@echo '$(abspath $(BUILD)) $(LIBDIR)/cushion' | cmp -s - $@ || echo '$(abspath $(BUILD)) $(LIBDIR)/cushion' > $@
+$(BUILD)/src/cli/draw_load.o: $(BUILD)/drawdir.stamp
+$(BUILD)/src/cli/draw_load.o: CFLAGS += -DCU_DRAW_BUILD_DIR='"$(abspath $(BUILD))"' -DCU_DRAW_LIBDIR='"$(LIBDIR)/cushion"'
+
+$(BIN): $(CLI_OBJ) $(BUILD)/libcushion-core.a | $(DRAW_MOD)
+	$(CC) $(CFLAGS) -o $@ $^ $(BIN_LDFLAGS) $(LDFLAGS) $(CORE_LIBS)
 
 $(BUILD)/run-tests: $(TEST_OBJ) $(BUILD)/libcushion.a
 	$(CC) $(CFLAGS) -o $@ $^ $(LDFLAGS) $(LDLIBS)
@@ -120,10 +151,11 @@ $(BUILD)/cushion.pc: cushion.pc.in src/version.h FORCE
 	     -e 's|@DATADIR@|$(DATADIR)|g' -e 's|@VERSION@|$(VERSION)|g' -e 's|@REQUIRES@|$(PKGS)|g' cushion.pc.in > $@.tmp
 	@cmp -s $@.tmp $@ && rm -f $@.tmp || mv $@.tmp $@
 
-install: $(BIN) $(BUILD)/libcushion.a $(BUILD)/cushion.pc
+install: $(BIN) $(DRAW_MOD) $(BUILD)/libcushion.a $(BUILD)/cushion.pc
 	$(INSTALL) -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(BASHCOMPDIR) \
-	  $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(INCLUDEDIR)/cushion $(DESTDIR)$(DOCDIR)/examples
+	  $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(LIBDIR)/cushion $(DESTDIR)$(INCLUDEDIR)/cushion $(DESTDIR)$(DOCDIR)/examples
 	$(INSTALL) -m 755 $(BIN) $(DESTDIR)$(BINDIR)/cushion
+	$(INSTALL) -m 644 $(DRAW_MOD) $(DESTDIR)$(LIBDIR)/cushion/cushion-draw.so
 	sed 's|/usr/local/|$(PREFIX)/|g' man/cushion.1 > $(DESTDIR)$(MANDIR)/man1/cushion.1   # the page's FILES
 	chmod 644 $(DESTDIR)$(MANDIR)/man1/cushion.1
 	$(INSTALL) -m 644 completion/cushion.bash $(DESTDIR)$(BASHCOMPDIR)/cushion
@@ -142,7 +174,7 @@ install: $(BIN) $(BUILD)/libcushion.a $(BUILD)/cushion.pc
 uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/cushion $(DESTDIR)$(MANDIR)/man1/cushion.1 $(DESTDIR)$(BASHCOMPDIR)/cushion \
 	  $(DESTDIR)$(LIBDIR)/libcushion.a $(DESTDIR)$(LIBDIR)/pkgconfig/cushion.pc
-	rm -rf $(DESTDIR)$(INCLUDEDIR)/cushion $(DESTDIR)$(DATADIR) $(DESTDIR)$(DOCDIR)
+	rm -rf $(DESTDIR)$(INCLUDEDIR)/cushion $(DESTDIR)$(DATADIR) $(DESTDIR)$(DOCDIR) $(DESTDIR)$(LIBDIR)/cushion
 
 # One libFuzzer binary per loader (tests/fuzz/fuzz_target.c -DCU_FUZZ_<NAME>), the library built
 # with clang under ASan/UBSan into build-fuzz/; seeds are the bundled files of each kind.

@@ -89,6 +89,11 @@ struct cu_adapt_ws {
     cu_adapt_eval *cache;
     size_t n_cache, cap_cache;
     long sims;
+    /* kept across the runs of this workspace (one thread's): every run of a search has the same
+     * cushion, impactor and landing point, so the geometry tables are built once, not per run
+     * (issue 14: 6 % of adapt's CPU); NULL when out of memory (then built per run, same results) */
+    cu_geom_cache *gc;
+    cu_metrics_ws *mws;
 };
 
 cu_adapt_ws *cu_adapt_ws_alloc(const cu_scene *base, const cu_adapt_limits *lim, const cu_adapt_opts *opts)
@@ -110,6 +115,8 @@ cu_adapt_ws *cu_adapt_ws_alloc(const cu_scene *base, const cu_adapt_limits *lim,
     w->a_min = base->cushion.vent_area_min_m2;
     w->a_max = base->cushion.vent_area_max_m2;
     w->can_tip = cu_tipover_applicable(base);
+    w->gc = cu_geom_cache_alloc();
+    w->mws = cu_metrics_ws_alloc();
     return w;
 }
 
@@ -117,6 +124,8 @@ void cu_adapt_ws_free(cu_adapt_ws *w)
 {
     if (!w)
         return;
+    cu_geom_cache_free(w->gc);
+    cu_metrics_ws_free(w->mws);
     free(w->cache);
     free(w);
 }
@@ -190,7 +199,7 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
         st = cu_simulate_with_errors(s, &so, &r, own_clip ? &ser : NULL, &e, &e2);
         w->sims += 2;
     } else {
-        st = cu_simulate(s, &so, &r, own_clip ? &ser : NULL, &e2);
+        st = cu_simulate_cached(s, &so, w->mws, w->gc, &r, own_clip ? &ser : NULL, &e2);
         w->sims += 1;
     }
     if (st == CU_OK && own_clip) {
@@ -204,7 +213,7 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
             cu_sim_result r2;
             cu_error e3;
             cu_error_clear(&e3);
-            cu_status st2 = cu_simulate(&chk, &co, &r2, &ser, &e3);
+            cu_status st2 = cu_simulate_cached(&chk, &co, w->mws, w->gc, &r2, &ser, &e3);
             w->sims += 1;
             if (st2 == CU_OK) {
                 double a2 = own_clip_level(&ser, w->lim.clip_duration_s, w->lim.clip_cumulative);
