@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
 
@@ -200,6 +201,8 @@ static int has_verb(const char *bin, const char *verb)
 }
 
 static void certify_scaling(void);
+static void adapt_scaling(const char *bin);
+static void startup_cost(const char *bin);
 
 int main(void)
 {
@@ -207,8 +210,10 @@ int main(void)
     const char *bin = getenv("CUSHION_BIN");
     if (!bin)
         bin = "./cushion";
-    if (getenv("CUSHION_BENCH_SCALING_ONLY")) { /* the thread-scaling lines alone (speedpar) */
+    if (getenv("CUSHION_BENCH_SCALING_ONLY")) { /* the lines of the parallel part alone (speedpar) */
         certify_scaling();
+        adapt_scaling(bin);
+        startup_cost(bin);
         return 0;
     }
     cu_scene s;
@@ -328,6 +333,8 @@ int main(void)
             double t = timed(cmd);
             printf("  lookup: %.2f ms per call (process start included, mean of 20)\n", t > 0 ? 1e3 * t / 20 : -1.0);
         }
+        adapt_scaling(bin);
+        startup_cost(bin);
     }
     return 0;
 }
@@ -399,4 +406,92 @@ static void certify_scaling(void)
     printf("  2 threads: %.3f s wall, %.3f s CPU, critical path (serial part + busiest thread) %.3f s CPU\n", w2, t2, k2);
     printf("certify_scaling: %.2f\n", w2 > 0 ? w1 / w2 : 0.0);
     printf("certify_scaling_cpu: %.2f\n", k2 > 0 ? t1 / k2 : 0.0);
+}
+
+/* CPU seconds (user + system) of the children that ended so far. */
+static double children_cpu_s(void)
+{
+    struct rusage ru;
+    if (getrusage(RUSAGE_CHILDREN, &ru))
+        return 0.0;
+    return (double)(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * (double)(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+/* The first integer after `"key": ` in a file, or -1. */
+static long json_long(const char *path, const char *key)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp)
+        return -1;
+    char line[1024], pat[128];
+    snprintf(pat, sizeof pat, " \"%s\": %%ld", key);
+    long v = -1;
+    while (v < 0 && fgets(line, sizeof line, fp))
+        if (sscanf(line, pat, &v) != 1)
+            v = -1;
+    fclose(fp);
+    return v;
+}
+
+/* issue 14: adapt's cost is linear in areas and in map points.  CPU time of the program (not wall:
+ * it does not depend on the machine's load) per area of the table alone (--no-maps
+ * --no-sensitivity) at several sizes, then per map point from a 3x3 run with maps (11 x 11
+ * points of the case) less the 3x3 table.  `adapt_cpu_per_area_s: X` is the mean over the sizes. */
+static void adapt_scaling(const char *bin)
+{
+    printf("\n== adapt cost per area and per map point: cases/demonstrator/adapt.yaml, --jobs 2, CPU time\n");
+    const char *sizes[3] = {"2x2", "3x3", "5x5"};
+    int areas[3] = {4, 9, 25};
+    double per_area_sum = 0.0, table3 = -1.0;
+    int n_ok = 0;
+    char cmd[1024];
+    for (int i = 0; i < 3; i++) {
+        snprintf(cmd, sizeof cmd,
+                 "%s adapt cases/demonstrator/adapt.yaml --areas %s --no-maps --no-sensitivity --jobs 2 --quiet "
+                 "--out /tmp/cushion-bench-as%d >/dev/null 2>&1", bin, sizes[i], i);
+        double c0 = children_cpu_s(), t = timed(cmd), cpu = children_cpu_s() - c0;
+        if (t < 0) {
+            printf("  %s failed\n", sizes[i]);
+            continue;
+        }
+        char p[256];
+        snprintf(p, sizeof p, "/tmp/cushion-bench-as%d/adaptation.json", i);
+        long sims = json_long(p, "simulations_table");
+        printf("  table %s: %6.2f s CPU, %6.3f s CPU per area, %5ld simulations (%.0f per area)\n", sizes[i], cpu,
+               cpu / areas[i], sims, sims > 0 ? (double)sims / areas[i] : 0.0);
+        per_area_sum += cpu / areas[i];
+        n_ok++;
+        if (i == 1)
+            table3 = cpu;
+    }
+    if (n_ok)
+        printf("adapt_cpu_per_area_s: %.3f\n", per_area_sum / n_ok);
+    snprintf(cmd, sizeof cmd,
+             "%s adapt cases/demonstrator/adapt.yaml --areas 3x3 --no-sensitivity --jobs 2 --quiet "
+             "--out /tmp/cushion-bench-am >/dev/null 2>&1", bin);
+    double c0 = children_cpu_s(), t = timed(cmd), cpu = children_cpu_s() - c0;
+    long sims = json_long("/tmp/cushion-bench-am/adaptation.json", "simulations_maps");
+    if (t >= 0 && table3 > 0) {
+        double per = (cpu - table3) / 121.0;
+        printf("  maps 11 x 11 on the 3x3 table: %.2f s CPU beyond the table, %.4f s CPU per map point, %ld simulations\n",
+               cpu - table3, per, sims);
+        printf("adapt_cpu_per_map_point_s: %.4f\n", per);
+    }
+}
+
+/* issue 14: process start-up of verbs that draw nothing (goal < 10 ms), as the CPU time of 50
+ * runs each (wall time on a loaded machine mostly measures the queue). */
+static void startup_cost(const char *bin)
+{
+    printf("\n== start-up: CPU per process, mean of 50 runs\n");
+    const char *what[3] = {"--version", "lookup --table /tmp/cushion-bench-as1/adaptation.yaml --mass 15kg --velocity 10m/s",
+                           "simulate cases/sp16/central-150kg-16m.yaml"};
+    const char *key[3] = {"startup_version_cpu_ms", "startup_lookup_cpu_ms", "simulate_cpu_ms"};
+    for (int i = 0; i < 3; i++) {
+        char cmd[1024];
+        snprintf(cmd, sizeof cmd, "for i in $(seq 50); do %s %s >/dev/null 2>&1; done", bin, what[i]);
+        double c0 = children_cpu_s(), w = timed(cmd), cpu = children_cpu_s() - c0;
+        printf("  cushion %-40.40s %6.2f ms CPU, %6.2f ms wall\n", what[i], 1e3 * cpu / 50, 1e3 * w / 50);
+        printf("%s: %.2f\n", key[i], 1e3 * cpu / 50);
+    }
 }

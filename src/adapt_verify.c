@@ -91,7 +91,16 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
         p->stability = x->can_tip ? r.tip.min_margin : NAN;
         p->end = (int)r.end;
         cu_series_free(&ser);
-        if (with_errors) {
+        if (with_errors && fabs(x->lim.clip_duration_s - 3e-3) <= 1e-12) {
+            /* the limit's clip is the result's 3 ms one: errest's own check run already gave its
+             * bar, by the rule below (a third run with the same settings would repeat that run
+             * for nothing: 40 % of the sampler's CPU, issue 14) */
+            p->consistent = e.consistent;
+            p->err_clearance_m = e.min_clearance_m;
+            p->err_stability = x->can_tip ? e.min_stability_margin : NAN;
+            double bar = x->lim.clip_cumulative ? e.clip3ms_cumulative_accel_g : e.clip3ms_accel_g;
+            p->err_accel_g = e.consistent && isfinite(p->accel_g) ? bar * gs : INFINITY;
+        } else if (with_errors) {
             p->consistent = e.consistent;
             p->err_clearance_m = e.min_clearance_m;
             p->err_stability = x->can_tip ? e.min_stability_margin : NAN;

@@ -58,18 +58,30 @@ static void collect_roots(roots *r)
         p = colon ? colon + 1 : p + len;
     }
     char exe[ROOT_LEN];
-    ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (k > 0) {
-        exe[k] = '\0';
-        char *slash = strrchr(exe, '/');
-        if (slash) {
-            *slash = '\0';
-            add_root(r, exe[0] ? exe : "/", exe[0] ? strlen(exe) : 1);
-            add_rootf(r, exe, "/..");
-            add_rootf(r, exe, "/../share/cushion");
-        }
+    if (cu_program_dir(exe, sizeof exe) == 0) {
+        add_root(r, exe, strlen(exe));
+        add_rootf(r, exe, "/..");
+        add_rootf(r, exe, "/../share/cushion");
     }
     add_root(r, CU_DATADIR, strlen(CU_DATADIR));
+}
+
+int cu_program_dir(char *out, size_t size)
+{
+    if (size < 2)
+        return -1;
+    ssize_t k = readlink("/proc/self/exe", out, size - 1);
+    if (k <= 0)
+        return -1;
+    out[k] = '\0';
+    char *slash = strrchr(out, '/');
+    if (!slash)
+        return -1;
+    if (slash == out)
+        slash[1] = '\0'; /* the program lies in / */
+    else
+        *slash = '\0';
+    return 0;
 }
 
 /* 0 when the joined path fits. */

@@ -32,6 +32,11 @@ int cu_datapath_resolve(const char *base_file, const char *rel, const char *subd
  * 0 found (path in out), 1 not found, -1 too long. */
 int cu_datapath_find(const char *subdir, const char *name, char *out, size_t size);
 
+/* The directory of the running program (from /proc/self/exe; "/" when it lies there): 0, or -1
+ * when it cannot be told or does not fit in size.  Also where the drawing module is looked for
+ * (src/cli/draw_load.c). */
+int cu_program_dir(char *out, size_t size);
+
 /* The search path of steps 2-4 as text, "DIR:DIR:...", for messages. */
 void cu_datapath_describe(char *out, size_t size);
 

@@ -495,7 +495,7 @@ TEST(install_into_destdir_runs_from_elsewhere_links_and_uninstalls)
         return;
     }
     static const char *const files[] = {
-        "bin/cushion", "share/man/man1/cushion.1", "share/bash-completion/completions/cushion", "lib/libcushion.a",
+        "bin/cushion", "lib/cushion/cushion-draw.so", "share/man/man1/cushion.1", "share/bash-completion/completions/cushion", "lib/libcushion.a",
         "lib/pkgconfig/cushion.pc", "include/cushion/cushion.h", "include/cushion/certify.h",
         "share/cushion/standards/din14151-3.yaml", "share/cushion/templates/manufacturer-dossier.yaml",
         "share/cushion/templates/fire-service-placard.yaml", "share/cushion/cases/sp16/certify.yaml",

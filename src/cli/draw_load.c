@@ -12,8 +12,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
+#include <unistd.h> /* access */
 
+#include "datapath.h"
 #include "version.h"
 
 #ifndef CU_DRAW_BUILD_DIR
@@ -43,8 +44,8 @@ static cu_status open_module(const char *path, const cu_draw_api **out, cu_error
     return CU_OK;
 }
 
-/* The module in *out, or an error (*out NULL).  A module found but not loadable is an error, not a reason to
- * try the next place: a broken installation must not draw with another build's code. */
+/* The module in *out, or an error (*out NULL).  A module found but not loadable is an error, not
+ * a reason to try the next place: a broken installation must not draw with another build's code. */
 static cu_status draw_api(const cu_draw_api **out, cu_error *err)
 {
     *out = NULL;
@@ -54,25 +55,21 @@ static cu_status draw_api(const cu_draw_api **out, cu_error *err)
     char cand[4][CU_ERR_PATH];
     int n = 0;
     char exe[CU_ERR_PATH];
-    ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (k > 0) {
-        exe[k] = '\0';
-        char *slash = strrchr(exe, '/');
-        if (slash) {
-            *slash = '\0';
-            snprintf(cand[n++], CU_ERR_PATH, "%.900s/%s", exe, CU_DRAW_MODULE_NAME);
-            snprintf(cand[n++], CU_ERR_PATH, "%.900s/../lib/cushion/%s", exe, CU_DRAW_MODULE_NAME);
-        }
+    if (cu_program_dir(exe, sizeof exe) == 0) {
+        snprintf(cand[n++], CU_ERR_PATH, "%.900s/%s", exe, CU_DRAW_MODULE_NAME);
+        snprintf(cand[n++], CU_ERR_PATH, "%.900s/../lib/cushion/%s", exe, CU_DRAW_MODULE_NAME);
     }
     snprintf(cand[n++], CU_ERR_PATH, "%.900s/%s", CU_DRAW_BUILD_DIR, CU_DRAW_MODULE_NAME);
     snprintf(cand[n++], CU_ERR_PATH, "%.900s/%s", CU_DRAW_LIBDIR, CU_DRAW_MODULE_NAME);
-    for (int i = 0; i < n; i++)
+    char tried[4 * 220] = "";
+    for (int i = 0; i < n; i++) {
         if (access(cand[i], R_OK) == 0)
             return open_module(cand[i], out, err);
+        size_t len = strlen(tried);
+        snprintf(tried + len, sizeof tried - len, "%s%.200s", i ? ", " : "", cand[i]);
+    }
     return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL,
-                 "the drawing module %s is in none of %.200s, %.200s, %.200s, %.200s (set " CU_DRAW_ENV
-                 " or reinstall cushion)",
-                 CU_DRAW_MODULE_NAME, cand[0], n > 2 ? cand[1] : "", cand[n - 2], cand[n - 1]);
+                        "the drawing module is in none of %s (set " CU_DRAW_ENV " or reinstall cushion)", tried);
 }
 
 cu_status cu_report_write(const char *results_json, const char *template_path, const char *out_pdf,
