@@ -474,18 +474,28 @@ TEST(certify_case_bad_files)
     free(cs);
 }
 
-TEST(certify_real_solver_failure_and_max_time_are_inconclusive)
+/* A case on the DIN standard with body's keys, loaded into cs and prepared into cert: 0 on success. */
+static int prepare_din(const char *name, const char *body, cu_case *cs, cu_certification *cert)
 {
     char path[1200];
+    cu_error err;
+    write_case(tmp_path(path, sizeof path, name), "standards/din14151-3.yaml", body);
+    CHECK_INT(cu_case_load(path, NULL, cs, &err), CU_OK);
+    CHECK_INT(cu_certify_prepare(cs, cert, &err), CU_OK);
+    return cert->n_scenes ? 0 : -1;
+}
+
+TEST(certify_real_solver_failure_and_max_time_are_inconclusive)
+{
     cu_case *cs = calloc(1, sizeof *cs);
     cu_error err;
-    /* a step limit far too small: the run fails */
-    write_case(tmp_path(path, sizeof path, "steps.yaml"), "standards/din14151-3.yaml",
-               "  vents: {area: 0.5 m^2}\n  solver: {max_steps: 20}\n"
-               "  restrict: {masses: [150 kg], positions: [centre], impactors: [sphere]}\n");
-    CHECK_INT(cu_case_load(path, NULL, cs, &err), CU_OK);
     cu_certification cert;
-    CHECK_INT(cu_certify_prepare(cs, &cert, &err), CU_OK);
+    /* a step limit far too small: the run fails */
+    if (prepare_din("steps.yaml",
+                    "  vents: {area: 0.5 m^2}\n  solver: {max_steps: 20}\n"
+                    "  restrict: {masses: [150 kg], positions: [centre], impactors: [sphere]}\n",
+                    cs, &cert))
+        goto out;
     CHECK_INT(cu_certify_run(&cert, 1, &err), CU_OK);
     CHECK_INT(cert.n_scenes, 1);
     CHECK(cert.scenes[0].sim_status != CU_OK);
@@ -495,18 +505,19 @@ TEST(certify_real_solver_failure_and_max_time_are_inconclusive)
     cu_case_free(cs);
 
     /* the impact cut short at max_time: no result, never a PASS */
-    write_case(path, "standards/din14151-3.yaml",
-               "  vents: {area: 0.5 m^2}\n  solver: {max_time: 20 ms}\n"
-               "  restrict: {masses: [150 kg], positions: [centre], impactors: [sphere]}\n"
-               "  overrides: [{limit: declared.cushion_mass, max: 60 kg, reason: test}]\n");
-    CHECK_INT(cu_case_load(path, NULL, cs, &err), CU_OK);
-    CHECK_INT(cu_certify_prepare(cs, &cert, &err), CU_OK);
+    if (prepare_din("steps.yaml",
+                    "  vents: {area: 0.5 m^2}\n  solver: {max_time: 20 ms}\n"
+                    "  restrict: {masses: [150 kg], positions: [centre], impactors: [sphere]}\n"
+                    "  overrides: [{limit: declared.cushion_mass, max: 60 kg, reason: test}]\n",
+                    cs, &cert))
+        goto out;
     CHECK_INT(cu_certify_run(&cert, 1, &err), CU_OK);
     CHECK_INT(cert.scenes[0].res.end, CU_END_MAX_TIME);
     CHECK_INT(cert.scenes[0].verdict, CU_VERDICT_INCONCLUSIVE);
     CHECK_INT(cert.overall, CU_VERDICT_INCONCLUSIVE);
     cu_certification_free(&cert);
     cu_case_free(cs);
+out:
     free(cs);
 }
 
@@ -514,15 +525,14 @@ TEST(certify_real_solver_failure_and_max_time_are_inconclusive)
  * byte for byte the file the writer formats itself, also for a scene whose run failed. */
 TEST(certify_series_formatted_on_workers_same_bytes)
 {
-    char path[1200];
     cu_case *cs = calloc(1, sizeof *cs);
     cu_error err;
-    write_case(tmp_path(path, sizeof path, "series.yaml"), "standards/din14151-3.yaml",
-               "  vents: {area: 0.5 m^2}\n"
-               "  restrict: {masses: [150 kg, 50 kg], positions: [centre], impactors: [sphere]}\n");
-    CHECK_INT(cu_case_load(path, NULL, cs, &err), CU_OK);
     cu_certification cert;
-    CHECK_INT(cu_certify_prepare(cs, &cert, &err), CU_OK);
+    if (prepare_din("series.yaml",
+                    "  vents: {area: 0.5 m^2}\n"
+                    "  restrict: {masses: [150 kg, 50 kg], positions: [centre], impactors: [sphere]}\n",
+                    cs, &cert))
+        goto out;
     cert.series_in_workers = 1;
     CHECK_INT(cu_certify_run(&cert, 2, &err), CU_OK);
     CHECK_INT(cert.n_scenes, 2);
@@ -550,6 +560,7 @@ TEST(certify_series_formatted_on_workers_same_bytes)
     free(b);
     cu_certification_free(&cert);
     cu_case_free(cs);
+out:
     free(cs);
 }
 
