@@ -24,6 +24,7 @@
 #include "case.h"
 #include "certify.h"
 #include "certify_output.h"
+#include "certify_series.h"
 #include "config.h"
 #include "convergence.h"
 #include "metrics.h"
@@ -366,7 +367,7 @@ static int certify_once(int jobs, const char *dir, double *wall_s, double *criti
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &p0);
     if (cu_certify_prepare(cs, &cert, &e) != CU_OK || cu_cert_hash_inputs(cs, in, &e) != CU_OK)
         goto done;
-    cert.series_in_workers = 1;
+    cert.after_scene = cu_cert_series_format_scene;
     if (cu_certify_run(&cert, jobs, &e) != CU_OK || cu_cert_write_outputs(&cert, in, dir, NULL, &e) != CU_OK)
         goto done;
     struct timespec p1;

@@ -521,7 +521,7 @@ out:
     free(cs);
 }
 
-/* series.json from the elements the workers formatted (cu_certify_run with series_in_workers) is
+/* series.json from the elements the workers formatted (cu_certify_run with after_scene set) is
  * byte for byte the file the writer formats itself, also for a scene whose run failed. */
 TEST(certify_series_formatted_on_workers_same_bytes)
 {
@@ -533,7 +533,7 @@ TEST(certify_series_formatted_on_workers_same_bytes)
                     "  restrict: {masses: [150 kg, 50 kg], positions: [centre], impactors: [sphere]}\n",
                     cs, &cert))
         goto out;
-    cert.series_in_workers = 1;
+    cert.after_scene = cu_cert_series_format_scene;
     CHECK_INT(cu_certify_run(&cert, 2, &err), CU_OK);
     CHECK_INT(cert.n_scenes, 2);
     /* a failed run as the second scene: its element carries "series": null */

@@ -1,7 +1,7 @@
 /* cushion_draw.c -- the one symbol of cushion-draw.so (src/cli/draw_api.h): the table of the
  * drawing functions the program calls.  The module is linked from this file, the drawing objects
- * and the core library they use; src/drawmod/cushion_draw.map keeps everything else local. */
-#include "cli/draw_api.h"
+ * and the core library they use; src/cli/drawmod/cushion_draw.map keeps everything else local. */
+#include "draw_api.h"
 #include "version.h"
 
 const cu_draw_api cu_draw_api_v1 = {

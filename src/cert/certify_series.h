@@ -17,9 +17,10 @@
 
 #define CU_SERIES_FORMAT "cushion-series"
 #define CU_SERIES_FORMAT_VERSION 1
+#define CU_CERT_SERIES_POINTS 1500 /* per scene */
 
 /* Writes a scene's element from its series_text when a worker formatted it (cu_certify_run with
- * cert->series_in_workers), else formats it here. */
+ * cert->after_scene = cu_cert_series_format_scene), else formats it here. */
 void cu_cert_series_json(FILE *fp, const cu_certification *cert);
 
 /* Formats the scene's element of "scenes" into sc->series_text (replacing one made before):

@@ -1,6 +1,5 @@
 /* certify.c -- the test matrix of a case: scenes, parallel runs, fail-safe verdicts. */
 #include "certify.h"
-#include "certify_series.h"
 #include "pool.h"
 #include "uncert_run.h"
 
@@ -481,9 +480,8 @@ static int ws_run(void *ctx, void *ws, size_t i)
     cu_certification *cert = ctx;
     cu_cert_scene *sc = &cert->scenes[i];
     cu_certify_run_scene(cert->cs->std, sc, ws);
-    /* out of memory here is no error: the writer formats the scene itself */
-    if (cert->series_in_workers)
-        (void)cu_cert_series_format_scene(sc);
+    if (cert->after_scene)
+        (void)cert->after_scene(sc);
     return 0;
 }
 

@@ -1,10 +1,8 @@
 /* certify_series.c -- series.json of a certification (certify_series.h). */
-#define _POSIX_C_SOURCE 200809L /* open_memstream */
 #include "certify_series.h"
 
 #include <stdlib.h>
 
-#include "certify_output.h"
 #include "json.h"
 #include "sim_output.h"
 

@@ -93,7 +93,11 @@ typedef struct {
     size_t n_pass, n_fail, n_inconclusive;
     int n_declared_fail;
     int jobs;
-    int series_in_workers;      /* set before cu_certify_run: workers format series.json (certify_series.h) */
+    /* set before cu_certify_run, or NULL: called on the worker thread right after a scene ran and
+     * was decided, for work per scene that need not wait for the others (cmd_certify: the scene's
+     * series.json entry, cu_cert_series_format_scene of certify_series.h); a nonzero return is
+     * no error (that work is then done later) */
+    int (*after_scene)(cu_cert_scene *sc);
     double wall_s;
     /* CPU of the run's busiest thread and of the calling thread (pool.h cu_pool_stats): timing */
     double pool_cpu_max_s, pool_cpu_caller_s;
