@@ -176,6 +176,9 @@ cu_status cu_certify_prepare(const cu_case *cs, cu_certification *cert, cu_error
 void cu_cert_scene_release(cu_cert_scene *sc)
 {
     cu_series_free(&sc->series);
+    free(sc->series_text);
+    sc->series_text = NULL;
+    sc->series_text_len = 0;
     free(sc->clip_cont);
     free(sc->clip_cum);
     sc->clip_cont = sc->clip_cum = NULL;
@@ -475,7 +478,10 @@ static void *ws_init(void *ctx, int *fail)
 static int ws_run(void *ctx, void *ws, size_t i)
 {
     cu_certification *cert = ctx;
-    cu_certify_run_scene(cert->cs->std, &cert->scenes[i], ws);
+    cu_cert_scene *sc = &cert->scenes[i];
+    cu_certify_run_scene(cert->cs->std, sc, ws);
+    if (cert->after_scene)
+        (void)cert->after_scene(sc);
     return 0;
 }
 
@@ -495,7 +501,11 @@ cu_status cu_certify_run(cu_certification *cert, int jobs, cu_error *err)
         jobs = 1;
     double t0 = now_s();
     static const cu_pool_fns fns = {ws_init, ws_run, ws_fini};
-    cu_status st = cu_pool_run(cert->n_scenes, jobs, &fns, cert, &cert->jobs, err);
+    cu_pool_stats ps;
+    cu_status st = cu_pool_run_stats(cert->n_scenes, jobs, &fns, cert, &ps, err);
+    cert->jobs = ps.used;
+    cert->pool_cpu_max_s = ps.cpu_max_s;
+    cert->pool_cpu_caller_s = ps.cpu_caller_s;
     if (st)
         return st;
     cert->wall_s = now_s() - t0;

@@ -8,6 +8,7 @@
 #include "case.h"
 #include "certify.h"
 #include "certify_output.h"
+#include "certify_series.h"
 #include "cli.h"
 #include "fsutil.h"
 #include "report.h"
@@ -117,6 +118,8 @@ int cu_cmd_certify(int argc, char **argv)
     }
     if (!quiet)
         fprintf(table, "certify: %zu scenes on %d thread%s ...\n", cert.n_scenes, jobs, jobs == 1 ? "" : "s");
+    /* series.json is always written: format it on the workers, not serially afterwards */
+    cert.after_scene = cu_cert_series_format_scene;
     if (cu_certify_run(&cert, jobs, &err) != CU_OK) {
         rc = cu_cli_report_error(&err);
         goto done;
