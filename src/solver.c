@@ -150,6 +150,70 @@ static gsl_odeiv2_driver *new_driver(ctx *c, double h0)
     return d;
 }
 
+/* One adaptive step of the driver's stepper from (*t, y) towards t_end, accepted or retried
+ * exactly as gsl_odeiv2_evolve_apply decides (the same steps and states, bit for bit), but fed
+ * with the derivative f = rhs(y) the loop already holds instead of evaluating it again, and
+ * returning rhs(y_new) in f_out when the stepper computes it exactly at the step's end (the
+ * explicit Runge-Kutta types): with evolve_apply rk8pd's accepted step cost 13 stages + 1 for
+ * the start + 1 for the end + 1 more for the loop's own derivative; here 13 + 1 (issue 14).
+ * *f_exact says whether f_out holds rhs(y_new); otherwise the caller evaluates it. */
+static int step_once(gsl_odeiv2_driver *d, double *t, double t_end, double *h, double *y, const double *f,
+                     double *f_out, int *f_exact)
+{
+    gsl_odeiv2_evolve *e = d->e;
+    gsl_odeiv2_step *s = d->s;
+    size_t dim = e->dimension;
+    const double t0 = *t;
+    double hs = *h, left = t_end - t0;
+    double t_seen = t0; /* where GSL's *t stands: t0, or the end of a rejected try */
+    *f_exact = 0;
+    memcpy(e->y0, y, dim * sizeof *y);
+    const double *f_in = s->type->can_use_dydt_in ? f : NULL;
+    for (;;) {
+        int last = hs > left; /* the step would pass t_end: shortened to end there */
+        if (last)
+            hs = left;
+        int st = gsl_odeiv2_step_apply(s, t0, hs, y, e->yerr, f_in, f_out, d->sys);
+        if (st == GSL_EFAULT || st == GSL_EBADFUNC)
+            return st;
+        if (st != GSL_SUCCESS) {
+            /* the stepper could not take the step: halve it while that still moves t */
+            double hh = 0.5 * hs;
+            volatile double tn = t_seen + hh; /* compared in double precision, as GSL does */
+            if (fabs(hh) < fabs(hs) && tn != t_seen) {
+                memcpy(y, e->y0, dim * sizeof *y);
+                e->failed_steps++;
+                hs = hh;
+                continue;
+            }
+            *h = hh;
+            *t = t0;
+            return st;
+        }
+        e->count++;
+        e->last_step = hs;
+        double t_new = last ? t_end : t0 + hs, h_try = hs;
+        t_seen = t_new;
+        if (gsl_odeiv2_control_hadjust(d->c, s, y, e->yerr, f_out, &h_try) == GSL_ODEIV_HADJ_DEC) {
+            volatile double tn = t_new + h_try;
+            if (fabs(h_try) < fabs(hs) && tn != t_new) {
+                memcpy(y, e->y0, dim * sizeof *y);
+                e->failed_steps++;
+                hs = h_try;
+                continue;
+            }
+            *t = t_new;
+            *h = h_try;
+            return GSL_FAILURE;
+        }
+        *t = t_new;
+        if (!last)
+            *h = h_try;
+        *f_exact = s->type->gives_exact_dydt_out;
+        return GSL_SUCCESS;
+    }
+}
+
 /* State at t_target by integrating from (t0, y0). */
 static int advance(ctx *c, double t0, const double *y0, double t_target, double *y)
 {
@@ -371,7 +435,8 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
         memcpy(fprev, f, n * sizeof *f);
         if (h > o->max_step_s)
             h = o->max_step_s;
-        int st = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, d->sys, &t, o->max_time_s, &h, y);
+        int f_exact;
+        int st = step_once(d, &t, o->max_time_s, &h, y, fprev, f, &f_exact);
         if (st != GSL_SUCCESS) {
             status = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver",
                                   "%s failed at t = %.6g s (x = %.6g m): %s", cu_method_name(c->method), t,
@@ -379,7 +444,7 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
             goto done;
         }
         run->steps++;
-        if (cu_model_rhs(t, y, f, m) != GSL_SUCCESS) {
+        if (!f_exact && cu_model_rhs(t, y, f, m) != GSL_SUCCESS) {
             status = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "non-finite state at t = %.6g s", t);
             goto done;
         }
