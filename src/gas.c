@@ -12,18 +12,21 @@ void cu_gas_init(cu_gas *gas, double gamma, double R_J_kgK)
     gas->crit_ratio = pow(2.0 / (gamma + 1.0), gamma / (gamma - 1.0));
     gas->choke_coef = sqrt(gamma) * pow(2.0 / (gamma + 1.0), (gamma + 1.0) / (2.0 * (gamma - 1.0)));
     gas->sub_coef = sqrt(2.0 * gamma / (gamma - 1.0));
-    gas->exp_2g = 2.0 / gamma;
-    gas->exp_g1g = (gamma + 1.0) / gamma;
-    gas->exp_2g1 = 2.0 / gamma - 1.0;
     gas->exp_1g = 1.0 / gamma;
 }
 
-/* psi(r) = r^(2/g) - r^((g+1)/g), the subsonic flow function (mdot ~ p_up sqrt(psi)).  The
- * exponents are the ones cu_gas_init computed, bit for bit the same as dividing here.  (Writing
- * psi with one pow, q (q - r) with q = r^(1/g), is cheaper but rounds differently, and any
- * change in the last bit of the right-hand side moves the adaptive step sequence and so the
- * figures by up to the tolerance, ~1e-8: measured on the bundled scenes, issue 14.) */
-static double psi(const cu_gas *gas, double r) { return pow(r, gas->exp_2g) - pow(r, gas->exp_g1g); }
+/* psi(r) = r^(2/g) - r^((g+1)/g), the subsonic flow function (mdot ~ p_up sqrt(psi)), written
+ * with one pow: q = r^(1/g) gives r^(2/g) = q^2 and r^((g+1)/g) = q r, so psi = q (q - r).  The
+ * pow was most of the right-hand side (issue 14: two per flow path, a fifth of a scene); the
+ * product rounds differently from two pows and so moved the bundled figures by up to ~1e-8
+ * relative (through the adaptive step sequence), re-recorded deliberately.  *q_out gets q for a
+ * caller that needs the slope too. */
+static double psi(const cu_gas *gas, double r, double *q_out)
+{
+    double q = pow(r, gas->exp_1g);
+    *q_out = q;
+    return q * (q - r);
+}
 
 double cu_orifice_flow_exact(const cu_gas *gas, double cda_m2, double p_up, double T_up, double p_down)
 {
@@ -33,22 +36,33 @@ double cu_orifice_flow_exact(const cu_gas *gas, double cda_m2, double p_up, doub
     double scale = cda_m2 * p_up / sqrt(gas->R_J_kgK * T_up);
     if (r <= gas->crit_ratio)
         return scale * gas->choke_coef;
-    double s = psi(gas, r);
+    double q, s = psi(gas, r, &q);
     return s > 0.0 ? scale * gas->sub_coef * sqrt(s) : 0.0;
 }
 
-/* d(mdot)/d(p_up) at fixed p_down and T_up, subsonic branch (used only at the blend seam,
- * which lies far above the choking ratio for any sensible dp_reg). */
-static double exact_slope(const cu_gas *gas, double cda_m2, double p_up, double T_up, double p_down)
+/* The exact flow f and its slope d(mdot)/d(p_up) at fixed p_down and T_up (used only at the blend
+ * seam, which lies far above the choking ratio for any sensible dp_reg), from one pow. */
+static void exact_and_slope(const cu_gas *gas, double cda_m2, double p_up, double T_up, double p_down, double *f,
+                            double *fp)
 {
     double r = p_down / p_up;
     double k = cda_m2 / sqrt(gas->R_J_kgK * T_up);
-    if (r <= gas->crit_ratio)
-        return k * gas->choke_coef;
-    double s = psi(gas, r);
-    double ds = gas->exp_2g * pow(r, gas->exp_2g1) - gas->exp_g1g * pow(r, gas->exp_1g);
+    if (r <= gas->crit_ratio) {
+        *f = k * p_up * gas->choke_coef;
+        *fp = k * gas->choke_coef;
+        return;
+    }
+    double q, s = psi(gas, r, &q);
+    if (!(s > 0.0)) {
+        *f = *fp = 0.0;
+        return;
+    }
+    /* psi'(r) = (2/g) r^(2/g - 1) - ((g+1)/g) r^(1/g) = q ((2/g) q / r - (g+1)/g) */
+    double ds = q * (2.0 * gas->exp_1g * q / r - (1.0 + gas->exp_1g));
+    double rs = sqrt(s);
+    *f = k * p_up * gas->sub_coef * rs;
     /* d/dp_up [p_up sqrt(psi(p_down/p_up))] = sqrt(psi) - r psi'(r) / (2 sqrt(psi)) */
-    return k * gas->sub_coef * (sqrt(s) - r * ds / (2.0 * sqrt(s)));
+    *fp = k * gas->sub_coef * (rs - r * ds / (2.0 * rs));
 }
 
 double cu_orifice_flow(const cu_gas *gas, double cda_m2, double p1, double T1, double p2, double T2,
@@ -62,8 +76,8 @@ double cu_orifice_flow(const cu_gas *gas, double cda_m2, double p1, double T1, d
     if (dp >= dp_reg || dp_reg <= 0.0)
         return sign * cu_orifice_flow_exact(gas, cda_m2, p_up, T_up, p_dn);
     /* Odd cubic a dp + b dp^3 matching value f and slope f' of the exact law at dp_reg. */
-    double f = cu_orifice_flow_exact(gas, cda_m2, p_dn + dp_reg, T_up, p_dn);
-    double fp = exact_slope(gas, cda_m2, p_dn + dp_reg, T_up, p_dn);
+    double f, fp;
+    exact_and_slope(gas, cda_m2, p_dn + dp_reg, T_up, p_dn, &f, &fp);
     double a = (3.0 * f - fp * dp_reg) / (2.0 * dp_reg);
     double b = (fp * dp_reg - f) / (2.0 * dp_reg * dp_reg * dp_reg);
     return sign * (a * dp + b * dp * dp * dp);

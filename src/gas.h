@@ -16,7 +16,7 @@ typedef struct {
     double crit_ratio;  /* p_down/p_up at which the flow chokes, (2/(g+1))^(g/(g-1)) */
     double choke_coef;  /* sqrt(g) * (2/(g+1))^((g+1)/(2(g-1))) */
     double sub_coef;    /* sqrt(2 g/(g-1)) */
-    double exp_2g, exp_g1g, exp_2g1, exp_1g; /* exponents of the flow law: 2/g, (g+1)/g, 2/g - 1, 1/g */
+    double exp_1g;      /* 1/g: the flow law's one power (gas.c, psi) */
 } cu_gas;
 
 void cu_gas_init(cu_gas *gas, double gamma, double R_J_kgK);

@@ -8,7 +8,12 @@
  * CUSHION_RECORD_FIGURES=tests/data/figures_ref.txt, on main at 0754ada (before any speed
  * change), and re-recorded when the dynamic tip-over model (issue 12) and the 44 kg SP 16 example
  * cushion came in: only the tip-over figures moved then (the 8 tip_* lines of the scenes that need
- * the check), every other figure was unchanged to 1e-9.  It is a regression check, not a statement
+ * the check), every other figure was unchanged to 1e-9.  Re-recorded (issue 14, branch speedsolve)
+ * when the subsonic flow function became one pow instead of two (gas.c, psi): the right-hand side
+ * rounds differently in the last bits, which moves the adaptive step sequence, so every figure
+ * moved by its own discretisation noise: peaks and 3 ms clips by <= 4e-7 relative, HIC by <= 2.6e-6,
+ * clip-curve levels by <= 2.1e-5 (2.6e-4 on the huge-vents pressure-noise scene), window times
+ * (t_peak, HIC t1/t2) by <= 1.8e-3 on flat maxima.  It is a regression check, not a statement
  * of truth: when a change is meant to move figures (a model fix), re-record it in that commit and
  * say so.
  *
