@@ -573,6 +573,20 @@ static double run_rate(const double *t, const double *y, size_t n, size_t L, siz
     return g;
 }
 
+/* A sum with its rounding error carried along (Neumaier's variant of Kahan summation). */
+typedef struct {
+    double s, c;
+} csum;
+
+static inline void csum_add(csum *a, double x)
+{
+    double t = a->s + x;
+    a->c += fabs(a->s) >= fabs(x) ? (a->s - t) + x : (x - t) + a->s;
+    a->s = t;
+}
+
+static inline double csum_value(const csum *a) { return a->s + a->c; }
+
 /* Number of T[k] <= x (T ascending). */
 static size_t count_le(const double *T, size_t nT, double x)
 {
@@ -670,7 +684,10 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
     }
     curve_acc acc = {T_s, nT, cont, hi_cand};
 
-    double Mc = 0.0, S = 0.0; /* measure of {y >= level} and its rate -dM/dc */
+    /* measure of {y >= level} and its rate -dM/dc, each summed over thousands of segments with
+     * a compensation term (Neumaier): plain sums left the cumulative level of a one-hump pulse
+     * ~1e-12 g below the continuous one it equals (tests/test_numerics.c) */
+    csum Mc = {0.0, 0.0}, S = {0.0, 0.0};
     size_t kc = 0;            /* next T still without a cumulative level */
     double v_prev = ord[0].y;
     size_t gid = 0;
@@ -684,13 +701,14 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
 
         /* Cumulative: M grows linearly from v_prev down to v. */
         if (g0 > 0) {
-            double Mb = Mc + S * (v_prev - v);
+            double m0 = csum_value(&Mc), rate = csum_value(&S);
+            double Mb = m0 + rate * (v_prev - v);
             for (; kc < nT && T_s[kc] <= Mb; kc++) {
-                double c = S > 0 ? v_prev - (T_s[kc] - Mc) / S : v_prev;
+                double c = rate > 0 ? v_prev - (T_s[kc] - m0) / rate : v_prev;
                 if (cumulative)
                     cumulative[kc] = fmin(v_prev, fmax(v, c));
             }
-            Mc = Mb;
+            csum_add(&Mc, rate * (v_prev - v));
         }
 
         size_t nt = 0;
@@ -705,12 +723,12 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
                 double dt = t[sg + 1] - t[sg];
                 if (active[other]) {
                     if (y[other] > v)
-                        S -= slope[sg]; /* fully above now; its partial already reached dt */
+                        csum_add(&S, -slope[sg]); /* fully above now; its partial already reached dt */
                     else
-                        Mc += dt;       /* flat segment at this level: a jump of M */
+                        csum_add(&Mc, dt);        /* flat segment at this level: a jump of M */
                 } else if (y[other] < v) {
                     slope[sg] = dt / (v - y[other]);
-                    S += slope[sg];
+                    csum_add(&S, slope[sg]);
                 }
             }
             /* Continuous: create, extend or merge runs; close the pieces of older runs. */
@@ -745,7 +763,7 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
             pc[L] = v;
             pl[L] = run_length(t, y, n, L, partner[L], v);
         }
-        for (; kc < nT && T_s[kc] <= Mc; kc++)
+        for (double m1 = csum_value(&Mc); kc < nT && T_s[kc] <= m1; kc++)
             if (cumulative)
                 cumulative[kc] = v;
         v_prev = v;
