@@ -7,9 +7,10 @@
 #include <string.h>
 
 #include "metrics.h"
+#include "solver.h"
 
 /* Refinement of the check run (docs/model.md, "Numerical error"): every error source shrinks by
- * at least CU_ERR_Q_MIN = 4 in the asymptotic regime (sampling ~ dt^2, dense output ~ h^4, local
+ * at least CU_ERR_Q_MIN = 4 in the asymptotic regime (sampling ~ dt^2, dense output ~ h^6, local
  * errors and event tolerances ~ rtol), so with the error of the check run at most half that of
  * the run, |e| <= |d| + |e|/2 gives |e| <= 2 |d|. */
 #define CU_ERR_TIGHTEN 100.0
@@ -25,7 +26,9 @@ void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_sc
 {
     *check = *scene;
     check->solver.rtol = fmax(scene->solver.rtol / CU_ERR_TIGHTEN, CU_ERR_MIN_RTOL);
-    check->solver.max_step_s = scene->solver.max_step_s / CU_ERR_STEP_Q;
+    /* the cap the run actually had (the scene's, or the pulse's time scale's if smaller) */
+    check->solver.max_step_s =
+        cu_solver_step_cap_s(&scene->solver, scene->cushion.height_m, scene->impact_velocity_m_s) / CU_ERR_STEP_Q;
     /* rtol / 100 costs rk8pd 100^(1/8) = 1.8x the steps, the halved cap 2x where it governs */
     check->solver.max_steps = scene->solver.max_steps * 4;
     *check_opts = opts ? *opts : (cu_sim_opts){CU_SIM_HIC, 0.0};
@@ -116,7 +119,7 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
         cu_metrics_ws_free(mws);
         return st;
     }
-    /* what the resampling adds: the linear interpolation between samples and the cubic Hermite
+    /* what the resampling adds: the linear interpolation between samples and the dense output
      * between steps (measured at the midpoints, where its error is largest) */
     double samp = ser->sampling_bound_accel_g + ser->interp_bound_accel_g;
     double samp_F = ser->sampling_bound_force_N + ser->interp_bound_force_N, dt = ser->sample_interval_s;

@@ -152,7 +152,7 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
             sample(m, s, j++, t, y, full, peak_p);
         }
         if (tr->ymid) {
-            /* the dense output's own error, at the midpoint where the cubic Hermite's is largest */
+            /* the dense output's own error, at the midpoint where the quintic Hermite's is largest */
             double p[CU_MAX_CHAMBERS], W = m->body_mass_kg * m->gravity_m_s2;
             cu_traj_interp(tr, k, t0 + 0.5 * h, y);
             double Fi = cu_model_force_p(m, y, p), Ft = cu_model_force_p(m, tr->ymid + k * tr->dim, p);

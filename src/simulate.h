@@ -1,7 +1,7 @@
 /* simulate.h -- one scene from impact to the end of the impact, with its impact metrics.
  *
  * cu_simulate builds the model, integrates it (solver.h), resamples the solution densely
- * (cubic Hermite inside each accepted step, at most sample_interval_s apart) and computes the
+ * (quintic Hermite inside each accepted step, at most sample_interval_s apart) and computes the
  * metrics on that piecewise-linear signal (metrics.h), so they do not depend on the steps the
  * integrator happened to take.  What the caller does not ask for is not computed.
  */

@@ -9,16 +9,33 @@
 #include <time.h>
 
 /* auto: the explicit run is declared stiff when, over a window of CU_STIFF_WINDOW steps, the
- * mean step is below max_step / CU_STIFF_RATIO: an accurate non-stiff impact never needs steps
+ * mean step is below the cap / CU_STIFF_RATIO: an accurate non-stiff impact never needs steps
  * that small for that long, a stability-limited explicit method does (docs/model.md, Solver). */
 #define CU_STIFF_WINDOW 1000L
 #define CU_STIFF_RATIO 100.0
+/* ... with the cap taken as at most 1 ms, the cap the rule was tuned with: the time-scale cap is
+ * ~10 ms on the SP 16, and a hundredth of that is a step an accurate tight-tolerance run takes */
+#define CU_STIFF_REF_STEP_S 1e-3
+/* The step cap from the pulse's time scale: a twentieth of the time the body takes to cross the
+ * cushion at its impact speed (5 ms on the SP 16 at 16.75 m/s).  Not the dense output's sake (the
+ * quintic is accurate over such steps) but the error control's: the area tables make the
+ * right-hand side only C1 in x, and over steps of 10 ms and more rk8pd's error estimate misses
+ * part of the error (SP 16 150 kg, rtol 1e-8: 2e-6 relative error uncapped, 4e-9 at 5 ms, 3e-8
+ * at 2 ms; docs/model.md, "Solver"). */
+#define CU_PULSE_CAP_FRAC 0.05
+#define CU_PULSE_MIN_SPEED_M_S 1.0
+#define CU_OTHER_CAP_FRAC 0.2 /* method_numerics */
 /* rest: quasi-static settling, |v| < max(0.1 v0, 0.5 m/s) and |F - m g| < 0.1 m g.  The body then
  * sinks no faster than a person sitting down as the cushion vents; that slow settling is not
  * an impact and is not simulated (docs/model.md, Solver). */
 #define CU_REST_SPEED_FRAC 0.1
 #define CU_REST_SPEED_MIN_M_S 0.5
 #define CU_REST_FORCE_FRAC 0.1
+/* the second derivative's probe, relative to the states' scales (second_derivative) */
+#define CU_D2_PROBE 1e-5
+/* terminal events are looked for inside a step at least this often (terminal_inside): the
+ * resolution the 1 ms cap gave the checks at the step ends before issue 14 */
+#define CU_EVENT_SCAN_S 1e-3
 
 const char *cu_end_reason_name(cu_end_reason r)
 {
@@ -42,11 +59,12 @@ void cu_traj_free(cu_traj *tr)
     free(tr->t);
     free(tr->y);
     free(tr->f);
+    free(tr->a);
     free(tr->ymid);
     memset(tr, 0, sizeof *tr);
 }
 
-static int traj_push(cu_traj *tr, double t, const double *y, const double *f)
+static int traj_push(cu_traj *tr, double t, const double *y, const double *f, const double *a)
 {
     if (tr->n == tr->cap) {
         size_t cap = tr->cap ? 2 * tr->cap : 1024;
@@ -54,19 +72,19 @@ static int traj_push(cu_traj *tr, double t, const double *y, const double *f)
         if (!nt)
             return -1;
         tr->t = nt;
-        double *ny = realloc(tr->y, cap * tr->dim * sizeof *ny);
-        if (!ny)
-            return -1;
-        tr->y = ny;
-        double *nf = realloc(tr->f, cap * tr->dim * sizeof *nf);
-        if (!nf)
-            return -1;
-        tr->f = nf;
+        double **arr[3] = {&tr->y, &tr->f, &tr->a};
+        for (int i = 0; i < 3; i++) {
+            double *na = realloc(*arr[i], cap * tr->dim * sizeof *na);
+            if (!na)
+                return -1;
+            *arr[i] = na;
+        }
         tr->cap = cap;
     }
     tr->t[tr->n] = t;
     memcpy(tr->y + tr->n * tr->dim, y, tr->dim * sizeof *y);
     memcpy(tr->f + tr->n * tr->dim, f, tr->dim * sizeof *f);
+    memcpy(tr->a + tr->n * tr->dim, a, tr->dim * sizeof *a);
     tr->n++;
     return 0;
 }
@@ -77,6 +95,36 @@ static double hermite(double y0, double f0, double y1, double f1, double h, doub
     return (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * h * f0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * h * f1;
 }
 
+/* The weights of the quintic Hermite interpolant on a step of length h at s in [0, 1]: y(s) =
+ * w[0] y0 + w[1] f0 + w[2] a0 + w[3] y1 + w[4] f1 + w[5] a1 (value, first and second derivative
+ * at both ends; h and h^2 folded in).  Its error, s^3 (1-s)^3 h^6 y^(6)/720, is largest mid-step
+ * like the cubic's, s^2 (1-s)^2 h^4 y''''/24, and two orders higher in h: the step cap no longer
+ * has to keep the dense output fine (issue 14; docs/model.md, "Solver"). */
+static void quintic_weights(double h, double s, double w[6])
+{
+    double s2 = s * s, s3 = s2 * s, u = 1.0 - s, u3 = u * u * u;
+    double h0 = 1.0 - s3 * (10.0 - 15.0 * s + 6.0 * s2);
+    w[0] = h0;
+    w[3] = 1.0 - h0;
+    w[1] = h * s * u3 * (1.0 + 3.0 * s);
+    w[4] = -h * s3 * u * (4.0 - 3.0 * s);
+    w[2] = 0.5 * h * h * s2 * u3;
+    w[5] = 0.5 * h * h * s3 * u * u;
+}
+
+/* h and s of step k at t, and the quintic's weights in w; 0 when an end of the step has no
+ * second derivative (its probe failed): then the cubic is used. */
+static int step_weights(const cu_traj *tr, size_t k, double t, double *h_out, double *s_out, double w[6])
+{
+    double t0 = tr->t[k], h = tr->t[k + 1] - t0, s = h > 0 ? (t - t0) / h : 0.0;
+    *h_out = h;
+    *s_out = s;
+    if (!tr->a || isnan(tr->a[k * tr->dim]) || isnan(tr->a[(k + 1) * tr->dim]))
+        return 0;
+    quintic_weights(h, s, w);
+    return 1;
+}
+
 void cu_traj_interp(const cu_traj *tr, size_t k, double t, double *y)
 {
     int d = tr->dim;
@@ -84,10 +132,13 @@ void cu_traj_interp(const cu_traj *tr, size_t k, double t, double *y)
         memcpy(y, tr->y + k * d, d * sizeof *y);
         return;
     }
-    double t0 = tr->t[k], h = tr->t[k + 1] - t0, s = h > 0 ? (t - t0) / h : 0.0;
+    double h, s, w[6];
+    int q = step_weights(tr, k, t, &h, &s, w);
     const double *y0 = tr->y + k * d, *y1 = y0 + d, *f0 = tr->f + k * d, *f1 = f0 + d;
+    const double *a0 = q ? tr->a + k * d : NULL, *a1 = q ? a0 + d : NULL;
     for (int i = 0; i < d; i++)
-        y[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
+        y[i] = q ? w[0] * y0[i] + w[1] * f0[i] + w[2] * a0[i] + w[3] * y1[i] + w[4] * f1[i] + w[5] * a1[i]
+                 : hermite(y0[i], f0[i], y1[i], f1[i], h, s);
 }
 
 void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, int n_idx, double *y)
@@ -98,11 +149,14 @@ void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, 
             y[idx[j]] = tr->y[k * d + idx[j]];
         return;
     }
-    double t0 = tr->t[k], h = tr->t[k + 1] - t0, s = h > 0 ? (t - t0) / h : 0.0;
+    double h, s, w[6];
+    int q = step_weights(tr, k, t, &h, &s, w);
     const double *y0 = tr->y + k * d, *y1 = y0 + d, *f0 = tr->f + k * d, *f1 = f0 + d;
+    const double *a0 = q ? tr->a + k * d : NULL, *a1 = q ? a0 + d : NULL;
     for (int j = 0; j < n_idx; j++) {
         int i = idx[j];
-        y[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
+        y[i] = q ? w[0] * y0[i] + w[1] * f0[i] + w[2] * a0[i] + w[3] * y1[i] + w[4] * f1[i] + w[5] * a1[i]
+                 : hermite(y0[i], f0[i], y1[i], f1[i], h, s);
     }
 }
 
@@ -134,6 +188,8 @@ typedef struct {
     cu_model *m;
     const cu_solver_opts *opts;
     cu_method method;
+    double cap_s; /* the step cap, method_numerics */
+    int quintic;  /* record y'' for the quintic dense output (method_numerics) */
     gsl_odeiv2_system sys;
     gsl_odeiv2_driver *refine; /* re-integration from a step's start while locating events */
     long event_steps;
@@ -144,7 +200,7 @@ static gsl_odeiv2_driver *new_driver(ctx *c, double h0)
     gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_scaled_new(&c->sys, step_type(c->method), h0, c->opts->rtol,
                                                                c->opts->rtol, 1.0, 0.0, c->m->scale);
     if (d) {
-        gsl_odeiv2_driver_set_hmax(d, c->opts->max_step_s);
+        gsl_odeiv2_driver_set_hmax(d, c->cap_s);
         gsl_odeiv2_driver_set_nmax(d, (unsigned long)c->opts->max_steps);
     }
     return d;
@@ -221,7 +277,7 @@ static int advance(ctx *c, double t0, const double *y0, double t_target, double 
     if (t_target <= t0)
         return GSL_SUCCESS;
     gsl_odeiv2_driver_reset(c->refine);
-    gsl_odeiv2_driver_reset_hstart(c->refine, fmin(t_target - t0, c->opts->max_step_s));
+    gsl_odeiv2_driver_reset_hstart(c->refine, fmin(t_target - t0, c->cap_s));
     double t = t0;
     int st = gsl_odeiv2_driver_apply(c->refine, &t, t_target, y);
     c->event_steps += (long)c->refine->n;
@@ -260,6 +316,52 @@ static double ev_scale(const cu_model *m, int k)
     if (k == EV_REST || k == EV_LIFTOFF)
         return 1.0; /* already relative (LIFTOFF: in body weights) */
     return k == EV_MAXCOMP ? m->scale[m->iv] : m->scale[m->ix];
+}
+
+/* The second derivative y'' = J f at a recorded state, for the quintic dense output: the rate of
+ * change of f along the solution, d/de rhs(y + e f) at e = 0, by a difference formula of order 2
+ * (2 right-hand sides).  side 0: centred; +1: forward only, where the run starts or restarts past
+ * a chamber top (behind the state the right-hand side is another branch); -1: backward only, at
+ * the run's end and at a located chamber top.  The probe moves every state by at most
+ * CU_D2_PROBE of its scale: rounding costs ~eps/CU_D2_PROBE of y'' and the formula's own error
+ * ~CU_D2_PROBE^2, both ~1e-10.  a[0] = NaN when a probe gives a non-finite right-hand side: the
+ * steps next to the state then use the cubic. */
+static void second_derivative(cu_model *m, const double *y, const double *f, int side, double *a)
+{
+    int n = m->dim;
+    double rate = 0.0; /* the fastest relative change of a state, 1/s */
+    for (int i = 0; i < n; i++)
+        rate = fmax(rate, fabs(f[i]) / m->scale[i]);
+    if (!(rate > 0.0)) {
+        for (int i = 0; i < n; i++)
+            a[i] = 0.0; /* nothing moves: y'' = J f = 0 */
+        return;
+    }
+    double e = CU_D2_PROBE / rate, yp[CU_MAX_STATE], f1[CU_MAX_STATE], f2[CU_MAX_STATE];
+    double e1 = side == 0 ? e : side * e, e2 = side == 0 ? -e : 2.0 * side * e;
+    for (int i = 0; i < n; i++)
+        yp[i] = y[i] + e1 * f[i];
+    int st = cu_model_rhs(0.0, yp, f1, m);
+    for (int i = 0; i < n; i++)
+        yp[i] = y[i] + e2 * f[i];
+    if (st != GSL_SUCCESS || cu_model_rhs(0.0, yp, f2, m) != GSL_SUCCESS) {
+        a[0] = NAN;
+        return;
+    }
+    for (int i = 0; i < n; i++)
+        a[i] = side == 0 ? (f1[i] - f2[i]) / (2.0 * e) : (4.0 * f1[i] - 3.0 * f[i] - f2[i]) / (2.0 * e1);
+}
+
+/* Record a state with its first and second derivatives (side: see second_derivative); without
+ * the second (ctx.quintic 0) the steps use the cubic. */
+static int record(const ctx *c, cu_traj *tr, double t, const double *y, const double *f, int side)
+{
+    double a[CU_MAX_STATE];
+    if (c->quintic)
+        second_derivative(c->m, y, f, side, a);
+    else
+        a[0] = NAN;
+    return traj_push(tr, t, y, f, a);
 }
 
 /* Locate the zero of event k inside the accepted step (t0, y0, f0) -> (t1, y1, f1). */
@@ -373,6 +475,57 @@ static int crossed_depth(const ctx *c, int i, const double *ya, const double *yb
     return (a > 0) != (b > 0) || b == 0;
 }
 
+/* The terminal event other than ground contact (separation, lift-off, rest) between two states,
+ * by the signs at the two; EV_MAXCOMP when none. */
+static event_kind terminal_between(const cu_model *m, const double *ya, const double *yb)
+{
+    if (ya[m->ix] > 0 && crossed(m, EV_SEPARATION, ya, yb))
+        return EV_SEPARATION;
+    if (yb[m->iv] < 0 && crossed(m, EV_LIFTOFF, ya, yb))
+        return EV_LIFTOFF;
+    if (crossed(m, EV_REST, ya, yb))
+        return EV_REST;
+    return EV_MAXCOMP;
+}
+
+/* Such an event can begin and end inside one step -- the rest conditions holding for less than a
+ * step -- where the signs at the step's ends do not show it (with the 5 ms cap a demonstrator
+ * scene missed its rest and sank on for 76 ms).  The step (t0, y0, f0) -> (t1, y1, f1) is
+ * scanned every CU_EVENT_SCAN_S on the cubic Hermite of its ends; a crossing seen there is
+ * confirmed on the state integrated to that point, which then closes the event's bracket
+ * (*tb, yb, fb).  Returns the event, EV_MAXCOMP when none; *fail on an integration failure. */
+static event_kind terminal_inside(ctx *c, double t0, const double *y0, const double *f0, double t1, const double *y1,
+                                  const double *f1, double *tb, double *yb, double *fb, int *fail)
+{
+    cu_model *m = c->m;
+    int n = m->dim;
+    double h = t1 - t0;
+    int q = (int)ceil(h / CU_EVENT_SCAN_S);
+    double ya[CU_MAX_STATE], ys[CU_MAX_STATE];
+    memcpy(ya, y0, n * sizeof *ya);
+    for (int j = 1; j < q; j++) {
+        double s = (double)j / q;
+        for (int i = 0; i < n; i++)
+            ys[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
+        event_kind k = terminal_between(m, ya, ys);
+        if (k != EV_MAXCOMP) {
+            double tj = t0 + s * h;
+            if (advance(c, t0, y0, tj, yb) != GSL_SUCCESS) {
+                *fail = 1;
+                return EV_MAXCOMP;
+            }
+            if (terminal_between(m, y0, yb) == k) {
+                *tb = tj;
+                cu_model_rhs(tj, yb, fb, m);
+                return k;
+            }
+            /* the interpolant's sign was not the solution's: scan on */
+        }
+        memcpy(ya, ys, n * sizeof *ya);
+    }
+    return EV_MAXCOMP;
+}
+
 static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu_error *err)
 {
     cu_model *m = c->m;
@@ -391,7 +544,7 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
     unsigned long evals0 = m->rhs_evals;
     double cpu0 = thread_cpu_s();
 
-    double h = fmin(1e-5, o->max_step_s);
+    double h = fmin(1e-5, c->cap_s);
     gsl_odeiv2_driver *d = new_driver(c, h);
     c->refine = new_driver(c, h);
     if (!d || !c->refine) {
@@ -408,7 +561,7 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
     cu_obs ob;
     cu_model_observe(m, y, &ob);
     double E0 = ob.energy_J, eres = 0.0;
-    if (traj_push(tr, t, y, f)) {
+    if (record(c, tr, t, y, f, 1)) {
         status = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (trajectory)");
         goto done;
     }
@@ -416,7 +569,7 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
     double t_mark = 0.0;
     for (;;) {
         if (detect_stiff && run->steps > 0 && run->steps % CU_STIFF_WINDOW == 0) {
-            if (t - t_mark < CU_STIFF_WINDOW * o->max_step_s / CU_STIFF_RATIO) {
+            if (t - t_mark < CU_STIFF_WINDOW * fmin(c->cap_s, CU_STIFF_REF_STEP_S) / CU_STIFF_RATIO) {
                 run->stiff_switch = 1;
                 status = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "stiff at t = %.6g s", t);
                 goto done;
@@ -433,8 +586,8 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
         double t0 = t;
         memcpy(yprev, y, n * sizeof *y);
         memcpy(fprev, f, n * sizeof *f);
-        if (h > o->max_step_s)
-            h = o->max_step_s;
+        if (h > c->cap_s)
+            h = c->cap_s;
         int f_exact;
         int st = step_once(d, &t, o->max_time_s, &h, y, fprev, f, &f_exact);
         if (st != GSL_SUCCESS) {
@@ -489,7 +642,7 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
             /* Record both sides of the discontinuity at the same time: the state as located (one
              * side, within tolerance) and the same state moved onto the other side by a hair, from
              * which the integration restarts.  Dense output then shows the jump as a jump. */
-            if (traj_push(tr, t, y, f)) {
+            if (record(c, tr, t, y, f, -1)) {
                 status = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (trajectory)");
                 goto done;
             }
@@ -498,7 +651,7 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
             cu_model_rhs(t, y, f, m);
             gsl_odeiv2_step_reset(d->s);
             gsl_odeiv2_evolve_reset(d->e);
-            if (traj_push(tr, t, y, f)) {
+            if (record(c, tr, t, y, f, 1)) {
                 status = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (trajectory)");
                 goto done;
             }
@@ -551,12 +704,14 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
         event_kind term = EV_MAXCOMP;
         if (ground_inside || crossed(m, EV_GROUND, yprev, y))
             term = EV_GROUND;
-        else if (yprev[m->ix] > 0 && crossed(m, EV_SEPARATION, yprev, y))
-            term = EV_SEPARATION;
-        else if (y[m->iv] < 0 && crossed(m, EV_LIFTOFF, yprev, y))
-            term = EV_LIFTOFF;
-        else if (crossed(m, EV_REST, yprev, y))
-            term = EV_REST;
+        else if ((term = terminal_between(m, yprev, y)) == EV_MAXCOMP) {
+            int fail = 0;
+            term = terminal_inside(c, t0, yprev, fprev, t, y, f, &tb, yb, fb, &fail);
+            if (fail) {
+                status = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "event location failed");
+                goto done;
+            }
+        }
         if (term != EV_MAXCOMP) {
             double tev;
             if (locate(c, term, t0, yprev, fprev, tb, yb, fb, &tev, yev) != GSL_SUCCESS) {
@@ -568,11 +723,13 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
             memcpy(y, yev, n * sizeof *y);
             memcpy(f, fev, n * sizeof *f);
         }
+        /* the run's last state is seen from behind only (past it the body may have left) */
+        int end_side = term != EV_MAXCOMP || t >= o->max_time_s ? -1 : 0;
         cu_model_observe(m, y, &ob);
         double r = fabs(ob.energy_J - E0) / m->energy_ref_J;
         if (r > eres)
             eres = r;
-        if (traj_push(tr, t, y, f)) {
+        if (record(c, tr, t, y, f, end_side)) {
             status = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (trajectory)");
             goto done;
         }
@@ -606,9 +763,10 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
         run->t_max_compression_s = t;
     }
     if (status == CU_OK && tr->want_mid) {
-        /* The cubic Hermite's error is largest mid-step (its leading term s^2 (1-s)^2 h^4 y''''/24
-         * peaks at s = 1/2) and the error control does not see it: integrate to every step's
-         * midpoint so that simulate.c can measure it (docs/model.md, Numerical error). */
+        /* The dense output's error is largest mid-step (the quintic's leading term s^3 (1-s)^3
+         * h^6 y^(6)/720 peaks at s = 1/2, as the cubic's s^2 (1-s)^2 h^4 y''''/24 does) and the
+         * error control does not see it: integrate to every step's midpoint so that simulate.c
+         * can measure it on the interpolant it samples (docs/model.md, Numerical error). */
         tr->ymid = malloc(tr->n * (size_t)n * sizeof *tr->ymid);
         if (!tr->ymid) {
             status = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (trajectory midpoints)");
@@ -641,18 +799,40 @@ done:
     return status;
 }
 
+double cu_solver_step_cap_s(const cu_solver_opts *opts, double height_m, double impact_speed_m_s)
+{
+    double pulse_s = height_m / fmax(fabs(impact_speed_m_s), CU_PULSE_MIN_SPEED_M_S);
+    return fmin(opts->max_step_s, CU_PULSE_CAP_FRAC * pulse_s);
+}
+
+/* The dense output and cap of one method.  The explicit Runge-Kutta methods get the quintic and
+ * cu_solver_step_cap_s.  The others keep the cubic and a fifth of that cap, the 1 ms they were
+ * validated with on the SP 16 (the check run's halved cap still halves theirs, errest.c): on a
+ * stiff problem, which is what they are for, an implicit method's steps leave the fast modes'
+ * residual in f, and y'' = J f multiplies it by the stiff eigenvalues (huge vents, bsimp: a
+ * 1.4 g peak from the quintic where the converged one is 0.0045 g); and their error control
+ * misjudges large steps (at 5 ms bsimp's huge-vents peak was 4519 g). */
+static void method_numerics(ctx *c, cu_method mth, double cap_s)
+{
+    int rk = mth == CU_METHOD_RK8PD || mth == CU_METHOD_RKCK || mth == CU_METHOD_RKF45;
+    c->method = mth;
+    c->quintic = rk;
+    c->cap_s = rk ? cap_s : CU_OTHER_CAP_FRAC * cap_s;
+}
+
 cu_status cu_solve(cu_model *m, const cu_solver_opts *opts, cu_traj *tr, cu_run *run, cu_error *err)
 {
     ctx c;
     memset(&c, 0, sizeof c);
     c.m = m;
+    double cap = cu_solver_step_cap_s(opts, m->scale[m->ix], m->y0[m->iv]);
     c.sys.function = cu_model_rhs;
     c.sys.jacobian = cu_model_jac;
     c.sys.dimension = (size_t)m->dim;
     c.sys.params = m;
     if (opts->method != CU_METHOD_AUTO) {
         c.opts = opts;
-        c.method = opts->method;
+        method_numerics(&c, opts->method, cap);
         return run_once(&c, 0, tr, run, err);
     }
     /* auto: the non-stiff 8th-order Runge-Kutta first; if its steps collapse (stiffness) or it
@@ -660,7 +840,7 @@ cu_status cu_solve(cu_model *m, const cu_solver_opts *opts, cu_traj *tr, cu_run 
      * Jacobian: in the stiff tests it is the implicit stepper whose error control holds at every
      * tolerance (rk4imp and msbdf misjudge the stiff pressure equalisation at loose tolerances). */
     c.opts = opts;
-    c.method = CU_METHOD_RK8PD;
+    method_numerics(&c, CU_METHOD_RK8PD, cap);
     cu_error e1;
     cu_error_clear(&e1);
     cu_status st = run_once(&c, 1, tr, run, &e1);
@@ -677,7 +857,7 @@ cu_status cu_solve(cu_model *m, const cu_solver_opts *opts, cu_traj *tr, cu_run 
     cu_solver_opts tight = *opts;
     tight.rtol = fmax(opts->rtol / 100.0, 1e-13);
     c.opts = &tight;
-    c.method = CU_METHOD_BSIMP;
+    method_numerics(&c, CU_METHOD_BSIMP, cap);
     st = run_once(&c, 0, tr, run, err);
     run->stiff_switch = 1;
     run->rhs_evals += evals1;

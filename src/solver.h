@@ -21,19 +21,21 @@
 #include "error.h"
 #include "model.h"
 
-/* Accepted steps: t[k], y[k*dim + i], f[k*dim + i].  With want_mid set before cu_solve, ymid
- * [k*dim + i] is the state integrated to the midpoint of step k (the dense output's check). */
+/* Accepted steps: t[k], y[k*dim + i], f[k*dim + i] = y', a[k*dim + i] = y'' (a[k*dim] NaN where
+ * it could not be had).  With want_mid set before cu_solve, ymid[k*dim + i] is the state
+ * integrated to the midpoint of step k (the dense output's check). */
 typedef struct {
     int dim;
     size_t n, cap;
-    double *t, *y, *f;
+    double *t, *y, *f, *a;
     int want_mid;
     double *ymid;
 } cu_traj;
 
 void cu_traj_init(cu_traj *tr, int dim);
 void cu_traj_free(cu_traj *tr);
-/* Cubic Hermite interpolation of the state at time t inside step k (t[k] <= t <= t[k+1]). */
+/* The dense output: the state at time t inside step k (t[k] <= t <= t[k+1]) from the quintic
+ * Hermite interpolant of y, y', y'' at the step's ends (the cubic of y, y' where y'' is missing). */
 void cu_traj_interp(const cu_traj *tr, size_t k, double t, double *y);
 /* The same for the n_idx components idx[] only (the others of y are left as they are): the same
  * values, bit for bit, for a caller that reads only those (the force-only resampling). */
@@ -59,6 +61,12 @@ typedef struct {
     int stiff_switch;              /* auto: 1 when it fell back to the implicit method */
     long explicit_steps;           /* auto after a switch: steps of the abandoned explicit run */
 } cu_run;
+
+/* The largest step a run takes: the scene's solver.max_step, and at most a twentieth of the pulse's
+ * time scale, the time the body takes to cross the cushion (height_m) at its impact speed (at
+ * least 1 m/s).  The error bar's check run halves this (errest.c), so it refines the cap that
+ * actually applied. */
+double cu_solver_step_cap_s(const cu_solver_opts *opts, double height_m, double impact_speed_m_s);
 
 /* Integrate; on success traj holds the accepted steps up to the end event. */
 cu_status cu_solve(cu_model *m, const cu_solver_opts *opts, cu_traj *traj, cu_run *run, cu_error *err);
