@@ -142,7 +142,8 @@ static void scene_cost(const cu_scene *s)
 
 /* Solve-only work-precision of method auto (rk8pd here) on the scene, for bench/scipy_peer.py:
  * per rtol the smallest solve CPU time over repeats and the relative errors of the peak and the
- * 3 ms clip against an rtol 1e-12 run, all resampled at 5 us so sampling stays below the errors. */
+ * 3 ms clip against an rtol 1e-12 run with a 0.1 ms cap, all resampled at 5 us so sampling stays
+ * below the errors; the table is printed too. */
 static void write_work_precision(const cu_scene *base, const char *path)
 {
     FILE *f = fopen(path, "w");
@@ -153,12 +154,16 @@ static void write_work_precision(const cu_scene *base, const char *path)
     cu_sim_result ref, r;
     cu_error e;
     s.solver.rtol = 1e-12;
-    s.solver.max_steps *= 10;
+    s.solver.max_steps *= 100;
+    s.solver.max_step_s = 1e-4; /* the reference of tests/test_errbar.c: no cap error left */
     if (cu_simulate(&s, &o, &ref, NULL, &e) != CU_OK) {
         fclose(f);
         return;
     }
+    s.solver.max_step_s = base->solver.max_step_s;
     fprintf(f, "# rtol solve_cpu_s peak_rel_err clip_rel_err (Cushion, method %s)\n", cu_method_name(ref.run.method));
+    printf("\n== work-precision: the same scene, solve only, default step cap, 5 us sampling, against rtol 1e-12\n"
+           "  (error falling as the work grows: the tolerance, not the cap, governs)\n");
     fprintf(f, "t_end_s %.17g\nreference %.17g %.17g\n", ref.duration_s, ref.peak_accel_g, ref.clip3ms_accel_g);
     const double tol[9] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11};
     for (int k = 0; k < 9; k++) {
@@ -172,8 +177,11 @@ static void write_work_precision(const cu_scene *base, const char *path)
         }
         if (best < 0)
             continue;
-        fprintf(f, "%.0e %.6e %.3e %.3e\n", tol[k], best, fabs(r.peak_accel_g - ref.peak_accel_g) / ref.peak_accel_g,
-                fabs(r.clip3ms_accel_g - ref.clip3ms_accel_g) / ref.clip3ms_accel_g);
+        double ep = fabs(r.peak_accel_g - ref.peak_accel_g) / ref.peak_accel_g;
+        double ec = fabs(r.clip3ms_accel_g - ref.clip3ms_accel_g) / ref.clip3ms_accel_g;
+        fprintf(f, "%.0e %.6e %.3e %.3e\n", tol[k], best, ep, ec);
+        printf("  rtol %-6.0e solve %7.3f ms CPU  %4ld steps  %5lu rhs evals  peak error %.1e  3 ms clip error %.1e\n",
+               tol[k], 1e3 * best, r.run.steps, r.run.rhs_evals, ep, ec);
     }
     fclose(f);
 }

@@ -45,7 +45,7 @@ void cu_solver_default(cu_solver_opts *opts)
     opts->rtol = 1e-8;
     opts->max_steps = 200000;
     opts->max_time_s = 2.0;
-    opts->max_step_s = 5e-3; /* and at most 1/20 of the pulse's time scale (cu_solver_step_cap_s) */
+    opts->max_step_s = 2e-3; /* and at most 1/50 of the pulse's time scale (cu_solver_step_cap_s) */
     opts->flow_reg_dp_Pa = 10.0;
 }
 

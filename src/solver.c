@@ -16,15 +16,19 @@
 /* ... with the cap taken as at most 1 ms, the cap the rule was tuned with: the time-scale cap is
  * ~10 ms on the SP 16, and a hundredth of that is a step an accurate tight-tolerance run takes */
 #define CU_STIFF_REF_STEP_S 1e-3
-/* The step cap from the pulse's time scale: a twentieth of the time the body takes to cross the
- * cushion at its impact speed (5 ms on the SP 16 at 16.75 m/s).  Not the dense output's sake (the
- * quintic is accurate over such steps) but the error control's: the area tables make the
- * right-hand side only C1 in x, and over steps of 10 ms and more rk8pd's error estimate misses
- * part of the error (SP 16 150 kg, rtol 1e-8: 2e-6 relative error uncapped, 4e-9 at 5 ms, 3e-8
- * at 2 ms; docs/model.md, "Solver"). */
-#define CU_PULSE_CAP_FRAC 0.05
+/* The step cap from the pulse's time scale: a fiftieth of the time the body takes to cross the
+ * cushion at its impact speed (2.0 ms on the SP 16 at 16.75 m/s).  Not for the dense output's
+ * sake (the quintic is accurate over far longer steps) but for the error control's: the area
+ * tables and the depression's geometry make the right-hand side only C1 in x (with kinks where
+ * the funnel meets the body), and across those rk8pd's error estimate misses part of the error
+ * of a long step.  On the SP 16 150 kg scene at rtol 1e-8 the peak is 2e-6 off uncapped, 3e-8 at
+ * 2 ms; the energy audit of the near-sealed scene jumps to 7e-7 in one 2.4 ms step (2e-8 at 2 ms),
+ * of the 150 kg edge impact with vents 0.5 m^2 to 4.6e-6 at 5 ms (2.3e-7 at 2 ms), where the
+ * certification's 1e-6 policy makes the scene INCONCLUSIVE (docs/model.md, "Solver"). */
+#define CU_PULSE_CAP_FRAC 0.02
 #define CU_PULSE_MIN_SPEED_M_S 1.0
-#define CU_OTHER_CAP_FRAC 0.2 /* method_numerics */
+#define CU_CAP_RTOL_REF 1e-8 /* the default tolerance: below it the cap shrinks (cu_solver_step_cap_s) */
+#define CU_OTHER_CAP_FRAC 0.5 /* method_numerics */
 /* rest: quasi-static settling, |v| < max(0.1 v0, 0.5 m/s) and |F - m g| < 0.1 m g.  The body then
  * sinks no faster than a person sitting down as the cushion vents; that slow settling is not
  * an impact and is not simulated (docs/model.md, Solver). */
@@ -150,13 +154,19 @@ void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, 
         return;
     }
     double h, s, w[6];
-    int q = step_weights(tr, k, t, &h, &s, w);
     const double *y0 = tr->y + k * d, *y1 = y0 + d, *f0 = tr->f + k * d, *f1 = f0 + d;
-    const double *a0 = q ? tr->a + k * d : NULL, *a1 = q ? a0 + d : NULL;
-    for (int j = 0; j < n_idx; j++) {
-        int i = idx[j];
-        y[i] = q ? w[0] * y0[i] + w[1] * f0[i] + w[2] * a0[i] + w[3] * y1[i] + w[4] * f1[i] + w[5] * a1[i]
-                 : hermite(y0[i], f0[i], y1[i], f1[i], h, s);
+    /* two loops, not one with the choice inside: this runs at every sample of the resampling */
+    if (step_weights(tr, k, t, &h, &s, w)) {
+        const double *a0 = tr->a + k * d, *a1 = a0 + d;
+        for (int j = 0; j < n_idx; j++) {
+            int i = idx[j];
+            y[i] = w[0] * y0[i] + w[1] * f0[i] + w[2] * a0[i] + w[3] * y1[i] + w[4] * f1[i] + w[5] * a1[i];
+        }
+    } else {
+        for (int j = 0; j < n_idx; j++) {
+            int i = idx[j];
+            y[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
+        }
     }
 }
 
@@ -213,6 +223,19 @@ static gsl_odeiv2_driver *new_driver(ctx *c, double h0)
  * explicit Runge-Kutta types): with evolve_apply rk8pd's accepted step cost 13 stages + 1 for
  * the start + 1 for the end + 1 more for the loop's own derivative; here 13 + 1 (issue 14).
  * *f_exact says whether f_out holds rhs(y_new); otherwise the caller evaluates it. */
+/* A rejected try: retry with the shorter step h_new if it is shorter and still moves t (seen
+ * from t_at, in double precision as GSL compares it), restoring y from the step's start. */
+static int retry_shorter(gsl_odeiv2_evolve *e, double *y, double t_at, double *hs, double h_new)
+{
+    volatile double tn = t_at + h_new;
+    if (!(fabs(h_new) < fabs(*hs) && tn != t_at))
+        return 0;
+    memcpy(y, e->y0, e->dimension * sizeof *y);
+    e->failed_steps++;
+    *hs = h_new;
+    return 1;
+}
+
 static int step_once(gsl_odeiv2_driver *d, double *t, double t_end, double *h, double *y, const double *f,
                      double *f_out, int *f_exact)
 {
@@ -235,13 +258,8 @@ static int step_once(gsl_odeiv2_driver *d, double *t, double t_end, double *h, d
         if (st != GSL_SUCCESS) {
             /* the stepper could not take the step: halve it while that still moves t */
             double hh = 0.5 * hs;
-            volatile double tn = t_seen + hh; /* compared in double precision, as GSL does */
-            if (fabs(hh) < fabs(hs) && tn != t_seen) {
-                memcpy(y, e->y0, dim * sizeof *y);
-                e->failed_steps++;
-                hs = hh;
+            if (retry_shorter(e, y, t_seen, &hs, hh))
                 continue;
-            }
             *h = hh;
             *t = t0;
             return st;
@@ -251,13 +269,8 @@ static int step_once(gsl_odeiv2_driver *d, double *t, double t_end, double *h, d
         double t_new = last ? t_end : t0 + hs, h_try = hs;
         t_seen = t_new;
         if (gsl_odeiv2_control_hadjust(d->c, s, y, e->yerr, f_out, &h_try) == GSL_ODEIV_HADJ_DEC) {
-            volatile double tn = t_new + h_try;
-            if (fabs(h_try) < fabs(hs) && tn != t_new) {
-                memcpy(y, e->y0, dim * sizeof *y);
-                e->failed_steps++;
-                hs = h_try;
+            if (retry_shorter(e, y, t_new, &hs, h_try))
                 continue;
-            }
             *t = t_new;
             *h = h_try;
             return GSL_FAILURE;
@@ -489,7 +502,7 @@ static event_kind terminal_between(const cu_model *m, const double *ya, const do
 }
 
 /* Such an event can begin and end inside one step -- the rest conditions holding for less than a
- * step -- where the signs at the step's ends do not show it (with the 5 ms cap a demonstrator
+ * step -- where the signs at the step's ends do not show it (with a 5 ms cap a demonstrator
  * scene missed its rest and sank on for 76 ms).  The step (t0, y0, f0) -> (t1, y1, f1) is
  * scanned every CU_EVENT_SCAN_S on the cubic Hermite of its ends; a crossing seen there is
  * confirmed on the state integrated to that point, which then closes the event's bracket
@@ -802,16 +815,20 @@ done:
 double cu_solver_step_cap_s(const cu_solver_opts *opts, double height_m, double impact_speed_m_s)
 {
     double pulse_s = height_m / fmax(fabs(impact_speed_m_s), CU_PULSE_MIN_SPEED_M_S);
-    return fmin(opts->max_step_s, CU_PULSE_CAP_FRAC * pulse_s);
+    /* tighter than the default tolerance the cap shrinks like rtol^(1/8), so that the cap's own
+     * error (~1e-8 of the SP 16's peak at 2 ms) does not stop rtol 1e-9 and 1e-10 buying accuracy
+     * (2e-9 and 1e-10 with it; docs/model.md, "Solver") */
+    double tight = fmin(1.0, pow(opts->rtol / CU_CAP_RTOL_REF, 1.0 / 8.0));
+    return fmin(opts->max_step_s, CU_PULSE_CAP_FRAC * pulse_s * tight);
 }
 
 /* The dense output and cap of one method.  The explicit Runge-Kutta methods get the quintic and
- * cu_solver_step_cap_s.  The others keep the cubic and a fifth of that cap, the 1 ms they were
- * validated with on the SP 16 (the check run's halved cap still halves theirs, errest.c): on a
- * stiff problem, which is what they are for, an implicit method's steps leave the fast modes'
- * residual in f, and y'' = J f multiplies it by the stiff eigenvalues (huge vents, bsimp: a
- * 1.4 g peak from the quintic where the converged one is 0.0045 g); and their error control
- * misjudges large steps (at 5 ms bsimp's huge-vents peak was 4519 g). */
+ * cu_solver_step_cap_s.  The others keep the cubic and half that cap, at most the 1 ms they were
+ * validated with (the check run's halved cap still halves theirs, errest.c): on a stiff problem,
+ * which is what they are for, an implicit method's steps leave the fast modes' residual in f, and
+ * y'' = J f multiplies it by the stiff eigenvalues (huge vents, bsimp: a 1.4 g peak from the
+ * quintic where the converged one is 0.0045 g); and their error control misjudges large steps
+ * (at 5 ms bsimp's huge-vents peak was 4519 g, at 12 ms its low-drop HIC36 5e-4 off). */
 static void method_numerics(ctx *c, cu_method mth, double cap_s)
 {
     int rk = mth == CU_METHOD_RK8PD || mth == CU_METHOD_RKCK || mth == CU_METHOD_RKF45;

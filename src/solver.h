@@ -62,10 +62,10 @@ typedef struct {
     long explicit_steps;           /* auto after a switch: steps of the abandoned explicit run */
 } cu_run;
 
-/* The largest step a run takes: the scene's solver.max_step, and at most a twentieth of the pulse's
+/* The largest step a run takes: the scene's solver.max_step, and at most a fiftieth of the pulse's
  * time scale, the time the body takes to cross the cushion (height_m) at its impact speed (at
- * least 1 m/s).  The error bar's check run halves this (errest.c), so it refines the cap that
- * actually applied. */
+ * least 1 m/s), times (rtol / 1e-8)^(1/8) for tolerances tighter than 1e-8.  The error bar's check
+ * run halves this (errest.c), so it refines the cap that actually applied. */
 double cu_solver_step_cap_s(const cu_solver_opts *opts, double height_m, double impact_speed_m_s);
 
 /* Integrate; on success traj holds the accepted steps up to the end event. */

@@ -50,7 +50,7 @@ TEST(config_defaults)
     CHECK_NEAR(o.rtol, 1e-8, 0);
     CHECK_INT(o.max_steps, 200000);
     CHECK_NEAR(o.max_time_s, 2.0, 0);
-    CHECK_NEAR(o.max_step_s, 5e-3, 0);
+    CHECK_NEAR(o.max_step_s, 2e-3, 0);
     CHECK_NEAR(o.flow_reg_dp_Pa, 10.0, 0);
 }
 

@@ -139,7 +139,8 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
         free(std);
         return;
     }
-    const double rtols[] = {1e-3, 1e-5, 1e-8}, caps[] = {1e-3, 5e-3};
+    /* 2 ms: the default cap since issue 14 (1 ms before) */
+    const double rtols[] = {1e-3, 1e-5, 1e-8}, caps[] = {1e-3, 2e-3, 5e-3};
     int n_checked = 0, n_scenes = 0, seen[F_COUNT] = {0};
     for (size_t i = 0; i < sizeof matrix_scenes / sizeof *matrix_scenes; i++) {
         cu_scene s;
@@ -193,11 +194,14 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
                     if (!(eb[f] > 0))
                         tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: %s has a zero bar", matrix_scenes[i], rtols[a],
                                  caps[b], fig_name[f]);
-                    /* a bound that is useful at the default 1 ms cap: 1 % of the figure (5 % at rtol
-                     * 1e-3).  A 5 ms cap is the user's choice of a coarse run and may have wide bars;
-                     * so may the huge vents, whose 0.004 g pulse is pressure noise. */
+                    /* a bound that is useful at the 1 ms cap, and at the default 2 ms for rtol <=
+                     * 1e-5: 1 % of the figure (5 % at rtol 1e-3).  rtol 1e-3 at 2 ms is a loose run
+                     * (the plate's 3 ms clip bar is ~150 g there), a 5 ms cap the user's choice of a
+                     * coarse one, and the huge vents' 0.004 g pulse is pressure noise: they may have
+                     * wide bars. */
                     double useful = rtols[a] > 1e-4 ? 0.05 : 0.01;
-                    if (caps[b] <= 1e-3 && !strstr(matrix_scenes[i], "huge-vents") &&
+                    int held = caps[b] <= 1e-3 || (caps[b] <= 2e-3 && rtols[a] <= 1e-5);
+                    if (held && !strstr(matrix_scenes[i], "huge-vents") &&
                         !(eb[f] <= useful * useful_scale(f, vref, &s)))
                         tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: %s bar %.3g is too wide to be useful",
                                  matrix_scenes[i], rtols[a], caps[b], fig_name[f], eb[f]);

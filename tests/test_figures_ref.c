@@ -14,14 +14,14 @@
  * moved by its own discretisation noise: peaks and 3 ms clips by <= 4e-7 relative, HIC by <= 2.6e-6,
  * clip-curve levels by <= 2.1e-5 (2.6e-4 on the huge-vents pressure-noise scene), window times
  * (t_peak, HIC t1/t2) by <= 1.8e-3 on flat maxima.  Re-recorded again (same branch) for the quintic
- * Hermite dense output and the step cap of min(5 ms, 1/20 of the pulse's time scale) instead of
- * 1 ms (solver.c): peaks and 3 ms clips moved by <= 2.4e-6 relative (SP 16 150 kg: 3.7e-8), HIC by
- * <= 1.1e-5, clip-curve levels by <= 9.4e-5 -- towards the converged values: the largest, on
- * m5.7-v5.5-open at 10 ms, was 1.3e-3 g off the rtol 1e-12 reference with the cubic and is 4e-5 g
- * off now -- window times by <= 1.3e-3, energy residuals within 1e-13 ... 1.1e-8; the stiff
- * huge-vents scene (bsimp, which keeps the cubic and 1 ms) by <= 2e-13.  It is a regression check,
- * not a statement of truth: when a change is meant to move figures (a model fix), re-record it in
- * that commit and say so.
+ * Hermite dense output and the step cap of min(2 ms, 1/50 of the pulse's time scale) instead of
+ * 1 ms (solver.c): peaks and 3 ms clips moved by <= 2.3e-6 relative (SP 16 150 kg: 5e-8 since
+ * main), HIC by <= 1.1e-5, clip-curve levels by <= 9.2e-5 -- towards the converged values: the
+ * largest, on m5.7-v5.5-open at 10 ms, was 1.3e-3 g off the rtol 1e-12 reference with the cubic
+ * and is 1.8e-5 g off now -- window times by <= 1.3e-3, energy residuals within 1e-13 ... 3.1e-7;
+ * the stiff huge-vents scene (bsimp, which keeps the cubic and 1 ms) by <= 2e-13.  It is a
+ * regression check, not a statement of truth: when a change is meant to move figures (a model
+ * fix), re-record it in that commit and say so.
  *
  * Values whose scale is not their own (a time near 0, a margin crossing 0) are compared to
  * 1e-9 of a scale: max(|ref|, scale of the quantity). */

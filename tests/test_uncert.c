@@ -442,8 +442,12 @@ TEST(uncert_calibrate_then_certify_round_trip)
              c.funnel_slope);
     CHECK(!c.has_inlet); /* the file above has no inlet valves */
     write_text_file(true_cushion, buf);
+    /* rtol 1e-8, the default: at 1e-6, since the step cap no longer makes a loose tolerance as
+     * accurate as a tight one (issue 14, 2 ms instead of 1 ms), the robust run's honest bars leave
+     * a scene INCONCLUSIVE (m25-v5's 3 ms clip, say, is 8e-4 g off at 1e-6 with 2 ms steps, 3e-5 g
+     * with 1 ms) */
     const char *common = "  standard: %s/standards/paper-demonstrator.yaml\n  vents: {opening: 50 %%}\n"
-                         "  solver: {method: auto, rtol: 1e-6}\n"
+                         "  solver: {method: auto, rtol: 1e-8}\n"
                          "  restrict: {positions: [centre], impactors: [sphere], loads: [m5-v15, m25-v5, m15-v10]}\n";
     char tail[2048];
     snprintf(tail, sizeof tail, common, cwd);
