@@ -8,8 +8,8 @@
  * 4. Whole verbs, timed as processes: certify with --jobs 1 and --jobs 2, adapt tables, lookup.
  * 0. (first) `scene_ms: VALUE`: the median wall time of one whole SP 16 150 kg / 16 m scene
  *    in-process (solve, resampling and every metric: peak, clips, HIC15/36, clip curve; the
- *    error bar's check run is timed on its own line), and the solve-only work-precision data
- *    that bench/scipy_peer.py compares with (written to build/bench-ours.txt).
+ *    error bar's check run is timed on its own line), and the solve-only work-precision table
+ *    that bench/scipy_peer.py compares with (printed, and written to build/bench-ours.txt).
  */
 #include <dirent.h>
 #include <math.h>
@@ -22,6 +22,7 @@
 
 #include "config.h"
 #include "convergence.h"
+#include "errest.h"
 #include "metrics.h"
 #include "simulate.h"
 
@@ -80,6 +81,8 @@ static double thread_cpu_s(void)
  * ws NULL: every run allocates its own metrics workspace, as cu_simulate does. */
 static double scene_median_ms_gc(const cu_scene *s, unsigned what, cu_metrics_ws *ws, cu_geom_cache *gc,
                                  double *cpu_ms);
+static double scene_median_ms_full(const cu_scene *s, const cu_sim_opts *opts, cu_metrics_ws *ws,
+                                   cu_geom_cache *gc, double *cpu_ms);
 
 static double scene_median_ms(const cu_scene *s, unsigned what, cu_metrics_ws *ws, double *cpu_ms)
 {
@@ -91,6 +94,19 @@ static double scene_median_ms_gc(const cu_scene *s, unsigned what, cu_metrics_ws
                                  double *cpu_ms)
 {
     cu_sim_opts o = {what, 0.0};
+    return scene_median_ms_full(s, &o, ws, gc, cpu_ms);
+}
+
+/* With the options o as they are (the check run's halved sampling). */
+static double scene_median_ms_opts(const cu_scene *s, const cu_sim_opts *o, double *cpu_ms)
+{
+    return scene_median_ms_full(s, o, NULL, NULL, cpu_ms);
+}
+
+static double scene_median_ms_full(const cu_scene *s, const cu_sim_opts *opts, cu_metrics_ws *ws,
+                                   cu_geom_cache *gc, double *cpu_ms)
+{
+    cu_sim_opts o = *opts;
     cu_sim_result r;
     cu_error e;
     *cpu_ms = -1.0;
@@ -132,11 +148,12 @@ static void scene_cost(const cu_scene *s)
     }
     double w = scene_median_ms(s, CU_SIM_HIC, NULL, &cpu);
     printf("  without the clip curve (what certify's scene run computes) %.3f ms (CPU %.3f ms)\n", w, cpu);
-    /* the error bar's check run as cu_simulate_with_errors makes it (errest.c): not in scene_ms */
-    cu_scene tight = *s;
-    tight.solver.rtol = s->solver.rtol / 100.0;
-    tight.solver.max_steps = s->solver.max_steps * 4;
-    w = scene_median_ms(&tight, CU_SIM_HIC, NULL, &cpu);
+    /* the error bar's check run as cu_simulate_with_errors makes it (errest.c: rtol/100, half the
+     * step cap that applied, half the sampling): not in scene_ms */
+    cu_scene tight;
+    cu_sim_opts run_o = {CU_SIM_HIC, 0.0}, chk_o;
+    cu_sim_check_settings(s, &run_o, &tight, &chk_o);
+    w = scene_median_ms_opts(&tight, &chk_o, &cpu);
     printf("  error bar's check run (rtol/100), reported apart: %.3f ms (CPU %.3f ms)\n", w, cpu);
 }
 
