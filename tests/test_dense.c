@@ -158,7 +158,7 @@ static double wp_error(const cu_scene *s, const cu_sim_result *ref, long *steps)
 }
 
 /* At the default cap the tolerance sets the work: 1e-3 takes 62 steps, 1e-10 158, and the error
- * falls from 1.3e-8 to 1e-10 (with the old 1 ms cap and the cubic 119 and 173 steps, both 1.3e-7:
+ * falls from 1.3e-8 to 1e-10 (with the old 1 ms cap and the cubic 119 and 169 steps, 3e-8 and 5e-8:
  * the cap governed). */
 TEST(tolerance_not_cap_sets_work_and_error)
 {
