@@ -337,7 +337,7 @@ static double ev_scale(const cu_model *m, int k)
  * a chamber top (behind the state the right-hand side is another branch); -1: backward only, at
  * the run's end and at a located chamber top.  The probe moves every state by at most
  * CU_D2_PROBE of its scale: rounding costs ~eps/CU_D2_PROBE of y'' and the formula's own error
- * ~CU_D2_PROBE^2, both ~1e-10.  a[0] = NaN when a probe gives a non-finite right-hand side: the
+ * ~CU_D2_PROBE^2, both ~1e-10.  a = NaN when a probe gives a non-finite right-hand side: the
  * steps next to the state then use the cubic. */
 static void second_derivative(cu_model *m, const double *y, const double *f, int side, double *a)
 {
@@ -358,7 +358,8 @@ static void second_derivative(cu_model *m, const double *y, const double *f, int
     for (int i = 0; i < n; i++)
         yp[i] = y[i] + e2 * f[i];
     if (st != GSL_SUCCESS || cu_model_rhs(0.0, yp, f2, m) != GSL_SUCCESS) {
-        a[0] = NAN;
+        for (int i = 0; i < n; i++)
+            a[i] = NAN;
         return;
     }
     for (int i = 0; i < n; i++)
@@ -370,10 +371,12 @@ static void second_derivative(cu_model *m, const double *y, const double *f, int
 static int record(const ctx *c, cu_traj *tr, double t, const double *y, const double *f, int side)
 {
     double a[CU_MAX_STATE];
-    if (c->quintic)
+    if (c->quintic) {
         second_derivative(c->m, y, f, side, a);
-    else
-        a[0] = NAN;
+    } else {
+        for (int i = 0; i < tr->dim; i++)
+            a[i] = NAN;
+    }
     return traj_push(tr, t, y, f, a);
 }
 
