@@ -295,7 +295,7 @@ cu_status cu_simulate_cached(const cu_scene *scene, const cu_sim_opts *opts, cu_
         r->clip3ms_accel_g = r->clip3ms_t_start_s = NAN;
     if (cu_metric_clip_cumulative_ws(mws, &sa, 3e-3, &r->clip3ms_cumulative_accel_g) != CU_OK)
         r->clip3ms_cumulative_accel_g = NAN;
-    if (cu_metric_clip_cumulative(&sf, 3e-3, &r->clip3ms_cumulative_force_N) != CU_OK)
+    if (cu_metric_clip_cumulative_ws(mws, &sf, 3e-3, &r->clip3ms_cumulative_force_N) != CU_OK)
         r->clip3ms_cumulative_force_N = NAN;
     if (opts->what & CU_SIM_CLIP_CURVE) {
         /* 0, log-spaced from 0.1 ms to 150 ms, and the breakpoints of the usual limit curves
