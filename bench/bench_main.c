@@ -8,8 +8,8 @@
  * 4. Whole verbs, timed as processes: certify with --jobs 1 and --jobs 2, adapt tables, lookup.
  * 0. (first) `scene_ms: VALUE`: the median wall time of one whole SP 16 150 kg / 16 m scene
  *    in-process (solve, resampling and every metric: peak, clips, HIC15/36, clip curve; the
- *    error bar's check run is timed on its own line), and the solve-only work-precision data
- *    that bench/scipy_peer.py compares with (written to build/bench-ours.txt).
+ *    error bar's check run is timed on its own line), and the solve-only work-precision table
+ *    that bench/scipy_peer.py compares with (printed, and written to build/bench-ours.txt).
  */
 #include <dirent.h>
 #include <math.h>
@@ -27,6 +27,7 @@
 #include "certify_series.h"
 #include "config.h"
 #include "convergence.h"
+#include "errest.h"
 #include "metrics.h"
 #include "simulate.h"
 
@@ -85,6 +86,8 @@ static double thread_cpu_s(void)
  * ws NULL: every run allocates its own metrics workspace, as cu_simulate does. */
 static double scene_median_ms_gc(const cu_scene *s, unsigned what, cu_metrics_ws *ws, cu_geom_cache *gc,
                                  double *cpu_ms);
+static double scene_median_ms_full(const cu_scene *s, const cu_sim_opts *opts, cu_metrics_ws *ws,
+                                   cu_geom_cache *gc, double *cpu_ms);
 
 static double scene_median_ms(const cu_scene *s, unsigned what, cu_metrics_ws *ws, double *cpu_ms)
 {
@@ -96,6 +99,19 @@ static double scene_median_ms_gc(const cu_scene *s, unsigned what, cu_metrics_ws
                                  double *cpu_ms)
 {
     cu_sim_opts o = {what, 0.0};
+    return scene_median_ms_full(s, &o, ws, gc, cpu_ms);
+}
+
+/* With the options o as they are (the check run's halved sampling). */
+static double scene_median_ms_opts(const cu_scene *s, const cu_sim_opts *o, double *cpu_ms)
+{
+    return scene_median_ms_full(s, o, NULL, NULL, cpu_ms);
+}
+
+static double scene_median_ms_full(const cu_scene *s, const cu_sim_opts *opts, cu_metrics_ws *ws,
+                                   cu_geom_cache *gc, double *cpu_ms)
+{
+    cu_sim_opts o = *opts;
     cu_sim_result r;
     cu_error e;
     *cpu_ms = -1.0;
@@ -137,17 +153,19 @@ static void scene_cost(const cu_scene *s)
     }
     double w = scene_median_ms(s, CU_SIM_HIC, NULL, &cpu);
     printf("  without the clip curve (what certify's scene run computes) %.3f ms (CPU %.3f ms)\n", w, cpu);
-    /* the error bar's check run as cu_simulate_with_errors makes it (errest.c): not in scene_ms */
-    cu_scene tight = *s;
-    tight.solver.rtol = s->solver.rtol / 100.0;
-    tight.solver.max_steps = s->solver.max_steps * 4;
-    w = scene_median_ms(&tight, CU_SIM_HIC, NULL, &cpu);
+    /* the error bar's check run as cu_simulate_with_errors makes it (errest.c: rtol/100, half the
+     * step cap that applied, half the sampling): not in scene_ms */
+    cu_scene tight;
+    cu_sim_opts run_o = {CU_SIM_HIC, 0.0}, chk_o;
+    cu_sim_check_settings(s, &run_o, &tight, &chk_o);
+    w = scene_median_ms_opts(&tight, &chk_o, &cpu);
     printf("  error bar's check run (rtol/100), reported apart: %.3f ms (CPU %.3f ms)\n", w, cpu);
 }
 
 /* Solve-only work-precision of method auto (rk8pd here) on the scene, for bench/scipy_peer.py:
  * per rtol the smallest solve CPU time over repeats and the relative errors of the peak and the
- * 3 ms clip against an rtol 1e-12 run, all resampled at 5 us so sampling stays below the errors. */
+ * 3 ms clip against an rtol 1e-12 run with a 0.1 ms cap, all resampled at 5 us so sampling stays
+ * below the errors; the table is printed too. */
 static void write_work_precision(const cu_scene *base, const char *path)
 {
     FILE *f = fopen(path, "w");
@@ -158,12 +176,16 @@ static void write_work_precision(const cu_scene *base, const char *path)
     cu_sim_result ref, r;
     cu_error e;
     s.solver.rtol = 1e-12;
-    s.solver.max_steps *= 10;
+    s.solver.max_steps *= 100;
+    s.solver.max_step_s = 1e-4; /* the reference of tests/test_errbar.c: no cap error left */
     if (cu_simulate(&s, &o, &ref, NULL, &e) != CU_OK) {
         fclose(f);
         return;
     }
+    s.solver.max_step_s = base->solver.max_step_s;
     fprintf(f, "# rtol solve_cpu_s peak_rel_err clip_rel_err (Cushion, method %s)\n", cu_method_name(ref.run.method));
+    printf("\n== work-precision: the same scene, solve only, default step cap, 5 us sampling, against rtol 1e-12\n"
+           "  (error falling as the work grows: the tolerance, not the cap, governs)\n");
     fprintf(f, "t_end_s %.17g\nreference %.17g %.17g\n", ref.duration_s, ref.peak_accel_g, ref.clip3ms_accel_g);
     const double tol[9] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11};
     for (int k = 0; k < 9; k++) {
@@ -177,8 +199,11 @@ static void write_work_precision(const cu_scene *base, const char *path)
         }
         if (best < 0)
             continue;
-        fprintf(f, "%.0e %.6e %.3e %.3e\n", tol[k], best, fabs(r.peak_accel_g - ref.peak_accel_g) / ref.peak_accel_g,
-                fabs(r.clip3ms_accel_g - ref.clip3ms_accel_g) / ref.clip3ms_accel_g);
+        double ep = fabs(r.peak_accel_g - ref.peak_accel_g) / ref.peak_accel_g;
+        double ec = fabs(r.clip3ms_accel_g - ref.clip3ms_accel_g) / ref.clip3ms_accel_g;
+        fprintf(f, "%.0e %.6e %.3e %.3e\n", tol[k], best, ep, ec);
+        printf("  rtol %-6.0e solve %7.3f ms CPU  %4ld steps  %5lu rhs evals  peak error %.1e  3 ms clip error %.1e\n",
+               tol[k], 1e3 * best, r.run.steps, r.run.rhs_evals, ep, ec);
     }
     fclose(f);
 }

@@ -8,12 +8,23 @@
  * CUSHION_RECORD_FIGURES=tests/data/figures_ref.txt, on main at 0754ada (before any speed
  * change), and re-recorded when the dynamic tip-over model (issue 12) and the 44 kg SP 16 example
  * cushion came in: only the tip-over figures moved then (the 8 tip_* lines of the scenes that need
- * the check), every other figure was unchanged to 1e-9.  Re-recorded again (issue 17) when the
- * demonstrator cushion took the FEM-calibrated funnel slope 1.07 (was the geometric 1): the
- * scenes of cases/demonstrator and the demonstrator-based tests/extreme scenes moved (peak force
- * -5 %, penetration +6 % on m10.7-v5.5-open), the SP 16 scenes did not.  It is a regression check, not a statement
- * of truth: when a change is meant to move figures (a model fix), re-record it in that commit and
- * say so.
+ * the check), every other figure was unchanged to 1e-9.  Re-recorded (issue 14, branch speedsolve)
+ * when the subsonic flow function became one pow instead of two (gas.c, psi): the right-hand side
+ * rounds differently in the last bits, which moves the adaptive step sequence, so every figure
+ * moved by its own discretisation noise: peaks and 3 ms clips by <= 4e-7 relative, HIC by <= 2.6e-6,
+ * clip-curve levels by <= 2.1e-5 (2.6e-4 on the huge-vents pressure-noise scene), window times
+ * (t_peak, HIC t1/t2) by <= 1.8e-3 on flat maxima.  Re-recorded again (same branch) for the quintic
+ * Hermite dense output and the step cap of min(2 ms, 1/50 of the pulse's time scale) instead of
+ * 1 ms (solver.c): peaks and 3 ms clips moved by <= 2.3e-6 relative (SP 16 150 kg: 5e-8 since
+ * main), HIC by <= 1.1e-5, clip-curve levels by <= 9.2e-5 -- towards the converged values: the
+ * largest, on m5.7-v5.5-open at 10 ms, was 1.3e-3 g off the rtol 1e-12 reference with the cubic
+ * and is 1.8e-5 g off now -- window times by <= 1.3e-3, energy residuals within 1e-13 ... 3.1e-7;
+ * the stiff huge-vents scene (bsimp, which keeps the cubic and 1 ms) by <= 2e-13.  Re-recorded
+ * once more (issue 17, on the merge of both) when the demonstrator cushion took the
+ * FEM-calibrated funnel slope 1.07 (was the geometric 1): the scenes of cases/demonstrator and
+ * the demonstrator-based tests/extreme scenes moved (peak force -5 %, penetration +6 % on
+ * m10.7-v5.5-open), the SP 16 scenes did not.  It is a regression check, not a statement of truth: when a change is meant to move figures (a model
+ * fix), re-record it in that commit and say so.
  *
  * Values whose scale is not their own (a time near 0, a margin crossing 0) are compared to
  * 1e-9 of a scale: max(|ref|, scale of the quantity). */
