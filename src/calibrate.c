@@ -533,11 +533,18 @@ out:
 
 static void rate_channel(const cu_dt_record *rec, const cu_dt_sim *sim, int ch, cu_cal_eval *e)
 {
-    size_t n = rec->w1 - rec->w0;
-    double *t = malloc(n * sizeof *t);
+    /* only where the model computed the channel (droptest.h, n_computed) */
+    size_t w1 = sim->n_computed[ch] < rec->w1 ? sim->n_computed[ch] : rec->w1;
+    size_t n = w1 > rec->w0 ? w1 - rec->w0 : 0;
     cu_error err;
     cu_error_clear(&err);
     e->rated[ch] = 0;
+    e->rated_share[ch] = (double)n / (double)(rec->w1 - rec->w0);
+    if (n < 2) {
+        snprintf(e->rating_error[ch], sizeof e->rating_error[ch], "the model computed no part of the window");
+        return;
+    }
+    double *t = malloc(n * sizeof *t);
     if (!t) {
         snprintf(e->rating_error[ch], sizeof e->rating_error[ch], "out of memory");
         return;
@@ -1014,6 +1021,7 @@ static void json_rating_obj(cu_json *j, const cu_cal_eval *e, int ch)
     cu_json_kv_number(j, "shift_s", q->shift_s);
     cu_json_kv_number(j, "magnitude_error", q->e_mag);
     cu_json_kv_number(j, "slope_error", q->e_slope);
+    cu_json_kv_number(j, "window_share_rated", e->rated_share[ch]);
     cu_json_end_object(j);
 }
 

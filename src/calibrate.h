@@ -62,6 +62,7 @@ typedef struct {
     double rms, rms_rel, max_abs;     /* fit channel over the window: SI and / measured peak */
     int rated[CU_DT_MAX_CH];
     cu_iso18571_result rating[CU_DT_MAX_CH];
+    double rated_share[CU_DT_MAX_CH]; /* share of the window rated: where the model computed the channel */
     char rating_error[CU_DT_MAX_CH][160];
 } cu_cal_eval;
 

@@ -822,7 +822,9 @@ static double series_value(const cu_series *s, int ch, size_t j, double mass_kg)
 }
 
 /* The model's channel at model time tau: 0 before contact, linear between dense samples, the
- * last value after the end.  *hint keeps the search position for rising tau. */
+ * last value after the end -- NaN where the model computed nothing (chamber pressures in the
+ * free-flight tail after a separation, simulate.h).  *hint keeps the search position for rising
+ * tau. */
 static double model_at(const cu_series *s, int ch, double tau, double mass_kg, size_t *hint)
 {
     if (tau <= 0.0)
@@ -843,16 +845,26 @@ static double model_at(const cu_series *s, int ch, double tau, double mass_kg, s
     return y0 + (y1 - y0) * (tau - t0) / (t1 - t0);
 }
 
-/* Sample channel ch at tau_k = tau0 + k dt (k < n) and filter like the record. */
+/* Sample channel ch at tau_k = tau0 + k dt (k < n) and filter like the record.  Samples from
+ * the first one the model did not compute on are NaN, and only the computed part is filtered
+ * (a filter would smear an invented continuation into it); *n_computed (when not NULL) is the
+ * count of computed samples. */
 static cu_status grid_channel(const cu_validation *vc, const cu_series *s, int ch, double mass_kg, double tau0,
-                              double dt, size_t n, double *out, double *tmp, cu_error *err)
+                              double dt, size_t n, double *out, double *tmp, size_t *n_computed, cu_error *err)
 {
-    size_t hint = 0;
-    for (size_t k = 0; k < n; k++)
+    size_t hint = 0, m = n;
+    for (size_t k = 0; k < n; k++) {
         tmp[k] = model_at(s, ch, tau0 + (double)k * dt, mass_kg, &hint);
-    if (vc->cfc > 0)
-        return cu_cfc_filter(tmp, n, dt, vc->cfc, vc->padding, out, err);
-    memcpy(out, tmp, n * sizeof *out);
+        if (m == n && isnan(tmp[k]))
+            m = k;
+    }
+    for (size_t k = m; k < n; k++)
+        out[k] = NAN;
+    if (n_computed)
+        *n_computed = m;
+    if (vc->cfc > 0 && m >= 2)
+        return cu_cfc_filter(tmp, m, dt, vc->cfc, vc->padding, out, err);
+    memcpy(out, tmp, m * sizeof *out);
     return CU_OK;
 }
 
@@ -861,7 +873,7 @@ static cu_status shift_cost(const cu_validation *vc, const cu_series *ser, const
                             double shift, double *buf, double *tmp, double *cost, cu_error *err)
 {
     const int f = vc->fit_channel;
-    TRY(grid_channel(vc, ser, f, mass, rec->t0_s - shift, rec->dt_s, rec->n, buf, tmp, err));
+    TRY(grid_channel(vc, ser, f, mass, rec->t0_s - shift, rec->dt_s, rec->n, buf, tmp, NULL, err));
     double s = 0.0;
     for (size_t k = rec->w0; k < rec->w1; k++)
         s += (buf[k] - rec->y[f][k]) * (buf[k] - rec->y[f][k]);
@@ -944,7 +956,7 @@ cu_status cu_droptest_simulate(const cu_validation *vc, size_t i, const cu_cushi
         if (st)
             goto fail;
         /* grid A: onset at model time 0; find the filtered model's own crossing */
-        st = grid_channel(vc, &ser, f, mass, rec->t0_s - rec->onset_s, dt, n, buf, tmp, err);
+        st = grid_channel(vc, &ser, f, mass, rec->t0_s - rec->onset_s, dt, n, buf, tmp, NULL, err);
         if (st)
             goto fail;
         double k = first_crossing_up(buf, 0, n, rec->threshold);
@@ -993,7 +1005,8 @@ cu_status cu_droptest_simulate(const cu_validation *vc, size_t i, const cu_cushi
             st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
             goto fail;
         }
-        st = grid_channel(vc, &ser, ch, mass, rec->t0_s - sim->shift_s, dt, n, sim->y[ch], tmp, err);
+        st = grid_channel(vc, &ser, ch, mass, rec->t0_s - sim->shift_s, dt, n, sim->y[ch], tmp,
+                          &sim->n_computed[ch], err);
         if (st)
             goto fail;
         sim->has[ch] = 1;
@@ -1070,6 +1083,11 @@ cu_status cu_droptest_synth_raw(const cu_validation *vc, size_t i, const cu_cush
             if (!t->col[ch][0] || !raw[ch])
                 continue;
             double v = model_at(&ser, ch, tau, t->impactor.mass_kg, &hint[ch]);
+            /* a record needs a value where the model computed none (the pressures after a
+             * separation): the truth here is a cushion vented to ambient, gauge 0, as a real
+             * one is soon after the body has left */
+            if (isnan(v) && ch >= CU_DT_PRESSURE)
+                v = 0.0;
             if (ch >= CU_DT_PRESSURE)
                 v += p_amb_gauge;
             v += o->offset[ch] + o->hum_amp[ch] * sin(2.0 * PI * o->hum_Hz * tk + phase[ch]);

@@ -151,6 +151,9 @@ void cu_droptest_scene(const cu_validation *vc, size_t i, const cu_cushion *cush
 typedef struct {
     int has[CU_DT_MAX_CH];
     double *y[CU_DT_MAX_CH];  /* n samples, the record's grid, filtered like the record */
+    /* y[ch][0..n_computed[ch]) is model output; the rest NaN, never computed (chamber pressures
+     * after a separation): compare only the computed part */
+    size_t n_computed[CU_DT_MAX_CH];
     double crossing_s;        /* model time (from first contact) of the onset crossing */
     double refine_s;          /* least-squares correction of the onset alignment (within +- onset_refine_s) */
     int refine_at_limit;      /* the correction ended on its limit */
@@ -163,7 +166,8 @@ typedef struct {
 
 /* Simulate test i with this cushion and put every channel the record has on its grid:
  * zero before first contact, the dense model output after, its last value held after the end
- * of the simulation (rest: the body lies still; separation: free flight, 0), then filtered
+ * of the simulation (rest: the body lies still; separation: free flight, force 0, pressures
+ * NaN from the end on, see n_computed), then filtered
  * with the case's CFC filter, and shifted so that its onset crossing (same threshold as the
  * record) falls on the record's; then, when the case asks for it (onset.refine), the shift is
  * corrected within +- onset_refine_s to the least-squares best on the fit channel over the window

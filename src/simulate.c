@@ -169,7 +169,8 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
         }
     }
     if (tail) {
-        /* free flight after separation: zero force from just after the end */
+        /* free flight after separation: zero force from just after the end (known: nothing
+         * touches the body) */
         double te = s->t_s[j - 1];
         double tt[2] = {te + 1e-9, te + CU_FREE_FLIGHT_TAIL_S};
         for (int i = 0; i < 2; i++) {
@@ -181,8 +182,11 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
                 s->x_m[j] = NAN;
                 s->v_m_s[j] = NAN;
                 s->clearance_m[j] = NAN;
+                /* the model stops at separation: what the chambers do afterwards was never
+                 * computed, so it is not known -- not ambient, not the last value (a chart
+                 * shows a gap, the CSV nan, the JSON null) */
                 for (int c = 0; c < m->n_ch; c++)
-                    s->p_Pa[c][j] = m->p_amb_Pa;
+                    s->p_Pa[c][j] = NAN;
                 for (int c = 0; c < CU_ENERGY_PARTS; c++)
                     s->energy_J[c][j] = NAN; /* the body has left: the audit ended at separation */
             }

@@ -28,6 +28,8 @@ typedef struct {
     double *ground_force_N;  /* what a force plate under the cushion reads, tared with the cushion on it */
     /* only when the time series is asked for: */
     double *x_m, *v_m_s, *clearance_m, *p_Pa[CU_MAX_CHAMBERS];
+    /* After a separation the series ends with a free-flight tail of two samples: force and
+     * acceleration 0 (nothing touches the body), everything else NaN (never computed). */
     double *stability_margin; /* only for scenes that need the tip-over check: 1 - tilt / tilt of no return */
     double *tilt_rad, *tilt_rate_rad_s; /* the same scenes: tilt about the pivot edge and its rate */
     /* energy audit parts (J), with the full series, all on the impact's scale: kinetic, potential
