@@ -226,7 +226,7 @@ int main(void)
                       CU_METHOD_MSBDF, CU_METHOD_RK4IMP, CU_METHOD_BSIMP};
     double tol[8] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10};
     cu_conv_study *st = malloc(sizeof *st);
-    if (st && cu_convergence_run(&s, m, 7, tol, 8, 3, st, &e) == CU_OK) {
+    if (st && cu_convergence_run(&s, m, 7, tol, 8, 3, st, NULL, &e) == CU_OK) {
         double best = 0.0;
         for (int i = 0; i < 7; i++) {
             const cu_conv_point *p = cu_convergence_equal_accuracy(st, m[i], 1e-6);

@@ -1,5 +1,6 @@
 /* adapt_verify.c -- the inspector's independent check of a settings table. */
 #include "adapt_verify.h"
+#include "progress.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -583,7 +584,7 @@ static cu_status verify_areas(const cu_adapt_table *t, const cu_cushion *cushion
     if (!r->areas)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (verification)");
     x.out = r->areas;
-    st = cu_adapt_parallel(na, x.o.jobs, verify_area, &x, "verify", NULL, NULL, err);
+    st = cu_adapt_parallel(na, x.o.jobs, verify_area, &x, "verify", cu_progress_report, x.o.progress, err);
     if (st)
         return st;
     r->overlap_ok = 1;

@@ -33,6 +33,7 @@ typedef struct {
     double claim_tol_rel; /* the table's worst case may be beaten by this much before it is "understated" */
     double error_factor;  /* PASS needs the margin to exceed error_factor x error (the standard's, else 1) */
     int jobs;
+    struct cu_progress *progress; /* a bar over the areas (progress.h); NULL: none */
 } cu_verify_opts;
 
 void cu_verify_opts_default(cu_verify_opts *o);

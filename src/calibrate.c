@@ -1,6 +1,7 @@
 /* calibrate.c -- joint least-squares calibration on drop tests, confidence intervals, ISO/TS
  * 18571 ratings (calibrate.h, docs/validation.md). */
 #include "calibrate.h"
+#include "progress.h"
 
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_eigen.h>
@@ -239,6 +240,7 @@ typedef struct {
     int evaluations, failed;
     double penalty;       /* cost returned for a failed evaluation */
     cu_error first_error; /* of the first failed evaluation */
+    cu_progress *progress;
 } objective_ctx;
 
 /* Simulate all tests at theta; 0 when every test ran, else -1 (ctx->first_error). */
@@ -277,6 +279,7 @@ static double objective(unsigned n, const double *u, double *grad, void *data)
     for (unsigned j = 0; j < n; j++)
         theta[j] = u[j] * c->r->scale[j];
     c->evaluations++;
+    cu_progress_add(c->progress, 1);
     if (eval_theta(c, theta, c->resid)) {
         c->failed++;
         return c->penalty;
@@ -732,7 +735,8 @@ static cu_status setup_result(const cu_validation *vc, const cu_cal_opts *opts, 
     return CU_OK;
 }
 
-static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_cal_result *r, cu_error *err);
+static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_progress *progress,
+                     cu_cal_result *r, cu_error *err);
 
 cu_status cu_cal_fit(const cu_validation *vc, const cu_dt_record *rec, const cu_cal_opts *opts, cu_cal_result *r,
                      cu_error *err)
@@ -746,7 +750,7 @@ cu_status cu_cal_fit(const cu_validation *vc, const cu_dt_record *rec, const cu_
         r->n_win[i] = (long)(rec[i].w1 - rec[i].w0);
         r->n_resid += r->n_win[i];
     }
-    cu_status st = fit(vc, rec, opts->threads, r, err);
+    cu_status st = fit(vc, rec, opts->threads, opts->progress, r, err);
     if (st) {
         cu_cal_result_free(r);
         return st;
@@ -785,7 +789,7 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
                               vc->test[i].where.field, "the nominal model fails on test '%s': %s", vc->test[i].name,
                               r->nominal_eval[i].error);
     if (!st)
-        st = fit(vc, r->rec, threads, r, err);
+        st = fit(vc, r->rec, threads, opts->progress, r, err);
     if (!st)
         st = cu_cal_evaluate(vc, r->rec, &r->calibrated, threads, r->final_eval, err);
     for (size_t i = 0; i < nt && !st; i++)
@@ -801,7 +805,8 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
 }
 
 /* Minimise, then the covariance and the intervals at the optimum, and r->calibrated. */
-static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_cal_result *r, cu_error *err)
+static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_progress *progress,
+                     cu_cal_result *r, cu_error *err)
 {
     size_t nt = vc->n_tests;
     cu_status st = CU_OK;
@@ -811,6 +816,7 @@ static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threa
     ctx.rec = rec;
     ctx.r = r;
     ctx.threads = threads;
+    ctx.progress = progress;
     ctx.n_resid = r->n_resid;
     ctx.resid = malloc((size_t)r->n_resid * sizeof(double));
     double *r0 = malloc((size_t)r->n_resid * sizeof(double));
@@ -845,7 +851,9 @@ static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threa
     nlopt_set_maxeval(opt, r->max_eval);
     nlopt_set_initial_step(opt, step);
     double fmin_u = 0.0;
+    cu_progress_begin(progress, "calibrate", (size_t)r->max_eval); /* BOBYQA may stop sooner */
     r->nlopt_code = (int)nlopt_optimize(opt, u, &fmin_u);
+    cu_progress_end(progress);
     snprintf(r->stop_reason, sizeof r->stop_reason, "%s", nlopt_reason(r->nlopt_code));
     r->evaluations = ctx.evaluations;
     r->failed_evaluations = ctx.failed;

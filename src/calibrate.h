@@ -79,6 +79,7 @@ typedef struct {
     double ftol_rel;                  /* 0: 1e-12 */
     int max_eval;                     /* 0: 40 + 40 n_fit */
     double initial_step;              /* BOBYQA's first step on the scaled parameters; 0: 0.1 */
+    struct cu_progress *progress;     /* counts the fit's evaluations against max_eval (progress.h); NULL: none */
 } cu_cal_opts;
 
 typedef struct {

@@ -1,5 +1,6 @@
 /* certify.c -- the test matrix of a case: scenes, parallel runs, fail-safe verdicts. */
 #include "certify.h"
+#include "progress.h"
 #include "pool.h"
 #include "uncert_run.h"
 
@@ -476,6 +477,7 @@ static int ws_run(void *ctx, void *ws, size_t i)
 {
     cu_certification *cert = ctx;
     cu_certify_run_scene(cert->cs->std, &cert->scenes[i], ws);
+    cu_progress_add(cert->progress, 1);
     return 0;
 }
 
@@ -495,7 +497,9 @@ cu_status cu_certify_run(cu_certification *cert, int jobs, cu_error *err)
         jobs = 1;
     double t0 = now_s();
     static const cu_pool_fns fns = {ws_init, ws_run, ws_fini};
+    cu_progress_begin(cert->progress, "certify", cert->n_scenes);
     cu_status st = cu_pool_run(cert->n_scenes, jobs, &fns, cert, &cert->jobs, err);
+    cu_progress_end(cert->progress);
     if (st)
         return st;
     cert->wall_s = now_s() - t0;

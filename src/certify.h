@@ -93,6 +93,7 @@ typedef struct {
     int jobs;
     double wall_s;
     struct cu_unc_result *unc;  /* owned; the uncertainty statements (uncert_run.h), NULL without */
+    struct cu_progress *progress; /* not owned: a bar over the scenes of the runs (progress.h); NULL: none */
 } cu_certification;
 
 /* Expand the (restricted) matrix of the case into scenes and evaluate the declared-data

@@ -1,5 +1,6 @@
 /* convergence.c -- work-precision study of one scene. */
 #include "convergence.h"
+#include "progress.h"
 
 #include <math.h>
 #include <string.h>
@@ -92,7 +93,7 @@ static double max_rel_diff(const double a[CU_FIG_COUNT], const double ref[CU_FIG
 }
 
 cu_status cu_convergence_run(const cu_scene *scene, const cu_method *methods, int n_methods, const double *rtols,
-                             int n_rtols, int repeat, cu_conv_study *S, cu_error *err)
+                             int n_rtols, int repeat, cu_conv_study *S, cu_progress *progress, cu_error *err)
 {
     memset(S, 0, sizeof *S);
     snprintf(S->scene, sizeof S->scene, "%s", scene->name);
@@ -105,8 +106,10 @@ cu_status cu_convergence_run(const cu_scene *scene, const cu_method *methods, in
     ref_scene.solver.max_steps = scene->solver.max_steps * 20;
     cu_sim_result r;
     S->ref_rtol = CU_CONV_REF_RTOL;
+    cu_progress_begin(progress, "convergence", (size_t)(2 + n_methods * n_rtols));
     if (run(&ref_scene, CU_METHOD_AUTO, S->ref_rtol, &r, NULL, err) != CU_OK)
         return cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "reference run failed: %s", err->message);
+    cu_progress_add(progress, 1);
     S->ref_method = r.run.method;
     cu_fig_values(&r, S->ref_value);
     S->check_method = S->ref_method == CU_METHOD_RK8PD ? CU_METHOD_BSIMP : CU_METHOD_RK8PD;
@@ -114,6 +117,7 @@ cu_status cu_convergence_run(const cu_scene *scene, const cu_method *methods, in
     if (run(&ref_scene, S->check_method, S->ref_rtol, &rc, NULL, err) != CU_OK)
         return cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "confirming reference run (%s) failed: %s",
                             cu_method_name(S->check_method), err->message);
+    cu_progress_add(progress, 1);
     double vc[CU_FIG_COUNT];
     cu_fig_values(&rc, vc);
     double dis[CU_FIG_COUNT];
@@ -129,7 +133,7 @@ cu_status cu_convergence_run(const cu_scene *scene, const cu_method *methods, in
                             cu_method_name(S->ref_method), cu_method_name(S->check_method), S->ref_rtol,
                             cu_fig_name(bad), dis[bad]);
     for (int i = 0; i < n_methods; i++) {
-        for (int k = 0; k < n_rtols; k++) {
+        for (int k = 0; k < n_rtols; k++, cu_progress_add(progress, 1)) {
             cu_conv_point *p = &S->pt[S->n++];
             p->method = methods[i];
             p->rtol = rtols[k];

@@ -67,8 +67,11 @@ typedef struct {
 
 /* Run the study; methods/rtols give the grid (n_methods * n_rtols <= CU_CONV_MAX_POINTS).
  * CU_ESOLVER when the reference could not be computed or not be confirmed. */
+struct cu_progress;
+/* progress (progress.h; NULL: none) counts the two reference runs and the grid's points. */
 cu_status cu_convergence_run(const cu_scene *scene, const cu_method *methods, int n_methods, const double *rtols,
-                             int n_rtols, int repeat, cu_conv_study *study, cu_error *err);
+                             int n_rtols, int repeat, cu_conv_study *study, struct cu_progress *progress,
+                             cu_error *err);
 
 /* Outputs: a table, JSON, CSV, and the work-precision chart (PNG). */
 void cu_convergence_print(FILE *fp, const cu_conv_study *s);

@@ -1,6 +1,7 @@
 /* uncert_run.c -- robust, probabilistic and sensitivity statements over the uncertain
  * parameters of a certification (uncert_run.h, docs/uncertainty.md). */
 #include "uncert_run.h"
+#include "progress.h"
 
 #include "pool.h"
 
@@ -433,7 +434,9 @@ static int ev_run(void *ctx, void *w, size_t i)
     evaluator *ev = w;
     ev->base = &c->cert->scenes[i];
     c->res->sc[i].scene = i;
-    return run_one(ev, &c->res->sc[i]) != CU_OK;
+    int failed = run_one(ev, &c->res->sc[i]) != CU_OK;
+    cu_progress_add(c->cert->progress, 1);
+    return failed;
 }
 
 static void ev_fini(void *ctx, void *w)
@@ -471,7 +474,9 @@ cu_status cu_uncert_run(const cu_certification *cert, const cu_uncert *u, int jo
     if (pthread_mutex_init(&c.mu, NULL))
         return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "cannot create a mutex");
     static const cu_pool_fns fns = {ev_init, ev_run, ev_fini};
+    cu_progress_begin(cert->progress, "uncertainty", res->n);
     cu_status st = cu_pool_run(res->n, jobs, &fns, &c, NULL, err);
+    cu_progress_end(cert->progress);
     pthread_mutex_destroy(&c.mu);
     res->wall_s = wall_now() - t0;
     res->sims = c.sims;

@@ -129,7 +129,7 @@ TEST(convergence_study_reference_and_trend)
     cu_conv_study *st = malloc(sizeof *st);
     cu_error e;
     cu_error_clear(&e);
-    CHECK(cu_convergence_run(&s, m, 2, tol, 3, 1, st, &e) == CU_OK);
+    CHECK(cu_convergence_run(&s, m, 2, tol, 3, 1, st, NULL, &e) == CU_OK);
     CHECK(st->check_disagreement <= 1e-4); /* HIC may differ up to 1e-4, every other figure 1e-6 */
     CHECK_INT(st->n, 6);
     for (int i = 0; i < st->n; i++) {

@@ -4,11 +4,11 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
-#include <unistd.h>
 
 #include "adapt_run.h"
 #include "cli.h"
 #include "fsutil.h"
+#include "progress.h"
 #include "report.h"
 
 #define USAGE                                                                                       \
@@ -19,24 +19,6 @@ static int usage(const char *msg)
 {
     fprintf(stderr, "cushion adapt: %s\n" USAGE, msg);
     return 2;
-}
-
-typedef struct {
-    int tty;
-    char last[64];
-} progress_state;
-
-/* stderr only, and only when it is a terminal */
-static void progress(void *ctx, const char *stage, int done, int total)
-{
-    progress_state *p = ctx;
-    if (!p->tty)
-        return;
-    int w = 30, fill = total > 0 ? done * w / total : w;
-    fprintf(stderr, "\r  %-22s [%.*s%*s] %d/%d", stage, fill, "##############################", w - fill, "", done, total);
-    if (done == total)
-        fputc('\n', stderr);
-    fflush(stderr);
 }
 
 static double now_s(void)
@@ -121,7 +103,7 @@ int cu_cmd_adapt(int argc, char **argv)
         return 1;
     }
     memset(t, 0, sizeof *t);
-    progress_state ps = {isatty(2), ""};
+    cu_progress *bar = cu_progress_open(stderr); /* NULL (silent) off a terminal */
     double t0 = now_s(), t_table = 0, t_maps = 0, t_sens = 0;
     if (cu_adapt_case_load(case_path, c, &err) || cu_adapt_table_init(t, c, K, L, &err)) {
         rc = cu_cli_report_error(&err);
@@ -142,7 +124,7 @@ int cu_cmd_adapt(int argc, char **argv)
     if (!quiet)
         fprintf(stderr, "adapt: %d x %d areas on %d thread%s ...\n", t->n_mass_areas, t->n_vel_areas, jobs,
                 jobs == 1 ? "" : "s");
-    if (cu_adapt_compute_table(c, t, jobs, progress, &ps, &err)) {
+    if (cu_adapt_compute_table(c, t, jobs, cu_progress_report, bar, &err)) {
         rc = cu_cli_report_staged(&set, &err);
         goto done;
     }
@@ -154,7 +136,7 @@ int cu_cmd_adapt(int argc, char **argv)
     }
     if (c->map_nm > 0) {
         double t1 = now_s();
-        if (cu_adapt_compute_maps(c, t, jobs, progress, &ps, &maps, &err)) {
+        if (cu_adapt_compute_maps(c, t, jobs, cu_progress_report, bar, &maps, &err)) {
             rc = cu_cli_report_staged(&set, &err);
             goto done;
         }
@@ -165,7 +147,7 @@ int cu_cmd_adapt(int argc, char **argv)
         for (int alt_pos = 0; alt_pos < 2; alt_pos++) {
             if (alt_pos ? !c->has_alt_position : !c->has_alt_impactor)
                 continue;
-            if (cu_adapt_compute_sensitivity(c, t, alt_pos, jobs, progress, &ps, &sens[n_sens], &err)) {
+            if (cu_adapt_compute_sensitivity(c, t, alt_pos, jobs, cu_progress_report, bar, &sens[n_sens], &err)) {
                 rc = cu_cli_report_staged(&set, &err);
                 goto done;
             }
@@ -231,6 +213,7 @@ int cu_cmd_adapt(int argc, char **argv)
         rc = cu_cli_report_staged(&set, &err);
 done:
     cu_outset_abort(&set);
+    cu_progress_close(bar);
     cu_adapt_maps_free(&maps);
     for (int i = 0; i < n_sens; i++)
         cu_adapt_sens_free(&sens[i]);

@@ -16,6 +16,7 @@
 #include "calibrated.h"
 #include "cli.h"
 #include "fsutil.h"
+#include "progress.h"
 #include "report.h"
 
 #define USAGE "usage: cushion calibrate CASE.yaml [--fit LIST] [--out DIR] [--threads N] [--pdf]"
@@ -123,7 +124,10 @@ int cu_cmd_calibrate(int argc, char **argv)
 
     fprintf(stderr, "cushion calibrate: %zu tests, fitting %s ...\n", vc.n_tests, fit ? fit : "exhaust_scale");
     cu_cal_result res;
-    if (cu_calibrate(&vc, &opts, &res, &err) != CU_OK) {
+    opts.progress = cu_progress_open(stderr);
+    cu_status cst = cu_calibrate(&vc, &opts, &res, &err);
+    cu_progress_close(opts.progress);
+    if (cst != CU_OK) {
         cu_validation_free(&vc);
         return cu_cli_report_error(&err);
     }

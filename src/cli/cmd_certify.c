@@ -10,6 +10,7 @@
 #include "certify_output.h"
 #include "cli.h"
 #include "fsutil.h"
+#include "progress.h"
 #include "report.h"
 #include "uncert_run.h"
 #include "validity.h"
@@ -117,6 +118,7 @@ int cu_cmd_certify(int argc, char **argv)
     }
     if (!quiet)
         fprintf(table, "certify: %zu scenes on %d thread%s ...\n", cert.n_scenes, jobs, jobs == 1 ? "" : "s");
+    cert.progress = cs->uncert ? cu_progress_open(stderr) : NULL; /* a short run needs no bar */
     if (cu_certify_run(&cert, jobs, &err) != CU_OK) {
         rc = cu_cli_report_error(&err);
         goto done;
@@ -157,6 +159,7 @@ int cu_cmd_certify(int argc, char **argv)
     rc = cu_unc_combined(cert.overall, cert.unc) == CU_VERDICT_PASS ? 0 : 1;
 done:
     cu_outset_abort(&set);
+    cu_progress_close(cert.progress);
     cu_certification_free(&cert);
     cu_case_free(cs);
     free(cs);

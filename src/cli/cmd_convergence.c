@@ -8,6 +8,7 @@
 #include "config.h"
 #include "convergence.h"
 #include "fsutil.h"
+#include "progress.h"
 
 static int usage(const char *msg)
 {
@@ -117,7 +118,10 @@ int cu_cmd_convergence(int argc, char **argv)
     if (!study)
         return 1;
     int rc = 0;
-    if (cu_convergence_run(&scene, methods, nm, rtols, nr, repeat, study, &err)) {
+    cu_progress *bar = cu_progress_open(stderr);
+    cu_status cst = cu_convergence_run(&scene, methods, nm, rtols, nr, repeat, study, bar, &err);
+    cu_progress_close(bar);
+    if (cst) {
         rc = cu_cli_report_error(&err);
         free(study);
         return rc == 2 ? 2 : 1;

@@ -7,6 +7,7 @@
 #include "adapt_verify.h"
 #include "cli.h"
 #include "fsutil.h"
+#include "progress.h"
 #include "report.h"
 
 #define USAGE                                                                                       \
@@ -84,7 +85,10 @@ int cu_cmd_verify(int argc, char **argv)
     if (!quiet)
         fprintf(stderr, "verify: %d areas, %d x %d grid each, on %d thread%s ...\n", t->n_mass_areas * t->n_vel_areas,
                 o.grid, o.grid, o.jobs, o.jobs == 1 ? "" : "s");
-    if (cu_adapt_verify(t, cushion, standard, &o, &r, &err)) {
+    o.progress = cu_progress_open(stderr);
+    cu_status vst = cu_adapt_verify(t, cushion, standard, &o, &r, &err);
+    cu_progress_close(o.progress);
+    if (vst) {
         rc = cu_cli_report_error(&err);
         goto done;
     }
