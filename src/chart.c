@@ -2107,14 +2107,74 @@ static double col_x(const cu_table *t, double w, int col)
     return w * before / sum;
 }
 
-/* header = 1: the header row, always in the proportional face */
+#define MIN_CELL_PT 6.0
+#define ZWSP "\xe2\x80\x8b"
+
+/* The text with a zero-width space after every '_' and '/': identifiers such as
+ * "min_clearance_m" may then wrap at their own word boundaries (line breaking by UAX #14
+ * finds none inside them) instead of being cut inside a word.  NULL when out of memory. */
+static char *breakable(const char *text)
+{
+    size_t n = 0, k = 0;
+    for (const char *p = text; *p; p++)
+        n += *p == '_' || *p == '/';
+    char *out = malloc(strlen(text) + n * (sizeof ZWSP - 1) + 1);
+    if (!out)
+        return NULL;
+    for (const char *p = text; *p; p++) {
+        out[k++] = *p;
+        if (*p == '_' || *p == '/') {
+            memcpy(out + k, ZWSP, sizeof ZWSP - 1);
+            k += sizeof ZWSP - 1;
+        }
+    }
+    out[k] = '\0';
+    return out;
+}
+
+/* Width of the widest piece of text between break opportunities (spaces, line ends, the
+ * zero-width spaces of breakable()) in font f. */
+static double widest_word(cairo_t *cr, font f, const char *text)
+{
+    double widest = 0.0;
+    char word[256];
+    const char *p = text;
+    while (*p) {
+        size_t k = 0;
+        while (*p && *p != ' ' && *p != '\n' && strncmp(p, ZWSP, sizeof ZWSP - 1) != 0) {
+            if (k + 1 < sizeof word)
+                word[k++] = *p;
+            p++;
+        }
+        word[k] = '\0';
+        if (k) {
+            double w;
+            text_size(cr, f, word, &w, NULL);
+            widest = fmax(widest, w);
+        }
+        if (*p)
+            p += *p == ' ' || *p == '\n' ? 1 : sizeof ZWSP - 1;
+    }
+    return widest;
+}
+
+/* header = 1: the header row, always in the proportional face.  Lines wrap between words only;
+ * a word wider than the cell makes the cell's font smaller (down to MIN_CELL_PT) rather than
+ * being cut with a hyphen inside it. */
 static PangoLayout *cell_layout(const cu_table *t, cairo_t *cr, int col, const char *text, int bold, int header,
                                 double cw)
 {
     font f = {t->mono[col] && !header ? CU_FONT_MONO : CU_FONT_SANS, t->font_pt, bold, 0};
-    PangoLayout *l = text_layout(cr, f, text);
-    pango_layout_set_width(l, (int)(fmax(cw - 2 * CELL_PAD_X, 4.0) * PANGO_SCALE));
-    pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+    double avail = fmax(cw - 2 * CELL_PAD_X, 4.0);
+    char *bt = breakable(text);
+    const char *use = bt ? bt : text;
+    while (f.size > MIN_CELL_PT && widest_word(cr, f, use) > avail)
+        f.size = fmax(MIN_CELL_PT, f.size - 0.25);
+    PangoLayout *l = text_layout(cr, f, use);
+    free(bt);
+    pango_layout_set_width(l, (int)(avail * PANGO_SCALE));
+    /* WORD_CHAR only as the last resort, for a word too wide even at the smallest size */
+    pango_layout_set_wrap(l, f.size > MIN_CELL_PT ? PANGO_WRAP_WORD : PANGO_WRAP_WORD_CHAR);
     pango_layout_set_alignment(l, t->align[col] == CU_ALIGN_RIGHT    ? PANGO_ALIGN_RIGHT
                                   : t->align[col] == CU_ALIGN_CENTER ? PANGO_ALIGN_CENTER
                                                                      : PANGO_ALIGN_LEFT);

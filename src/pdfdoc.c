@@ -561,8 +561,8 @@ static double first_piece(const cu_pdfdoc *d, size_t i, int depth)
     }
     case B_DRAW:
         return b->height + caption_height(d, i + 1);
-    case B_TABLE:
-        return b->head_h + (b->nlines > 0 ? b->row_h[0] : 0);
+    case B_TABLE: /* the head and two rows: a single row never stands alone under its head */
+        return b->head_h + (b->nlines > 0 ? b->row_h[0] : 0) + (b->nlines > 1 ? b->row_h[1] : 0);
     case B_TOC:
         return b->head_h + (b->nlines > 0 ? TOC_LINE_PT : 0);
     default:
@@ -662,6 +662,12 @@ static int paginate(cu_pdfdoc *d)
                 while (k < n && (y + piece_height(b, k) <= bottom || (k == a && at_top))) {
                     y += piece_height(b, k);
                     k++;
+                }
+                /* no widow: the last row or line of a block does not go to a page of its own;
+                 * one more moves along when this page keeps two or more */
+                if (b->type != B_TOC && k < n && n - k == 1 && k - a > 2) {
+                    k--;
+                    y -= piece_height(b, k);
                 }
                 if (!add_frag(d, (int)i, page, y0, a, k))
                     return 0;

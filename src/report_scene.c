@@ -201,10 +201,10 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
         size_t l = strlen(cap);
         snprintf(cap + l, sizeof cap - l, "%s", right_cap);
         snprintf(buf, sizeof buf, "scene-%s-acceleration-tilt", s->id);
-        return cu_rp_figure_pair(r, c, right, 220, buf, cap, err);
+        return cu_rp_figure_pair(r, c, right, 200, buf, cap, err);
     }
     snprintf(buf, sizeof buf, "scene-%s-acceleration", s->id);
-    return cu_rp_figure(r, c, 220, buf, cap, err);
+    return cu_rp_figure(r, c, 200, buf, cap, err);
 }
 
 static cu_chart *force_chart(cu_rp *r, const cu_rp_scene *s, const scene_series *ss, double tend, cu_error *err)
@@ -258,25 +258,26 @@ static cu_chart *pressure_chart(cu_rp *r, const cu_rp_scene *s, const scene_seri
     return c;
 }
 
-static cu_status penetration_chart(cu_rp *r, const cu_rp_scene *s, const scene_series *ss, double tend,
-                                   cu_error *err)
+/* The chart and its caption (cap); NULL on failure (err). */
+static cu_chart *penetration_chart(cu_rp *r, const cu_rp_scene *s, const scene_series *ss, double tend, char *cap,
+                                   size_t capsz, cu_error *err)
 {
     cu_chart *c = cu_rp_chart(r, err);
     if (!c)
-        return err->status;
+        return NULL;
     cu_status st;
-    char buf[512], cap[1536];
+    char buf[512];
     snprintf(buf, sizeof buf, "Penetration and clearance, %s", s->name);
     if ((st = cu_chart_title(c, buf, err)) || (st = cu_chart_axis(c, CU_AXIS_X, "Time t", "ms", 0, err)) ||
         (st = cu_chart_axis(c, CU_AXIS_Y, "Distance", "m", 0, err)) ||
         (st = cu_chart_axis_range(c, CU_AXIS_X, 0, tend, err)))
-        return st;
+        return NULL;
     if (ss->x_m && (st = cu_chart_line(c, "penetration below the top sheet", ss->t_ms, ss->x_m, ss->n, NULL, err)))
-        return st;
+        return NULL;
     if (ss->c_m && (st = cu_chart_line(c, "clearance above the ground", ss->t_ms, ss->c_m, ss->n, NULL, err)))
-        return st;
+        return NULL;
     if ((st = cu_chart_hline(c, 0.0, "ground (clearance 0)", CU_REF_LIMIT, err)))
-        return st;
+        return NULL;
     /* a clearance margin of the standard above the ground */
     for (int k = 0; k < s->ncrit; k++) {
         const cu_rp_crit *cr = &s->crit[k];
@@ -284,20 +285,19 @@ static cu_status penetration_chart(cu_rp *r, const cu_rp_scene *s, const scene_s
             char n[32];
             snprintf(buf, sizeof buf, "clearance limit %s m", cu_rp_num(n, sizeof n, cr->limit, 3));
             if ((st = cu_chart_hline(c, cr->limit, buf, CU_REF_LIMIT, err)))
-                return st;
+                return NULL;
             break;
         }
     }
     char lv[32], lv2[32];
-    snprintf(cap, sizeof cap,
+    snprintf(cap, capsz,
              "Penetration of the body's lowest point below the undeformed top sheet and its clearance above the "
              "ground, scene %s; the ground is the line at 0. Maximum penetration %s m, minimum clearance %s m%s.",
              cu_rp_esc(r, s->id), cu_rp_num(lv, sizeof lv, res(s, "max_penetration_m"), 3),
              cu_rp_num(lv2, sizeof lv2, res(s, "min_clearance_m"), 3),
              cu_jv_bool(cu_jv_get(s->result, "ground_contact"), 0) ? ": the body <b>reached the ground</b>" : "");
     cu_chart_legend(c, CU_LEGEND_BELOW);
-    snprintf(buf, sizeof buf, "scene-%s-penetration", s->id);
-    return cu_rp_figure(r, c, 185, buf, cap, err);
+    return c;
 }
 
 /* Does the scene check stability?  Its result has the tip-over object (the check applies) and,
@@ -365,19 +365,20 @@ static cu_chart *tilt_chart(cu_rp *r, const cu_rp_scene *s, const cu_jval *tip, 
     return c;
 }
 
-/* The energy audit over time when the series carries its parts (series.energy_J: {part: [...]}). */
-static cu_status energy_chart(cu_rp *r, const cu_rp_scene *s, const scene_series *ss, cu_error *err)
+/* The energy audit over time when the series carries its parts (series.energy_J: {part: [...]}),
+ * and its caption (cap); NULL with err->status 0 when there are none. */
+static cu_chart *energy_chart(cu_rp *r, const cu_rp_scene *s, const scene_series *ss, char *cap, size_t capsz,
+                              cu_error *err)
 {
     const cu_jval *e = cu_jv_get(s->series, "energy_J");
     cu_chart *c = cu_rp_chart(r, err);
     if (!c)
-        return err->status;
-    cu_status st;
+        return NULL;
     char buf[512];
     snprintf(buf, sizeof buf, "Energy audit, %s", s->name);
-    if ((st = cu_chart_title(c, buf, err)) || (st = cu_chart_axis(c, CU_AXIS_X, "Time t", "ms", 0, err)) ||
-        (st = cu_chart_axis(c, CU_AXIS_Y, "Energy E", "kJ", 0, err)))
-        return st;
+    if (cu_chart_title(c, buf, err) || cu_chart_axis(c, CU_AXIS_X, "Time t", "ms", 0, err) ||
+        cu_chart_axis(c, CU_AXIS_Y, "Energy E", "kJ", 0, err))
+        return NULL;
     int lines = 0;
     for (size_t i = 0; i < cu_jv_size(e); i++) {
         size_t n;
@@ -385,22 +386,19 @@ static cu_status energy_chart(cu_rp *r, const cu_rp_scene *s, const scene_series
         if (!v || n != ss->n)
             continue;
         double *kj = scaled(r, v, n, 1e-3, err);
-        if (!kj)
-            return err->status;
-        if ((st = cu_chart_line(c, cu_jv_key(e, i), ss->t_ms, kj, n, NULL, err)))
-            return st;
+        if (!kj || cu_chart_line(c, cu_jv_key(e, i), ss->t_ms, kj, n, NULL, err))
+            return NULL;
         lines++;
     }
     if (!lines)
-        return CU_OK;
+        return NULL;
     cu_chart_legend(c, CU_LEGEND_BELOW);
-    char cap[1024], lv[32];
-    snprintf(cap, sizeof cap,
-             "Energy audit of scene %s: the parts of the energy against time; their sum stays constant up to "
+    char lv[32];
+    snprintf(cap, capsz,
+             "energy audit of scene %s: the parts of the energy against time; their sum stays constant up to "
              "the residual %s of the impact energy.",
              cu_rp_esc(r, s->id), cu_rp_num(lv, sizeof lv, res(s, "energy_residual_rel"), 2));
-    snprintf(buf, sizeof buf, "scene-%s-energy", s->id);
-    return cu_rp_figure(r, c, 190, buf, cap, err);
+    return c;
 }
 
 /* The paragraph that says what the scene is. */
@@ -701,7 +699,7 @@ static cu_status envelope_chart(cu_rp *r, const cu_rp_scene *s, cu_error *err)
              "while its clip curve stays below it.",
              cu_rp_esc(r, s->id));
     snprintf(buf, sizeof buf, "scene-%s-envelope", s->id);
-    return cu_rp_figure(r, c, 230, buf, cap, err);
+    return cu_rp_figure(r, c, 210, buf, cap, err);
 }
 
 cu_status cu_rp_scenes(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err)
@@ -733,8 +731,8 @@ cu_status cu_rp_scenes(cu_rp *r, const cu_ynode *sec, const char *title, int *pr
         const cu_rp_scene *s = &r->scenes[i];
         char head[CU_RP_NAME + 80];
         snprintf(head, sizeof head, "Scene %s \xe2\x80\x94 %s", s->id, s->name);
-        if (i > 0 && (st = cu_pdfdoc_page_break(r->doc, err)))
-            return st;
+        /* scenes follow each other on the page: the heading keeps with what follows it
+         * (pdfdoc), so no scene starts at a page's foot */
         if ((st = cu_pdfdoc_heading(r->doc, 2, head, err)) || (st = describe(r, s, err)) ||
             (st = criteria_table(r, s, err)))
             return st;
@@ -767,14 +765,14 @@ cu_status cu_rp_scenes(cu_rp *r, const cu_ynode *sec, const char *title, int *pr
         cu_chart *pc = want[CH_PRESSURE] ? pressure_chart(r, s, &ss, tend, err) : NULL;
         if (want[CH_PRESSURE] && !pc && err->status)
             return err->status;
-        char name[128], cap[1024];
+        char name[128], cap[3072];
         snprintf(name, sizeof name, "scene-%s-force-pressure", s->id);
         if (fc && pc) {
             snprintf(cap, sizeof cap,
                      "Scene %s: contact force on the body (left; dashed: its 3 ms clip level) and the absolute "
                      "pressure in each chamber (right).",
                      cu_rp_esc(r, s->id));
-            st = cu_rp_figure_pair(r, fc, pc, 180, name, cap, err);
+            st = cu_rp_figure_pair(r, fc, pc, 165, name, cap, err);
         } else if (fc || pc) {
             snprintf(cap, sizeof cap, "Scene %s: %s against time.", cu_rp_esc(r, s->id),
                      fc ? "contact force on the body" : "absolute chamber pressures");
@@ -782,24 +780,39 @@ cu_status cu_rp_scenes(cu_rp *r, const cu_ynode *sec, const char *title, int *pr
         }
         if (st)
             return st;
-        if (want[CH_PENETRATION] && (ss.x_m || ss.c_m) && (st = penetration_chart(r, s, &ss, tend, err)))
+        /* penetration and energy side by side: half a page less per scene */
+        char pcap[1536] = "", ecap[1024] = "";
+        cu_chart *xc = want[CH_PENETRATION] && (ss.x_m || ss.c_m) ? penetration_chart(r, s, &ss, tend, pcap, sizeof pcap, err)
+                                                                  : NULL;
+        if (want[CH_PENETRATION] && (ss.x_m || ss.c_m) && !xc)
+            return err->status;
+        cu_chart *ec = want[CH_ENERGY] && cu_jv_get(s->series, "energy_J") ? energy_chart(r, s, &ss, ecap, sizeof ecap, err)
+                                                                           : NULL;
+        if (!ec && err->status)
+            return err->status;
+        if (xc && ec) {
+            snprintf(cap, sizeof cap, "Left: %s Right: %s", pcap, ecap);
+            snprintf(name, sizeof name, "scene-%s-penetration-energy", s->id);
+            st = cu_rp_figure_pair(r, xc, ec, 175, name, cap, err);
+        } else if (xc || ec) {
+            snprintf(name, sizeof name, "scene-%s-%s", s->id, xc ? "penetration" : "energy");
+            snprintf(cap, sizeof cap, "%s", xc ? pcap : ecap);
+            cap[0] = (char)(cap[0] >= 'a' && cap[0] <= 'z' ? cap[0] - 'a' + 'A' : cap[0]);
+            st = cu_rp_figure(r, xc ? xc : ec, 185, name, cap, err);
+        }
+        if (st)
             return st;
+        if (want[CH_ENERGY] && !ec && isfinite(res(s, "energy_residual_rel"))) {
+            char lv[32];
+            if ((st = cu_rp_note(r, err,
+                                 "Energy audit: kinetic, potential and gas energy, the work on the ambient air "
+                                 "and the enthalpy vented add up to the impact energy within %s of it over the "
+                                 "whole run.",
+                                 cu_rp_num(lv, sizeof lv, res(s, "energy_residual_rel"), 2))))
+                return st;
+        }
         if (want[CH_ENVELOPE] && (st = envelope_chart(r, s, err)))
             return st;
-        if (want[CH_ENERGY]) {
-            if (cu_jv_get(s->series, "energy_J")) {
-                if ((st = energy_chart(r, s, &ss, err)))
-                    return st;
-            } else if (isfinite(res(s, "energy_residual_rel"))) {
-                char lv[32];
-                if ((st = cu_rp_note(r, err,
-                                     "Energy audit: kinetic, potential and gas energy, the work on the ambient air "
-                                     "and the enthalpy vented add up to the impact energy within %s of it over the "
-                                     "whole run.",
-                                     cu_rp_num(lv, sizeof lv, res(s, "energy_residual_rel"), 2))))
-                    return st;
-            }
-        }
     }
     return CU_OK;
 }
