@@ -230,6 +230,7 @@ struct cu_chart {
     size_t nan, cap_an;
     int has_map;
     double *mx, *my, *mz;
+    double *ex, *ey; /* cell edges given (nx + 1, ny + 1 values), else NULL: midway between centres */
     size_t nx, ny;
     char *ztitle, *zunit;
     int zfixed;
@@ -297,6 +298,9 @@ void cu_chart_free(cu_chart *c)
     free(c->mx);
     free(c->my);
     free(c->mz);
+    free(c->ex);
+    free(c->ey);
+    c->ex = c->ey = NULL;
     free(c->ztitle);
     free(c->zunit);
     free(c);
@@ -475,6 +479,9 @@ cu_status cu_chart_heatmap(cu_chart *c, const double *x, size_t nx, const double
     free(c->mx);
     free(c->my);
     free(c->mz);
+    free(c->ex);
+    free(c->ey);
+    c->ex = c->ey = NULL;
     free(c->ztitle);
     free(c->zunit);
     c->mx = mx;
@@ -486,6 +493,53 @@ cu_status cu_chart_heatmap(cu_chart *c, const double *x, size_t nx, const double
     c->zunit = u;
     c->has_map = 1;
     return CU_OK;
+}
+
+cu_status cu_chart_heatmap_edges(cu_chart *c, const double *xe, size_t nx, const double *ye, size_t ny,
+                                 const double *z, const char *title, const char *unit, cu_error *err)
+{
+    if (nx == 0 || ny == 0 || !xe || !ye || !z)
+        return cu_error_set(err, CU_EINPUT, NULL, 0, 0, NULL, "heat map without cells");
+    if (!increasing(xe, nx + 1) || !increasing(ye, ny + 1))
+        return cu_error_set(err, CU_EINPUT, NULL, 0, 0, NULL, "heat map edges must be finite and strictly increasing");
+    double *cx = malloc(nx * sizeof *cx), *cy = malloc(ny * sizeof *cy);
+    double *ex = malloc((nx + 1) * sizeof *ex), *ey = malloc((ny + 1) * sizeof *ey);
+    cu_status st = cx && cy && ex && ey ? CU_OK : nomem(err);
+    if (!st) {
+        /* the centres serve what looks cells up (labels); the edges decide the drawing */
+        for (size_t i = 0; i < nx; i++)
+            cx[i] = 0.5 * (xe[i] + xe[i + 1]);
+        for (size_t j = 0; j < ny; j++)
+            cy[j] = 0.5 * (ye[j] + ye[j + 1]);
+        memcpy(ex, xe, (nx + 1) * sizeof *ex);
+        memcpy(ey, ye, (ny + 1) * sizeof *ey);
+        st = cu_chart_heatmap(c, cx, nx, cy, ny, z, title, unit, err);
+    }
+    if (!st) {
+        c->ex = ex;
+        c->ey = ey;
+        ex = ey = NULL;
+    }
+    free(cx);
+    free(cy);
+    free(ex);
+    free(ey);
+    return st;
+}
+
+static int cell_edges(const cu_chart *c, int a, int log, double *e);
+
+size_t cu_chart_heatmap_cell_edges(const cu_chart *c, cu_axis_id a, double *e, size_t cap)
+{
+    if (!c->has_map)
+        return 0;
+    size_t n = (a == CU_AXIS_X ? c->nx : c->ny) + 1;
+    int log = c->ax[a].log;
+    if (n > cap || !cell_edges(c, a == CU_AXIS_X ? 0 : 1, log, e))
+        return 0;
+    for (size_t k = 0; log && k < n; k++)
+        e[k] = pow(10.0, e[k]);
+    return n;
 }
 
 cu_status cu_chart_heatmap_range(cu_chart *c, double zlo, double zhi, cu_error *err)
@@ -644,6 +698,22 @@ static int map_edges(const double *v, size_t n, int log, double *e)
     return 1;
 }
 
+/* Cell edges of the chart's heat map along axis a in axis space: the given ones, else
+ * midway between centres. */
+static int cell_edges(const cu_chart *c, int a, int log, double *e)
+{
+    const double *given = a == 0 ? c->ex : c->ey;
+    size_t n = a == 0 ? c->nx : c->ny;
+    if (!given)
+        return map_edges(a == 0 ? c->mx : c->my, n, log, e);
+    for (size_t i = 0; i <= n; i++) {
+        if (log && !(given[i] > 0.0))
+            return 0;
+        e[i] = to_axis(log, given[i]);
+    }
+    return 1;
+}
+
 static range data_range(const cu_chart *c, int a)
 {
     range r = {0, 0, 0};
@@ -682,7 +752,7 @@ static void axis_ticks(const cu_chart *c, int a, int target, cu_ticks *t)
     } else if (c->has_map) {
         size_t n = a == 0 ? c->nx : c->ny;
         double *e = malloc((n + 1) * sizeof *e);
-        if (e && map_edges(a == 0 ? c->mx : c->my, n, ax->log, e)) {
+        if (e && cell_edges(c, a, ax->log, e)) {
             lo = ax->log ? pow(10.0, e[0]) : e[0];
             hi = ax->log ? pow(10.0, e[n]) : e[n];
             inside = 1;
@@ -1491,7 +1561,7 @@ static void draw_heatmap(cairo_t *cr, const frame *f, const cu_chart *c, const z
     size_t nx = c->nx, ny = c->ny;
     double *ex = malloc((nx + 1) * sizeof *ex), *ey = malloc((ny + 1) * sizeof *ey);
     int *comp = NULL;
-    if (!ex || !ey || !map_edges(c->mx, nx, f->log[0], ex) || !map_edges(c->my, ny, f->log[1], ey))
+    if (!ex || !ey || !cell_edges(c, 0, f->log[0], ex) || !cell_edges(c, 1, f->log[1], ey))
         goto done;
     /* edges to device; y edges then descend, so flip to keep them ascending for lookups */
     for (size_t i = 0; i <= nx; i++)

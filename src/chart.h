@@ -123,6 +123,14 @@ cu_status cu_chart_annotate(cu_chart *c, double x, double y, const char *text, d
  * colour bar on the right is titled "title / unit".  The axes default to the cell edges. */
 cu_status cu_chart_heatmap(cu_chart *c, const double *x, size_t nx, const double *y, size_t ny,
                            const double *z, const char *title, const char *unit, cu_error *err);
+/* The same with the cell edges given instead of centres: xe[0..nx] and ye[0..ny] strictly
+ * increasing, cells of any width (a step surface over areas of unequal size keeps the areas'
+ * edges exactly, where edges midway between centres would not). */
+cu_status cu_chart_heatmap_edges(cu_chart *c, const double *xe, size_t nx, const double *ye, size_t ny,
+                                 const double *z, const char *title, const char *unit, cu_error *err);
+/* The heat map's cell edges along axis a in data units (where colours may change): n + 1 values
+ * into e for n cells; 0 without a map or when cap is too small. */
+size_t cu_chart_heatmap_cell_edges(const cu_chart *c, cu_axis_id a, double *e, size_t cap);
 /* Fix the colour range (default: the range of the finite z). */
 cu_status cu_chart_heatmap_range(cu_chart *c, double zlo, double zhi, cu_error *err);
 /* steps = 1: z is a step surface (few distinct levels): boundaries between areas of different

@@ -4,6 +4,7 @@
  * plate, centre vs wall: paper Fig. 14-17). */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "adapt.h"
@@ -154,6 +155,84 @@ static cu_status area_outlines(cu_rp *r, cu_chart *c, const area *ar, int n, cu_
             return st;
     }
     return CU_OK;
+}
+
+static int cmp_dbl(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Sorted distinct values of v[0..n) in place; returns their count. */
+static int distinct(double *v, int n)
+{
+    qsort(v, (size_t)n, sizeof *v, cmp_dbl);
+    int k = 0;
+    for (int i = 0; i < n; i++)
+        if (k == 0 || v[i] != v[k - 1])
+            v[k++] = v[i];
+    return k;
+}
+
+int cu_rp_step_grid(const double (*box)[4], const double *value, int n, double *me, int *nm, double *ve, int *nv,
+                    double *z, int cap)
+{
+    if (n < 1 || 2 * n > cap)
+        return -1;
+    for (int k = 0; k < n; k++) {
+        me[2 * k] = box[k][0];
+        me[2 * k + 1] = box[k][1];
+        ve[2 * k] = box[k][2];
+        ve[2 * k + 1] = box[k][3];
+    }
+    *nm = distinct(me, 2 * n);
+    *nv = distinct(ve, 2 * n);
+    if (*nm < 2 || *nv < 2 || (*nm - 1) * (*nv - 1) > cap)
+        return -1;
+    for (int j = 0; j + 1 < *nv; j++)
+        for (int i = 0; i + 1 < *nm; i++) {
+            /* the area holding the cell's centre; areas tile without overlap, so one at most */
+            double cm = 0.5 * (me[i] + me[i + 1]), cv = 0.5 * (ve[j] + ve[j + 1]);
+            double v = NAN;
+            for (int k = 0; k < n && isnan(v); k++)
+                if (cm > box[k][0] && cm < box[k][1] && cv > box[k][2] && cv < box[k][3])
+                    v = value[k];
+            z[j * (*nm - 1) + i] = v;
+        }
+    return 0;
+}
+
+/* The robust step surface over the adaptation areas themselves: colours change exactly at the
+ * areas' edges (a map sampled on its own grid changes colour midway between grid points). */
+static cu_chart *step_chart(cu_rp *r, const area *ar, int na, cu_error *err)
+{
+    int cap = 4 * na + 4;
+    double (*box)[4] = cu_rp_alloc(r, (size_t)na * sizeof *box, err);
+    double *val = cu_rp_alloc(r, (size_t)na * sizeof *val, err), *me = cu_rp_alloc(r, (size_t)cap * sizeof *me, err);
+    double *ve = cu_rp_alloc(r, (size_t)cap * sizeof *ve, err);
+    double *z = cu_rp_alloc(r, (size_t)cap * (size_t)cap * sizeof *z, err);
+    if (!box || !val || !me || !ve || !z)
+        return NULL;
+    for (int k = 0; k < na; k++) {
+        box[k][0] = ar[k].m0;
+        box[k][1] = ar[k].m1;
+        box[k][2] = ar[k].v0;
+        box[k][3] = ar[k].v1;
+        /* the opening in % to 0.1, as the settings table prints it; an unsafe area has none */
+        val[k] = ar[k].safe ? round(ar[k].opening * 1000.0) / 10.0 : NAN;
+    }
+    int nm, nv;
+    if (cu_rp_step_grid((const double (*)[4])box, val, na, me, &nm, ve, &nv, z, cap * cap)) {
+        cu_error_set(err, CU_EINPUT, NULL, 0, 0, NULL, "the adaptation areas do not form a grid of boxes");
+        return NULL;
+    }
+    cu_chart *c = cu_rp_chart(r, err);
+    if (!c || cu_chart_title(c, "Robust vent opening (step surface)", err) ||
+        cu_chart_axis(c, CU_AXIS_X, "Body mass m", "kg", 0, err) ||
+        cu_chart_axis(c, CU_AXIS_Y, "Impact speed v", "m/s", 0, err) ||
+        cu_chart_heatmap_edges(c, me, (size_t)(nm - 1), ve, (size_t)(nv - 1), z, "Vent opening", "%", err))
+        return NULL;
+    return c;
 }
 
 static cu_status areas_table(cu_rp *r, const area *ar, int n, double delta, double eps, cu_error *err)
@@ -346,8 +425,9 @@ cu_status cu_rp_adaptation(cu_rp *r, const cu_ynode *sec, const char *title, int
     if (steps) {
         if ((st = cu_pdfdoc_heading(r->doc, 2, "Robust vent settings", err)))
             return st;
-        cu_chart *c = map_chart(r, &g, steps, "Robust vent opening (step surface)", "Vent opening", "%", NAN, NAN,
-                                err);
+        cu_chart *c = na > 0 ? step_chart(r, ar, na, err)
+                             : map_chart(r, &g, steps, "Robust vent opening (step surface)", "Vent opening", "%",
+                                         NAN, NAN, err);
         if (!c)
             return err->status;
         cu_chart_heatmap_style(c, 1, 0, -1);

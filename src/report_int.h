@@ -131,6 +131,12 @@ cu_status cu_rp_cover(cu_rp *r, const cu_ynode *sec, const char *title, int *pre
 cu_status cu_rp_summary(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err);
 cu_status cu_rp_scenes(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err);
 cu_status cu_rp_adaptation(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err);
+/* The step surface of n adaptation areas (box[k] = {m0, m1, v0, v1}, value[k]) as a grid whose
+ * cell edges are the areas' edges: *nm mass edges into me, *nv speed edges into ve (each array
+ * 2 n long), z[j (nm - 1) + i] the value of the area holding cell (i, j), NaN for none (cap
+ * cells at most).  0, or -1 when n < 1 or the grid needs more room. */
+int cu_rp_step_grid(const double (*box)[4], const double *value, int n, double *me, int *nm, double *ve, int *nv,
+                    double *z, int cap);
 cu_status cu_rp_sensitivity(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err);
 cu_status cu_rp_verification(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err);
 cu_status cu_rp_numerics(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err);

@@ -58,6 +58,7 @@ TEST(progress_is_silent_when_the_stream_is_not_a_terminal)
     fflush(fp);
     CHECK_INT(ftell(fp), 0);
     fclose(fp);
+    remove(path); /* other tests count what is left in the directory */
 }
 
 TEST(progress_draws_stages_redraws_sparingly_and_ends_lines)

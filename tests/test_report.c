@@ -227,6 +227,22 @@ TEST(report_certification_dossier)
         if (strstr(pdf_text(pdf, pg), "tilt about the base edge"))
             tilt_page = pg;
     CHECK(tilt_page > 0);
+    /* layout (issue 15): scenes flow on instead of one scene filling three pages, and an
+     * identifier in a table cell wraps at its underscores, never with a hyphen inside a word */
+    int scene_pages = 0, cut = 0;
+    for (int pg = 1; pg <= pages; pg++) {
+        const char *t = pdf_text(pdf, pg);
+        scene_pages += strstr(t, "Criteria of scene") || strstr(t, "scene 150kg") || strstr(t, "Scene 150kg");
+        for (const char *u = strchr(t, '_'); u; u = strchr(u + 1, '_')) {
+            const char *q = u + 1;
+            while (*q >= 'a' && *q <= 'z')
+                q++;
+            cut += q > u + 1 && q[0] == '-' && q[1] == '\n';
+        }
+    }
+    CHECK(scene_pages >= 2);
+    CHECK(scene_pages <= 4); /* 2 scenes: was 6 */
+    CHECK_INT(cut, 0);
     text = pdf_text(pdf, 0);
     /* no data for these */
     CHECK(strstr(text, "Validation against drop tests") == NULL);
