@@ -210,6 +210,14 @@ typedef struct {
     char *text;
 } annot;
 
+/* Where a curve lies above a level: the area between them is filled, the time it lasts shaded. */
+typedef struct {
+    double *x, *y;
+    size_t n;
+    double level;
+    char *label;
+} exceed;
+
 typedef struct {
     char *title, *unit;
     int log, fixed;
@@ -228,6 +236,8 @@ struct cu_chart {
     size_t nsp, cap_sp;
     annot *an;
     size_t nan, cap_an;
+    exceed *ex_;
+    size_t nex, cap_ex;
     int has_map;
     double *mx, *my, *mz;
     double *ex, *ey; /* cell edges given (nx + 1, ny + 1 values), else NULL: midway between centres */
@@ -295,6 +305,12 @@ void cu_chart_free(cu_chart *c)
     for (size_t i = 0; i < c->nan; i++)
         free(c->an[i].text);
     free(c->an);
+    for (size_t i = 0; i < c->nex; i++) {
+        free(c->ex_[i].x);
+        free(c->ex_[i].y);
+        free(c->ex_[i].label);
+    }
+    free(c->ex_);
     free(c->mx);
     free(c->my);
     free(c->mz);
@@ -446,6 +462,58 @@ cu_status cu_chart_annotate(cu_chart *c, double x, double y, const char *text, d
         return nomem(err);
     c->an[c->nan++] = a;
     return CU_OK;
+}
+
+cu_status cu_chart_exceedance(cu_chart *c, const double *x, const double *y, size_t n, double level,
+                              const char *label, cu_error *err)
+{
+    if (n < 2 || !x || !y || !isfinite(level))
+        return cu_error_set(err, CU_EINPUT, NULL, 0, 0, NULL, "an exceedance needs a curve and a finite level");
+    if (!reserve((void **)&c->ex_, &c->cap_ex, c->nex, sizeof *c->ex_))
+        return nomem(err);
+    exceed e = {malloc(n * sizeof *x), malloc(n * sizeof *y), n, level, NULL};
+    if (!e.x || !e.y || !dup_text(label, &e.label)) {
+        free(e.x);
+        free(e.y);
+        return nomem(err);
+    }
+    memcpy(e.x, x, n * sizeof *x);
+    memcpy(e.y, y, n * sizeof *y);
+    c->ex_[c->nex++] = e;
+    return CU_OK;
+}
+
+/* The intervals [t0, t1] of the polyline above level, crossings interpolated linearly; up to
+ * cap of them into t (pairs); returns how many there are. */
+static size_t above_windows(const exceed *e, double (*t)[2], size_t cap)
+{
+    size_t k = 0;
+    int in = 0;
+    double start = 0;
+    for (size_t i = 0; i < e->n; i++) {
+        double yi = e->y[i];
+        int up = isfinite(yi) && yi > e->level;
+        if (up && !in) {
+            start = e->x[i];
+            if (i > 0 && isfinite(e->y[i - 1]))
+                start = e->x[i - 1] + (e->x[i] - e->x[i - 1]) * (e->level - e->y[i - 1]) / (yi - e->y[i - 1]);
+            in = 1;
+        } else if (!up && in) {
+            double end = e->x[i - 1];
+            if (isfinite(yi))
+                end = e->x[i - 1] + (e->x[i] - e->x[i - 1]) * (e->level - e->y[i - 1]) / (yi - e->y[i - 1]);
+            if (k < cap)
+                t[k][0] = start, t[k][1] = end;
+            k++;
+            in = 0;
+        }
+    }
+    if (in) {
+        if (k < cap)
+            t[k][0] = start, t[k][1] = e->x[e->n - 1];
+        k++;
+    }
+    return k;
 }
 
 static int increasing(const double *v, size_t n)
@@ -642,6 +710,7 @@ static int rect_inside(rect a, rect outer)
 typedef struct {
     rect r[MAX_PLACED];
     int n;
+    int legend; /* r[0] is the inside legend */
 } placed;
 
 static int hits_placed(const placed *p, rect r)
@@ -991,9 +1060,39 @@ static void boxed_label(cairo_t *cr, font f, const char *text, rect r, cu_rgb co
     cairo_restore(cr);
 }
 
-/* First candidate that lies in the plot and hits nothing placed yet; else the first. */
-static rect choose_rect(const placed *p, rect plot, const rect *cand, int n)
+/* 1 when a curve or a reference line of the chart runs through r (device space). */
+static int hits_lines(const frame *f, const cu_chart *c, rect r)
 {
+    for (size_t i = 0; i < c->ns; i++) {
+        const series *s = &c->s[i];
+        for (size_t k = 0; k + 1 < s->n; k++) {
+            if (!axis_value_ok(f, 0, s->x[k]) || !axis_value_ok(f, 1, s->y[k]) || !axis_value_ok(f, 0, s->x[k + 1]) ||
+                !axis_value_ok(f, 1, s->y[k + 1]))
+                continue;
+            double x0 = dev_x(f, s->x[k]), y0 = dev_y(f, s->y[k]), x1 = dev_x(f, s->x[k + 1]), y1 = dev_y(f, s->y[k + 1]);
+            if (clip_segment(r, &x0, &y0, &x1, &y1))
+                return 1;
+        }
+    }
+    for (size_t i = 0; i < c->nr; i++) {
+        const refline *l = &c->r[i];
+        if (!axis_value_ok(f, l->vertical ? 0 : 1, l->v))
+            continue;
+        double d = l->vertical ? dev_x(f, l->v) : dev_y(f, l->v);
+        if (l->vertical ? d > r.x && d < r.x + r.w : d > r.y && d < r.y + r.h)
+            return 1;
+    }
+    return 0;
+}
+
+/* The first candidate inside the plot clear of labels placed and of every curve and line; else
+ * the first clear of labels; else the first inside; else the first. */
+static rect choose_rect(const placed *p, const frame *f, const cu_chart *c, const rect *cand, int n)
+{
+    rect plot = {f->px, f->py, f->pw, f->ph};
+    for (int i = 0; i < n; i++)
+        if (rect_inside(cand[i], plot) && !hits_placed(p, cand[i]) && !hits_lines(f, c, cand[i]))
+            return cand[i];
     for (int i = 0; i < n; i++)
         if (rect_inside(cand[i], plot) && !hits_placed(p, cand[i]))
             return cand[i];
@@ -1005,17 +1104,17 @@ static rect choose_rect(const placed *p, rect plot, const rect *cand, int n)
 
 /* Where the label of a vertical feature (line at X, or strip [X0, X1]) goes: beside it at the
  * top of the plot, moving down past labels already there. */
-static rect vertical_label_rect(const placed *p, const frame *f, double X0, double X1, double w, double h)
+static rect vertical_label_rect(const placed *p, const frame *f, const cu_chart *c, double X0, double X1, double w,
+                                double h)
 {
-    rect plot = {f->px, f->py, f->pw, f->ph};
-    rect cand[12];
+    rect cand[20];
     int n = 0;
-    for (int k = 0; k < 6; k++) {
+    for (int k = 0; k < 10; k++) {
         double y = f->py + 3 + k * (h + 1.5);
         cand[n++] = (rect){X1 + 3, y, w, h};
         cand[n++] = (rect){X0 - 3 - w, y, w, h};
     }
-    return choose_rect(p, plot, cand, n);
+    return choose_rect(p, f, c, cand, n);
 }
 
 static void span_device(const frame *f, const span *s, double *a, double *b)
@@ -1153,7 +1252,6 @@ static void draw_axes(cairo_t *cr, const frame *f, const cu_ticks *tx, const cu_
 
 static void draw_refs(cairo_t *cr, const frame *f, const cu_chart *c, placed *p)
 {
-    rect plot = {f->px, f->py, f->pw, f->ph};
     for (size_t i = 0; i < c->nr; i++) {
         const refline *r = &c->r[i];
         int a = r->vertical ? 0 : 1;
@@ -1182,14 +1280,18 @@ static void draw_refs(cairo_t *cr, const frame *f, const cu_chart *c, placed *p)
         text_size(cr, F_NOTE, r->label, &w, &h);
         rect box;
         if (r->vertical) {
-            box = vertical_label_rect(p, f, d, d, w, h);
+            box = vertical_label_rect(p, f, c, d, d, w, h);
         } else {
-            rect cand[6] = {
-                {f->px + f->pw - 4 - w, d - 1.0 - h, w, h}, {f->px + f->pw - 4 - w, d + 1.0, w, h},
-                {f->px + 4, d - 1.0 - h, w, h},             {f->px + 4, d + 1.0, w, h},
-                {f->px + (f->pw - w) / 2, d - 1.0 - h, w, h}, {f->px + (f->pw - w) / 2, d + 1.0, w, h},
-            };
-            box = choose_rect(p, plot, cand, 6);
+            /* just above or below its line, at the right end first, then along the line to
+             * free space */
+            static const double at[7] = {1.0, 0.0, 0.5, 0.75, 0.25, 0.9, 0.1};
+            rect cand[14];
+            for (int k = 0; k < 7; k++) {
+                double x0 = f->px + 4 + at[k] * (f->pw - 8 - w);
+                cand[2 * k] = (rect){x0, d - 1.0 - h, w, h};
+                cand[2 * k + 1] = (rect){x0, d + 1.0, w, h};
+            }
+            box = choose_rect(p, f, c, cand, 14);
         }
         place(p, box);
         boxed_label(cr, F_NOTE, r->label, box, r->kind == CU_REF_LIMIT ? INK : MUTED);
@@ -1213,11 +1315,11 @@ static void draw_span_labels(cairo_t *cr, const frame *f, const cu_chart *c, pla
         if (s->vertical) {
             if (b < f->px || a > f->px + f->pw)
                 continue;
-            box = vertical_label_rect(p, f, a, b, w, h);
+            box = vertical_label_rect(p, f, c, a, b, w, h);
             /* a strip wide enough holds its own label */
             if (b - a > w + 6) {
                 rect in = {0.5 * (a + b) - w / 2, f->py + 3, w, h};
-                if (rect_inside(in, plot) && !hits_placed(p, in))
+                if (rect_inside(in, plot) && !hits_placed(p, in) && !hits_lines(f, c, in))
                     box = in;
             }
         } else {
@@ -1225,7 +1327,7 @@ static void draw_span_labels(cairo_t *cr, const frame *f, const cu_chart *c, pla
                 continue;
             rect cand[4] = {{f->px + 4, a + 1.5, w, h}, {f->px + 4, a - 1.5 - h, w, h},
                             {f->px + f->pw - 4 - w, a + 1.5, w, h}, {f->px + 4, b + 1.5, w, h}};
-            box = choose_rect(p, plot, cand, 4);
+            box = choose_rect(p, f, c, cand, 4);
         }
         place(p, box);
         boxed_label(cr, F_NOTE, s->label, box, MUTED);
@@ -1234,6 +1336,10 @@ static void draw_span_labels(cairo_t *cr, const frame *f, const cu_chart *c, pla
 
 static void draw_annotations(cairo_t *cr, const frame *f, const cu_chart *c, placed *p)
 {
+    /* the offset asked for first, then mirrored and farther ones, until the text is clear of
+     * the curves and of what is placed */
+    static const double mul[10][2] = {{1, 1},    {-1, 1}, {1, -1},   {-1, -1},  {2, 1.5},
+                                      {-2, 1.5}, {1, 3},  {-1, 3},   {2.5, -2}, {-2.5, -2}};
     for (size_t i = 0; i < c->nan; i++) {
         const annot *an = &c->an[i];
         if (!axis_value_ok(f, 0, an->x) || !axis_value_ok(f, 1, an->y))
@@ -1243,15 +1349,22 @@ static void draw_annotations(cairo_t *cr, const frame *f, const cu_chart *c, pla
             continue;
         double w, h;
         text_size(cr, F_NOTE, an->text, &w, &h);
-        double tx = x + an->dx, ty = y - an->dy;
-        rect box = {an->dx >= 0 ? tx + 1 : tx - 1 - w, ty - h / 2, w, h};
+        rect cand[10];
+        for (int k = 0; k < 10; k++) {
+            double dx = an->dx * mul[k][0], dy = (fabs(an->dy) > 1 ? an->dy : 6.0) * mul[k][1];
+            double tx = x + dx, ty = y - dy;
+            cand[k] = (rect){dx >= 0 ? tx + 1 : tx - 1 - w, ty - h / 2, w, h};
+        }
+        rect box = choose_rect(p, f, c, cand, 10);
+        /* the leader ends on the side of the box facing the point */
+        double tx = box.x + box.w / 2 < x ? box.x + box.w + 1 : box.x - 1, ty = box.y + box.h / 2;
         cairo_save(cr);
         cairo_set_dash(cr, NULL, 0, 0);
         set_rgb(cr, INK);
         cairo_set_line_width(cr, 0.5);
-        if (hypot(an->dx, an->dy) > 3.0) {
-            double len = hypot(an->dx, an->dy);
-            cairo_move_to(cr, x + an->dx / len * 2.4, y - an->dy / len * 2.4);
+        double len = hypot(tx - x, ty - y);
+        if (len > 3.0) {
+            cairo_move_to(cr, x + (tx - x) / len * 2.4, y + (ty - y) / len * 2.4);
             cairo_line_to(cr, tx, ty);
             cairo_stroke(cr);
         }
@@ -1262,6 +1375,128 @@ static void draw_annotations(cairo_t *cr, const frame *f, const cu_chart *c, pla
         cairo_restore(cr);
         place(p, box);
         boxed_label(cr, F_NOTE, an->text, box, INK);
+    }
+}
+
+static const cu_rgb VIOLATION = {0.78, 0.12, 0.08};
+
+/* Exceedances: the time above the level shaded over the full height, and the area between the
+ * curve and the level filled, both in the violation colour (under the curves). */
+static void fill_exceedances(cairo_t *cr, const frame *f, const cu_chart *c)
+{
+    cairo_save(cr);
+    cairo_rectangle(cr, f->px, f->py, f->pw, f->ph);
+    cairo_clip(cr);
+    for (size_t i = 0; i < c->nex; i++) {
+        const exceed *e = &c->ex_[i];
+        if (!axis_value_ok(f, 1, e->level))
+            continue;
+        double win[16][2];
+        size_t nw = above_windows(e, win, 16);
+        double L = dev_y(f, e->level);
+        for (size_t k = 0; k < nw && k < 16; k++) {
+            if (!axis_value_ok(f, 0, win[k][0]) || !axis_value_ok(f, 0, win[k][1]))
+                continue;
+            double a = fmax(dev_x(f, win[k][0]), f->px - 1), b = fmin(dev_x(f, win[k][1]), f->px + f->pw + 1);
+            cairo_rectangle(cr, a, f->py, fmax(b - a, 0.6), f->ph);
+            cairo_set_source_rgba(cr, VIOLATION.r, VIOLATION.g, VIOLATION.b, 0.12);
+            cairo_fill(cr);
+        }
+        /* the polygon: along the curve where it is above, back along the level */
+        cairo_new_path(cr);
+        int open = 0;
+        double x_first = 0, x_last = 0;
+        for (size_t k = 0; k < e->n; k++) {
+            int ok = axis_value_ok(f, 0, e->x[k]) && axis_value_ok(f, 1, e->y[k]);
+            int up = ok && e->y[k] > e->level;
+            double X = ok ? dev_x(f, e->x[k]) : 0, Y = ok ? dev_y(f, e->y[k]) : 0;
+            if (up && !open) {
+                x_first = X;
+                if (k > 0 && axis_value_ok(f, 1, e->y[k - 1]) && axis_value_ok(f, 0, e->x[k - 1])) {
+                    double t = (e->level - e->y[k - 1]) / (e->y[k] - e->y[k - 1]);
+                    x_first = dev_x(f, e->x[k - 1]) + t * (X - dev_x(f, e->x[k - 1]));
+                }
+                cairo_move_to(cr, x_first, L);
+                open = 1;
+            }
+            if (up) {
+                cairo_line_to(cr, X, Y);
+                x_last = X;
+            } else if (open) {
+                if (ok) {
+                    double t = (e->level - e->y[k - 1]) / (e->y[k] - e->y[k - 1]);
+                    x_last = dev_x(f, e->x[k - 1]) + t * (X - dev_x(f, e->x[k - 1]));
+                }
+                cairo_line_to(cr, x_last, L);
+                cairo_close_path(cr);
+                open = 0;
+            }
+        }
+        if (open) {
+            cairo_line_to(cr, x_last, L);
+            cairo_close_path(cr);
+        }
+        cairo_set_source_rgba(cr, VIOLATION.r, VIOLATION.g, VIOLATION.b, 0.45);
+        cairo_fill(cr);
+    }
+    cairo_restore(cr);
+}
+
+/* The label of each exceedance, in the violation colour, in free space beside its window. */
+static void draw_exceed_labels(cairo_t *cr, const frame *f, const cu_chart *c, placed *p)
+{
+    for (size_t i = 0; i < c->nex; i++) {
+        const exceed *e = &c->ex_[i];
+        double win[1][2];
+        if (!e->label || !*e->label || above_windows(e, win, 1) == 0 || !axis_value_ok(f, 1, e->level) ||
+            !axis_value_ok(f, 0, win[0][0]) || !axis_value_ok(f, 0, win[0][1]))
+            continue;
+        double w, h;
+        text_size(cr, F_NOTE, e->label, &w, &h);
+        double a = dev_x(f, win[0][0]), b = dev_x(f, win[0][1]), L = dev_y(f, e->level);
+        /* beside the window first; then anywhere on the plot, nearest to the window first,
+         * joined to it by a leader */
+        enum { NC = 16 + 13 * 24 };
+        rect cand[NC];
+        double dist[NC];
+        int n = 0;
+        for (int k = 0; k < 4; k++) {
+            double yk = L - h - 4 - k * (h + 3), yb = L + 4 + k * (h + 3);
+            cand[n++] = (rect){b + 4, yk, w, h};
+            cand[n++] = (rect){a - 4 - w, yk, w, h};
+            cand[n++] = (rect){b + 4, yb, w, h};
+            cand[n++] = (rect){a - 4 - w, yb, w, h};
+        }
+        for (int k = 0; k < n; k++)
+            dist[k] = -1.0; /* these keep their order, ahead of the scan */
+        int rows = (int)fmin(24.0, floor((f->ph - 4) / (h + 3)));
+        for (int i = 0; i <= 12; i++)
+            for (int j = 0; j < rows; j++) {
+                rect q = {f->px + 2 + i * (f->pw - 4 - w) / 12.0, f->py + 2 + j * (h + 3), w, h};
+                dist[n] = hypot(q.x + w / 2 - 0.5 * (a + b), q.y + h / 2 - L);
+                cand[n++] = q;
+            }
+        /* insertion sort of the scan by distance (a few hundred candidates) */
+        for (int k = 17; k < n; k++)
+            for (int m = k; m > 16 && dist[m] < dist[m - 1]; m--) {
+                rect tr = cand[m];
+                double td = dist[m];
+                cand[m] = cand[m - 1], dist[m] = dist[m - 1];
+                cand[m - 1] = tr, dist[m - 1] = td;
+            }
+        rect box = choose_rect(p, f, c, cand, n);
+        double mx = 0.5 * (a + b), ex = fmax(box.x, fmin(mx, box.x + box.w)), ey = box.y + box.h < L ? box.y + box.h : box.y;
+        if (hypot(ex - mx, ey - L) > 10.0) {
+            cairo_save(cr);
+            cairo_set_source_rgb(cr, VIOLATION.r, VIOLATION.g, VIOLATION.b);
+            cairo_set_line_width(cr, 0.5);
+            cairo_move_to(cr, ex, ey);
+            cairo_line_to(cr, mx, L);
+            cairo_stroke(cr);
+            cairo_restore(cr);
+        }
+        place(p, box);
+        boxed_label(cr, F_NOTE, e->label, box, VIOLATION);
     }
 }
 
@@ -1897,7 +2132,7 @@ static void layout(cairo_t *cr, const cu_chart *c, const zscale *z, double x, do
     }
 }
 
-void cu_chart_draw(const cu_chart *c, cairo_t *cr, double x, double y, double w, double h)
+static void draw_chart(const cu_chart *c, cairo_t *cr, double x, double y, double w, double h, cu_chart_geometry *g)
 {
     cairo_save(cr);
     cairo_new_path(cr);
@@ -1937,6 +2172,7 @@ void cu_chart_draw(const cu_chart *c, cairo_t *cr, double x, double y, double w,
         if (best == 0) {
             inside = 1;
             place(&p, legend_rect); /* on-plot labels keep clear of the legend */
+            p.legend = 1;
         } else {
             below = 1;
             layout(cr, c, z, x, y, w, h, 1, &f, &tx, &ty, &legend_y);
@@ -1946,6 +2182,7 @@ void cu_chart_draw(const cu_chart *c, cairo_t *cr, double x, double y, double w,
     if (z)
         draw_heatmap(cr, &f, c, z);
     fill_spans(cr, &f, c);
+    fill_exceedances(cr, &f, c);
     if (!z)
         draw_grid(cr, &f, &tx, &ty);
     cairo_save(cr);
@@ -1955,6 +2192,7 @@ void cu_chart_draw(const cu_chart *c, cairo_t *cr, double x, double y, double w,
         draw_series(cr, &f, &c->s[i], (int)i);
     cairo_restore(cr);
     draw_axes(cr, &f, &tx, &ty);
+    draw_exceed_labels(cr, &f, c, &p); /* first: the violation's label gets the best free place */
     draw_annotations(cr, &f, c, &p);
     draw_refs(cr, &f, c, &p);
     draw_span_labels(cr, &f, c, &p);
@@ -1991,6 +2229,38 @@ void cu_chart_draw(const cu_chart *c, cairo_t *cr, double x, double y, double w,
     if (z)
         zscale_free(z);
     cairo_restore(cr);
+    if (g) {
+        memset(g, 0, sizeof *g);
+        g->plot = (cu_chart_box){f.px, f.py, f.pw, f.ph};
+        g->x_lo = f.log[0] ? pow(10.0, f.u0[0]) : f.u0[0];
+        g->x_hi = f.log[0] ? pow(10.0, f.u1[0]) : f.u1[0];
+        g->y_lo = f.log[1] ? pow(10.0, f.u0[1]) : f.u0[1];
+        g->y_hi = f.log[1] ? pow(10.0, f.u1[1]) : f.u1[1];
+        for (int k = p.legend; k < p.n && g->n_labels < CU_CHART_MAX_LABELS; k++)
+            g->label[g->n_labels++] = (cu_chart_box){p.r[k].x, p.r[k].y, p.r[k].w, p.r[k].h};
+        for (size_t i = 0; i < c->nex; i++) {
+            double win[CU_CHART_MAX_WINDOWS][2];
+            size_t nw = above_windows(&c->ex_[i], win, CU_CHART_MAX_WINDOWS);
+            for (size_t k = 0; k < nw && k < CU_CHART_MAX_WINDOWS && g->n_windows < CU_CHART_MAX_WINDOWS; k++) {
+                g->window[g->n_windows][0] = win[k][0];
+                g->window[g->n_windows++][1] = win[k][1];
+            }
+        }
+    }
+}
+
+void cu_chart_draw(const cu_chart *c, cairo_t *cr, double x, double y, double w, double h)
+{
+    draw_chart(c, cr, x, y, w, h, NULL);
+}
+
+void cu_chart_measure(const cu_chart *c, cairo_t *cr, double x, double y, double w, double h, cu_chart_geometry *g)
+{
+    /* drawn into a group that is thrown away: the layout (text metrics of cr's surface) without
+     * a mark on it */
+    cairo_push_group(cr);
+    draw_chart(c, cr, x, y, w, h, g);
+    cairo_pattern_destroy(cairo_pop_group(cr));
 }
 
 void cu_chart_draw_cb(cairo_t *cr, double x, double y, double w, double h, void *chart)

@@ -139,6 +139,31 @@ cu_status cu_chart_heatmap_range(cu_chart *c, double zlo, double zhi, cu_error *
  * enough shows its value.  decimals < 0: chosen from the values. */
 void cu_chart_heatmap_style(cu_chart *c, int steps, int cell_labels, int decimals);
 
+/* Mark where the polyline (x[i], y[i]) lies above level (a limit it violates): the time above
+ * shaded over the full height, the area between curve and level filled, both in the violation
+ * colour, and label (NULL: none) in free space beside the first such interval. */
+cu_status cu_chart_exceedance(cu_chart *c, const double *x, const double *y, size_t n, double level,
+                              const char *label, cu_error *err);
+
+/* Where a drawing puts things, for tests of the layout: the plot rectangle and its axis ranges,
+ * every text box placed on the plot (reference, span and annotation labels, exceedance labels;
+ * not the legend) and the exceedance intervals (data units), in device points. */
+#define CU_CHART_MAX_LABELS 32
+#define CU_CHART_MAX_WINDOWS 8
+typedef struct {
+    double x, y, w, h;
+} cu_chart_box;
+typedef struct {
+    cu_chart_box plot;
+    double x_lo, x_hi, y_lo, y_hi;
+    int n_labels;
+    cu_chart_box label[CU_CHART_MAX_LABELS];
+    int n_windows;
+    double window[CU_CHART_MAX_WINDOWS][2];
+} cu_chart_geometry;
+/* Lay the chart out as cu_chart_draw() would at (x, y, w, h) of cr, leaving no mark on it. */
+void cu_chart_measure(const cu_chart *c, cairo_t *cr, double x, double y, double w, double h, cu_chart_geometry *g);
+
 /* Draw the chart into the rectangle (x, y, w, h) of cr (points).  The cairo state is saved
  * and restored.  Drawing problems show up as cairo_status(cr). */
 void cu_chart_draw(const cu_chart *c, cairo_t *cr, double x, double y, double w, double h);

@@ -131,7 +131,7 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
         return st;
     /* the clip limits of the standard, one line per distinct value, naming its body regions */
     double done[CU_RP_MAX_CRIT];
-    int nd = 0;
+    int nd = 0, violated = 0;
     for (int k = 0; k < s->ncrit; k++) {
         const cu_rp_crit *cr = &s->crit[k];
         if (cr->kind != CU_RP_K_CLIP || !isfinite(cr->limit) || cr->is_min)
@@ -156,6 +156,22 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
                  cu_rp_num(n, sizeof n, cr->limit, 3), regions[0] ? " (" : "", regions, regions[0] ? ")" : "");
         if ((st = cu_chart_hline(c, cr->limit, buf, cr->deciding ? CU_REF_LIMIT : CU_REF_GUIDE, err)))
             return st;
+        /* a limit the scene violates: where the curve is above it is marked, with the figure
+         * that decides (the clip level) and by how much it exceeds the limit */
+        const cu_rp_crit *bad = NULL;
+        for (int j = k; j < s->ncrit && !bad; j++) {
+            const cu_rp_crit *o = &s->crit[j];
+            if (o->kind == CU_RP_K_CLIP && o->deciding && fabs(o->limit - cr->limit) < 1e-9 && !strcmp(o->verdict, "FAIL"))
+                bad = o;
+        }
+        if (bad && isfinite(bad->value)) {
+            char v[32], l[32], by[32];
+            snprintf(buf, sizeof buf, "FAIL: clip %s g above the %s g limit by %s g", cu_rp_num(v, sizeof v, bad->value, 3),
+                     cu_rp_num(l, sizeof l, bad->limit, 3), cu_rp_num(by, sizeof by, bad->value - bad->limit, 2));
+            if ((st = cu_chart_exceedance(c, ss->t_ms, ss->a_g, ss->n, bad->limit, buf, err)))
+                return st;
+            violated = 1;
+        }
     }
     double t0, level, h1, h2;
     int located;
@@ -193,8 +209,11 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
     snprintf(cap, sizeof cap,
              "Resultant body acceleration of scene %s against time, with the clip limits of the standard "
              "(dash-dot). Shaded: the %s ms window of the continuous clip, the highest level held for %s ms "
-             "(dashed)%s; between the vertical dashed lines: the HIC15 window.%s",
+             "(dashed)%s; between the vertical dashed lines: the HIC15 window.%s%s",
              cu_rp_esc(r, s->id), dur, dur, h15,
+             violated ? " <b>Red: where the acceleration exceeds a limit the scene fails</b>, the time above it "
+                        "shaded."
+                      : "",
              located ? " The windows were located on the plotted (decimated) series." : "");
     if (right) {
         /* the tilt next to the acceleration: how the cushion moved while the body was stopped */

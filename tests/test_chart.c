@@ -1,4 +1,5 @@
 /* test_chart.c -- colours, tables and chart geometry, checked on rendered pixels. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -422,4 +423,105 @@ TEST(chart_table_rules)
     cairo_destroy(cr);
     cairo_surface_destroy(s);
     cu_table_free(t);
+}
+
+/* Does the segment (x0, y0)-(x1, y1) pass through box b?  Sampled densely: an independent
+ * check of the chart's own clipping. */
+static int segment_in_box(double x0, double y0, double x1, double y1, cu_chart_box b)
+{
+    for (int k = 0; k <= 200; k++) {
+        double t = k / 200.0, x = x0 + t * (x1 - x0), y = y0 + t * (y1 - y0);
+        if (x > b.x && x < b.x + b.w && y > b.y && y < b.y + b.h)
+            return 1;
+    }
+    return 0;
+}
+
+static int boxes_overlap(cu_chart_box a, cu_chart_box b)
+{
+    return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+}
+
+TEST(chart_fail_marks_the_exceedance_and_keeps_labels_clear)
+{
+    /* issue 15: a 58.4 g pulse against a 58 g limit, with the 3 ms clip level, its window, the
+     * HIC window, a head limit and the peak all labelled in a small chart */
+    enum { N = 241 };
+    double t[N], a[N];
+    for (int i = 0; i < N; i++) {
+        t[i] = 0.5 * i; /* ms */
+        double u = (t[i] - 20.0) / 60.0;
+        a[i] = u > 0 && u < 1 ? 58.4 * sin(3.14159265358979 * u) : 0.0;
+    }
+    cu_chart *c = cu_chart_new();
+    cu_error e;
+    CHECK_INT(cu_chart_axis(c, CU_AXIS_X, "Time t", "ms", 0, &e), CU_OK);
+    CHECK_INT(cu_chart_axis(c, CU_AXIS_Y, "Acceleration a", "g", 0, &e), CU_OK);
+    CHECK_INT(cu_chart_axis_range(c, CU_AXIS_X, 0, 120, &e), CU_OK);
+    CHECK_INT(cu_chart_line(c, "simulated", t, a, N, NULL, &e), CU_OK);
+    /* a second curve across the plot, through where the limit labels would go by default */
+    double rx[2] = {0, 120}, ry[2] = {0, 100};
+    CHECK_INT(cu_chart_line(c, "other", rx, ry, 2, NULL, &e), CU_OK);
+    CHECK_INT(cu_chart_hline(c, 80.0, "limit 80 g (head)", CU_REF_LIMIT, &e), CU_OK);
+    CHECK_INT(cu_chart_hline(c, 58.0, "limit 58 g (chest, pelvis)", CU_REF_LIMIT, &e), CU_OK);
+    CHECK_INT(cu_chart_hline(c, 58.2, "3 ms clip 58.2 g", CU_REF_GUIDE, &e), CU_OK);
+    CHECK_INT(cu_chart_xspan(c, 48.5, 51.5, "3 ms window", &e), CU_OK);
+    CHECK_INT(cu_chart_vline(c, 35.0, NULL, CU_REF_GUIDE, &e), CU_OK);
+    CHECK_INT(cu_chart_vline(c, 65.0, "HIC15 window", CU_REF_GUIDE, &e), CU_OK);
+    CHECK_INT(cu_chart_annotate(c, 50.0, 58.4, "peak 58.4 g", 22, 6, &e), CU_OK);
+    CHECK_INT(cu_chart_exceedance(c, t, a, N, 58.0, "FAIL: clip 58.2 g above the 58 g limit by 0.2 g", &e), CU_OK);
+
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 10, 10);
+    cairo_t *cr = cairo_create(s);
+    cu_chart_geometry g;
+    cu_chart_measure(c, cr, 0, 0, 480, 200, &g); /* the size of a dossier chart */
+    /* the exceedance: one window, where 58.4 sin(pi u) > 58, u = (t - 20) / 60 */
+    double half = 60.0 / 3.14159265358979 * asin(58.0 / 58.4);
+    CHECK_INT(g.n_windows, 1);
+    CHECK_NEAR(g.window[0][0], 20.0 + half, 0.05);
+    CHECK_NEAR(g.window[0][1], 80.0 - half, 0.05);
+    /* every label placed: three lines, the window, the HIC window, the peak, the exceedance */
+    CHECK_INT(g.n_labels, 7);
+    /* device coordinates of the data, from the plot and its axis ranges */
+    double sx = g.plot.w / (g.x_hi - g.x_lo), sy = g.plot.h / (g.y_hi - g.y_lo);
+    for (int k = 0; k < g.n_labels; k++) {
+        cu_chart_box b = g.label[k];
+        /* inside the plot */
+        CHECK(b.x >= g.plot.x - 0.01 && b.x + b.w <= g.plot.x + g.plot.w + 0.01);
+        CHECK(b.y >= g.plot.y - 0.01 && b.y + b.h <= g.plot.y + g.plot.h + 0.01);
+        /* clear of the curve */
+        int hit = segment_in_box(g.plot.x + (rx[0] - g.x_lo) * sx, g.plot.y + g.plot.h - (ry[0] - g.y_lo) * sy,
+                                 g.plot.x + (rx[1] - g.x_lo) * sx, g.plot.y + g.plot.h - (ry[1] - g.y_lo) * sy, b);
+        for (int i = 0; i + 1 < N; i++)
+            hit |= segment_in_box(g.plot.x + (t[i] - g.x_lo) * sx, g.plot.y + g.plot.h - (a[i] - g.y_lo) * sy,
+                                  g.plot.x + (t[i + 1] - g.x_lo) * sx,
+                                  g.plot.y + g.plot.h - (a[i + 1] - g.y_lo) * sy, b);
+        if (hit)
+            tst_fail(__FILE__, __LINE__, "label %d (%.1f, %.1f, %.1f x %.1f) lies on the curve", k, b.x, b.y, b.w, b.h);
+        /* clear of the horizontal lines */
+        const double lines[3] = {80.0, 58.0, 58.2};
+        for (int q = 0; q < 3; q++) {
+            double d = g.plot.y + g.plot.h - (lines[q] - g.y_lo) * sy;
+            if (d > b.y && d < b.y + b.h)
+                tst_fail(__FILE__, __LINE__, "label %d is crossed by the line at %g", k, lines[q]);
+        }
+        /* and of each other */
+        for (int j = 0; j < k; j++)
+            if (boxes_overlap(b, g.label[j]))
+                tst_fail(__FILE__, __LINE__, "labels %d and %d overlap", j, k);
+    }
+    /* the marking is drawn: violation red between the curve and the limit at the peak */
+    image im = render(c);
+    int found = 0;
+    for (int y = 0; y < im.h && !found; y++)
+        for (int x = 0; x < im.w && !found; x++) {
+            int r, gg, b;
+            pixel(&im, x, y, &r, &gg, &b);
+            found = r > 200 && gg < 160 && b < 160;
+        }
+    CHECK(found);
+    cairo_surface_destroy(im.s);
+    cairo_destroy(cr);
+    cairo_surface_destroy(s);
+    cu_chart_free(c);
 }

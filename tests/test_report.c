@@ -232,7 +232,7 @@ TEST(report_certification_dossier)
     int scene_pages = 0, cut = 0;
     for (int pg = 1; pg <= pages; pg++) {
         const char *t = pdf_text(pdf, pg);
-        scene_pages += strstr(t, "Criteria of scene") || strstr(t, "scene 150kg") || strstr(t, "Scene 150kg");
+        scene_pages += strstr(t, "Criteria of scene") || strstr(t, "Time t"); /* a scene's table or charts */
         for (const char *u = strchr(t, '_'); u; u = strchr(u + 1, '_')) {
             const char *q = u + 1;
             while (*q >= 'a' && *q <= 'z')
