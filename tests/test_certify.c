@@ -541,12 +541,12 @@ TEST(cli_certify_jobs_1_and_2_byte_identical)
     tmp_path(d1, sizeof d1, "sp16-j1");
     tmp_path(d2, sizeof d2, "sp16-j2");
     int rc1 = tst_run(buf, sizeof buf, "'%s' certify cases/sp16/certify.yaml --jobs 1 --out '%s'", tst_cushion_bin(), d1);
-    CHECK_INT(rc1, 1); /* on the edge the 150 kg sphere reaches the ground and the plate tips the 44 kg cushion (docs/certify.md) */
-    CHECK(strstr(buf, "overall: FAIL") != NULL);
-    CHECK(strstr(buf, "20 PASS, 2 FAIL, 2 INCONCLUSIVE") != NULL);
+    CHECK_INT(rc1, 0); /* the large cushion passes every scene, the edge included (docs/certify.md) */
+    CHECK(strstr(buf, "overall: PASS") != NULL);
+    CHECK(strstr(buf, "24 PASS, 0 FAIL, 0 INCONCLUSIVE") != NULL);
     int rc2 = tst_run(buf, sizeof buf, "'%s' certify cases/sp16/certify.yaml --jobs 2 --out '%s' --quiet", tst_cushion_bin(),
                       d2);
-    CHECK_INT(rc2, 1);
+    CHECK_INT(rc2, 0);
     CHECK(strstr(buf, "overall") == NULL); /* --quiet */
     char cmd[8000];
     snprintf(cmd, sizeof cmd,

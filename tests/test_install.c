@@ -517,9 +517,9 @@ TEST(install_into_destdir_runs_from_elsewhere_links_and_uninstalls)
     const char *clean = "env -u CUSHION_DATA -u CUSHION_TEMPLATES";
     rc = tst_run(buf, sizeof buf, "cd '%s' && %s '%s/bin/cushion' certify '%s/cases/sp16/certify.yaml' --jobs 2 --out sp16",
                  here, clean, pre, share);
-    /* the bundled example: the edge impacts fail (docs/certify.md), every other scene passes */
-    CHECK_INT(rc, 1);
-    CHECK(strstr(buf, "overall: FAIL -- 24 scenes: 20 PASS, 2 FAIL, 2 INCONCLUSIVE; declared data: 0 of 4 checks FAIL") != NULL);
+    /* the bundled example passes every scene, the edge included (docs/certify.md) */
+    CHECK_INT(rc, 0);
+    CHECK(strstr(buf, "overall: PASS -- 24 scenes: 24 PASS, 0 FAIL, 0 INCONCLUSIVE; declared data: 0 of 4 checks FAIL") != NULL);
     /* the heavy example fails its declared mass too */
     rc = tst_run(buf, sizeof buf, "cd '%s' && %s '%s/bin/cushion' certify '%s/cases/sp16/certify-heavy-cushion.yaml' --jobs 2 --out heavy",
                  here, clean, pre, share);

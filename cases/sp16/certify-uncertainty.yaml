@@ -1,4 +1,5 @@
-# The SP 16 example certification (certify.yaml) with what the project does not know:
+# The SP 16 example certification of the small cushion (certify-fails-edge.yaml: cushion.yaml,
+# vents 0.5 m^2) with what the project does not know:
 # the verdict at the nominal inputs, the robust verdict over the box of the assumptions and the
 # probability of failure over their distributions (docs/uncertainty.md).  Every range below is
 # an assumption of this project (no measurement of this cushion exists), stated with its reason.
@@ -9,7 +10,7 @@ certify:
   standard: ../../standards/din14151-3.yaml
   vents: {area: 0.5 m^2}
   solver: {method: auto, rtol: 1e-8}
-  # The edge impacts already fail at the nominal inputs (certify.yaml) and cost seconds each (the
+  # The edge impacts already fail at the nominal inputs (certify-fails-edge.yaml) and cost seconds each (the
   # tip-over tail): the uncertainty study covers the centre and the wall, where the nominal passes.
   restrict: {positions: [centre, wall]}
   uncertainty:

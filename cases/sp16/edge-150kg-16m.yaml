@@ -6,7 +6,7 @@
 # tip-over model (docs/model.md Sec. 11.2) puts the load on the tube's outer half: a lever
 # outside the base.
 # ASSUMED: the body is a rigid sphere of 0.3 m radius (the paper's safe assumption, Sec. 4.2);
-# the vent setting is the certification case's (certify.yaml), not a product's value.
+# the vent setting is the small cushion's certification case's (certify-fails-edge.yaml), not a product's value.
 scene:
   name: impact on the edge (frame tube), 150 kg from 16 m, passive vents
   cushion: cushion.yaml

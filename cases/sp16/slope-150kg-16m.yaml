@@ -6,7 +6,7 @@
 # question.  2-4 m/s is the horizontal speed of a person leaving a window (issue 12); the model
 # takes it, and the downhill direction, towards the same wall (the worst case).
 # ASSUMED: slope, speed and the sphere of 0.3 m radius (the paper's safe assumption, Sec. 4.2);
-# the vent setting is the certification case's (certify.yaml), not a product's value.
+# the vent setting is the small cushion's certification case's (certify-fails-edge.yaml), not a product's value.
 scene:
   name: 10 deg slope, 25 cm from the downhill wall, 150 kg from 16 m with 3 m/s, passive vents
   cushion: cushion.yaml
