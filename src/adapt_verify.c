@@ -32,6 +32,7 @@ void cu_verify_opts_default(cu_verify_opts *o)
     o->claim_tol_rel = 2e-3;
     o->error_factor = 1.0;
     o->jobs = 1;
+    o->progress = NULL;
 }
 
 /* ---- simulation, the inspector's own --------------------------------------------------- */

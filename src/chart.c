@@ -371,6 +371,25 @@ cu_series_style cu_series_default(int k)
     return (cu_series_style){.colour = k, .dash = k, .width_pt = 0.0, .marker = CU_MARKER_NONE, .no_line = 0};
 }
 
+/* Copies of the n points and the label (the chart owns what it draws); 0 when out of memory,
+ * with nothing left allocated. */
+static int copy_curve(const double *x, const double *y, size_t n, const char *label, double **ox, double **oy,
+                      char **olabel)
+{
+    *ox = malloc(n * sizeof **ox);
+    *oy = malloc(n * sizeof **oy);
+    *olabel = NULL;
+    if (!*ox || !*oy || !dup_text(label, olabel)) {
+        free(*ox);
+        free(*oy);
+        *ox = *oy = NULL;
+        return 0;
+    }
+    memcpy(*ox, x, n * sizeof *x);
+    memcpy(*oy, y, n * sizeof *y);
+    return 1;
+}
+
 cu_status cu_chart_line(cu_chart *c, const char *label, const double *x, const double *y, size_t n,
                         const cu_series_style *style, cu_error *err)
 {
@@ -391,15 +410,8 @@ cu_status cu_chart_line(cu_chart *c, const char *label, const double *x, const d
     if (!reserve((void **)&c->s, &c->cap_s, c->ns, sizeof *c->s))
         return nomem(err);
     series s = {.n = n, .st = st};
-    s.x = malloc(n * sizeof *s.x);
-    s.y = malloc(n * sizeof *s.y);
-    if (!s.x || !s.y || !dup_text(label, &s.label)) {
-        free(s.x);
-        free(s.y);
+    if (!copy_curve(x, y, n, label, &s.x, &s.y, &s.label))
         return nomem(err);
-    }
-    memcpy(s.x, x, n * sizeof *x);
-    memcpy(s.y, y, n * sizeof *y);
     c->s[c->ns++] = s;
     return CU_OK;
 }
@@ -471,14 +483,9 @@ cu_status cu_chart_exceedance(cu_chart *c, const double *x, const double *y, siz
         return cu_error_set(err, CU_EINPUT, NULL, 0, 0, NULL, "an exceedance needs a curve and a finite level");
     if (!reserve((void **)&c->ex_, &c->cap_ex, c->nex, sizeof *c->ex_))
         return nomem(err);
-    exceed e = {malloc(n * sizeof *x), malloc(n * sizeof *y), n, level, NULL};
-    if (!e.x || !e.y || !dup_text(label, &e.label)) {
-        free(e.x);
-        free(e.y);
+    exceed e = {.n = n, .level = level};
+    if (!copy_curve(x, y, n, label, &e.x, &e.y, &e.label))
         return nomem(err);
-    }
-    memcpy(e.x, x, n * sizeof *x);
-    memcpy(e.y, y, n * sizeof *y);
     c->ex_[c->nex++] = e;
     return CU_OK;
 }
