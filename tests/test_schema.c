@@ -486,7 +486,8 @@ TEST(schema_results_json_of_every_bundled_certification)
     snprintf(results, sizeof results, "%s/schema-certify-0/results.json", tst_tmpdir());
     CHECK(violations_after_edit("schemas/results.schema.json", results, "\"verdict\": \"PASS\"", "\"verdict\": \"MAYBE\"") > 0);
     CHECK(violations_after_edit("schemas/results.schema.json", results, "\"format_version\"", "\"format_versio\"") > 0);
-    CHECK(violations_after_edit("schemas/results.schema.json", results, "\"mass_kg\": 44", "\"mass_kg\": \"44\"") > 0);
+    /* the cushion's 49 kg (cushion-large.yaml) as text */
+    CHECK(violations_after_edit("schemas/results.schema.json", results, "\"mass_kg\": 49", "\"mass_kg\": \"49\"") > 0);
     CHECK(violations_after_edit("schemas/results.schema.json", results, "\"sha256\": \"", "\"sha256\": \"x") > 0);
     CHECK(violations_after_edit("schemas/results.schema.json", results, "\"status\": \"secondary\"", "\"status\": \"rumour\"") > 0);
     /* and a key added by a later version is allowed */
