@@ -430,7 +430,9 @@ cu_status cu_rp_adaptation(cu_rp *r, const cu_ynode *sec, const char *title, int
                                          NAN, NAN, err);
         if (!c)
             return err->status;
-        cu_chart_heatmap_style(c, 1, 0, -1);
+        /* one cell per area: each area's value at its centre, clear of the outlines on its edges,
+         * also when there are too many levels for one label per level */
+        cu_chart_heatmap_style(c, 1, na > 0, -1);
         if (na > 0 && (st = area_outlines(r, c, ar, na, err)))
             return st;
         cu_chart_legend(c, CU_LEGEND_BELOW);
