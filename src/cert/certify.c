@@ -1,5 +1,6 @@
 /* certify.c -- the test matrix of a case: scenes, parallel runs, fail-safe verdicts. */
 #include "certify.h"
+#include "progress.h"
 #include "pool.h"
 #include "uncert_run.h"
 
@@ -482,6 +483,7 @@ static int ws_run(void *ctx, void *ws, size_t i)
     cu_certify_run_scene(cert->cs->std, sc, ws);
     if (cert->after_scene)
         (void)cert->after_scene(sc);
+    cu_progress_add(cert->progress, 1);
     return 0;
 }
 
@@ -501,8 +503,10 @@ cu_status cu_certify_run(cu_certification *cert, int jobs, cu_error *err)
         jobs = 1;
     double t0 = now_s();
     static const cu_pool_fns fns = {ws_init, ws_run, ws_fini};
+    cu_progress_begin(cert->progress, "certify", cert->n_scenes);
     cu_pool_stats ps;
     cu_status st = cu_pool_run_stats(cert->n_scenes, jobs, &fns, cert, &ps, err);
+    cu_progress_end(cert->progress);
     cert->jobs = ps.used;
     cert->pool_cpu_max_s = ps.cpu_max_s;
     cert->pool_cpu_caller_s = ps.cpu_caller_s;

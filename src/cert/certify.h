@@ -102,6 +102,7 @@ typedef struct {
     /* CPU of the run's busiest thread and of the calling thread (pool.h cu_pool_stats): timing */
     double pool_cpu_max_s, pool_cpu_caller_s;
     struct cu_unc_result *unc;  /* owned; the uncertainty statements (uncert_run.h), NULL without */
+    struct cu_progress *progress; /* not owned: a bar over the scenes of the runs (progress.h); NULL: none */
 } cu_certification;
 
 /* Expand the (restricted) matrix of the case into scenes and evaluate the declared-data

@@ -123,6 +123,14 @@ cu_status cu_chart_annotate(cu_chart *c, double x, double y, const char *text, d
  * colour bar on the right is titled "title / unit".  The axes default to the cell edges. */
 cu_status cu_chart_heatmap(cu_chart *c, const double *x, size_t nx, const double *y, size_t ny,
                            const double *z, const char *title, const char *unit, cu_error *err);
+/* The same with the cell edges given instead of centres: xe[0..nx] and ye[0..ny] strictly
+ * increasing, cells of any width (a step surface over areas of unequal size keeps the areas'
+ * edges exactly, where edges midway between centres would not). */
+cu_status cu_chart_heatmap_edges(cu_chart *c, const double *xe, size_t nx, const double *ye, size_t ny,
+                                 const double *z, const char *title, const char *unit, cu_error *err);
+/* The heat map's cell edges along axis a in data units (where colours may change): n + 1 values
+ * into e for n cells; 0 without a map or when cap is too small. */
+size_t cu_chart_heatmap_cell_edges(const cu_chart *c, cu_axis_id a, double *e, size_t cap);
 /* Fix the colour range (default: the range of the finite z). */
 cu_status cu_chart_heatmap_range(cu_chart *c, double zlo, double zhi, cu_error *err);
 /* steps = 1: z is a step surface (few distinct levels): boundaries between areas of different
@@ -130,6 +138,31 @@ cu_status cu_chart_heatmap_range(cu_chart *c, double zlo, double zhi, cu_error *
  * (up to 16 levels; more fall back to a continuous bar).  cell_labels = 1: every cell big
  * enough shows its value.  decimals < 0: chosen from the values. */
 void cu_chart_heatmap_style(cu_chart *c, int steps, int cell_labels, int decimals);
+
+/* Mark where the polyline (x[i], y[i]) lies above level (a limit it violates): the time above
+ * shaded over the full height, the area between curve and level filled, both in the violation
+ * colour, and label (NULL: none) in free space beside the first such interval. */
+cu_status cu_chart_exceedance(cu_chart *c, const double *x, const double *y, size_t n, double level,
+                              const char *label, cu_error *err);
+
+/* Where a drawing puts things, for tests of the layout: the plot rectangle and its axis ranges,
+ * every text box placed on the plot (reference, span and annotation labels, exceedance labels;
+ * not the legend) and the exceedance intervals (data units), in device points. */
+#define CU_CHART_MAX_LABELS 32
+#define CU_CHART_MAX_WINDOWS 8
+typedef struct {
+    double x, y, w, h;
+} cu_chart_box;
+typedef struct {
+    cu_chart_box plot;
+    double x_lo, x_hi, y_lo, y_hi;
+    int n_labels;
+    cu_chart_box label[CU_CHART_MAX_LABELS];
+    int n_windows;
+    double window[CU_CHART_MAX_WINDOWS][2];
+} cu_chart_geometry;
+/* Lay the chart out as cu_chart_draw() would at (x, y, w, h) of cr, leaving no mark on it. */
+void cu_chart_measure(const cu_chart *c, cairo_t *cr, double x, double y, double w, double h, cu_chart_geometry *g);
 
 /* Draw the chart into the rectangle (x, y, w, h) of cr (points).  The cairo state is saved
  * and restored.  Drawing problems show up as cairo_status(cr). */

@@ -1,6 +1,7 @@
 /* calibrate.c -- joint least-squares calibration on drop tests, confidence intervals, ISO/TS
  * 18571 ratings (calibrate.h, docs/validation.md). */
 #include "calibrate.h"
+#include "progress.h"
 
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_eigen.h>
@@ -239,6 +240,7 @@ typedef struct {
     int evaluations, failed;
     double penalty;       /* cost returned for a failed evaluation */
     cu_error first_error; /* of the first failed evaluation */
+    cu_progress *progress;
 } objective_ctx;
 
 /* Simulate all tests at theta; 0 when every test ran, else -1 (ctx->first_error). */
@@ -277,6 +279,7 @@ static double objective(unsigned n, const double *u, double *grad, void *data)
     for (unsigned j = 0; j < n; j++)
         theta[j] = u[j] * c->r->scale[j];
     c->evaluations++;
+    cu_progress_add(c->progress, 1);
     if (eval_theta(c, theta, c->resid)) {
         c->failed++;
         return c->penalty;
@@ -533,11 +536,18 @@ out:
 
 static void rate_channel(const cu_dt_record *rec, const cu_dt_sim *sim, int ch, cu_cal_eval *e)
 {
-    size_t n = rec->w1 - rec->w0;
-    double *t = malloc(n * sizeof *t);
+    /* only where the model computed the channel (droptest.h, n_computed) */
+    size_t w1 = sim->n_computed[ch] < rec->w1 ? sim->n_computed[ch] : rec->w1;
+    size_t n = w1 > rec->w0 ? w1 - rec->w0 : 0;
     cu_error err;
     cu_error_clear(&err);
     e->rated[ch] = 0;
+    e->rated_share[ch] = (double)n / (double)(rec->w1 - rec->w0);
+    if (n < 2) {
+        snprintf(e->rating_error[ch], sizeof e->rating_error[ch], "the model computed no part of the window");
+        return;
+    }
+    double *t = malloc(n * sizeof *t);
     if (!t) {
         snprintf(e->rating_error[ch], sizeof e->rating_error[ch], "out of memory");
         return;
@@ -725,7 +735,8 @@ static cu_status setup_result(const cu_validation *vc, const cu_cal_opts *opts, 
     return CU_OK;
 }
 
-static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_cal_result *r, cu_error *err);
+static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_progress *progress,
+                     cu_cal_result *r, cu_error *err);
 
 cu_status cu_cal_fit(const cu_validation *vc, const cu_dt_record *rec, const cu_cal_opts *opts, cu_cal_result *r,
                      cu_error *err)
@@ -739,7 +750,7 @@ cu_status cu_cal_fit(const cu_validation *vc, const cu_dt_record *rec, const cu_
         r->n_win[i] = (long)(rec[i].w1 - rec[i].w0);
         r->n_resid += r->n_win[i];
     }
-    cu_status st = fit(vc, rec, opts->threads, r, err);
+    cu_status st = fit(vc, rec, opts->threads, opts->progress, r, err);
     if (st) {
         cu_cal_result_free(r);
         return st;
@@ -778,7 +789,7 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
                               vc->test[i].where.field, "the nominal model fails on test '%s': %s", vc->test[i].name,
                               r->nominal_eval[i].error);
     if (!st)
-        st = fit(vc, r->rec, threads, r, err);
+        st = fit(vc, r->rec, threads, opts->progress, r, err);
     if (!st)
         st = cu_cal_evaluate(vc, r->rec, &r->calibrated, threads, r->final_eval, err);
     for (size_t i = 0; i < nt && !st; i++)
@@ -794,7 +805,8 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
 }
 
 /* Minimise, then the covariance and the intervals at the optimum, and r->calibrated. */
-static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_cal_result *r, cu_error *err)
+static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_progress *progress,
+                     cu_cal_result *r, cu_error *err)
 {
     size_t nt = vc->n_tests;
     cu_status st = CU_OK;
@@ -804,6 +816,7 @@ static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threa
     ctx.rec = rec;
     ctx.r = r;
     ctx.threads = threads;
+    ctx.progress = progress;
     ctx.n_resid = r->n_resid;
     ctx.resid = malloc((size_t)r->n_resid * sizeof(double));
     double *r0 = malloc((size_t)r->n_resid * sizeof(double));
@@ -838,7 +851,9 @@ static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threa
     nlopt_set_maxeval(opt, r->max_eval);
     nlopt_set_initial_step(opt, step);
     double fmin_u = 0.0;
+    cu_progress_begin(progress, "calibrate", (size_t)r->max_eval); /* BOBYQA may stop sooner */
     r->nlopt_code = (int)nlopt_optimize(opt, u, &fmin_u);
+    cu_progress_end(progress);
     snprintf(r->stop_reason, sizeof r->stop_reason, "%s", nlopt_reason(r->nlopt_code));
     r->evaluations = ctx.evaluations;
     r->failed_evaluations = ctx.failed;
@@ -1014,6 +1029,7 @@ static void json_rating_obj(cu_json *j, const cu_cal_eval *e, int ch)
     cu_json_kv_number(j, "shift_s", q->shift_s);
     cu_json_kv_number(j, "magnitude_error", q->e_mag);
     cu_json_kv_number(j, "slope_error", q->e_slope);
+    cu_json_kv_number(j, "window_share_rated", e->rated_share[ch]);
     cu_json_end_object(j);
 }
 

@@ -62,6 +62,7 @@ typedef struct {
     double rms, rms_rel, max_abs;     /* fit channel over the window: SI and / measured peak */
     int rated[CU_DT_MAX_CH];
     cu_iso18571_result rating[CU_DT_MAX_CH];
+    double rated_share[CU_DT_MAX_CH]; /* share of the window rated: where the model computed the channel */
     char rating_error[CU_DT_MAX_CH][160];
 } cu_cal_eval;
 
@@ -78,6 +79,7 @@ typedef struct {
     double ftol_rel;                  /* 0: 1e-12 */
     int max_eval;                     /* 0: 40 + 40 n_fit */
     double initial_step;              /* BOBYQA's first step on the scaled parameters; 0: 0.1 */
+    struct cu_progress *progress;     /* counts the fit's evaluations against max_eval (progress.h); NULL: none */
 } cu_cal_opts;
 
 typedef struct {
