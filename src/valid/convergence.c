@@ -12,6 +12,7 @@
 
 #define CU_CONV_SAMPLE_S 5e-6
 #define CU_CONV_REF_RTOL 1e-12
+#define CU_CONV_REF_MAX_STEP_S 1e-4 /* s: the reference's step cap (0.1 ms) */
 
 static const char *fig_names[CU_FIG_COUNT] = {"clip3ms_accel_g", "clip3ms_cumulative_accel_g", "peak_accel_g",
                                               "hic15", "hic36", "max_penetration_m", "min_clearance_m",
@@ -104,6 +105,12 @@ cu_status cu_convergence_run(const cu_scene *scene, const cu_method *methods, in
         repeat = 1;
     cu_scene ref_scene = *scene;
     ref_scene.solver.max_steps = scene->solver.max_steps * 20;
+    /* The reference must be much finer than every discretisation the study measures, the step
+     * cap included: at the scene's cap the dense output of an implicit method (cubic Hermite)
+     * alone is off by ~1e-5 in the 3 ms clip, whatever the tolerance. */
+    if (!(ref_scene.solver.max_step_s > 0) || ref_scene.solver.max_step_s > CU_CONV_REF_MAX_STEP_S)
+        ref_scene.solver.max_step_s = CU_CONV_REF_MAX_STEP_S;
+    ref_scene.solver.max_steps *= 20;
     cu_sim_result r;
     S->ref_rtol = CU_CONV_REF_RTOL;
     cu_progress_begin(progress, "convergence", (size_t)(2 + n_methods * n_rtols));
