@@ -159,3 +159,37 @@ TEST(fem_closed_vents_funnel_slope_holds_the_bundled_value)
     cu_cal_result_free(&r);
     cu_validation_free(&vc);
 }
+
+/* Full scale (cases/fem/sp16, one 0.1 m mesh): the records load, and the finding the doc states
+ * holds -- at 16.75 m/s the FEM's ground force peaks well below the lumped model's (0.5-0.65x) on
+ * the centre and off-centre impacts, the unsafe direction for the model's clearance. */
+TEST(fem_full_scale_records_load_and_the_fem_is_softer_than_the_model)
+{
+    cu_validation vc;
+    if (load("cases/fem/sp16/validation.yaml", &vc))
+        return;
+    CHECK_INT((int)vc.n_tests, 4);
+    for (size_t i = 0; i < vc.n_tests; i++) {
+        cu_dt_record rec;
+        cu_error err;
+        if (cu_droptest_read(&vc, i, &rec, &err) != CU_OK) {
+            tst_fail(__FILE__, __LINE__, "%s: %s", vc.test[i].name, err.message);
+            continue;
+        }
+        CHECK(strstr(rec.note, "FEM RECORD") != NULL && strstr(rec.note, "mesh 0.1 m") != NULL);
+        if (strncmp(vc.test[i].name, "wall", 4) != 0) {
+            cu_dt_sim sim;
+            if (cu_droptest_simulate(&vc, i, &vc.cushion, &rec, &sim, &err) != CU_OK) {
+                tst_fail(__FILE__, __LINE__, "%s: %s", vc.test[i].name, err.message);
+            } else {
+                double ratio = rec.peak / sim.peak_ground_force_N;
+                if (!(ratio > 0.4 && ratio < 0.75))
+                    tst_fail(__FILE__, __LINE__, "%s: FEM / lumped peak ground force %.3f, the doc says 0.5-0.65",
+                             vc.test[i].name, ratio);
+                cu_dt_sim_free(&sim);
+            }
+        }
+        cu_dt_record_free(&rec);
+    }
+    cu_validation_free(&vc);
+}
