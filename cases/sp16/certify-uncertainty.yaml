@@ -23,12 +23,12 @@ certify:
       - key: cushion.top_sheet.funnel_slope
         distribution: uniform
         min: 0.8
-        max: 1.34
+        max: 1.6
         provenance: assumed
-        # The OpenRadioss FEM of the 1:2 demonstrator (docs/fem-comparison.md) gives 0.99-1.16 on its
-        # closed-vent records and 1.16-1.34 jointly with the exhaust scale (an open-vent gap the model
-        # cannot follow); no FEM of this full-scale cushion yet.
-        reason: "main free parameter (docs/model.md); assumed -20 % below the geometric 1, up to 1.34 above from the demonstrator FEM's joint fit (docs/fem-comparison.md)"
+        # The OpenRadioss FEM (docs/fem-comparison.md): on the 1:2 demonstrator 0.99-1.16 (closed
+        # vents) and 1.16-1.34 (jointly with the exhaust scale); on this full-scale cushion, one
+        # coarse mesh, 1.54 on the centre impacts (the FEM softer than this model at 16.75 m/s).
+        reason: "main free parameter (docs/model.md); assumed -20 % below the geometric 1, up to 1.6 above to cover the FEMs (docs/fem-comparison.md: 1.54 at full scale)"
       - key: cushion.vents.discharge_coefficient
         distribution: normal
         mean: 0.6
