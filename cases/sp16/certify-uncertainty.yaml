@@ -26,8 +26,8 @@ certify:
         max: 1.6
         provenance: assumed
         # The OpenRadioss FEM (docs/fem-comparison.md): on the 1:2 demonstrator 0.99-1.16 (closed
-        # vents) and 1.16-1.34 (jointly with the exhaust scale); on this full-scale cushion, one
-        # coarse mesh, 1.54 on the centre impacts (the FEM softer than this model at 16.75 m/s).
+        # vents) and 1.16-1.34 (jointly with the exhaust scale); on this full-scale cushion 1.54 on
+        # the centre impacts (the FEM softer than this model at 16.75 m/s; 0.1 and 0.07 m meshes agree).
         reason: "main free parameter (docs/model.md); assumed -20 % below the geometric 1, up to 1.6 above to cover the FEMs (docs/fem-comparison.md: 1.54 at full scale)"
       - key: cushion.vents.discharge_coefficient
         distribution: normal
