@@ -1172,6 +1172,16 @@ static cu_status check_setting(cu_adapt_ws *w, double A, const cu_adapt_box *b, 
     return st ? st : check_worst(w, r, viol, err);
 }
 
+/* ---- hook for adapt_uncert.c (parameter uncertainty): the check above, exported ---------- */
+cu_status cu_adapt_check_setting(cu_adapt_ws *w, double A, const cu_adapt_box *b, const cu_adapt_box *ab,
+                                 cu_adapt_robust_result *r, int *viol, cu_error *err)
+{
+    memset(r, 0, sizeof *r);
+    r->box = *b;
+    r->accel_box = ab ? *ab : *b;
+    return check_setting(w, A, b, r, viol, err);
+}
+
 double cu_adapt_printed_area(const cu_cushion *c, double percent)
 {
     double A = c->vent_area_min_m2 + percent / 100.0 * (c->vent_area_max_m2 - c->vent_area_min_m2);

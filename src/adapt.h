@@ -236,6 +236,13 @@ cu_status cu_adapt_robust(cu_adapt_ws *w, const cu_adapt_box *box, const cu_adap
 cu_status cu_adapt_worst_case(cu_adapt_ws *w, double area_m2, const cu_adapt_box *box,
                               cu_adapt_robust_result *r, cu_error *err);
 
+/* Hook for the table over parameter uncertainty (adapt_uncert.c): adapt's own check of a given
+ * setting A -- the worst-case search over box (the acceleration over accel_box, NULL: box) and
+ * the re-run of the worst points at the scene's settings with error bars.  r is reset and gets
+ * the worst cases and grids; *viol the CU_VIOL_* bits (0: the setting holds). */
+cu_status cu_adapt_check_setting(cu_adapt_ws *w, double area_m2, const cu_adapt_box *box, const cu_adapt_box *accel_box,
+                                 cu_adapt_robust_result *r, int *viol, cu_error *err);
+
 /* The vent area of a printed opening (per cent of [A_min, A_max]); the one formula adapt, verify
  * and lookup share, so a printed value and its area agree bit for bit. */
 double cu_adapt_printed_area(const cu_cushion *c, double percent);

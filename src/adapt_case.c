@@ -1,6 +1,8 @@
 /* adapt_case.c -- loading an adaptation case file. */
 #include "adapt_case.h"
 
+#include "adapt_uncert.h"
+
 #include "validity.h"
 
 #include <math.h>
@@ -266,7 +268,7 @@ static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *
     static const char *const keys[] = {"name",     "cushion", "standard", "impactor",  "position",
                                        "ground",   "horizontal_velocity", "ambient", "solver",
                                        "domain",   "errors",  "areas",    "limits",    "optimiser",
-                                       "maps",     "sensitivity", NULL};
+                                       "maps",     "sensitivity", "uncertainty", NULL};
     cu_ynode root = cu_yaml_root(doc);
     TRY(cu_ynode_expect(&root, CU_YMAPPING, err));
     TRY(cu_ymap_check_keys(&root, root_keys, err));
@@ -461,6 +463,15 @@ static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *
     s->drop_value = s->impact_velocity_m_s = c->vel_max_m_s;
     s->vent_area_m2 = s->cushion.vent_area_min_m2;
     s->outputs = 0;
+
+    /* the cushion's parameter uncertainty: its nominal values are the cushion file's */
+    cu_ynode un;
+    TRY(cu_ymap_get(&a, "uncertainty", CU_OPTIONAL, &un, err));
+    if (cu_ynode_present(&un)) {
+        TRY(cu_uncert_load(&un, s, &c->uncert, err));
+        snprintf(c->uncert.path, sizeof c->uncert.path, "%s", path);
+        TRY(cu_adapt_unc_check(&c->uncert, err));
+    }
     return CU_OK;
 }
 

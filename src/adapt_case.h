@@ -14,6 +14,8 @@
  *     optimiser: {...}                          # optional, see cu_adapt_opts
  *     maps: {mass_points: 11, velocity_points: 11}
  *     sensitivity: {grid: {...}, impactor: {...}, position: {...}}
+ *     uncertainty: {...}                        # optional: the cushion's uncertain parameters,
+ *                                               # as in a certify case (adapt_uncert.h)
  *
  * The limits come from the standard when one is named (the lowest deciding clip-acceleration
  * limit, its clip kind and duration, the clearance and stability margins, gravity); `limits:`
@@ -27,6 +29,7 @@
 #include "config_load.h"
 #include "error.h"
 #include "standard.h"
+#include "uncert.h"
 
 #define CU_ADAPT_MAX_AREAS 32 /* along each axis */
 #define CU_ADAPT_MAX_MAP 101  /* map points along each axis */
@@ -66,6 +69,8 @@ typedef struct {
     cu_position alt_position;
     double alt_pos_x_m, alt_pos_y_m;
     char alt_position_text[128];
+
+    cu_uncert uncert;               /* `uncertainty:` (cushion keys only); n = 0 without (adapt_uncert.h) */
 } cu_adapt_case;
 
 /* CU_EINPUT with file:line:col on any problem. */

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "adapt_uncert.h"
 #include "adapt_verify.h"
 #include "json.h"
 #include "solver.h"
@@ -117,7 +118,10 @@ static cu_status table_task(void *data, int i, cu_error *err)
         double v0 = fmax(a->box.v_lo, t->vel_min_m_s), v1 = fmin(a->box.v_hi, t->vel_max_m_s);
         cu_adapt_box ab = {fmax(m0 - t->delta_kg, 1e-3 * m0), m1 + t->delta_kg, fmax(v0 - t->epsilon_m_s, 1e-3 * v0),
                            v1 + t->epsilon_m_s};
-        st = cu_adapt_robust(w, &a->box, &ab, &a->r, err);
+        if (x->t->unc) /* hook: the worst case over the parameter box too (adapt_uncert.c) */
+            st = cu_adapt_unc_area_solve(x->c, &a->box, &ab, &a->r, &x->t->unc->areas[i], err);
+        else
+            st = cu_adapt_robust(w, &a->box, &ab, &a->r, err);
     } else {
         cu_adapt_passive *p = &x->t->passive;
         p->mass_kg = x->t->mass_max_kg;
@@ -142,7 +146,7 @@ static void worst_from_point(cu_adapt_worst *w, const cu_verify_point *p, double
  * (with its error bar), and an area whose setting it cannot confirm -- a criterion FAIL or
  * INCONCLUSIVE, the overlap rule, runs that did not finish -- has no safe setting.  So `cushion
  * verify` with its default sampler repeats exactly what was found here. */
-static cu_status inspect_table(const cu_adapt_case *c, cu_adapt_table *t, int jobs, cu_error *err)
+static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int jobs, cu_error *err)
 {
     if (!t->opts.final_check)
         return CU_OK; /* a loop-tolerance table (tests, drafts) claims nothing at the scene's settings */
@@ -150,7 +154,7 @@ static cu_status inspect_table(const cu_adapt_case *c, cu_adapt_table *t, int jo
     cu_verify_opts_default(&vo);
     vo.jobs = jobs;
     cu_verify_result vr;
-    cu_status st = cu_adapt_verify_areas(t, &c->base.cushion, &vo, &vr, err);
+    cu_status st = cu_adapt_verify_areas(t, cushion, &vo, &vr, err);
     if (st) {
         cu_verify_result_free(&vr);
         return st;
@@ -197,14 +201,25 @@ cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int 
 {
     table_ctx x = {c, t};
     int na = t->n_mass_areas * t->n_vel_areas;
+    cu_status st;
+    if (c->uncert.n > 0 && (st = cu_adapt_unc_table_init(c, t, err))) /* hook: adapt_uncert.c */
+        return st;
     /* the passive reference first in the list of tasks' indices is last: areas keep 0..na-1 */
-    cu_status st = cu_adapt_parallel(na + 1, jobs, table_task, &x, "settings table", progress, progress_ctx, err);
+    st = cu_adapt_parallel(na + 1, jobs, table_task, &x, "settings table", progress, progress_ctx, err);
     if (st)
         return st;
     t->sims_total = t->passive.opt.sims;
     for (int i = 0; i < na; i++)
         t->sims_total += t->areas[i].r.sims;
-    return inspect_table(c, t, jobs, err);
+    st = inspect_table(&c->base.cushion, t, jobs, err);
+    /* hook: with parameter uncertainty the inspector also sees the cushion of every parameter
+     * point (adapt_uncert.h); the nominal one (point 0) was inspected above */
+    for (int k = 1; !st && k < cu_adapt_unc_n_points(&c->uncert); k++) {
+        cu_cushion ck;
+        cu_adapt_unc_cushion(c, k, &ck);
+        st = inspect_table(&ck, t, jobs, err);
+    }
+    return st;
 }
 
 /* ---- maps -------------------------------------------------------------------------------- */
@@ -763,9 +778,17 @@ void cu_adapt_write_json(FILE *fp, const cu_adapt_table *t, const char *table_sh
         jnum(&j, "velocity_m_s", r->accel.velocity_m_s);
         cu_json_end_object(&j);
         cu_json_kv_int(&j, "simulations", r->sims);
+        if (t->unc) { /* hook: parameter uncertainty (adapt_uncert.c) */
+            cu_json_key(&j, "parameter_uncertainty");
+            cu_adapt_unc_area_json(&j, t->unc, i);
+        }
         cu_json_end_object(&j);
     }
     cu_json_end_array(&j);
+    if (t->unc) {
+        cu_json_key(&j, "parameter_uncertainty");
+        cu_adapt_unc_json(&j, t->unc);
+    }
     if (M && M->nm > 0) {
         size_t N = (size_t)M->nm * (size_t)M->nv;
         cu_json_key(&j, "grid");

@@ -69,6 +69,9 @@ typedef struct {
 
     cu_adapt_passive passive;
     long sims_total;                /* simulations behind the table (areas and passive) */
+    /* parameter uncertainty of the cushion (adapt_uncert.h): where each area's worst case lies in
+     * the parameter box; NULL without an `uncertainty:` block (and in a table read back) */
+    struct cu_adapt_unc *unc;
 } cu_adapt_table;
 
 /* Set up an empty table for a case: header, provenance, domain, edges and the areas' bounds

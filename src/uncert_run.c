@@ -54,6 +54,20 @@ static double check_reserve(const cu_cert_check *ck, double k)
     return isfinite(r) ? fmin(r, 0.0) : -INFINITY;
 }
 
+static void outcome_of(const cu_standard *std, const cu_cert_scene *t, outcome *o)
+{
+    o->verdict = t->verdict;
+    double k = std->error_factor.value;
+    for (int l = 0; l < std->n_limits; l++) {
+        o->check[l] = t->check[l].verdict;
+        o->reserve[l] = t->verdict == CU_VERDICT_INCONCLUSIVE && !t->consistent ? -INFINITY
+                                                                                 : check_reserve(&t->check[l], k);
+        /* a scene that did not finish has no figures: every criterion is unknown */
+        if (!t->finished)
+            o->reserve[l] = -INFINITY;
+    }
+}
+
 static void evaluate(evaluator *ev, const double *x, outcome *o)
 {
     const cu_standard *std = ev->cert->cs->std;
@@ -68,18 +82,24 @@ static void evaluate(evaluator *ev, const double *x, outcome *o)
     for (int i = 0; i < ev->u->n; i++)
         cu_uparam_apply(&ev->u->p[i], &t->scene, x[i]);
     cu_certify_run_scene(std, t, ev->ws);
-    o->verdict = t->verdict;
-    double k = std->error_factor.value;
-    for (int l = 0; l < std->n_limits; l++) {
-        o->check[l] = t->check[l].verdict;
-        o->reserve[l] = t->verdict == CU_VERDICT_INCONCLUSIVE && !t->consistent ? -INFINITY
-                                                                                 : check_reserve(&t->check[l], k);
-        /* a scene that did not finish has no figures: every criterion is unknown */
-        if (!t->finished)
-            o->reserve[l] = -INFINITY;
-    }
+    outcome_of(std, t, o);
     cu_cert_scene_release(t);
     ev->evals++;
+}
+
+/* The nominal point is the certification's own run of the scene when applying the nominal
+ * values leaves the scene as it is (a scene whose own value of an absolute parameter differs from
+ * the block's nominal, e.g. another friction, is not at that point and is simulated). */
+static int nominal_is_base(const cu_uncert *u, const cu_cert_scene *base)
+{
+    for (int i = 0; i < u->n; i++) {
+        const cu_uparam *p = &u->p[i];
+        cu_scene s = base->scene;
+        cu_uparam_apply(p, &s, p->nominal);
+        if (cu_uparam_get(p, &s) != cu_uparam_get(p, &base->scene))
+            return 0;
+    }
+    return 1;
 }
 
 static int deciding(const cu_standard *std, int l)
@@ -94,7 +114,7 @@ typedef struct {
     int limit;
     double lo[CU_UNC_MAX_PARAMS], hi[CU_UNC_MAX_PARAMS];
     cu_unc_scene *out;
-    outcome *last;
+    nlopt_opt opt;
 } local_ctx;
 
 static void note_point(cu_unc_scene *s, const cu_standard *std, const double *x, int n, const outcome *o)
@@ -124,6 +144,8 @@ static double local_obj(unsigned n, const double *z, double *grad, void *data)
     outcome o;
     evaluate(c->ev, x, &o);
     note_point(c->out, c->ev->cert->cs->std, x, (int)n, &o);
+    if (c->out->robust_fail > 0)
+        nlopt_force_stop(c->opt); /* a FAIL is proved: searching on cannot change the verdict */
     double r = o.reserve[c->limit];
     return isfinite(r) ? r : -1e30; /* a point without a result is as bad as it gets */
 }
@@ -138,13 +160,22 @@ static void robust_search(evaluator *ev, cu_unc_scene *s)
     long total = 1;
     for (int i = 0; i < n; i++)
         total *= L;
-    /* the nominal point is part of the box and of the search */
+    /* the nominal point is part of the box and of the search; the certification has run it */
     for (int i = 0; i < n; i++)
         x[i] = u->p[i].nominal;
     outcome o;
-    evaluate(ev, x, &o);
+    if (nominal_is_base(u, ev->base)) {
+        outcome_of(ev->cert->cs->std, ev->base, &o);
+        s->nominal_reused = 1;
+    } else {
+        evaluate(ev, x, &o);
+    }
     note_point(s, ev->cert->cs->std, x, n, &o);
-    for (long g = 0; g < total; g++) {
+    /* A FAIL needs one point of the box that fails, and no later point can undo it: the search
+     * stops at the first (the worst reserves are then those found up to there). */
+    if (s->robust_fail > 0)
+        return;
+    for (long g = 0; g < total && s->robust_fail == 0; g++) {
         long r = g;
         for (int i = 0; i < n; i++) {
             int j = (int)(r % L);
@@ -156,7 +187,7 @@ static void robust_search(evaluator *ev, cu_unc_scene *s)
     }
     if (u->robust_local_evals <= 0)
         return;
-    for (int c = 0; c < s->n_crit; c++) {
+    for (int c = 0; c < s->n_crit && s->robust_fail == 0; c++) {
         cu_unc_crit *k = &s->crit[c];
         if (!isfinite(k->worst_reserve) && k->worst_reserve < 0)
             continue; /* already no result somewhere: the verdict cannot become better */
@@ -177,6 +208,7 @@ static void robust_search(evaluator *ev, cu_unc_scene *s)
             continue;
         nlopt_set_lower_bounds(opt, zl);
         nlopt_set_upper_bounds(opt, zu);
+        lc.opt = opt;
         nlopt_set_min_objective(opt, local_obj, &lc);
         nlopt_set_initial_step(opt, step);
         nlopt_set_maxeval(opt, u->robust_local_evals);
@@ -239,7 +271,7 @@ static cu_status run_one(evaluator *ev, cu_unc_scene *s)
     /* robust */
     long e0 = ev->evals;
     robust_search(ev, s);
-    s->robust_evals = ev->evals - e0;
+    s->robust_evals = ev->evals - e0; /* simulations; the reused nominal point is not one */
 
     /* sensitivity: one at a time at the 5 % and 95 % quantiles, and central differences */
     e0 = ev->evals;
@@ -285,6 +317,19 @@ static cu_status run_one(evaluator *ev, cu_unc_scene *s)
         free(X), free(Y), free(work), free(col), free(ycol);
         return CU_ENOMEM;
     }
+    /* Sequential looks for an early FAIL: after 16, 32, 64, ... samples (below the full count)
+     * the scene stops when the lower bound of P(fail), at a confidence tightened for the number of
+     * looks (Bonferroni), is above the target.  Only FAIL stops early: a PASS always needs every
+     * sample, so stopping can turn an outcome into FAIL but never into PASS, and the rate of a
+     * wrong PASS is that of the fixed sample.  The looks depend on the sample count alone: the
+     * same for any number of threads. */
+    int looks = 0;
+    for (size_t m = 16; m < N; m *= 2)
+        looks++;
+    double look_conf = looks > 0 ? 1.0 - (1.0 - u->confidence) / (double)looks : u->confidence;
+    size_t next_look = 16;
+    s->mc_stopped = 0;
+    size_t drawn = 0;
     for (size_t k = 0; k < N; k++) {
         /* the stream is per scene: the same samples for every scene of the matrix would make
          * their errors correlated, which is harmless, but an index offset keeps them apart */
@@ -303,9 +348,22 @@ static cu_status run_one(evaluator *ev, cu_unc_scene *s)
             kc->n_fail += o.check[kc->limit] != CU_VERDICT_PASS && o.check[kc->limit] != CU_VERDICT_NA;
             Y[k * (size_t)s->n_crit + (size_t)c] = o.reserve[kc->limit];
         }
+        drawn = k + 1;
+        if (drawn == next_look && drawn < N) {
+            next_look *= 2;
+            double lo, hi;
+            cu_clopper_pearson(s->mc_fail, (long)drawn, look_conf, &lo, &hi);
+            if (lo > u->target_pf) {
+                s->mc_stopped = 1;
+                break;
+            }
+        }
     }
+    N = drawn;
     s->mc_evals = ev->evals - e0;
-    double conf = u->confidence;
+    s->mc_samples = (long)N;
+    double conf = s->mc_stopped ? look_conf : u->confidence;
+    s->mc_confidence = conf;
     cu_clopper_pearson(s->mc_fail, (long)N, conf, &s->pf_lo, &s->pf_hi);
     s->pf = (double)s->mc_fail / (double)N;
     s->outside_box = cu_uncert_outside_box(u);
@@ -361,20 +419,22 @@ static cu_status run_one(evaluator *ev, cu_unc_scene *s)
         }
     if (s->robust_fail > 0) {
         s->robust = CU_VERDICT_FAIL;
-        snprintf(s->robust_reason, sizeof s->robust_reason, "%ld of %ld evaluated parameter points in the box fail%s",
-                 s->robust_fail, s->robust_evals + s->mc_fail_in_box,
+        snprintf(s->robust_reason, sizeof s->robust_reason,
+                 "%ld of %ld evaluated parameter points in the box fail%s (the search stops at the first failing "
+                 "point: a FAIL needs one)",
+                 s->robust_fail, s->robust_evals + s->nominal_reused + s->mc_fail_in_box,
                  s->mc_fail_in_box ? " (Monte Carlo samples included)" : "");
     } else if (s->robust_inconclusive > 0) {
         s->robust = CU_VERDICT_INCONCLUSIVE;
         snprintf(s->robust_reason, sizeof s->robust_reason,
                  "%ld of %ld evaluated parameter points in the box are inconclusive (the error could cross a limit "
                  "or the run gave no result)",
-                 s->robust_inconclusive, s->robust_evals);
+                 s->robust_inconclusive, s->robust_evals + s->nominal_reused);
     } else {
         s->robust = CU_VERDICT_PASS;
         snprintf(s->robust_reason, sizeof s->robust_reason,
                  "all %ld evaluated parameter points in the box pass (grid of %d levels + local search)",
-                 s->robust_evals, u->robust_levels);
+                 s->robust_evals + s->nominal_reused, u->robust_levels);
     }
     s->pf_upper = s->pf_hi;
     /* the box bound holds only as far as the search found the worst case: samples that contradict
@@ -388,8 +448,9 @@ static cu_status run_one(evaluator *ev, cu_unc_scene *s)
                  s->pf_upper < s->pf_hi ? "; bound from the robust box" : "");
     } else if (s->pf_lo > u->target_pf) {
         s->prob = CU_VERDICT_FAIL;
-        snprintf(s->prob_reason, sizeof s->prob_reason, "P(fail) >= %.3g > target %.3g (%ld of %zu samples fail)",
-                 s->pf_lo, u->target_pf, s->mc_fail, N);
+        snprintf(s->prob_reason, sizeof s->prob_reason, "P(fail) >= %.3g > target %.3g (%ld of %zu samples fail%s)",
+                 s->pf_lo, u->target_pf, s->mc_fail, N,
+                 s->mc_stopped ? "; decided early, bound at the confidence of the sequential looks" : "");
     } else {
         s->prob = CU_VERDICT_INCONCLUSIVE;
         snprintf(s->prob_reason, sizeof s->prob_reason,
@@ -573,6 +634,10 @@ void cu_unc_result_json(cu_json *j, const cu_unc_result *r, const cu_certificati
         cu_json_kv_real(j, "failure_probability_bound", sc->pf_upper);
         cu_json_kv_real(j, "probability_outside_box", sc->outside_box);
         cu_json_kv_int(j, "failed_samples", sc->mc_fail);
+        cu_json_kv_int(j, "samples", sc->mc_samples);
+        cu_json_kv_bool(j, "stopped_early", sc->mc_stopped);
+        cu_json_kv_real(j, "interval_confidence", sc->mc_confidence);
+        cu_json_kv_bool(j, "nominal_reused", sc->nominal_reused);
         cu_json_kv_int(j, "robust_simulations", sc->robust_evals);
         cu_json_kv_int(j, "monte_carlo_simulations", sc->mc_evals);
         cu_json_kv_int(j, "sensitivity_simulations", sc->sens_evals);

@@ -53,6 +53,10 @@ typedef struct {
     cu_verdict nominal, robust, prob;
     long robust_evals, mc_evals, sens_evals;
     long robust_fail, robust_inconclusive; /* evaluated box points that fail / are inconclusive */
+    int nominal_reused;              /* the nominal point is the certification's run (no simulation) */
+    long mc_samples;                 /* Monte Carlo samples drawn (fewer than asked when stopped early) */
+    int mc_stopped;                  /* the sequential looks decided FAIL before the last sample */
+    double mc_confidence;            /* of pf_lo, pf_hi: the block's, or the looks' when stopped */
     long mc_fail, mc_fail_in_box;
     double pf, pf_lo, pf_hi;         /* Monte Carlo */
     double pf_upper;                 /* the bound used for the verdict */

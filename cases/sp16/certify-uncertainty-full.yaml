@@ -1,0 +1,52 @@
+# The SP 16 example certification (certify.yaml) with what the project does not know:
+# the verdict at the nominal inputs, the robust verdict over the box of the assumptions and the
+# probability of failure over their distributions (docs/uncertainty.md).  Every range below is
+# an assumption of this project (no measurement of this cushion exists), stated with its reason.
+certify:
+  name: SP 16 example, passive vents 0.5 m^2, with parameter uncertainty, full matrix
+  date: 2026-12-13
+  cushion: cushion.yaml
+  standard: ../../standards/din14151-3.yaml
+  vents: {area: 0.5 m^2}
+  solver: {method: auto, rtol: 1e-8}
+  uncertainty:
+    target_failure_probability: 1e-3
+    confidence: 0.95
+    samples: 200
+    seed: 1
+    robust: {levels: 2, local_evaluations: 8}
+    parameters:
+      - key: cushion.top_sheet.funnel_slope
+        distribution: uniform
+        min: 0.8
+        max: 1.2
+        provenance: assumed
+        reason: "the model's main free parameter (docs/model.md): the sheet's shape around the body was never measured or compared with an FEM; +-20 % around the geometric default 1"
+      - key: cushion.vents.discharge_coefficient
+        distribution: normal
+        mean: 0.6
+        sd: 0.05
+        min: 0.5
+        max: 0.7
+        provenance: assumed
+        reason: "0.6 is the textbook value of a sharp-edged orifice; fabric vents under a flapping cover are not sharp-edged: +-0.1 as a 2-sigma band"
+      - key: cushion.bulkhead.discharge_coefficient
+        distribution: normal
+        mean: 0.6
+        sd: 0.05
+        min: 0.5
+        max: 0.7
+        provenance: assumed
+        reason: "as the vents: an orifice value for openings in a flexible bulkhead"
+      - key: cushion.leakage.effective_area
+        distribution: uniform
+        min: 0.005 m^2
+        max: 0.02 m^2
+        provenance: assumed
+        reason: "seams and fabric permeability of the paper's demonstrator scaled to full size; a factor 2 either way"
+      - key: scene.ground.friction
+        distribution: uniform
+        min: 0.2
+        max: 0.6
+        provenance: assumed
+        reason: "the paper's 0.3 was 'chosen arbitrarily' for its FEM; fabric on wet asphalt to dry concrete spans roughly 0.2-0.6"

@@ -1,0 +1,355 @@
+/* adapt_uncert.c -- the robust settings table over the cushion's parameter uncertainty
+ * (adapt_uncert.h). */
+#include "adapt_uncert.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int n_grid(const cu_uncert *u)
+{
+    long total = 1;
+    for (int i = 0; i < u->n; i++) {
+        total *= u->robust_levels;
+        if (total >= CU_ADAPT_UNC_MAX_POINTS)
+            return CU_ADAPT_UNC_MAX_POINTS; /* more than allowed: cu_adapt_unc_check says so */
+    }
+    return (int)total;
+}
+
+int cu_adapt_unc_n_points(const cu_uncert *u) { return u && u->n > 0 ? 1 + n_grid(u) : 0; }
+
+void cu_adapt_unc_point(const cu_uncert *u, int k, double *x)
+{
+    if (k == 0) {
+        for (int i = 0; i < u->n; i++)
+            x[i] = u->p[i].nominal;
+        return;
+    }
+    long r = k - 1;
+    int L = u->robust_levels;
+    for (int i = 0; i < u->n; i++) {
+        double lo, hi;
+        cu_uparam_box(u, i, &lo, &hi);
+        int j = (int)(r % L);
+        r /= L;
+        /* the top level is the box's end exactly (no rounding of lo + (hi - lo)) */
+        x[i] = j == L - 1 ? hi : lo + (hi - lo) * (double)j / (double)(L - 1);
+    }
+}
+
+void cu_adapt_unc_scene(const cu_uncert *u, const double *x, const cu_scene *base, cu_scene *out)
+{
+    *out = *base;
+    for (int i = 0; i < u->n; i++)
+        cu_uparam_apply(&u->p[i], out, x[i]);
+}
+
+void cu_adapt_unc_cushion(const cu_adapt_case *c, int k, cu_cushion *out)
+{
+    double x[CU_UNC_MAX_PARAMS];
+    cu_adapt_unc_point(&c->uncert, k, x);
+    cu_scene *s = malloc(sizeof *s);
+    if (!s) { /* a scene is large; without one the cushion is set parameter by parameter */
+        *out = c->base.cushion;
+        return;
+    }
+    cu_adapt_unc_scene(&c->uncert, x, &c->base, s);
+    *out = s->cushion;
+    free(s);
+}
+
+cu_status cu_adapt_unc_table_init(const cu_adapt_case *c, cu_adapt_table *t, cu_error *err)
+{
+    int na = t->n_mass_areas * t->n_vel_areas;
+    cu_adapt_unc *x = calloc(1, sizeof *x);
+    if (x)
+        x->areas = calloc((size_t)(na > 0 ? na : 1), sizeof *x->areas);
+    if (!x || !x->areas) {
+        cu_adapt_unc_free(x);
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter uncertainty)");
+    }
+    x->u = c->uncert;
+    x->n_areas = na;
+    cu_adapt_unc_free(t->unc);
+    t->unc = x;
+    return CU_OK;
+}
+
+cu_status cu_adapt_unc_check(const cu_uncert *u, cu_error *err)
+{
+    for (int i = 0; i < u->n; i++) {
+        const cu_uparam *p = &u->p[i];
+        if (strncmp(p->key, "cushion.", 8) != 0 || p->relative)
+            return cu_error_set(err, CU_EINPUT, u->path, p->line, p->column, "uncertainty",
+                                "an adaptation takes the uncertainty of the cushion's own parameters (cushion.*), "
+                                "not %s: the mass and the speed are the table's axes, the scene is not the cushion's",
+                                p->key);
+    }
+    if (u->n > 0 && 1 + n_grid(u) >= CU_ADAPT_UNC_MAX_POINTS)
+        return cu_error_set(err, CU_EINPUT, u->path, u->line, u->column, "uncertainty",
+                            "%d parameters at %d levels are more than %d parameter points per area: every point "
+                            "solves the area's robust problem; fewer parameters or levels",
+                            u->n, u->robust_levels, CU_ADAPT_UNC_MAX_POINTS - 1);
+    return CU_OK;
+}
+
+/* ---- one area ----------------------------------------------------------------------------- */
+
+enum { WQ_FORCE, WQ_ACCEL, WQ_CLEAR, WQ_STAB, WQ_COUNT };
+
+/* the worse of a and b for quantity q: force and acceleration up, clearance and stability down
+ * (a NaN -- no result -- is the worst) */
+static int worse(int q, double a, double b)
+{
+    if (isnan(a))
+        return !isnan(b);
+    if (isnan(b))
+        return 0;
+    return q <= WQ_ACCEL ? a > b : a < b;
+}
+
+static cu_adapt_worst *quantity(cu_adapt_robust_result *r, int q)
+{
+    return q == WQ_FORCE ? &r->force : q == WQ_ACCEL ? &r->accel : q == WQ_CLEAR ? &r->clearance : &r->stability;
+}
+
+static cu_adapt_unc_worst *unc_quantity(cu_adapt_unc_area *a, int q)
+{
+    return q == WQ_FORCE ? &a->force : q == WQ_ACCEL ? &a->accel : q == WQ_CLEAR ? &a->clearance : &a->stability;
+}
+
+/* r takes, quantity by quantity, the worst of the points' checks T[0..np-1]; a records where. */
+static void merge_worst(const cu_uncert *u, cu_adapt_robust_result *T, int np, cu_adapt_robust_result *r,
+                        cu_adapt_unc_area *a)
+{
+    for (int q = 0; q < WQ_COUNT; q++) {
+        int best = 0;
+        for (int k = 1; k < np; k++)
+            if (worse(q, quantity(&T[k], q)->value, quantity(&T[best], q)->value))
+                best = k;
+        *quantity(r, q) = *quantity(&T[best], q);
+        cu_adapt_unc_worst *w = unc_quantity(a, q);
+        w->value = quantity(&T[best], q)->value;
+        w->point = best;
+        cu_adapt_unc_point(u, best, w->x);
+    }
+}
+
+static int cmp_area(const void *pa, const void *pb)
+{
+    double x = *(const double *)pa, y = *(const double *)pb;
+    return (x > y) - (x < y);
+}
+
+cu_status cu_adapt_unc_area_solve(const cu_adapt_case *c, const cu_adapt_box *box, const cu_adapt_box *ab,
+                                  cu_adapt_robust_result *r, cu_adapt_unc_area *a, cu_error *err)
+{
+    const cu_uncert *u = &c->uncert;
+    int np = cu_adapt_unc_n_points(u);
+    memset(a, 0, sizeof *a);
+    a->n_points = np;
+    a->chosen_point = a->deciding_point = -1;
+    cu_adapt_ws **W = calloc((size_t)np, sizeof *W);
+    cu_adapt_robust_result *R = calloc((size_t)np, sizeof *R), *T = calloc((size_t)np, sizeof *T);
+    double (*cand)[2] = calloc((size_t)np, sizeof *cand); /* area, point */
+    cu_scene *s = malloc(sizeof *s);
+    cu_status st = CU_OK;
+    long sims = 0;
+    if (!W || !R || !T || !cand || !s) {
+        st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter uncertainty)");
+        goto out;
+    }
+    /* every point's own robust setting */
+    int nc = 0, first_bad = -1;
+    for (int k = 0; k < np; k++) {
+        double x[CU_UNC_MAX_PARAMS];
+        cu_adapt_unc_point(u, k, x);
+        cu_adapt_unc_scene(u, x, &c->base, s);
+        if (!(W[k] = cu_adapt_ws_alloc(s, &c->limits, &c->opts))) {
+            st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (workspace)");
+            goto out;
+        }
+        if ((st = cu_adapt_robust(W[k], box, ab, &R[k], err)))
+            goto out;
+        a->own_area_m2[k] = R[k].feasible && R[k].printed.ok ? R[k].area_m2 : NAN;
+        if (R[k].feasible && R[k].printed.ok) {
+            a->own_feasible++;
+            cand[nc][0] = R[k].area_m2;
+            cand[nc][1] = k;
+            nc++;
+        } else if (first_bad < 0) {
+            first_bad = k;
+        }
+    }
+    if (first_bad >= 0) {
+        /* a cushion in the box that no vent of this area keeps safe: no placard is safe for the box */
+        *r = R[first_bad];
+        r->feasible = r->final_safe = 0;
+        r->printed.ok = 0;
+        r->governing = CU_GOV_INFEASIBLE;
+        if (!r->violated)
+            r->violated = CU_VIOL_GROUND;
+        a->deciding_point = first_bad;
+        for (int q = 0; q < WQ_COUNT; q++) {
+            cu_adapt_unc_worst *w = unc_quantity(a, q);
+            w->value = quantity(r, q)->value;
+            w->point = first_bad;
+            cu_adapt_unc_point(u, first_bad, w->x);
+        }
+        goto out;
+    }
+    /* the candidates, smallest vent first (ties: the lower point) */
+    qsort(cand, (size_t)nc, sizeof *cand, cmp_area);
+    int last_viol = 0, last_bad = -1;
+    for (int ci = 0; ci < nc; ci++) {
+        if (ci > 0 && cand[ci][0] == cand[ci - 1][0])
+            continue;
+        double A = cand[ci][0];
+        int all_ok = 1;
+        for (int k = 0; k < np && all_ok; k++) {
+            int viol;
+            if ((st = cu_adapt_check_setting(W[k], A, box, ab, &T[k], &viol, err)))
+                goto out;
+            if (viol) {
+                all_ok = 0;
+                last_viol = viol;
+                last_bad = k;
+            }
+        }
+        if (!all_ok)
+            continue;
+        int kc = (int)cand[ci][1];
+        /* the chosen point's result, its setting as printed, every worst case over the box of
+         * parameters; the grids of the lookup's interpolation stay the nominal model's */
+        *r = R[kc];
+        r->area_m2 = A;
+        r->opening = cu_adapt_opening(&c->base.cushion, A);
+        r->feasible = r->final_safe = 1;
+        r->violated = 0;
+        r->grid_n = T[0].grid_n;
+        memcpy(r->grid_mass_kg, T[0].grid_mass_kg, sizeof r->grid_mass_kg);
+        memcpy(r->grid_velocity_m_s, T[0].grid_velocity_m_s, sizeof r->grid_velocity_m_s);
+        memcpy(r->grid_force_N, T[0].grid_force_N, sizeof r->grid_force_N);
+        memcpy(r->grid_accel_g, T[0].grid_accel_g, sizeof r->grid_accel_g);
+        memcpy(r->grid_clearance_m, T[0].grid_clearance_m, sizeof r->grid_clearance_m);
+        memcpy(r->grid_stability, T[0].grid_stability, sizeof r->grid_stability);
+        /* the safe interval ends where the first point's ends */
+        for (int k = 0; k < np; k++)
+            if (R[k].boundary_found && (!r->boundary_found || R[k].boundary_fail_m2 < r->boundary_fail_m2)) {
+                r->boundary_found = 1;
+                r->boundary_fail_m2 = R[k].boundary_fail_m2;
+                r->boundary_mass_kg = R[k].boundary_mass_kg;
+                r->boundary_velocity_m_s = R[k].boundary_velocity_m_s;
+            }
+        for (int k = 0; k < np; k++)
+            r->bound_m2 = fmin(r->bound_m2, R[k].bound_m2);
+        merge_worst(u, T, np, r, a);
+        a->chosen_point = kc;
+        goto out;
+    }
+    /* no candidate holds everywhere: the acceleration of one cushion against the clearance of another */
+    *r = R[0];
+    r->feasible = r->final_safe = 0;
+    r->printed.ok = 0;
+    r->governing = CU_GOV_INFEASIBLE;
+    r->violated = last_viol ? last_viol : CU_VIOL_ACCEL | CU_VIOL_CLEARANCE;
+    a->deciding_point = last_bad;
+    for (int q = 0; q < WQ_COUNT; q++) {
+        cu_adapt_unc_worst *w = unc_quantity(a, q);
+        w->value = quantity(r, q)->value;
+        w->point = 0;
+        cu_adapt_unc_point(u, 0, w->x);
+    }
+out:
+    for (int k = 0; W && k < np; k++) {
+        if (W[k])
+            sims += cu_adapt_ws_sims(W[k]);
+        cu_adapt_ws_free(W[k]);
+    }
+    if (st == CU_OK)
+        r->sims = sims;
+    free(W), free(R), free(T), free(cand), free(s);
+    return st;
+}
+
+void cu_adapt_unc_free(cu_adapt_unc *x)
+{
+    if (!x)
+        return;
+    free(x->areas);
+    free(x);
+}
+
+/* ---- JSON ------------------------------------------------------------------------------------ */
+
+static void point_json(cu_json *j, const char *key, const cu_uncert *u, const cu_adapt_unc_worst *w)
+{
+    cu_json_key(j, key);
+    cu_json_begin_object(j);
+    cu_json_kv_real(j, "value", w->value);
+    cu_json_kv_int(j, "point", w->point);
+    cu_json_key(j, "parameters");
+    cu_json_begin_array(j);
+    for (int i = 0; i < u->n; i++)
+        cu_json_number(j, w->x[i]);
+    cu_json_end_array(j);
+    cu_json_end_object(j);
+}
+
+void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area)
+{
+    const cu_adapt_unc_area *a = &x->areas[area];
+    cu_json_begin_object(j);
+    cu_json_kv_int(j, "parameter_points", a->n_points);
+    cu_json_kv_int(j, "points_with_own_setting", a->own_feasible);
+    if (a->chosen_point >= 0)
+        cu_json_kv_int(j, "chosen_from_point", a->chosen_point);
+    else
+        cu_json_kv_null(j, "chosen_from_point");
+    if (a->deciding_point >= 0)
+        cu_json_kv_int(j, "infeasible_at_point", a->deciding_point);
+    else
+        cu_json_kv_null(j, "infeasible_at_point");
+    cu_json_key(j, "own_area_m2"); /* per parameter point; null: that cushion has no safe setting here */
+    cu_json_begin_array(j);
+    for (int k = 0; k < a->n_points; k++) {
+        if (isfinite(a->own_area_m2[k]))
+            cu_json_number(j, a->own_area_m2[k]);
+        else
+            cu_json_null(j);
+    }
+    cu_json_end_array(j);
+    point_json(j, "worst_force", &x->u, &a->force);
+    point_json(j, "worst_accel", &x->u, &a->accel);
+    point_json(j, "worst_clearance", &x->u, &a->clearance);
+    point_json(j, "worst_stability", &x->u, &a->stability);
+    cu_json_end_object(j);
+}
+
+void cu_adapt_unc_json(cu_json *j, const cu_adapt_unc *x)
+{
+    const cu_uncert *u = &x->u;
+    cu_json_begin_object(j);
+    cu_json_kv_int(j, "robust_levels", u->robust_levels);
+    cu_json_kv_int(j, "parameter_points", cu_adapt_unc_n_points(u));
+    cu_json_key(j, "parameters");
+    cu_json_begin_array(j);
+    for (int i = 0; i < u->n; i++) {
+        const cu_uparam *p = &u->p[i];
+        double lo, hi;
+        cu_uparam_box(u, i, &lo, &hi);
+        cu_json_begin_object(j);
+        cu_json_kv_string(j, "key", p->key);
+        cu_json_kv_string(j, "unit", p->unit);
+        cu_json_kv_string(j, "distribution", cu_dist_kind_name(p->dist));
+        cu_json_kv_real(j, "nominal", p->nominal);
+        cu_json_kv_real(j, "box_min", lo);
+        cu_json_kv_real(j, "box_max", hi);
+        cu_json_kv_string(j, "provenance", cu_uprov_name(p->prov));
+        cu_json_kv_string(j, "reason", p->reason);
+        cu_json_end_object(j);
+    }
+    cu_json_end_array(j);
+    cu_json_end_object(j);
+}

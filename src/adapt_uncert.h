@@ -1,0 +1,89 @@
+/* adapt_uncert.h -- the robust settings table over what we do not know about the cushion
+ * (issue 13; docs/adaptation.md "Parameter uncertainty", docs/uncertainty.md).
+ *
+ * An adaptation case may carry the `uncertainty:` block of a certification case (uncert.h),
+ * restricted to keys of the cushion (`cushion.vents.discharge_coefficient`,
+ * `cushion.top_sheet.funnel_slope`, ...): the mass and the speed are the table's own axes, and a
+ * scene key (the ground) is not a property of the cushion whose placard is printed.  The paper's
+ * worst case over the estimation box B (Eq. 3, delta and epsilon) is then taken over B x P, P the
+ * parameters' robust box (cu_uparam_box), by the robust rule of uncert_run.h:
+ *
+ *   the parameter points  the nominal point and a full grid of `robust.levels` per parameter
+ *                         over P (levels^n points, corners included);
+ *   per point             Eq. 3 as adapt solves it (cu_adapt_robust): each point's own setting;
+ *   the setting           the smallest of those settings that passes, at every parameter point,
+ *                         the check adapt applies to its own setting (worst-case search over B,
+ *                         re-run with error bars at the scene's settings, cu_adapt_check_setting);
+ *                         the lookup rule prefers the smaller vent, and clearance and tip-over are
+ *                         kept by every smaller vent (adapt.h), so only the acceleration limit can
+ *                         reject a smaller candidate;
+ *   infeasible            when some parameter point has no safe setting, or no candidate holds at
+ *                         every point: no placard can be safe for the whole box.
+ * Every printed setting is finally inspected (adapt_run.c) at every parameter point by the
+ * independent sampler of `cushion verify` with the cushion of that point.
+ *
+ * The area's result (cu_adapt_robust_result) states the worst over B x P for each quantity; the
+ * parameter point of each worst case is kept here (adaptation.json).
+ */
+#ifndef CU_ADAPT_UNCERT_H
+#define CU_ADAPT_UNCERT_H
+
+#include "adapt.h"
+#include "adapt_case.h"
+#include "adapt_table.h"
+#include "json.h"
+#include "uncert.h"
+
+#define CU_ADAPT_UNC_MAX_POINTS 65 /* nominal + levels^n; checked when the case is loaded */
+
+/* The worst case of one quantity over B x P at the area's setting. */
+typedef struct {
+    double value;                 /* as in the area's result (with its error bar there) */
+    double x[CU_UNC_MAX_PARAMS];  /* the parameter point (SI, the block's order) */
+    int point;                    /* index of that point (0: nominal) */
+} cu_adapt_unc_worst;
+
+typedef struct {
+    int n_points;                 /* parameter points searched */
+    int own_feasible;             /* points with a safe setting of their own */
+    int chosen_point;             /* the point whose own setting was taken; -1: none */
+    double own_area_m2[CU_ADAPT_UNC_MAX_POINTS]; /* each point's own printed setting; NaN: none */
+    int deciding_point;           /* infeasible: the point that has no setting, or rejects the candidates */
+    cu_adapt_unc_worst force, accel, clearance, stability;
+} cu_adapt_unc_area;
+
+/* What a table made with parameter uncertainty carries besides the areas' results. */
+typedef struct cu_adapt_unc {
+    cu_uncert u;
+    int n_areas;
+    cu_adapt_unc_area *areas;     /* the table's order */
+} cu_adapt_unc;
+
+/* Number of parameter points (0 without parameters) and the k-th one (0: nominal). */
+int cu_adapt_unc_n_points(const cu_uncert *u);
+void cu_adapt_unc_point(const cu_uncert *u, int k, double *x);
+/* The base scene with the parameters at x. */
+void cu_adapt_unc_scene(const cu_uncert *u, const double *x, const cu_scene *base, cu_scene *out);
+
+/* The case's cushion at parameter point k. */
+void cu_adapt_unc_cushion(const cu_adapt_case *c, int k, cu_cushion *out);
+
+/* CU_EINPUT at the parameter when the block names a key an adaptation cannot take (see above). */
+cu_status cu_adapt_unc_check(const cu_uncert *u, cu_error *err);
+
+/* One area: fills r (as cu_adapt_robust would, worst cases over B x P) and a. */
+cu_status cu_adapt_unc_area_solve(const cu_adapt_case *c, const cu_adapt_box *box, const cu_adapt_box *accel_box,
+                                  cu_adapt_robust_result *r, cu_adapt_unc_area *a, cu_error *err);
+
+/* Attach an empty cu_adapt_unc to a table set up for case c (cu_adapt_table_init done). */
+cu_status cu_adapt_unc_table_init(const cu_adapt_case *c, cu_adapt_table *t, cu_error *err);
+
+/* NULL-safe; frees areas and the struct. */
+void cu_adapt_unc_free(cu_adapt_unc *x);
+
+/* The "parameter_uncertainty" member of one area in adaptation.json (caller writes the key). */
+void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area);
+/* The table-wide "parameter_uncertainty" member: the parameters and their boxes. */
+void cu_adapt_unc_json(cu_json *j, const cu_adapt_unc *x);
+
+#endif
