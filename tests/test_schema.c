@@ -438,6 +438,42 @@ static int run(const char *fmt, const char *a, const char *b, const char *c)
     return rc;
 }
 
+TEST(schema_adaptation_json_with_parameter_uncertainty)
+{
+    /* adapt over the cushion's parameter uncertainty (adapt_uncert.h): the areas' and the table's
+     * parameter_uncertainty members, on one demonstrator area with one uncertain coefficient */
+    char cwd[900], path[1200], out[1200], json[1300];
+    if (!getcwd(cwd, sizeof cwd))
+        return;
+    snprintf(path, sizeof path, "%s/schema-adapt-unc.yaml", tst_tmpdir());
+    snprintf(out, sizeof out, "%s/schema-adapt-unc", tst_tmpdir());
+    FILE *f = fopen(path, "w");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fprintf(f,
+            "adapt:\n  name: schema\n  cushion: %s/cases/demonstrator/cushion.yaml\n"
+            "  standard: %s/standards/paper-demonstrator.yaml\n"
+            "  impactor: {shape: plate, width: 0.25 m, length: 0.25 m}\n  position: centre\n"
+            "  domain: {mass: {min: 17 kg, max: 21 kg}, velocity: {min: 9 m/s, max: 11 m/s}}\n"
+            "  errors: {mass: 2.5 kg, velocity: 0.5 m/s}\n  areas: {mass: 1, velocity: 1}\n"
+            "  uncertainty:\n    robust: {levels: 2}\n    parameters:\n"
+            "      - {key: cushion.vents.discharge_coefficient, distribution: uniform, min: 0.54, max: 0.66, "
+            "provenance: assumed, reason: 'fabric vents'}\n",
+            cwd, cwd);
+    fclose(f);
+    CHECK_INT(run("'%s' adapt '%s' --no-maps --no-sensitivity --jobs 2 --quiet --out '%s'%s", path, out, ""), 0);
+    snprintf(json, sizeof json, "%s/adaptation.json", out);
+    check_file("schemas/adaptation-json.schema.json", json);
+    snprintf(json, sizeof json, "%s/adaptation.yaml", out);
+    check_file("schemas/adaptation.schema.json", json);
+    snprintf(json, sizeof json, "%s/adaptation.json", out);
+    CHECK(violations_after_edit("schemas/adaptation-json.schema.json", json, "\"points_with_own_setting\"",
+                                "\"points_with_own_settin\"") > 0);
+    CHECK(violations_after_edit("schemas/adaptation-json.schema.json", json, "\"key\": \"cushion.",
+                                "\"key\": \"scene.") > 0);
+}
+
 TEST(schema_results_json_with_uncertainty)
 {
     /* the uncertainty member (docs/uncertainty.md) on a small case: one scene, two parameters */

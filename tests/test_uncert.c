@@ -8,7 +8,10 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "calibrate.h"
+#include "calibrated.h"
 #include "case.h"
+#include "droptest.h"
 #include "certify.h"
 #include "tst.h"
 #include "uncert.h"
@@ -533,4 +536,177 @@ TEST(uncert_calibrate_then_certify_round_trip)
         if (tn[i] == CU_VERDICT_FAIL)
             CHECK_INT(cr[i], CU_VERDICT_FAIL);
     }
+}
+
+/* ---- calibrate -> certify on records whose truth flips the verdict ---------------------------- */
+
+/* A validation case of two drop tests of the SP 16 cushion (sphere r 0.3 m, vents half open) and
+ * its records synthesized from the cushion with the given funnel slope and force noise (N, sd). */
+static int synth_sp16_records(const char *dir, double slope, double force_noise_N, unsigned long seed)
+{
+    char cwd[900], path[1300];
+    if (!getcwd(cwd, sizeof cwd))
+        return -1;
+    snprintf(path, sizeof path, "%s/validation.yaml", dir);
+    char text[2048];
+    snprintf(text, sizeof text,
+             "validation:\n  cushion: %s/cases/sp16/cushion.yaml\n  solver: {rtol: 1e-7}\n  filter: {cfc: 60}\n"
+             "  columns: {ground_force: F_plate, acceleration: a_imp}\n  tests:\n"
+             "    - {name: a, data: a.csv, impactor: {shape: sphere, mass: 75 kg, radius: 0.3 m},\n"
+             "       impact_velocity: 9 m/s, vents: {opening: 0.5}}\n"
+             "    - {name: b, data: b.csv, impactor: {shape: sphere, mass: 150 kg, radius: 0.3 m},\n"
+             "       impact_velocity: 12 m/s, vents: {opening: 0.5}}\n",
+             cwd);
+    write_text_file(path, text);
+    cu_validation vc;
+    cu_error err;
+    if (cu_validation_load(path, &vc, &err) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "%s: %s", path, err.message);
+        return -1;
+    }
+    cu_cushion truth;
+    cu_cal_param p = CU_CAL_FUNNEL;
+    cu_cal_apply(&vc.cushion, &p, &slope, 1, &truth);
+    cu_dt_synth_opts o;
+    cu_dt_synth_opts_default(&o);
+    o.noise_sd[CU_DT_GROUND_FORCE] = force_noise_N;
+    int rc = 0;
+    for (size_t i = 0; i < vc.n_tests && !rc; i++) {
+        o.seed = seed + i;
+        if (cu_droptest_synthesize(&vc, i, &truth, &o, "SYNTHETIC test data (test_uncert.c)", NULL, &err) != CU_OK) {
+            tst_fail(__FILE__, __LINE__, "synthesize: %s", err.message);
+            rc = -1;
+        }
+    }
+    cu_validation_free(&vc);
+    return rc;
+}
+
+/* The SP 16 150 kg wall scene (about 1 cm of clearance at slope 1) certified in dir: with the
+ * calibrated model when model is set, else with the cushion file at the given slope. */
+static int certify_wall(const char *dir, const char *name, int model, double slope, cu_verdict *nom,
+                        cu_verdict *rob, cu_verdict *prob)
+{
+    char cwd[900], path[1400], text[4096];
+    if (!getcwd(cwd, sizeof cwd))
+        return -1;
+    snprintf(path, sizeof path, "%s/%s.yaml", dir, name);
+    /* a narrow second parameter keeps the uncertainty study small (levels, samples): the model's
+     * own parameter is the one that matters */
+    snprintf(text, sizeof text,
+             "certify:\n  name: %s\n  cushion: %s/cases/sp16/cushion.yaml\n%s"
+             "  standard: %s/standards/din14151-3.yaml\n  vents: {area: 0.5 m^2}\n"
+             "  solver: {method: auto, rtol: 1e-6}\n"
+             "  restrict: {masses: [150 kg], positions: [wall], impactors: [sphere]}\n%s",
+             name, cwd, model ? "  model: validation-calibrated.yaml\n" : "", cwd,
+             model ? "  uncertainty:\n    samples: 40\n    robust: {levels: 3, local_evaluations: 4}\n"
+                     "    parameters:\n      - {key: cushion.bulkhead.discharge_coefficient, distribution: uniform, "
+                     "min: 0.5999, max: 0.6001, provenance: assumed, reason: 'a second parameter for the grid'}\n"
+                   : "");
+    write_text_file(path, text);
+    cu_case *cs = calloc(1, sizeof *cs);
+    cu_certification cert;
+    memset(&cert, 0, sizeof cert);
+    cu_error err;
+    cu_error_clear(&err);
+    cu_status st = cu_case_load(path, NULL, cs, &err);
+    if (!st && !model)
+        cs->cushion.funnel_slope = slope; /* the truth: the cushion the records were made with */
+    if (!st)
+        st = cu_certify_prepare(cs, &cert, &err);
+    if (!st)
+        st = cu_certify_run(&cert, 1, &err);
+    cu_unc_result *r = calloc(1, sizeof *r);
+    if (!st && cs->uncert)
+        st = cu_uncert_run(&cert, cs->uncert, 2, r, &err);
+    if (st || cert.n_scenes != 1) {
+        tst_fail(__FILE__, __LINE__, "%s: %s:%d: %s", path, err.file, err.line, err.message);
+    } else {
+        *nom = cert.scenes[0].verdict;
+        *rob = cs->uncert ? r->sc[0].robust : *nom;
+        *prob = cs->uncert ? r->sc[0].prob : *nom;
+    }
+    cu_unc_result_free(r);
+    free(r);
+    cu_certification_free(&cert);
+    cu_case_free(cs);
+    free(cs);
+    return st ? -1 : 0;
+}
+
+/* The calibrated funnel slope and its standard error from the model file cushion calibrate wrote. */
+static int calibrated_slope(const char *dir, double *value, double *se)
+{
+    char path[1400];
+    snprintf(path, sizeof path, "%s/validation-calibrated.yaml", dir);
+    cu_calibrated *cal = calloc(1, sizeof *cal);
+    cu_error err;
+    int ok = cal && cu_calibrated_load(path, cal, &err) == CU_OK && cal->n == 1 && cal->param[0] == CU_CAL_FUNNEL;
+    if (ok) {
+        *value = cal->value[0];
+        *se = cal->std_error[0];
+    }
+    if (cal)
+        cu_calibrated_free(cal);
+    free(cal);
+    return ok ? 0 : -1;
+}
+
+TEST(uncert_calibration_flips_the_verdict_to_the_truths)
+{
+    /* Records made by the model at funnel slope 1.2: the wall scene fails there (the body reaches
+     * the ground; it passes at the default slope 1).  Calibrated on them, certify with the model
+     * must give the truth's verdict, not the default model's. */
+    char dir[1200], buf[8192];
+    snprintf(dir, sizeof dir, "%s/flip", tst_tmpdir());
+    CHECK_INT(tst_run(buf, sizeof buf, "mkdir -p '%s'", dir), 0);
+    if (synth_sp16_records(dir, 1.2, 30.0, 11))
+        return;
+    int rc = tst_run(buf, sizeof buf, "'%s' calibrate '%s/validation.yaml' --fit funnel_slope --out '%s'",
+                     tst_cushion_bin(), dir, dir);
+    CHECK_INT(rc, 0);
+    if (rc)
+        return;
+    double v, se;
+    CHECK_INT(calibrated_slope(dir, &v, &se), 0);
+    if (!(fabs(v - 1.2) < 0.03 && se > 0 && se < 0.01))
+        tst_fail(__FILE__, __LINE__, "calibrated slope %.5g +- %.3g, truth 1.2", v, se);
+    cu_verdict dn, dr, dp, tn, tr, tp, cn, cr, cp;
+    if (certify_wall(dir, "default", 0, 1.0, &dn, &dr, &dp) || certify_wall(dir, "truth", 0, 1.2, &tn, &tr, &tp) ||
+        certify_wall(dir, "calibrated", 1, NAN, &cn, &cr, &cp))
+        return;
+    CHECK_INT(dn, CU_VERDICT_PASS);
+    CHECK_INT(tn, CU_VERDICT_FAIL);   /* the verdict flips with the parameter ... */
+    CHECK_INT(cn, tn);                /* ... and the calibrated model finds the truth's */
+    CHECK_INT(cr, CU_VERDICT_FAIL);
+    CHECK(cp != CU_VERDICT_PASS);
+}
+
+TEST(uncert_uninformative_records_leave_the_verdict_open)
+{
+    /* Records of the default cushion (slope 1: the wall scene passes, by about a centimetre)
+     * drowned in 12 kN of force noise: the fitted slope still passes the scene, but its interval
+     * is several times the informative one (flip test: below 0.01) and reaches slopes that fail.
+     * The certification with that model must not PASS: the nominal verdict does, the robust one
+     * over the calibrated box and the probabilistic one may not. */
+    char dir[1200], buf[8192];
+    snprintf(dir, sizeof dir, "%s/noisy", tst_tmpdir());
+    CHECK_INT(tst_run(buf, sizeof buf, "mkdir -p '%s'", dir), 0);
+    if (synth_sp16_records(dir, 1.0, 12000.0, 41))
+        return;
+    int rc = tst_run(buf, sizeof buf, "'%s' calibrate '%s/validation.yaml' --fit funnel_slope --out '%s'",
+                     tst_cushion_bin(), dir, dir);
+    CHECK_INT(rc, 0);
+    if (rc)
+        return;
+    double v, se;
+    CHECK_INT(calibrated_slope(dir, &v, &se), 0);
+    if (!(se > 0.015))
+        tst_fail(__FILE__, __LINE__, "noisy records: slope %.5g +- %.3g is not a wide interval", v, se);
+    cu_verdict cn, cr, cp;
+    if (certify_wall(dir, "calibrated", 1, NAN, &cn, &cr, &cp))
+        return;
+    CHECK_INT(cn, CU_VERDICT_PASS); /* at the fitted value */
+    CHECK(cr != CU_VERDICT_PASS);   /* over what the data allow */
+    CHECK(cp != CU_VERDICT_PASS);
 }
