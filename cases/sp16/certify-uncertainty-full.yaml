@@ -1,7 +1,12 @@
-# The SP 16 example certification (certify.yaml) with what the project does not know:
-# the verdict at the nominal inputs, the robust verdict over the box of the assumptions and the
-# probability of failure over their distributions (docs/uncertainty.md).  Every range below is
-# an assumption of this project (no measurement of this cushion exists), stated with its reason.
+# The SP 16 example certification (certify.yaml) over the whole test matrix with what the project
+# does not know: the same uncertainty block as certify-uncertainty.yaml, which restricts the study
+# to the centre and the wall.  Here the edge scenes are in too: the 150 kg ones fail at the
+# nominal inputs already (their robust search stops at the nominal run), the 75 kg ones are
+# inconclusive there, and the Monte Carlo sampling of both stops at the first look that proves
+# P(fail) above the target (docs/uncertainty.md); the 50 kg ones pass and get the whole study.
+# Each edge run costs about ten centre runs (the tip-over model).
+# Every range below is an assumption of this project (no measurement of this cushion exists),
+# stated with its reason.
 certify:
   name: SP 16 example, passive vents 0.5 m^2, with parameter uncertainty, full matrix
   date: 2026-12-13

@@ -1,0 +1,33 @@
+# cases/sp16/adapt-uncertainty.yaml -- the SP 16 table of adapt.yaml, made safe for the cushion as it
+# may be: the worst case of every area is taken over the estimation box and the box of the two
+# parameters below (docs/adaptation.md, "Parameter uncertainty").  Every point of the parameter
+# grid (nominal + 2^2 corners) solves each area's robust problem, so this table costs about five
+# times adapt.yaml's; no maps, no sensitivity studies (they would be the nominal cushion's).
+# Both ranges are assumptions of this project (as in certify-uncertainty.yaml), not measurements.
+adapt:
+  name: SP 16 example, sphere impactor, 5 x 5 areas, funnel slope and vent coefficient uncertain
+  cushion: cushion.yaml
+  standard: ../../standards/din14151-3.yaml
+  impactor: {shape: sphere, radius: 0.3 m}
+  position: centre
+  domain:
+    mass: {min: 50 kg, max: 150 kg}
+    height: {min: 5 m, max: 16 m}
+  errors: {mass: 10 kg, velocity: 0.7 m/s}
+  areas: {mass: 5, velocity: 5}
+  maps: {mass_points: 0, velocity_points: 0}
+  uncertainty:
+    robust: {levels: 2}
+    parameters:
+      - key: cushion.top_sheet.funnel_slope
+        distribution: uniform
+        min: 0.8
+        max: 1.2
+        provenance: assumed
+        reason: "the model's main free parameter (docs/model.md), never measured: +-20 % around the geometric default 1"
+      - key: cushion.vents.discharge_coefficient
+        distribution: uniform
+        min: 0.54
+        max: 0.66
+        provenance: assumed
+        reason: "fabric vents under a flapping cover are not sharp-edged orifices: 0.6 +-10 %"
