@@ -469,7 +469,26 @@ typedef struct {
     cu_unc_result *res;
     pthread_mutex_t mu;
     long sims;
+    const size_t *order;             /* task t runs scene order[t] */
 } run_ctx;
+
+/* The scenes whose nominal run took longest first (by its wall time: the solver's CPU time leaves
+ * out the tip-over model, which makes an edge scene cost about ten centre scenes); a long scene
+ * started last would leave the other threads idle at the end.  Only the order of the work depends
+ * on the timing; every scene writes its own slot, so the results do not. */
+static void order_by_cost(const cu_certification *cert, size_t *order)
+{
+    size_t n = cert->n_scenes;
+    for (size_t k = 0; k < n; k++) {
+        /* insertion sort (a matrix has tens of scenes): descending cost, ties by index */
+        size_t i = k, m = k;
+        while (m > 0 && cert->scenes[order[m - 1]].wall_s < cert->scenes[i].wall_s) {
+            order[m] = order[m - 1];
+            m--;
+        }
+        order[m] = i;
+    }
+}
 
 static void *ev_init(void *ctx, int *fail)
 {
@@ -488,10 +507,11 @@ static void *ev_init(void *ctx, int *fail)
     return ev;
 }
 
-static int ev_run(void *ctx, void *w, size_t i)
+static int ev_run(void *ctx, void *w, size_t t)
 {
     run_ctx *c = ctx;
     evaluator *ev = w;
+    size_t i = c->order[t];
     ev->base = &c->cert->scenes[i];
     c->res->sc[i].scene = i;
     return run_one(ev, &c->res->sc[i]) != CU_OK;
@@ -528,12 +548,19 @@ cu_status cu_uncert_run(const cu_certification *cert, const cu_uncert *u, int jo
     if (!res->sc)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
     double t0 = wall_now();
-    run_ctx c = {.cert = cert, .u = u, .res = res};
-    if (pthread_mutex_init(&c.mu, NULL))
+    size_t *order = malloc((res->n ? res->n : 1) * sizeof *order);
+    if (!order)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
+    order_by_cost(cert, order);
+    run_ctx c = {.cert = cert, .u = u, .res = res, .order = order};
+    if (pthread_mutex_init(&c.mu, NULL)) {
+        free(order);
         return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "cannot create a mutex");
+    }
     static const cu_pool_fns fns = {ev_init, ev_run, ev_fini};
     cu_status st = cu_pool_run(res->n, jobs, &fns, &c, NULL, err);
     pthread_mutex_destroy(&c.mu);
+    free(order);
     res->wall_s = wall_now() - t0;
     res->sims = c.sims;
     if (st == CU_EINTERNAL)
