@@ -1,8 +1,6 @@
 /* adapt_case.c -- loading an adaptation case file. */
 #include "adapt_case.h"
 
-#include "adapt_uncert.h"
-
 #include "validity.h"
 
 #include <math.h>
@@ -262,6 +260,30 @@ static cu_status grid_points(const cu_ynode *n, int *nm, int *nv, long lo, cu_er
     return CU_OK;
 }
 
+/* The keys an adaptation can take: the cushion's own (cushion.*); the mass and the speed are the
+ * table's axes and a scene key is not a property of the cushion whose placard is printed.  Every
+ * parameter point solves an area's robust problem: their number is bounded (adapt_uncert.h). */
+static cu_status check_uncertainty(const cu_uncert *u, cu_error *err)
+{
+    for (int i = 0; i < u->n; i++) {
+        const cu_uparam *p = &u->p[i];
+        if (strncmp(p->key, "cushion.", 8) != 0 || p->relative)
+            return cu_error_set(err, CU_EINPUT, u->path, p->line, p->column, "uncertainty",
+                                "an adaptation takes the uncertainty of the cushion's own parameters (cushion.*), "
+                                "not %s: the mass and the speed are the table's axes, the scene is not the cushion's",
+                                p->key);
+    }
+    long points = 1;
+    for (int i = 0; i < u->n && points < CU_ADAPT_UNC_MAX_POINTS; i++)
+        points *= u->robust_levels;
+    if (u->n > 0 && 1 + points > CU_ADAPT_UNC_MAX_POINTS)
+        return cu_error_set(err, CU_EINPUT, u->path, u->line, u->column, "uncertainty",
+                            "%d parameters at %d levels are more than %d parameter points per area: every point "
+                            "solves the area's robust problem; fewer parameters or levels",
+                            u->n, u->robust_levels, CU_ADAPT_UNC_MAX_POINTS - 1);
+    return CU_OK;
+}
+
 static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *c, cu_standard *std, cu_error *err)
 {
     static const char *const root_keys[] = {"adapt", NULL};
@@ -470,7 +492,7 @@ static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *
     if (cu_ynode_present(&un)) {
         TRY(cu_uncert_load(&un, s, &c->uncert, err));
         snprintf(c->uncert.path, sizeof c->uncert.path, "%s", path);
-        TRY(cu_adapt_unc_check(&c->uncert, err));
+        TRY(check_uncertainty(&c->uncert, err));
     }
     return CU_OK;
 }

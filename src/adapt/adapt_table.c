@@ -1,7 +1,6 @@
 /* adapt_table.c -- the settings table: set-up, YAML writer and reader, lookup (Eq. 4), and the
  * vent policy for certification cases. */
 #include "adapt_table.h"
-#include "adapt_uncert.h"
 
 #include <math.h>
 #include <nlopt.h>
@@ -103,7 +102,7 @@ void cu_adapt_table_free(cu_adapt_table *t)
 {
     free(t->areas);
     t->areas = NULL;
-    cu_adapt_unc_free(t->unc); /* parameter uncertainty (adapt_uncert.c) */
+    free(t->unc); /* parameter uncertainty: one allocation (adapt_uncert.c) */
     t->unc = NULL;
 }
 

@@ -12,7 +12,7 @@ static int n_grid(const cu_uncert *u)
     for (int i = 0; i < u->n; i++) {
         total *= u->robust_levels;
         if (total >= CU_ADAPT_UNC_MAX_POINTS)
-            return CU_ADAPT_UNC_MAX_POINTS; /* more than allowed: cu_adapt_unc_check says so */
+            return CU_ADAPT_UNC_MAX_POINTS - 1; /* more are refused when the case is loaded (adapt_case.c) */
     }
     return (int)total;
 }
@@ -62,35 +62,13 @@ void cu_adapt_unc_cushion(const cu_adapt_case *c, int k, cu_cushion *out)
 cu_status cu_adapt_unc_table_init(const cu_adapt_case *c, cu_adapt_table *t, cu_error *err)
 {
     int na = t->n_mass_areas * t->n_vel_areas;
-    cu_adapt_unc *x = calloc(1, sizeof *x);
-    if (x)
-        x->areas = calloc((size_t)(na > 0 ? na : 1), sizeof *x->areas);
-    if (!x || !x->areas) {
-        cu_adapt_unc_free(x);
+    cu_adapt_unc *x = calloc(1, sizeof *x + (size_t)(na > 0 ? na : 1) * sizeof x->areas[0]);
+    if (!x)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter uncertainty)");
-    }
     x->u = c->uncert;
     x->n_areas = na;
-    cu_adapt_unc_free(t->unc);
+    free(t->unc);
     t->unc = x;
-    return CU_OK;
-}
-
-cu_status cu_adapt_unc_check(const cu_uncert *u, cu_error *err)
-{
-    for (int i = 0; i < u->n; i++) {
-        const cu_uparam *p = &u->p[i];
-        if (strncmp(p->key, "cushion.", 8) != 0 || p->relative)
-            return cu_error_set(err, CU_EINPUT, u->path, p->line, p->column, "uncertainty",
-                                "an adaptation takes the uncertainty of the cushion's own parameters (cushion.*), "
-                                "not %s: the mass and the speed are the table's axes, the scene is not the cushion's",
-                                p->key);
-    }
-    if (u->n > 0 && 1 + n_grid(u) >= CU_ADAPT_UNC_MAX_POINTS)
-        return cu_error_set(err, CU_EINPUT, u->path, u->line, u->column, "uncertainty",
-                            "%d parameters at %d levels are more than %d parameter points per area: every point "
-                            "solves the area's robust problem; fewer parameters or levels",
-                            u->n, u->robust_levels, CU_ADAPT_UNC_MAX_POINTS - 1);
     return CU_OK;
 }
 
@@ -271,14 +249,6 @@ out:
         r->sims = sims;
     free(W), free(R), free(T), free(cand), free(s);
     return st;
-}
-
-void cu_adapt_unc_free(cu_adapt_unc *x)
-{
-    if (!x)
-        return;
-    free(x->areas);
-    free(x);
 }
 
 /* ---- JSON ------------------------------------------------------------------------------------ */

@@ -34,7 +34,6 @@
 #include "json.h"
 #include "uncert.h"
 
-#define CU_ADAPT_UNC_MAX_POINTS 65 /* nominal + levels^n; checked when the case is loaded */
 
 /* The worst case of one quantity over B x P at the area's setting. */
 typedef struct {
@@ -52,11 +51,12 @@ typedef struct {
     cu_adapt_unc_worst force, accel, clearance, stability;
 } cu_adapt_unc_area;
 
-/* What a table made with parameter uncertainty carries besides the areas' results. */
+/* What a table made with parameter uncertainty carries besides the areas' results: one
+ * allocation (free() releases it; the table does, adapt_table.c). */
 typedef struct cu_adapt_unc {
     cu_uncert u;
     int n_areas;
-    cu_adapt_unc_area *areas;     /* the table's order */
+    cu_adapt_unc_area areas[];    /* the table's order */
 } cu_adapt_unc;
 
 /* Number of parameter points (0 without parameters) and the k-th one (0: nominal). */
@@ -68,18 +68,12 @@ void cu_adapt_unc_scene(const cu_uncert *u, const double *x, const cu_scene *bas
 /* The case's cushion at parameter point k. */
 void cu_adapt_unc_cushion(const cu_adapt_case *c, int k, cu_cushion *out);
 
-/* CU_EINPUT at the parameter when the block names a key an adaptation cannot take (see above). */
-cu_status cu_adapt_unc_check(const cu_uncert *u, cu_error *err);
-
 /* One area: fills r (as cu_adapt_robust would, worst cases over B x P) and a. */
 cu_status cu_adapt_unc_area_solve(const cu_adapt_case *c, const cu_adapt_box *box, const cu_adapt_box *accel_box,
                                   cu_adapt_robust_result *r, cu_adapt_unc_area *a, cu_error *err);
 
 /* Attach an empty cu_adapt_unc to a table set up for case c (cu_adapt_table_init done). */
 cu_status cu_adapt_unc_table_init(const cu_adapt_case *c, cu_adapt_table *t, cu_error *err);
-
-/* NULL-safe; frees areas and the struct. */
-void cu_adapt_unc_free(cu_adapt_unc *x);
 
 /* The "parameter_uncertainty" member of one area in adaptation.json (caller writes the key). */
 void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area);
