@@ -2,6 +2,8 @@
  * (adapt_uncert.h). */
 #include "adapt_uncert.h"
 
+#include "uncert_run.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -303,23 +305,6 @@ void cu_adapt_unc_json(cu_json *j, const cu_adapt_unc *x)
     cu_json_begin_object(j);
     cu_json_kv_int(j, "robust_levels", u->robust_levels);
     cu_json_kv_int(j, "parameter_points", cu_adapt_unc_n_points(u));
-    cu_json_key(j, "parameters");
-    cu_json_begin_array(j);
-    for (int i = 0; i < u->n; i++) {
-        const cu_uparam *p = &u->p[i];
-        double lo, hi;
-        cu_uparam_box(u, i, &lo, &hi);
-        cu_json_begin_object(j);
-        cu_json_kv_string(j, "key", p->key);
-        cu_json_kv_string(j, "unit", p->unit);
-        cu_json_kv_string(j, "distribution", cu_dist_kind_name(p->dist));
-        cu_json_kv_real(j, "nominal", p->nominal);
-        cu_json_kv_real(j, "box_min", lo);
-        cu_json_kv_real(j, "box_max", hi);
-        cu_json_kv_string(j, "provenance", cu_uprov_name(p->prov));
-        cu_json_kv_string(j, "reason", p->reason);
-        cu_json_end_object(j);
-    }
-    cu_json_end_array(j);
+    cu_unc_params_json(j, u);
     cu_json_end_object(j);
 }

@@ -600,21 +600,8 @@ static void num_array(cu_json *j, const char *k, const double *v, int n)
     cu_json_end_array(j);
 }
 
-void cu_unc_result_json(cu_json *j, const cu_unc_result *r, const cu_certification *cert)
+void cu_unc_params_json(cu_json *j, const cu_uncert *u)
 {
-    const cu_uncert *u = r->u;
-    const cu_standard *std = cert->cs->std;
-    cu_json_begin_object(j);
-    cu_json_kv_string(j, "robust_verdict", cu_verdict_name(r->robust));
-    cu_json_kv_string(j, "probabilistic_verdict", cu_verdict_name(r->prob));
-    cu_json_kv_real(j, "target_failure_probability", u->target_pf);
-    cu_json_kv_real(j, "confidence", u->confidence);
-    cu_json_kv_int(j, "samples_per_scene", u->samples);
-    cu_json_kv_int(j, "seed", (long)u->seed);
-    cu_json_kv_int(j, "robust_levels", u->robust_levels);
-    cu_json_kv_int(j, "robust_local_evaluations", u->robust_local_evals);
-    cu_json_kv_real(j, "robust_tail", u->robust_tail);
-    cu_json_kv_int(j, "simulations", r->sims);
     cu_json_key(j, "parameters");
     cu_json_begin_array(j);
     for (int i = 0; i < u->n; i++) {
@@ -637,6 +624,24 @@ void cu_unc_result_json(cu_json *j, const cu_unc_result *r, const cu_certificati
         cu_json_end_object(j);
     }
     cu_json_end_array(j);
+}
+
+void cu_unc_result_json(cu_json *j, const cu_unc_result *r, const cu_certification *cert)
+{
+    const cu_uncert *u = r->u;
+    const cu_standard *std = cert->cs->std;
+    cu_json_begin_object(j);
+    cu_json_kv_string(j, "robust_verdict", cu_verdict_name(r->robust));
+    cu_json_kv_string(j, "probabilistic_verdict", cu_verdict_name(r->prob));
+    cu_json_kv_real(j, "target_failure_probability", u->target_pf);
+    cu_json_kv_real(j, "confidence", u->confidence);
+    cu_json_kv_int(j, "samples_per_scene", u->samples);
+    cu_json_kv_int(j, "seed", (long)u->seed);
+    cu_json_kv_int(j, "robust_levels", u->robust_levels);
+    cu_json_kv_int(j, "robust_local_evaluations", u->robust_local_evals);
+    cu_json_kv_real(j, "robust_tail", u->robust_tail);
+    cu_json_kv_int(j, "simulations", r->sims);
+    cu_unc_params_json(j, u);
     if (u->correlated) {
         cu_json_key(j, "correlation");
         cu_json_begin_array(j);

@@ -7,17 +7,22 @@
  *                  a bounded local minimisation of the criterion's reserve (NLopt) from the grid's
  *                  worst point.  PASS only when every evaluated point passes; FAIL when one fails;
  *                  INCONCLUSIVE otherwise.  A Monte Carlo sample inside the box that does not pass
- *                  overrules a robust PASS (the sampler that finds the worse case wins).
+ *                  overrules a robust PASS (the sampler that finds the worse case wins).  The
+ *                  search stops at the first failing point (a FAIL needs one); the nominal point
+ *                  is the certification's own run when the block's nominal values are the scene's.
  *   probabilistic  P(the scene does not pass) by plain Monte Carlo over the distributions, with
  *                  an exact Clopper-Pearson interval; a sample that is INCONCLUSIVE counts as a
  *                  failure.  When the robust verdict is PASS the mass outside the box bounds
  *                  P(fail) too, and the smaller upper bound is used.  PASS when the upper bound is
  *                  below the target, FAIL when the lower bound is above it, else INCONCLUSIVE.
+ *                  After 16, 32, 64, ... samples the sampling stops once the lower bound, at a
+ *                  confidence tightened for the number of looks, proves a FAIL (never a PASS).
  *   sensitivity    per deciding criterion: the reserve at each parameter's 5 % and 95 % quantile
  *                  with the others nominal (tornado), a central-difference derivative at the
  *                  nominal point, and first-order Sobol indices from the Monte Carlo samples.
  * The reserve of a check is margin - k x error (k the standard's error factor): > 0 is a PASS.
- * Scenes run on `jobs` threads; every number is the same for any number of threads.
+ * Scenes run on `jobs` threads, the longest nominal run first; every number is the same for any
+ * number of threads.
  */
 #ifndef CU_UNCERT_RUN_H
 #define CU_UNCERT_RUN_H
@@ -88,6 +93,10 @@ cu_verdict cu_unc_combined(cu_verdict nominal, const cu_unc_result *r);
 
 /* A table of the three verdicts per scene, for the terminal. */
 void cu_unc_print_table(FILE *fp, const cu_unc_result *r, const cu_certification *cert);
+
+/* The "parameters" member: each parameter with its distribution, box and provenance (also in
+ * adaptation.json, adapt_uncert.c). */
+void cu_unc_params_json(cu_json *j, const cu_uncert *u);
 
 /* The "uncertainty" member of results.json (caller writes the key). */
 void cu_unc_result_json(cu_json *j, const cu_unc_result *r, const cu_certification *cert);
