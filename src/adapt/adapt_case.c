@@ -260,13 +260,37 @@ static cu_status grid_points(const cu_ynode *n, int *nm, int *nv, long lo, cu_er
     return CU_OK;
 }
 
+/* The keys an adaptation can take: the cushion's own (cushion.*); the mass and the speed are the
+ * table's axes and a scene key is not a property of the cushion whose placard is printed.  Every
+ * parameter point solves an area's robust problem: their number is bounded (adapt_uncert.h). */
+static cu_status check_uncertainty(const cu_uncert *u, cu_error *err)
+{
+    for (int i = 0; i < u->n; i++) {
+        const cu_uparam *p = &u->p[i];
+        if (strncmp(p->key, "cushion.", 8) != 0 || p->relative)
+            return cu_error_set(err, CU_EINPUT, u->path, p->line, p->column, "uncertainty",
+                                "an adaptation takes the uncertainty of the cushion's own parameters (cushion.*), "
+                                "not %s: the mass and the speed are the table's axes, the scene is not the cushion's",
+                                p->key);
+    }
+    long points = 1;
+    for (int i = 0; i < u->n && points < CU_ADAPT_UNC_MAX_POINTS; i++)
+        points *= u->robust_levels;
+    if (u->n > 0 && 1 + points > CU_ADAPT_UNC_MAX_POINTS)
+        return cu_error_set(err, CU_EINPUT, u->path, u->line, u->column, "uncertainty",
+                            "%d parameters at %d levels are more than %d parameter points per area: every point "
+                            "solves the area's robust problem; fewer parameters or levels",
+                            u->n, u->robust_levels, CU_ADAPT_UNC_MAX_POINTS - 1);
+    return CU_OK;
+}
+
 static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *c, cu_standard *std, cu_error *err)
 {
     static const char *const root_keys[] = {"adapt", NULL};
     static const char *const keys[] = {"name",     "cushion", "standard", "impactor",  "position",
                                        "ground",   "horizontal_velocity", "ambient", "solver",
                                        "domain",   "errors",  "areas",    "limits",    "optimiser",
-                                       "maps",     "sensitivity", NULL};
+                                       "maps",     "sensitivity", "uncertainty", NULL};
     cu_ynode root = cu_yaml_root(doc);
     TRY(cu_ynode_expect(&root, CU_YMAPPING, err));
     TRY(cu_ymap_check_keys(&root, root_keys, err));
@@ -461,6 +485,15 @@ static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *
     s->drop_value = s->impact_velocity_m_s = c->vel_max_m_s;
     s->vent_area_m2 = s->cushion.vent_area_min_m2;
     s->outputs = 0;
+
+    /* the cushion's parameter uncertainty: its nominal values are the cushion file's */
+    cu_ynode un;
+    TRY(cu_ymap_get(&a, "uncertainty", CU_OPTIONAL, &un, err));
+    if (cu_ynode_present(&un)) {
+        TRY(cu_uncert_load(&un, s, &c->uncert, err));
+        snprintf(c->uncert.path, sizeof c->uncert.path, "%s", path);
+        TRY(check_uncertainty(&c->uncert, err));
+    }
     return CU_OK;
 }
 

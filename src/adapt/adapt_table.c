@@ -102,6 +102,8 @@ void cu_adapt_table_free(cu_adapt_table *t)
 {
     free(t->areas);
     t->areas = NULL;
+    free(t->unc); /* parameter uncertainty: one allocation (adapt_uncert.c) */
+    t->unc = NULL;
 }
 
 void cu_adapt_table_scene(const cu_adapt_table *t, const cu_cushion *cushion, cu_scene *s)
