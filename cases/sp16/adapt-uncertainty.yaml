@@ -24,7 +24,9 @@ adapt:
         min: 0.8
         max: 1.2
         provenance: assumed
-        reason: "the model's main free parameter (docs/model.md), never measured: +-20 % around the geometric default 1"
+        # The FEMs (docs/fem-comparison.md) reach 1.54 at full scale; this adaptation example keeps
+        # +-20 % so that its table stays feasible -- certify-uncertainty.yaml covers up to 1.6.
+        reason: "the model's main free parameter (docs/model.md): +-20 % around the geometric default 1 (the full-scale FEM's 1.54 is outside: docs/fem-comparison.md)"
       - key: cushion.vents.discharge_coefficient
         distribution: uniform
         min: 0.54

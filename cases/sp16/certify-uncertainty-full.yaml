@@ -24,9 +24,12 @@ certify:
       - key: cushion.top_sheet.funnel_slope
         distribution: uniform
         min: 0.8
-        max: 1.2
+        max: 1.6
         provenance: assumed
-        reason: "the model's main free parameter (docs/model.md): the sheet's shape around the body was never measured or compared with an FEM; +-20 % around the geometric default 1"
+        # The OpenRadioss FEM (docs/fem-comparison.md): on the 1:2 demonstrator 0.99-1.16 (closed
+        # vents) and 1.16-1.34 (jointly with the exhaust scale); on this full-scale cushion 1.54 on
+        # the centre impacts (the FEM softer than this model at 16.75 m/s; 0.1 and 0.07 m meshes agree).
+        reason: "main free parameter (docs/model.md); assumed -20 % below the geometric 1, up to 1.6 above to cover the FEMs (docs/fem-comparison.md: 1.54 at full scale)"
       - key: cushion.vents.discharge_coefficient
         distribution: normal
         mean: 0.6
