@@ -18,6 +18,33 @@
 #include <string.h>
 #include <unistd.h>
 
+/* The demonstrator cushion at the geometric funnel slope 1 (the bundled file carries the
+ * FEM-calibrated 1.07): the area below was chosen where that cushion sits just under its limit
+ * (59.65 g against 60 g), which the softer calibrated cushion does not (54.4 g). */
+static const char *demo_cushion_slope1(void)
+{
+    static char path[1024];
+    snprintf(path, sizeof path, "%s/demonstrator-cushion-slope1.yaml", tst_tmpdir());
+    FILE *in = fopen("cases/demonstrator/cushion.yaml", "r"), *out = fopen(path, "w");
+    int found = 0;
+    char line[1024];
+    while (in && out && fgets(line, sizeof line, in)) {
+        if (strncmp(line, "  top_sheet:", 12) == 0) {
+            fputs("  top_sheet: {funnel_slope: 1}\n", out);
+            found = 1;
+        } else {
+            fputs(line, out);
+        }
+    }
+    if (in)
+        fclose(in);
+    if (out)
+        fclose(out);
+    if (!found)
+        tst_fail(__FILE__, __LINE__, "cases/demonstrator/cushion.yaml has no top_sheet line to set");
+    return path;
+}
+
 /* One area of the demonstrator (plate, centre) at 17-21 kg and 9 m/s to vmax; with the vent
  * discharge coefficient uniform on [0.54, 0.66] when cd is set. */
 static const char *write_adapt_case(const char *name, double vmax, int cd)
@@ -26,17 +53,18 @@ static const char *write_adapt_case(const char *name, double vmax, int cd)
     char cwd[900];
     if (!getcwd(cwd, sizeof cwd))
         return NULL;
+    const char *cushion = demo_cushion_slope1();
     snprintf(path, sizeof path, "%s/%s.yaml", tst_tmpdir(), name);
     FILE *f = fopen(path, "w");
     if (!f)
         return NULL;
     fprintf(f,
-            "adapt:\n  name: %s\n  cushion: %s/cases/demonstrator/cushion.yaml\n"
+            "adapt:\n  name: %s\n  cushion: %s\n"
             "  standard: %s/standards/paper-demonstrator.yaml\n"
             "  impactor: {shape: plate, width: 0.25 m, length: 0.25 m}\n  position: centre\n"
             "  domain: {mass: {min: 17 kg, max: 21 kg}, velocity: {min: 9 m/s, max: %g m/s}}\n"
             "  errors: {mass: 2.5 kg, velocity: 0.5 m/s}\n  areas: {mass: 1, velocity: 1}\n",
-            name, cwd, cwd, vmax);
+            name, cushion, cwd, vmax);
     if (cd)
         fprintf(f, "  uncertainty:\n    robust: {levels: 2}\n    parameters:\n"
                    "      - {key: cushion.vents.discharge_coefficient, distribution: uniform, min: 0.54, max: 0.66, "
