@@ -168,7 +168,7 @@ TEST(fem_full_scale_records_load_and_the_fem_is_softer_than_the_model)
     cu_validation vc;
     if (load("cases/fem/sp16/validation.yaml", &vc))
         return;
-    CHECK_INT((int)vc.n_tests, 4);
+    CHECK_INT((int)vc.n_tests, 6); /* 150 and 75 kg x centre, 25 cm off-centre, 25 cm from the wall */
     for (size_t i = 0; i < vc.n_tests; i++) {
         cu_dt_record rec;
         cu_error err;

@@ -32,3 +32,9 @@ validation:
       impact_velocity: 16.7501 m/s
       vents: {area: 0.3 m^2}
       position: {x: 0.25 m, y: 0 m}
+    - name: offcentre-75kg-16m-h0.1
+      data: offcentre-75kg-16m-h0.1.csv
+      impactor: {shape: sphere, mass: 75 kg, radius: 0.3 m}
+      impact_velocity: 16.7501 m/s
+      vents: {area: 0.3 m^2}
+      position: {x: 0.25 m, y: 0 m}

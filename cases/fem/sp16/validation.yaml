@@ -32,9 +32,21 @@ validation:
       impact_velocity: 16.7501 m/s
       vents: {area: 0.3 m^2}
       position: {x: 0.25 m, y: 0 m}
+    - name: offcentre-75kg-16m-h0.1
+      data: offcentre-75kg-16m-h0.1.csv
+      impactor: {shape: sphere, mass: 75 kg, radius: 0.3 m}
+      impact_velocity: 16.7501 m/s
+      vents: {area: 0.3 m^2}
+      position: {x: 0.25 m, y: 0 m}
     - name: wall-75kg-16m-h0.1
       data: wall-75kg-16m-h0.1.csv
       impactor: {shape: sphere, mass: 75 kg, radius: 0.3 m}
+      impact_velocity: 16.7501 m/s
+      vents: {area: 0.3 m^2}
+      position: {x: 1.5 m, y: 0 m}
+    - name: wall-150kg-16m-h0.1
+      data: wall-150kg-16m-h0.1.csv
+      impactor: {shape: sphere, mass: 150 kg, radius: 0.3 m}
       impact_velocity: 16.7501 m/s
       vents: {area: 0.3 m^2}
       position: {x: 1.5 m, y: 0 m}
