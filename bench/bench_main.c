@@ -322,22 +322,29 @@ int main(void)
         certify_scaling();
         /* issue 13: the robust + probabilistic certification of the bundled example (goal: under a
          * minute on 2 cores); the simulation count is read back from its results */
-        printf("\n== certify with uncertainty: cases/sp16/certify-uncertainty.yaml, --jobs 2\n");
-        snprintf(cmd, sizeof cmd,
-                 "%s certify cases/sp16/certify-uncertainty.yaml --jobs 2 --out /tmp/cushion-bench-cu >/dev/null 2>&1",
-                 bin);
-        double tu = timed(cmd);
-        long sims = -1;
-        FILE *rf = fopen("/tmp/cushion-bench-cu/results.json", "r");
-        if (rf) {
-            char line[512];
-            while (fgets(line, sizeof line, rf))
-                if (sscanf(line, " \"simulations\": %ld", &sims) == 1)
-                    break;
-            fclose(rf);
+        static const struct {
+            const char *file, *line;
+        } unc[] = {{"certify-uncertainty", "uncertainty_certify_s"},
+                   {"certify-uncertainty-full", "uncertainty_full_certify_s"}};
+        for (int k = 0; k < 2; k++) {
+            printf("\n== certify with uncertainty: cases/sp16/%s.yaml, --jobs 2\n", unc[k].file);
+            snprintf(cmd, sizeof cmd,
+                     "%s certify cases/sp16/%s.yaml --jobs 2 --out /tmp/cushion-bench-cu >/dev/null 2>&1", bin,
+                     unc[k].file);
+            double tu = timed(cmd);
+            long sims = -1;
+            FILE *rf = fopen("/tmp/cushion-bench-cu/results.json", "r");
+            if (rf) {
+                char line[512];
+                while (fgets(line, sizeof line, rf))
+                    if (sscanf(line, " \"simulations\": %ld", &sims) == 1)
+                        break;
+                fclose(rf);
+            }
+            printf("  %.2f s wall, %ld simulations (robust + Monte Carlo + sensitivity; a scene proved to "
+                   "FAIL stops early)\n", tu, sims);
+            printf("%s: %.2f\n", unc[k].line, tu);
         }
-        printf("  %.2f s wall, %ld simulations (robust + Monte Carlo + sensitivity)\n", tu, sims);
-        printf("uncertainty_certify_s: %.2f\n", tu);
     }
     if (has_verb(bin, "adapt")) {
         printf("\n== adapt: robust tables (wall time, --jobs 2)\n");
