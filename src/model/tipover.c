@@ -152,6 +152,8 @@ typedef struct {
     int worse;          /* the jumper's moment only where it tilts */
     int pinned;         /* on its base: th = om = 0 held by the ground */
     int jslide, bslide; /* modes frozen over the interval: jumper sliding, base sliding */
+    double sa, ca;      /* sin and cos of the ground slope, computed once per run: the hot
+                         * functions below need them at every evaluation */
 } seg;
 
 typedef struct {
@@ -180,7 +182,7 @@ static double jumper_ft(const cu_tip_body *b, const seg *g, double Fn)
 {
     if (!g->jumper)
         return 0.0;
-    double mu = b->friction, wt = b->jumper_mass_kg * b->gravity_m_s2 * sin(b->slope_rad);
+    double mu = b->friction, wt = b->jumper_mass_kg * b->gravity_m_s2 * g->sa;
     return g->jslide ? mu * Fn : fmin(wt, mu * Fn);
 }
 
@@ -190,8 +192,8 @@ static double base_accel(const cu_tip_body *b, const seg *g, double Fn, double F
         return 0.0;
     if (g->worse)
         Fn = Ft = 0.0; /* a rebounded jumper: the base slides as if it were absent (less friction) */
-    double a = b->slope_rad, gr = b->gravity_m_s2;
-    double N = Fn + b->mass_kg * gr * cos(a), D = Ft + b->mass_kg * gr * sin(a);
+    double gr = b->gravity_m_s2;
+    double N = Fn + b->mass_kg * gr * g->ca, D = Ft + b->mass_kg * gr * g->sa;
     return (D - b->friction * N) / b->slide_mass_kg;
 }
 
@@ -216,8 +218,8 @@ static double lift_factor(const cu_tip_body *b, const seg *g, double tau)
     double Fn, d, h;
     seg_at(g, tau, &Fn, &d, &h);
     double Ft = jumper_ft(b, g, Fn), as = base_accel(b, g, Fn, Ft);
-    double W = b->mass_kg * b->gravity_m_s2, a = b->slope_rad;
-    double Dm = Ft * h + W * b->com_height_m * sin(a), R = W * b->half_base_m * cos(a);
+    double W = b->mass_kg * b->gravity_m_s2;
+    double Dm = Ft * h + W * b->com_height_m * g->sa, R = W * b->half_base_m * g->ca;
     if (d < 0)
         Dm += -Fn * d;
     else if (!g->worse)
@@ -235,7 +237,7 @@ static void deriv(const cu_tip_body *b, const seg *g, double tau, const tstate *
     double as = base_accel(b, g, Fn, Ft);
     dy->th = g->pinned ? 0.0 : y->om;
     dy->om = g->pinned ? 0.0 : moment(b, g, y->th, Fn, d, h, as) / b->inertia_pivot_kg_m2;
-    double gs = b->gravity_m_s2 * sin(b->slope_rad);
+    double gs = b->gravity_m_s2 * g->sa;
     dy->u = g->jumper && g->jslide ? gs - b->friction * Fn / b->jumper_mass_kg : 0.0;
     if (!g->jumper)
         dy->u = 0.0;
@@ -275,10 +277,10 @@ static void set_modes(const cu_tip_body *b, seg *g, double tau, const tstate *y,
 {
     double Fn, d, h;
     seg_at(g, tau, &Fn, &d, &h);
-    double mu = b->friction, a = b->slope_rad, gr = b->gravity_m_s2;
-    g->jslide = g->jumper && (y->u > 0.0 || b->jumper_mass_kg * gr * sin(a) > mu * Fn);
+    double mu = b->friction, gr = b->gravity_m_s2;
+    g->jslide = g->jumper && (y->u > 0.0 || b->jumper_mass_kg * gr * g->sa > mu * Fn);
     double Ft = jumper_ft(b, g, Fn), Fb = g->worse ? 0.0 : Fn, Ftb = g->worse ? 0.0 : Ft;
-    double N = Fb + b->mass_kg * gr * cos(a), D = Ftb + b->mass_kg * gr * sin(a);
+    double N = Fb + b->mass_kg * gr * g->ca, D = Ftb + b->mass_kg * gr * g->sa;
     g->bslide = y->vs > 0.0 || D > mu * N;
     double as = base_accel(b, g, Fn, Ft);
     g->pinned = 0;
@@ -464,9 +466,9 @@ cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_r
     if (!(b->inertia_pivot_kg_m2 > 0) || !(b->mass_kg > 0) || !(b->slide_mass_kg > 0) || !(b->jumper_mass_kg > 0))
         return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "tip-over: body without mass or inertia");
     size_t n = L->n, last = n - 1;
-    double gr = b->gravity_m_s2, a = b->slope_rad, mu = b->friction;
+    double gr = b->gravity_m_s2, mu = b->friction, sa = sin(b->slope_rad), ca = cos(b->slope_rad);
     /* the static loads after the record decide the tilt of no return */
-    double Fr = b->jumper_mass_kg * gr * cos(a), Ftr = fmin(b->jumper_mass_kg * gr * sin(a), mu * Fr);
+    double Fr = b->jumper_mass_kg * gr * ca, Ftr = fmin(b->jumper_mass_kg * gr * sa, mu * Fr);
     double th_nr = cu_tip_no_return_rad(b, Fr, Ftr, L->d_m[last], L->h_m[last], L->tail);
     track k = {b, 0.0, L->t_s[0], 0.0, th_nr, fmin(2.0 * th_nr, 0.5 * M_PI), 0, NAN, 0, NAN, NAN, INFINITY};
     res->no_return_tilt_rad = th_nr;
@@ -498,7 +500,7 @@ cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_r
     for (size_t i = 0; i + 1 < n; i++) {
         if (!stopped) {
             seg g = {L->t_s[i], L->t_s[i + 1] - L->t_s[i], L->Fn_N[i], L->Fn_N[i + 1], L->d_m[i], L->d_m[i + 1],
-                     L->h_m[i], L->h_m[i + 1], 1, 0, 0, 0, 0};
+                     L->h_m[i], L->h_m[i + 1], 1, 0, 0, 0, 0, sa, ca};
             if (g.h > 0.0)
                 advance(&k, &g, 0.0, g.h, &y);
             if (k.tipped && y.th >= k.th_stop)
@@ -516,7 +518,7 @@ cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_r
     double ht = L->tail_step_s > 0 ? L->tail_step_s : TAIL_STEP_S;
     while (!stopped) {
         seg g = {t, ht, Fr, Fr, L->d_m[last], L->d_m[last], L->h_m[last], L->h_m[last],
-                 L->tail != CU_TIP_TAIL_NONE, L->tail == CU_TIP_TAIL_WORSE, 0, 0, 0};
+                 L->tail != CU_TIP_TAIL_NONE, L->tail == CU_TIP_TAIL_WORSE, 0, 0, 0, sa, ca};
         /* settled: on its base and pressed down.  With constant loads the modes can then only
          * change from sliding to stuck (jumper or base), which takes a tilting term away (the
          * braking base's) or makes one smaller (mu F_n -> the weight's share): nothing can tilt
