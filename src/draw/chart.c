@@ -281,6 +281,19 @@ cu_chart *cu_chart_new(void)
     return c;
 }
 
+/* Frees the heat map's grid, values, cell edges and colour-bar title (cu_chart_heatmap replaces them). */
+static void clear_map(cu_chart *c)
+{
+    free(c->mx);
+    free(c->my);
+    free(c->mz);
+    free(c->ex);
+    free(c->ey);
+    c->ex = c->ey = NULL;
+    free(c->ztitle);
+    free(c->zunit);
+}
+
 void cu_chart_free(cu_chart *c)
 {
     if (!c)
@@ -311,14 +324,7 @@ void cu_chart_free(cu_chart *c)
         free(c->ex_[i].label);
     }
     free(c->ex_);
-    free(c->mx);
-    free(c->my);
-    free(c->mz);
-    free(c->ex);
-    free(c->ey);
-    c->ex = c->ey = NULL;
-    free(c->ztitle);
-    free(c->zunit);
+    clear_map(c);
     free(c);
 }
 
@@ -551,14 +557,7 @@ cu_status cu_chart_heatmap(cu_chart *c, const double *x, size_t nx, const double
     memcpy(mx, x, nx * sizeof *x);
     memcpy(my, y, ny * sizeof *y);
     memcpy(mz, z, nx * ny * sizeof *z);
-    free(c->mx);
-    free(c->my);
-    free(c->mz);
-    free(c->ex);
-    free(c->ey);
-    c->ex = c->ey = NULL;
-    free(c->ztitle);
-    free(c->zunit);
+    clear_map(c);
     c->mx = mx;
     c->my = my;
     c->mz = mz;
