@@ -496,7 +496,8 @@ size_t cu_ymap_size(const cu_ynode *map)
     return np;
 }
 
-cu_ynode cu_ymap_key(const cu_ynode *map, size_t i)
+/* The key (want_value 0) or the value of the i-th pair, its path that of the key; a null handle past the end. */
+static cu_ynode pair_node(const cu_ynode *map, size_t i, int want_value)
 {
     size_t np;
     yaml_node_pair_t *p = pairs_of(map, &np);
@@ -505,20 +506,12 @@ cu_ynode cu_ymap_key(const cu_ynode *map, size_t i)
     yaml_node_t *k = node_of(map->doc, p[i].key);
     char path[CU_YPATH_MAX];
     join_key(path, map->path, (const char *)k->data.scalar.value, k->data.scalar.length);
-    return make_handle(map->doc, p[i].key, path);
+    return make_handle(map->doc, want_value ? p[i].value : p[i].key, path);
 }
 
-cu_ynode cu_ymap_value(const cu_ynode *map, size_t i)
-{
-    size_t np;
-    yaml_node_pair_t *p = pairs_of(map, &np);
-    if (i >= np)
-        return make_handle(map->doc, 0, map->path);
-    yaml_node_t *k = node_of(map->doc, p[i].key);
-    char path[CU_YPATH_MAX];
-    join_key(path, map->path, (const char *)k->data.scalar.value, k->data.scalar.length);
-    return make_handle(map->doc, p[i].value, path);
-}
+cu_ynode cu_ymap_key(const cu_ynode *map, size_t i) { return pair_node(map, i, 0); }
+
+cu_ynode cu_ymap_value(const cu_ynode *map, size_t i) { return pair_node(map, i, 1); }
 
 cu_ynode cu_ymap_find(const cu_ynode *map, const char *key)
 {
