@@ -162,18 +162,27 @@ static cu_status fill_linear(cu_ticks *t, nice_step s, double kmin, double kmax,
     return CU_OK;
 }
 
+/* Checks a linear axis's ends, puts them in ascending order and widens a zero-width range. */
+static cu_status linear_range(double *lo, double *hi, cu_error *err)
+{
+    cu_status st = check_ends(*lo, *hi, err);
+    if (st)
+        return st;
+    if (*lo > *hi) {
+        double x = *lo;
+        *lo = *hi;
+        *hi = x;
+    }
+    widen_degenerate(lo, hi);
+    return CU_OK;
+}
+
 cu_status cu_ticks_linear(double dmin, double dmax, int target, cu_ticks *t, cu_error *err)
 {
     memset(t, 0, sizeof *t);
-    cu_status st = check_ends(dmin, dmax, err);
+    cu_status st = linear_range(&dmin, &dmax, err);
     if (st)
         return st;
-    if (dmin > dmax) {
-        double x = dmin;
-        dmin = dmax;
-        dmax = x;
-    }
-    widen_degenerate(&dmin, &dmax);
     nice_step s = choose_step(dmin, dmax, target, 1);
     double d = step_value(s);
     double kmin = floor_tol(dmin / d), kmax = ceil_tol(dmax / d);
@@ -188,15 +197,9 @@ cu_status cu_ticks_linear(double dmin, double dmax, int target, cu_ticks *t, cu_
 cu_status cu_ticks_inside(double lo, double hi, int target, cu_ticks *t, cu_error *err)
 {
     memset(t, 0, sizeof *t);
-    cu_status st = check_ends(lo, hi, err);
+    cu_status st = linear_range(&lo, &hi, err);
     if (st)
         return st;
-    if (lo > hi) {
-        double x = lo;
-        lo = hi;
-        hi = x;
-    }
-    widen_degenerate(&lo, &hi);
     nice_step s = choose_step(lo, hi, target, 0);
     double kmin, kmax;
     for (;;) {
