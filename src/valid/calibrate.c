@@ -935,6 +935,14 @@ void cu_cal_write_yaml_string(FILE *fp, const char *s)
     fputc('"', fp);
 }
 
+void cu_cal_write_ambient(FILE *fp, const cu_ambient *a, int digits)
+{
+    fprintf(fp, "ambient: {pressure: %.*g Pa, temperature: %.*g K, gravity: %.*g m/s^2, gamma: %.*g, "
+                "gas_constant: %.*g J/(kg*K)}\n",
+            digits, a->pressure_Pa, digits, a->temperature_K, digits, a->gravity_m_s2, digits, a->gamma, digits,
+            a->gas_constant_J_kgK);
+}
+
 void cu_cal_write_cushion_mapping(FILE *fp, const char *key, const cu_cushion *c, const char *name)
 {
     fprintf(fp, "%s:\n  name: ", key);
@@ -1003,10 +1011,7 @@ void cu_cal_write_cushion_yaml(FILE *fp, const cu_validation *vc, const cu_cal_r
     w.vent_area_min_m2 = amin;
     w.vent_area_max_m2 = amax;
     cu_cal_write_cushion_mapping(fp, "cushion", &w, name);
-    const cu_ambient *a = &vc->ambient;
-    fprintf(fp, "ambient: {pressure: %.10g Pa, temperature: %.10g K, gravity: %.10g m/s^2, gamma: %.10g, "
-                "gas_constant: %.10g J/(kg*K)}\n",
-            a->pressure_Pa, a->temperature_K, a->gravity_m_s2, a->gamma, a->gas_constant_J_kgK);
+    cu_cal_write_ambient(fp, &vc->ambient, 10);
 }
 
 static void json_rating_obj(cu_json *j, const cu_cal_eval *e, int ch)

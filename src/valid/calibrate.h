@@ -140,6 +140,10 @@ void cu_cal_write_yaml_string(FILE *fp, const char *s);
  * coefficient above 1). */
 void cu_cal_write_cushion_mapping(FILE *fp, const char *key, const cu_cushion *c, const char *name);
 
+/* The ambient as the one-line `ambient:` mapping of a cushion file, each value to `digits`
+ * significant digits (17 re-reads the same binary64). */
+void cu_cal_write_ambient(FILE *fp, const cu_ambient *a, int digits);
+
 /* Plain warnings about the fit a user should read before trusting the intervals: parameters
  * that trade off (|correlation| above 0.95), parameters the data do not identify, a parameter on
  * its bound, a minimiser that did not converge.  Up to max lines of 320 characters; returns the

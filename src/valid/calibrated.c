@@ -132,10 +132,7 @@ cu_status cu_calibrated_write(FILE *fp, const cu_validation *vc, const cu_cal_re
         fprintf(fp, "\n");
     }
     cu_cal_write_cushion_mapping(fp, "nominal_cushion", &vc->cushion, vc->cushion.name);
-    const cu_ambient *am = &vc->ambient;
-    fprintf(fp, "ambient: {pressure: %.17g Pa, temperature: %.17g K, gravity: %.17g m/s^2, gamma: %.17g, "
-                "gas_constant: %.17g J/(kg*K)}\n",
-            am->pressure_Pa, am->temperature_K, am->gravity_m_s2, am->gamma, am->gas_constant_J_kgK);
+    cu_cal_write_ambient(fp, &vc->ambient, 17);
     return CU_OK;
 }
 
