@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "adapt.h"
 #include "metrics.h"
 #include "report_int.h"
 
@@ -166,8 +167,12 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
         }
         if (bad && isfinite(bad->value)) {
             char v[32], l[32], by[32];
-            snprintf(buf, sizeof buf, "FAIL: clip %s g above the %s g limit by %s g", cu_rp_num(v, sizeof v, bad->value, 3),
-                     cu_rp_num(l, sizeof l, bad->limit, 3), cu_rp_num(by, sizeof by, bad->value - bad->limit, 2));
+            /* the clip and the exceedance rounded up (the unsafe side): a clip just above its
+             * limit must not read as the limit itself */
+            snprintf(buf, sizeof buf, "FAIL: clip %s g above the %s g limit by %s g",
+                     cu_rp_num(v, sizeof v, cu_adapt_round_safe(bad->value, 3, 1), 3),
+                     cu_rp_num(l, sizeof l, bad->limit, 3),
+                     cu_rp_num(by, sizeof by, cu_adapt_round_safe(bad->value - bad->limit, 2, 1), 2));
             if ((st = cu_chart_exceedance(c, ss->t_ms, ss->a_g, ss->n, bad->limit, buf, err)))
                 return st;
             violated = 1;
