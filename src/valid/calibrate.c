@@ -746,10 +746,6 @@ cu_status cu_cal_fit(const cu_validation *vc, const cu_dt_record *rec, const cu_
     if (!opts)
         opts = &def;
     TRY(setup_result(vc, opts, 0, r, err));
-    for (size_t i = 0; i < vc->n_tests; i++) {
-        r->n_win[i] = (long)(rec[i].w1 - rec[i].w0);
-        r->n_resid += r->n_win[i];
-    }
     cu_status st = fit(vc, rec, opts->threads, opts->progress, r, err);
     if (st) {
         cu_cal_result_free(r);
@@ -768,13 +764,8 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
     TRY(setup_result(vc, opts, 1, r, err));
     size_t nt = vc->n_tests;
     cu_status st = CU_OK;
-    for (size_t i = 0; i < nt && !st; i++) {
+    for (size_t i = 0; i < nt && !st; i++)
         st = cu_droptest_read(vc, i, &r->rec[i], err);
-        if (!st) {
-            r->n_win[i] = (long)(r->rec[i].w1 - r->rec[i].w0);
-            r->n_resid += r->n_win[i];
-        }
-    }
     if (st) {
         cu_cal_result_free(r);
         return st;
@@ -808,6 +799,12 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
 static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_progress *progress,
                      cu_cal_result *r, cu_error *err)
 {
+    /* the fitted windows, counted here for both callers (cu_calibrate, cu_cal_fit) */
+    r->n_resid = 0;
+    for (size_t i = 0; i < vc->n_tests; i++) {
+        r->n_win[i] = (long)(rec[i].w1 - rec[i].w0);
+        r->n_resid += r->n_win[i];
+    }
     size_t nt = vc->n_tests;
     cu_status st = CU_OK;
     objective_ctx ctx;
