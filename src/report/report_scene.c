@@ -185,7 +185,8 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
     snprintf(dur, sizeof dur, "%.3g", s->clip_duration_s * 1e3);
     if (isfinite(level) && isfinite(t0)) {
         char win[64];
-        snprintf(buf, sizeof buf, "%s ms clip %s g", dur, cu_rp_num(lv, sizeof lv, level, 3));
+        /* up, as the FAIL label: a clip just above a limit must not read as the limit */
+        snprintf(buf, sizeof buf, "%s ms clip %s g", dur, cu_rp_num(lv, sizeof lv, cu_adapt_round_safe(level, 3, 1), 3));
         snprintf(win, sizeof win, "%s ms window", dur);
         if ((st = cu_chart_hline(c, level, buf, CU_REF_GUIDE, err)) ||
             (st = cu_chart_xspan(c, t0 * 1e3, (t0 + s->clip_duration_s) * 1e3, win, err)))
@@ -205,7 +206,7 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
     double peak = res(s, "peak_accel_g");
     if (!isfinite(peak))
         peak = ap;
-    snprintf(buf, sizeof buf, "peak %s g", cu_rp_num(lv, sizeof lv, peak, 3));
+    snprintf(buf, sizeof buf, "peak %s g", cu_rp_num(lv, sizeof lv, cu_adapt_round_safe(peak, 3, 1), 3));
     if (isfinite(tp) && (st = cu_chart_annotate(c, tp, ap, buf, 22, 6, err)))
         return st;
     char h15[32] = "";
