@@ -746,10 +746,6 @@ cu_status cu_cal_fit(const cu_validation *vc, const cu_dt_record *rec, const cu_
     if (!opts)
         opts = &def;
     TRY(setup_result(vc, opts, 0, r, err));
-    for (size_t i = 0; i < vc->n_tests; i++) {
-        r->n_win[i] = (long)(rec[i].w1 - rec[i].w0);
-        r->n_resid += r->n_win[i];
-    }
     cu_status st = fit(vc, rec, opts->threads, opts->progress, r, err);
     if (st) {
         cu_cal_result_free(r);
@@ -768,13 +764,8 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
     TRY(setup_result(vc, opts, 1, r, err));
     size_t nt = vc->n_tests;
     cu_status st = CU_OK;
-    for (size_t i = 0; i < nt && !st; i++) {
+    for (size_t i = 0; i < nt && !st; i++)
         st = cu_droptest_read(vc, i, &r->rec[i], err);
-        if (!st) {
-            r->n_win[i] = (long)(r->rec[i].w1 - r->rec[i].w0);
-            r->n_resid += r->n_win[i];
-        }
-    }
     if (st) {
         cu_cal_result_free(r);
         return st;
@@ -808,6 +799,12 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
 static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_progress *progress,
                      cu_cal_result *r, cu_error *err)
 {
+    /* the fitted windows, counted here for both callers (cu_calibrate, cu_cal_fit) */
+    r->n_resid = 0;
+    for (size_t i = 0; i < vc->n_tests; i++) {
+        r->n_win[i] = (long)(rec[i].w1 - rec[i].w0);
+        r->n_resid += r->n_win[i];
+    }
     size_t nt = vc->n_tests;
     cu_status st = CU_OK;
     objective_ctx ctx;
@@ -935,6 +932,14 @@ void cu_cal_write_yaml_string(FILE *fp, const char *s)
     fputc('"', fp);
 }
 
+void cu_cal_write_ambient(FILE *fp, const cu_ambient *a, int digits)
+{
+    fprintf(fp, "ambient: {pressure: %.*g Pa, temperature: %.*g K, gravity: %.*g m/s^2, gamma: %.*g, "
+                "gas_constant: %.*g J/(kg*K)}\n",
+            digits, a->pressure_Pa, digits, a->temperature_K, digits, a->gravity_m_s2, digits, a->gamma, digits,
+            a->gas_constant_J_kgK);
+}
+
 void cu_cal_write_cushion_mapping(FILE *fp, const char *key, const cu_cushion *c, const char *name)
 {
     fprintf(fp, "%s:\n  name: ", key);
@@ -1003,10 +1008,7 @@ void cu_cal_write_cushion_yaml(FILE *fp, const cu_validation *vc, const cu_cal_r
     w.vent_area_min_m2 = amin;
     w.vent_area_max_m2 = amax;
     cu_cal_write_cushion_mapping(fp, "cushion", &w, name);
-    const cu_ambient *a = &vc->ambient;
-    fprintf(fp, "ambient: {pressure: %.10g Pa, temperature: %.10g K, gravity: %.10g m/s^2, gamma: %.10g, "
-                "gas_constant: %.10g J/(kg*K)}\n",
-            a->pressure_Pa, a->temperature_K, a->gravity_m_s2, a->gamma, a->gas_constant_J_kgK);
+    cu_cal_write_ambient(fp, &vc->ambient, 10);
 }
 
 static void json_rating_obj(cu_json *j, const cu_cal_eval *e, int ch)
