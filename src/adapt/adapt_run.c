@@ -216,8 +216,8 @@ cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int 
      * point (adapt_uncert.h); the nominal one (point 0) was inspected above */
     for (int k = 1; !st && k < cu_adapt_unc_n_points(&c->uncert); k++) {
         cu_cushion ck;
-        cu_adapt_unc_cushion(c, k, &ck);
-        st = inspect_table(&ck, t, jobs, err);
+        if (!(st = cu_adapt_unc_cushion(c, k, &ck, err)))
+            st = inspect_table(&ck, t, jobs, err);
     }
     return st;
 }

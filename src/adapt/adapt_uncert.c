@@ -47,18 +47,17 @@ void cu_adapt_unc_scene(const cu_uncert *u, const double *x, const cu_scene *bas
         cu_uparam_apply(&u->p[i], out, x[i]);
 }
 
-void cu_adapt_unc_cushion(const cu_adapt_case *c, int k, cu_cushion *out)
+cu_status cu_adapt_unc_cushion(const cu_adapt_case *c, int k, cu_cushion *out, cu_error *err)
 {
     double x[CU_UNC_MAX_PARAMS];
     cu_adapt_unc_point(&c->uncert, k, x);
-    cu_scene *s = malloc(sizeof *s);
-    if (!s) { /* a scene is large; without one the cushion is set parameter by parameter */
-        *out = c->base.cushion;
-        return;
-    }
+    cu_scene *s = malloc(sizeof *s); /* a scene is large */
+    if (!s)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter uncertainty)");
     cu_adapt_unc_scene(&c->uncert, x, &c->base, s);
     *out = s->cushion;
     free(s);
+    return CU_OK;
 }
 
 cu_status cu_adapt_unc_table_init(const cu_adapt_case *c, cu_adapt_table *t, cu_error *err)

@@ -65,8 +65,9 @@ void cu_adapt_unc_point(const cu_uncert *u, int k, double *x);
 /* The base scene with the parameters at x. */
 void cu_adapt_unc_scene(const cu_uncert *u, const double *x, const cu_scene *base, cu_scene *out);
 
-/* The case's cushion at parameter point k. */
-void cu_adapt_unc_cushion(const cu_adapt_case *c, int k, cu_cushion *out);
+/* The case's cushion at parameter point k (CU_ENOMEM, reported in err, without a work scene:
+ * the nominal cushion in its place would leave point k uninspected). */
+cu_status cu_adapt_unc_cushion(const cu_adapt_case *c, int k, cu_cushion *out, cu_error *err);
 
 /* One area: fills r (as cu_adapt_robust would, worst cases over B x P) and a. */
 cu_status cu_adapt_unc_area_solve(const cu_adapt_case *c, const cu_adapt_box *box, const cu_adapt_box *accel_box,
