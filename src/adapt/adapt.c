@@ -225,6 +225,10 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
         }
     }
     free(s);
+    /* an impact that had not ended at solver.max_time has no figures to hold a limit with (its
+     * clearance and force are those up to there): a run without a result, as certify says */
+    if (st == CU_OK && r.end == CU_END_MAX_TIME)
+        st = CU_ESOLVER;
     cu_adapt_eval o;
     memset(&o, 0, sizeof o);
     o.area_m2 = A;

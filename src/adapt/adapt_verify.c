@@ -85,7 +85,8 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
     *sims += with_errors ? 2 : 1;
     double gs = x->base.ambient.gravity_m_s2 / x->lim.gravity_m_s2;
     if (st == CU_OK) {
-        p->ok = 1;
+        /* an impact not over at solver.max_time did not finish: its figures hold nothing */
+        p->ok = r.end != CU_END_MAX_TIME;
         p->consistent = 1;
         p->accel_g = clip_level(&ser, &x->lim) * gs;
         p->ground_contact = r.ground_contact;
