@@ -28,16 +28,7 @@ void cu_adapt_unc_point(const cu_uncert *u, int k, double *x)
             x[i] = u->p[i].nominal;
         return;
     }
-    long r = k - 1;
-    int L = u->robust_levels;
-    for (int i = 0; i < u->n; i++) {
-        double lo, hi;
-        cu_uparam_box(u, i, &lo, &hi);
-        int j = (int)(r % L);
-        r /= L;
-        /* the top level is the box's end exactly (no rounding of lo + (hi - lo)) */
-        x[i] = j == L - 1 ? hi : lo + (hi - lo) * (double)j / (double)(L - 1);
-    }
+    cu_uncert_grid_point(u, k - 1, x);
 }
 
 void cu_adapt_unc_scene(const cu_uncert *u, const double *x, const cu_scene *base, cu_scene *out)

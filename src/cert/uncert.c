@@ -145,6 +145,19 @@ void cu_uparam_box(const cu_uncert *u, int i, double *lo, double *hi)
     *hi = p->hi_given ? p->hi : cu_uparam_quantile(p, 1.0 - 0.5 * u->robust_tail);
 }
 
+void cu_uncert_grid_point(const cu_uncert *u, long g, double *x)
+{
+    int L = u->robust_levels;
+    for (int i = 0; i < u->n; i++) {
+        double lo, hi;
+        cu_uparam_box(u, i, &lo, &hi);
+        int j = (int)(g % L);
+        g /= L;
+        /* no rounding of lo + (hi - lo) at the top */
+        x[i] = j == L - 1 ? hi : lo + (hi - lo) * (double)j / (double)(L - 1);
+    }
+}
+
 double cu_uncert_outside_box(const cu_uncert *u)
 {
     double s = 0.0;

@@ -98,6 +98,9 @@ double cu_uparam_quantile(const cu_uparam *p, double q);
 /* The robust box of one parameter: a side written in the file (min, max) is the box's; an open
  * side (or one bounded only by the key's physical range) is the tail quantile. */
 void cu_uparam_box(const cu_uncert *u, int i, double *lo, double *hi);
+/* Point g (0 .. robust_levels^n - 1) of the robust grid over the box: parameter i at level
+ * (g / L^i) mod L of L = robust_levels evenly spaced ones, the top level the box's end exactly. */
+void cu_uncert_grid_point(const cu_uncert *u, long g, double *x);
 /* An upper bound of the probability mass outside the robust box (union bound over parameters). */
 double cu_uncert_outside_box(const cu_uncert *u);
 

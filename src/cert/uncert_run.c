@@ -177,12 +177,7 @@ static void robust_search(evaluator *ev, cu_unc_scene *s)
     if (s->robust_fail > 0)
         return;
     for (long g = 0; g < total && s->robust_fail == 0; g++) {
-        long r = g;
-        for (int i = 0; i < n; i++) {
-            int j = (int)(r % L);
-            r /= L;
-            x[i] = lo[i] + (hi[i] - lo[i]) * (double)j / (double)(L - 1);
-        }
+        cu_uncert_grid_point(u, g, x);
         evaluate(ev, x, &o);
         note_point(s, ev->cert->cs->std, x, n, &o);
     }
