@@ -982,10 +982,12 @@ static double interp(const cu_adapt_robust_result *r, double g[][CU_ADAPT_GRID_M
     return (1 - s) * (1 - u) * g[i][j] + s * (1 - u) * g[i + 1][j] + (1 - s) * u * g[i][j + 1] + s * u * g[i + 1][j + 1];
 }
 
-/* A bound from a worst case with its error bar (up: the bad side is larger). */
+/* A bound from a worst case with its error bar (up: the bad side is larger).  No bar (NaN: a
+ * loop-tolerance table) adds nothing; an infinite one (the check run failed) bounds nothing,
+ * and the bound is infinite on the bad side rather than the bare figure. */
 static double bound_of(const cu_adapt_worst *w, int up)
 {
-    double e = isfinite(w->error) ? w->error : 0.0;
+    double e = isnan(w->error) ? 0.0 : fabs(w->error);
     return up ? w->value + e : w->value - e;
 }
 
