@@ -8,14 +8,15 @@
 
 #include "adapt_uncert.h"
 #include "adapt_verify.h"
+#include "pool.h"
 #include "json.h"
 #include "solver.h"
 
-/* ---- thread pool ------------------------------------------------------------------------- */
+/* ---- tasks on the threads of pool.h ------------------------------------------------------ */
 
 typedef struct {
     pthread_mutex_t mu;
-    int n, next, done, stop;
+    int n, done;
     cu_adapt_task_fn fn;
     void *ctx;
     const char *stage;
@@ -24,41 +25,35 @@ typedef struct {
     int err_index;
     cu_status st;
     cu_error err;
-} pool;
+} tasks;
 
-static void *worker(void *arg)
+/* One task; its error stops the pool (pool.h), and of the tasks that failed the lowest index's
+ * error is the one reported, whatever the number of threads. */
+static int task_run(void *ctx, void *ws, size_t k)
 {
-    pool *p = arg;
-    for (;;) {
-        pthread_mutex_lock(&p->mu);
-        if (p->stop || p->next >= p->n) {
-            pthread_mutex_unlock(&p->mu);
-            break;
-        }
-        int i = p->next++;
-        pthread_mutex_unlock(&p->mu);
-        cu_error e;
-        cu_error_clear(&e);
-        cu_status st = p->fn(p->ctx, i, &e);
-        pthread_mutex_lock(&p->mu);
-        if (st && (p->err_index < 0 || i < p->err_index)) {
-            p->err_index = i;
-            p->st = st;
-            p->err = e;
-            p->stop = 1;
-        }
-        p->done++;
-        if (p->progress)
-            p->progress(p->pctx, p->stage, p->done, p->n);
-        pthread_mutex_unlock(&p->mu);
+    (void)ws;
+    tasks *p = ctx;
+    int i = (int)k;
+    cu_error e;
+    cu_error_clear(&e);
+    cu_status st = p->fn(p->ctx, i, &e);
+    pthread_mutex_lock(&p->mu);
+    if (st && (p->err_index < 0 || i < p->err_index)) {
+        p->err_index = i;
+        p->st = st;
+        p->err = e;
     }
-    return NULL;
+    p->done++;
+    if (p->progress)
+        p->progress(p->pctx, p->stage, p->done, p->n);
+    pthread_mutex_unlock(&p->mu);
+    return st != CU_OK;
 }
 
 cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, const char *stage,
                             cu_adapt_progress_fn progress, void *progress_ctx, cu_error *err)
 {
-    pool p;
+    tasks p;
     memset(&p, 0, sizeof p);
     p.n = n;
     p.fn = fn;
@@ -69,26 +64,19 @@ cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, con
     p.err_index = -1;
     if (pthread_mutex_init(&p.mu, NULL))
         return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "cannot create a mutex");
-    if (jobs > n)
-        jobs = n;
-    pthread_t *th = NULL;
-    int started = 0;
-    if (jobs > 1) {
-        th = malloc((size_t)jobs * sizeof *th);
-        if (th)
-            for (; started < jobs; started++)
-                if (pthread_create(&th[started], NULL, worker, &p))
-                    break;
-    }
-    if (started == 0)
-        worker(&p); /* one thread: this one */
-    for (int i = 0; i < started; i++)
-        pthread_join(th[i], NULL);
-    free(th);
+    static const cu_pool_fns fns = {NULL, task_run, NULL};
+    cu_error pe;
+    cu_error_clear(&pe);
+    cu_status st = cu_pool_run(n > 0 ? (size_t)n : 0, jobs, &fns, &p, NULL, &pe);
     pthread_mutex_destroy(&p.mu);
-    if (p.st && err)
-        *err = p.err;
-    return p.st;
+    if (p.st) { /* a task's own error, not the pool's "a task stopped the run" */
+        if (err)
+            *err = p.err;
+        return p.st;
+    }
+    if (st && err)
+        *err = pe;
+    return st;
 }
 
 /* ---- the table --------------------------------------------------------------------------- */
