@@ -72,6 +72,11 @@ int cu_adapt_gov_from_name(const char *name, cu_adapt_gov *g)
     return -1;
 }
 
+double cu_adapt_grid_value(double lo, double hi, int i, int n)
+{
+    return i == n - 1 ? hi : lo + (hi - lo) * i / (n - 1);
+}
+
 double cu_adapt_opening(const cu_cushion *c, double A)
 {
     double r = c->vent_area_max_m2 - c->vent_area_min_m2;
@@ -1015,8 +1020,8 @@ cu_status cu_adapt_worst_case(cu_adapt_ws *w, double A, const cu_adapt_box *b, c
     r->area_m2 = A;
     r->grid_n = n;
     for (int i = 0; i < n; i++) {
-        r->grid_mass_kg[i] = i == n - 1 ? b->m_hi : b->m_lo + (b->m_hi - b->m_lo) * i / (n - 1);
-        r->grid_velocity_m_s[i] = i == n - 1 ? b->v_hi : b->v_lo + (b->v_hi - b->v_lo) * i / (n - 1);
+        r->grid_mass_kg[i] = cu_adapt_grid_value(b->m_lo, b->m_hi, i, n);
+        r->grid_velocity_m_s[i] = cu_adapt_grid_value(b->v_lo, b->v_hi, i, n);
     }
     for (int pass = 0; pass <= two; pass++)
         for (int i = 0; i < n; i++)
@@ -1041,8 +1046,8 @@ cu_status cu_adapt_worst_case(cu_adapt_ws *w, double A, const cu_adapt_box *b, c
     for (int i = 0; wide && i < n; i++)
         for (int j = 0; j < n; j++) {
             cu_adapt_eval e;
-            double m = i == n - 1 ? ab->m_hi : ab->m_lo + (ab->m_hi - ab->m_lo) * i / (n - 1);
-            double v = j == n - 1 ? ab->v_hi : ab->v_lo + (ab->v_hi - ab->v_lo) * j / (n - 1);
+            double m = cu_adapt_grid_value(ab->m_lo, ab->m_hi, i, n);
+            double v = cu_adapt_grid_value(ab->v_lo, ab->v_hi, j, n);
             if ((st = cu_adapt_evaluate(w, A, m, v, CU_ADAPT_INNER, &e, err)))
                 goto out;
             if (evlist_push(&L[2], &e)) {

@@ -250,4 +250,8 @@ double cu_adapt_printed_area(const cu_cushion *c, double percent);
 /* Opening fraction of a vent area on this cushion. */
 double cu_adapt_opening(const cu_cushion *c, double area_m2);
 
+/* Node i of n >= 2 evenly spaced over [lo, hi], the last one hi exactly (no rounding of
+ * lo + (hi - lo)): the grids of the worst-case searches, the inspector and the maps. */
+double cu_adapt_grid_value(double lo, double hi, int i, int n);
+
 #endif

@@ -212,8 +212,6 @@ cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int 
 
 /* ---- maps -------------------------------------------------------------------------------- */
 
-static double grid_value(double lo, double hi, int i, int n) { return i == n - 1 ? hi : lo + (hi - lo) * i / (n - 1); }
-
 typedef struct {
     const cu_adapt_case *c;
     const cu_adapt_table *t;
@@ -320,9 +318,9 @@ cu_status cu_adapt_compute_maps(const cu_adapt_case *c, const cu_adapt_table *t,
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (maps)");
     }
     for (int i = 0; i < M->nm; i++)
-        M->mass_kg[i] = grid_value(t->mass_min_kg, t->mass_max_kg, i, M->nm);
+        M->mass_kg[i] = cu_adapt_grid_value(t->mass_min_kg, t->mass_max_kg, i, M->nm);
     for (int j = 0; j < M->nv; j++)
-        M->vel_m_s[j] = grid_value(t->vel_min_m_s, t->vel_max_m_s, j, M->nv);
+        M->vel_m_s[j] = cu_adapt_grid_value(t->vel_min_m_s, t->vel_max_m_s, j, M->nv);
     maps_ctx x = {c, t, M, c->opts, sims};
     x.opts.final_check = 0; /* maps are figures at the loops' tolerance (docs/adaptation.md) */
     cu_status st = cu_adapt_parallel((int)N, jobs, maps_task, &x, "maps", progress, progress_ctx, err);
@@ -437,9 +435,9 @@ cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_ta
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (sensitivity)");
     }
     for (int i = 0; i < S->nm; i++)
-        S->mass_kg[i] = grid_value(t->mass_min_kg, t->mass_max_kg, i, S->nm);
+        S->mass_kg[i] = cu_adapt_grid_value(t->mass_min_kg, t->mass_max_kg, i, S->nm);
     for (int j = 0; j < S->nv; j++)
-        S->vel_m_s[j] = grid_value(t->vel_min_m_s, t->vel_max_m_s, j, S->nv);
+        S->vel_m_s[j] = cu_adapt_grid_value(t->vel_min_m_s, t->vel_max_m_s, j, S->nv);
     cu_status st = cu_adapt_parallel((int)N, jobs, sens_task, &x, alt_position ? "sensitivity: position"
                                                                                : "sensitivity: impactor",
                                      progress, progress_ctx, err);

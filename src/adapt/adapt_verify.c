@@ -240,8 +240,8 @@ static cu_status search_box(const vctx *x, double A, double Ac, const cu_adapt_b
         double Ap = pass ? Ac : A;
         for (int i = 0; i < n; i++)
             for (int j = 0; j < n; j++) {
-                double m = i == n - 1 ? b->m_hi : b->m_lo + (b->m_hi - b->m_lo) * i / (n - 1);
-                double v = j == n - 1 ? b->v_hi : b->v_lo + (b->v_hi - b->v_lo) * j / (n - 1);
+                double m = cu_adapt_grid_value(b->m_lo, b->m_hi, i, n);
+                double v = cu_adapt_grid_value(b->v_lo, b->v_hi, j, n);
                 cu_verify_point p;
                 if ((st = run(x, Ap, m, v, 0, &p, sims, err)))
                     return st;
