@@ -527,3 +527,27 @@ TEST(adapt_case_errors_point_at_the_key)
     CHECK_INT(rc, 2);
     CHECK(strstr(buf, "domain") != NULL);
 }
+
+TEST(adapt_limits_hold_the_strictest_clearance_and_stability_limit)
+{
+    /* two clearance (stability) limits: the larger margin is held, in either order */
+    static cu_standard std;
+    memset(&std, 0, sizeof std);
+    std.gravity.value = 9.81;
+    std.n_limits = 4;
+    const double v[4] = {0.05, 0.02, 0.1, 0.3};
+    const cu_limit_kind k[4] = {CU_LIM_CLEARANCE, CU_LIM_CLEARANCE, CU_LIM_STABILITY, CU_LIM_STABILITY};
+    for (int i = 0; i < 4; i++) {
+        std.limits[i].kind = k[i];
+        std.limits[i].value = v[i];
+        std.limits[i].lower = 1;
+        std.limits[i].curve = -1;
+        std.limits[i].deciding = std.limits[i].applies = 1;
+    }
+    cu_adapt_limits l;
+    cu_error err;
+    cu_error_clear(&err);
+    CHECK(cu_adapt_limits_from_standard(&std, &l, &err) == CU_OK);
+    CHECK_NEAR(l.clearance_margin_m, 0.05, 1e-15);
+    CHECK_NEAR(l.stability_margin, 0.3, 1e-15);
+}

@@ -31,16 +31,21 @@ cu_status cu_adapt_limits_from_standard(const cu_standard *std, cu_adapt_limits 
         l->clip_cumulative = std->clip_kind == CU_CLIP_CUMULATIVE;
         l->clip_duration_s = std->clip_duration.value;
     }
+    int have_clear = 0, have_stab = 0;
     for (int i = 0; i < std->n_limits; i++) {
         const cu_std_limit *x = &std->limits[i];
         /* ground contact and tip-over are always constraints of an adaptive setting (the paper's
          * basic condition); the standard gives the margins */
         if (x->kind == CU_LIM_CLIP && cu_std_limit_decides(x) && x->value < l->accel_limit_g)
             l->accel_limit_g = x->value;
-        else if (x->kind == CU_LIM_CLEARANCE && isfinite(x->value))
-            l->clearance_margin_m = x->value;
-        else if (x->kind == CU_LIM_STABILITY && isfinite(x->value))
-            l->stability_margin = x->value;
+        /* of several clearance (stability) limits the strictest is held, not the last listed */
+        else if (x->kind == CU_LIM_CLEARANCE && isfinite(x->value)) {
+            l->clearance_margin_m = have_clear ? fmax(l->clearance_margin_m, x->value) : x->value;
+            have_clear = 1;
+        } else if (x->kind == CU_LIM_STABILITY && isfinite(x->value)) {
+            l->stability_margin = have_stab ? fmax(l->stability_margin, x->value) : x->value;
+            have_stab = 1;
+        }
     }
     /* Every other deciding criterion must be held too.  A deciding envelope curve is held through
      * the clip limit: the clip curve c(T) does not increase with T (envelope.h), so for every T at
