@@ -8,14 +8,15 @@
 
 #include "adapt_uncert.h"
 #include "adapt_verify.h"
+#include "pool.h"
 #include "json.h"
 #include "solver.h"
 
-/* ---- thread pool ------------------------------------------------------------------------- */
+/* ---- tasks on the threads of pool.h ------------------------------------------------------ */
 
 typedef struct {
     pthread_mutex_t mu;
-    int n, next, done, stop;
+    int n, done;
     cu_adapt_task_fn fn;
     void *ctx;
     const char *stage;
@@ -24,41 +25,35 @@ typedef struct {
     int err_index;
     cu_status st;
     cu_error err;
-} pool;
+} tasks;
 
-static void *worker(void *arg)
+/* One task; its error stops the pool (pool.h), and of the tasks that failed the lowest index's
+ * error is the one reported, whatever the number of threads. */
+static int task_run(void *ctx, void *ws, size_t k)
 {
-    pool *p = arg;
-    for (;;) {
-        pthread_mutex_lock(&p->mu);
-        if (p->stop || p->next >= p->n) {
-            pthread_mutex_unlock(&p->mu);
-            break;
-        }
-        int i = p->next++;
-        pthread_mutex_unlock(&p->mu);
-        cu_error e;
-        cu_error_clear(&e);
-        cu_status st = p->fn(p->ctx, i, &e);
-        pthread_mutex_lock(&p->mu);
-        if (st && (p->err_index < 0 || i < p->err_index)) {
-            p->err_index = i;
-            p->st = st;
-            p->err = e;
-            p->stop = 1;
-        }
-        p->done++;
-        if (p->progress)
-            p->progress(p->pctx, p->stage, p->done, p->n);
-        pthread_mutex_unlock(&p->mu);
+    (void)ws;
+    tasks *p = ctx;
+    int i = (int)k;
+    cu_error e;
+    cu_error_clear(&e);
+    cu_status st = p->fn(p->ctx, i, &e);
+    pthread_mutex_lock(&p->mu);
+    if (st && (p->err_index < 0 || i < p->err_index)) {
+        p->err_index = i;
+        p->st = st;
+        p->err = e;
     }
-    return NULL;
+    p->done++;
+    if (p->progress)
+        p->progress(p->pctx, p->stage, p->done, p->n);
+    pthread_mutex_unlock(&p->mu);
+    return st != CU_OK;
 }
 
 cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, const char *stage,
                             cu_adapt_progress_fn progress, void *progress_ctx, cu_error *err)
 {
-    pool p;
+    tasks p;
     memset(&p, 0, sizeof p);
     p.n = n;
     p.fn = fn;
@@ -69,26 +64,19 @@ cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, con
     p.err_index = -1;
     if (pthread_mutex_init(&p.mu, NULL))
         return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "cannot create a mutex");
-    if (jobs > n)
-        jobs = n;
-    pthread_t *th = NULL;
-    int started = 0;
-    if (jobs > 1) {
-        th = malloc((size_t)jobs * sizeof *th);
-        if (th)
-            for (; started < jobs; started++)
-                if (pthread_create(&th[started], NULL, worker, &p))
-                    break;
-    }
-    if (started == 0)
-        worker(&p); /* one thread: this one */
-    for (int i = 0; i < started; i++)
-        pthread_join(th[i], NULL);
-    free(th);
+    static const cu_pool_fns fns = {NULL, task_run, NULL};
+    cu_error pe;
+    cu_error_clear(&pe);
+    cu_status st = cu_pool_run(n > 0 ? (size_t)n : 0, jobs, &fns, &p, NULL, &pe);
     pthread_mutex_destroy(&p.mu);
-    if (p.st && err)
-        *err = p.err;
-    return p.st;
+    if (p.st) { /* a task's own error, not the pool's "a task stopped the run" */
+        if (err)
+            *err = p.err;
+        return p.st;
+    }
+    if (st && err)
+        *err = pe;
+    return st;
 }
 
 /* ---- the table --------------------------------------------------------------------------- */
@@ -216,15 +204,13 @@ cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int 
      * point (adapt_uncert.h); the nominal one (point 0) was inspected above */
     for (int k = 1; !st && k < cu_adapt_unc_n_points(&c->uncert); k++) {
         cu_cushion ck;
-        cu_adapt_unc_cushion(c, k, &ck);
-        st = inspect_table(&ck, t, jobs, err);
+        if (!(st = cu_adapt_unc_cushion(c, k, &ck, err)))
+            st = inspect_table(&ck, t, jobs, err);
     }
     return st;
 }
 
 /* ---- maps -------------------------------------------------------------------------------- */
-
-static double grid_value(double lo, double hi, int i, int n) { return i == n - 1 ? hi : lo + (hi - lo) * i / (n - 1); }
 
 typedef struct {
     const cu_adapt_case *c;
@@ -332,9 +318,9 @@ cu_status cu_adapt_compute_maps(const cu_adapt_case *c, const cu_adapt_table *t,
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (maps)");
     }
     for (int i = 0; i < M->nm; i++)
-        M->mass_kg[i] = grid_value(t->mass_min_kg, t->mass_max_kg, i, M->nm);
+        M->mass_kg[i] = cu_adapt_grid_value(t->mass_min_kg, t->mass_max_kg, i, M->nm);
     for (int j = 0; j < M->nv; j++)
-        M->vel_m_s[j] = grid_value(t->vel_min_m_s, t->vel_max_m_s, j, M->nv);
+        M->vel_m_s[j] = cu_adapt_grid_value(t->vel_min_m_s, t->vel_max_m_s, j, M->nv);
     maps_ctx x = {c, t, M, c->opts, sims};
     x.opts.final_check = 0; /* maps are figures at the loops' tolerance (docs/adaptation.md) */
     cu_status st = cu_adapt_parallel((int)N, jobs, maps_task, &x, "maps", progress, progress_ctx, err);
@@ -449,9 +435,9 @@ cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_ta
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (sensitivity)");
     }
     for (int i = 0; i < S->nm; i++)
-        S->mass_kg[i] = grid_value(t->mass_min_kg, t->mass_max_kg, i, S->nm);
+        S->mass_kg[i] = cu_adapt_grid_value(t->mass_min_kg, t->mass_max_kg, i, S->nm);
     for (int j = 0; j < S->nv; j++)
-        S->vel_m_s[j] = grid_value(t->vel_min_m_s, t->vel_max_m_s, j, S->nv);
+        S->vel_m_s[j] = cu_adapt_grid_value(t->vel_min_m_s, t->vel_max_m_s, j, S->nv);
     cu_status st = cu_adapt_parallel((int)N, jobs, sens_task, &x, alt_position ? "sensitivity: position"
                                                                                : "sensitivity: impactor",
                                      progress, progress_ctx, err);

@@ -85,7 +85,8 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
     *sims += with_errors ? 2 : 1;
     double gs = x->base.ambient.gravity_m_s2 / x->lim.gravity_m_s2;
     if (st == CU_OK) {
-        p->ok = 1;
+        /* an impact not over at solver.max_time did not finish: its figures hold nothing */
+        p->ok = r.end != CU_END_MAX_TIME;
         p->consistent = 1;
         p->accel_g = clip_level(&ser, &x->lim) * gs;
         p->ground_contact = r.ground_contact;
@@ -239,8 +240,8 @@ static cu_status search_box(const vctx *x, double A, double Ac, const cu_adapt_b
         double Ap = pass ? Ac : A;
         for (int i = 0; i < n; i++)
             for (int j = 0; j < n; j++) {
-                double m = i == n - 1 ? b->m_hi : b->m_lo + (b->m_hi - b->m_lo) * i / (n - 1);
-                double v = j == n - 1 ? b->v_hi : b->v_lo + (b->v_hi - b->v_lo) * j / (n - 1);
+                double m = cu_adapt_grid_value(b->m_lo, b->m_hi, i, n);
+                double v = cu_adapt_grid_value(b->v_lo, b->v_hi, j, n);
                 cu_verify_point p;
                 if ((st = run(x, Ap, m, v, 0, &p, sims, err)))
                     return st;
