@@ -107,6 +107,30 @@ typedef struct {
     double mass[CU_MAX_CHAMBERS], U[CU_MAX_CHAMBERS], p[CU_MAX_CHAMBERS], T[CU_MAX_CHAMBERS];
 } gas_state;
 
+/* Floors of the gas state: trial steps of the integrator may probe states past the physical
+ * range; clamping keeps them finite so the error control rejects them instead of the run
+ * crashing.  Volume: a fraction of the chamber's initial volume (dimensionless); internal energy
+ * in J, mass in kg (both far below any real chamber's: ~1e4 J, ~1 kg). */
+#define CU_VMIN_FRAC 1e-9
+#define CU_UMIN_J 1e-9
+#define CU_MASSMIN_KG 1e-12
+
+/* Chamber i's clamped volume (m^3) from the depression's volumes Vd at the chamber tops, and
+ * its clamped internal energy (J): shared by chambers() and cu_model_force_p, so that both give
+ * the same pressures to the bit. */
+static double chamber_volume(const cu_model *m, int i, const double Vd[])
+{
+    double V = m->vol0_m3[i] - (Vd[i] - Vd[i + 1]);
+    double Vmin = CU_VMIN_FRAC * m->vol0_m3[i];
+    return V > Vmin ? V : Vmin;
+}
+
+static double chamber_energy(const cu_model *m, int i, const double y[])
+{
+    double U = y[m->iU[i]];
+    return U > CU_UMIN_J ? U : CU_UMIN_J;
+}
+
 static void chambers(const cu_model *m, const double y[], gas_state *g)
 {
     double x = y[m->ix];
@@ -116,16 +140,11 @@ static void chambers(const cu_model *m, const double y[], gas_state *g)
     for (int i = 0; i <= m->n_ch; i++)
         cu_geom_eval(&m->geom, x - m->depth_m[i], &A[i], &Vd[i]);
     for (int i = 0; i < m->n_ch; i++) {
-        double V = m->vol0_m3[i] - (Vd[i] - Vd[i + 1]);
-        /* Trial steps of the integrator may probe states past the physical range; clamping keeps
-         * them finite so the error control rejects them instead of the run crashing. */
-        double Vmin = 1e-9 * m->vol0_m3[i];
-        g->V[i] = V > Vmin ? V : Vmin;
+        g->V[i] = chamber_volume(m, i, Vd);
         g->mdvdx[i] = A[i] - A[i + 1];
         double mass = m->im[i] >= 0 ? y[m->im[i]] : m->mass_const_kg[i];
-        double U = y[m->iU[i]];
-        g->mass[i] = mass > 1e-12 ? mass : 1e-12;
-        g->U[i] = U > 1e-9 ? U : 1e-9;
+        g->mass[i] = mass > CU_MASSMIN_KG ? mass : CU_MASSMIN_KG;
+        g->U[i] = chamber_energy(m, i, y);
         g->p[i] = (m->gas.gamma - 1.0) * g->U[i] / g->V[i];
         g->T[i] = g->U[i] / (g->mass[i] * m->gas.cv_J_kgK);
     }
@@ -225,22 +244,18 @@ double cu_model_force_p(const cu_model *m, const double y[], double p_Pa[])
         cu_geom_eval(&m->geom, x - m->depth_m[i], &A[i], &Vd[i]);
     double F = 0.0;
     for (int i = 0; i < m->n_ch; i++) {
-        double V = m->vol0_m3[i] - (Vd[i] - Vd[i + 1]);
-        double Vmin = 1e-9 * m->vol0_m3[i];
-        V = V > Vmin ? V : Vmin;
-        double U = y[m->iU[i]];
-        U = U > 1e-9 ? U : 1e-9;
-        p_Pa[i] = (m->gas.gamma - 1.0) * U / V;
+        p_Pa[i] = (m->gas.gamma - 1.0) * chamber_energy(m, i, y) / chamber_volume(m, i, Vd);
         F += (p_Pa[i] - m->p_amb_Pa) * (A[i] - A[i + 1]);
     }
     return F;
 }
 
+/* The event functions call this several times a step: the force-only path, without the
+ * temperatures and masses the full gas state computes (the same number, cu_model_force_p). */
 double cu_model_force(const cu_model *m, const double y[])
 {
-    gas_state g;
-    chambers(m, y, &g);
-    return force_of(m, &g);
+    double p[CU_MAX_CHAMBERS];
+    return cu_model_force_p(m, y, p);
 }
 
 void cu_model_observe(const cu_model *m, const double y[], cu_obs *o)
