@@ -504,12 +504,23 @@ static event_kind terminal_between(const cu_model *m, const double *ya, const do
     return EV_MAXCOMP;
 }
 
+/* Any terminal event, ground contact first, between two states by the signs at the two. */
+static event_kind terminal_any(const cu_model *m, const double *ya, const double *yb)
+{
+    return crossed(m, EV_GROUND, ya, yb) ? EV_GROUND : terminal_between(m, ya, yb);
+}
+
 /* Such an event can begin and end inside one step -- the rest conditions holding for less than a
  * step -- where the signs at the step's ends do not show it (with a 5 ms cap a demonstrator
  * scene missed its rest and sank on for 76 ms).  The step (t0, y0, f0) -> (t1, y1, f1) is
  * scanned every CU_EVENT_SCAN_S on the cubic Hermite of its ends; a crossing seen there is
  * confirmed on the state integrated to that point, which then closes the event's bracket
- * (*tb, yb, fb).  Returns the event, EV_MAXCOMP when none; *fail on an integration failure. */
+ * (*tb, yb, fb).  Ground contact is scanned for too: the caller's interior-maximum test checks
+ * the integrated state at the cubic's maximum only, and where the solution's peak is elsewhere in
+ * the step it can stay short of the ground while a scan point past the ground shows the contact
+ * (a miss is on the unsafe side: the body reported stopped short of the ground).  The scan reads
+ * the same cubic, so a dip the cubic does not show at all is still not seen; the step cap keeps
+ * such dips small.  Returns the event, EV_MAXCOMP when none; *fail on an integration failure. */
 static event_kind terminal_inside(ctx *c, double t0, const double *y0, const double *f0, double t1, const double *y1,
                                   const double *f1, double *tb, double *yb, double *fb, int *fail)
 {
@@ -523,14 +534,14 @@ static event_kind terminal_inside(ctx *c, double t0, const double *y0, const dou
         double s = (double)j / q;
         for (int i = 0; i < n; i++)
             ys[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
-        event_kind k = terminal_between(m, ya, ys);
+        event_kind k = terminal_any(m, ya, ys);
         if (k != EV_MAXCOMP) {
             double tj = t0 + s * h;
             if (advance(c, t0, y0, tj, yb) != GSL_SUCCESS) {
                 *fail = 1;
                 return EV_MAXCOMP;
             }
-            if (terminal_between(m, y0, yb) == k) {
+            if (terminal_any(m, y0, yb) == k) {
                 *tb = tj;
                 cu_model_rhs(tj, yb, fb, m);
                 return k;
