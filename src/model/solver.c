@@ -837,8 +837,9 @@ double cu_solver_step_cap_s(const cu_solver_opts *opts, double height_m, double 
 }
 
 /* The dense output and cap of one method.  The explicit Runge-Kutta methods get the quintic and
- * cu_solver_step_cap_s.  The others keep the cubic and half that cap, at most the 1 ms they were
- * validated with (the check run's halved cap still halves theirs, errest.c): on a stiff problem,
+ * cu_solver_step_cap_s.  The others keep the cubic and half that cap: at most 1 ms, the cap they were
+ * validated with, under the default max_step of 2 ms; a scene's larger max_step raises it (the
+ * check run's halved cap still halves theirs, errest.c).  On a stiff problem,
  * which is what they are for, an implicit method's steps leave the fast modes' residual in f, and
  * y'' = J f multiplies it by the stiff eigenvalues (huge vents, bsimp: a 1.4 g peak from the
  * quintic where the converged one is 0.0045 g); and their error control misjudges large steps
