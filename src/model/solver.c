@@ -304,6 +304,19 @@ static int advance(ctx *c, double t0, const double *y0, double t_target, double 
  * fell below ambient): the sheet cannot pull, the body leaves it.  Terminal, like separation. */
 typedef enum { EV_MAXCOMP, EV_GROUND, EV_SEPARATION, EV_REST, EV_LIFTOFF, EV_DEPTH } event_kind;
 
+/* The lift-off and rest event functions from the contact force F (N) at y. */
+static double liftoff_of(const cu_model *m, double F) { return F / (m->body_mass_kg * m->gravity_m_s2); }
+
+static double rest_of(const cu_model *m, const double *y, double F)
+{
+    /* <= 0 when both rest conditions hold; each term is relative to its own threshold */
+    double v_rest = fmax(CU_REST_SPEED_FRAC * fabs(m->y0[m->iv]), CU_REST_SPEED_MIN_M_S);
+    double W = m->body_mass_kg * m->gravity_m_s2;
+    double a = (fabs(y[m->iv]) - v_rest) / v_rest;
+    double b = (fabs(F - W) - CU_REST_FORCE_FRAC * W) / (CU_REST_FORCE_FRAC * W);
+    return a > b ? a : b;
+}
+
 /* Event function: its zero is the event; values carry the sign convention "positive before". */
 static double ev_value(const cu_model *m, int k, const double *y)
 {
@@ -311,15 +324,8 @@ static double ev_value(const cu_model *m, int k, const double *y)
     case EV_MAXCOMP: return y[m->iv];
     case EV_GROUND: return m->clear0_m - y[m->ix];
     case EV_SEPARATION: return y[m->ix];
-    case EV_LIFTOFF: return cu_model_force(m, y) / (m->body_mass_kg * m->gravity_m_s2);
-    case EV_REST: {
-        /* <= 0 when both rest conditions hold; each term is relative to its own threshold */
-        double v_rest = fmax(CU_REST_SPEED_FRAC * fabs(m->y0[m->iv]), CU_REST_SPEED_MIN_M_S);
-        double W = m->body_mass_kg * m->gravity_m_s2;
-        double a = (fabs(y[m->iv]) - v_rest) / v_rest;
-        double b = (fabs(cu_model_force(m, y) - W) - CU_REST_FORCE_FRAC * W) / (CU_REST_FORCE_FRAC * W);
-        return a > b ? a : b;
-    }
+    case EV_LIFTOFF: return liftoff_of(m, cu_model_force(m, y));
+    case EV_REST: return rest_of(m, y, cu_model_force(m, y));
     default: return y[m->ix] - m->depth_m[k - EV_DEPTH];
     }
 }
@@ -491,23 +497,42 @@ static int crossed_depth(const ctx *c, int i, const double *ya, const double *yb
     return (a > 0) != (b > 0) || b == 0;
 }
 
+/* The terminal event functions at one state (ev_value's, bit for bit), from one force: the
+ * in-step scan compares each point with the one before, and evaluating them afresh for both
+ * cost four forces a point where one does. */
+typedef struct {
+    double ground, sep, lift, rest, v;
+} term_vals;
+
+static void term_values(const cu_model *m, const double *y, term_vals *g)
+{
+    double F = cu_model_force(m, y);
+    g->ground = ev_value(m, EV_GROUND, y);
+    g->sep = ev_value(m, EV_SEPARATION, y);
+    g->lift = liftoff_of(m, F);
+    g->rest = rest_of(m, y, F);
+    g->v = y[m->iv];
+}
+
+#define CROSSED(a, b) ((a) > 0 && (b) <= 0) /* = crossed() on the values */
+
 /* The terminal event other than ground contact (separation, lift-off, rest) between two states,
  * by the signs at the two; EV_MAXCOMP when none. */
-static event_kind terminal_between(const cu_model *m, const double *ya, const double *yb)
+static event_kind terminal_between_v(const term_vals *a, const term_vals *b)
 {
-    if (ya[m->ix] > 0 && crossed(m, EV_SEPARATION, ya, yb))
+    if (CROSSED(a->sep, b->sep))
         return EV_SEPARATION;
-    if (yb[m->iv] < 0 && crossed(m, EV_LIFTOFF, ya, yb))
+    if (b->v < 0 && CROSSED(a->lift, b->lift))
         return EV_LIFTOFF;
-    if (crossed(m, EV_REST, ya, yb))
+    if (CROSSED(a->rest, b->rest))
         return EV_REST;
     return EV_MAXCOMP;
 }
 
-/* Any terminal event, ground contact first, between two states by the signs at the two. */
-static event_kind terminal_any(const cu_model *m, const double *ya, const double *yb)
+/* Any terminal event, ground contact first. */
+static event_kind terminal_any_v(const term_vals *a, const term_vals *b)
 {
-    return crossed(m, EV_GROUND, ya, yb) ? EV_GROUND : terminal_between(m, ya, yb);
+    return CROSSED(a->ground, b->ground) ? EV_GROUND : terminal_between_v(a, b);
 }
 
 /* Such an event can begin and end inside one step -- the rest conditions holding for less than a
@@ -521,34 +546,37 @@ static event_kind terminal_any(const cu_model *m, const double *ya, const double
  * (a miss is on the unsafe side: the body reported stopped short of the ground).  The scan reads
  * the same cubic, so a dip the cubic does not show at all is still not seen; the step cap keeps
  * such dips small.  Returns the event, EV_MAXCOMP when none; *fail on an integration failure. */
-static event_kind terminal_inside(ctx *c, double t0, const double *y0, const double *f0, double t1, const double *y1,
-                                  const double *f1, double *tb, double *yb, double *fb, int *fail)
+static event_kind terminal_inside(ctx *c, double t0, const double *y0, const double *f0, const term_vals *g0,
+                                  double t1, const double *y1, const double *f1, double *tb, double *yb, double *fb,
+                                  int *fail)
 {
     cu_model *m = c->m;
     int n = m->dim;
     double h = t1 - t0;
     int q = (int)ceil(h / CU_EVENT_SCAN_S);
-    double ya[CU_MAX_STATE], ys[CU_MAX_STATE];
-    memcpy(ya, y0, n * sizeof *ya);
+    double ys[CU_MAX_STATE];
+    term_vals ga = *g0, gs, gb;
     for (int j = 1; j < q; j++) {
         double s = (double)j / q;
         for (int i = 0; i < n; i++)
             ys[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
-        event_kind k = terminal_any(m, ya, ys);
+        term_values(m, ys, &gs);
+        event_kind k = terminal_any_v(&ga, &gs);
         if (k != EV_MAXCOMP) {
             double tj = t0 + s * h;
             if (advance(c, t0, y0, tj, yb) != GSL_SUCCESS) {
                 *fail = 1;
                 return EV_MAXCOMP;
             }
-            if (terminal_any(m, y0, yb) == k) {
+            term_values(m, yb, &gb);
+            if (terminal_any_v(g0, &gb) == k) {
                 *tb = tj;
                 cu_model_rhs(tj, yb, fb, m);
                 return k;
             }
             /* the interpolant's sign was not the solution's: scan on */
         }
-        memcpy(ya, ys, n * sizeof *ya);
+        ga = gs;
     }
     return EV_MAXCOMP;
 }
@@ -729,11 +757,13 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
             memcpy(fb, f, n * sizeof *fb);
         }
         event_kind term = EV_MAXCOMP;
+        term_vals gprev, gend;
         if (ground_inside || crossed(m, EV_GROUND, yprev, y))
             term = EV_GROUND;
-        else if ((term = terminal_between(m, yprev, y)) == EV_MAXCOMP) {
+        else if (term_values(m, yprev, &gprev), term_values(m, y, &gend),
+                 (term = terminal_between_v(&gprev, &gend)) == EV_MAXCOMP) {
             int fail = 0;
-            term = terminal_inside(c, t0, yprev, fprev, t, y, f, &tb, yb, fb, &fail);
+            term = terminal_inside(c, t0, yprev, fprev, &gprev, t, y, f, &tb, yb, fb, &fail);
             if (fail) {
                 status = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "event location failed");
                 goto done;
