@@ -18,7 +18,6 @@
 #define CU_ERR_STEP_Q 2.0
 #define CU_ERR_SAMPLE_Q 2.0
 #define CU_ERR_FACTOR 2.0
-#define CU_DEFAULT_SAMPLE_S 2e-5 /* = simulate.c's default */
 /* The floor never falls below a few units of rounding of the figure. */
 #define CU_ERR_ULPS (8.0 * DBL_EPSILON)
 

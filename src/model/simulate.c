@@ -8,7 +8,6 @@
 
 #include "metrics.h"
 
-#define CU_DEFAULT_SAMPLE_S 2e-5
 /* After separation the body flies free: the accelerometer reads 0.  The signal is extended by
  * this much zero so that windows (3 ms clip, HIC, the clip curve up to 150 ms) may reach past
  * a short contact. */

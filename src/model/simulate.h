@@ -55,6 +55,10 @@ enum {
     CU_SIM_DENSE_CHECK = 1u << 3, /* measure the dense output's error at every step's midpoint */
 };
 
+/* The default resampling interval, s (50 kHz); one constant for simulate.c and for errest.c,
+ * whose check run must halve the interval the run actually used. */
+#define CU_DEFAULT_SAMPLE_S 2e-5
+
 typedef struct {
     unsigned what;             /* CU_SIM_* flags */
     double sample_interval_s;  /* dense resampling; 0 = default (2e-5 s) */
