@@ -104,13 +104,13 @@ cu_status cu_convergence_run(const cu_scene *scene, const cu_method *methods, in
     if (repeat < 1)
         repeat = 1;
     cu_scene ref_scene = *scene;
-    ref_scene.solver.max_steps = scene->solver.max_steps * 20;
+    /* the step budget: 20x for rtol 1e-12, 20x more for the 0.1 ms cap below (20x the 2 ms default) */
+    ref_scene.solver.max_steps = scene->solver.max_steps * 20 * 20;
     /* The reference must be much finer than every discretisation the study measures, the step
      * cap included: at the scene's cap the dense output of an implicit method (cubic Hermite)
      * alone is off by ~1e-5 in the 3 ms clip, whatever the tolerance. */
     if (!(ref_scene.solver.max_step_s > 0) || ref_scene.solver.max_step_s > CU_CONV_REF_MAX_STEP_S)
         ref_scene.solver.max_step_s = CU_CONV_REF_MAX_STEP_S;
-    ref_scene.solver.max_steps *= 20;
     cu_sim_result r;
     S->ref_rtol = CU_CONV_REF_RTOL;
     cu_progress_begin(progress, "convergence", (size_t)(2 + n_methods * n_rtols));
