@@ -210,6 +210,7 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
             cu_scene chk;
             cu_sim_opts co;
             cu_sim_check_settings(s, &so, &chk, &co);
+            cu_sim_check_follow_run(s, &r, &chk);
             cu_sim_result r2;
             cu_error e3;
             cu_error_clear(&e3);

@@ -110,6 +110,7 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
             cu_scene chk;
             cu_sim_opts co;
             cu_sim_check_settings(s, &so, &chk, &co);
+            cu_sim_check_follow_run(s, &r, &chk);
             cu_sim_result r2;
             cu_error e3;
             cu_error_clear(&e3);

@@ -36,6 +36,18 @@ void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_sc
     check_opts->what &= ~(unsigned)CU_SIM_SERIES;
 }
 
+void cu_sim_check_follow_run(const cu_scene *scene, const cu_sim_result *r, cu_scene *check)
+{
+    if (scene->solver.method == CU_METHOD_AUTO && r->run.stiff_switch) {
+        /* The run's figures are bsimp's, at rtol/100 and half the cap with the cubic (solver.c):
+         * a check left on auto could stay explicit and take rk8pd at rtol/100 with the same
+         * step cap, refining neither the tolerance nor the cap that produced the figures.  The
+         * check refines the implicit run itself. */
+        check->solver.method = CU_METHOD_BSIMP;
+        check->solver.rtol = fmax(check->solver.rtol / CU_ERR_TIGHTEN, CU_ERR_MIN_RTOL);
+    }
+}
+
 double cu_sim_accel_error_g(double f, double f_check, const cu_sim_errors *e)
 {
     if (!e->consistent || !isfinite(f) || !isfinite(f_check))
@@ -127,14 +139,7 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
     cu_scene tight;
     cu_sim_opts o2;
     cu_sim_check_settings(scene, opts, &tight, &o2);
-    if (scene->solver.method == CU_METHOD_AUTO && r->run.stiff_switch) {
-        /* The run's figures are bsimp's, at rtol/100 and half the cap with the cubic (solver.c):
-         * a check left on auto could stay explicit and take rk8pd at rtol/100 with the same
-         * step cap, refining neither the tolerance nor the cap that produced the figures.  The
-         * check refines the implicit run itself. */
-        tight.solver.method = CU_METHOD_BSIMP;
-        tight.solver.rtol = fmax(tight.solver.rtol / CU_ERR_TIGHTEN, CU_ERR_MIN_RTOL);
-    }
+    cu_sim_check_follow_run(scene, r, &tight);
     o2.what |= CU_SIM_CLIP_CURVE;
     e->ref_rtol = tight.solver.rtol;
     e->check_max_step_s = tight.solver.max_step_s;

@@ -46,6 +46,10 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
 /* The scene and options of the check run (for callers that evaluate their own figure on it, so
  * that every check run refines the same knobs). */
 void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_scene *check, cu_sim_opts *check_opts);
+/* ... then made to follow the run r of scene: when auto switched that run to the implicit
+ * method, the check refines the implicit run (bsimp, its tolerance tightened once more) instead
+ * of running auto, which could stay explicit at the same cap and tolerance. */
+void cu_sim_check_follow_run(const cu_scene *scene, const cu_sim_result *r, cu_scene *check);
 
 /* The bar of an acceleration figure (g) that a caller computes itself from the run's samples
  * (e.g. a clip at another duration than 3 ms), f in the run and f_check in the check run of
