@@ -18,7 +18,6 @@
 #define CU_ERR_STEP_Q 2.0
 #define CU_ERR_SAMPLE_Q 2.0
 #define CU_ERR_FACTOR 2.0
-#define CU_DEFAULT_SAMPLE_S 2e-5 /* = simulate.c's default */
 /* The floor never falls below a few units of rounding of the figure. */
 #define CU_ERR_ULPS (8.0 * DBL_EPSILON)
 
@@ -35,6 +34,18 @@ void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_sc
     double dt = check_opts->sample_interval_s > 0 ? check_opts->sample_interval_s : CU_DEFAULT_SAMPLE_S;
     check_opts->sample_interval_s = dt / CU_ERR_SAMPLE_Q;
     check_opts->what &= ~(unsigned)CU_SIM_SERIES;
+}
+
+void cu_sim_check_follow_run(const cu_scene *scene, const cu_sim_result *r, cu_scene *check)
+{
+    if (scene->solver.method == CU_METHOD_AUTO && r->run.stiff_switch) {
+        /* The run's figures are bsimp's, at rtol/100 and half the cap with the cubic (solver.c):
+         * a check left on auto could stay explicit and take rk8pd at rtol/100 with the same
+         * step cap, refining neither the tolerance nor the cap that produced the figures.  The
+         * check refines the implicit run itself. */
+        check->solver.method = CU_METHOD_BSIMP;
+        check->solver.rtol = fmax(check->solver.rtol / CU_ERR_TIGHTEN, CU_ERR_MIN_RTOL);
+    }
 }
 
 double cu_sim_accel_error_g(double f, double f_check, const cu_sim_errors *e)
@@ -128,6 +139,7 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
     cu_scene tight;
     cu_sim_opts o2;
     cu_sim_check_settings(scene, opts, &tight, &o2);
+    cu_sim_check_follow_run(scene, r, &tight);
     o2.what |= CU_SIM_CLIP_CURVE;
     e->ref_rtol = tight.solver.rtol;
     e->check_max_step_s = tight.solver.max_step_s;
