@@ -1,4 +1,7 @@
 /* test_units.c -- "number unit" parsing into SI, dimensions and their names. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "tst.h"
@@ -193,4 +196,27 @@ TEST(units_dimension_names)
     CHECK(cu_dim_equal(CU_DIM_ACCEL, CU_DIM(0, 1, -2, 0, 0)));
     CHECK(!cu_dim_equal(CU_DIM_ACCEL, CU_DIM_ACCEL_G));
     CHECK(!cu_dim_equal(CU_DIM_NONE, CU_DIM_ANGLE));
+}
+
+/* Safe-side rounding of printed figures: an upper bound never prints below the value, a lower
+ * bound never above it -- beyond rounding noise: a value within 1e-9 of a printed grid point is
+ * that point (so a computed 58.000000000001 g prints 58.0, not 58.1). */
+TEST(units_round_safe_never_rounds_toward_the_unsafe_side)
+{
+    CHECK_NEAR(cu_round_safe(60.04, 3, 1), 60.1, 1e-12);
+    CHECK_NEAR(cu_round_safe(60.04, 3, 0), 60.0, 1e-12);
+    CHECK_NEAR(cu_round_safe(0.16171, 3, 0), 0.161, 1e-15);
+    CHECK_NEAR(cu_round_safe(9.9951e-4, 3, 1), 1.0e-3, 1e-18);
+    CHECK_NEAR(cu_round_safe(58.0, 3, 1), 58.0, 1e-12);
+    CHECK_NEAR(cu_round_safe(-1.234, 3, 1), -1.23, 1e-12);
+    CHECK(isinf(cu_round_safe(INFINITY, 3, 1)) && isnan(cu_round_safe(NAN, 3, 0)));
+    for (double x = 1e-5; x < 1e3; x *= 1.37) {
+        char buf[32];
+        snprintf(buf, sizeof buf, "%.3g", cu_round_safe(x, 3, 1));
+        CHECK(strtod(buf, NULL) >= x * (1 - 1e-9));
+        CHECK(strtod(buf, NULL) < x * 1.01); /* one step of the last digit at most */
+        snprintf(buf, sizeof buf, "%.3g", cu_round_safe(x, 3, 0));
+        CHECK(strtod(buf, NULL) <= x * (1 + 1e-9));
+        CHECK(strtod(buf, NULL) > x * 0.99);
+    }
 }

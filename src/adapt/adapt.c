@@ -287,18 +287,6 @@ static const char *const viol_names[CU_VIOL_COUNT] = {"ground_contact", "clearan
 
 const char *cu_adapt_viol_name(int i) { return i >= 0 && i < CU_VIOL_COUNT ? viol_names[i] : "unknown"; }
 
-double cu_adapt_round_safe(double x, int digits, int up)
-{
-    if (!isfinite(x) || x == 0.0)
-        return x;
-    double p = pow(10.0, floor(log10(fabs(x))) - digits + 1);
-    double q = x / p;
-    /* a quotient within rounding noise of a whole number is that number (no 1-ulp step away) */
-    if (fabs(q - round(q)) < 1e-9 * fabs(q))
-        q = round(q);
-    return (up ? ceil(q) : floor(q)) * p;
-}
-
 void cu_adapt_viol_text(int bits, char *buf, size_t size)
 {
     size_t n = 0;

@@ -111,10 +111,6 @@ enum {
 #define CU_VIOL_COUNT 5
 const char *cu_adapt_viol_name(int bit_index); /* "ground_contact", ..., "clip_acceleration", "overlap_rule" */
 
-/* x rounded to `digits` significant digits toward the safe side: up for a figure that must stay
- * below a limit (acceleration, force), down for one that must stay above (clearance, margin).
- * Print the result with "%.<digits>g". */
-double cu_adapt_round_safe(double x, int digits, int up);
 
 /* "clearance_margin, clip_acceleration" ("" for none). */
 void cu_adapt_viol_text(int bits, char *buf, size_t size);

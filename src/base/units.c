@@ -559,3 +559,15 @@ int cu_units_is_plain_number(const char *t)
         end++;
     return *end == '\0';
 }
+
+double cu_round_safe(double x, int digits, int up)
+{
+    if (!isfinite(x) || x == 0.0)
+        return x;
+    double p = pow(10.0, floor(log10(fabs(x))) - digits + 1);
+    double q = x / p;
+    /* a quotient within rounding noise of a whole number is that number (no 1-ulp step away) */
+    if (fabs(q - round(q)) < 1e-9 * fabs(q))
+        q = round(q);
+    return (up ? ceil(q) : floor(q)) * p;
+}

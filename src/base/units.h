@@ -78,4 +78,9 @@ int cu_units_is_plain_number(const char *text);
  * is none: the one number syntax of every input (hex, inf and nan are not numbers). */
 size_t cu_units_number_length(const char *s);
 
+/* x rounded to `digits` significant digits toward the safe side: up for a figure that must stay
+ * below a limit (acceleration, force, an upper bound of a failure probability), down for one
+ * that must stay above (clearance, margin, a lower bound).  Print the result with "%.<digits>g". */
+double cu_round_safe(double x, int digits, int up);
+
 #endif

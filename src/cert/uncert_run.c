@@ -4,6 +4,7 @@
 #include "progress.h"
 
 #include "pool.h"
+#include "units.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -439,19 +440,20 @@ static cu_status run_one(evaluator *ev, cu_unc_scene *s)
         s->pf_upper = s->outside_box;
     if (s->pf_upper < u->target_pf) {
         s->prob = CU_VERDICT_PASS;
+        /* printed bounds rounded outwards (an upper bound up, a lower one down): what is printed holds */
         snprintf(s->prob_reason, sizeof s->prob_reason, "P(fail) <= %.3g < target %.3g (%ld of %zu samples fail%s)",
-                 s->pf_upper, u->target_pf, s->mc_fail, N,
+                 cu_round_safe(s->pf_upper, 3, 1), u->target_pf, s->mc_fail, N,
                  s->pf_upper < s->pf_hi ? "; bound from the robust box" : "");
     } else if (s->pf_lo > u->target_pf) {
         s->prob = CU_VERDICT_FAIL;
         snprintf(s->prob_reason, sizeof s->prob_reason, "P(fail) >= %.3g > target %.3g (%ld of %zu samples fail%s)",
-                 s->pf_lo, u->target_pf, s->mc_fail, N,
+                 cu_round_safe(s->pf_lo, 3, 0), u->target_pf, s->mc_fail, N,
                  s->mc_stopped ? "; decided early, bound at the confidence of the sequential looks" : "");
     } else {
         s->prob = CU_VERDICT_INCONCLUSIVE;
         snprintf(s->prob_reason, sizeof s->prob_reason,
                  "P(fail) in [%.3g, %.3g] straddles the target %.3g (%ld of %zu samples fail): more samples decide",
-                 s->pf_lo, s->pf_upper, u->target_pf, s->mc_fail, N);
+                 cu_round_safe(s->pf_lo, 3, 0), cu_round_safe(s->pf_upper, 3, 1), u->target_pf, s->mc_fail, N);
     }
     s->cpu_s = cpu_now() - t0;
     return CU_OK;
@@ -743,7 +745,8 @@ void cu_unc_print_table(FILE *fp, const cu_unc_result *r, const cu_certification
                               k->worst_x[i]);
         }
         fprintf(fp, "%4zu  %-34.34s  %-12s  %-12s  %-14.3g  %-12s  %s\n", s + 1, cert->scenes[sc->scene].id,
-                cu_verdict_name(sc->nominal), cu_verdict_name(sc->robust), sc->pf_upper, cu_verdict_name(sc->prob),
+                cu_verdict_name(sc->nominal), cu_verdict_name(sc->robust), cu_round_safe(sc->pf_upper, 3, 1),
+                cu_verdict_name(sc->prob),
                 worst);
     }
     fprintf(fp, "over the uncertainty: robust %s, probabilistic %s (%ld simulations, %.2f s wall)\n",

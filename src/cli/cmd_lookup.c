@@ -234,10 +234,10 @@ int cu_cmd_lookup(int argc, char **argv)
            "whole box with its error bar:\n",
            t->delta_kg, t->epsilon_m_s, id);
     /* bounds, rounded toward the unsafe figure so the printed number is still one */
-    printf("  clip acceleration %.4g g, 3 ms clip force %.5g N, clearance %.4g m", cu_adapt_round_safe(r.worst_accel_g, 4, 1),
-           cu_adapt_round_safe(r.worst_force_N, 5, 1), cu_adapt_round_safe(r.worst_clearance_m, 4, 0));
+    printf("  clip acceleration %.4g g, 3 ms clip force %.5g N, clearance %.4g m", cu_round_safe(r.worst_accel_g, 4, 1),
+           cu_round_safe(r.worst_force_N, 5, 1), cu_round_safe(r.worst_clearance_m, 4, 0));
     if (isfinite(r.worst_stability))
-        printf(", stability margin %.3g", cu_adapt_round_safe(r.worst_stability, 3, 0));
+        printf(", stability margin %.3g", cu_round_safe(r.worst_stability, 3, 0));
     printf("\n");
     if (!r.error_box_inside)
         printf("  (the error box reaches beyond area %s's box: bounded for the part inside it; the rest lies in area\n"

@@ -9,6 +9,7 @@
 
 #include "adapt.h"
 #include "report_int.h"
+#include "units.h"
 
 /* ---- finding the data ------------------------------------------------------------------- */
 
@@ -268,10 +269,10 @@ static cu_status areas_table(cu_rp *r, const area *ar, int n, double delta, doub
                                               : cu_table_set(t, row, 2, "none", err)) ||
             /* bounds (error bar included), rounded toward the unsafe figure: up for the
              * acceleration, down for the clearance */
-            (st = isfinite(ar[k].worst_g) ? cu_table_setf(t, row, 3, err, "%.3g g", cu_adapt_round_safe(ar[k].worst_g, 3, 1))
+            (st = isfinite(ar[k].worst_g) ? cu_table_setf(t, row, 3, err, "%.3g g", cu_round_safe(ar[k].worst_g, 3, 1))
                                           : cu_table_set(t, row, 3, "n/a", err)) ||
             (st = isfinite(ar[k].worst_clear_m)
-                      ? cu_table_setf(t, row, 4, err, "%.3g m", cu_adapt_round_safe(ar[k].worst_clear_m, 3, 0))
+                      ? cu_table_setf(t, row, 4, err, "%.3g m", cu_round_safe(ar[k].worst_clear_m, 3, 0))
                       : cu_table_set(t, row, 4, "n/a", err)) ||
             (st = cu_table_set(t, row, 5, gov, err)))
             return st;

@@ -8,9 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "adapt.h"
 #include "metrics.h"
 #include "report_int.h"
+#include "units.h"
 
 #define HIC15_WINDOW_S 0.015
 
@@ -170,9 +170,9 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
             /* the clip and the exceedance rounded up (the unsafe side): a clip just above its
              * limit must not read as the limit itself */
             snprintf(buf, sizeof buf, "FAIL: clip %s g above the %s g limit by %s g",
-                     cu_rp_num(v, sizeof v, cu_adapt_round_safe(bad->value, 3, 1), 3),
+                     cu_rp_num(v, sizeof v, cu_round_safe(bad->value, 3, 1), 3),
                      cu_rp_num(l, sizeof l, bad->limit, 3),
-                     cu_rp_num(by, sizeof by, cu_adapt_round_safe(bad->value - bad->limit, 2, 1), 2));
+                     cu_rp_num(by, sizeof by, cu_round_safe(bad->value - bad->limit, 2, 1), 2));
             if ((st = cu_chart_exceedance(c, ss->t_ms, ss->a_g, ss->n, bad->limit, buf, err)))
                 return st;
             violated = 1;
@@ -186,7 +186,7 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
     if (isfinite(level) && isfinite(t0)) {
         char win[64];
         /* up, as the FAIL label: a clip just above a limit must not read as the limit */
-        snprintf(buf, sizeof buf, "%s ms clip %s g", dur, cu_rp_num(lv, sizeof lv, cu_adapt_round_safe(level, 3, 1), 3));
+        snprintf(buf, sizeof buf, "%s ms clip %s g", dur, cu_rp_num(lv, sizeof lv, cu_round_safe(level, 3, 1), 3));
         snprintf(win, sizeof win, "%s ms window", dur);
         if ((st = cu_chart_hline(c, level, buf, CU_REF_GUIDE, err)) ||
             (st = cu_chart_xspan(c, t0 * 1e3, (t0 + s->clip_duration_s) * 1e3, win, err)))
@@ -206,7 +206,7 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
     double peak = res(s, "peak_accel_g");
     if (!isfinite(peak))
         peak = ap;
-    snprintf(buf, sizeof buf, "peak %s g", cu_rp_num(lv, sizeof lv, cu_adapt_round_safe(peak, 3, 1), 3));
+    snprintf(buf, sizeof buf, "peak %s g", cu_rp_num(lv, sizeof lv, cu_round_safe(peak, 3, 1), 3));
     if (isfinite(tp) && (st = cu_chart_annotate(c, tp, ap, buf, 22, 6, err)))
         return st;
     char h15[32] = "";

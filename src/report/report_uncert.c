@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "report_int.h"
+#include "units.h"
 
 static cu_status params_table(cu_rp *r, const cu_jval *params, cu_error *err)
 {
@@ -90,7 +91,7 @@ static cu_status verdict_table(cu_rp *r, const cu_jval *scenes, cu_error *err)
         if ((st = cu_table_set(t, row, 0, id ? id : "?", err)) ||
             (st = cu_table_verdict(t, row, 1, cu_rp_verdict_word(cu_jv_get_string(s, "nominal_verdict")), err)) ||
             (st = cu_table_verdict(t, row, 2, cu_rp_verdict_word(cu_jv_get_string(s, "robust_verdict")), err)) ||
-            (st = cu_table_set(t, row, 3, cu_rp_num(pf, sizeof pf, cu_jv_get_number(s, "failure_probability_bound"), 3),
+            (st = cu_table_set(t, row, 3, cu_rp_num(pf, sizeof pf, cu_round_safe(cu_jv_get_number(s, "failure_probability_bound"), 3, 1), 3),
                                err)) ||
             (st = cu_table_verdict(t, row, 4, cu_rp_verdict_word(cu_jv_get_string(s, "probabilistic_verdict")),
                                    err)) ||
@@ -200,8 +201,8 @@ static cu_status histogram(cu_rp *r, const cu_jval *s, const cu_jval *c, cu_erro
              "%s, 95 %% interval %s-%s. Samples without a result are not drawn (they count as failures).",
              cu_rp_esc(r, cu_jv_get_string(c, "limit")), cu_rp_esc(r, cu_jv_get_string(s, "id")),
              cu_rp_num(pf, sizeof pf, cu_jv_get_number(c, "failure_probability"), 3),
-             cu_rp_num(lo, sizeof lo, cu_jv_get_number(c, "failure_probability_lower"), 3),
-             cu_rp_num(hi, sizeof hi, cu_jv_get_number(c, "failure_probability_upper"), 3));
+             cu_rp_num(lo, sizeof lo, cu_round_safe(cu_jv_get_number(c, "failure_probability_lower"), 3, 0), 3),
+             cu_rp_num(hi, sizeof hi, cu_round_safe(cu_jv_get_number(c, "failure_probability_upper"), 3, 1), 3));
     return cu_rp_figure(r, ch, 190, "uncertainty-histogram", cap, err);
 }
 
