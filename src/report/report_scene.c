@@ -369,7 +369,7 @@ static cu_chart *tilt_chart(cu_rp *r, const cu_rp_scene *s, const cu_jval *tip, 
         return NULL;
     cu_chart_legend(c, CU_LEGEND_NONE);
     if (isfinite(nr)) {
-        snprintf(buf, sizeof buf, "tilt of no return %s deg", cu_rp_num(a, sizeof a, nr, 3));
+        snprintf(buf, sizeof buf, "tilt of no return %s deg", cu_rp_num(a, sizeof a, cu_round_safe(nr, 3, 0), 3));
         if (cu_chart_hline(c, nr, buf, CU_REF_LIMIT, err))
             return NULL;
     }
@@ -378,10 +378,11 @@ static cu_chart *tilt_chart(cu_rp *r, const cu_rp_scene *s, const cu_jval *tip, 
              " Right: the cushion's tilt about the base edge nearest the impact (rigid body, docs/model.md Sec. 11), "
              "over the impact and after it until it is back on its base or has fallen; largest tilt %s deg, "
              "stability margin %s (factor %s on the destabilising actions tips it)%s%s.",
-             cu_rp_num(a, sizeof a, cu_jv_get_number(tip, "max_tilt_rad") * DEG, 3),
-             cu_rp_num(b, sizeof b, cu_jv_get_number(tip, "stability_margin"), 3),
+             /* each rounded toward the safe side: the tilt up, the margin and the factor down */
+             cu_rp_num(a, sizeof a, cu_round_safe(cu_jv_get_number(tip, "max_tilt_rad") * DEG, 3, 1), 3),
+             cu_rp_num(b, sizeof b, cu_round_safe(cu_jv_get_number(tip, "stability_margin"), 3, 0), 3),
              cu_jv_is(cu_jv_get(tip, "load_factor"), CU_JNUMBER)
-                 ? cu_rp_num(c2, sizeof c2, cu_jv_get_number(tip, "load_factor"), 3)
+                 ? cu_rp_num(c2, sizeof c2, cu_round_safe(cu_jv_get_number(tip, "load_factor"), 3, 0), 3)
                  : "no",
              tipped ? ": the cushion <b>tipped over</b>" : "",
              cu_jv_get_number(tip, "min_wall_margin") < 0 ? "; the side walls wrinkle, so the rigid-body margin is not "
