@@ -687,6 +687,23 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
             }
         }
         if (kink > 0 && !kink_ground) {
+            /* A terminal event before the chamber top -- the force reaching zero on the way up
+             * just before a plate leaves the lower chamber's footprint -- belongs to [t0, tk],
+             * where the right-hand side is smooth: end the step at the top and let the event
+             * code below locate it there.  (Cutting and restarting on the far side lost it: no
+             * sign change between the far side's step ends showed it, and bsimp at rtol 1e-10
+             * found a rest 0.47 s later where rk8pd at 1e-8 found the lift-off.) */
+            term_vals ga, gk;
+            term_values(m, yprev, &ga);
+            term_values(m, ykink, &gk);
+            if (terminal_any_v(&ga, &gk) != EV_MAXCOMP) {
+                t = tk;
+                memcpy(y, ykink, n * sizeof *y);
+                cu_model_rhs(t, y, f, m);
+                kink = -1;
+            }
+        }
+        if (kink > 0 && !kink_ground) {
             t = tk;
             memcpy(y, ykink, n * sizeof *y);
             cu_model_rhs(t, y, f, m);
@@ -702,8 +719,17 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
                 goto done;
             }
             double dir = y[m->iv] >= 0 ? 1.0 : -1.0, hair = 1e-12 * m->scale[m->ix];
+            double lift_before = liftoff_of(m, cu_model_force(m, y));
             y[m->ix] = m->depth_m[kink] + dir * hair;
             cu_model_rhs(t, y, f, m);
+            /* On the way up the force can also jump from positive to not positive at the top
+             * itself (a plate's wetted area changes there): a lift-off at the cut, which no sign
+             * change between the far side's step ends would show. */
+            if (y[m->iv] < 0 && lift_before > 0 && liftoff_of(m, cu_model_force(m, y)) <= 0) {
+                run->end = CU_END_SEPARATED;
+                run->v_rebound_m_s = -y[m->iv];
+                break;
+            }
             gsl_odeiv2_step_reset(d->s);
             gsl_odeiv2_evolve_reset(d->e);
             if (record(c, tr, t, y, f, 1)) {

@@ -1,0 +1,73 @@
+/* test_liftoff.c -- a lift-off next to a chamber top ends the run the same way at every accuracy.
+ *
+ * The scene (tests/data/liftoff/, a point of the SP 16 example's uncertainty box): a 50 kg plate
+ * whose contact force reaches zero on the way up within a millimetre of the bulkhead level, where
+ * the plate's wetted area jumps.  The solver cuts every step at a chamber top and restarts on the
+ * far side; it used to do so before looking for a terminal event in the cut step, so bsimp (and
+ * rk8pd at rtol 1e-12) restarted with the sheet pulling the body and reported a rest 0.47 s later,
+ * where rk8pd at rtol 1e-8 reported the lift-off: the check run disagreed, the error bars were
+ * infinite and the uncertainty study's point counted as "no result".  Checked: every method and
+ * tolerance ends separated at the same time with the same rebound speed, and the default run's
+ * error bars are finite. */
+#include <math.h>
+
+#include "errest.h"
+#include "scene_util.h"
+#include "simulate.h"
+#include "solver.h"
+#include "tst.h"
+
+#define LIFTOFF_SCENE "tests/data/liftoff/plate-50kg.yaml"
+
+TEST(liftoff_next_to_a_chamber_top_is_found_at_every_accuracy)
+{
+    static const struct {
+        cu_method method;
+        double rtol, max_step_s;
+    } runs[] = {
+        {CU_METHOD_RK8PD, 1e-8, 0.0},     {CU_METHOD_RK8PD, 1e-12, 0.2e-3}, {CU_METHOD_BSIMP, 1e-8, 0.0},
+        {CU_METHOD_BSIMP, 1e-10, 0.0},    {CU_METHOD_AUTO, 1e-6, 0.0},      {CU_METHOD_RK8PD, 1e-5, 5e-3},
+    };
+    double t_ref = NAN, v_ref = NAN;
+    for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++) {
+        cu_scene s;
+        if (tst_load_scene(LIFTOFF_SCENE, &s))
+            return;
+        s.solver.method = runs[k].method;
+        s.solver.rtol = runs[k].rtol;
+        if (runs[k].max_step_s > 0)
+            s.solver.max_step_s = runs[k].max_step_s;
+        cu_sim_result r;
+        cu_error e;
+        if (cu_simulate(&s, NULL, &r, NULL, &e) != CU_OK) {
+            tst_fail(__FILE__, __LINE__, "run %zu: %s", k, e.message);
+            continue;
+        }
+        if (r.end != CU_END_SEPARATED)
+            tst_fail(__FILE__, __LINE__, "run %zu (%s, rtol %g): ended %s, not separated", k,
+                     cu_method_name(runs[k].method), runs[k].rtol, cu_end_reason_name(r.end));
+        if (k == 0) {
+            t_ref = r.run.t_end_s;
+            v_ref = r.rebound_velocity_m_s;
+            /* the lift-off is the one next to the bulkhead level (x = 1.25 m), not a later one */
+            CHECK(t_ref > 0.14 && t_ref < 0.15);
+        } else {
+            CHECK_NEAR(r.run.t_end_s, t_ref, 1e-5);
+            CHECK_NEAR(r.rebound_velocity_m_s, v_ref, 1e-3);
+        }
+    }
+    /* and the default run's error bars see a check run that agrees */
+    cu_scene s;
+    if (tst_load_scene(LIFTOFF_SCENE, &s))
+        return;
+    cu_sim_result r;
+    cu_sim_errors eb;
+    cu_error e;
+    if (cu_simulate_with_errors(&s, NULL, &r, NULL, &eb, &e) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "%s", e.message);
+        return;
+    }
+    CHECK(eb.consistent);
+    CHECK(isfinite(eb.clip3ms_cumulative_accel_g) && eb.clip3ms_cumulative_accel_g < 0.01);
+    CHECK(isfinite(eb.min_clearance_m) && eb.min_clearance_m < 1e-3);
+}
