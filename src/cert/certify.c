@@ -424,9 +424,8 @@ void cu_certify_overall(cu_certification *cert)
 
 /* ---- one scene ------------------------------------------------------------------------ */
 
-void cu_certify_run_scene(const cu_standard *std, cu_cert_scene *sc, cu_metrics_ws *ws)
+static void run_once(const cu_standard *std, cu_cert_scene *sc, cu_metrics_ws *ws)
 {
-    double t0 = now_s();
     cu_error e;
     cu_error_clear(&e);
     cu_sim_opts o = {CU_SIM_HIC | CU_SIM_SERIES, 0.0};
@@ -465,8 +464,40 @@ void cu_certify_run_scene(const cu_standard *std, cu_cert_scene *sc, cu_metrics_
         }
     }
     cu_certify_decide_scene(std, sc);
-    sc->wall_s = now_s() - t0;
     sc->cpu_s = sc->sim_status == CU_OK ? sc->res.run.cpu_s + sc->errs.cpu_s : NAN;
+}
+
+/* A run whose energy audit fails, or whose check run ends differently, says nothing either way:
+ * its figures are not trusted, however they look.  That doubt is numerical, and more accuracy
+ * settles it: the scene is run once more at rtol / CU_CERT_REFINE_FACTOR (with its own check
+ * run, one level finer again), and the verdict is that run's -- INCONCLUSIVE still when the doubt
+ * stays.  The energy residual falls with the tolerance (1.3e-6 at rtol 1e-8, 4.3e-9 at 1e-10 on
+ * an SP 16 wall impact of the uncertainty study); the figures of the first run are not used.
+ * Not below CU_CERT_REFINE_MIN_RTOL, where the check run would ask for less than the floating
+ * point can give. */
+void cu_certify_run_scene(const cu_standard *std, cu_cert_scene *sc, cu_metrics_ws *ws)
+{
+    double t0 = now_s();
+    sc->refined_from_rtol = 0.0;
+    sc->refine_cause[0] = '\0';
+    run_once(std, sc, ws);
+    double rtol = sc->scene.solver.rtol;
+    if (sc->verdict == CU_VERDICT_INCONCLUSIVE && sc->finished && (!sc->consistent || !sc->energy_ok) &&
+        rtol / CU_CERT_REFINE_FACTOR >= CU_CERT_REFINE_MIN_RTOL) {
+        double cpu_first = sc->cpu_s;
+        set_text(sc->refine_cause, sizeof sc->refine_cause, "%s",
+                 !sc->consistent ? "its check run ended differently" : "its energy audit failed");
+        cu_cert_scene_release(sc);
+        sc->scene.solver.rtol = rtol / CU_CERT_REFINE_FACTOR;
+        run_once(std, sc, ws);
+        sc->refined_from_rtol = rtol;
+        sc->cpu_s += cpu_first;
+        size_t k = strlen(sc->reason);
+        if (k + 1 < sizeof sc->reason)
+            snprintf(sc->reason + k, sizeof sc->reason - k, " (re-run at rtol %.3g: at %.3g %s)",
+                     sc->scene.solver.rtol, rtol, sc->refine_cause);
+    }
+    sc->wall_s = now_s() - t0;
 }
 
 static void *ws_init(void *ctx, int *fail)

@@ -46,6 +46,11 @@ typedef struct {
     char note[160];      /* why a check is n/a or inconclusive, ground contact, ... ("" when none) */
 } cu_cert_check;
 
+/* Re-run on doubt (cu_certify_run_scene): the tolerance factor, and the finest tolerance a
+ * re-run may ask for (its check run goes 100x finer again). */
+#define CU_CERT_REFINE_FACTOR 100.0
+#define CU_CERT_REFINE_MIN_RTOL 1e-11
+
 typedef struct {
     /* the scene */
     size_t index;
@@ -65,6 +70,11 @@ typedef struct {
     double clip_figure;         /* clip level at the clip criterion's duration */
     cu_envelope_result env[CU_STD_MAX_CURVES];
     int env_ok[CU_STD_MAX_CURVES];
+    /* re-run on doubt: > 0 when the first run, at this rtol, was not trusted (its energy audit
+     * failed or its check run ended differently) and the figures come from a re-run at
+     * scene.solver.rtol = refined_from_rtol / CU_CERT_REFINE_FACTOR; 0 otherwise */
+    double refined_from_rtol;
+    char refine_cause[96];
     /* the decision */
     int finished, consistent, energy_ok;
     cu_cert_check check[CU_STD_MAX_LIMITS]; /* one per limit of the standard, same order */

@@ -463,6 +463,14 @@ static void json_scene(cu_json *j, const cu_certification *cert, const cu_cert_s
     cu_json_kv_bool(j, "check_consistent", sc->consistent);
     cu_json_kv_real(j, "energy_residual_rel", sc->sim_status == CU_OK ? sc->res.energy_residual_rel : NAN);
     cu_json_kv_bool(j, "energy_ok", sc->energy_ok);
+    if (sc->refined_from_rtol > 0) {
+        cu_json_kv_number(j, "refined_from_rtol", sc->refined_from_rtol);
+        cu_json_kv_string(j, "refine_cause", sc->refine_cause);
+    } else {
+        cu_json_kv_null(j, "refined_from_rtol");
+        cu_json_kv_null(j, "refine_cause");
+    }
+    cu_json_kv_number(j, "rtol", sc->scene.solver.rtol);
     cu_json_end_object(j);
 
     cu_json_key(j, "clip");
