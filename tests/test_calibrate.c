@@ -445,3 +445,81 @@ TEST(calibrated_load_rejects_bad_files)
                      why[k]);
     }
 }
+
+/* --per-record: two tests made with different exhaust scales (1.2 and 1.6) disagree beyond their
+ * noise -- each test's own fit finds its truth, the warning is raised and the hull holds both
+ * truths, where the joint interval holds neither; two tests made with one value (1.4) agree: no
+ * warning, and each own fit holds the truth. */
+static const char *const TWO_TESTS =
+    "    - {name: a, data: a.csv, impactor: {shape: sphere, mass: 5.7 kg, radius: 0.1 m},\n"
+    "       impact_velocity: 5.5 m/s, vents: {opening: 1}}\n"
+    "    - {name: c, data: c.csv, impactor: {shape: sphere, mass: 10.7 kg, radius: 0.1 m},\n"
+    "       impact_velocity: 7 m/s, vents: {opening: 1}}\n";
+
+static int per_record_fit(const char *name, double truth_a, double truth_c, cu_validation *vc, cu_cal_result *r)
+{
+    char dir[PATH_MAX], path[PATH_MAX + 32];
+    cal_dir(name, dir, sizeof dir);
+    cu_cal_param p = CU_CAL_EXHAUST;
+    if (synth_case(dir, TWO_TESTS, &p, &truth_a, 1, 91, vc, path, sizeof path))
+        return -1;
+    cu_error err;
+    if (truth_c != truth_a) { /* the second record made again with its own value */
+        cu_cushion other;
+        cu_cal_apply(&vc->cushion, &p, &truth_c, 1, &other);
+        cu_dt_synth_opts o;
+        cu_dt_synth_opts_default(&o);
+        o.length_s = 0.2;
+        snprintf(o.unit[CU_DT_ACCEL], sizeof o.unit[0], "g");
+        o.seed = 92;
+        if (cu_droptest_synthesize(vc, 1, &other, &o, "SYNTHETIC test data", NULL, &err) != CU_OK) {
+            tst_fail(__FILE__, __LINE__, "synthesize: %s", err.message);
+            cu_validation_free(vc);
+            return -1;
+        }
+    }
+    cu_cal_opts opts;
+    memset(&opts, 0, sizeof opts);
+    opts.per_record = 1;
+    if (cu_calibrate(vc, &opts, r, &err) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "calibrate: %s", err.message);
+        cu_validation_free(vc);
+        return -1;
+    }
+    return 0;
+}
+
+TEST(calibrate_per_record_fits_show_tests_that_disagree)
+{
+    cu_validation vc;
+    cu_cal_result r;
+    if (per_record_fit("cal-disagree", 1.2, 1.6, &vc, &r))
+        return;
+    CHECK(r.has_records_fit && r.records_fitted == 2);
+    CHECK_NEAR(r.record_value[0 * CU_CAL_NPARAM], 1.2, 0.02);
+    CHECK_NEAR(r.record_value[1 * CU_CAL_NPARAM], 1.6, 0.02);
+    CHECK(r.model_form[0]);
+    /* the joint interval holds neither truth; the hull holds both */
+    CHECK(!(r.ci_low[0] <= 1.2 && 1.2 <= r.ci_high[0]) && !(r.ci_low[0] <= 1.6 && 1.6 <= r.ci_high[0]));
+    CHECK(r.hull_low[0] <= 1.2 && r.hull_high[0] >= 1.6);
+    char warn[16][320];
+    int nw = cu_cal_warnings(&r, warn, 16), found = 0;
+    for (int k = 0; k < nw; k++)
+        found |= strstr(warn[k], "model-form") != NULL;
+    CHECK(found);
+    cu_cal_result_free(&r);
+    cu_validation_free(&vc);
+
+    if (per_record_fit("cal-agree", 1.4, 1.4, &vc, &r))
+        return;
+    CHECK(r.has_records_fit && r.records_fitted == 2);
+    CHECK(!r.model_form[0]);
+    for (size_t i = 0; i < 2; i++)
+        CHECK_NEAR(r.record_value[i * CU_CAL_NPARAM], 1.4, 0.02);
+    CHECK(r.hull_low[0] <= r.ci_low[0] && r.hull_high[0] >= r.ci_high[0]);
+    nw = cu_cal_warnings(&r, warn, 16);
+    for (int k = 0; k < nw; k++)
+        CHECK(strstr(warn[k], "model-form") == NULL);
+    cu_cal_result_free(&r);
+    cu_validation_free(&vc);
+}

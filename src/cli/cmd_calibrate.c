@@ -1,4 +1,4 @@
-/* cmd_calibrate.c -- `cushion calibrate CASE.yaml [--fit LIST] [--out DIR] [--threads N] [--pdf]`
+/* cmd_calibrate.c -- `cushion calibrate CASE.yaml [--fit LIST] [--per-record] [--out DIR] [--threads N] [--pdf]`
  *
  * Fits the model to the case's drop tests (calibrate.h), prints the fitted values with their
  * confidence intervals and the ISO/TS 18571 ratings, and writes to DIR (default out/<name of the
@@ -19,7 +19,7 @@
 #include "progress.h"
 #include "report.h"
 
-#define USAGE "usage: cushion calibrate CASE.yaml [--fit LIST] [--out DIR] [--threads N] [--pdf]"
+#define USAGE "usage: cushion calibrate CASE.yaml [--fit LIST] [--per-record] [--out DIR] [--threads N] [--pdf]"
 
 static int usage(const char *msg)
 {
@@ -68,7 +68,7 @@ static void safe_name(const char *s, char *out, size_t size)
 int cu_cmd_calibrate(int argc, char **argv)
 {
     const char *case_path = NULL, *fit = NULL, *out_dir = NULL;
-    int pdf = 0;
+    int pdf = 0, per_record = 0;
     long threads = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
@@ -91,6 +91,8 @@ int cu_cmd_calibrate(int argc, char **argv)
             }
         } else if (!strcmp(a, "--pdf")) {
             pdf = 1;
+        } else if (!strcmp(a, "--per-record")) {
+            per_record = 1;
         } else {
             char m[256];
             if (cu_cli_operand(a, &case_path, "case file", m, sizeof m))
@@ -105,6 +107,7 @@ int cu_cmd_calibrate(int argc, char **argv)
     cu_cal_opts opts;
     memset(&opts, 0, sizeof opts);
     opts.threads = (int)threads;
+    opts.per_record = per_record;
     if (fit && cu_cal_parse_list(fit, opts.fit, &opts.n_fit, &err) != CU_OK) {
         cu_cli_report_error(&err);
         fprintf(stderr, "%s\n", USAGE);

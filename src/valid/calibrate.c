@@ -657,6 +657,8 @@ void cu_cal_result_free(cu_cal_result *r)
     free(r->resid_sd);
     free(r->baseline_se);
     free(r->n_win);
+    free(r->record_value);
+    free(r->record_at_bound);
     memset(r, 0, sizeof *r);
 }
 
@@ -737,6 +739,7 @@ static cu_status setup_result(const cu_validation *vc, const cu_cal_opts *opts, 
 
 static cu_status fit(const cu_validation *vc, const cu_dt_record *rec, int threads, cu_progress *progress,
                      cu_cal_result *r, cu_error *err);
+static cu_status fit_records(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_result *r, cu_error *err);
 
 cu_status cu_cal_fit(const cu_validation *vc, const cu_dt_record *rec, const cu_cal_opts *opts, cu_cal_result *r,
                      cu_error *err)
@@ -787,11 +790,75 @@ cu_status cu_calibrate(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_
         if (!r->final_eval[i].ok)
             st = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, NULL, "the calibrated model fails on test '%s': %s",
                               vc->test[i].name, r->final_eval[i].error);
+    if (!st && opts->per_record && nt > 1)
+        st = fit_records(vc, opts, r, err);
     if (st) {
         cu_cal_result_free(r);
         return st;
     }
     r->run_time_s = now_s() - t_start;
+    return CU_OK;
+}
+
+/* Each test alone, from the same start and with the same options.  If one parameter value
+ * explains every test, each test's estimate differs from the joint one by its own noise; a test
+ * whose own interval -- widened for the n looks (Bonferroni: level 1 - (1 - ci_level) / n) --
+ * excludes the joint estimate says the tests disagree beyond their noise: the model's form, not
+ * the noise, sets the error, and the joint interval, which assumes one value explains them all,
+ * understates what is known.  The interval to carry on is then the hull of the joint interval and
+ * every test's own (95 %) interval.  A per-test fit that fails (the model cannot run there) is
+ * reported as NaN and counted, not dropped silently. */
+static cu_status fit_records(const cu_validation *vc, const cu_cal_opts *opts, cu_cal_result *r, cu_error *err)
+{
+    size_t nt = vc->n_tests;
+    r->record_value = malloc(nt * CU_CAL_NPARAM * sizeof *r->record_value);
+    r->record_at_bound = calloc(nt, sizeof *r->record_at_bound);
+    if (!r->record_value || !r->record_at_bound)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
+    cu_cal_opts one = *opts;
+    one.progress = NULL;
+    one.per_record = 0;
+    for (int j = 0; j < r->n; j++) {
+        r->record_low[j] = INFINITY;
+        r->record_high[j] = -INFINITY;
+        r->hull_low[j] = r->identifiable ? r->ci_low[j] : r->value[j];
+        r->hull_high[j] = r->identifiable ? r->ci_high[j] : r->value[j];
+        r->model_form[j] = 0;
+    }
+    /* the 95 % quantile of the normal and the Bonferroni one for nt looks: the factor that widens
+     * a test's own interval for the disagreement check */
+    double z95 = gsl_cdf_ugaussian_Pinv(0.5 + 0.5 * r->ci_level);
+    double zb = gsl_cdf_ugaussian_Pinv(1.0 - 0.5 * (1.0 - r->ci_level) / (double)nt);
+    r->records_fitted = 0;
+    for (size_t i = 0; i < nt; i++) {
+        cu_validation v1 = *vc; /* a view: one test, the same processing and cushion */
+        v1.test = vc->test + i;
+        v1.n_tests = 1;
+        cu_cal_result ri;
+        cu_error e1;
+        for (int j = 0; j < CU_CAL_NPARAM; j++)
+            r->record_value[i * CU_CAL_NPARAM + (size_t)j] = NAN;
+        if (cu_cal_fit(&v1, &r->rec[i], &one, &ri, &e1) != CU_OK)
+            continue;
+        for (int j = 0; j < r->n; j++) {
+            double v = ri.value[j];
+            r->record_value[i * CU_CAL_NPARAM + (size_t)j] = v;
+            r->record_low[j] = fmin(r->record_low[j], v);
+            r->record_high[j] = fmax(r->record_high[j], v);
+            r->record_at_bound[i] |= ri.at_bound[j];
+            double lo = ri.identifiable ? ri.ci_low[j] : v, hi = ri.identifiable ? ri.ci_high[j] : v;
+            r->hull_low[j] = fmin(r->hull_low[j], lo);
+            r->hull_high[j] = fmax(r->hull_high[j], hi);
+            double half = 0.5 * (hi - lo) * zb / z95;
+            if (fabs(v - r->value[j]) > half)
+                r->model_form[j] = 1;
+        }
+        r->records_fitted++;
+        cu_cal_result_free(&ri);
+    }
+    r->has_records_fit = 1;
+    for (int j = 0; j < r->n && r->records_fitted == 0; j++)
+        r->record_low[j] = r->record_high[j] = NAN;
     return CU_OK;
 }
 
@@ -913,6 +980,16 @@ int cu_cal_warnings(const cu_cal_result *r, char (*out)[320], int max)
                      param_names[r->param[a]], r->value[a]);
     if (!r->converged && n < max)
         snprintf(out[n++], sizeof out[0], "the minimiser did not converge (%s)", r->stop_reason);
+    for (int a = 0; a < r->n && r->has_records_fit; a++)
+        if (r->model_form[a] && n < max)
+            snprintf(out[n++], sizeof out[0],
+                     "%s fitted test by test spreads %.6g .. %.6g: a test's own interval excludes the joint value, "
+                     "the tests disagree beyond their noise (model-form error); carry the hull %.6g .. %.6g, not "
+                     "the joint interval",
+                     param_names[r->param[a]], r->record_low[a], r->record_high[a], r->hull_low[a], r->hull_high[a]);
+    if (r->has_records_fit && (size_t)r->records_fitted < r->n_tests && n < max)
+        snprintf(out[n++], sizeof out[0], "%zu of %zu test-by-test fits failed (the model did not run there)",
+                 r->n_tests - (size_t)r->records_fitted, r->n_tests);
     return n;
 }
 
@@ -1202,6 +1279,27 @@ void cu_cal_write_json(FILE *fp, const cu_validation *vc, const cu_cal_result *r
         cu_json_kv_number(&j, "ci_low_iid", r->ci_low_iid[a]);
         cu_json_kv_number(&j, "ci_high_iid", r->ci_high_iid[a]);
         cu_json_kv_bool(&j, "at_bound", r->at_bound[a]);
+        if (r->has_records_fit) {
+            cu_json_key(&j, "per_record");
+            cu_json_begin_object(&j);
+            cu_json_key(&j, "values");
+            cu_json_begin_array(&j);
+            for (size_t i = 0; i < r->n_tests; i++) {
+                double v = r->record_value[i * CU_CAL_NPARAM + (size_t)a];
+                if (isfinite(v))
+                    cu_json_number(&j, v);
+                else
+                    cu_json_null(&j); /* that test's fit failed */
+            }
+            cu_json_end_array(&j);
+            cu_json_kv_int(&j, "fitted", r->records_fitted);
+            cu_json_kv_real(&j, "low", r->record_low[a]);
+            cu_json_kv_real(&j, "high", r->record_high[a]);
+            cu_json_kv_bool(&j, "tests_disagree", r->model_form[a]);
+            cu_json_kv_real(&j, "hull_low", r->hull_low[a]);
+            cu_json_kv_real(&j, "hull_high", r->hull_high[a]);
+            cu_json_end_object(&j);
+        }
         cu_json_end_object(&j);
     }
     cu_json_end_array(&j);
@@ -1441,6 +1539,14 @@ void cu_cal_print_summary(FILE *fp, const cu_validation *vc, const cu_cal_result
         fprintf(fp, "\n");
     }
     fprintf(fp, "effective dof    %.1f (t = %.3f); condition of J^T J %.3g\n", r->dof_eff, r->t_quantile, r->condition);
+    for (int a = 0; a < r->n && r->has_records_fit; a++) {
+        fprintf(fp, "test by test     %s:", param_names[r->param[a]]);
+        for (size_t i = 0; i < r->n_tests; i++)
+            fprintf(fp, " %.6g%s", r->record_value[i * CU_CAL_NPARAM + (size_t)a],
+                    r->record_at_bound[i] ? "(bound)" : "");
+        fprintf(fp, "; range %.6g .. %.6g; hull of the joint and the tests' own intervals %.6g .. %.6g\n", r->record_low[a],
+                r->record_high[a], r->hull_low[a], r->hull_high[a]);
+    }
     char warn[2 * CU_CAL_NPARAM * CU_CAL_NPARAM + 4][320];
     int nw = cu_cal_warnings(r, warn, (int)(sizeof warn / sizeof warn[0]));
     for (int k = 0; k < nw; k++)

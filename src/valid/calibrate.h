@@ -80,6 +80,9 @@ typedef struct {
     int max_eval;                     /* 0: 40 + 40 n_fit */
     double initial_step;              /* BOBYQA's first step on the scaled parameters; 0: 0.1 */
     struct cu_progress *progress;     /* counts the fit's evaluations against max_eval (progress.h); NULL: none */
+    int per_record;                   /* 1: also fit each test alone (cu_calibrate, more than one test): the
+                                       * spread of those estimates shows model-form error the joint interval
+                                       * cannot (it assumes one parameter value explains every test) */
 } cu_cal_opts;
 
 typedef struct {
@@ -114,6 +117,17 @@ typedef struct {
     double *baseline_se;              /* standard error of the subtracted baseline mean, fit channel SI */
     long *n_win;
     cu_cushion calibrated;            /* the model's cushion at the optimum (coefficients may exceed 1 internally) */
+    /* record by record (opts.per_record): each test fitted alone from the same start */
+    int has_records_fit;
+    double *record_value;             /* [n_tests * CU_CAL_NPARAM]; NaN where that fit failed */
+    int *record_at_bound;             /* [n_tests]: any parameter of that fit on its bound */
+    int records_fitted;               /* how many of the per-record fits succeeded */
+    double record_low[CU_CAL_NPARAM], record_high[CU_CAL_NPARAM]; /* range over the successful fits */
+    /* the hull of the joint interval and every record's own interval: the interval to carry on
+     * when the records disagree (model_form[j] = 1: a record's own interval, Bonferroni-widened
+     * for the number of records, excludes the joint estimate) */
+    double hull_low[CU_CAL_NPARAM], hull_high[CU_CAL_NPARAM];
+    int model_form[CU_CAL_NPARAM];
     double run_time_s;
 } cu_cal_result;
 
