@@ -23,7 +23,12 @@
  * once more (issue 17, on the merge of both) when the demonstrator cushion took the
  * FEM-calibrated funnel slope 1.07 (was the geometric 1): the scenes of cases/demonstrator and
  * the demonstrator-based tests/extreme scenes moved (peak force -5 %, penetration +6 % on
- * m10.7-v5.5-open), the SP 16 scenes did not.  It is a regression check, not a statement of truth: when a change is meant to move figures (a model
+ * m10.7-v5.5-open), the SP 16 scenes did not.  Re-recorded (issue 13/17 reliability, 2026-12-18)
+ * for the event fixes in solver.c -- the located chamber-top state put on the near side, a lift-off
+ * next to a chamber top, the rest during a pass through the weight: 15 figures moved by more than
+ * 1e-9 of their scale, the largest the 30th clip-curve level (the longest duration, near zero
+ * after the pulse) by 5.2e-6 of its scale on the SP 16 150 kg scenes, the low-drop HIC by 4.9e-9;
+ * every other figure within 1e-9.  It is a regression check, not a statement of truth: when a change is meant to move figures (a model
  * fix), re-record it in that commit and say so.
  *
  * Values whose scale is not their own (a time near 0, a margin crossing 0) are compared to

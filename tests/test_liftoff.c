@@ -1,4 +1,5 @@
-/* test_liftoff.c -- a lift-off next to a chamber top ends the run the same way at every accuracy.
+/* test_liftoff.c -- terminal events that once depended on the steps: a lift-off next to a chamber
+ * top, and a rest during a brief pass through the weight, end the run the same way at every accuracy.
  *
  * The scene (tests/data/liftoff/, a point of the SP 16 example's uncertainty box): a 50 kg plate
  * whose contact force reaches zero on the way up within a millimetre of the bulkhead level, where
@@ -70,4 +71,44 @@ TEST(liftoff_next_to_a_chamber_top_is_found_at_every_accuracy)
     CHECK(eb.consistent);
     CHECK(isfinite(eb.clip3ms_cumulative_accel_g) && eb.clip3ms_cumulative_accel_g < 0.01);
     CHECK(isfinite(eb.min_clearance_m) && eb.min_clearance_m < 1e-3);
+}
+
+/* A rest that lasts a fraction of a millisecond: a 1 kg body moving up at about 1 m/s passes
+ * through its weight (tests/extreme/light-1kg-17.7.yaml with the funnel slope pinned at 1.54).
+ * The run is at rest at that pass at every method, tolerance and step cap; before the pass search
+ * (docs/model.md, "A pass through the weight") some ended at rest and others separated 1 ms later,
+ * depending on their steps, and the check run disagreed. */
+TEST(rest_during_a_brief_pass_through_the_weight_is_found_at_every_accuracy)
+{
+    static const struct {
+        cu_method method;
+        double rtol, max_step_s;
+    } runs[] = {
+        {CU_METHOD_RK8PD, 1e-8, 0.0},  {CU_METHOD_RK8PD, 1e-8, 1e-3}, {CU_METHOD_RK8PD, 1e-3, 0.0},
+        {CU_METHOD_RK8PD, 1e-5, 5e-3}, {CU_METHOD_BSIMP, 1e-10, 0.0}, {CU_METHOD_RK8PD, 1e-12, 0.2e-3},
+    };
+    double t_ref = NAN;
+    for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++) {
+        cu_scene s;
+        if (tst_load_scene("tests/extreme/light-1kg-17.7.yaml", &s))
+            return;
+        s.cushion.funnel_slope = 1.54;
+        s.solver.method = runs[k].method;
+        s.solver.rtol = runs[k].rtol;
+        if (runs[k].max_step_s > 0)
+            s.solver.max_step_s = runs[k].max_step_s;
+        cu_sim_result r;
+        cu_error e;
+        if (cu_simulate(&s, NULL, &r, NULL, &e) != CU_OK) {
+            tst_fail(__FILE__, __LINE__, "run %zu: %s", k, e.message);
+            continue;
+        }
+        if (r.end != CU_END_REST)
+            tst_fail(__FILE__, __LINE__, "run %zu (%s, rtol %g, cap %g s): ended %s, not at rest", k,
+                     cu_method_name(runs[k].method), runs[k].rtol, runs[k].max_step_s, cu_end_reason_name(r.end));
+        if (k == 0)
+            t_ref = r.run.t_end_s;
+        else
+            CHECK_NEAR(r.run.t_end_s, t_ref, 1e-4);
+    }
 }

@@ -546,9 +546,48 @@ static event_kind terminal_any_v(const term_vals *a, const term_vals *b)
  * (a miss is on the unsafe side: the body reported stopped short of the ground).  The scan reads
  * the same cubic, so a dip the cubic does not show at all is still not seen; the step cap keeps
  * such dips small.  Returns the event, EV_MAXCOMP when none; *fail on an integration failure. */
+/* The rest conditions (rest_of) can hold only around the moment the contact force passes the
+ * body's weight: |F - W| < 0.1 W for a fraction of a millisecond while the body moves through
+ * its equilibrium, shorter than any scan interval.  Such a pass is found where F - W changes
+ * sign between two scan points (a, b): the crossing is located by secant steps on F - W, each
+ * on the integrated state, and rest holds there when the speed condition holds too.  Without it
+ * whether a run saw the pass depended on its steps (a 1 kg body moving up at 1 m/s through
+ * the band: rk8pd at rtol 1e-8 ended at rest, with a 1 ms cap or with bsimp it separated 1 ms
+ * later, and the check run disagreed).  Returns 1 with (*tc, yb) on a state at rest. */
+static int rest_pass(ctx *c, double t0, const double *y0, double ta, double fa, double tb_, double fb_, double *tc,
+                     double *yb, int *fail)
+{
+    cu_model *m = c->m;
+    term_vals g;
+    double yt[CU_MAX_STATE]; /* yb is the caller's bracket: written only when the rest is found */
+    for (int it = 0; it < 6; it++) {
+        double t = ta - fa * (tb_ - ta) / (fb_ - fa);
+        if (!(t > ta && t < tb_))
+            t = 0.5 * (ta + tb_);
+        if (advance(c, t0, y0, t, yt) != GSL_SUCCESS) {
+            *fail = 1;
+            return 0;
+        }
+        term_values(m, yt, &g);
+        if (g.rest <= 0) {
+            *tc = t;
+            memcpy(yb, yt, (size_t)m->dim * sizeof *yb);
+            return 1;
+        }
+        double ft = g.lift - 1.0;
+        if (ft == 0.0)
+            return 0; /* at the weight itself and still not at rest: the speed condition fails */
+        if ((ft > 0) == (fa > 0))
+            ta = t, fa = ft;
+        else
+            tb_ = t, fb_ = ft;
+    }
+    return 0;
+}
+
 static event_kind terminal_inside(ctx *c, double t0, const double *y0, const double *f0, const term_vals *g0,
-                                  double t1, const double *y1, const double *f1, double *tb, double *yb, double *fb,
-                                  int *fail)
+                                  double t1, const double *y1, const double *f1, const term_vals *g1, double *tb,
+                                  double *yb, double *fb, int *fail)
 {
     cu_model *m = c->m;
     int n = m->dim;
@@ -556,27 +595,44 @@ static event_kind terminal_inside(ctx *c, double t0, const double *y0, const dou
     int q = (int)ceil(h / CU_EVENT_SCAN_S);
     double ys[CU_MAX_STATE];
     term_vals ga = *g0, gs, gb;
-    for (int j = 1; j < q; j++) {
+    double sa = 0.0;
+    for (int j = 1; j <= q; j++) {
         double s = (double)j / q;
-        for (int i = 0; i < n; i++)
-            ys[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
-        term_values(m, ys, &gs);
-        event_kind k = terminal_any_v(&ga, &gs);
+        if (j == q) {
+            gs = *g1; /* the step's end: its sign changes are the caller's, only the pass is left */
+        } else {
+            for (int i = 0; i < n; i++)
+                ys[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
+            term_values(m, ys, &gs);
+        }
+        event_kind k = j == q ? EV_MAXCOMP : terminal_any_v(&ga, &gs);
+        if (k == EV_MAXCOMP && ga.rest > 0 && (ga.lift - 1.0) * (gs.lift - 1.0) < 0) {
+            double tc;
+            if (rest_pass(c, t0, y0, t0 + sa * h, ga.lift - 1.0, t0 + s * h, gs.lift - 1.0, &tc, yb, fail)) {
+                *tb = tc;
+                cu_model_rhs(tc, yb, fb, m);
+                return EV_REST;
+            }
+            if (*fail)
+                return EV_MAXCOMP;
+        }
         if (k != EV_MAXCOMP) {
-            double tj = t0 + s * h;
-            if (advance(c, t0, y0, tj, yb) != GSL_SUCCESS) {
+            double tj = t0 + s * h, yj[CU_MAX_STATE]; /* yb stays the caller's unless confirmed */
+            if (advance(c, t0, y0, tj, yj) != GSL_SUCCESS) {
                 *fail = 1;
                 return EV_MAXCOMP;
             }
-            term_values(m, yb, &gb);
+            term_values(m, yj, &gb);
             if (terminal_any_v(g0, &gb) == k) {
                 *tb = tj;
+                memcpy(yb, yj, (size_t)n * sizeof *yb);
                 cu_model_rhs(tj, yb, fb, m);
                 return k;
             }
             /* the interpolant's sign was not the solution's: scan on */
         }
         ga = gs;
+        sa = s;
     }
     return EV_MAXCOMP;
 }
@@ -706,6 +762,13 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
         if (kink > 0 && !kink_ground) {
             t = tk;
             memcpy(y, ykink, n * sizeof *y);
+            /* The located state is within the tolerance of the top, on either side; as the
+             * step's end it belongs to the near side: put it there by a hair, as the restart
+             * below is put on the far side.  Left on the far side, the backward probe of its
+             * second derivative straddled the jump (a plate's force) and the quintic of the step
+             * overshot by 13 g mid-step at rtol 1e-3 (seen by the midpoint check). */
+            double dir_k = y[m->iv] >= 0 ? 1.0 : -1.0;
+            y[m->ix] = m->depth_m[kink] - dir_k * 1e-12 * m->scale[m->ix];
             cu_model_rhs(t, y, f, m);
             cu_model_observe(m, y, &ob);
             double rk = fabs(ob.energy_J - E0) / m->energy_ref_J;
@@ -786,14 +849,21 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
         term_vals gprev, gend;
         if (ground_inside || crossed(m, EV_GROUND, yprev, y))
             term = EV_GROUND;
-        else if (term_values(m, yprev, &gprev), term_values(m, y, &gend),
-                 (term = terminal_between_v(&gprev, &gend)) == EV_MAXCOMP) {
+        else {
+            /* the earliest terminal event of the step: one the scan finds inside it (a rest
+             * before a lift-off the ends show: the force passes the weight on its way to zero),
+             * else the one the ends show */
+            term_values(m, yprev, &gprev);
+            term_values(m, y, &gend);
+            event_kind at_ends = terminal_between_v(&gprev, &gend);
             int fail = 0;
-            term = terminal_inside(c, t0, yprev, fprev, &gprev, t, y, f, &tb, yb, fb, &fail);
+            term = terminal_inside(c, t0, yprev, fprev, &gprev, t, y, f, &gend, &tb, yb, fb, &fail);
             if (fail) {
                 status = cu_error_set(err, CU_ESOLVER, NULL, 0, 0, "solver", "event location failed");
                 goto done;
             }
+            if (term == EV_MAXCOMP)
+                term = at_ends;
         }
         if (term != EV_MAXCOMP) {
             double tev;
