@@ -233,7 +233,7 @@ TEST(adapt_uncert_funnel_slope_moves_the_setting_toward_safety)
     if (!f)
         return;
     fprintf(f,
-            "adapt:\n  name: SP 16, one heavy area\n  cushion: %s/cases/sp16/cushion.yaml\n"
+            "adapt:\n  name: SP 16, one heavy area\n  cushion: %s/tests/data/sp16-geometric/cushion.yaml\n"
             "  standard: %s/standards/din14151-3.yaml\n  impactor: {shape: sphere, radius: 0.3 m}\n"
             "  position: centre\n  domain: {mass: {min: 130 kg, max: 150 kg}, velocity: {min: 15 m/s, max: 17 m/s}}\n"
             "  errors: {mass: 10 kg, velocity: 0.7 m/s}\n  areas: {mass: 1, velocity: 1}\n"

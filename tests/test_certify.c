@@ -636,8 +636,9 @@ TEST(cli_certify_pass_exit_0_and_json_stdout)
 {
     static char buf[1 << 20];
     char path[1200], out[1200];
+    /* 0.1 m^2: the 150 kg body at the centre keeps 0.18 m of clearance at 45.7 g (funnel slope 1.54) */
     write_case(tmp_path(path, sizeof path, "pass.yaml"), "standards/din14151-3.yaml",
-               "  vents: {area: 0.5 m^2}\n"
+               "  vents: {area: 0.1 m^2}\n"
                "  restrict: {masses: [150 kg], positions: [centre], impactors: [sphere]}\n"
                "  overrides: [{limit: declared.cushion_mass, max: 60 kg, reason: test of the exit status}]\n");
     tmp_path(out, sizeof out, "pass-out");
@@ -651,7 +652,7 @@ TEST(cli_certify_pass_exit_0_and_json_stdout)
 
     /* a stricter limit by override turns it into a FAIL: exit 1 */
     write_case(path, "standards/din14151-3.yaml",
-               "  vents: {area: 0.5 m^2}\n"
+               "  vents: {area: 0.1 m^2}\n"
                "  restrict: {masses: [150 kg], positions: [centre], impactors: [sphere]}\n"
                "  overrides: [{limit: declared.cushion_mass, max: 60 kg, reason: test},\n"
                "              {limit: clip_acceleration.chest, value: 40 g, reason: stricter}]\n");

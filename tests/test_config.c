@@ -139,7 +139,7 @@ TEST(config_sp16_central_150kg)
     CHECK_REL(c->frame_pressure_Pa, 30000.0, 1e-15);
     CHECK_NEAR(c->initial_overpressure_Pa, 0.0, 0);
     CHECK_NEAR(c->fabric_thickness_m, 1e-3, 0);
-    CHECK_NEAR(c->funnel_slope, 1.0, 0);
+    CHECK_NEAR(c->funnel_slope, 1.54, 0); /* calibrated to the full-scale FEM (docs/fem-comparison.md) */
 }
 
 TEST(config_sp16_other_scenes)

@@ -271,6 +271,9 @@ TEST(ground_contact_edge_never_passes_at_a_loose_tolerance)
         free(sc);
         return;
     }
+    /* the geometric funnel slope this case was built with (at the calibrated 1.54 of the bundled
+     * cushion the 150 kg body reaches the ground 25 cm from the wall at every vent area) */
+    s.cushion.funnel_slope = 1.0;
     int ic = cu_standard_find_limit(std, "ground_contact.min_clearance");
     CHECK(ic >= 0);
     const double masses[] = {150.0, 120.0}, caps[] = {1e-3, 2e-3, 5e-3};

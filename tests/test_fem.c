@@ -15,9 +15,11 @@
  *     cases/demonstrator/cushion.yaml carries) inside the fitted 95 % interval. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "calibrate.h"
+#include "case.h"
 #include "droptest.h"
 #include "iso18571.h"
 #include "tst.h"
@@ -161,8 +163,9 @@ TEST(fem_closed_vents_funnel_slope_holds_the_bundled_value)
 }
 
 /* Full scale (cases/fem/sp16, one 0.1 m mesh): the records load, and the finding the doc states
- * holds -- at 16.75 m/s the FEM's ground force peaks well below the lumped model's (0.5-0.65x) on
- * the centre and off-centre impacts, the unsafe direction for the model's clearance. */
+ * holds -- at 16.75 m/s the FEM's ground force peaks well below the lumped model's with the
+ * geometric funnel slope 1 (0.5-0.65x) on the centre and off-centre impacts, the unsafe direction
+ * for the model's clearance; with the calibrated slope the bundled cushion carries, 0.75-1. */
 TEST(fem_full_scale_records_load_and_the_fem_is_softer_than_the_model)
 {
     cu_validation vc;
@@ -177,19 +180,98 @@ TEST(fem_full_scale_records_load_and_the_fem_is_softer_than_the_model)
             continue;
         }
         CHECK(strstr(rec.note, "FEM RECORD") != NULL && strstr(rec.note, "mesh 0.1 m") != NULL);
-        if (strncmp(vc.test[i].name, "wall", 4) != 0) {
+        cu_cushion geometric = vc.cushion;
+        geometric.funnel_slope = 1.0;
+        for (int cal = 0; cal < 2 && strncmp(vc.test[i].name, "wall", 4) != 0; cal++) {
             cu_dt_sim sim;
-            if (cu_droptest_simulate(&vc, i, &vc.cushion, &rec, &sim, &err) != CU_OK) {
+            if (cu_droptest_simulate(&vc, i, cal ? &vc.cushion : &geometric, &rec, &sim, &err) != CU_OK) {
                 tst_fail(__FILE__, __LINE__, "%s: %s", vc.test[i].name, err.message);
             } else {
                 double ratio = rec.peak / sim.peak_ground_force_N;
-                if (!(ratio > 0.4 && ratio < 0.75))
-                    tst_fail(__FILE__, __LINE__, "%s: FEM / lumped peak ground force %.3f, the doc says 0.5-0.65",
-                             vc.test[i].name, ratio);
+                double lo = cal ? 0.75 : 0.4, hi = cal ? 1.0 : 0.75;
+                if (!(ratio > lo && ratio < hi))
+                    tst_fail(__FILE__, __LINE__, "%s: FEM / lumped peak ground force %.3f at slope %g, the doc says %s",
+                             vc.test[i].name, ratio, cal ? vc.cushion.funnel_slope : 1.0,
+                             cal ? "0.77-0.98" : "0.5-0.65");
                 cu_dt_sim_free(&sim);
             }
         }
         cu_dt_record_free(&rec);
     }
+    cu_validation_free(&vc);
+}
+
+/* Full scale, the calibration the SP 16 cushions carry (cases/sp16/cushion.yaml): the funnel slope
+ * fitted to the four centre and off-centre records jointly and record by record.  The records
+ * disagree beyond their noise (150 kg wants 1.54, 75 kg 1.85: docs/fem-comparison.md says why),
+ * so the interval carried on is the hull; checked: the fit lifts every record from "poor" to at
+ * least "fair" (none reaches "good" at the joint value: the doc's reason), the bundled default lies
+ * inside the hull, and the uncertainty cases of cases/sp16 cover the hull. */
+TEST(fem_full_scale_funnel_slope_hull_holds_the_bundled_value_and_the_uncertainty_ranges)
+{
+    cu_validation vc;
+    if (load("cases/fem/sp16/validation-centre.yaml", &vc))
+        return;
+    cu_cal_opts o;
+    memset(&o, 0, sizeof o);
+    o.n_fit = 1;
+    o.fit[0] = CU_CAL_FUNNEL;
+    o.per_record = 1;
+    cu_cal_result r;
+    cu_error err;
+    if (cu_calibrate(&vc, &o, &r, &err) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "calibrate: %s", err.message);
+        cu_validation_free(&vc);
+        return;
+    }
+    CHECK(r.converged && r.has_records_fit && r.records_fitted == 4);
+    CHECK(r.model_form[0]);
+    /* the geometric slope 1 rates "poor" on every record, the calibrated one at least "fair"
+     * (ISO/TS 18571: poor <= 0.58 < fair <= 0.80 < good) and not "good": the doc's reason */
+    cu_cushion geometric = vc.cushion;
+    geometric.funnel_slope = 1.0;
+    cu_cal_eval ev1[4];
+    memset(ev1, 0, sizeof ev1);
+    CHECK_INT((int)r.n_tests, 4);
+    if (r.n_tests == 4 && cu_cal_evaluate(&vc, r.rec, &geometric, 0, ev1, &err) == CU_OK) {
+        for (size_t i = 0; i < r.n_tests; i++) {
+            double before = ev1[i].rating[CU_DT_GROUND_FORCE].overall;
+            double after = r.final_eval[i].rating[CU_DT_GROUND_FORCE].overall;
+            CHECK(ev1[i].ok && before <= 0.58);
+            CHECK(after > 0.58 && after <= 0.80);
+        }
+        cu_cal_eval_free(ev1, r.n_tests);
+    } else {
+        tst_fail(__FILE__, __LINE__, "evaluate at slope 1: %s", err.message);
+    }
+    double s = vc.cushion.funnel_slope;
+    CHECK(fabs(s - 1.0) > 0.1); /* the calibrated value, not the geometric 1 */
+    if (!(s >= r.hull_low[0] && s <= r.hull_high[0]))
+        tst_fail(__FILE__, __LINE__, "bundled SP 16 funnel slope %.4g outside the FEM hull %.4g .. %.4g", s,
+                 r.hull_low[0], r.hull_high[0]);
+    static const char *const cases[] = {"cases/sp16/certify-uncertainty.yaml",
+                                        "cases/sp16/certify-uncertainty-full.yaml"};
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        cu_case *cs = calloc(1, sizeof *cs);
+        if (!cs || cu_case_load(cases[k], NULL, cs, &err) != CU_OK) {
+            tst_fail(__FILE__, __LINE__, "%s: %s", cases[k], err.message);
+            free(cs);
+            continue;
+        }
+        int found = 0;
+        for (int i = 0; cs->uncert && i < cs->uncert->n; i++) {
+            const cu_uparam *p = &cs->uncert->p[i];
+            if (strcmp(p->key, "cushion.top_sheet.funnel_slope") != 0)
+                continue;
+            found = 1;
+            if (!(p->lo <= r.hull_low[0] && p->hi >= r.hull_high[0]))
+                tst_fail(__FILE__, __LINE__, "%s: funnel slope range %.4g .. %.4g does not cover the FEM hull %.4g .. %.4g",
+                         cases[k], p->lo, p->hi, r.hull_low[0], r.hull_high[0]);
+        }
+        CHECK(found);
+        cu_case_free(cs);
+        free(cs);
+    }
+    cu_cal_result_free(&r);
     cu_validation_free(&vc);
 }

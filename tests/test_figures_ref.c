@@ -28,7 +28,10 @@
  * next to a chamber top, the rest during a pass through the weight: 15 figures moved by more than
  * 1e-9 of their scale, the largest the 30th clip-curve level (the longest duration, near zero
  * after the pulse) by 5.2e-6 of its scale on the SP 16 150 kg scenes, the low-drop HIC by 4.9e-9;
- * every other figure within 1e-9.  It is a regression check, not a statement of truth: when a change is meant to move figures (a model
+ * every other figure within 1e-9.  Re-recorded (issue 17, same day) when the SP 16 cushions took
+ * the FEM-calibrated funnel slope 1.54 (was the geometric 1): every cases/sp16 scene and the SP 16
+ * based tests/extreme scenes moved (150 kg at the centre: peak force 82.0 -> 55.4 kN, clearance
+ * 0.47 m -> 0.9 mm); the demonstrator scenes did not.  It is a regression check, not a statement of truth: when a change is meant to move figures (a model
  * fix), re-record it in that commit and say so.
  *
  * Values whose scale is not their own (a time near 0, a margin crossing 0) are compared to

@@ -533,8 +533,8 @@ TEST(install_into_destdir_runs_from_elsewhere_links_and_uninstalls)
     char case_path[800], text[2048];
     snprintf(case_path, sizeof case_path, "%s/mine.yaml", here);
     snprintf(text, sizeof text,
-             "certify:\n  name: my cushion\n  cushion: %s/cases/sp16/cushion.yaml\n  standard: din14151-3.yaml\n"
-             "  vents: {area: 0.5 m^2}\n  restrict: {masses: [150 kg], positions: [wall], impactors: [sphere]}\n",
+             "certify:\n  name: my cushion\n  cushion: %s/cases/sp16/cushion-large.yaml\n  standard: din14151-3.yaml\n"
+             "  vents: {area: 0.25 m^2}\n  restrict: {masses: [150 kg], positions: [wall], impactors: [sphere]}\n",
              share);
     write_text(case_path, text);
     rc = tst_run(buf, sizeof buf, "cd '%s' && %s '%s/bin/cushion' certify mine.yaml --out mine --pdf --quiet", here, clean,
@@ -579,8 +579,8 @@ TEST(install_into_destdir_runs_from_elsewhere_links_and_uninstalls)
                  here, clean, pre, share);
     CHECK_INT(rc, 0);
     snprintf(text, sizeof text,
-             "certify:\n  name: my cushion\n  cushion: %s/cases/sp16/cushion.yaml\n  standard: din14151-3.yaml\n"
-             "  vents: {area: 0.5 m^2}\n  restrict: {masses: [150 kg], positions: [wall], impactors: [sphere]}\n",
+             "certify:\n  name: my cushion\n  cushion: %s/cases/sp16/cushion-large.yaml\n  standard: din14151-3.yaml\n"
+             "  vents: {area: 0.25 m^2}\n  restrict: {masses: [150 kg], positions: [wall], impactors: [sphere]}\n",
              share);
     write_text(case_path, text);
     /* a program of one's own has no share directory next to it: $CUSHION_DATA names it */

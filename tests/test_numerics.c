@@ -268,7 +268,7 @@ TEST(force_only_resampling_and_caches_change_no_bit)
     cu_geom_cache *gc = cu_geom_cache_alloc();
     CHECK(gc != NULL);
     cu_scene off = s;
-    off.pos_x_m = 0.5;
+    off.pos_x_m = 1.5; /* 25 cm from the wall: the funnel meets it, other tables than the centre's */
     cu_sim_result ro, roc;
     CHECK(cu_simulate(&off, &lean, &ro, NULL, &e) == CU_OK);
     cu_scene heavier = s; /* another mass, the same geometry: a hit in the centre's tables */

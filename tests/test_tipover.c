@@ -29,6 +29,11 @@ static int base_scene(cu_scene *s)
         tst_fail(__FILE__, __LINE__, "cannot load the SP 16 cushion: %s", err.message);
         return -1;
     }
+    /* The geometric funnel slope these tests were built with: at the bundled, FEM-calibrated 1.54
+     * the 75 kg body at 0.3 m^2 reaches the ground 25 cm from the wall, which ends the run and
+     * confounds the tip-over trends with ground contact (they test the tip-over model, not the
+     * calibration). */
+    s->cushion.funnel_slope = 1.0;
     snprintf(s->name, sizeof s->name, "tip-over test");
     s->impactor.shape = CU_SHAPE_SPHERE;
     s->impactor.mass_kg = 75.0;

@@ -243,7 +243,7 @@ static const char *write_case(const char *name, const char *block, const char *r
     if (!f)
         return NULL;
     fprintf(f,
-            "certify:\n  name: %s\n  cushion: %s/cases/sp16/cushion.yaml\n  standard: %s/standards/din14151-3.yaml\n"
+            "certify:\n  name: %s\n  cushion: %s/tests/data/sp16-geometric/cushion.yaml\n  standard: %s/standards/din14151-3.yaml\n"
             "  vents: {area: 0.5 m^2}\n  solver: {method: auto, rtol: 1e-6}\n  %s\n%s",
             name, cwd, cwd, restrict_line, block);
     fclose(f);
@@ -554,7 +554,7 @@ static int synth_sp16_records(const char *dir, double slope, double force_noise_
     snprintf(path, sizeof path, "%s/validation.yaml", dir);
     char text[2048];
     snprintf(text, sizeof text,
-             "validation:\n  cushion: %s/cases/sp16/cushion.yaml\n  solver: {rtol: 1e-7}\n  filter: {cfc: 60}\n"
+             "validation:\n  cushion: %s/tests/data/sp16-geometric/cushion.yaml\n  solver: {rtol: 1e-7}\n  filter: {cfc: 60}\n"
              "  columns: {ground_force: F_plate, acceleration: a_imp}\n  tests:\n"
              "    - {name: a, data: a.csv, impactor: {shape: sphere, mass: 75 kg, radius: 0.3 m},\n"
              "       impact_velocity: 9 m/s, vents: {opening: 0.5}}\n"
@@ -598,7 +598,7 @@ static int certify_wall(const char *dir, const char *name, int model, double slo
     /* a narrow second parameter keeps the uncertainty study small (levels, samples): the model's
      * own parameter is the one that matters */
     snprintf(text, sizeof text,
-             "certify:\n  name: %s\n  cushion: %s/cases/sp16/cushion.yaml\n%s"
+             "certify:\n  name: %s\n  cushion: %s/tests/data/sp16-geometric/cushion.yaml\n%s"
              "  standard: %s/standards/din14151-3.yaml\n  vents: {area: 0.5 m^2}\n"
              "  solver: {method: auto, rtol: 1e-6}\n"
              "  restrict: {masses: [150 kg], positions: [wall], impactors: [sphere]}\n%s",

@@ -21,12 +21,15 @@ adapt:
     parameters:
       - key: cushion.top_sheet.funnel_slope
         distribution: uniform
-        min: 0.8
-        max: 1.2
-        provenance: assumed
-        # The FEMs (docs/fem-comparison.md) reach 1.54 at full scale; this adaptation example keeps
-        # +-20 % so that its table stays feasible -- certify-uncertainty.yaml covers up to 1.6.
-        reason: "the model's main free parameter (docs/model.md): +-20 % around the geometric default 1 (the full-scale FEM's 1.54 is outside: docs/fem-comparison.md)"
+        min: 1.53
+        max: 1.86
+        provenance: calibrated
+        # The OpenRadioss FEM of the full-scale cushion (docs/fem-comparison.md): fitted jointly to
+        # the centre and off-centre records 1.541 (the bundled value), record by record 1.541 (150 kg)
+        # and 1.855 (75 kg), outside the joint interval -- the hull of their intervals, 1.539-1.859,
+        # rounded outwards, is carried here as a uniform range (a model-form spread has no known
+        # distribution inside it).
+        reason: "calibrated to the full-scale OpenRadioss FEM records (cases/fem/sp16/validation-centre.yaml, calibrate --per-record): hull 1.539-1.859 of the joint and the record-by-record 95 % intervals, rounded outwards; FEM results, not measurements"
       - key: cushion.vents.discharge_coefficient
         distribution: uniform
         min: 0.54

@@ -1,18 +1,17 @@
-# The SP 16 example certification (certify.yaml) over the whole test matrix with what the project
-# does not know: the same uncertainty block as certify-uncertainty.yaml, which restricts the study
-# to the centre and the wall.  Here the edge scenes are in too: the 150 kg ones fail at the
-# nominal inputs already (their robust search stops at the nominal run), the 75 kg ones are
-# inconclusive there, and the Monte Carlo sampling of both stops at the first look that proves
-# P(fail) above the target (docs/uncertainty.md); the 50 kg ones pass and get the whole study.
-# Each edge run costs about ten centre runs (the tip-over model).
-# Every range below is an assumption of this project (no measurement of this cushion exists),
-# stated with its reason.
+# The passing SP 16 example certification (certify.yaml: cushion-large.yaml, vents 0.25 m^2) over
+# the whole test matrix with what the project does not know: the same uncertainty block as
+# certify-uncertainty.yaml, which restricts the study to the centre and the wall.  Here the edge
+# scenes are in too, the thinnest margins of the nominal run (the 150 kg bodies: clearance +3.4 %,
+# stability margin 0.073); each edge run costs about ten centre runs (the tip-over model), and the
+# Monte Carlo sampling stops at the first look that proves P(fail) above the target
+# (docs/uncertainty.md).  Every range below is an assumption of this project or the FEM
+# calibration's (no measurement of this cushion exists), stated with its reason.
 certify:
-  name: SP 16 example, passive vents 0.5 m^2, with parameter uncertainty, full matrix
+  name: SP 16 example, large, passive vents 0.25 m^2, with parameter uncertainty, full matrix
   date: 2026-12-13
-  cushion: cushion.yaml
+  cushion: cushion-large.yaml
   standard: ../../standards/din14151-3.yaml
-  vents: {area: 0.5 m^2}
+  vents: {area: 0.25 m^2}
   solver: {method: auto, rtol: 1e-8}
   uncertainty:
     target_failure_probability: 1e-3
@@ -23,13 +22,15 @@ certify:
     parameters:
       - key: cushion.top_sheet.funnel_slope
         distribution: uniform
-        min: 0.8
-        max: 1.6
-        provenance: assumed
-        # The OpenRadioss FEM (docs/fem-comparison.md): on the 1:2 demonstrator 0.99-1.16 (closed
-        # vents) and 1.16-1.34 (jointly with the exhaust scale); on this full-scale cushion 1.54 on
-        # the centre impacts (the FEM softer than this model at 16.75 m/s; 0.1 and 0.07 m meshes agree).
-        reason: "main free parameter (docs/model.md); assumed -20 % below the geometric 1, up to 1.6 above to cover the FEMs (docs/fem-comparison.md: 1.54 at full scale)"
+        min: 1.53
+        max: 1.86
+        provenance: calibrated
+        # The OpenRadioss FEM of the full-scale cushion (docs/fem-comparison.md): fitted jointly to
+        # the centre and off-centre records 1.541 (the bundled value), record by record 1.541 (150 kg)
+        # and 1.855 (75 kg), outside the joint interval -- the hull of their intervals, 1.539-1.859,
+        # rounded outwards, is carried here as a uniform range (a model-form spread has no known
+        # distribution inside it).
+        reason: "calibrated to the full-scale OpenRadioss FEM records (cases/fem/sp16/validation-centre.yaml, calibrate --per-record): hull 1.539-1.859 of the joint and the record-by-record 95 % intervals, rounded outwards; FEM results, not measurements"
       - key: cushion.vents.discharge_coefficient
         distribution: normal
         mean: 0.6

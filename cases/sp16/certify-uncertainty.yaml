@@ -1,17 +1,17 @@
-# The SP 16 example certification of the small cushion (certify-fails-edge.yaml: cushion.yaml,
-# vents 0.5 m^2) with what the project does not know:
-# the verdict at the nominal inputs, the robust verdict over the box of the assumptions and the
-# probability of failure over their distributions (docs/uncertainty.md).  Every range below is
-# an assumption of this project (no measurement of this cushion exists), stated with its reason.
+# The passing SP 16 example certification (certify.yaml: cushion-large.yaml, vents 0.25 m^2) with
+# what the project does not know: the verdict at the nominal inputs, the robust verdict over the
+# box of the assumptions and the probability of failure over their distributions
+# (docs/uncertainty.md).  Every range below is an assumption of this project or the FEM
+# calibration's (no measurement of this cushion exists), stated with its reason.
 certify:
-  name: SP 16 example, passive vents 0.5 m^2, with parameter uncertainty
+  name: SP 16 example, large, passive vents 0.25 m^2, with parameter uncertainty
   date: 2026-12-13
-  cushion: cushion.yaml
+  cushion: cushion-large.yaml
   standard: ../../standards/din14151-3.yaml
-  vents: {area: 0.5 m^2}
+  vents: {area: 0.25 m^2}
   solver: {method: auto, rtol: 1e-8}
-  # The edge impacts already fail at the nominal inputs (certify-fails-edge.yaml) and cost seconds each (the
-  # tip-over tail): the uncertainty study covers the centre and the wall, where the nominal passes.
+  # The edge impacts cost about ten centre runs each (the tip-over tail): this study, run by
+  # `make run`, covers the centre and the wall; certify-uncertainty-full.yaml adds the edge.
   restrict: {positions: [centre, wall]}
   uncertainty:
     target_failure_probability: 1e-3
@@ -22,13 +22,15 @@ certify:
     parameters:
       - key: cushion.top_sheet.funnel_slope
         distribution: uniform
-        min: 0.8
-        max: 1.6
-        provenance: assumed
-        # The OpenRadioss FEM (docs/fem-comparison.md): on the 1:2 demonstrator 0.99-1.16 (closed
-        # vents) and 1.16-1.34 (jointly with the exhaust scale); on this full-scale cushion 1.54 on
-        # the centre impacts (the FEM softer than this model at 16.75 m/s; 0.1 and 0.07 m meshes agree).
-        reason: "main free parameter (docs/model.md); assumed -20 % below the geometric 1, up to 1.6 above to cover the FEMs (docs/fem-comparison.md: 1.54 at full scale)"
+        min: 1.53
+        max: 1.86
+        provenance: calibrated
+        # The OpenRadioss FEM of the full-scale cushion (docs/fem-comparison.md): fitted jointly to
+        # the centre and off-centre records 1.541 (the bundled value), record by record 1.541 (150 kg)
+        # and 1.855 (75 kg), outside the joint interval -- the hull of their intervals, 1.539-1.859,
+        # rounded outwards, is carried here as a uniform range (a model-form spread has no known
+        # distribution inside it).
+        reason: "calibrated to the full-scale OpenRadioss FEM records (cases/fem/sp16/validation-centre.yaml, calibrate --per-record): hull 1.539-1.859 of the joint and the record-by-record 95 % intervals, rounded outwards; FEM results, not measurements"
       - key: cushion.vents.discharge_coefficient
         distribution: normal
         mean: 0.6

@@ -41,5 +41,8 @@ cushion:
   leakage: {effective_area: 0.01 m^2}          # seams + fabric permeability, per the paper Sec. 3.2.3
   inlet_valves: {area: 0.1 m^2}                # one-way refill from ambient when p < p_ambient
   frame: {tube_diameter: 0.2 m, pressure: 0.3 bar}
+  # CALIBRATED for cushion.yaml and carried over (same fabric, same construction; no FEM of
+  # this file's cushion): funnel slope 1.54, interval 1.539 .. 1.859 -- see cushion.yaml.
+  top_sheet: {funnel_slope: 1.54}
   initial_overpressure: 0 Pa                   # pneumatic-frame cushions start at ambient; fan types do not
 ambient: {pressure: 101325 Pa, temperature: 20 degC, gravity: 9.81 m/s^2}

@@ -44,5 +44,15 @@ cushion:
   leakage: {effective_area: 0.01 m^2}          # seams + fabric permeability, per the paper Sec. 3.2.3
   inlet_valves: {area: 0.1 m^2}                # one-way refill from ambient when p < p_ambient
   frame: {tube_diameter: 0.2 m, pressure: 0.3 bar}
+  # CALIBRATED (was the geometric default 1, an assumption): the funnel slope fitted jointly to
+  # the four OpenRadioss FEM records of this cushion at the centre and 25 cm off-centre
+  # (cases/fem/sp16/validation-centre.yaml, `cushion calibrate ... --fit funnel_slope
+  # --per-record`; docs/fem-comparison.md; tests/test_fem.c): 1.541, rated "fair" (0.64-0.77,
+  # "poor" 0.30-0.48 at 1).  Fitted record by record: 1.541 (150 kg) and 1.855 (75 kg), outside
+  # the joint 95 % interval (1.540 .. 1.542): the records disagree beyond their noise (model-form
+  # error), so the interval carried on is the hull of their intervals, 1.539 .. 1.859 (the uncertainty
+  # cases take it as 1.53 .. 1.86).
+  # THE RECORDS ARE FEM RESULTS (the demonstrator's fabric on a full-scale deck), NOT MEASUREMENTS.
+  top_sheet: {funnel_slope: 1.54}
   initial_overpressure: 0 Pa                   # pneumatic-frame cushions start at ambient; fan types do not
 ambient: {pressure: 101325 Pa, temperature: 20 degC, gravity: 9.81 m/s^2}
