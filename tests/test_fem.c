@@ -17,8 +17,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "calibrate.h"
+#include "calibrated.h"
 #include "case.h"
 #include "droptest.h"
 #include "iso18571.h"
@@ -270,6 +272,43 @@ TEST(fem_full_scale_funnel_slope_hull_holds_the_bundled_value_and_the_uncertaint
         }
         CHECK(found);
         cu_case_free(cs);
+        free(cs);
+    }
+    /* the calibrated model file carries the hull, and a case naming it (`model:`) certifies over
+     * the hull, uniformly, not over the joint estimate's hair-thin normal */
+    char cal_path[1024], case_path[1024], cwd[800];
+    CHECK(getcwd(cwd, sizeof cwd) != NULL);
+    snprintf(cal_path, sizeof cal_path, "%s/fem-sp16-calibrated.yaml", tst_tmpdir());
+    snprintf(case_path, sizeof case_path, "%s/fem-sp16-model.yaml", tst_tmpdir());
+    FILE *fp = fopen(cal_path, "w");
+    CHECK(fp != NULL);
+    if (fp) {
+        CHECK_INT(cu_calibrated_write(fp, &vc, &r, &err), CU_OK);
+        fclose(fp);
+        fp = fopen(case_path, "w");
+        if (fp) {
+            fprintf(fp,
+                    "certify:\n  name: model over the hull\n  cushion: %s/cases/sp16/cushion.yaml\n  model: %s\n"
+                    "  standard: %s/standards/din14151-3.yaml\n  vents: {area: 0.1 m^2}\n"
+                    "  restrict: {masses: [150 kg], positions: [centre], impactors: [sphere]}\n",
+                    cwd, cal_path, cwd);
+            fclose(fp);
+        }
+        cu_case *cs = calloc(1, sizeof *cs);
+        if (cs && cu_case_load(case_path, NULL, cs, &err) == CU_OK && cs->uncert) {
+            CHECK_INT(cs->uncert->n, 1);
+            const cu_uparam *p = &cs->uncert->p[0];
+            CHECK(strcmp(p->key, "cushion.top_sheet.funnel_slope") == 0);
+            CHECK_INT(p->dist, CU_DIST_UNIFORM);
+            CHECK_INT(p->prov, CU_UPROV_CALIBRATED);
+            CHECK_NEAR(p->lo, r.hull_low[0], 1e-12 * r.hull_low[0]);
+            CHECK_NEAR(p->hi, r.hull_high[0], 1e-12 * r.hull_high[0]);
+            CHECK_NEAR(cs->cushion.funnel_slope, r.value[0], 1e-12);
+        } else {
+            tst_fail(__FILE__, __LINE__, "%s: %s", case_path, err.message);
+        }
+        if (cs)
+            cu_case_free(cs);
         free(cs);
     }
     cu_cal_result_free(&r);

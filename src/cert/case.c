@@ -489,14 +489,29 @@ static cu_status add_model_params(const cu_ynode *mn, cu_case *cs, const cu_cali
         double v = cal->value[j], se = cal->std_error[j], lo = cal->lower[j], hi = cal->upper[j];
         if (cal->param[j] == CU_CAL_EXHAUST) /* a factor on the fitted cushion, which has v in it already */
             se /= v, lo /= v, hi /= v, v = 1.0;
-        char why[256];
+        char why[320];
+        if (cal->tests_disagree[j]) {
+            /* model-form error: the tests want different values; the hull of their intervals is
+             * what is known, uniformly (no distribution inside it is known) */
+            double hl = cal->hull_low[j], hh = cal->hull_high[j];
+            if (cal->param[j] == CU_CAL_EXHAUST)
+                hl /= cal->value[j], hh /= cal->value[j];
+            snprintf(why, sizeof why,
+                     "fitted by cushion calibrate to %zu drop tests (%s), which disagree beyond their noise: %s "
+                     "uniform on the hull %.6g .. %.6g of their intervals",
+                     cal->n_data, cal->case_name, cu_cal_param_name(cal->param[j]), cal->hull_low[j],
+                     cal->hull_high[j]);
+            TRY(cu_uncert_add_uniform(cs->uncert, key, hl, hh, v, CU_UPROV_CALIBRATED, why, err));
+            continue;
+        }
         snprintf(why, sizeof why, "fitted by cushion calibrate to %zu drop tests (%s): %s = %.6g +- %.2g (1 sd)",
                  cal->n_data, cal->case_name, cu_cal_param_name(cal->param[j]), cal->value[j], cal->std_error[j]);
         TRY(cu_uncert_add_normal(cs->uncert, key, v, se, lo, hi, CU_UPROV_CALIBRATED, why, err));
     }
     for (int j = 0; j < cal->n; j++)
         for (int k = 0; k < j; k++)
-            if (cal->corr[j][k] != 0.0 && isfinite(cal->corr[j][k]))
+            if (cal->corr[j][k] != 0.0 && isfinite(cal->corr[j][k]) && !cal->tests_disagree[j] &&
+                !cal->tests_disagree[k]) /* an estimate's correlation says nothing about a hull */
                 TRY(cu_uncert_set_correlation(cs->uncert, first + j, first + k, cal->corr[j][k], err));
     return cu_uncert_finish(cs->uncert, err);
 }

@@ -537,8 +537,10 @@ static int find_slot(const char *key)
     return -1;
 }
 
-cu_status cu_uncert_add_normal(cu_uncert *u, const char *key, double mean, double sd, double lo, double hi,
-                               cu_uprov prov, const char *reason, cu_error *err)
+/* A parameter from a calibration (not from the block): the slot, the checks, the bookkeeping
+ * shared by the normal and the uniform form. */
+static cu_status add_calibrated(cu_uncert *u, const char *key, cu_dist_kind dist, double a, double b, double lo, double hi,
+                                double nominal, cu_uprov prov, const char *reason, cu_error *err)
 {
     int s = find_slot(key);
     if (s < 0)
@@ -552,22 +554,25 @@ cu_status cu_uncert_add_normal(cu_uncert *u, const char *key, double mean, doubl
                                 "'%s' is both calibrated (model:) and listed here: the calibration gives its "
                                 "distribution, leave it out of the block",
                                 key);
-    if (!(sd > 0) || !isfinite(mean) || !(hi > lo))
-        return cu_error_set(err, CU_EINPUT, u->path, u->line, u->column, "model",
-                            "the calibrated '%s' has no usable distribution (mean %g, sd %g)", key, mean, sd);
     cu_uparam *p = &u->p[u->n];
     memset(p, 0, sizeof *p);
     snprintf(p->key, sizeof p->key, "%s", key);
     p->slot = s;
     p->relative = SLOTS[s].offset == EXHAUST_SLOT;
     snprintf(p->unit, sizeof p->unit, "%s", p->relative ? "" : SLOTS[s].unit);
-    p->dist = CU_DIST_NORMAL;
-    p->a = p->mean = mean;
-    p->b = p->sd = sd;
+    p->dist = dist;
+    p->a = a;
+    p->b = b;
+    if (dist == CU_DIST_NORMAL) {
+        p->mean = a;
+        p->sd = b;
+        p->lo_given = p->hi_given = 0; /* the bounds are the fit's, not a box: tails decide the box */
+    } else {
+        p->lo_given = p->hi_given = 1; /* uniform (the loader's form: a, b = lo, hi): the hull is the box */
+    }
     p->lo = lo;
     p->hi = hi;
-    p->lo_given = p->hi_given = 0; /* the bounds are the fit's, not a box: tails decide the box */
-    p->nominal = mean;
+    p->nominal = nominal;
     p->prov = prov;
     snprintf(p->reason, sizeof p->reason, "%s", reason);
     p->line = u->line;
@@ -576,6 +581,24 @@ cu_status cu_uncert_add_normal(cu_uncert *u, const char *key, double mean, doubl
         u->corr[u->n][i] = u->corr[i][u->n] = i == u->n;
     u->n++;
     return CU_OK;
+}
+
+cu_status cu_uncert_add_normal(cu_uncert *u, const char *key, double mean, double sd, double lo, double hi,
+                               cu_uprov prov, const char *reason, cu_error *err)
+{
+    if (!(sd > 0) || !isfinite(mean) || !(hi > lo))
+        return cu_error_set(err, CU_EINPUT, u->path, u->line, u->column, "model",
+                            "the calibrated '%s' has no usable distribution (mean %g, sd %g)", key, mean, sd);
+    return add_calibrated(u, key, CU_DIST_NORMAL, mean, sd, lo, hi, mean, prov, reason, err);
+}
+
+cu_status cu_uncert_add_uniform(cu_uncert *u, const char *key, double lo, double hi, double nominal, cu_uprov prov,
+                                const char *reason, cu_error *err)
+{
+    if (!(hi > lo) || !isfinite(lo) || !isfinite(hi) || !(nominal >= lo && nominal <= hi))
+        return cu_error_set(err, CU_EINPUT, u->path, u->line, u->column, "model",
+                            "the calibrated '%s' has no usable range (%g .. %g around %g)", key, lo, hi, nominal);
+    return add_calibrated(u, key, CU_DIST_UNIFORM, lo, hi, lo, hi, nominal, prov, reason, err);
 }
 
 cu_status cu_uncert_set_correlation(cu_uncert *u, int i, int j, double rho, cu_error *err)

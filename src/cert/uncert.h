@@ -80,6 +80,10 @@ void cu_uncert_defaults(cu_uncert *u);
  * and cu_uncert_finish to factor the correlation matrix. */
 cu_status cu_uncert_add_normal(cu_uncert *u, const char *key, double mean, double sd, double lo, double hi,
                                cu_uprov prov, const char *reason, cu_error *err);
+/* Add a uniform parameter on [lo, hi] from a calibration whose tests disagree (calibrate
+ * --per-record: the hull of the intervals is what is known, with no distribution inside it). */
+cu_status cu_uncert_add_uniform(cu_uncert *u, const char *key, double lo, double hi, double nominal, cu_uprov prov,
+                                const char *reason, cu_error *err);
 cu_status cu_uncert_set_correlation(cu_uncert *u, int i, int j, double rho, cu_error *err);
 cu_status cu_uncert_finish(cu_uncert *u, cu_error *err);
 

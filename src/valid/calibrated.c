@@ -113,7 +113,15 @@ cu_status cu_calibrated_write(FILE *fp, const cu_validation *vc, const cu_cal_re
         num(fp, r->lower[a]);
         fprintf(fp, ", upper: ");
         num(fp, r->upper[a]);
-        fprintf(fp, ", at_bound: %s}\n", r->at_bound[a] ? "true" : "false");
+        fprintf(fp, ", at_bound: %s", r->at_bound[a] ? "true" : "false");
+        if (r->has_records_fit && r->model_form[a]) {
+            /* the tests disagree: the hull of the intervals is what a certification carries */
+            fprintf(fp, ", tests_disagree: true, hull_low: ");
+            num(fp, r->hull_low[a]);
+            fprintf(fp, ", hull_high: ");
+            num(fp, r->hull_high[a]);
+        }
+        fprintf(fp, "}\n");
     }
     matrix(fp, "covariance", (const double(*)[CU_CAL_NPARAM])r->cov, r->n, r->identifiable);
     matrix(fp, "correlation", (const double(*)[CU_CAL_NPARAM])r->corr, r->n, r->identifiable);
@@ -229,8 +237,9 @@ static cu_status calibration_from_node(const cu_ynode *cal, cu_calibrated *c, cu
     c->n = (int)np;
     int seen[CU_CAL_NPARAM] = {0};
     for (int a = 0; a < c->n; a++) {
-        static const char *const pkeys[] = {"name", "unit", "nominal", "value", "std_error", "ci_low", "ci_high",
-                                            "lower", "upper", "at_bound", NULL};
+        static const char *const pkeys[] = {"name",  "unit",     "nominal",        "value",    "std_error",
+                                            "ci_low", "ci_high", "lower",          "upper",    "at_bound",
+                                            "tests_disagree", "hull_low", "hull_high", NULL};
         cu_ynode p = cu_yseq_item(&par, (size_t)a);
         TRY(cu_ynode_expect(&p, CU_YMAPPING, err));
         TRY(cu_ymap_check_keys(&p, pkeys, err));
@@ -254,6 +263,14 @@ static cu_status calibration_from_node(const cu_ynode *cal, cu_calibrated *c, cu
         TRY(cu_ymap_number(&p, "value", CU_REQUIRED, CU_RANGE(c->lower[a], c->upper[a], 0), &c->value[a], err));
         c->std_error[a] = NAN;
         TRY(cu_ymap_number(&p, "std_error", CU_OPTIONAL, CU_NONNEG, &c->std_error[a], err));
+        c->tests_disagree[a] = 0;
+        TRY(cu_ymap_bool(&p, "tests_disagree", CU_OPTIONAL, &c->tests_disagree[a], err));
+        c->hull_low[a] = c->hull_high[a] = NAN;
+        if (c->tests_disagree[a]) {
+            TRY(cu_ymap_number(&p, "hull_low", CU_REQUIRED, CU_RANGE(-INFINITY, c->value[a], 0), &c->hull_low[a], err));
+            TRY(cu_ymap_number(&p, "hull_high", CU_REQUIRED, CU_RANGE(c->value[a], INFINITY, 0), &c->hull_high[a],
+                               err));
+        }
     }
     int present;
     TRY(cu_ymap_bool(cal, "identifiable", CU_REQUIRED, &c->identifiable, err));

@@ -30,6 +30,10 @@ typedef struct {
     cu_cal_param param[CU_CAL_NPARAM];
     double nominal[CU_CAL_NPARAM], value[CU_CAL_NPARAM], std_error[CU_CAL_NPARAM];
     double lower[CU_CAL_NPARAM], upper[CU_CAL_NPARAM];
+    /* calibrate --per-record found the tests disagreeing beyond their noise (model-form error):
+     * the interval to carry on is the hull, not the estimate's standard error (calibrate.h) */
+    int tests_disagree[CU_CAL_NPARAM];
+    double hull_low[CU_CAL_NPARAM], hull_high[CU_CAL_NPARAM];
     double cov[CU_CAL_NPARAM][CU_CAL_NPARAM], corr[CU_CAL_NPARAM][CU_CAL_NPARAM]; /* NaN: not identifiable */
     int identifiable;
     double condition, ci_level, dof_eff;
