@@ -227,8 +227,9 @@ TEST(report_certification_dossier)
         if (strstr(pdf_text(pdf, pg), "tilt about the base edge"))
             tilt_page = pg;
     CHECK(tilt_page > 0);
-    /* layout (issue 15): scenes flow on instead of one scene filling three pages, and an
-     * identifier in a table cell wraps at its underscores, never with a hyphen inside a word */
+    /* layout (issue 15): a scene's heading, criteria table and figures with their captions on one
+     * page each (one page per scene: was three), and no identifier cut at a line's end, neither
+     * with a hyphen inside a word nor after an underscore */
     int scene_pages = 0, cut = 0;
     for (int pg = 1; pg <= pages; pg++) {
         const char *t = pdf_text(pdf, pg);
@@ -238,11 +239,28 @@ TEST(report_certification_dossier)
             while (*q >= 'a' && *q <= 'z')
                 q++;
             cut += q > u + 1 && q[0] == '-' && q[1] == '\n';
+            cut += q == u + 1 && q[0] == '\n'; /* "min_" at the end of a line */
         }
     }
-    CHECK(scene_pages >= 2);
-    CHECK(scene_pages <= 4); /* 2 scenes: was 6 */
+    CHECK_INT(scene_pages, 2);
     CHECK_INT(cut, 0);
+    for (size_t i = 0; i < cu_jv_size(scenes); i++) {
+        const char *id = cu_jv_get_string(cu_jv_item(scenes, i), "id");
+        char head[160], crit[160], acc[160];
+        snprintf(head, sizeof head, "Scene %s", id ? id : "?");
+        snprintf(crit, sizeof crit, "Criteria of scene %s", id ? id : "?");
+        snprintf(acc, sizeof acc, "acceleration of scene %s", id ? id : "?");
+        int on = 0;
+        for (int pg = 1; pg <= pages; pg++) {
+            const char *t = pdf_text(pdf, pg);
+            if (strstr(t, crit))
+                on = pg;
+        }
+        CHECK(on > 0);
+        const char *t = on ? pdf_text(pdf, on) : "";
+        /* the table, the acceleration caption, the other charts' caption, on one page */
+        CHECK(strstr(t, head) && strstr(t, acc) && strstr(t, "maximum penetration"));
+    }
     text = pdf_text(pdf, 0);
     /* no data for these */
     CHECK(strstr(text, "Validation against drop tests") == NULL);
@@ -259,10 +277,14 @@ TEST(report_certification_dossier)
     snprintf(p, sizeof p, "%s/scene-150kg-16m-centre-sphere-acceleration.png", png);
     CHECK(exists(p));
     CHECK(ink(p) > 0.02);
-    snprintf(p, sizeof p, "%s/scene-150kg-16m-off-centre-sphere-acceleration-tilt-b.png", png);
+    snprintf(p, sizeof p, "%s/scene-150kg-16m-off-centre-sphere-tilt.png", png);
     CHECK(exists(p));
-    snprintf(p, sizeof p, "%s/scene-150kg-16m-centre-sphere-acceleration-tilt-b.png", png);
+    snprintf(p, sizeof p, "%s/scene-150kg-16m-centre-sphere-tilt.png", png);
     CHECK(!exists(p)); /* a central impact on level ground without horizontal speed: not checked */
+    snprintf(p, sizeof p, "%s/scene-150kg-16m-centre-sphere-envelope.png", png);
+    CHECK(exists(p));
+    snprintf(p, sizeof p, "%s/limit-curves.png", png);
+    CHECK(exists(p));
 
     /* every page has something on it; the scene pages carry charts */
     char pre[1400];
@@ -291,6 +313,65 @@ TEST(report_certification_dossier)
     CHECK(same_bytes(pdf, again));
     CHECK(strstr(info.omitted, "validation") != NULL);
     CHECK(strstr(info.omitted, "scenes") == NULL);
+}
+
+/* The bundled SP 16 certification (24 scenes, the edge scenes with their tilt): every scene on
+ * one page of its own or shared, so the dossier is at most one page per scene longer than the
+ * same dossier without its scenes section, plus the section's opening page (heading, intro and
+ * the key of the limit curves).  Was 59 pages against 11 without scenes: two per scene. */
+TEST(report_bundled_dossier_one_page_per_scene)
+{
+    char out[1100], results[1200], pdf[1300], tpl[1200], bare[1300], buf[8192];
+    snprintf(out, sizeof out, "%s/sp16-pages", tst_tmpdir());
+    int rc = tst_run(buf, sizeof buf, "'%s' certify cases/sp16/certify.yaml --jobs 2 --quiet --out '%s'",
+                     tst_cushion_bin(), out);
+    CHECK_INT(rc, 0);
+    snprintf(results, sizeof results, "%s/results.json", out);
+    cu_jdoc *doc;
+    cu_error e;
+    CHECK(cu_jdoc_load(results, &doc, &e) == CU_OK);
+    if (!doc)
+        return;
+    int nscenes = (int)cu_jv_size(cu_jv_get(cu_jdoc_root(doc), "scenes"));
+    CHECK(nscenes >= 20);
+    cu_report_opts o;
+    memset(&o, 0, sizeof o);
+    snprintf(pdf, sizeof pdf, "%s/dossier.pdf", out);
+    o.out_pdf = pdf;
+    o.date = DATE;
+    cu_report_info info;
+    CHECK(cu_report_write_opts(results, &o, &info, &e) == CU_OK);
+    CHECK_INT(info.scenes_laid_out, nscenes);
+    CHECK_INT(info.scene_max_pages, 1);
+    /* the scenes take at most one page each between the front and the back matter */
+    CHECK(info.scene_first_page > 1 && info.scene_last_page - info.scene_first_page + 1 <= nscenes);
+    /* the same results without the scenes section */
+    snprintf(tpl, sizeof tpl, "%s/no-scenes.yaml", out);
+    CHECK(write_text(tpl, "template: {name: no-scenes, kind: dossier}\n"
+                          "document: {title: Compliance dossier, number_headings: true, contents: true}\n"
+                          "sections: [cover, summary, numerics, appendix]\n"));
+    snprintf(bare, sizeof bare, "%s/bare.pdf", out);
+    o.out_pdf = bare;
+    o.template_path = tpl;
+    cu_report_info info0;
+    CHECK(cu_report_write_opts(results, &o, &info0, &e) == CU_OK);
+    CHECK_INT(info0.scenes_laid_out, 0);
+    CHECK(info.pages <= info0.pages + nscenes + 1);
+    /* page by page: each scene's heading, criteria table and figure captions together */
+    const cu_jval *sc = cu_jv_get(cu_jdoc_root(doc), "scenes");
+    int pg = info.scene_first_page;
+    for (int i = 0; i < nscenes; i++) {
+        const char *id = cu_jv_get_string(cu_jv_item(sc, (size_t)i), "id");
+        char crit[160], acc[160];
+        snprintf(crit, sizeof crit, "Criteria of scene %s:", id ? id : "?");
+        snprintf(acc, sizeof acc, "acceleration of scene %s ", id ? id : "?");
+        while (pg <= info.scene_last_page && !strstr(pdf_text(pdf, pg), crit))
+            pg++;
+        const char *t = pg <= info.scene_last_page ? pdf_text(pdf, pg) : "";
+        if (!strstr(t, crit) || !strstr(t, acc) || !strstr(t, "maximum penetration"))
+            tst_fail(__FILE__, __LINE__, "scene %s: table and figures not on one page", id ? id : "?");
+    }
+    cu_jdoc_free(doc);
 }
 
 /* Centre impacts only: no scene can tip, so nothing about stability; no measured data, so no

@@ -9,6 +9,8 @@
 
 #include <pango/pangocairo.h>
 
+#include "textbreak.h"
+
 #define CU_PI 3.14159265358979323846
 
 /* Type sizes (pt) and strokes: small, as in a printed laboratory report. */
@@ -183,6 +185,21 @@ static const font F_LEGEND = {CU_FONT_SANS, FS_LEGEND, 0, 0};
 static const font F_NOTE = {CU_FONT_SANS, FS_NOTE, 0, 0};
 static const font F_AREA = {CU_FONT_SANS, 8.0, 1, 0};
 
+/* An axis title reading upwards at x, centred on cy, inside [lo, hi]: on a chart shorter than
+ * its title the title's font shrinks (down to 6 pt) and the title moves so that it stays on the
+ * chart, rather than running into the figure above or below it. */
+static void draw_axis_title_up(cairo_t *cr, const char *text, double x, double cy, double lo, double hi)
+{
+    font f = F_AXIS;
+    double w;
+    text_size(cr, f, text, &w, NULL);
+    if (w > hi - lo && w > 0)
+        f.size = fmax(6.0, f.size * (hi - lo) / w);
+    text_size(cr, f, text, &w, NULL);
+    cy = fmax(lo + w / 2, fmin(hi - w / 2, cy));
+    draw_text_up(cr, f, text, x, cy, INK);
+}
+
 /* ---- the chart object ------------------------------------------------------------------- */
 
 typedef struct {
@@ -227,6 +244,9 @@ typedef struct {
 struct cu_chart {
     char *title;
     axis ax[2];
+    /* a second scale on the right edge: y2 = y2_scale * y (cu_chart_axis_y2); 0: none */
+    char *y2title, *y2unit;
+    double y2_scale;
     cu_legend_pos legend;
     series *s;
     size_t ns, cap_s;
@@ -324,6 +344,8 @@ void cu_chart_free(cu_chart *c)
         free(c->ex_[i].label);
     }
     free(c->ex_);
+    free(c->y2title);
+    free(c->y2unit);
     clear_map(c);
     free(c);
 }
@@ -371,6 +393,25 @@ cu_status cu_chart_axis_range(cu_chart *c, cu_axis_id a, double lo, double hi, c
 }
 
 void cu_chart_legend(cu_chart *c, cu_legend_pos pos) { c->legend = pos; }
+
+cu_status cu_chart_axis_y2(cu_chart *c, const char *title, const char *unit, double scale, cu_error *err)
+{
+    if (!(scale > 0.0) || !isfinite(scale))
+        return cu_error_set(err, CU_EINPUT, NULL, 0, 0, NULL, "second y axis: scale %g must be positive", scale);
+    char *t, *u;
+    if (!dup_text(title, &t))
+        return nomem(err);
+    if (!dup_text(unit, &u)) {
+        free(t);
+        return nomem(err);
+    }
+    free(c->y2title);
+    free(c->y2unit);
+    c->y2title = t;
+    c->y2unit = u;
+    c->y2_scale = scale;
+    return CU_OK;
+}
 
 cu_series_style cu_series_default(int k)
 {
@@ -1256,6 +1297,38 @@ static void draw_axes(cairo_t *cr, const frame *f, const cu_ticks *tx, const cu_
     cairo_restore(cr);
 }
 
+/* The second scale on the plot's right edge, its title against the drawing's right edge. */
+static void draw_axis_y2(cairo_t *cr, const frame *f, const cu_chart *c, const cu_ticks *t2, double right, double top,
+                         double bottom)
+{
+    cairo_save(cr);
+    cairo_set_dash(cr, NULL, 0, 0);
+    set_rgb(cr, FRAME);
+    cairo_set_line_width(cr, 0.6);
+    char buf[256];
+    double x = f->px + f->pw;
+    for (int i = 0; i < t2->n; i++) {
+        double d = dev_y(f, t2->v[i] / c->y2_scale);
+        if (d < f->py - 0.5 || d > f->py + f->ph + 0.5)
+            continue;
+        cairo_move_to(cr, x, d);
+        cairo_line_to(cr, x + (t2->major[i] ? TICK_LEN : TICK_LEN * 0.6), d);
+        cairo_stroke(cr);
+        if (t2->label[i]) {
+            cu_ticks_label_pretty(t2, i, buf, sizeof buf);
+            draw_text(cr, F_TICK, buf, x + TICK_LEN + 2, d, 0, 0.5, INK);
+            set_rgb(cr, FRAME);
+        }
+    }
+    axis_label(c->y2title, c->y2unit, buf, sizeof buf);
+    if (*buf) {
+        double th;
+        text_size(cr, F_AXIS, buf, NULL, &th);
+        draw_axis_title_up(cr, buf, right - th / 2, f->py + f->ph / 2, top, bottom);
+    }
+    cairo_restore(cr);
+}
+
 static void draw_refs(cairo_t *cr, const frame *f, const cu_chart *c, placed *p)
 {
     for (size_t i = 0; i < c->nr; i++) {
@@ -1579,16 +1652,27 @@ static void draw_legend_box(cairo_t *cr, const cu_chart *c, rect box)
     cairo_restore(cr);
 }
 
-/* Below the plot: entries side by side, wrapped to the width; returns the height needed and
- * draws when draw != 0. */
+/* Below the plot: entries side by side, wrapped to the width; a label wider than the width
+ * itself wraps onto lines of its own (at spaces, textbreak.h), so a narrow chart's legend stays
+ * inside the chart instead of running into its neighbour.  Returns the height needed and draws
+ * when draw != 0. */
 static double legend_below(cairo_t *cr, const cu_chart *c, double x, double y, double width, int draw)
 {
     double cx = x, cy = y, rowh = 0;
+    double avail = fmax(width - LEG_SAMPLE - 4, 20);
     for (size_t i = 0; i < c->ns; i++) {
         if (!c->s[i].label || !*c->s[i].label)
             continue;
-        double tw, th;
-        text_size(cr, F_LEGEND, c->s[i].label, &tw, &th);
+        PangoLayout *l = text_layout(cr, F_LEGEND, c->s[i].label);
+        double tw, th, line_h;
+        layout_size(l, &tw, &line_h);
+        if (tw > avail) {
+            pango_layout_set_width(l, (int)(avail * PANGO_SCALE));
+            pango_layout_set_wrap(l, PANGO_WRAP_WORD);
+            cu_layout_keep_words(l);
+            layout_size(l, &tw, NULL);
+        }
+        layout_size(l, NULL, &th);
         double ew = LEG_SAMPLE + 4 + tw;
         if (cx > x && cx + ew > x + width) {
             cx = x;
@@ -1596,9 +1680,12 @@ static double legend_below(cairo_t *cr, const cu_chart *c, double x, double y, d
             rowh = 0;
         }
         if (draw) {
-            legend_sample(cr, &c->s[i], cx, cy + th / 2);
-            draw_text(cr, F_LEGEND, c->s[i].label, cx + LEG_SAMPLE + 4, cy, 0, 0, INK);
+            legend_sample(cr, &c->s[i], cx, cy + line_h / 2);
+            set_rgb(cr, INK);
+            cairo_move_to(cr, cx + LEG_SAMPLE + 4, cy);
+            pango_cairo_show_layout(cr, l);
         }
+        g_object_unref(l);
         rowh = fmax(rowh, th);
         cx += ew + 12;
     }
@@ -2084,7 +2171,7 @@ static double max_label_width(cairo_t *cr, const cu_ticks *t, double *height)
 
 /* Plot area and ticks for the rectangle, with the legend below the plot or not. */
 static void layout(cairo_t *cr, const cu_chart *c, const zscale *z, double x, double y, double w, double h,
-                   int legend_below_plot, frame *f, cu_ticks *tx, cu_ticks *ty, double *legend_y)
+                   int legend_below_plot, frame *f, cu_ticks *tx, cu_ticks *ty, cu_ticks *t2, double *legend_y)
 {
     char xt[256], yt[256];
     axis_label(c->ax[0].title, c->ax[0].unit, xt, sizeof xt);
@@ -2104,6 +2191,20 @@ static void layout(cairo_t *cr, const cu_chart *c, const zscale *z, double x, do
     double tick_h;
     double ylw = max_label_width(cr, ty, &tick_h);
     double left = (yt_h > 0 ? yt_h + 4 : 0) + ylw + 2 + TICK_LEN + 1;
+    /* the second scale: nice ticks inside the left axis' range times the scale, so both read
+     * the same curve; its labels and title take the room right of the plot */
+    t2->n = 0;
+    if (c->y2_scale > 0 && !c->ax[1].log && !z &&
+        cu_ticks_inside(ty->lo * c->y2_scale, ty->hi * c->y2_scale, ty->n, t2, NULL) == CU_OK) {
+        char y2t[256];
+        axis_label(c->y2title, c->y2unit, y2t, sizeof y2t);
+        double y2t_h = 0;
+        if (*y2t)
+            text_size(cr, F_AXIS, y2t, NULL, &y2t_h);
+        right = TICK_LEN + 2 + max_label_width(cr, t2, NULL) + (y2t_h > 0 ? 4 + y2t_h : 0) + 1;
+    } else {
+        t2->n = 0;
+    }
     double pw_guess = fmax(w - left - right - 8, 20);
     axis_ticks(c, 0, clampi((int)(pw_guess / 55.0), 4, 10), tx);
     double xlh;
@@ -2112,7 +2213,7 @@ static void layout(cairo_t *cr, const cu_chart *c, const zscale *z, double x, do
         xlh = tick_h;
     /* room for half of the last x label past the plot's right edge */
     double right_pad = 4;
-    if (!z && tx->n > 0 && tx->label[tx->n - 1]) {
+    if (!z && t2->n == 0 && tx->n > 0 && tx->label[tx->n - 1]) {
         char buf[96];
         cu_ticks_label_pretty(tx, tx->n - 1, buf, sizeof buf);
         double lw;
@@ -2149,10 +2250,10 @@ static void draw_chart(const cu_chart *c, cairo_t *cr, double x, double y, doubl
     }
     int nleg = legend_entries(c);
     frame f;
-    cu_ticks tx, ty;
+    cu_ticks tx, ty, t2;
     double legend_y;
     int below = nleg > 0 && c->legend == CU_LEGEND_BELOW;
-    layout(cr, c, z, x, y, w, h, below, &f, &tx, &ty, &legend_y);
+    layout(cr, c, z, x, y, w, h, below, &f, &tx, &ty, &t2, &legend_y);
 
     /* inside legend: the cheapest corner; when every corner hides data, move it below */
     rect legend_rect = {0, 0, 0, 0};
@@ -2181,7 +2282,7 @@ static void draw_chart(const cu_chart *c, cairo_t *cr, double x, double y, doubl
             p.legend = 1;
         } else {
             below = 1;
-            layout(cr, c, z, x, y, w, h, 1, &f, &tx, &ty, &legend_y);
+            layout(cr, c, z, x, y, w, h, 1, &f, &tx, &ty, &t2, &legend_y);
         }
     }
 
@@ -2198,6 +2299,8 @@ static void draw_chart(const cu_chart *c, cairo_t *cr, double x, double y, doubl
         draw_series(cr, &f, &c->s[i], (int)i);
     cairo_restore(cr);
     draw_axes(cr, &f, &tx, &ty);
+    if (t2.n > 0)
+        draw_axis_y2(cr, &f, c, &t2, x + w, y, y + h);
     draw_exceed_labels(cr, &f, c, &p); /* first: the violation's label gets the best free place */
     draw_annotations(cr, &f, c, &p);
     draw_refs(cr, &f, c, &p);
@@ -2214,7 +2317,7 @@ static void draw_chart(const cu_chart *c, cairo_t *cr, double x, double y, doubl
     if (*buf) {
         double th;
         text_size(cr, F_AXIS, buf, NULL, &th);
-        draw_text_up(cr, F_AXIS, buf, x + th / 2, f.py + f.ph / 2, INK);
+        draw_axis_title_up(cr, buf, x + th / 2, f.py + f.ph / 2, y, y + h);
     }
     if (c->title && *c->title) {
         /* a title too long for the chart ends in an ellipsis rather than running off it */
@@ -2278,6 +2381,9 @@ void cu_chart_draw_cb(cairo_t *cr, double x, double y, double w, double h, void 
 
 #define CELL_PAD_X 4.0
 #define CELL_PAD_Y 2.6
+/* cu_table_compact: what a dense table of one line per row can spare */
+#define CELL_PAD_X_COMPACT 3.0
+#define CELL_PAD_Y_COMPACT 1.9
 
 typedef struct {
     char *text;
@@ -2294,6 +2400,7 @@ struct cu_table {
     cell *cells; /* nrows * ncols */
     int nrows, cap;
     double font_pt;
+    double pad_x, pad_y;
 };
 
 cu_table *cu_table_new(int ncols)
@@ -2309,6 +2416,8 @@ cu_table *cu_table_new(int ncols)
     t->align = calloc((size_t)ncols, sizeof *t->align);
     t->mono = calloc((size_t)ncols, sizeof *t->mono);
     t->font_pt = 8.5;
+    t->pad_x = CELL_PAD_X;
+    t->pad_y = CELL_PAD_Y;
     if (!t->head || !t->weight || !t->align || !t->mono) {
         cu_table_free(t);
         return NULL;
@@ -2352,6 +2461,12 @@ cu_status cu_table_column(cu_table *t, int col, const char *header, double weigh
     t->align[col] = align;
     t->mono[col] = mono != 0;
     return CU_OK;
+}
+
+void cu_table_compact(cu_table *t, int compact)
+{
+    t->pad_x = compact ? CELL_PAD_X_COMPACT : CELL_PAD_X;
+    t->pad_y = compact ? CELL_PAD_Y_COMPACT : CELL_PAD_Y;
 }
 
 void cu_table_font_size(cu_table *t, double pt)
@@ -2454,73 +2569,61 @@ static double col_x(const cu_table *t, double w, int col)
 }
 
 #define MIN_CELL_PT 6.0
-#define ZWSP "\xe2\x80\x8b"
 
-/* The text with a zero-width space after every '_' and '/': identifiers such as
- * "min_clearance_m" may then wrap at their own word boundaries (line breaking by UAX #14
- * finds none inside them) instead of being cut inside a word.  NULL when out of memory. */
-static char *breakable(const char *text)
+void cu_layout_keep_words(PangoLayout *l)
 {
-    size_t n = 0, k = 0;
-    for (const char *p = text; *p; p++)
-        n += *p == '_' || *p == '/';
-    char *out = malloc(strlen(text) + n * (sizeof ZWSP - 1) + 1);
-    if (!out)
-        return NULL;
-    for (const char *p = text; *p; p++) {
-        out[k++] = *p;
-        if (*p == '_' || *p == '/') {
-            memcpy(out + k, ZWSP, sizeof ZWSP - 1);
-            k += sizeof ZWSP - 1;
-        }
+    const char *text = pango_layout_get_text(l);
+    size_t len = strlen(text), pos = 0, a, b;
+    PangoAttrList *old = pango_layout_get_attributes(l);
+    PangoAttrList *list = old ? pango_attr_list_copy(old) : pango_attr_list_new();
+    while (cu_text_next_word(text, len, &pos, &a, &b)) {
+        PangoAttribute *at = pango_attr_allow_breaks_new(FALSE);
+        at->start_index = (guint)a;
+        at->end_index = (guint)b;
+        pango_attr_list_change(list, at);
     }
-    out[k] = '\0';
-    return out;
+    pango_layout_set_attributes(l, list);
+    pango_attr_list_unref(list);
 }
 
-/* Width of the widest piece of text between break opportunities (spaces, line ends, the
- * zero-width spaces of breakable()) in font f. */
+/* Width of the widest word of text (textbreak.h: what lies between spaces) in font f. */
 static double widest_word(cairo_t *cr, font f, const char *text)
 {
     double widest = 0.0;
     char word[256];
-    const char *p = text;
-    while (*p) {
-        size_t k = 0;
-        while (*p && *p != ' ' && *p != '\n' && strncmp(p, ZWSP, sizeof ZWSP - 1) != 0) {
-            if (k + 1 < sizeof word)
-                word[k++] = *p;
-            p++;
-        }
+    size_t len = strlen(text), pos = 0, a, b;
+    while (cu_text_next_word(text, len, &pos, &a, &b)) {
+        size_t k = b - a < sizeof word ? b - a : sizeof word - 1;
+        memcpy(word, text + a, k);
         word[k] = '\0';
-        if (k) {
-            double w;
-            text_size(cr, f, word, &w, NULL);
-            widest = fmax(widest, w);
-        }
-        if (*p)
-            p += *p == ' ' || *p == '\n' ? 1 : sizeof ZWSP - 1;
+        double w;
+        text_size(cr, f, word, &w, NULL);
+        widest = fmax(widest, w);
     }
     return widest;
 }
 
-/* header = 1: the header row, always in the proportional face.  Lines wrap between words only;
- * a word wider than the cell makes the cell's font smaller (down to MIN_CELL_PT) rather than
- * being cut with a hyphen inside it. */
+/* header = 1: the header row, always in the proportional face.  Lines break at spaces only
+ * (textbreak.h): an identifier is never cut, neither at its underscores or hyphens nor with a
+ * hyphen inside a word.  A word wider than the cell makes the cell's font smaller instead, down
+ * to MIN_CELL_PT and, for a word that does not fit even then, as far as that word needs: a small
+ * identifier reads, a cut one reads as another name. */
 static PangoLayout *cell_layout(const cu_table *t, cairo_t *cr, int col, const char *text, int bold, int header,
                                 double cw)
 {
     font f = {t->mono[col] && !header ? CU_FONT_MONO : CU_FONT_SANS, t->font_pt, bold, 0};
-    double avail = fmax(cw - 2 * CELL_PAD_X, 4.0);
-    char *bt = breakable(text);
-    const char *use = bt ? bt : text;
-    while (f.size > MIN_CELL_PT && widest_word(cr, f, use) > avail)
+    double avail = fmax(cw - 2 * t->pad_x, 4.0);
+    double widest = widest_word(cr, f, text);
+    while (f.size > MIN_CELL_PT && widest > avail) {
         f.size = fmax(MIN_CELL_PT, f.size - 0.25);
-    PangoLayout *l = text_layout(cr, f, use);
-    free(bt);
+        widest = widest_word(cr, f, text);
+    }
+    if (widest > avail) /* text width scales with the size: one step to the size that fits */
+        f.size = fmax(2.0, f.size * avail / widest);
+    PangoLayout *l = text_layout(cr, f, text);
     pango_layout_set_width(l, (int)(avail * PANGO_SCALE));
-    /* WORD_CHAR only as the last resort, for a word too wide even at the smallest size */
-    pango_layout_set_wrap(l, f.size > MIN_CELL_PT ? PANGO_WRAP_WORD : PANGO_WRAP_WORD_CHAR);
+    pango_layout_set_wrap(l, PANGO_WRAP_WORD);
+    cu_layout_keep_words(l);
     pango_layout_set_alignment(l, t->align[col] == CU_ALIGN_RIGHT    ? PANGO_ALIGN_RIGHT
                                   : t->align[col] == CU_ALIGN_CENTER ? PANGO_ALIGN_CENTER
                                                                      : PANGO_ALIGN_LEFT);
@@ -2549,7 +2652,7 @@ static double row_height(const cu_table *t, cairo_t *cr, double w, int row)
         g_object_unref(l);
         hmax = fmax(hmax, h);
     }
-    return hmax + 2 * CELL_PAD_Y;
+    return hmax + 2 * t->pad_y;
 }
 
 static int has_header(const cu_table *t)
@@ -2614,7 +2717,7 @@ static void draw_row(const cu_table *t, cairo_t *cr, double x, double y, double 
             continue;
         PangoLayout *l = cell_layout(t, cr, col, text, bold, row < 0, cx1 - cx0);
         set_rgb(cr, fg);
-        cairo_move_to(cr, cx0 + CELL_PAD_X, y + CELL_PAD_Y);
+        cairo_move_to(cr, cx0 + t->pad_x, y + t->pad_y);
         pango_cairo_show_layout(cr, l);
         g_object_unref(l);
     }

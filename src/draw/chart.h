@@ -101,6 +101,11 @@ cu_status cu_chart_axis(cu_chart *c, cu_axis_id a, const char *title, const char
 /* A fixed axis range (ticks inside it) instead of the nice range around the data. */
 cu_status cu_chart_axis_range(cu_chart *c, cu_axis_id a, double lo, double hi, cu_error *err);
 void cu_chart_legend(cu_chart *c, cu_legend_pos pos);
+/* A second scale on the right edge of the plot for the same curves in another unit,
+ * y2 = scale * y (scale > 0; a linear y axis): the contact force of a body of mass m in kN next
+ * to its acceleration in g (scale m g0 / 1000), so one chart shows both.  Ignored on heat maps
+ * and log axes. */
+cu_status cu_chart_axis_y2(cu_chart *c, const char *title, const char *unit, double scale, cu_error *err);
 
 /* A polyline through (x[i], y[i]); a non-finite y (or a value <= 0 on a log axis) leaves a
  * gap.  style NULL: cu_series_default(number of series so far).  label NULL: not in legend. */
@@ -170,6 +175,15 @@ void cu_chart_draw(const cu_chart *c, cairo_t *cr, double x, double y, double w,
 /* cu_chart_draw() as a cu_draw_fn, user being the chart. */
 void cu_chart_draw_cb(cairo_t *cr, double x, double y, double w, double h, void *chart);
 
+/* ---- text ------------------------------------------------------------------------------- */
+
+/* Let the pango layout l break its lines only where textbreak.h allows (at spaces): every word
+ * of its text gets an attribute that forbids breaks inside it.  Call it after the text (or
+ * markup) is set; attributes already there (bold, fonts) are kept.  Declared on pango's struct
+ * tag so that this header needs no pango include. */
+struct _PangoLayout;
+void cu_layout_keep_words(struct _PangoLayout *l);
+
 /* ---- tables ----------------------------------------------------------------------------- */
 
 typedef enum { CU_ALIGN_LEFT = 0, CU_ALIGN_CENTER, CU_ALIGN_RIGHT } cu_align;
@@ -185,6 +199,10 @@ cu_status cu_table_column(cu_table *t, int col, const char *header, double weigh
                           int mono, cu_error *err);
 /* Font size of the cells in points (default 8.5). */
 void cu_table_font_size(cu_table *t, double pt);
+/* compact = 1: less padding around the cell text (3 pt beside it, 1.9 pt above and below, for
+ * 4 and 2.6), so that a table of many short rows -- a scene's criteria -- leaves its page room
+ * for the scene's charts. */
+void cu_table_compact(cu_table *t, int compact);
 /* Append an empty row; returns its index, or -1 when out of memory. */
 int cu_table_add_row(cu_table *t);
 int cu_table_rows(const cu_table *t);

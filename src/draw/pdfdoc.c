@@ -32,7 +32,8 @@ static const double NAVY[3] = {0.12, 0.23, 0.37};
 static const double TEXT[3] = {0.08, 0.08, 0.08};
 static const double GREY[3] = {0.38, 0.38, 0.38};
 
-typedef enum { B_HEADING, B_PARA, B_NOTE, B_SPACE, B_BREAK, B_DRAW, B_TABLE, B_TOC } btype;
+/* B_KEEP / B_KEEP_END enclose a group of blocks kept on one page (cu_pdfdoc_keep_begin) */
+typedef enum { B_HEADING, B_PARA, B_NOTE, B_SPACE, B_BREAK, B_DRAW, B_TABLE, B_TOC, B_KEEP, B_KEEP_END } btype;
 
 typedef struct {
     double top, height, baseline, x; /* relative to the layout's top, points */
@@ -43,7 +44,8 @@ typedef struct {
     int level;         /* heading 1..3 */
     char *text;        /* heading text (plain), paragraph / note markup */
     char number[32];   /* heading number "1.2", or "" */
-    double height;     /* space, drawing */
+    double height;     /* space, drawing (a flexible drawing: as laid out) */
+    double want_h, min_h; /* a drawing: the height asked for, and the least it may shrink to */
     cu_draw_fn fn;
     void *user;
     const cu_table *table;
@@ -71,6 +73,7 @@ struct cu_pdfdoc {
     block *b;
     size_t nb, cap;
     int counters[3];
+    int in_keep; /* between cu_pdfdoc_keep_begin and _end */
     cu_error first_error; /* the first failed block call, remembered for write */
     /* during write */
     frag *f;
@@ -338,14 +341,23 @@ cu_status cu_pdfdoc_page_break(cu_pdfdoc *d, cu_error *err) { return push(d, B_B
 
 cu_status cu_pdfdoc_drawing(cu_pdfdoc *d, double height_pt, cu_draw_fn fn, void *user, cu_error *err)
 {
+    return cu_pdfdoc_drawing_flex(d, height_pt, height_pt, fn, user, err);
+}
+
+cu_status cu_pdfdoc_drawing_flex(cu_pdfdoc *d, double height_pt, double min_height_pt, cu_draw_fn fn, void *user,
+                                 cu_error *err)
+{
     if (!fn)
         return fail(d, err, CU_EINPUT, "drawing without a callback%s", NULL);
     if (!(height_pt > 0.0) || height_pt > CU_BODY_HEIGHT_PT)
         return fail(d, err, CU_EINPUT, "drawing height must be in (0, body height]%s", NULL);
+    if (!(min_height_pt > 0.0) || min_height_pt > height_pt)
+        return fail(d, err, CU_EINPUT, "a drawing's least height must be in (0, its height]%s", NULL);
     block *b = push(d, B_DRAW, err);
     if (!b)
         return CU_ENOMEM;
-    b->height = height_pt;
+    b->height = b->want_h = height_pt;
+    b->min_h = min_height_pt;
     b->fn = fn;
     b->user = user;
     return CU_OK;
@@ -370,6 +382,43 @@ cu_status cu_pdfdoc_table(cu_pdfdoc *d, const cu_table *table, cu_error *err)
 }
 
 cu_status cu_pdfdoc_contents(cu_pdfdoc *d, cu_error *err) { return push(d, B_TOC, err) ? CU_OK : CU_ENOMEM; }
+
+cu_status cu_pdfdoc_keep_begin(cu_pdfdoc *d, cu_error *err)
+{
+    if (d->in_keep)
+        return fail(d, err, CU_EINPUT, "keep groups do not nest%s", NULL);
+    if (!push(d, B_KEEP, err))
+        return CU_ENOMEM;
+    d->in_keep = 1;
+    return CU_OK;
+}
+
+cu_status cu_pdfdoc_keep_end(cu_pdfdoc *d, cu_error *err)
+{
+    if (!d->in_keep)
+        return fail(d, err, CU_EINPUT, "keep group ended that was not begun%s", NULL);
+    if (!push(d, B_KEEP_END, err))
+        return CU_ENOMEM;
+    d->in_keep = 0;
+    return CU_OK;
+}
+
+size_t cu_pdfdoc_mark(const cu_pdfdoc *d) { return d->nb; }
+
+int cu_pdfdoc_pages_of(const cu_pdfdoc *d, size_t from, size_t to, int *first, int *last)
+{
+    *first = *last = 0;
+    for (size_t k = 0; k < d->nf; k++) {
+        const frag *f = &d->f[k];
+        if ((size_t)f->block < from || (size_t)f->block >= to)
+            continue;
+        if (!*first || f->page < *first)
+            *first = f->page;
+        if (f->page > *last)
+            *last = f->page;
+    }
+    return *first > 0;
+}
 
 char *cu_markup_escape(const char *text)
 {
@@ -411,14 +460,17 @@ static PangoLayout *make_layout(cairo_t *cr, double size, int bold, const char *
     pango_font_description_set_weight(fd, bold ? PANGO_WEIGHT_BOLD : PANGO_WEIGHT_NORMAL);
     pango_layout_set_font_description(l, fd);
     pango_font_description_free(fd);
-    if (width > 0) {
-        pango_layout_set_width(l, (int)(width * PANGO_SCALE));
-        pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
-    }
     if (markup)
         pango_layout_set_markup(l, text, -1);
     else
         pango_layout_set_text(l, text, -1);
+    if (width > 0) {
+        /* lines break at spaces only, never inside an identifier (textbreak.h); no word of the
+         * dossier comes near the body width, so none needs cutting */
+        pango_layout_set_width(l, (int)(width * PANGO_SCALE));
+        pango_layout_set_wrap(l, PANGO_WRAP_WORD);
+        cu_layout_keep_words(l);
+    }
     return l;
 }
 
@@ -565,6 +617,9 @@ static double first_piece(const cu_pdfdoc *d, size_t i, int depth)
         return b->head_h + (b->nlines > 0 ? b->row_h[0] : 0) + (b->nlines > 1 ? b->row_h[1] : 0);
     case B_TOC:
         return b->head_h + (b->nlines > 0 ? TOC_LINE_PT : 0);
+    case B_KEEP:
+    case B_KEEP_END: /* markers take no room: what a heading keeps with is the block after */
+        return first_piece(d, i + 1, depth);
     default:
         return 0;
     }
@@ -589,6 +644,92 @@ static double caption_height(const cu_pdfdoc *d, size_t i)
     return NOTE_BEFORE + c->lines[c->nlines - 1].top + c->lines[c->nlines - 1].height - c->lines[0].top;
 }
 
+/* Space under a text block: a figure caption ends its figure and gets a block's space, so
+ * the next figure does not touch it; other notes sit close to what they annotate. */
+static double after_space(const block *b)
+{
+    if (b->type == B_PARA)
+        return PARA_AFTER;
+    if (b->type == B_NOTE)
+        return b->keep_prev ? BLOCK_AFTER : 3.0;
+    return BLOCK_AFTER;
+}
+
+/* Height of blocks [a, e) stacked from the top of an empty page, as paginate() places them
+ * when nothing breaks: up to the foot of the last one, without the space after it. */
+static double stacked_height(const cu_pdfdoc *d, size_t a, size_t e)
+{
+    double y = 0, foot = 0;
+    int at_top = 1;
+    for (size_t i = a; i < e; i++) {
+        const block *b = &d->b[i];
+        switch (b->type) {
+        case B_HEADING:
+            y += (at_top ? 0 : HEAD_BEFORE[b->level - 1]) + b->height;
+            foot = y;
+            y += HEAD_AFTER[b->level - 1];
+            at_top = 0;
+            break;
+        case B_SPACE:
+            if (!at_top)
+                y += b->height;
+            break;
+        case B_DRAW:
+            y += b->height;
+            foot = y;
+            y += BLOCK_AFTER;
+            at_top = 0;
+            break;
+        case B_PARA:
+        case B_NOTE:
+        case B_TABLE:
+        case B_TOC:
+            if (b->type == B_NOTE && !at_top)
+                y += NOTE_BEFORE;
+            y += b->type == B_TABLE || b->type == B_TOC ? b->head_h : 0;
+            for (int k = 0; k < b->nlines; k++)
+                y += piece_height(b, k);
+            foot = y;
+            y += after_space(b);
+            at_top = 0;
+            break;
+        default:
+            break;
+        }
+    }
+    return foot;
+}
+
+/* Flexible drawings of a keep group that would not fit on a page at the heights asked for
+ * shrink, in proportion to what each may give, just enough for the group to fit: a scene's
+ * charts are as large as its page allows.  A group that does not fit even at the least heights
+ * keeps the heights asked for and flows over pages like any other blocks. */
+static void fit_keep_groups(cu_pdfdoc *d)
+{
+    for (size_t i = 0; i < d->nb; i++)
+        if (d->b[i].type == B_DRAW)
+            d->b[i].height = d->b[i].want_h;
+    for (size_t a = 0; a < d->nb; a++) {
+        if (d->b[a].type != B_KEEP)
+            continue;
+        size_t e = a + 1;
+        while (e < d->nb && d->b[e].type != B_KEEP_END)
+            e++;
+        double excess = stacked_height(d, a + 1, e) - CU_BODY_HEIGHT_PT, slack = 0;
+        for (size_t i = a + 1; i < e; i++)
+            if (d->b[i].type == B_DRAW)
+                slack += d->b[i].want_h - d->b[i].min_h;
+        if (excess > 0 && excess <= slack) {
+            /* a hair more than the excess: the foot then stays clear of rounding */
+            double f = fmin(1.0, (excess + 0.25) / slack);
+            for (size_t i = a + 1; i < e; i++)
+                if (d->b[i].type == B_DRAW)
+                    d->b[i].height = d->b[i].want_h - f * (d->b[i].want_h - d->b[i].min_h);
+        }
+        a = e;
+    }
+}
+
 static int paginate(cu_pdfdoc *d)
 {
     d->nf = 0;
@@ -596,10 +737,37 @@ static int paginate(cu_pdfdoc *d)
     double y = CU_PAGE_TOP_PT;
     int at_top = 1;
     const double bottom = CU_PAGE_BOTTOM_PT;
+    /* where the open keep group began: a group that ends on a later page than it began is laid
+     * out once more from the top of a new page (unless it began at a top already, so a group
+     * taller than a page flows on and the retry cannot repeat) */
+    struct {
+        size_t i, nf;
+        int page, at_top;
+    } keep = {0, 0, 0, 1};
 #define NEW_PAGE() (page++, y = CU_PAGE_TOP_PT, at_top = 1)
     for (size_t i = 0; i < d->nb; i++) {
         block *b = &d->b[i];
         switch (b->type) {
+        case B_KEEP:
+            keep.i = i;
+            keep.nf = d->nf;
+            keep.page = page;
+            keep.at_top = at_top;
+            break;
+        case B_KEEP_END: {
+            int split = 0;
+            for (size_t k = keep.nf; k < d->nf; k++)
+                split |= d->f[k].page != keep.page;
+            if (split && !keep.at_top) {
+                d->nf = keep.nf;
+                page = keep.page;
+                NEW_PAGE();
+                keep.page = page;
+                keep.at_top = 1;
+                i = keep.i; /* the loop goes on with the group's first block, on the new page */
+            }
+            break;
+        }
         case B_BREAK:
             if (!at_top)
                 NEW_PAGE();
@@ -675,7 +843,7 @@ static int paginate(cu_pdfdoc *d)
                 if (k < n)
                     NEW_PAGE(); /* tables and the contents repeat their head there */
             } while (k < n);
-            y += b->type == B_PARA ? PARA_AFTER : b->type == B_NOTE ? 3.0 : BLOCK_AFTER;
+            y += after_space(b);
             break;
         }
         }
@@ -938,7 +1106,10 @@ cu_status cu_pdfdoc_write(cu_pdfdoc *d, const char *path, int *pages, cu_error *
     set_meta(s, CAIRO_PDF_METADATA_CREATE_DATE, d->date);
     set_meta(s, CAIRO_PDF_METADATA_MOD_DATE, d->date);
 
-    int ok = measure(d, cr) && paginate(d);
+    int ok = measure(d, cr);
+    if (ok)
+        fit_keep_groups(d);
+    ok = ok && paginate(d);
     if (ok)
         draw_document(d, s, cr);
     cairo_status_t cst = cairo_status(cr);

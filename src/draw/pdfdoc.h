@@ -5,7 +5,9 @@
  * pango on the PDF surface itself and breaks pages, so the page count is known before the
  * first footer ("page 1 of M") is drawn.  Paragraphs break between lines, tables between rows
  * (the header row repeats on each page), a heading never ends a page (it moves with the
- * start of the block after it), and a drawing is never split.
+ * start of the block after it), a drawing is never split nor parted from its caption, and a
+ * keep group (cu_pdfdoc_keep_begin) stays on one page.  Lines break at spaces only, never inside
+ * an identifier (textbreak.h).
  *
  * Reproducible output: the PDF creation and modification dates are set from meta.date, so the
  * same document gives byte-identical files (cairo 1.16 otherwise writes the clock time).
@@ -70,11 +72,33 @@ cu_status cu_pdfdoc_page_break(cu_pdfdoc *doc, cu_error *err);
 /* A drawing of the full body width and the given height (<= CU_BODY_HEIGHT_PT), placed at the
  * cursor or on the next page when it does not fit. */
 cu_status cu_pdfdoc_drawing(cu_pdfdoc *doc, double height_pt, cu_draw_fn fn, void *user, cu_error *err);
+/* The same drawing allowed to shrink down to min_height_pt when it is in a keep group that
+ * would not fit on one page at the heights asked for: the group's flexible drawings give up
+ * height in proportion to what each may give, just enough for the group to fit (a group that
+ * does not fit even then keeps the heights asked for and flows on).  The callback is told the
+ * height it got. */
+cu_status cu_pdfdoc_drawing_flex(cu_pdfdoc *doc, double height_pt, double min_height_pt, cu_draw_fn fn, void *user,
+                                 cu_error *err);
 cu_status cu_pdfdoc_chart(cu_pdfdoc *doc, const cu_chart *chart, double height_pt, cu_error *err);
 /* A table of the full body width, split between rows across pages. */
 cu_status cu_pdfdoc_table(cu_pdfdoc *doc, const cu_table *table, cu_error *err);
 /* A table of contents (headings of level 1 and 2 with their page numbers) at this point. */
 cu_status cu_pdfdoc_contents(cu_pdfdoc *doc, cu_error *err);
+
+/* Keep the blocks added from keep_begin to keep_end on one page: when they do not fit in what
+ * is left of the current page they start on a new one, so that a scene of the dossier (heading,
+ * table, figures with their captions) is read without turning a page, and two short groups
+ * still share a page.  A group taller than a page starts on a new page and flows on like any
+ * other blocks.  Groups do not nest (CU_EINPUT). */
+cu_status cu_pdfdoc_keep_begin(cu_pdfdoc *doc, cu_error *err);
+cu_status cu_pdfdoc_keep_end(cu_pdfdoc *doc, cu_error *err);
+
+/* Where the layout put things, for the page budget of the report and its tests: a mark is the
+ * number of blocks added so far; after cu_pdfdoc_write(), cu_pdfdoc_pages_of() gives the first
+ * and last page holding any of the blocks added between the marks from (inclusive) and to
+ * (exclusive), and returns 0 (pages 0) when none of them was placed. */
+size_t cu_pdfdoc_mark(const cu_pdfdoc *doc);
+int cu_pdfdoc_pages_of(const cu_pdfdoc *doc, size_t from, size_t to, int *first, int *last);
 
 /* Lay out, draw and write the PDF to path (parent directories are created).  pages (may be
  * NULL) gets the page count.  CU_EIO when the file cannot be written; the document can be

@@ -109,47 +109,58 @@ cu_status cu_rp_figure(cu_rp *r, cu_chart *chart, double height_pt, const char *
     return cu_pdfdoc_caption(r->doc, buf, err);
 }
 
+/* Charts side by side in one drawing, equal widths with a gutter between them. */
 typedef struct {
-    const cu_chart *a, *b;
-} chart_pair;
+    const cu_chart *c[CU_RP_ROW_MAX];
+    int n;
+} chart_row;
 
-#define PAIR_GAP_PT 14.0
+#define ROW_GAP_PT 14.0
 
-static void draw_pair(cairo_t *cr, double x, double y, double w, double h, void *user)
+static void draw_row(cairo_t *cr, double x, double y, double w, double h, void *user)
 {
-    const chart_pair *p = user;
-    double half = (w - PAIR_GAP_PT) / 2;
-    cu_chart_draw(p->a, cr, x, y, half, h);
-    cu_chart_draw(p->b, cr, x + half + PAIR_GAP_PT, y, half, h);
+    const chart_row *p = user;
+    double each = (w - (p->n - 1) * ROW_GAP_PT) / p->n;
+    for (int k = 0; k < p->n; k++)
+        cu_chart_draw(p->c[k], cr, x + k * (each + ROW_GAP_PT), y, each, h);
 }
 
-cu_status cu_rp_figure_pair(cu_rp *r, cu_chart *left, cu_chart *right, double height_pt, const char *png_name,
-                            const char *caption, cu_error *err)
+cu_status cu_rp_figure_row(cu_rp *r, cu_chart *const *charts, const char *const *png_names, int n, double height_pt,
+                           double min_height_pt, const char *caption, cu_error *err)
 {
-    chart_pair *p = cu_rp_alloc(r, sizeof *p, err);
+    if (n < 1 || n > CU_RP_ROW_MAX)
+        return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "a figure row holds 1 to %d charts, not %d",
+                            CU_RP_ROW_MAX, n);
+    chart_row *p = cu_rp_alloc(r, sizeof *p, err);
     if (!p)
         return CU_ENOMEM;
-    p->a = left;
-    p->b = right;
-    char name[256];
+    p->n = n;
     cu_status st = CU_OK;
-    if (png_name) {
-        snprintf(name, sizeof name, "%s-a", png_name);
-        st = write_png(r, left, CU_BODY_WIDTH_PT * 0.75, height_pt, name, err);
-        snprintf(name, sizeof name, "%s-b", png_name);
+    for (int k = 0; k < n && !st; k++) {
+        p->c[k] = charts[k];
+        /* each chart alone, wider than its share of a row: a PNG is looked at by itself */
+        if (png_names && png_names[k])
+            st = write_png(r, charts[k], CU_BODY_WIDTH_PT * (n == 1 ? 1.0 : 0.75), height_pt, png_names[k], err);
         if (!st)
-            st = write_png(r, right, CU_BODY_WIDTH_PT * 0.75, height_pt, name, err);
-        if (st)
-            return st;
+            st = cu_chart_title(charts[k], NULL, err);
     }
-    if ((st = cu_chart_title(left, NULL, err)) || (st = cu_chart_title(right, NULL, err)))
-        return st;
-    if ((st = cu_pdfdoc_drawing(r->doc, height_pt, draw_pair, p, err)))
+    if (st || (st = cu_pdfdoc_drawing_flex(r->doc, height_pt, min_height_pt, draw_row, p, err)))
         return st;
     r->figures++;
     char buf[4096];
     snprintf(buf, sizeof buf, "<b>Figure %d</b> \xe2\x80\x94 %s", r->figures, caption ? caption : "");
     return cu_pdfdoc_caption(r->doc, buf, err);
+}
+
+cu_status cu_rp_figure_pair(cu_rp *r, cu_chart *left, cu_chart *right, double height_pt, const char *png_name,
+                            const char *caption, cu_error *err)
+{
+    cu_chart *two[2] = {left, right};
+    char a[256], b[256];
+    snprintf(a, sizeof a, "%s-a", png_name ? png_name : "");
+    snprintf(b, sizeof b, "%s-b", png_name ? png_name : "");
+    const char *names[2] = {a, b};
+    return cu_rp_figure_row(r, two, png_name ? names : NULL, 2, height_pt, height_pt, caption, err);
 }
 
 cu_status cu_rp_section_start(cu_rp *r, const char *title, cu_error *err)
@@ -679,6 +690,21 @@ cu_status cu_report_write_opts(const char *results_json, const cu_report_opts *o
         info->tables = r->tables;
         info->pngs = r->pngs;
         snprintf(info->omitted, sizeof info->omitted, "%s", omitted);
+        /* where the layout put the scenes: the page budget the tests hold it to */
+        info->scenes_laid_out = 0;
+        info->scene_first_page = info->scene_last_page = info->scene_max_pages = 0;
+        for (int i = 0; i < r->nscenes; i++) {
+            int first, last;
+            if (r->scenes[i].mark1 <= r->scenes[i].mark0 ||
+                !cu_pdfdoc_pages_of(r->doc, r->scenes[i].mark0, r->scenes[i].mark1, &first, &last))
+                continue;
+            if (!info->scenes_laid_out++ || first < info->scene_first_page)
+                info->scene_first_page = first;
+            if (last > info->scene_last_page)
+                info->scene_last_page = last;
+            if (last - first + 1 > info->scene_max_pages)
+                info->scene_max_pages = last - first + 1;
+        }
     }
     rp_free(r);
     return st;

@@ -39,6 +39,10 @@ typedef struct {
     int figures, tables;
     int pngs;                  /* PNG files written */
     char omitted[512];         /* ids of template sections left out for want of data, comma-separated */
+    /* the layout of the scenes section: how many scenes it laid out, the first and last page
+     * holding a scene, and the most pages one scene takes (1: every scene on one page) */
+    int scenes_laid_out;
+    int scene_first_page, scene_last_page, scene_max_pages;
 } cu_report_info;
 
 /* Write the dossier of results_json with the template at template_path (NULL: the default)

@@ -82,6 +82,8 @@ typedef struct {
     int ncrit;
     cu_rp_crit crit[CU_RP_MAX_CRIT];
     int governing;           /* index into crit[], -1 when unknown */
+    /* the scene's blocks in the document, [mark0, mark1) of cu_pdfdoc_mark (both 0: none) */
+    size_t mark0, mark1;
 } cu_rp_scene;
 
 typedef struct {
@@ -199,6 +201,12 @@ cu_status cu_rp_figure(cu_rp *r, cu_chart *chart, double height_pt, const char *
 /* Two charts side by side, one caption; PNGs <png_name>-a.png and -b.png. */
 cu_status cu_rp_figure_pair(cu_rp *r, cu_chart *left, cu_chart *right, double height_pt, const char *png_name,
                             const char *caption, cu_error *err);
+/* n (1..CU_RP_ROW_MAX) charts side by side in equal widths, one caption; chart k also as the
+ * PNG <png_names[k]>.png (png_names NULL: none).  In a keep group (pdfdoc.h) the row may shrink
+ * to min_height_pt so that the group fits its page. */
+#define CU_RP_ROW_MAX 3
+cu_status cu_rp_figure_row(cu_rp *r, cu_chart *const *charts, const char *const *png_names, int n, double height_pt,
+                           double min_height_pt, const char *caption, cu_error *err);
 /* The heading of a section (level 1) at the top of a new page (no page when already at the top). */
 cu_status cu_rp_section_start(cu_rp *r, const char *title, cu_error *err);
 /* A table with its caption above it ("Table N -- caption"). */

@@ -116,20 +116,47 @@ static double time_end_ms(const scene_series *ss)
     return t > 0 && t < tend ? t : tend;
 }
 
-static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series *ss, double tend, cu_chart *right,
-                             const char *right_cap, cu_error *err)
+/* The contact force per g of acceleration (N) when the series' force is the acceleration times
+ * one constant, as it is when the acceleration is the contact force over the body's weight:
+ * then a second scale on the acceleration chart shows the force exactly and the force needs
+ * no chart of its own.  0 when the two are not proportional (or there is no force). */
+static double force_per_g(const scene_series *ss)
+{
+    if (!ss->F_kN || !ss->a_g)
+        return 0;
+    double fa = 0, aa = 0, big = 0;
+    for (size_t i = 0; i < ss->n; i++) {
+        fa += ss->F_kN[i] * ss->a_g[i];
+        aa += ss->a_g[i] * ss->a_g[i];
+        big = fmax(big, fabs(ss->F_kN[i]));
+    }
+    if (!(aa > 0) || !(big > 0))
+        return 0;
+    double k = fa / aa; /* kN per g, least squares */
+    for (size_t i = 0; i < ss->n; i++)
+        if (!(fabs(ss->F_kN[i] - k * ss->a_g[i]) <= 1e-6 * big))
+            return 0;
+    return k > 0 ? k * 1e3 : 0;
+}
+
+/* The acceleration chart and its caption (cap); with force_N_per_g > 0 its right-hand scale
+ * reads the contact force.  NULL on failure (err). */
+static cu_chart *accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series *ss, double tend, double force_N_per_g,
+                             char *cap, size_t capsz, cu_error *err)
 {
     cu_chart *c = cu_rp_chart(r, err);
     if (!c)
-        return err->status;
+        return NULL;
     cu_status st;
-    char buf[512], cap[2048];
+    char buf[512];
     snprintf(buf, sizeof buf, "Body acceleration, %s", s->name);
     if ((st = cu_chart_title(c, buf, err)) || (st = cu_chart_axis(c, CU_AXIS_X, "Time t", "ms", 0, err)) ||
         (st = cu_chart_axis(c, CU_AXIS_Y, "Acceleration a", "g", 0, err)) ||
         (st = cu_chart_axis_range(c, CU_AXIS_X, 0, tend, err)) ||
         (st = cu_chart_line(c, "simulated", ss->t_ms, ss->a_g, ss->n, NULL, err)))
-        return st;
+        return NULL;
+    if (force_N_per_g > 0 && cu_chart_axis_y2(c, "Contact force F", "kN", force_N_per_g * 1e-3, err))
+        return NULL;
     /* the clip limits of the standard, one line per distinct value, naming its body regions */
     double done[CU_RP_MAX_CRIT];
     int nd = 0, violated = 0;
@@ -156,7 +183,7 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
         snprintf(buf, sizeof buf, "%slimit %s g%s%s%s", cr->deciding ? "" : "informative ",
                  cu_rp_num(n, sizeof n, cr->limit, 3), regions[0] ? " (" : "", regions, regions[0] ? ")" : "");
         if ((st = cu_chart_hline(c, cr->limit, buf, cr->deciding ? CU_REF_LIMIT : CU_REF_GUIDE, err)))
-            return st;
+            return NULL;
         /* a limit the scene violates: where the curve is above it is marked, with the figure
          * that decides (the clip level) and by how much it exceeds the limit */
         const cu_rp_crit *bad = NULL;
@@ -174,7 +201,7 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
                      cu_rp_num(l, sizeof l, bad->limit, 3),
                      cu_rp_num(by, sizeof by, cu_round_safe(bad->value - bad->limit, 2, 1), 2));
             if ((st = cu_chart_exceedance(c, ss->t_ms, ss->a_g, ss->n, bad->limit, buf, err)))
-                return st;
+                return NULL;
             violated = 1;
         }
     }
@@ -187,15 +214,22 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
         char win[64];
         /* up, as the FAIL label: a clip just above a limit must not read as the limit */
         snprintf(buf, sizeof buf, "%s ms clip %s g", dur, cu_rp_num(lv, sizeof lv, cu_round_safe(level, 3, 1), 3));
+        double fclip = res(s, "clip3ms_force_N");
+        if (force_N_per_g > 0 && isfinite(fclip) && fabs(s->clip_duration_s - 3e-3) < 1e-9) {
+            /* the force's own 3 ms clip as the results computed it, printed as its chart did */
+            size_t l = strlen(buf);
+            char fk[32];
+            snprintf(buf + l, sizeof buf - l, " (%s kN)", cu_rp_num(fk, sizeof fk, fclip * 1e-3, 3));
+        }
         snprintf(win, sizeof win, "%s ms window", dur);
         if ((st = cu_chart_hline(c, level, buf, CU_REF_GUIDE, err)) ||
             (st = cu_chart_xspan(c, t0 * 1e3, (t0 + s->clip_duration_s) * 1e3, win, err)))
-            return st;
+            return NULL;
     }
     if (isfinite(h1) && isfinite(h2) && h2 > h1) {
         if ((st = cu_chart_vline(c, h1 * 1e3, NULL, CU_REF_GUIDE, err)) ||
             (st = cu_chart_vline(c, h2 * 1e3, "HIC15 window", CU_REF_GUIDE, err)))
-            return st;
+            return NULL;
     }
     double tp = NAN, ap = -INFINITY;
     for (size_t i = 0; i < ss->n; i++)
@@ -208,28 +242,21 @@ static cu_status accel_chart(cu_rp *r, const cu_rp_scene *s, const scene_series 
         peak = ap;
     snprintf(buf, sizeof buf, "peak %s g", cu_rp_num(lv, sizeof lv, cu_round_safe(peak, 3, 1), 3));
     if (isfinite(tp) && (st = cu_chart_annotate(c, tp, ap, buf, 22, 6, err)))
-        return st;
+        return NULL;
     char h15[32] = "";
     if (isfinite(res(s, "hic15")))
-        snprintf(h15, sizeof h15, "; HIC15 = %s", cu_rp_num(lv, sizeof lv, res(s, "hic15"), 3));
-    snprintf(cap, sizeof cap,
-             "Resultant body acceleration of scene %s against time, with the clip limits of the standard "
-             "(dash-dot). Shaded: the %s ms window of the continuous clip, the highest level held for %s ms "
-             "(dashed)%s; between the vertical dashed lines: the HIC15 window.%s%s",
-             cu_rp_esc(r, s->id), dur, dur, h15,
+        snprintf(h15, sizeof h15, " (HIC15 = %s)", cu_rp_num(lv, sizeof lv, res(s, "hic15"), 3));
+    snprintf(cap, capsz,
+             "resultant body acceleration of scene %s%s with the clip limits of the standard (dash-dot); shaded: "
+             "the window of the continuous %s ms clip (dashed: its level); between the vertical dashed lines: the "
+             "HIC15 window%s.%s%s",
+             cu_rp_esc(r, s->id),
+             force_N_per_g > 0 ? " (right-hand scale: the contact force, the same curve in kN)" : "", dur, h15,
              violated ? " <b>Red: where the acceleration exceeds a limit the scene fails</b>, the time above it "
                         "shaded."
                       : "",
              located ? " The windows were located on the plotted (decimated) series." : "");
-    if (right) {
-        /* the tilt next to the acceleration: how the cushion moved while the body was stopped */
-        size_t l = strlen(cap);
-        snprintf(cap + l, sizeof cap - l, "%s", right_cap);
-        snprintf(buf, sizeof buf, "scene-%s-acceleration-tilt", s->id);
-        return cu_rp_figure_pair(r, c, right, 200, buf, cap, err);
-    }
-    snprintf(buf, sizeof buf, "scene-%s-acceleration", s->id);
-    return cu_rp_figure(r, c, 200, buf, cap, err);
+    return c;
 }
 
 static cu_chart *force_chart(cu_rp *r, const cu_rp_scene *s, const scene_series *ss, double tend, cu_error *err)
@@ -316,9 +343,8 @@ static cu_chart *penetration_chart(cu_rp *r, const cu_rp_scene *s, const scene_s
     }
     char lv[32], lv2[32];
     snprintf(cap, capsz,
-             "Penetration of the body's lowest point below the undeformed top sheet and its clearance above the "
-             "ground, scene %s; the ground is the line at 0. Maximum penetration %s m, minimum clearance %s m%s.",
-             cu_rp_esc(r, s->id), cu_rp_num(lv, sizeof lv, res(s, "max_penetration_m"), 3),
+             "penetration of the body's lowest point below the undeformed top sheet and its clearance above the "
+             "ground (the line at 0): maximum penetration %s m, minimum clearance %s m%s.", cu_rp_num(lv, sizeof lv, res(s, "max_penetration_m"), 3),
              cu_rp_num(lv2, sizeof lv2, res(s, "min_clearance_m"), 3),
              cu_jv_bool(cu_jv_get(s->result, "ground_contact"), 0) ? ": the body <b>reached the ground</b>" : "");
     cu_chart_legend(c, CU_LEGEND_BELOW);
@@ -375,9 +401,9 @@ static cu_chart *tilt_chart(cu_rp *r, const cu_rp_scene *s, const cu_jval *tip, 
     }
     int tipped = cu_jv_bool(cu_jv_get(tip, "tipped"), 0);
     snprintf(cap, capn,
-             " Right: the cushion's tilt about the base edge nearest the impact (rigid body, docs/model.md Sec. 11), "
-             "over the impact and after it until it is back on its base or has fallen; largest tilt %s deg, "
-             "stability margin %s (factor %s on the destabilising actions tips it)%s%s.",
+             " the cushion's tilt about the base edge nearest the impact (rigid body, docs/model.md Sec. 11) until "
+             "it is back on its base or has fallen: largest tilt %s deg, stability margin %s (a factor %s on the "
+             "destabilising actions tips it)%s%s.",
              /* each rounded toward the safe side: the tilt up, the margin and the factor down */
              cu_rp_num(a, sizeof a, cu_round_safe(cu_jv_get_number(tip, "max_tilt_rad") * DEG, 3, 1), 3),
              cu_rp_num(b, sizeof b, cu_round_safe(cu_jv_get_number(tip, "stability_margin"), 3, 0), 3),
@@ -428,7 +454,7 @@ static cu_chart *energy_chart(cu_rp *r, const cu_rp_scene *s, const scene_series
 }
 
 /* The paragraph that says what the scene is. */
-static cu_status describe(cu_rp *r, const cu_rp_scene *s, cu_error *err)
+static cu_status describe(cu_rp *r, const cu_rp_scene *s, int energy, cu_error *err)
 {
     char what[1024] = "", n1[32];
     size_t k = 0;
@@ -455,7 +481,12 @@ static cu_status describe(cu_rp *r, const cu_rp_scene *s, cu_error *err)
     char verdict[128] = "";
     if (s->verdict[0])
         snprintf(verdict, sizeof verdict, " Verdict: <b>%s</b>.", s->verdict);
-    return cu_rp_para(r, err, "%s.%s%s", what, tail, verdict);
+    /* the energy audit in a sentence here when it has no chart: the numerics section tabulates it */
+    char audit[160] = "", lv[32];
+    if (energy && isfinite(res(s, "energy_residual_rel")))
+        snprintf(audit, sizeof audit, " The energy audit closes within %s of the impact energy.",
+                 cu_rp_num(lv, sizeof lv, res(s, "energy_residual_rel"), 2));
+    return cu_rp_para(r, err, "%s.%s%s%s", what, tail, verdict, audit);
 }
 
 /* A scene without verdicts (`cushion simulate --json`): its figures as the simulation reports them. */
@@ -510,6 +541,24 @@ static cu_status figures_table(cu_rp *r, const cu_rp_scene *s, cu_error *err)
     return cu_rp_table_block(r, t, cap, err);
 }
 
+/* A figure and its unit ("48.85 g", "\xe2\x89\xa4 80.0 g") are one word: joined by no-break spaces
+ * they never wrap apart in a narrow cell (textbreak.h breaks at ASCII spaces only), the cell
+ * shrinks its font instead. */
+#define NBSP "\xc2\xa0"
+static void glue(char *out, size_t size, const char *in)
+{
+    size_t k = 0;
+    for (; *in && k + 3 < size; in++) {
+        if (*in == ' ') {
+            memcpy(out + k, NBSP, 2);
+            k += 2;
+        } else {
+            out[k++] = *in;
+        }
+    }
+    out[k] = '\0';
+}
+
 static cu_status criteria_table(cu_rp *r, const cu_rp_scene *s, cu_error *err)
 {
     if (s->ncrit == 0)
@@ -518,34 +567,41 @@ static cu_status criteria_table(cu_rp *r, const cu_rp_scene *s, cu_error *err)
     if (!t)
         return err->status;
     cu_status st;
-    if ((st = cu_table_column(t, 0, "Criterion", 2.85, CU_ALIGN_LEFT, 0, err)) ||
-        (st = cu_table_column(t, 1, "Value", 1.0, CU_ALIGN_RIGHT, 1, err)) ||
-        (st = cu_table_column(t, 2, "Error", 0.85, CU_ALIGN_RIGHT, 1, err)) ||
-        (st = cu_table_column(t, 3, "Limit", 0.95, CU_ALIGN_RIGHT, 1, err)) ||
-        (st = cu_table_column(t, 4, "Margin", 0.95, CU_ALIGN_RIGHT, 1, err)) ||
-        (st = cu_table_column(t, 5, "Rel.", 0.92, CU_ALIGN_RIGHT, 1, err)) ||
-        (st = cu_table_column(t, 6, "Role", 1.2, CU_ALIGN_LEFT, 0, err)) ||
-        (st = cu_table_column(t, 7, "Verdict", 1.05, CU_ALIGN_CENTER, 0, err)))
+    /* widths in points of the body width (482 pt) at 7 pt type and the compact padding: the
+     * numbers as wide as eight monospaced characters ("0.6382 m", "+100.0 %"), the role as
+     * "informative", the verdict as "INCONCLUSIVE" in bold, and the rest to the criterion's name,
+     * so that most names take one line and the table leaves its page room for the charts */
+    if ((st = cu_table_column(t, 0, "Criterion", 175, CU_ALIGN_LEFT, 0, err)) ||
+        (st = cu_table_column(t, 1, "Value", 40, CU_ALIGN_RIGHT, 1, err)) ||
+        (st = cu_table_column(t, 2, "Error", 36, CU_ALIGN_RIGHT, 1, err)) ||
+        (st = cu_table_column(t, 3, "Limit", 40, CU_ALIGN_RIGHT, 1, err)) ||
+        (st = cu_table_column(t, 4, "Margin", 40, CU_ALIGN_RIGHT, 1, err)) ||
+        (st = cu_table_column(t, 5, "Rel.", 40, CU_ALIGN_RIGHT, 1, err)) ||
+        (st = cu_table_column(t, 6, "Role", 46, CU_ALIGN_LEFT, 0, err)) ||
+        (st = cu_table_column(t, 7, "Verdict", 65, CU_ALIGN_CENTER, 0, err)))
         return st;
-    cu_table_font_size(t, 7.4);
+    cu_table_font_size(t, 7.0);
+    cu_table_compact(t, 1);
     for (int k = 0; k < s->ncrit; k++) {
         const cu_rp_crit *c = &s->crit[k];
         int row = cu_table_add_row(t);
         if (row < 0)
             return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
-        char v[64], e[64], lim[64], m[96], rel[32];
+        char v[64], e[64], lim[64], m[96], rel[32], m1[160], rel1[64];
         cu_rp_num(v, sizeof v, c->value, 4);
         cu_rp_num(e, sizeof e, c->error, 2);
         cu_rp_num(lim, sizeof lim, c->limit, 3);
-        cu_rp_margin_abs(m, sizeof m, c);
-        cu_rp_margin_rel(rel, sizeof rel, c);
-        const char *u = c->unit, *sp = *c->unit ? " " : "";
+        cu_rp_margin_abs(m1, sizeof m1, c);
+        cu_rp_margin_rel(rel1, sizeof rel1, c);
+        glue(m, sizeof m, m1);
+        glue(rel, sizeof rel, rel1);
+        const char *u = c->unit, *sp = *c->unit ? NBSP : "";
         if ((st = cu_table_set(t, row, 0, c->name, err)) ||
             (st = cu_table_setf(t, row, 1, err, "%s%s%s", v, isfinite(c->value) ? sp : "", isfinite(c->value) ? u : "")) ||
             (st = cu_table_set(t, row, 2, e, err)))
             return st;
         if (isfinite(c->limit))
-            st = cu_table_setf(t, row, 3, err, "%s %s%s%s", c->is_min ? "\xe2\x89\xa5" : "\xe2\x89\xa4", lim, sp, u);
+            st = cu_table_setf(t, row, 3, err, "%s" NBSP "%s%s%s", c->is_min ? "\xe2\x89\xa5" : "\xe2\x89\xa4", lim, sp, u);
         else
             st = cu_table_set(t, row, 3, "curve", err);
         if (st)
@@ -561,9 +617,7 @@ static cu_status criteria_table(cu_rp *r, const cu_rp_scene *s, cu_error *err)
             return st;
     }
     char cap[512];
-    snprintf(cap, sizeof cap,
-             "Criteria of scene %s: the figure with its numerical error, the limit, and the margin to it (positive "
-             "on the safe side)",
+    snprintf(cap, sizeof cap, "Criteria of scene %s: figure, numerical error, limit, margin (positive: safe side)",
              cu_rp_esc(r, s->id));
     return cu_rp_table_block(r, t, cap, err);
 }
@@ -591,9 +645,13 @@ static size_t curve_points(cu_rp *r, const double *T, const double *a, size_t n,
 
 /* The clip curve of the scene (the highest level held for each duration T) against the limit
  * curves of the standard, on a log duration axis. */
-static cu_status envelope_chart(cu_rp *r, const cu_rp_scene *s, cu_error *err)
+/* The clip curve of scene s against the limit curves, or with s NULL the limit curves alone:
+ * the key drawn once before the scenes, its legend naming every curve.  key is the figure
+ * number of that key (> 0: the scene's chart leaves the names to it), 0 when there is none (the
+ * scene's chart names the curves itself). */
+static cu_chart *envelope_chart(cu_rp *r, const cu_rp_scene *s, int key, char *cap, size_t capsz, cu_error *err)
 {
-    const cu_jval *cc = cu_jv_get(s->obj, "clip_curve");
+    const cu_jval *cc = s ? cu_jv_get(s->obj, "clip_curve") : NULL;
     size_t ng, nc, nq;
     double *T = cu_rp_numbers(r, cu_jv_get(r->R, "clip_grid_s"), &ng);
     if (!T)
@@ -601,34 +659,37 @@ static cu_status envelope_chart(cu_rp *r, const cu_rp_scene *s, cu_error *err)
     double *cont = cu_rp_numbers(r, cu_jv_get(cc, "continuous_g"), &nc);
     double *cum = cu_rp_numbers(r, cu_jv_get(cc, "cumulative_g"), &nq);
     const cu_jval *curves = cu_jv_get(r->R, "limit_curves");
-    if (!T || !cont || nc != ng || ng < 2 || cu_jv_size(curves) == 0)
-        return CU_OK;
+    if (!T || ng < 2 || cu_jv_size(curves) == 0 || (s && (!cont || nc != ng)))
+        return NULL;
     cu_chart *c = cu_rp_chart(r, err);
     if (!c)
-        return err->status;
+        return NULL;
     cu_status st;
     char buf[512];
-    snprintf(buf, sizeof buf, "Clip curve and limit curves, %s", s->name);
+    if (s)
+        snprintf(buf, sizeof buf, "Clip curve and limit curves, %s", s->name);
+    else
+        snprintf(buf, sizeof buf, "Limit curves of the standard");
     /* the duration axis is logarithmic: the grid's T = 0 (the peak) stays off it */
     size_t k0 = 0;
     while (k0 < ng && !(T[k0] > 0))
         k0++;
     if (ng - k0 < 2)
-        return CU_OK;
+        return NULL;
     cum = cum && nq == ng ? cum + k0 : NULL;
     T += k0;
-    cont += k0;
+    cont = cont ? cont + k0 : NULL;
     ng -= k0;
     nq = ng;
     double *Tms = cu_rp_alloc(r, ng * sizeof *Tms, err);
     if (!Tms)
-        return err->status;
+        return NULL;
     for (size_t i = 0; i < ng; i++)
         Tms[i] = T[i] * 1e3;
     /* the axis shows the grid, and levels up to half again the highest deciding limit: the curves
      * derived from HIC climb to hundreds of g at short durations and would flatten the rest */
     double ytop = 0;
-    for (size_t i = 0; i < ng; i++)
+    for (size_t i = 0; i < ng && cont; i++)
         ytop = fmax(ytop, cont[i]);
     for (size_t k = 0; k < cu_jv_size(curves); k++) {
         const cu_jval *lc = cu_jv_item(curves, k);
@@ -643,11 +704,12 @@ static cu_status envelope_chart(cu_rp *r, const cu_rp_scene *s, cu_error *err)
     if ((st = cu_chart_title(c, buf, err)) || (st = cu_chart_axis(c, CU_AXIS_X, "Duration T", "ms", 1, err)) ||
         (st = cu_chart_axis(c, CU_AXIS_Y, "Level held for T", "g", 0, err)) ||
         (st = cu_chart_axis_range(c, CU_AXIS_X, Tms[0], Tms[ng - 1], err)) ||
-        (st = cu_chart_axis_range(c, CU_AXIS_Y, 0, 1.5 * ytop, err)) ||
-        (st = cu_chart_line(c, "clip curve (continuous)", Tms, cont, ng, NULL, err)))
-        return st;
+        (st = cu_chart_axis_range(c, CU_AXIS_Y, 0, 1.5 * ytop, err)))
+        return NULL;
+    if (cont && (st = cu_chart_line(c, "clip curve (continuous)", Tms, cont, ng, NULL, err)))
+        return NULL;
     if (cum && nq == ng && (st = cu_chart_line(c, "clip curve (cumulative)", Tms, cum, ng, NULL, err)))
-        return st;
+        return NULL;
     /* Every limit curve is drawn and named.  Curves with exactly the same points (DIN's chest and
      * pelvis) are one line whose legend names them all; a curve is never dropped because it merely
      * shares its first point or its length with another.  Deciding curves get distinct dash
@@ -699,7 +761,7 @@ static cu_status envelope_chart(cu_rp *r, const cu_rp_scene *s, cu_error *err)
         double *x, *y;
         size_t m = curve_points(r, g[j].t, g[j].a, g[j].n, g[j].step, &x, &y, err);
         if (!m)
-            return err->status;
+            return NULL;
         cu_series_style sty = cu_series_default(0);
         if (g[j].deciding) {
             /* colours after the two clip curves' (0, 1); dash-dot family for the deciding ones */
@@ -713,19 +775,149 @@ static cu_status envelope_chart(cu_rp *r, const cu_rp_scene *s, cu_error *err)
             sty.width_pt = 0.8;
             n_inf++;
         }
-        if ((st = cu_chart_line(c, g[j].label, x, y, m, &sty, err)))
-            return st;
+        /* the names are the key figure's legend: in a scene's chart, a third of the page wide,
+         * they would take more room than the curves (the styles are the same in both) */
+        if ((st = cu_chart_line(c, s && key > 0 ? NULL : g[j].label, x, y, m, &sty, err)))
+            return NULL;
     }
-    cu_chart_legend(c, CU_LEGEND_BELOW);
-    char cap[768];
-    snprintf(cap, sizeof cap,
-             "Scene %s: the clip curve, the highest acceleration held for a duration T, against the limit curves "
-             "of the standard (heavy dash-dot lines: deciding, one style per region; thin dashes: informative; curves "
-             "with the same points share one line and one legend entry). The scene holds a curve "
-             "while its clip curve stays below it.",
-             cu_rp_esc(r, s->id));
-    snprintf(buf, sizeof buf, "scene-%s-envelope", s->id);
-    return cu_rp_figure(r, c, 210, buf, cap, err);
+    cu_chart_legend(c, s && key > 0 ? CU_LEGEND_AUTO : CU_LEGEND_BELOW);
+    char key_s[256];
+    if (key > 0)
+        snprintf(key_s, sizeof key_s, "named in Figure %d", key);
+    else
+        snprintf(key_s, sizeof key_s, "heavy dash-dot lines: deciding, one style per region; thin dashes: "
+                                      "informative; curves with the same points share one line and one legend entry");
+    if (!s) {
+        snprintf(cap, capsz,
+                 "The limit curves of the standard, the highest acceleration a body may be held at for a duration "
+                 "T (heavy dash-dot lines: deciding, one style per region; thin dashes: informative; curves with "
+                 "the same points share one line and one legend entry). Each scene's clip-curve chart draws them "
+                 "in these styles; a scene holds a curve while its clip curve stays below it.");
+        return c;
+    }
+    snprintf(cap, capsz,
+             "the clip curve (the highest acceleration held for a duration T) against the limit curves of the "
+             "standard (%s); the scene holds a curve while its clip curve stays below it.",
+             key_s);
+    return c;
+}
+
+/* One chart of a scene's figure rows, with its part of the caption and its PNG name. */
+typedef struct {
+    cu_chart *c;
+    const char *png; /* "pressure", ...: the chart's PNG is scene-<id>-<png>.png */
+    char cap[1536];
+} panel;
+
+/* Chart heights (points) of a scene's figure rows, chosen with the criteria table's height so
+ * that a scene of the SP 16 matrix -- heading, description, table and both rows with their
+ * captions -- fills one A4 page (docs/report.md, "Layout"; the tests check it page by page):
+ * the first row the acceleration and the clip curve, the second the pressures, penetration and
+ * clearance and, where stability is checked, the tilt.  Three charts a row are 151 pt wide, as
+ * wide as their tick labels and legends need at the charts' 7.5 pt type. */
+#define ROW1_PT 200.0
+#define ROW1_MIN_PT 150.0
+#define ROW2_PT 170.0
+#define ROW2_MIN_PT 125.0
+
+/* Panels p[0..n) as rows of at most `per` charts (the last rows balanced: 4 as 2 + 2), each row
+ * one figure with one caption naming the charts from left to right. */
+static cu_status panel_rows(cu_rp *r, const cu_rp_scene *s, panel *p, int n, int per, double h, double hmin,
+                           cu_error *err)
+{
+    static const char *const POS[3][3] = {{"", "", ""}, {"Left: ", "Right: ", ""}, {"Left: ", "Middle: ", "Right: "}};
+    cu_status st = CU_OK;
+    for (int k = 0; k < n && !st;) {
+        int left = n - k, m = left <= per ? left : left == per + 1 && per > 2 ? per - 1 : per;
+        char names[CU_RP_ROW_MAX][160], cap[4800];
+        const char *pn[CU_RP_ROW_MAX];
+        cu_chart *row[CU_RP_ROW_MAX];
+        size_t lc = 0;
+        cap[0] = '\0';
+        for (int j = 0; j < m; j++) {
+            row[j] = p[k + j].c;
+            snprintf(names[j], sizeof names[j], "scene-%s-%s", s->id, p[k + j].png);
+            pn[j] = names[j];
+            if (lc < sizeof cap)
+                lc += (size_t)snprintf(cap + lc, sizeof cap - lc, "%s%s%s", j ? " " : "", POS[m - 1][j], p[k + j].cap);
+        }
+        /* a caption starts with a capital, whichever chart comes first */
+        if (cap[0] >= 'a' && cap[0] <= 'z')
+            cap[0] = (char)(cap[0] - 'a' + 'A');
+        st = cu_rp_figure_row(r, row, pn, m, h, hmin, cap, err);
+        k += m;
+    }
+    return st;
+}
+
+/* The figures of a scene with a time series: the acceleration (its right-hand scale the contact
+ * force when the two are proportional, else a force chart of its own) and the clip curve; the
+ * chamber pressures, penetration and clearance, and the tilt; the energy audit as a chart when
+ * the template names it, else its residual in one sentence (the numerics section tabulates it
+ * for every scene). */
+static cu_status scene_figures(cu_rp *r, const cu_rp_scene *s, const scene_series *ss, double tend, const int *want,
+                               int key, cu_error *err)
+{
+    cu_status st;
+    panel p[8];
+    int n1 = 0, np;
+    memset(p, 0, sizeof p);
+    double fpg = want[CH_FORCE] ? force_per_g(ss) : 0;
+    if (want[CH_ACCEL] && ss->a_g) {
+        if (!(p[n1].c = accel_chart(r, s, ss, tend, fpg, p[n1].cap, sizeof p[0].cap, err)))
+            return err->status;
+        p[n1++].png = "acceleration";
+    } else {
+        fpg = 0;
+    }
+    if (want[CH_ENVELOPE]) {
+        if ((p[n1].c = envelope_chart(r, s, key, p[n1].cap, sizeof p[0].cap, err)))
+            p[n1++].png = "envelope";
+        else if (err->status)
+            return err->status;
+    }
+    np = n1;
+    if (want[CH_FORCE] && ss->F_kN && !(fpg > 0)) {
+        if (!(p[np].c = force_chart(r, s, ss, tend, err)))
+            return err->status;
+        p[np].png = "force";
+        snprintf(p[np++].cap, sizeof p[0].cap, "contact force on the body (dashed: its 3 ms clip level).");
+    }
+    if (want[CH_PRESSURE]) {
+        if ((p[np].c = pressure_chart(r, s, ss, tend, err))) {
+            p[np].png = "pressure";
+            snprintf(p[np++].cap, sizeof p[0].cap,
+                     "absolute pressure in each chamber while the model computed it.");
+        } else if (err->status) {
+            return err->status;
+        }
+    }
+    if (want[CH_PENETRATION] && (ss->x_m || ss->c_m)) {
+        if (!(p[np].c = penetration_chart(r, s, ss, tend, p[np].cap, sizeof p[0].cap, err)))
+            return err->status;
+        p[np++].png = "penetration";
+    }
+    const cu_jval *tip = want[CH_STABILITY] ? checked_tip(s) : NULL;
+    if (tip) {
+        char tcap[768] = "";
+        if ((p[np].c = tilt_chart(r, s, tip, tcap, sizeof tcap, err))) {
+            snprintf(p[np].cap, sizeof p[0].cap, "%s", tcap + 1); /* the sentence without its leading space */
+            p[np++].png = "tilt";
+        } else if (err->status) {
+            return err->status;
+        }
+    }
+    int energy_chart_wanted = want[CH_ENERGY] > 1 && cu_jv_get(s->series, "energy_J");
+    if (energy_chart_wanted) {
+        if ((p[np].c = energy_chart(r, s, ss, p[np].cap, sizeof p[0].cap, err)))
+            p[np++].png = "energy";
+        else if (err->status)
+            return err->status;
+    }
+    if ((st = panel_rows(r, s, p, n1, 2, ROW1_PT, ROW1_MIN_PT, err)) ||
+        (st = panel_rows(r, s, p + n1, np - n1, 3, ROW2_PT, ROW2_MIN_PT, err)))
+        return st;
+    return CU_OK;
 }
 
 cu_status cu_rp_scenes(cu_rp *r, const cu_ynode *sec, const char *title, int *present, cu_error *err)
@@ -743,7 +935,7 @@ cu_status cu_rp_scenes(cu_rp *r, const cu_ynode *sec, const char *title, int *pr
         int k;
         if ((st = cu_ynode_enum(&it, CHARTS, &k, err)))
             return st;
-        want[k] = 1;
+        want[k] = 2; /* named: the energy chart only then (scene_figures) */
     }
     *present = 1;
     if ((st = cu_rp_section_start(r, title, err)))
@@ -753,92 +945,45 @@ cu_status cu_rp_scenes(cu_rp *r, const cu_ynode *sec, const char *title, int *pr
                          "of the body with the top sheet. Accelerations are in g, multiples of the standard's "
                          "gravity.")))
         return st;
+    /* the limit curves once, named: every scene's clip-curve chart draws them in these styles */
+    int key = 0;
+    if (want[CH_ENVELOPE]) {
+        char cap[1024];
+        cu_chart *kc = envelope_chart(r, NULL, 0, cap, sizeof cap, err);
+        if (!kc && err->status)
+            return err->status;
+        if (kc) {
+            if ((st = cu_rp_figure(r, kc, 230, "limit-curves", cap, err)))
+                return st;
+            key = r->figures;
+        }
+    }
     for (int i = 0; i < r->nscenes; i++) {
-        const cu_rp_scene *s = &r->scenes[i];
+        cu_rp_scene *s = &r->scenes[i];
+        s->mark0 = cu_pdfdoc_mark(r->doc);
         char head[CU_RP_NAME + 80];
         snprintf(head, sizeof head, "Scene %s \xe2\x80\x94 %s", s->id, s->name);
-        /* scenes follow each other on the page: the heading keeps with what follows it
-         * (pdfdoc), so no scene starts at a page's foot */
-        if ((st = cu_pdfdoc_heading(r->doc, 2, head, err)) || (st = describe(r, s, err)) ||
+        /* a scene is one keep group: its heading, table and figures are read on one page, and
+         * two scenes share a page when both fit (pdfdoc starts a group that does not fit on a
+         * new page) */
+        if ((st = cu_pdfdoc_keep_begin(r->doc, err)) || (st = cu_pdfdoc_heading(r->doc, 2, head, err)) ||
+            (st = describe(r, s, want[CH_ENERGY] && !(want[CH_ENERGY] > 1 && cu_jv_get(s->series, "energy_J")), err)) ||
             (st = criteria_table(r, s, err)))
             return st;
         scene_series ss;
         if ((st = load_series(r, s, &ss, err)))
             return st;
         if (ss.n == 0) {
-            if ((st = cu_rp_note(r, err, "The results hold no time series of this scene; its figures are in the table.")))
+            if ((st = cu_rp_note(r, err, "The results hold no time series of this scene; its figures are in the table.")) ||
+                (st = cu_pdfdoc_keep_end(r->doc, err)))
                 return st;
+            s->mark1 = cu_pdfdoc_mark(r->doc);
             continue;
         }
         double tend = time_end_ms(&ss);
-        const cu_jval *tip = want[CH_STABILITY] ? checked_tip(s) : NULL;
-        char tcap[768] = "";
-        cu_chart *tc = tip ? tilt_chart(r, s, tip, tcap, sizeof tcap, err) : NULL;
-        if (tip && !tc && err->status)
-            return err->status;
-        if (want[CH_ACCEL] && ss.a_g) {
-            if ((st = accel_chart(r, s, &ss, tend, tc, tcap, err)))
-                return st;
-        } else if (tc) {
-            char nm[128];
-            snprintf(nm, sizeof nm, "scene-%s-tilt", s->id);
-            if ((st = cu_rp_figure(r, tc, 200, nm, tcap + 1, err)))
-                return st;
-        }
-        cu_chart *fc = want[CH_FORCE] && ss.F_kN ? force_chart(r, s, &ss, tend, err) : NULL;
-        if (want[CH_FORCE] && ss.F_kN && !fc)
-            return err->status;
-        cu_chart *pc = want[CH_PRESSURE] ? pressure_chart(r, s, &ss, tend, err) : NULL;
-        if (want[CH_PRESSURE] && !pc && err->status)
-            return err->status;
-        char name[128], cap[3072];
-        snprintf(name, sizeof name, "scene-%s-force-pressure", s->id);
-        if (fc && pc) {
-            snprintf(cap, sizeof cap,
-                     "Scene %s: contact force on the body (left; dashed: its 3 ms clip level) and the absolute "
-                     "pressure in each chamber (right).",
-                     cu_rp_esc(r, s->id));
-            st = cu_rp_figure_pair(r, fc, pc, 165, name, cap, err);
-        } else if (fc || pc) {
-            snprintf(cap, sizeof cap, "Scene %s: %s against time.", cu_rp_esc(r, s->id),
-                     fc ? "contact force on the body" : "absolute chamber pressures");
-            st = cu_rp_figure(r, fc ? fc : pc, 200, name, cap, err);
-        }
-        if (st)
+        if ((st = scene_figures(r, s, &ss, tend, want, key, err)) || (st = cu_pdfdoc_keep_end(r->doc, err)))
             return st;
-        /* penetration and energy side by side: half a page less per scene */
-        char pcap[1536] = "", ecap[1024] = "";
-        cu_chart *xc = want[CH_PENETRATION] && (ss.x_m || ss.c_m) ? penetration_chart(r, s, &ss, tend, pcap, sizeof pcap, err)
-                                                                  : NULL;
-        if (want[CH_PENETRATION] && (ss.x_m || ss.c_m) && !xc)
-            return err->status;
-        cu_chart *ec = want[CH_ENERGY] && cu_jv_get(s->series, "energy_J") ? energy_chart(r, s, &ss, ecap, sizeof ecap, err)
-                                                                           : NULL;
-        if (!ec && err->status)
-            return err->status;
-        if (xc && ec) {
-            snprintf(cap, sizeof cap, "Left: %s Right: %s", pcap, ecap);
-            snprintf(name, sizeof name, "scene-%s-penetration-energy", s->id);
-            st = cu_rp_figure_pair(r, xc, ec, 175, name, cap, err);
-        } else if (xc || ec) {
-            snprintf(name, sizeof name, "scene-%s-%s", s->id, xc ? "penetration" : "energy");
-            snprintf(cap, sizeof cap, "%s", xc ? pcap : ecap);
-            cap[0] = (char)(cap[0] >= 'a' && cap[0] <= 'z' ? cap[0] - 'a' + 'A' : cap[0]);
-            st = cu_rp_figure(r, xc ? xc : ec, 185, name, cap, err);
-        }
-        if (st)
-            return st;
-        if (want[CH_ENERGY] && !ec && isfinite(res(s, "energy_residual_rel"))) {
-            char lv[32];
-            if ((st = cu_rp_note(r, err,
-                                 "Energy audit: kinetic, potential and gas energy, the work on the ambient air "
-                                 "and the enthalpy vented add up to the impact energy within %s of it over the "
-                                 "whole run.",
-                                 cu_rp_num(lv, sizeof lv, res(s, "energy_residual_rel"), 2))))
-                return st;
-        }
-        if (want[CH_ENVELOPE] && (st = envelope_chart(r, s, err)))
-            return st;
+        s->mark1 = cu_pdfdoc_mark(r->doc);
     }
     return CU_OK;
 }
