@@ -279,13 +279,14 @@ static cu_status scenes_table(cu_rp *r, cu_error *err)
     cu_status st;
     if ((st = cu_table_column(t, 0, "Scene", 2.3, CU_ALIGN_LEFT, 0, err)) ||
         (st = cu_table_column(t, 1, "Body", 1.5, CU_ALIGN_LEFT, 0, err)) ||
-        (st = cu_table_column(t, 2, "Test position (x, y from the centre)", 2.0, CU_ALIGN_LEFT, 0, err)) ||
-        (st = cu_table_column(t, 3, "Impact speed", 0.9, CU_ALIGN_RIGHT, 1, err)) ||
-        (st = cu_table_column(t, 4, "Horizontal speed", 0.9, CU_ALIGN_RIGHT, 1, err)) ||
-        (st = cu_table_column(t, 5, "Ground (slope, friction)", 1.1, CU_ALIGN_LEFT, 0, err)) ||
-        (st = cu_table_column(t, 6, "Vent area", 0.8, CU_ALIGN_RIGHT, 1, err)))
+        (st = cu_table_column(t, 2, "Test position (x, y from the centre)", 1.85, CU_ALIGN_LEFT, 0, err)) ||
+        (st = cu_table_column(t, 3, "Impact speed", 1.0, CU_ALIGN_RIGHT, 1, err)) ||
+        (st = cu_table_column(t, 4, "Horizontal speed", 0.8, CU_ALIGN_RIGHT, 1, err)) ||
+        (st = cu_table_column(t, 5, "Ground (slope, friction)", 1.05, CU_ALIGN_LEFT, 0, err)) ||
+        (st = cu_table_column(t, 6, "Vent area", 0.95, CU_ALIGN_RIGHT, 1, err)))
         return st;
     cu_table_font_size(t, 7.2);
+    /* a figure and its unit are joined by a no-break space: a narrow cell shrinks, never splits them */
     for (int i = 0; i < r->nscenes; i++) {
         const cu_jval *o = r->scenes[i].obj;
         const cu_jval *imp = cu_jv_get(o, "impactor"), *pos = cu_jv_get(o, "position");
@@ -296,8 +297,8 @@ static cu_status scenes_table(cu_rp *r, cu_error *err)
             snprintf(size, sizeof size, "plate %s x %s m", cu_rp_num(a, sizeof a, cu_jv_get_number(imp, "width_m"), 3),
                      cu_rp_num(b, sizeof b, cu_jv_get_number(imp, "length_m"), 3));
         else
-            snprintf(size, sizeof size, "%s r %s m", shape ? shape : "?", cu_rp_num(a, sizeof a, rad, 3));
-        snprintf(body, sizeof body, "%s kg, %s", cu_rp_num(c, sizeof c, cu_jv_get_number(o, "mass_kg"), 4), size);
+            snprintf(size, sizeof size, "%s r\xc2\xa0%s\xc2\xa0m", shape ? shape : "?", cu_rp_num(a, sizeof a, rad, 3));
+        snprintf(body, sizeof body, "%s\xc2\xa0kg, %s", cu_rp_num(c, sizeof c, cu_jv_get_number(o, "mass_kg"), 4), size);
         int row = cu_table_add_row(t);
         if (row < 0)
             return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
@@ -305,12 +306,14 @@ static cu_status scenes_table(cu_rp *r, cu_error *err)
             (st = cu_table_setf(t, row, 2, err, "%s (%s, %s m)", desc ? desc : "?",
                                 cu_rp_num(a, sizeof a, cu_jv_get_number(pos, "x_m"), 4),
                                 cu_rp_num(b, sizeof b, cu_jv_get_number(pos, "y_m"), 4))) ||
-            (st = cu_table_setf(t, row, 3, err, "%s m/s", cu_rp_num(d, sizeof d, cu_jv_get_number(o, "impact_velocity_m_s"), 5))) ||
-            (st = cu_table_setf(t, row, 4, err, "%s m/s",
+            (st = cu_table_setf(t, row, 3, err, "%s\xc2\xa0m/s",
+                                cu_rp_num(d, sizeof d, cu_jv_get_number(o, "impact_velocity_m_s"), 5))) ||
+            (st = cu_table_setf(t, row, 4, err, "%s\xc2\xa0m/s",
                                 cu_rp_num(e, sizeof e, cu_jv_get_number(o, "horizontal_velocity_m_s"), 3))) ||
             (st = cu_table_setf(t, row, 5, err, "%s rad, %s", cu_rp_num(f, sizeof f, cu_jv_get_number(o, "ground_slope_rad"), 3),
                                 cu_rp_num(g, sizeof g, cu_jv_get_number(o, "ground_friction"), 3))) ||
-            (st = cu_table_setf(t, row, 6, err, "%s m\xc2\xb2", cu_rp_num(a, sizeof a, cu_jv_get_number(o, "vent_area_m2"), 4))))
+            (st = cu_table_setf(t, row, 6, err, "%s\xc2\xa0m\xc2\xb2",
+                                cu_rp_num(a, sizeof a, cu_jv_get_number(o, "vent_area_m2"), 4))))
             return st;
     }
     return cu_rp_table_block(r, t, "The scenes of the test matrix and every input that decides them", err);

@@ -581,3 +581,20 @@ const char *cu_rp_manufacturer(cu_rp *r)
     cu_yaml_free(doc);
     return r->manufacturer[0] ? r->manufacturer : NULL;
 }
+
+char *cu_rp_glue(char *out, size_t size, const char *in)
+{
+    size_t k = 0;
+    if (!size)
+        return out;
+    for (; *in && k + 3 < size; in++) {
+        if (*in == ' ') {
+            memcpy(out + k, "\xc2\xa0", 2); /* U+00A0 */
+            k += 2;
+        } else {
+            out[k++] = *in;
+        }
+    }
+    out[k] = '\0';
+    return out;
+}

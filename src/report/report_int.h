@@ -240,5 +240,9 @@ char *cu_rp_num(char *buf, size_t size, double v, int sig);
 const char *cu_rp_unit(cu_rp *r, const char *unit);
 /* v with a fixed number of decimals ("n/a" for NaN). */
 char *cu_rp_fix(char *buf, size_t size, double v, int decimals);
+/* in with every space a no-break space (U+00A0): a figure and its unit ("16.573 m/s",
+ * "\xe2\x89\xa4 80.0 g") are then one word that a narrow table cell shrinks rather than wraps apart
+ * (textbreak.h breaks lines at ASCII spaces only).  Returns out. */
+char *cu_rp_glue(char *out, size_t size, const char *in);
 
 #endif

@@ -324,9 +324,10 @@ static cu_chart *penetration_chart(cu_rp *r, const cu_rp_scene *s, const scene_s
         (st = cu_chart_axis(c, CU_AXIS_Y, "Distance", "m", 0, err)) ||
         (st = cu_chart_axis_range(c, CU_AXIS_X, 0, tend, err)))
         return NULL;
-    if (ss->x_m && (st = cu_chart_line(c, "penetration below the top sheet", ss->t_ms, ss->x_m, ss->n, NULL, err)))
+    /* short names: a third of the page wide, the caption says below what and above what */
+    if (ss->x_m && (st = cu_chart_line(c, "penetration", ss->t_ms, ss->x_m, ss->n, NULL, err)))
         return NULL;
-    if (ss->c_m && (st = cu_chart_line(c, "clearance above the ground", ss->t_ms, ss->c_m, ss->n, NULL, err)))
+    if (ss->c_m && (st = cu_chart_line(c, "clearance", ss->t_ms, ss->c_m, ss->n, NULL, err)))
         return NULL;
     if ((st = cu_chart_hline(c, 0.0, "ground (clearance 0)", CU_REF_LIMIT, err)))
         return NULL;
@@ -541,23 +542,8 @@ static cu_status figures_table(cu_rp *r, const cu_rp_scene *s, cu_error *err)
     return cu_rp_table_block(r, t, cap, err);
 }
 
-/* A figure and its unit ("48.85 g", "\xe2\x89\xa4 80.0 g") are one word: joined by no-break spaces
- * they never wrap apart in a narrow cell (textbreak.h breaks at ASCII spaces only), the cell
- * shrinks its font instead. */
+/* a no-break space: one word with what it joins (textbreak.h) */
 #define NBSP "\xc2\xa0"
-static void glue(char *out, size_t size, const char *in)
-{
-    size_t k = 0;
-    for (; *in && k + 3 < size; in++) {
-        if (*in == ' ') {
-            memcpy(out + k, NBSP, 2);
-            k += 2;
-        } else {
-            out[k++] = *in;
-        }
-    }
-    out[k] = '\0';
-}
 
 static cu_status criteria_table(cu_rp *r, const cu_rp_scene *s, cu_error *err)
 {
@@ -593,8 +579,8 @@ static cu_status criteria_table(cu_rp *r, const cu_rp_scene *s, cu_error *err)
         cu_rp_num(lim, sizeof lim, c->limit, 3);
         cu_rp_margin_abs(m1, sizeof m1, c);
         cu_rp_margin_rel(rel1, sizeof rel1, c);
-        glue(m, sizeof m, m1);
-        glue(rel, sizeof rel, rel1);
+        cu_rp_glue(m, sizeof m, m1);
+        cu_rp_glue(rel, sizeof rel, rel1);
         const char *u = c->unit, *sp = *c->unit ? NBSP : "";
         if ((st = cu_table_set(t, row, 0, c->name, err)) ||
             (st = cu_table_setf(t, row, 1, err, "%s%s%s", v, isfinite(c->value) ? sp : "", isfinite(c->value) ? u : "")) ||
@@ -816,9 +802,9 @@ typedef struct {
  * clearance and, where stability is checked, the tilt.  Three charts a row are 151 pt wide, as
  * wide as their tick labels and legends need at the charts' 7.5 pt type. */
 #define ROW1_PT 200.0
-#define ROW1_MIN_PT 150.0
+#define ROW1_MIN_PT 145.0
 #define ROW2_PT 170.0
-#define ROW2_MIN_PT 125.0
+#define ROW2_MIN_PT 120.0
 
 /* Panels p[0..n) as rows of at most `per` charts (the last rows balanced: 4 as 2 + 2), each row
  * one figure with one caption naming the charts from left to right. */
@@ -943,7 +929,16 @@ cu_status cu_rp_scenes(cu_rp *r, const cu_ynode *sec, const char *title, int *pr
     if ((st = cu_rp_para(r, err,
                          "Each scene of the test matrix is one simulated drop. Times count from the first contact "
                          "of the body with the top sheet. Accelerations are in g, multiples of the standard's "
-                         "gravity.")))
+                         "gravity.")) ||
+        /* the page described as the default chart set lays it out (a template's list may differ) */
+        (!cu_ynode_present(&list) &&
+         (st = cu_rp_para(r, err,
+                         "A scene takes one page: what was dropped how and its verdict, the table of its criteria "
+                         "(every figure with its numerical error, the limit and the margin), then its time "
+                         "histories -- the acceleration, whose right-hand scale reads the contact force, beside "
+                         "the clip curve against the limit curves of the figure below; under them the chamber "
+                         "pressures, the penetration and clearance and, where the scene checks stability, the "
+                         "cushion's tilt."))))
         return st;
     /* the limit curves once, named: every scene's clip-curve chart draws them in these styles */
     int key = 0;
@@ -953,7 +948,7 @@ cu_status cu_rp_scenes(cu_rp *r, const cu_ynode *sec, const char *title, int *pr
         if (!kc && err->status)
             return err->status;
         if (kc) {
-            if ((st = cu_rp_figure(r, kc, 230, "limit-curves", cap, err)))
+            if ((st = cu_rp_figure(r, kc, 260, "limit-curves", cap, err)))
                 return st;
             key = r->figures;
         }
