@@ -138,6 +138,17 @@ static void box(cairo_t *cr, double x, double y, double w, double h, void *user)
     cairo_fill(cr);
 }
 
+/* A new empty document (the test fails and returns NULL when it cannot be made). */
+static cu_pdfdoc *new_doc(const char *title)
+{
+    cu_error e;
+    cu_pdfdoc_meta meta = {.title = title, .date = "2024-01-01"};
+    cu_pdfdoc *d = NULL;
+    if (cu_pdfdoc_new(&meta, &d, &e) != CU_OK)
+        tst_fail(__FILE__, __LINE__, "cu_pdfdoc_new: %s", e.message);
+    return d;
+}
+
 /* Pages of the blocks between two marks. */
 static void span(const cu_pdfdoc *d, size_t a, size_t b, int *first, int *last)
 {
@@ -148,9 +159,7 @@ static void span(const cu_pdfdoc *d, size_t a, size_t b, int *first, int *last)
 TEST(pdfdoc_keep_group_refuses_bad_nesting)
 {
     cu_error e;
-    cu_pdfdoc_meta meta = {.title = "keep", .date = "2024-01-01"};
-    cu_pdfdoc *d;
-    CHECK_INT(cu_pdfdoc_new(&meta, &d, &e), CU_OK);
+    cu_pdfdoc *d = new_doc("keep");
     if (!d)
         return;
     CHECK_INT(cu_pdfdoc_keep_end(d, &e), CU_EINPUT); /* an end needs a begin */
@@ -158,8 +167,7 @@ TEST(pdfdoc_keep_group_refuses_bad_nesting)
     snprintf(path, sizeof path, "%s/layout/bad.pdf", tst_tmpdir());
     CHECK_INT(cu_pdfdoc_write(d, path, NULL, &e), CU_EINPUT); /* remembered: nothing written */
     cu_pdfdoc_free(d);
-    CHECK_INT(cu_pdfdoc_new(&meta, &d, &e), CU_OK);
-    if (!d)
+    if (!(d = new_doc("keep")))
         return;
     CHECK_INT(cu_pdfdoc_keep_begin(d, &e), CU_OK);
     CHECK_INT(cu_pdfdoc_keep_begin(d, &e), CU_EINPUT); /* groups do not nest */
@@ -169,9 +177,7 @@ TEST(pdfdoc_keep_group_refuses_bad_nesting)
 TEST(pdfdoc_keep_group_stays_on_one_page)
 {
     cu_error e;
-    cu_pdfdoc_meta meta = {.title = "keep", .date = "2024-01-01"};
-    cu_pdfdoc *d;
-    CHECK_INT(cu_pdfdoc_new(&meta, &d, &e), CU_OK);
+    cu_pdfdoc *d = new_doc("keep");
     if (!d)
         return;
     const double H = CU_BODY_HEIGHT_PT;
@@ -228,18 +234,15 @@ TEST(pdfdoc_keep_group_stays_on_one_page)
 TEST(pdfdoc_flexible_drawings_shrink_to_fit_their_group)
 {
     cu_error e;
-    cu_pdfdoc_meta meta = {.title = "flex", .date = "2024-01-01"};
     const double H = CU_BODY_HEIGHT_PT;
     double got[3] = {0, 0, 0};
     for (int variant = 0; variant < 3; variant++) {
-        cu_pdfdoc *d;
-        CHECK_INT(cu_pdfdoc_new(&meta, &d, &e), CU_OK);
+        cu_pdfdoc *d = new_doc("flex");
         if (!d)
             return;
         CHECK_INT(cu_pdfdoc_drawing_flex(d, 100, 120, box, NULL, &e), CU_EINPUT); /* least > asked */
         cu_pdfdoc_free(d);
-        CHECK_INT(cu_pdfdoc_new(&meta, &d, &e), CU_OK);
-        if (!d)
+        if (!(d = new_doc("flex")))
             return;
         size_t a = cu_pdfdoc_mark(d);
         cu_pdfdoc_keep_begin(d, &e);

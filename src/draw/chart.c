@@ -360,11 +360,9 @@ cu_status cu_chart_title(cu_chart *c, const char *title, cu_error *err)
     return CU_OK;
 }
 
-cu_status cu_chart_axis(cu_chart *c, cu_axis_id a, const char *title, const char *unit, int log,
-                        cu_error *err)
+/* An axis' title and unit, copied; the old ones are freed only when both copies succeeded. */
+static cu_status set_title_unit(char **title_out, char **unit_out, const char *title, const char *unit, cu_error *err)
 {
-    if (a != CU_AXIS_X && a != CU_AXIS_Y)
-        return cu_error_set(err, CU_EINPUT, NULL, 0, 0, NULL, "no axis %d", (int)a);
     char *t, *u;
     if (!dup_text(title, &t))
         return nomem(err);
@@ -372,12 +370,22 @@ cu_status cu_chart_axis(cu_chart *c, cu_axis_id a, const char *title, const char
         free(t);
         return nomem(err);
     }
-    free(c->ax[a].title);
-    free(c->ax[a].unit);
-    c->ax[a].title = t;
-    c->ax[a].unit = u;
-    c->ax[a].log = log != 0;
+    free(*title_out);
+    free(*unit_out);
+    *title_out = t;
+    *unit_out = u;
     return CU_OK;
+}
+
+cu_status cu_chart_axis(cu_chart *c, cu_axis_id a, const char *title, const char *unit, int log,
+                        cu_error *err)
+{
+    if (a != CU_AXIS_X && a != CU_AXIS_Y)
+        return cu_error_set(err, CU_EINPUT, NULL, 0, 0, NULL, "no axis %d", (int)a);
+    cu_status st = set_title_unit(&c->ax[a].title, &c->ax[a].unit, title, unit, err);
+    if (st == CU_OK)
+        c->ax[a].log = log != 0;
+    return st;
 }
 
 cu_status cu_chart_axis_range(cu_chart *c, cu_axis_id a, double lo, double hi, cu_error *err)
@@ -398,19 +406,10 @@ cu_status cu_chart_axis_y2(cu_chart *c, const char *title, const char *unit, dou
 {
     if (!(scale > 0.0) || !isfinite(scale))
         return cu_error_set(err, CU_EINPUT, NULL, 0, 0, NULL, "second y axis: scale %g must be positive", scale);
-    char *t, *u;
-    if (!dup_text(title, &t))
-        return nomem(err);
-    if (!dup_text(unit, &u)) {
-        free(t);
-        return nomem(err);
-    }
-    free(c->y2title);
-    free(c->y2unit);
-    c->y2title = t;
-    c->y2unit = u;
-    c->y2_scale = scale;
-    return CU_OK;
+    cu_status st = set_title_unit(&c->y2title, &c->y2unit, title, unit, err);
+    if (st == CU_OK)
+        c->y2_scale = scale;
+    return st;
 }
 
 cu_series_style cu_series_default(int k)
@@ -2203,7 +2202,7 @@ static void layout(cairo_t *cr, const cu_chart *c, const zscale *z, double x, do
             text_size(cr, F_AXIS, y2t, NULL, &y2t_h);
         right = TICK_LEN + 2 + max_label_width(cr, t2, NULL) + (y2t_h > 0 ? 4 + y2t_h : 0) + 1;
     } else {
-        t2->n = 0;
+        t2->n = 0; /* a failed cu_ticks_inside may have left ticks */
     }
     double pw_guess = fmax(w - left - right - 8, 20);
     axis_ticks(c, 0, clampi((int)(pw_guess / 55.0), 4, 10), tx);
