@@ -906,7 +906,9 @@ static void axis_ticks(const cu_chart *c, int a, int target, cu_ticks *t)
             lo = hi > 0.0 ? hi / 10.0 : 1.0;
         if (!(hi > 0.0))
             hi = lo * 10.0;
-        st = cu_ticks_log(lo, hi, target, t, NULL);
+        /* a kept range loses the widened end decades below, so one more major may be asked for:
+         * 0.1 .. 150 ms is labelled at 0.1, 1, 10 and 100, not only at 1 and 100 */
+        st = cu_ticks_log(lo, hi, inside ? target + 1 : target, t, NULL);
         if (st == CU_OK && inside) {
             /* keep the given range; drop ticks outside it */
             int k = 0;
