@@ -795,12 +795,14 @@ typedef struct {
     char cap[1536];
 } panel;
 
-/* Chart heights (points) of a scene's figure rows, chosen with the criteria table's height so
- * that a scene of the SP 16 matrix -- heading, description, table and both rows with their
- * captions -- fills one A4 page (docs/report.md, "Layout"; the tests check it page by page):
- * the first row the acceleration and the clip curve, the second the pressures, penetration and
- * clearance and, where stability is checked, the tilt.  Three charts a row are 151 pt wide, as
- * wide as their tick labels and legends need at the charts' 7.5 pt type. */
+/* Chart heights (points) of a scene's figure rows: the first row the acceleration and the clip
+ * curve, the second the pressures, penetration and clearance and, where stability is checked,
+ * the tilt (three charts of 151 pt, as wide as their tick labels and legends need at the charts'
+ * 7.5 pt type).  Each row asks for the first height and gives up to the second (pdfdoc's flexible
+ * drawings) when the scene's keep group would not fit its page otherwise: the SP 16 matrix's
+ * scenes, with 12 to 13 criteria, two-line headings and five-line captions, need up to 96 pt of
+ * the 105 pt the rows may give (docs/report.md, "Layout"; the tests check every scene's page).
+ * Below the least heights a plot would be under 60 pt tall; a scene that needs more flows on. */
 #define ROW1_PT 200.0
 #define ROW1_MIN_PT 145.0
 #define ROW2_PT 170.0

@@ -81,16 +81,20 @@ static cu_status scene_table(cu_rp *r, cu_error *err)
     if (!t)
         return err->status;
     cu_status st;
-    if ((st = cu_table_column(t, 0, "Scene", 2.35, CU_ALIGN_LEFT, 0, err)) ||
-        (st = cu_table_column(t, 1, "Governing criterion", 2.45, CU_ALIGN_LEFT, 0, err)) ||
+    /* the scene column as wide as the SP 16 matrix's longest id at 7 pt
+     * ("150kg-16m-off-centre-sphere", 109 pt) and the verdict's as "INCONCLUSIVE" in bold: a word
+     * is never cut (textbreak.h) and these should not need shrinking either */
+    if ((st = cu_table_column(t, 0, "Scene", 2.6, CU_ALIGN_LEFT, 0, err)) ||
+        (st = cu_table_column(t, 1, "Governing criterion", 2.15, CU_ALIGN_LEFT, 0, err)) ||
         (st = cu_table_column(t, 2, "Value", 1.0, CU_ALIGN_RIGHT, 1, err)) ||
         (st = cu_table_column(t, 3, "Error", 0.85, CU_ALIGN_RIGHT, 1, err)) ||
         (st = cu_table_column(t, 4, "Limit", 0.95, CU_ALIGN_RIGHT, 1, err)) ||
         (st = cu_table_column(t, 5, "Margin", 0.95, CU_ALIGN_RIGHT, 1, err)) ||
         (st = cu_table_column(t, 6, "Rel.", 0.92, CU_ALIGN_RIGHT, 1, err)) ||
-        (st = cu_table_column(t, 7, "Verdict", 1.25, CU_ALIGN_CENTER, 0, err)))
+        (st = cu_table_column(t, 7, "Verdict", 1.45, CU_ALIGN_CENTER, 0, err)))
         return st;
-    cu_table_font_size(t, 7.4);
+    cu_table_font_size(t, 7.0);
+    cu_table_compact(t, 1);
     for (int i = 0; i < r->nscenes; i++) {
         const cu_rp_scene *s = &r->scenes[i];
         int row = cu_table_add_row(t);
