@@ -186,15 +186,16 @@ static const font F_NOTE = {CU_FONT_SANS, FS_NOTE, 0, 0};
 static const font F_AREA = {CU_FONT_SANS, 8.0, 1, 0};
 
 /* An axis title reading upwards at x, centred on cy, inside [lo, hi]: on a chart shorter than
- * its title the title's font shrinks (down to 6 pt) and the title moves so that it stays on the
- * chart, rather than running into the figure above or below it. */
+ * its title the title's font shrinks (down to 7 pt, the least a reader takes in without effort)
+ * and the title moves so that it stays on the chart, rather than running into the figure above
+ * or below it. */
 static void draw_axis_title_up(cairo_t *cr, const char *text, double x, double cy, double lo, double hi)
 {
     font f = F_AXIS;
     double w;
     text_size(cr, f, text, &w, NULL);
     if (w > hi - lo && w > 0)
-        f.size = fmax(6.0, f.size * (hi - lo) / w);
+        f.size = fmax(7.0, f.size * (hi - lo) / w);
     text_size(cr, f, text, &w, NULL);
     cy = fmax(lo + w / 2, fmin(hi - w / 2, cy));
     draw_text_up(cr, f, text, x, cy, INK);
