@@ -258,8 +258,11 @@ TEST(report_certification_dossier)
         }
         CHECK(on > 0);
         const char *t = on ? pdf_text(pdf, on) : "";
-        /* the table, the acceleration caption, the other charts' caption, on one page */
+        /* the table, the acceleration caption, the other charts' caption, on one page; the
+         * contact force is the acceleration chart's right-hand scale (the series' force is the
+         * acceleration times the body's weight), not a chart of its own */
         CHECK(strstr(t, head) && strstr(t, acc) && strstr(t, "maximum penetration"));
+        CHECK(strstr(t, "Contact force F / kN") != NULL);
     }
     text = pdf_text(pdf, 0);
     /* no data for these */
@@ -285,6 +288,24 @@ TEST(report_certification_dossier)
     CHECK(exists(p));
     snprintf(p, sizeof p, "%s/limit-curves.png", png);
     CHECK(exists(p));
+    snprintf(p, sizeof p, "%s/scene-150kg-16m-centre-sphere-pressure.png", png);
+    CHECK(exists(p));
+    snprintf(p, sizeof p, "%s/scene-150kg-16m-centre-sphere-force.png", png);
+    CHECK(!exists(p)); /* the force reads off the acceleration chart's right-hand scale */
+    /* a force that is not the acceleration times one constant gets its chart back (the first
+     * scene's first force sample changed; the second scene untouched) */
+    char alt[1400];
+    snprintf(alt, sizeof alt, "%s/cert-offc-force", tst_tmpdir());
+    CHECK_INT(tst_run(buf, sizeof buf,
+                      "mkdir -p '%s' && cp '%s' '%s/' && sed '0,/\"force_N\":\\[0,/s//\"force_N\":[5000,/' "
+                      "'%s/cert-offc/series.json' > '%s/series.json' && '%s' report '%s/results.json' --date " DATE
+                      " --png '%s/png'",
+                      alt, results, alt, tst_tmpdir(), alt, tst_cushion_bin(), alt, alt),
+              0);
+    snprintf(p, sizeof p, "%s/png/scene-150kg-16m-centre-sphere-force.png", alt);
+    CHECK(exists(p));
+    snprintf(p, sizeof p, "%s/png/scene-150kg-16m-off-centre-sphere-force.png", alt);
+    CHECK(!exists(p));
 
     /* every page has something on it; the scene pages carry charts */
     char pre[1400];
