@@ -535,17 +535,6 @@ static event_kind terminal_any_v(const term_vals *a, const term_vals *b)
     return CROSSED(a->ground, b->ground) ? EV_GROUND : terminal_between_v(a, b);
 }
 
-/* Such an event can begin and end inside one step -- the rest conditions holding for less than a
- * step -- where the signs at the step's ends do not show it (with a 5 ms cap a demonstrator
- * scene missed its rest and sank on for 76 ms).  The step (t0, y0, f0) -> (t1, y1, f1) is
- * scanned every CU_EVENT_SCAN_S on the cubic Hermite of its ends; a crossing seen there is
- * confirmed on the state integrated to that point, which then closes the event's bracket
- * (*tb, yb, fb).  Ground contact is scanned for too: the caller's interior-maximum test checks
- * the integrated state at the cubic's maximum only, and where the solution's peak is elsewhere in
- * the step it can stay short of the ground while a scan point past the ground shows the contact
- * (a miss is on the unsafe side: the body reported stopped short of the ground).  The scan reads
- * the same cubic, so a dip the cubic does not show at all is still not seen; the step cap keeps
- * such dips small.  Returns the event, EV_MAXCOMP when none; *fail on an integration failure. */
 /* The rest conditions (rest_of) can hold only around the moment the contact force passes the
  * body's weight: |F - W| < 0.1 W for a fraction of a millisecond while the body moves through
  * its equilibrium, shorter than any scan interval.  Such a pass is found where F - W changes
@@ -585,6 +574,19 @@ static int rest_pass(ctx *c, double t0, const double *y0, double ta, double fa, 
     return 0;
 }
 
+/* Such an event can begin and end inside one step -- the rest conditions holding for less than a
+ * step -- where the signs at the step's ends do not show it (with a 5 ms cap a demonstrator
+ * scene missed its rest and sank on for 76 ms).  The step (t0, y0, f0) -> (t1, y1, f1) is
+ * scanned every CU_EVENT_SCAN_S on the cubic Hermite of its ends; a crossing seen there is
+ * confirmed on the state integrated to that point, which then closes the event's bracket
+ * (*tb, yb, fb).  Ground contact is scanned for too: the caller's interior-maximum test checks
+ * the integrated state at the cubic's maximum only, and where the solution's peak is elsewhere in
+ * the step it can stay short of the ground while a scan point past the ground shows the contact
+ * (a miss is on the unsafe side: the body reported stopped short of the ground).  The scan reads
+ * the same cubic, so a dip the cubic does not show at all is still not seen; the step cap keeps
+ * such dips small.  Every piece of the scan, the last one up to the step's end (g1) too, is also
+ * searched for a rest during a pass through the weight (rest_pass).  Returns the event,
+ * EV_MAXCOMP when none; *fail on an integration failure. */
 static event_kind terminal_inside(ctx *c, double t0, const double *y0, const double *f0, const term_vals *g0,
                                   double t1, const double *y1, const double *f1, const term_vals *g1, double *tb,
                                   double *yb, double *fb, int *fail)
