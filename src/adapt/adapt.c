@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "adapt_memo.h"
 #include "errest.h"
 #include "metrics.h"
 #include "simulate.h"
@@ -99,6 +100,8 @@ struct cu_adapt_ws {
      * (issue 14: 6 % of adapt's CPU); NULL when out of memory (then built per run, same results) */
     cu_geom_cache *gc;
     cu_metrics_ws *mws;
+    /* the runs shared with the other workspaces of a stage (cu_adapt_ws_share); NULL: none */
+    cu_adapt_memo *memo;
 };
 
 cu_adapt_ws *cu_adapt_ws_alloc(const cu_scene *base, const cu_adapt_limits *lim, const cu_adapt_opts *opts)
@@ -136,6 +139,7 @@ void cu_adapt_ws_free(cu_adapt_ws *w)
 }
 
 long cu_adapt_ws_sims(const cu_adapt_ws *w) { return w->sims; }
+void cu_adapt_ws_share(cu_adapt_ws *w, cu_adapt_memo *memo) { w->memo = memo; }
 const cu_scene *cu_adapt_ws_base(const cu_adapt_ws *w) { return &w->base; }
 
 static cu_status cache_push(cu_adapt_ws *w, const cu_adapt_eval *e, cu_error *err)
@@ -173,9 +177,27 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
             return CU_OK;
         }
     }
+    /* Then the stage's memo: a run another area already made.  It counts in this workspace's
+     * simulations as if run here, so an area's count does not depend on which thread was first
+     * (the count is of the runs its result rests on; the memo counts the runs made). */
+    const double key[4] = {A, m, v, (double)level};
+    int claimed = 0;
+    if (w->memo) {
+        long cost = 0;
+        int got = cu_adapt_memo_get(w->memo, key, out, &cost);
+        if (got == 1) {
+            w->sims += cost;
+            return cache_push(w, out, err);
+        }
+        claimed = got == 0;
+    }
     cu_scene *s = malloc(sizeof *s);
-    if (!s)
+    if (!s) {
+        if (claimed)
+            cu_adapt_memo_drop(w->memo, key);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (scene)");
+    }
+    long cost = 0;
     *s = w->base;
     s->impactor.mass_kg = m;
     s->drop_kind = CU_DROP_VELOCITY;
@@ -202,10 +224,10 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
     cu_status st;
     if (level == CU_ADAPT_FINAL) {
         st = cu_simulate_with_errors(s, &so, &r, own_clip ? &ser : NULL, &e, &e2);
-        w->sims += 2;
+        cost += 2;
     } else {
         st = cu_simulate_cached(s, &so, w->mws, w->gc, &r, own_clip ? &ser : NULL, &e2);
-        w->sims += 1;
+        cost += 1;
     }
     if (st == CU_OK && own_clip) {
         a_own = own_clip_level(&ser, w->lim.clip_duration_s, w->lim.clip_cumulative);
@@ -220,7 +242,7 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
             cu_error e3;
             cu_error_clear(&e3);
             cu_status st2 = cu_simulate_cached(&chk, &co, w->mws, w->gc, &r2, &ser, &e3);
-            w->sims += 1;
+            cost += 1;
             if (st2 == CU_OK) {
                 double a2 = own_clip_level(&ser, w->lim.clip_duration_s, w->lim.clip_cumulative);
                 a_own_err = cu_sim_accel_error_g(a_own, a2, &e);
@@ -267,6 +289,9 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
             o.consistent = e.consistent;
         }
     }
+    w->sims += cost;
+    if (claimed)
+        cu_adapt_memo_put(w->memo, key, &o, cost);
     *out = o;
     return cache_push(w, &o, err);
 }

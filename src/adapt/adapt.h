@@ -155,6 +155,12 @@ void cu_adapt_ws_free(cu_adapt_ws *w); /* NULL is allowed */
 long cu_adapt_ws_sims(const cu_adapt_ws *w);  /* simulations run by this workspace so far */
 const cu_scene *cu_adapt_ws_base(const cu_adapt_ws *w);
 
+/* Share the runs of w with every other workspace given the same memo (adapt_memo.h; NULL: stop
+ * sharing): they must have been made with the same base scene, limits and options, since a run
+ * is looked up by (A, m, v, level) alone.  The memo must outlive the runs of w. */
+struct cu_adapt_memo;
+void cu_adapt_ws_share(cu_adapt_ws *w, struct cu_adapt_memo *memo);
+
 /* Evaluate (cached: the same arguments never simulate twice).  Only memory exhaustion is an
  * error; a failed simulation is reported in out->status. */
 cu_status cu_adapt_evaluate(cu_adapt_ws *w, double area_m2, double mass_kg, double velocity_m_s,

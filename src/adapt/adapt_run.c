@@ -5,7 +5,9 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
+#include "adapt_memo.h"
 #include "adapt_uncert.h"
 #include "adapt_verify.h"
 #include "pool.h"
@@ -84,6 +86,7 @@ cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, con
 typedef struct {
     const cu_adapt_case *c;
     cu_adapt_table *t;
+    cu_adapt_memo *memo; /* the runs of all areas and the passive reference; NULL: none shared */
 } table_ctx;
 
 static cu_status table_task(void *data, int i, cu_error *err)
@@ -93,6 +96,8 @@ static cu_status table_task(void *data, int i, cu_error *err)
     cu_adapt_ws *w = cu_adapt_ws_alloc(&x->c->base, &x->c->limits, &x->c->opts);
     if (!w)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (workspace)");
+    /* every task of the table has the case's scene, limits and options: one memo for all */
+    cu_adapt_ws_share(w, x->memo);
     cu_status st;
     if (i < na) {
         cu_adapt_area *a = &x->t->areas[i];
@@ -134,7 +139,7 @@ static void worst_from_point(cu_adapt_worst *w, const cu_verify_point *p, double
  * (with its error bar), and an area whose setting it cannot confirm -- a criterion FAIL or
  * INCONCLUSIVE, the overlap rule, runs that did not finish -- has no safe setting.  So `cushion
  * verify` with its default sampler repeats exactly what was found here. */
-static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int jobs, cu_error *err)
+static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int jobs, long *sims_run, cu_error *err)
 {
     if (!t->opts.final_check)
         return CU_OK; /* a loop-tolerance table (tests, drafts) claims nothing at the scene's settings */
@@ -147,6 +152,8 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
         cu_verify_result_free(&vr);
         return st;
     }
+    if (*sims_run >= 0)
+        *sims_run = vr.sims_run >= 0 ? *sims_run + vr.sims_run : -1;
     int na = t->n_mass_areas * t->n_vel_areas;
     for (int i = 0; i < na; i++) {
         cu_adapt_robust_result *r = &t->areas[i].r;
@@ -184,30 +191,54 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
     return CU_OK;
 }
 
-cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int jobs, cu_adapt_progress_fn progress,
-                                 void *progress_ctx, cu_error *err)
+static double process_cpu_s(void)
 {
-    table_ctx x = {c, t};
+    struct timespec ts;
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts))
+        return 0.0;
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+cu_status cu_adapt_compute_table_cost(const cu_adapt_case *c, cu_adapt_table *t, int jobs,
+                                      cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_cost *cost,
+                                      cu_error *err)
+{
+    double cpu0 = process_cpu_s();
     int na = t->n_mass_areas * t->n_vel_areas;
     cu_status st;
     if (c->uncert.n > 0 && (st = cu_adapt_unc_table_init(c, t, err))) /* hook: adapt_uncert.c */
         return st;
+    /* Without the memo (out of memory) every area runs all its points itself: the same table. */
+    table_ctx x = {c, t, cu_adapt_memo_alloc(sizeof(cu_adapt_eval))};
     /* the passive reference first in the list of tasks' indices is last: areas keep 0..na-1 */
     st = cu_adapt_parallel(na + 1, jobs, table_task, &x, "settings table", progress, progress_ctx, err);
+    long run = x.memo ? cu_adapt_memo_cost(x.memo) : -1;
+    cu_adapt_memo_free(x.memo);
     if (st)
         return st;
+    /* the runs behind the areas' results: a run shared by overlapping areas counts in each */
     t->sims_total = t->passive.opt.sims;
     for (int i = 0; i < na; i++)
         t->sims_total += t->areas[i].r.sims;
-    st = inspect_table(&c->base.cushion, t, jobs, err);
+    st = inspect_table(&c->base.cushion, t, jobs, &run, err);
     /* hook: with parameter uncertainty the inspector also sees the cushion of every parameter
      * point (adapt_uncert.h); the nominal one (point 0) was inspected above */
     for (int k = 1; !st && k < cu_adapt_unc_n_points(&c->uncert); k++) {
         cu_cushion ck;
         if (!(st = cu_adapt_unc_cushion(c, k, &ck, err)))
-            st = inspect_table(&ck, t, jobs, err);
+            st = inspect_table(&ck, t, jobs, &run, err);
+    }
+    if (cost) {
+        cost->sims_run = c->uncert.n > 0 ? -1 : run; /* the parameter points' own workspaces are not counted */
+        cost->cpu_s = process_cpu_s() - cpu0;
     }
     return st;
+}
+
+cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int jobs, cu_adapt_progress_fn progress,
+                                 void *progress_ctx, cu_error *err)
+{
+    return cu_adapt_compute_table_cost(c, t, jobs, progress, progress_ctx, NULL, err);
 }
 
 /* ---- maps -------------------------------------------------------------------------------- */

@@ -24,9 +24,23 @@ typedef cu_status (*cu_adapt_task_fn)(void *ctx, int i, cu_error *err);
 cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, const char *stage,
                             cu_adapt_progress_fn progress, void *progress_ctx, cu_error *err);
 
-/* The table: every area's robust setting (Eq. 3) and the passive reference. */
+/* The table: every area's robust setting (Eq. 3) and the passive reference, then the inspector's
+ * sampler on it (docs/adaptation.md).  The areas share their runs (adapt_memo.h): overlapping
+ * boxes sample common points, and each is run once. */
 cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int jobs, cu_adapt_progress_fn progress,
                                  void *progress_ctx, cu_error *err);
+
+/* What a stage really cost (timing and counts for `make bench`, never in a file: the files count
+ * the runs each result rests on, the same for any number of threads). */
+typedef struct {
+    long sims_run;   /* simulations made, each shared run once (-1: not known) */
+    double cpu_s;    /* CPU of the process during the stage, all threads */
+} cu_adapt_cost;
+
+/* cu_adapt_compute_table, and its cost in *cost (may be NULL). */
+cu_status cu_adapt_compute_table_cost(const cu_adapt_case *c, cu_adapt_table *t, int jobs,
+                                      cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_cost *cost,
+                                      cu_error *err);
 
 /* Maps on an nm x nv grid over the domain; arrays indexed [j * nm + i] at (mass[i], vel[j]). */
 typedef struct {

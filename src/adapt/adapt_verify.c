@@ -8,6 +8,7 @@
 
 #include "adapt_case.h"
 #include "adapt.h"
+#include "adapt_memo.h"
 #include "adapt_run.h"
 #include "errest.h"
 #include "fsutil.h"
@@ -44,6 +45,9 @@ typedef struct {
     cu_verify_opts o;
     int can_tip;
     cu_verify_area *out;
+    /* the runs of all areas: neighbouring boxes overlap and their grids share points (SP 16: 29 %
+     * of the runs); NULL: every run is made (out of memory) */
+    cu_adapt_memo *memo;
 } vctx;
 
 static double clip_level(const cu_series *s, const cu_adapt_limits *l)
@@ -60,9 +64,26 @@ static double clip_level(const cu_series *s, const cu_adapt_limits *l)
 static cu_status run(const vctx *x, double A, double m, double v, int with_errors, cu_verify_point *p, long *sims,
                      cu_error *err)
 {
+    /* A run another area made already: the same point, the same result (adapt_memo.h).  It counts
+     * in this area's simulations as if run here, so the counts do not depend on the threads. */
+    const double key[4] = {A, m, v, (double)with_errors};
+    int claimed = 0;
+    if (x->memo) {
+        long cost = 0;
+        int got = cu_adapt_memo_get(x->memo, key, p, &cost);
+        if (got == 1) {
+            *sims += cost;
+            return CU_OK;
+        }
+        claimed = got == 0;
+    }
     cu_scene *s = malloc(sizeof *s);
-    if (!s)
+    if (!s) {
+        if (claimed)
+            cu_adapt_memo_drop(x->memo, key);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
+    }
+    long cost = 0;
     *s = x->base;
     s->impactor.mass_kg = m;
     s->drop_kind = CU_DROP_VELOCITY;
@@ -82,7 +103,7 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
     cu_error e2;
     cu_error_clear(&e2);
     cu_status st = with_errors ? cu_simulate_with_errors(s, &so, &r, &ser, &e, &e2) : cu_simulate(s, &so, &r, &ser, &e2);
-    *sims += with_errors ? 2 : 1;
+    cost += with_errors ? 2 : 1;
     double gs = x->base.ambient.gravity_m_s2 / x->lim.gravity_m_s2;
     if (st == CU_OK) {
         /* an impact not over at solver.max_time did not finish: its figures hold nothing */
@@ -115,7 +136,7 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
             cu_sim_result r2;
             cu_error e3;
             cu_error_clear(&e3);
-            *sims += 1;
+            cost += 1;
             if (cu_simulate(&chk, &co, &r2, &ser, &e3) == CU_OK) {
                 double a2 = clip_level(&ser, &x->lim) * gs;
                 p->err_accel_g = cu_sim_accel_error_g(p->accel_g / gs, a2 / gs, &e) * gs;
@@ -129,11 +150,16 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
         p->accel_g = p->clearance_m = p->stability = NAN;
     } else {
         free(s);
+        if (claimed)
+            cu_adapt_memo_drop(x->memo, key);
         if (err)
             *err = e2;
         return st;
     }
     free(s);
+    *sims += cost;
+    if (claimed)
+        cu_adapt_memo_put(x->memo, key, p, cost);
     return CU_OK;
 }
 
@@ -596,7 +622,10 @@ static cu_status verify_areas(const cu_adapt_table *t, const cu_cushion *cushion
     if (!r->areas)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (verification)");
     x.out = r->areas;
+    x.memo = cu_adapt_memo_alloc(sizeof(cu_verify_point));
     st = cu_adapt_parallel(na, x.o.jobs, verify_area, &x, "verify", cu_progress_report, x.o.progress, err);
+    r->sims_run = x.memo ? cu_adapt_memo_cost(x.memo) : -1;
+    cu_adapt_memo_free(x.memo);
     if (st)
         return st;
     r->overlap_ok = 1;

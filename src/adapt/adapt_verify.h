@@ -71,7 +71,8 @@ typedef struct {
     int n_areas;
     cu_verify_area *areas;     /* the table's order */
     int n_pass, n_fail, n_inconclusive;
-    long sims;
+    long sims;                 /* the runs of the areas' checks, a run shared by two areas in both */
+    long sims_run;             /* the runs made (each once; -1: not counted) */
 } cu_verify_result;
 
 /* cushion_path: the cushion file the inspector trusts; standard_path may be NULL. */
