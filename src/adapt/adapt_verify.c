@@ -48,6 +48,10 @@ typedef struct {
     /* the runs of all areas: neighbouring boxes overlap and their grids share points (SP 16: 29 %
      * of the runs); NULL: every run is made (out of memory) */
     cu_adapt_memo *memo;
+    /* one area's (one thread's): the geometry tables and the metrics' scratch memory kept across
+     * its runs, as adapt's workspaces keep them (same results, bit for bit); NULL: built per run */
+    cu_geom_cache *gc;
+    cu_metrics_ws *mws;
 } vctx;
 
 static double clip_level(const cu_series *s, const cu_adapt_limits *l)
@@ -102,7 +106,8 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
     memset(&ser, 0, sizeof ser);
     cu_error e2;
     cu_error_clear(&e2);
-    cu_status st = with_errors ? cu_simulate_with_errors(s, &so, &r, &ser, &e, &e2) : cu_simulate(s, &so, &r, &ser, &e2);
+    cu_status st = with_errors ? cu_simulate_with_errors(s, &so, &r, &ser, &e, &e2)
+                               : cu_simulate_cached(s, &so, x->mws, x->gc, &r, &ser, &e2);
     cost += with_errors ? 2 : 1;
     double gs = x->base.ambient.gravity_m_s2 / x->lim.gravity_m_s2;
     if (st == CU_OK) {
@@ -294,9 +299,8 @@ static cu_status search_box(const vctx *x, double A, double Ac, const cu_adapt_b
     return CU_OK;
 }
 
-static cu_status verify_area(void *data, int i, cu_error *err)
+static cu_status verify_area_on(const vctx *x, int i, cu_error *err)
 {
-    vctx *x = data;
     const cu_adapt_table *t = x->t;
     const cu_adapt_area *a = &t->areas[i];
     cu_verify_area *o = &x->out[i];
@@ -461,6 +465,17 @@ static cu_status verify_area(void *data, int i, cu_error *err)
                  o->accel.accel_g, x->lim.accel_limit_g, o->clearance.clearance_m);
     o->sims = sims;
     return CU_OK;
+}
+
+static cu_status verify_area(void *data, int i, cu_error *err)
+{
+    vctx x = *(const vctx *)data;
+    x.gc = cu_geom_cache_alloc();
+    x.mws = cu_metrics_ws_alloc();
+    cu_status st = verify_area_on(&x, i, err);
+    cu_geom_cache_free(x.gc);
+    cu_metrics_ws_free(x.mws);
+    return st;
 }
 
 /* ---- table-wide checks ------------------------------------------------------------------- */
