@@ -21,6 +21,7 @@
 #include <sys/wait.h>
 #include <time.h>
 
+#include "adapt_run.h"
 #include "case.h"
 #include "certify.h"
 #include "certify_output.h"
@@ -228,6 +229,7 @@ static int has_verb(const char *bin, const char *verb)
 
 static void certify_scaling(void);
 static void adapt_scaling(const char *bin);
+static void adapt_stages(void);
 static void startup_cost(const char *bin);
 
 int main(void)
@@ -236,6 +238,10 @@ int main(void)
     const char *bin = getenv("CUSHION_BIN");
     if (!bin)
         bin = "./cushion";
+    if (getenv("CUSHION_BENCH_ADAPT_ONLY")) { /* the in-process adapt lines alone (issue 14's adapt goal) */
+        adapt_stages();
+        return 0;
+    }
     if (getenv("CUSHION_BENCH_SCALING_ONLY")) { /* the lines of the parallel part alone (speedpar) */
         certify_scaling();
         adapt_scaling(bin);
@@ -367,6 +373,7 @@ int main(void)
             printf("  lookup: %.2f ms per call (process start included, mean of 20)\n", t > 0 ? 1e3 * t / 20 : -1.0);
         }
         adapt_scaling(bin);
+        adapt_stages();
         startup_cost(bin);
     }
     return 0;
@@ -526,5 +533,154 @@ static void startup_cost(const char *bin)
         double c0 = children_cpu_s(), w = timed(cmd), cpu = children_cpu_s() - c0;
         printf("  cushion %-40.40s %6.2f ms CPU, %6.2f ms wall\n", what[i], 1e3 * cpu / 50, 1e3 * w / 50);
         printf("%s: %.2f\n", key[i], 1e3 * cpu / 50);
+    }
+}
+
+/* ---- issue 14, the adapt goal: SP 16 5x5 with maps and sensitivity on 2 threads -------------- */
+
+typedef struct {
+    cu_adapt_cost table, maps, sens[2];
+    long table_sims, maps_sims, sens_sims[2]; /* as the files count them: the runs each result rests on */
+    int n_sens, areas, points;
+} adapt_figs;
+
+/* One in-process `cushion adapt` of case_path with K x L areas (maps map_n x map_n, 0: none;
+ * sens: the sensitivity studies of the case) on jobs threads; 0 ok. */
+static int adapt_inproc(const char *case_path, int K, int L, int map_n, int sens, int jobs, adapt_figs *f)
+{
+    memset(f, 0, sizeof *f);
+    cu_adapt_case *c = malloc(sizeof *c);
+    cu_adapt_table *t = calloc(1, sizeof *t);
+    cu_error e;
+    cu_error_clear(&e);
+    int rc = -1;
+    if (!c || !t || cu_adapt_case_load(case_path, c, &e) || cu_adapt_table_init(t, c, K, L, &e)) {
+        printf("  %s: %s\n", case_path, e.message);
+        goto out;
+    }
+    c->map_nm = c->map_nv = map_n;
+    if (cu_adapt_compute_table_cost(c, t, jobs, NULL, NULL, &f->table, &e))
+        goto fail;
+    f->table_sims = t->sims_total;
+    f->areas = K * L;
+    if (map_n > 0) {
+        cu_adapt_maps m;
+        if (cu_adapt_compute_maps(c, t, jobs, NULL, NULL, &m, &e))
+            goto fail;
+        f->maps = m.cost;
+        f->maps_sims = m.sims;
+        f->points = map_n * map_n;
+        cu_adapt_maps_free(&m);
+    }
+    for (int alt = 0; sens && alt < 2 && c->sens_nm > 0; alt++) {
+        if (alt ? !c->has_alt_position : !c->has_alt_impactor)
+            continue;
+        cu_adapt_sens sv;
+        if (cu_adapt_compute_sensitivity(c, t, alt, jobs, NULL, NULL, &sv, &e))
+            goto fail;
+        f->sens[f->n_sens] = sv.cost;
+        f->sens_sims[f->n_sens++] = sv.sims;
+        cu_adapt_sens_free(&sv);
+    }
+    rc = 0;
+    goto out;
+fail:
+    printf("  %s %dx%d: %s\n", case_path, K, L, e.message);
+out:
+    if (t)
+        cu_adapt_table_free(t);
+    free(t);
+    free(c);
+    return rc;
+}
+
+static void stage_line(const char *name, long sims, const cu_adapt_cost *k)
+{
+    printf("  %-26s %6ld runs behind the results, %6ld made  %6.2f s CPU  %6.2f s critical path\n", name, sims,
+           k->sims_run, k->cpu_s, k->critical_s);
+}
+
+/* The adapt goal of issue 14, in-process (so that each stage is measured on its own): the runs per
+ * stage, the CPU of all threads and the critical path (calling thread outside the pools plus each
+ * pool's busiest thread: the wall time on an idle 2-core machine, whatever the load of this one).
+ * Then the cost against the size: the table at 3x3, 5x5 and 8x8 areas and the maps at 6x6, 11x11
+ * and 16x16 points, CPU per area and per point, and the straight line through the three sizes. */
+static void adapt_stages(void)
+{
+    const char *cs = "cases/sp16/adapt.yaml";
+    printf("\n== adapt %s 5x5 with maps (11 x 11) and sensitivity, in-process, --jobs 2 (issue 14: < 5 s)\n", cs);
+    adapt_figs f;
+    if (adapt_inproc(cs, 5, 5, 11, 1, 2, &f))
+        return;
+    stage_line("table (areas + inspector)", f.table_sims, &f.table);
+    stage_line("maps", f.maps_sims, &f.maps);
+    double cpu = f.table.cpu_s + f.maps.cpu_s, crit = f.table.critical_s + f.maps.critical_s;
+    long made = f.table.sims_run + f.maps.sims_run;
+    for (int i = 0; i < f.n_sens; i++) {
+        stage_line(i ? "sensitivity (study 2)" : "sensitivity (study 1)", f.sens_sims[i], &f.sens[i]);
+        cpu += f.sens[i].cpu_s;
+        crit += f.sens[i].critical_s;
+        made += f.sens[i].sims_run;
+    }
+    printf("  total: %ld runs made, %.2f s CPU, %.2f s critical path on 2 threads\n", made, cpu, crit);
+    printf("adapt_sp16_cpu_s: %.2f\n", cpu);
+    printf("adapt_sp16_critical_s: %.2f\n", crit);
+
+    printf("\n== adapt cost against size: %s, --jobs 2, in-process CPU (all threads)\n", cs);
+    const int kk[3] = {3, 5, 8}, mp[3] = {6, 11, 16};
+    double xa[3], ya[3], xp[3], yp[3];
+    int na = 0, np = 0;
+    for (int i = 0; i < 3; i++) {
+        adapt_figs g;
+        if (kk[i] == 5) {
+            g = f; /* the run above */
+        } else if (adapt_inproc(cs, kk[i], kk[i], 0, 0, 2, &g)) {
+            continue;
+        }
+        printf("  table %dx%d: %3d areas  %6.2f s CPU  %6.3f s CPU per area  %4.0f runs per area behind the results, "
+               "%4.0f made  %5.2f ms CPU per run made\n", kk[i], kk[i], g.areas, g.table.cpu_s, g.table.cpu_s / g.areas,
+               (double)g.table_sims / g.areas, (double)g.table.sims_run / g.areas,
+               g.table.sims_run > 0 ? 1e3 * g.table.cpu_s / g.table.sims_run : 0.0);
+        xa[na] = g.areas;
+        ya[na++] = g.table.cpu_s;
+    }
+    for (int i = 0; i < 3; i++) {
+        adapt_figs g;
+        if (mp[i] == 11) {
+            g = f;
+        } else if (adapt_inproc(cs, 3, 3, mp[i], 0, 2, &g)) {
+            continue;
+        }
+        printf("  maps %2dx%-2d: %3d points %6.2f s CPU  %6.4f s CPU per point %5.1f runs per point  %5.2f ms CPU per run\n",
+               mp[i], mp[i], g.points, g.maps.cpu_s, g.maps.cpu_s / g.points, (double)g.maps.sims_run / g.points,
+               g.maps.sims_run > 0 ? 1e3 * g.maps.cpu_s / g.maps.sims_run : 0.0);
+        xp[np] = g.points;
+        yp[np++] = g.maps.cpu_s;
+    }
+    /* least squares y = a x + b through the sizes, and the largest residual against y */
+    double *xs[2] = {xa, xp}, *ys[2] = {ya, yp};
+    int ns[2] = {na, np};
+    const char *what[2] = {"table: CPU = %.4f s x areas %+.3f s", "maps: CPU = %.5f s x points %+.3f s"};
+    const char *key[2] = {"adapt_cpu_per_area_fit_s", "adapt_cpu_per_map_point_fit_s"};
+    for (int q = 0; q < 2; q++) {
+        int n = ns[q];
+        if (n < 2)
+            continue;
+        double sx = 0, sy = 0, sxx = 0, sxy = 0;
+        for (int i = 0; i < n; i++) {
+            sx += xs[q][i];
+            sy += ys[q][i];
+            sxx += xs[q][i] * xs[q][i];
+            sxy += xs[q][i] * ys[q][i];
+        }
+        double a = (n * sxy - sx * sy) / (n * sxx - sx * sx), b = (sy - a * sx) / n, dev = 0;
+        for (int i = 0; i < n; i++)
+            dev = fmax(dev, fabs(a * xs[q][i] + b - ys[q][i]) / ys[q][i]);
+        printf("  ");
+        printf(what[q], a, b);
+        printf(", largest deviation of a size from the line %.1f %%%s\n", 100 * dev,
+               q ? "" : " (runs per area are constant; where the boxes' sample points coincide -- 5x5: the errors "
+                        "are half an area -- neighbours share runs and an area costs less)");
+        printf("%s: %.4f\n", key[q], a);
     }
 }

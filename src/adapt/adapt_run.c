@@ -52,8 +52,48 @@ static int task_run(void *ctx, void *ws, size_t k)
     return st != CU_OK;
 }
 
-cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, const char *stage,
-                            cu_adapt_progress_fn progress, void *progress_ctx, cu_error *err)
+/* ---- what a stage costs (make bench; never in a file) -------------------------------------- */
+
+static double clock_s(clockid_t id)
+{
+    struct timespec ts;
+    if (clock_gettime(id, &ts))
+        return 0.0;
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* A stage's clocks: the process's CPU, and the calling thread's CPU outside the pools plus each
+ * pool's busiest thread -- the stage's length on an idle machine with that many cores, whatever
+ * the load of this one (docs/design.md, "Threads"). */
+typedef struct {
+    double proc0, caller0, caller_in_pools, busiest;
+} stage_clock;
+
+static void clock_begin(stage_clock *k)
+{
+    memset(k, 0, sizeof *k);
+    k->proc0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
+    k->caller0 = clock_s(CLOCK_THREAD_CPUTIME_ID);
+}
+
+static void clock_pool(stage_clock *k, const cu_pool_stats *ps)
+{
+    k->caller_in_pools += ps->cpu_caller_s;
+    k->busiest += ps->cpu_max_s;
+}
+
+static void clock_end(const stage_clock *k, long sims_run, cu_adapt_cost *cost)
+{
+    if (!cost)
+        return;
+    cost->sims_run = sims_run;
+    cost->cpu_s = clock_s(CLOCK_PROCESS_CPUTIME_ID) - k->proc0;
+    cost->critical_s = clock_s(CLOCK_THREAD_CPUTIME_ID) - k->caller0 - k->caller_in_pools + k->busiest;
+}
+
+/* cu_adapt_parallel, its threads' CPU added to *k (may be NULL) */
+static cu_status parallel_clocked(int n, int jobs, cu_adapt_task_fn fn, void *ctx, const char *stage,
+                                  cu_adapt_progress_fn progress, void *progress_ctx, stage_clock *k, cu_error *err)
 {
     tasks p;
     memset(&p, 0, sizeof p);
@@ -69,7 +109,10 @@ cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, con
     static const cu_pool_fns fns = {NULL, task_run, NULL};
     cu_error pe;
     cu_error_clear(&pe);
-    cu_status st = cu_pool_run(n > 0 ? (size_t)n : 0, jobs, &fns, &p, NULL, &pe);
+    cu_pool_stats ps;
+    cu_status st = cu_pool_run_stats(n > 0 ? (size_t)n : 0, jobs, &fns, &p, &ps, &pe);
+    if (k)
+        clock_pool(k, &ps);
     pthread_mutex_destroy(&p.mu);
     if (p.st) { /* a task's own error, not the pool's "a task stopped the run" */
         if (err)
@@ -79,6 +122,12 @@ cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, con
     if (st && err)
         *err = pe;
     return st;
+}
+
+cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, const char *stage,
+                            cu_adapt_progress_fn progress, void *progress_ctx, cu_error *err)
+{
+    return parallel_clocked(n, jobs, fn, ctx, stage, progress, progress_ctx, NULL, err);
 }
 
 /* ---- the table --------------------------------------------------------------------------- */
@@ -139,7 +188,8 @@ static void worst_from_point(cu_adapt_worst *w, const cu_verify_point *p, double
  * (with its error bar), and an area whose setting it cannot confirm -- a criterion FAIL or
  * INCONCLUSIVE, the overlap rule, runs that did not finish -- has no safe setting.  So `cushion
  * verify` with its default sampler repeats exactly what was found here. */
-static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int jobs, long *sims_run, cu_error *err)
+static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int jobs, long *sims_run, stage_clock *k,
+                               cu_error *err)
 {
     if (!t->opts.final_check)
         return CU_OK; /* a loop-tolerance table (tests, drafts) claims nothing at the scene's settings */
@@ -147,7 +197,13 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
     cu_verify_opts_default(&vo);
     vo.jobs = jobs;
     cu_verify_result vr;
+    double p0 = clock_s(CLOCK_PROCESS_CPUTIME_ID), c0 = clock_s(CLOCK_THREAD_CPUTIME_ID);
     cu_status st = cu_adapt_verify_areas(t, cushion, &vo, &vr, err);
+    /* the inspector's pool is its own (adapt_verify.c): its busiest thread from the process's
+     * CPU and the caller's share -- exact for 2 threads, the mean of the others beyond */
+    double pc = clock_s(CLOCK_PROCESS_CPUTIME_ID) - p0, cc = clock_s(CLOCK_THREAD_CPUTIME_ID) - c0;
+    cu_pool_stats ps = {jobs, pc, jobs > 1 ? fmax(cc, (pc - cc) / (jobs - 1)) : pc, cc};
+    clock_pool(k, &ps);
     if (st) {
         cu_verify_result_free(&vr);
         return st;
@@ -191,19 +247,12 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
     return CU_OK;
 }
 
-static double process_cpu_s(void)
-{
-    struct timespec ts;
-    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts))
-        return 0.0;
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 cu_status cu_adapt_compute_table_cost(const cu_adapt_case *c, cu_adapt_table *t, int jobs,
                                       cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_cost *cost,
                                       cu_error *err)
 {
-    double cpu0 = process_cpu_s();
+    stage_clock clk;
+    clock_begin(&clk);
     int na = t->n_mass_areas * t->n_vel_areas;
     cu_status st;
     if (c->uncert.n > 0 && (st = cu_adapt_unc_table_init(c, t, err))) /* hook: adapt_uncert.c */
@@ -211,7 +260,7 @@ cu_status cu_adapt_compute_table_cost(const cu_adapt_case *c, cu_adapt_table *t,
     /* Without the memo (out of memory) every area runs all its points itself: the same table. */
     table_ctx x = {c, t, cu_adapt_memo_alloc(sizeof(cu_adapt_eval))};
     /* the passive reference first in the list of tasks' indices is last: areas keep 0..na-1 */
-    st = cu_adapt_parallel(na + 1, jobs, table_task, &x, "settings table", progress, progress_ctx, err);
+    st = parallel_clocked(na + 1, jobs, table_task, &x, "settings table", progress, progress_ctx, &clk, err);
     long run = x.memo ? cu_adapt_memo_cost(x.memo) : -1;
     cu_adapt_memo_free(x.memo);
     if (st)
@@ -220,18 +269,16 @@ cu_status cu_adapt_compute_table_cost(const cu_adapt_case *c, cu_adapt_table *t,
     t->sims_total = t->passive.opt.sims;
     for (int i = 0; i < na; i++)
         t->sims_total += t->areas[i].r.sims;
-    st = inspect_table(&c->base.cushion, t, jobs, &run, err);
+    st = inspect_table(&c->base.cushion, t, jobs, &run, &clk, err);
     /* hook: with parameter uncertainty the inspector also sees the cushion of every parameter
      * point (adapt_uncert.h); the nominal one (point 0) was inspected above */
     for (int k = 1; !st && k < cu_adapt_unc_n_points(&c->uncert); k++) {
         cu_cushion ck;
         if (!(st = cu_adapt_unc_cushion(c, k, &ck, err)))
-            st = inspect_table(&ck, t, jobs, &run, err);
+            st = inspect_table(&ck, t, jobs, &run, &clk, err);
     }
-    if (cost) {
-        cost->sims_run = c->uncert.n > 0 ? -1 : run; /* the parameter points' own workspaces are not counted */
-        cost->cpu_s = process_cpu_s() - cpu0;
-    }
+    /* with parameter uncertainty the points' own workspaces (adapt_uncert.c) are not counted */
+    clock_end(&clk, c->uncert.n > 0 ? -1 : run, cost);
     return st;
 }
 
@@ -354,9 +401,12 @@ cu_status cu_adapt_compute_maps(const cu_adapt_case *c, const cu_adapt_table *t,
         M->vel_m_s[j] = cu_adapt_grid_value(t->vel_min_m_s, t->vel_max_m_s, j, M->nv);
     maps_ctx x = {c, t, M, c->opts, sims};
     x.opts.final_check = 0; /* maps are figures at the loops' tolerance (docs/adaptation.md) */
-    cu_status st = cu_adapt_parallel((int)N, jobs, maps_task, &x, "maps", progress, progress_ctx, err);
+    stage_clock clk;
+    clock_begin(&clk);
+    cu_status st = parallel_clocked((int)N, jobs, maps_task, &x, "maps", progress, progress_ctx, &clk, err);
     for (size_t k = 0; k < N; k++)
         M->sims += sims[k];
+    clock_end(&clk, M->sims, &M->cost);
     free(sims);
     if (st)
         cu_adapt_maps_free(M);
@@ -469,11 +519,14 @@ cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_ta
         S->mass_kg[i] = cu_adapt_grid_value(t->mass_min_kg, t->mass_max_kg, i, S->nm);
     for (int j = 0; j < S->nv; j++)
         S->vel_m_s[j] = cu_adapt_grid_value(t->vel_min_m_s, t->vel_max_m_s, j, S->nv);
-    cu_status st = cu_adapt_parallel((int)N, jobs, sens_task, &x, alt_position ? "sensitivity: position"
-                                                                               : "sensitivity: impactor",
-                                     progress, progress_ctx, err);
+    stage_clock clk;
+    clock_begin(&clk);
+    cu_status st = parallel_clocked((int)N, jobs, sens_task, &x,
+                                    alt_position ? "sensitivity: position" : "sensitivity: impactor", progress,
+                                    progress_ctx, &clk, err);
     for (size_t k = 0; k < N; k++)
         S->sims += x.sims[k];
+    clock_end(&clk, S->sims, &S->cost);
     free(x.sims);
     if (st)
         cu_adapt_sens_free(S);

@@ -33,8 +33,10 @@ cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int 
 /* What a stage really cost (timing and counts for `make bench`, never in a file: the files count
  * the runs each result rests on, the same for any number of threads). */
 typedef struct {
-    long sims_run;   /* simulations made, each shared run once (-1: not known) */
-    double cpu_s;    /* CPU of the process during the stage, all threads */
+    long sims_run;     /* simulations made, each shared run once (-1: not known) */
+    double cpu_s;      /* CPU of the process during the stage, all threads */
+    double critical_s; /* the calling thread's CPU outside the pools plus each pool's busiest thread:
+                        * how long the stage takes on an idle machine with that many cores */
 } cu_adapt_cost;
 
 /* cu_adapt_compute_table, and its cost in *cost (may be NULL). */
@@ -56,6 +58,7 @@ typedef struct {
     double *closed_force_N, *closed_accel_g;      /* vents closed (A_min): a second reference */
     double *optimal_reduction_closed;             /* 1 - F_optimal / F_closed */
     long sims;
+    cu_adapt_cost cost;                           /* what the maps cost (no run is shared: sims_run = sims) */
 } cu_adapt_maps;
 
 cu_status cu_adapt_compute_maps(const cu_adapt_case *c, const cu_adapt_table *t, int jobs,
@@ -81,6 +84,7 @@ typedef struct {
     double *mass_kg, *vel_m_s;
     cu_adapt_sens_point *pt;               /* [j * nm + i] */
     long sims;
+    cu_adapt_cost cost;                    /* what the study cost (sims_run = sims) */
 } cu_adapt_sens;
 
 cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_table *t, int alt_position, int jobs,
