@@ -21,6 +21,7 @@
 #include <sys/wait.h>
 #include <time.h>
 
+#include "adapt_memo.h"
 #include "adapt_run.h"
 #include "case.h"
 #include "certify.h"
@@ -230,6 +231,9 @@ static int has_verb(const char *bin, const char *verb)
 static void certify_scaling(void);
 static void adapt_scaling(const char *bin);
 static void adapt_stages(void);
+typedef struct adapt_figs adapt_figs;
+static void adapt_report(const adapt_figs *f, const char *key);
+static void cost_against_size(const char *cs, const adapt_figs *f5);
 static void startup_cost(const char *bin);
 
 int main(void)
@@ -538,17 +542,19 @@ static void startup_cost(const char *bin)
 
 /* ---- issue 14, the adapt goal: SP 16 5x5 with maps and sensitivity on 2 threads -------------- */
 
-typedef struct {
+struct adapt_figs {
     cu_adapt_cost table, maps, sens[2];
     long table_sims, maps_sims, sens_sims[2]; /* as the files count them: the runs each result rests on */
     int n_sens, areas, points;
-} adapt_figs;
+};
 
 /* One in-process `cushion adapt` of case_path with K x L areas (maps map_n x map_n, 0: none;
- * sens: the sensitivity studies of the case) on jobs threads; 0 ok. */
-static int adapt_inproc(const char *case_path, int K, int L, int map_n, int sens, int jobs, adapt_figs *f)
+ * sens: the sensitivity studies of the case) on jobs threads; share: the stages share the runs of
+ * the case's scene (cu_adapt_case_memo_alloc), else as `cushion adapt` runs them; 0 ok. */
+static int adapt_inproc(const char *case_path, int K, int L, int map_n, int sens, int jobs, int share, adapt_figs *f)
 {
     memset(f, 0, sizeof *f);
+    cu_adapt_memo *memo = share ? cu_adapt_case_memo_alloc() : NULL;
     cu_adapt_case *c = malloc(sizeof *c);
     cu_adapt_table *t = calloc(1, sizeof *t);
     cu_error e;
@@ -559,13 +565,13 @@ static int adapt_inproc(const char *case_path, int K, int L, int map_n, int sens
         goto out;
     }
     c->map_nm = c->map_nv = map_n;
-    if (cu_adapt_compute_table_cost(c, t, jobs, NULL, NULL, &f->table, &e))
+    if (cu_adapt_compute_table_shared(c, t, jobs, NULL, NULL, memo, &f->table, &e))
         goto fail;
     f->table_sims = t->sims_total;
     f->areas = K * L;
     if (map_n > 0) {
         cu_adapt_maps m;
-        if (cu_adapt_compute_maps(c, t, jobs, NULL, NULL, &m, &e))
+        if (cu_adapt_compute_maps_shared(c, t, jobs, NULL, NULL, memo, &m, &e))
             goto fail;
         f->maps = m.cost;
         f->maps_sims = m.sims;
@@ -576,7 +582,7 @@ static int adapt_inproc(const char *case_path, int K, int L, int map_n, int sens
         if (alt ? !c->has_alt_position : !c->has_alt_impactor)
             continue;
         cu_adapt_sens sv;
-        if (cu_adapt_compute_sensitivity(c, t, alt, jobs, NULL, NULL, &sv, &e))
+        if (cu_adapt_compute_sensitivity_shared(c, t, alt, jobs, NULL, NULL, memo, &sv, &e))
             goto fail;
         f->sens[f->n_sens] = sv.cost;
         f->sens_sims[f->n_sens++] = sv.sims;
@@ -591,6 +597,7 @@ out:
         cu_adapt_table_free(t);
     free(t);
     free(c);
+    cu_adapt_memo_free(memo);
     return rc;
 }
 
@@ -608,10 +615,22 @@ static void stage_line(const char *name, long sims, const cu_adapt_cost *k)
 static void adapt_stages(void)
 {
     const char *cs = "cases/sp16/adapt.yaml";
-    printf("\n== adapt %s 5x5 with maps (11 x 11) and sensitivity, in-process, --jobs 2 (issue 14: < 5 s)\n", cs);
-    adapt_figs f;
-    if (adapt_inproc(cs, 5, 5, 11, 1, 2, &f))
-        return;
+    adapt_figs f, f_shared;
+    for (int share = 1; share >= 0; share--) {
+        printf("\n== adapt %s 5x5 with maps (11 x 11) and sensitivity, in-process, --jobs 2 (issue 14: < 5 s)%s\n", cs,
+               share ? ",\n   the stages sharing the runs of the case's scene (cu_adapt_case_memo_alloc)"
+                     : ",\n   each stage on its own, as `cushion adapt` runs them");
+        if (adapt_inproc(cs, 5, 5, 11, 1, 2, share, share ? &f_shared : &f))
+            return;
+        adapt_report(share ? &f_shared : &f, share ? "adapt_sp16_shared" : "adapt_sp16");
+    }
+    cost_against_size(cs, &f);
+}
+
+/* the stage lines of one run and its totals as `KEY_cpu_s:` and `KEY_critical_s:` lines */
+static void adapt_report(const adapt_figs *fp, const char *key)
+{
+    adapt_figs f = *fp;
     stage_line("table (areas + inspector)", f.table_sims, &f.table);
     stage_line("maps", f.maps_sims, &f.maps);
     double cpu = f.table.cpu_s + f.maps.cpu_s, crit = f.table.critical_s + f.maps.critical_s;
@@ -623,9 +642,14 @@ static void adapt_stages(void)
         made += f.sens[i].sims_run;
     }
     printf("  total: %ld runs made, %.2f s CPU, %.2f s critical path on 2 threads\n", made, cpu, crit);
-    printf("adapt_sp16_cpu_s: %.2f\n", cpu);
-    printf("adapt_sp16_critical_s: %.2f\n", crit);
+    printf("%s_cpu_s: %.2f\n", key, cpu);
+    printf("%s_critical_s: %.2f\n", key, crit);
+}
 
+/* the table at 3 sizes and the maps at 3 sizes, f: the 5x5 run with 11 x 11 maps done already */
+static void cost_against_size(const char *cs, const adapt_figs *f5)
+{
+    adapt_figs f = *f5;
     printf("\n== adapt cost against size: %s, --jobs 2, in-process CPU (all threads)\n", cs);
     const int kk[3] = {3, 5, 8}, mp[3] = {6, 11, 16};
     double xa[3], ya[3], xp[3], yp[3];
@@ -634,7 +658,7 @@ static void adapt_stages(void)
         adapt_figs g;
         if (kk[i] == 5) {
             g = f; /* the run above */
-        } else if (adapt_inproc(cs, kk[i], kk[i], 0, 0, 2, &g)) {
+        } else if (adapt_inproc(cs, kk[i], kk[i], 0, 0, 2, 0, &g)) {
             continue;
         }
         printf("  table %dx%d: %3d areas  %6.2f s CPU  %6.3f s CPU per area  %4.0f runs per area behind the results, "
@@ -648,7 +672,7 @@ static void adapt_stages(void)
         adapt_figs g;
         if (mp[i] == 11) {
             g = f;
-        } else if (adapt_inproc(cs, 3, 3, mp[i], 0, 2, &g)) {
+        } else if (adapt_inproc(cs, 3, 3, mp[i], 0, 2, 0, &g)) {
             continue;
         }
         printf("  maps %2dx%-2d: %3d points %6.2f s CPU  %6.4f s CPU per point %5.1f runs per point  %5.2f ms CPU per run\n",
@@ -657,30 +681,33 @@ static void adapt_stages(void)
         xp[np] = g.points;
         yp[np++] = g.maps.cpu_s;
     }
-    /* least squares y = a x + b through the sizes, and the largest residual against y */
-    double *xs[2] = {xa, xp}, *ys[2] = {ya, yp};
-    int ns[2] = {na, np};
-    const char *what[2] = {"table: CPU = %.4f s x areas %+.3f s", "maps: CPU = %.5f s x points %+.3f s"};
-    const char *key[2] = {"adapt_cpu_per_area_fit_s", "adapt_cpu_per_map_point_fit_s"};
-    for (int q = 0; q < 2; q++) {
-        int n = ns[q];
-        if (n < 2)
-            continue;
-        double sx = 0, sy = 0, sxx = 0, sxy = 0;
-        for (int i = 0; i < n; i++) {
-            sx += xs[q][i];
-            sy += ys[q][i];
-            sxx += xs[q][i] * xs[q][i];
-            sxy += xs[q][i] * ys[q][i];
+    /* The table: CPU = areas x runs per area x CPU per run; both factors are printed above and
+     * stay put across the sizes, so the cost is linear in the areas -- lower where neighbours share
+     * runs.  The maps: the straight line through the three sizes and the largest residual. */
+    if (na >= 2) {
+        double rmin = INFINITY, rmax = 0;
+        for (int i = 0; i < na; i++) {
+            rmin = fmin(rmin, ya[i] / xa[i]);
+            rmax = fmax(rmax, ya[i] / xa[i]);
         }
-        double a = (n * sxy - sx * sy) / (n * sxx - sx * sx), b = (sy - a * sx) / n, dev = 0;
-        for (int i = 0; i < n; i++)
-            dev = fmax(dev, fabs(a * xs[q][i] + b - ys[q][i]) / ys[q][i]);
-        printf("  ");
-        printf(what[q], a, b);
-        printf(", largest deviation of a size from the line %.1f %%%s\n", 100 * dev,
-               q ? "" : " (runs per area are constant; where the boxes' sample points coincide -- 5x5: the errors "
-                        "are half an area -- neighbours share runs and an area costs less)");
-        printf("%s: %.4f\n", key[q], a);
+        printf("  table: %.3f-%.3f s CPU per area over %d sizes (runs per area and CPU per run constant: linear in the "
+               "areas; where the boxes' sample points coincide -- 5x5, the errors are half an area -- neighbours share "
+               "runs and an area costs less)\n", rmin, rmax, na);
+        printf("adapt_cpu_per_area_max_s: %.3f\n", rmax);
+    }
+    if (np >= 2) {
+        double sx = 0, sy = 0, sxx = 0, sxy = 0;
+        for (int i = 0; i < np; i++) {
+            sx += xp[i];
+            sy += yp[i];
+            sxx += xp[i] * xp[i];
+            sxy += xp[i] * yp[i];
+        }
+        double a = (np * sxy - sx * sy) / (np * sxx - sx * sx), b = (sy - a * sx) / np, dev = 0;
+        for (int i = 0; i < np; i++)
+            dev = fmax(dev, fabs(a * xp[i] + b - yp[i]) / yp[i]);
+        printf("  maps: CPU = %.5f s x points %+.3f s, largest deviation of a size from the line %.1f %%\n", a, b,
+               100 * dev);
+        printf("adapt_cpu_per_map_point_fit_s: %.5f\n", a);
     }
 }

@@ -247,9 +247,14 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
     return CU_OK;
 }
 
-cu_status cu_adapt_compute_table_cost(const cu_adapt_case *c, cu_adapt_table *t, int jobs,
-                                      cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_cost *cost,
-                                      cu_error *err)
+cu_adapt_memo *cu_adapt_case_memo_alloc(void) { return cu_adapt_memo_alloc(sizeof(cu_adapt_eval)); }
+
+/* The runs made through memo since made0 (-1 without a memo). */
+static long runs_since(cu_adapt_memo *memo, long made0) { return memo ? cu_adapt_memo_cost(memo) - made0 : -1; }
+
+cu_status cu_adapt_compute_table_shared(const cu_adapt_case *c, cu_adapt_table *t, int jobs,
+                                        cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_memo *shared,
+                                        cu_adapt_cost *cost, cu_error *err)
 {
     stage_clock clk;
     clock_begin(&clk);
@@ -257,12 +262,14 @@ cu_status cu_adapt_compute_table_cost(const cu_adapt_case *c, cu_adapt_table *t,
     cu_status st;
     if (c->uncert.n > 0 && (st = cu_adapt_unc_table_init(c, t, err))) /* hook: adapt_uncert.c */
         return st;
-    /* Without the memo (out of memory) every area runs all its points itself: the same table. */
-    table_ctx x = {c, t, cu_adapt_memo_alloc(sizeof(cu_adapt_eval))};
+    /* Without a memo (out of memory) every area runs all its points itself: the same table. */
+    table_ctx x = {c, t, shared ? shared : cu_adapt_case_memo_alloc()};
+    long made0 = x.memo ? cu_adapt_memo_cost(x.memo) : 0;
     /* the passive reference first in the list of tasks' indices is last: areas keep 0..na-1 */
     st = parallel_clocked(na + 1, jobs, table_task, &x, "settings table", progress, progress_ctx, &clk, err);
-    long run = x.memo ? cu_adapt_memo_cost(x.memo) : -1;
-    cu_adapt_memo_free(x.memo);
+    long run = runs_since(x.memo, made0);
+    if (x.memo != shared)
+        cu_adapt_memo_free(x.memo);
     if (st)
         return st;
     /* the runs behind the areas' results: a run shared by overlapping areas counts in each */
@@ -285,7 +292,7 @@ cu_status cu_adapt_compute_table_cost(const cu_adapt_case *c, cu_adapt_table *t,
 cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int jobs, cu_adapt_progress_fn progress,
                                  void *progress_ctx, cu_error *err)
 {
-    return cu_adapt_compute_table_cost(c, t, jobs, progress, progress_ctx, NULL, err);
+    return cu_adapt_compute_table_shared(c, t, jobs, progress, progress_ctx, NULL, NULL, err);
 }
 
 /* ---- maps -------------------------------------------------------------------------------- */
@@ -296,6 +303,7 @@ typedef struct {
     cu_adapt_maps *m;
     cu_adapt_opts opts;
     long *sims;
+    cu_adapt_memo *memo; /* the runs of the case's scene shared with the other stages; NULL: none */
 } maps_ctx;
 
 static cu_status maps_task(void *data, int k, cu_error *err)
@@ -307,6 +315,8 @@ static cu_status maps_task(void *data, int k, cu_error *err)
     cu_adapt_ws *w = cu_adapt_ws_alloc(&x->c->base, &x->c->limits, &x->opts);
     if (!w)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (workspace)");
+    /* the scene, limits and loop settings of the table's areas (final_check does not enter a run) */
+    cu_adapt_ws_share(w, x->memo);
     cu_status st;
     cu_adapt_eval e;
     if ((st = cu_adapt_evaluate(w, x->t->passive.opt.area_m2, m, v, CU_ADAPT_INNER, &e, err)))
@@ -370,6 +380,13 @@ void cu_adapt_maps_free(cu_adapt_maps *m)
 cu_status cu_adapt_compute_maps(const cu_adapt_case *c, const cu_adapt_table *t, int jobs,
                                 cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_maps *M, cu_error *err)
 {
+    return cu_adapt_compute_maps_shared(c, t, jobs, progress, progress_ctx, NULL, M, err);
+}
+
+cu_status cu_adapt_compute_maps_shared(const cu_adapt_case *c, const cu_adapt_table *t, int jobs,
+                                       cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_memo *shared,
+                                       cu_adapt_maps *M, cu_error *err)
+{
     memset(M, 0, sizeof *M);
     M->nm = c->map_nm;
     M->nv = c->map_nv;
@@ -399,14 +416,15 @@ cu_status cu_adapt_compute_maps(const cu_adapt_case *c, const cu_adapt_table *t,
         M->mass_kg[i] = cu_adapt_grid_value(t->mass_min_kg, t->mass_max_kg, i, M->nm);
     for (int j = 0; j < M->nv; j++)
         M->vel_m_s[j] = cu_adapt_grid_value(t->vel_min_m_s, t->vel_max_m_s, j, M->nv);
-    maps_ctx x = {c, t, M, c->opts, sims};
+    maps_ctx x = {c, t, M, c->opts, sims, shared};
     x.opts.final_check = 0; /* maps are figures at the loops' tolerance (docs/adaptation.md) */
     stage_clock clk;
     clock_begin(&clk);
+    long made0 = shared ? cu_adapt_memo_cost(shared) : 0;
     cu_status st = parallel_clocked((int)N, jobs, maps_task, &x, "maps", progress, progress_ctx, &clk, err);
     for (size_t k = 0; k < N; k++)
         M->sims += sims[k];
-    clock_end(&clk, M->sims, &M->cost);
+    clock_end(&clk, shared ? runs_since(shared, made0) : M->sims, &M->cost);
     free(sims);
     if (st)
         cu_adapt_maps_free(M);
@@ -421,7 +439,8 @@ typedef struct {
     cu_adapt_sens *s;
     cu_scene alt;
     cu_adapt_opts opts;
-    long *sims;
+    long *sims, *alt_sims; /* per point: both realities' runs, the alternative's */
+    cu_adapt_memo *memo;   /* the runs of the case's scene (the base reality only); NULL: none */
 } sens_ctx;
 
 static cu_status sens_task(void *data, int k, cu_error *err)
@@ -437,6 +456,7 @@ static cu_status sens_task(void *data, int k, cu_error *err)
         st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (workspace)");
         goto out;
     }
+    cu_adapt_ws_share(wb, x->memo); /* never wa: another scene, the same keys would mean other runs */
     cu_adapt_optimum ob, oa;
     cu_adapt_eval e;
     if ((st = cu_adapt_optimal(wb, m, v, &ob, err)) || (st = cu_adapt_optimal(wa, m, v, &oa, err)))
@@ -458,6 +478,7 @@ static cu_status sens_task(void *data, int k, cu_error *err)
         (st = cu_adapt_evaluate(wa, ob.area_m2, m, v, CU_ADAPT_INNER, &p->wrong_on_alt, err)))
         goto out;
     x->sims[k] = cu_adapt_ws_sims(wb) + cu_adapt_ws_sims(wa);
+    x->alt_sims[k] = cu_adapt_ws_sims(wa);
 out:
     cu_adapt_ws_free(wb);
     cu_adapt_ws_free(wa);
@@ -477,6 +498,13 @@ cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_ta
                                        cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_sens *S,
                                        cu_error *err)
 {
+    return cu_adapt_compute_sensitivity_shared(c, t, alt_position, jobs, progress, progress_ctx, NULL, S, err);
+}
+
+cu_status cu_adapt_compute_sensitivity_shared(const cu_adapt_case *c, const cu_adapt_table *t, int alt_position,
+                                              int jobs, cu_adapt_progress_fn progress, void *progress_ctx,
+                                              cu_adapt_memo *shared, cu_adapt_sens *S, cu_error *err)
+{
     memset(S, 0, sizeof *S);
     sens_ctx x;
     memset(&x, 0, sizeof x);
@@ -486,6 +514,7 @@ cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_ta
     x.alt = c->base;
     x.opts = c->opts;
     x.opts.final_check = 0;
+    x.memo = shared;
     char d[96];
     if (alt_position) {
         snprintf(S->what, sizeof S->what, "position");
@@ -510,8 +539,10 @@ cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_ta
     S->vel_m_s = malloc((size_t)S->nv * sizeof(double));
     S->pt = calloc(N, sizeof *S->pt);
     x.sims = calloc(N, sizeof *x.sims);
-    if (!S->mass_kg || !S->vel_m_s || !S->pt || !x.sims) {
+    x.alt_sims = calloc(N, sizeof *x.alt_sims);
+    if (!S->mass_kg || !S->vel_m_s || !S->pt || !x.sims || !x.alt_sims) {
         free(x.sims);
+        free(x.alt_sims);
         cu_adapt_sens_free(S);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (sensitivity)");
     }
@@ -521,13 +552,19 @@ cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_ta
         S->vel_m_s[j] = cu_adapt_grid_value(t->vel_min_m_s, t->vel_max_m_s, j, S->nv);
     stage_clock clk;
     clock_begin(&clk);
+    long made0 = shared ? cu_adapt_memo_cost(shared) : 0;
     cu_status st = parallel_clocked((int)N, jobs, sens_task, &x,
                                     alt_position ? "sensitivity: position" : "sensitivity: impactor", progress,
                                     progress_ctx, &clk, err);
     for (size_t k = 0; k < N; k++)
         S->sims += x.sims[k];
-    clock_end(&clk, S->sims, &S->cost);
+    /* with a memo: the base reality's runs made through it, and every run of the other reality */
+    long alt_runs = 0;
+    for (size_t k = 0; shared && k < N; k++)
+        alt_runs += x.alt_sims[k];
+    clock_end(&clk, shared ? runs_since(shared, made0) + alt_runs : S->sims, &S->cost);
     free(x.sims);
+    free(x.alt_sims);
     if (st)
         cu_adapt_sens_free(S);
     return st;

@@ -39,10 +39,18 @@ typedef struct {
                         * how long the stage takes on an idle machine with that many cores */
 } cu_adapt_cost;
 
-/* cu_adapt_compute_table, and its cost in *cost (may be NULL). */
-cu_status cu_adapt_compute_table_cost(const cu_adapt_case *c, cu_adapt_table *t, int jobs,
-                                      cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_cost *cost,
-                                      cu_error *err);
+/* The runs of the case's own scene (its base scene, limits and loop settings) shared by the
+ * stages of one adaptation run: the maps' points and the sensitivity studies' base reality
+ * repeat runs of the table and of each other (SP 16 5x5: 945 of 6950 runs of that scene after
+ * the table's own sharing).  Free it with cu_adapt_memo_free (adapt_memo.h) after the last stage;
+ * NULL when out of memory (then nothing is shared, the results are the same). */
+struct cu_adapt_memo *cu_adapt_case_memo_alloc(void);
+
+/* cu_adapt_compute_table with its runs shared through memo (NULL: among its own areas only) and
+ * its cost in *cost (may be NULL). */
+cu_status cu_adapt_compute_table_shared(const cu_adapt_case *c, cu_adapt_table *t, int jobs,
+                                        cu_adapt_progress_fn progress, void *progress_ctx, struct cu_adapt_memo *memo,
+                                        cu_adapt_cost *cost, cu_error *err);
 
 /* Maps on an nm x nv grid over the domain; arrays indexed [j * nm + i] at (mass[i], vel[j]). */
 typedef struct {
@@ -58,11 +66,15 @@ typedef struct {
     double *closed_force_N, *closed_accel_g;      /* vents closed (A_min): a second reference */
     double *optimal_reduction_closed;             /* 1 - F_optimal / F_closed */
     long sims;
-    cu_adapt_cost cost;                           /* what the maps cost (no run is shared: sims_run = sims) */
+    cu_adapt_cost cost;                           /* what the maps cost (sims_run = sims unless shared) */
 } cu_adapt_maps;
 
 cu_status cu_adapt_compute_maps(const cu_adapt_case *c, const cu_adapt_table *t, int jobs,
                                 cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_maps *maps, cu_error *err);
+/* ... with the runs shared through memo (cu_adapt_case_memo_alloc; NULL: none) */
+cu_status cu_adapt_compute_maps_shared(const cu_adapt_case *c, const cu_adapt_table *t, int jobs,
+                                       cu_adapt_progress_fn progress, void *progress_ctx, struct cu_adapt_memo *memo,
+                                       cu_adapt_maps *maps, cu_error *err);
 void cu_adapt_maps_free(cu_adapt_maps *m);
 
 /* One sensitivity study: the case's assumption (base) against an alternative (alt): the
@@ -84,12 +96,16 @@ typedef struct {
     double *mass_kg, *vel_m_s;
     cu_adapt_sens_point *pt;               /* [j * nm + i] */
     long sims;
-    cu_adapt_cost cost;                    /* what the study cost (sims_run = sims) */
+    cu_adapt_cost cost;                    /* what the study cost (sims_run = sims unless shared) */
 } cu_adapt_sens;
 
 cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_table *t, int alt_position, int jobs,
                                        cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_sens *s,
                                        cu_error *err);
+/* ... with the base reality's runs shared through memo (NULL: none) */
+cu_status cu_adapt_compute_sensitivity_shared(const cu_adapt_case *c, const cu_adapt_table *t, int alt_position,
+                                              int jobs, cu_adapt_progress_fn progress, void *progress_ctx,
+                                              struct cu_adapt_memo *memo, cu_adapt_sens *s, cu_error *err);
 void cu_adapt_sens_free(cu_adapt_sens *s);
 
 /* The companion JSON for the dossier (docs/adaptation.md): the areas, the maps and the studies.
