@@ -290,7 +290,10 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
         }
     }
     w->sims += cost;
-    if (claimed)
+    /* a run that ran out of memory says nothing about the point: the next area tries it itself */
+    if (claimed && st == CU_ENOMEM)
+        cu_adapt_memo_drop(w->memo, key);
+    else if (claimed)
         cu_adapt_memo_put(w->memo, key, &o, cost);
     *out = o;
     return cache_push(w, &o, err);
