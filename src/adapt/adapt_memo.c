@@ -6,6 +6,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 enum { EMPTY = 0, PENDING, DONE, DROPPED };
 
@@ -23,6 +24,7 @@ struct cu_adapt_memo {
     unsigned char *val; /* cap * value_size, slot i's value at i * value_size */
     size_t cap, used;   /* used: slots not EMPTY (dropped ones too: they stay in the probe chains) */
     long cost;
+    double wait_s; /* time the tasks spent waiting for a run another thread was making */
 };
 
 cu_adapt_memo *cu_adapt_memo_alloc(size_t value_size)
@@ -129,7 +131,11 @@ int cu_adapt_memo_get(cu_adapt_memo *m, const double key[4], void *value, long *
             return 1;
         }
         if (i != SIZE_MAX) { /* another task is computing it: its result, not a second run */
+            struct timespec t0, t1;
+            clock_gettime(CLOCK_MONOTONIC, &t0);
             pthread_cond_wait(&m->cv, &m->mu);
+            clock_gettime(CLOCK_MONOTONIC, &t1);
+            m->wait_s += (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
             continue;
         }
         if (2 * (m->used + 1) > m->cap) {
@@ -175,6 +181,14 @@ void cu_adapt_memo_put(cu_adapt_memo *m, const double key[4], const void *value,
 }
 
 void cu_adapt_memo_drop(cu_adapt_memo *m, const double key[4]) { finish(m, key, NULL, 0); }
+
+double cu_adapt_memo_wait_s(cu_adapt_memo *m)
+{
+    pthread_mutex_lock(&m->mu);
+    double w = m->wait_s;
+    pthread_mutex_unlock(&m->mu);
+    return w;
+}
 
 long cu_adapt_memo_cost(cu_adapt_memo *m)
 {

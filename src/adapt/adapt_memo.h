@@ -36,5 +36,8 @@ void cu_adapt_memo_drop(cu_adapt_memo *m, const double key[4]);
 
 /* The sum of the costs put so far: the simulations really run through this memo. */
 long cu_adapt_memo_cost(cu_adapt_memo *m);
+/* The wall time the askers spent waiting for a run being made by another thread, summed over
+ * them (timing only: the CPU-based critical path does not see it). */
+double cu_adapt_memo_wait_s(cu_adapt_memo *m);
 
 #endif

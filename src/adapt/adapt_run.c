@@ -67,11 +67,17 @@ static double clock_s(clockid_t id)
  * the load of this one (docs/design.md, "Threads"). */
 typedef struct {
     double proc0, caller0, caller_in_pools, busiest;
+    /* a thread waiting for a run another one makes burns no CPU but lengthens the stage: the
+     * memo's waits are added to the critical path (a bound: they are summed over the threads) */
+    cu_adapt_memo *memo;
+    double wait0;
 } stage_clock;
 
-static void clock_begin(stage_clock *k)
+static void clock_begin(stage_clock *k, cu_adapt_memo *memo)
 {
     memset(k, 0, sizeof *k);
+    k->memo = memo;
+    k->wait0 = memo ? cu_adapt_memo_wait_s(memo) : 0.0;
     k->proc0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
     k->caller0 = clock_s(CLOCK_THREAD_CPUTIME_ID);
 }
@@ -89,6 +95,8 @@ static void clock_end(const stage_clock *k, long sims_run, cu_adapt_cost *cost)
     cost->sims_run = sims_run;
     cost->cpu_s = clock_s(CLOCK_PROCESS_CPUTIME_ID) - k->proc0;
     cost->critical_s = clock_s(CLOCK_THREAD_CPUTIME_ID) - k->caller0 - k->caller_in_pools + k->busiest;
+    if (k->memo)
+        cost->critical_s += cu_adapt_memo_wait_s(k->memo) - k->wait0;
 }
 
 /* cu_adapt_parallel, its threads' CPU added to *k (may be NULL) */
@@ -256,20 +264,23 @@ cu_status cu_adapt_compute_table_shared(const cu_adapt_case *c, cu_adapt_table *
                                         cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_memo *shared,
                                         cu_adapt_cost *cost, cu_error *err)
 {
-    stage_clock clk;
-    clock_begin(&clk);
     int na = t->n_mass_areas * t->n_vel_areas;
     cu_status st;
     if (c->uncert.n > 0 && (st = cu_adapt_unc_table_init(c, t, err))) /* hook: adapt_uncert.c */
         return st;
     /* Without a memo (out of memory) every area runs all its points itself: the same table. */
     table_ctx x = {c, t, shared ? shared : cu_adapt_case_memo_alloc()};
+    stage_clock clk;
+    clock_begin(&clk, x.memo);
     long made0 = x.memo ? cu_adapt_memo_cost(x.memo) : 0;
     /* the passive reference first in the list of tasks' indices is last: areas keep 0..na-1 */
     st = parallel_clocked(na + 1, jobs, table_task, &x, "settings table", progress, progress_ctx, &clk, err);
     long run = runs_since(x.memo, made0);
-    if (x.memo != shared)
+    if (x.memo != shared) {
+        clk.busiest += cu_adapt_memo_wait_s(x.memo); /* its own memo: its waits, before it goes */
+        clk.memo = NULL;
         cu_adapt_memo_free(x.memo);
+    }
     if (st)
         return st;
     /* the runs behind the areas' results: a run shared by overlapping areas counts in each */
@@ -419,7 +430,7 @@ cu_status cu_adapt_compute_maps_shared(const cu_adapt_case *c, const cu_adapt_ta
     maps_ctx x = {c, t, M, c->opts, sims, shared};
     x.opts.final_check = 0; /* maps are figures at the loops' tolerance (docs/adaptation.md) */
     stage_clock clk;
-    clock_begin(&clk);
+    clock_begin(&clk, shared);
     long made0 = shared ? cu_adapt_memo_cost(shared) : 0;
     cu_status st = parallel_clocked((int)N, jobs, maps_task, &x, "maps", progress, progress_ctx, &clk, err);
     for (size_t k = 0; k < N; k++)
@@ -551,7 +562,7 @@ cu_status cu_adapt_compute_sensitivity_shared(const cu_adapt_case *c, const cu_a
     for (int j = 0; j < S->nv; j++)
         S->vel_m_s[j] = cu_adapt_grid_value(t->vel_min_m_s, t->vel_max_m_s, j, S->nv);
     stage_clock clk;
-    clock_begin(&clk);
+    clock_begin(&clk, shared);
     long made0 = shared ? cu_adapt_memo_cost(shared) : 0;
     cu_status st = parallel_clocked((int)N, jobs, sens_task, &x,
                                     alt_position ? "sensitivity: position" : "sensitivity: impactor", progress,

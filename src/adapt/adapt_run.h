@@ -35,8 +35,10 @@ cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int 
 typedef struct {
     long sims_run;     /* simulations made, each shared run once (-1: not known) */
     double cpu_s;      /* CPU of the process during the stage, all threads */
-    double critical_s; /* the calling thread's CPU outside the pools plus each pool's busiest thread:
-                        * how long the stage takes on an idle machine with that many cores */
+    double critical_s; /* the calling thread's CPU outside the pools plus each pool's busiest thread
+                        * and the table memo's waits for a run another thread was making (none
+                        * measured: neighbours sharing runs are tasks apart): how long the stage
+                        * takes on an idle machine with that many cores */
 } cu_adapt_cost;
 
 /* The runs of the case's own scene (its base scene, limits and loop settings) shared by the
