@@ -229,6 +229,7 @@ static int has_verb(const char *bin, const char *verb)
 }
 
 static void certify_scaling(void);
+static double children_cpu_s(void);
 static void adapt_scaling(const char *bin);
 static void adapt_stages(void);
 typedef struct adapt_figs adapt_figs;
@@ -357,7 +358,7 @@ int main(void)
         }
     }
     if (has_verb(bin, "adapt")) {
-        printf("\n== adapt: robust tables (wall time, --jobs 2)\n");
+        printf("\n== adapt: robust tables with maps and sensitivity, as processes (wall time and CPU of the program, --jobs 2)\n");
         const char *cases[2] = {"cases/demonstrator/adapt.yaml", "cases/sp16/adapt.yaml"};
         const char *areas[3] = {"3x3", "5x5", "8x8"};
         for (int c = 0; c < 2; c++)
@@ -366,8 +367,8 @@ int main(void)
                     continue; /* SP 16 8x8: minutes; the growth shows on the demonstrator */
                 snprintf(cmd, sizeof cmd, "%s adapt %s --areas %s --jobs 2 --out /tmp/cushion-bench-a%d%d >/dev/null 2>&1",
                          bin, cases[c], areas[a], c, a);
-                double t = timed(cmd);
-                printf("  %-32s %s  %8.2f s\n", cases[c], areas[a], t);
+                double c0 = children_cpu_s(), t = timed(cmd), cpu = children_cpu_s() - c0;
+                printf("  %-32s %s  %8.2f s wall  %8.2f s CPU\n", cases[c], areas[a], t, cpu);
             }
         if (has_verb(bin, "lookup")) {
             snprintf(cmd, sizeof cmd,
