@@ -5,7 +5,9 @@
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
+#include "adapt_memo.h"
 #include "adapt_uncert.h"
 #include "adapt_verify.h"
 #include "pool.h"
@@ -50,8 +52,56 @@ static int task_run(void *ctx, void *ws, size_t k)
     return st != CU_OK;
 }
 
-cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, const char *stage,
-                            cu_adapt_progress_fn progress, void *progress_ctx, cu_error *err)
+/* ---- what a stage costs (make bench; never in a file) -------------------------------------- */
+
+static double clock_s(clockid_t id)
+{
+    struct timespec ts;
+    if (clock_gettime(id, &ts))
+        return 0.0;
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* A stage's clocks: the process's CPU, and the calling thread's CPU outside the pools plus each
+ * pool's busiest thread -- the stage's length on an idle machine with that many cores, whatever
+ * the load of this one (docs/design.md, "Threads"). */
+typedef struct {
+    double proc0, caller0, caller_in_pools, busiest;
+    /* a thread waiting for a run another one makes burns no CPU but lengthens the stage: the
+     * memo's waits are added to the critical path (a bound: they are summed over the threads) */
+    cu_adapt_memo *memo;
+    double wait0;
+} stage_clock;
+
+static void clock_begin(stage_clock *k, cu_adapt_memo *memo)
+{
+    memset(k, 0, sizeof *k);
+    k->memo = memo;
+    k->wait0 = memo ? cu_adapt_memo_wait_s(memo) : 0.0;
+    k->proc0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
+    k->caller0 = clock_s(CLOCK_THREAD_CPUTIME_ID);
+}
+
+static void clock_pool(stage_clock *k, const cu_pool_stats *ps)
+{
+    k->caller_in_pools += ps->cpu_caller_s;
+    k->busiest += ps->cpu_max_s;
+}
+
+static void clock_end(const stage_clock *k, long sims_run, cu_adapt_cost *cost)
+{
+    if (!cost)
+        return;
+    cost->sims_run = sims_run;
+    cost->cpu_s = clock_s(CLOCK_PROCESS_CPUTIME_ID) - k->proc0;
+    cost->critical_s = clock_s(CLOCK_THREAD_CPUTIME_ID) - k->caller0 - k->caller_in_pools + k->busiest;
+    if (k->memo)
+        cost->critical_s += cu_adapt_memo_wait_s(k->memo) - k->wait0;
+}
+
+/* cu_adapt_parallel, its threads' CPU added to *k (may be NULL) */
+static cu_status parallel_clocked(int n, int jobs, cu_adapt_task_fn fn, void *ctx, const char *stage,
+                                  cu_adapt_progress_fn progress, void *progress_ctx, stage_clock *k, cu_error *err)
 {
     tasks p;
     memset(&p, 0, sizeof p);
@@ -67,7 +117,10 @@ cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, con
     static const cu_pool_fns fns = {NULL, task_run, NULL};
     cu_error pe;
     cu_error_clear(&pe);
-    cu_status st = cu_pool_run(n > 0 ? (size_t)n : 0, jobs, &fns, &p, NULL, &pe);
+    cu_pool_stats ps;
+    cu_status st = cu_pool_run_stats(n > 0 ? (size_t)n : 0, jobs, &fns, &p, &ps, &pe);
+    if (k)
+        clock_pool(k, &ps);
     pthread_mutex_destroy(&p.mu);
     if (p.st) { /* a task's own error, not the pool's "a task stopped the run" */
         if (err)
@@ -79,11 +132,18 @@ cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, con
     return st;
 }
 
+cu_status cu_adapt_parallel(int n, int jobs, cu_adapt_task_fn fn, void *ctx, const char *stage,
+                            cu_adapt_progress_fn progress, void *progress_ctx, cu_error *err)
+{
+    return parallel_clocked(n, jobs, fn, ctx, stage, progress, progress_ctx, NULL, err);
+}
+
 /* ---- the table --------------------------------------------------------------------------- */
 
 typedef struct {
     const cu_adapt_case *c;
     cu_adapt_table *t;
+    cu_adapt_memo *memo; /* the runs of all areas and the passive reference; NULL: none shared */
 } table_ctx;
 
 static cu_status table_task(void *data, int i, cu_error *err)
@@ -93,6 +153,8 @@ static cu_status table_task(void *data, int i, cu_error *err)
     cu_adapt_ws *w = cu_adapt_ws_alloc(&x->c->base, &x->c->limits, &x->c->opts);
     if (!w)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (workspace)");
+    /* every task of the table has the case's scene, limits and options: one memo for all */
+    cu_adapt_ws_share(w, x->memo);
     cu_status st;
     if (i < na) {
         cu_adapt_area *a = &x->t->areas[i];
@@ -134,7 +196,8 @@ static void worst_from_point(cu_adapt_worst *w, const cu_verify_point *p, double
  * (with its error bar), and an area whose setting it cannot confirm -- a criterion FAIL or
  * INCONCLUSIVE, the overlap rule, runs that did not finish -- has no safe setting.  So `cushion
  * verify` with its default sampler repeats exactly what was found here. */
-static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int jobs, cu_error *err)
+static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int jobs, long *sims_run, stage_clock *k,
+                               cu_error *err)
 {
     if (!t->opts.final_check)
         return CU_OK; /* a loop-tolerance table (tests, drafts) claims nothing at the scene's settings */
@@ -142,11 +205,19 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
     cu_verify_opts_default(&vo);
     vo.jobs = jobs;
     cu_verify_result vr;
+    double p0 = clock_s(CLOCK_PROCESS_CPUTIME_ID), c0 = clock_s(CLOCK_THREAD_CPUTIME_ID);
     cu_status st = cu_adapt_verify_areas(t, cushion, &vo, &vr, err);
+    /* the inspector's pool is its own (adapt_verify.c): its busiest thread from the process's
+     * CPU and the caller's share -- exact for 2 threads, the mean of the others beyond */
+    double pc = clock_s(CLOCK_PROCESS_CPUTIME_ID) - p0, cc = clock_s(CLOCK_THREAD_CPUTIME_ID) - c0;
+    cu_pool_stats ps = {jobs, pc, jobs > 1 ? fmax(cc, (pc - cc) / (jobs - 1)) : pc, cc};
+    clock_pool(k, &ps);
     if (st) {
         cu_verify_result_free(&vr);
         return st;
     }
+    if (*sims_run >= 0)
+        *sims_run = vr.sims_run >= 0 ? *sims_run + vr.sims_run : -1;
     int na = t->n_mass_areas * t->n_vel_areas;
     for (int i = 0; i < na; i++) {
         cu_adapt_robust_result *r = &t->areas[i].r;
@@ -184,30 +255,55 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
     return CU_OK;
 }
 
-cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int jobs, cu_adapt_progress_fn progress,
-                                 void *progress_ctx, cu_error *err)
+cu_adapt_memo *cu_adapt_case_memo_alloc(void) { return cu_adapt_memo_alloc(sizeof(cu_adapt_eval)); }
+
+/* The runs made through memo since made0 (-1 without a memo). */
+static long runs_since(cu_adapt_memo *memo, long made0) { return memo ? cu_adapt_memo_cost(memo) - made0 : -1; }
+
+cu_status cu_adapt_compute_table_shared(const cu_adapt_case *c, cu_adapt_table *t, int jobs,
+                                        cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_memo *shared,
+                                        cu_adapt_cost *cost, cu_error *err)
 {
-    table_ctx x = {c, t};
     int na = t->n_mass_areas * t->n_vel_areas;
     cu_status st;
     if (c->uncert.n > 0 && (st = cu_adapt_unc_table_init(c, t, err))) /* hook: adapt_uncert.c */
         return st;
+    /* Without a memo (out of memory) every area runs all its points itself: the same table. */
+    table_ctx x = {c, t, shared ? shared : cu_adapt_case_memo_alloc()};
+    stage_clock clk;
+    clock_begin(&clk, x.memo);
+    long made0 = x.memo ? cu_adapt_memo_cost(x.memo) : 0;
     /* the passive reference first in the list of tasks' indices is last: areas keep 0..na-1 */
-    st = cu_adapt_parallel(na + 1, jobs, table_task, &x, "settings table", progress, progress_ctx, err);
+    st = parallel_clocked(na + 1, jobs, table_task, &x, "settings table", progress, progress_ctx, &clk, err);
+    long run = runs_since(x.memo, made0);
+    if (x.memo != shared) {
+        clk.busiest += cu_adapt_memo_wait_s(x.memo); /* its own memo: its waits, before it goes */
+        clk.memo = NULL;
+        cu_adapt_memo_free(x.memo);
+    }
     if (st)
         return st;
+    /* the runs behind the areas' results: a run shared by overlapping areas counts in each */
     t->sims_total = t->passive.opt.sims;
     for (int i = 0; i < na; i++)
         t->sims_total += t->areas[i].r.sims;
-    st = inspect_table(&c->base.cushion, t, jobs, err);
+    st = inspect_table(&c->base.cushion, t, jobs, &run, &clk, err);
     /* hook: with parameter uncertainty the inspector also sees the cushion of every parameter
      * point (adapt_uncert.h); the nominal one (point 0) was inspected above */
     for (int k = 1; !st && k < cu_adapt_unc_n_points(&c->uncert); k++) {
         cu_cushion ck;
         if (!(st = cu_adapt_unc_cushion(c, k, &ck, err)))
-            st = inspect_table(&ck, t, jobs, err);
+            st = inspect_table(&ck, t, jobs, &run, &clk, err);
     }
+    /* with parameter uncertainty the points' own workspaces (adapt_uncert.c) are not counted */
+    clock_end(&clk, c->uncert.n > 0 ? -1 : run, cost);
     return st;
+}
+
+cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int jobs, cu_adapt_progress_fn progress,
+                                 void *progress_ctx, cu_error *err)
+{
+    return cu_adapt_compute_table_shared(c, t, jobs, progress, progress_ctx, NULL, NULL, err);
 }
 
 /* ---- maps -------------------------------------------------------------------------------- */
@@ -218,6 +314,7 @@ typedef struct {
     cu_adapt_maps *m;
     cu_adapt_opts opts;
     long *sims;
+    cu_adapt_memo *memo; /* the runs of the case's scene shared with the other stages; NULL: none */
 } maps_ctx;
 
 static cu_status maps_task(void *data, int k, cu_error *err)
@@ -229,6 +326,8 @@ static cu_status maps_task(void *data, int k, cu_error *err)
     cu_adapt_ws *w = cu_adapt_ws_alloc(&x->c->base, &x->c->limits, &x->opts);
     if (!w)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (workspace)");
+    /* the scene, limits and loop settings of the table's areas (final_check does not enter a run) */
+    cu_adapt_ws_share(w, x->memo);
     cu_status st;
     cu_adapt_eval e;
     if ((st = cu_adapt_evaluate(w, x->t->passive.opt.area_m2, m, v, CU_ADAPT_INNER, &e, err)))
@@ -292,6 +391,13 @@ void cu_adapt_maps_free(cu_adapt_maps *m)
 cu_status cu_adapt_compute_maps(const cu_adapt_case *c, const cu_adapt_table *t, int jobs,
                                 cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_maps *M, cu_error *err)
 {
+    return cu_adapt_compute_maps_shared(c, t, jobs, progress, progress_ctx, NULL, M, err);
+}
+
+cu_status cu_adapt_compute_maps_shared(const cu_adapt_case *c, const cu_adapt_table *t, int jobs,
+                                       cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_memo *shared,
+                                       cu_adapt_maps *M, cu_error *err)
+{
     memset(M, 0, sizeof *M);
     M->nm = c->map_nm;
     M->nv = c->map_nv;
@@ -321,11 +427,15 @@ cu_status cu_adapt_compute_maps(const cu_adapt_case *c, const cu_adapt_table *t,
         M->mass_kg[i] = cu_adapt_grid_value(t->mass_min_kg, t->mass_max_kg, i, M->nm);
     for (int j = 0; j < M->nv; j++)
         M->vel_m_s[j] = cu_adapt_grid_value(t->vel_min_m_s, t->vel_max_m_s, j, M->nv);
-    maps_ctx x = {c, t, M, c->opts, sims};
+    maps_ctx x = {c, t, M, c->opts, sims, shared};
     x.opts.final_check = 0; /* maps are figures at the loops' tolerance (docs/adaptation.md) */
-    cu_status st = cu_adapt_parallel((int)N, jobs, maps_task, &x, "maps", progress, progress_ctx, err);
+    stage_clock clk;
+    clock_begin(&clk, shared);
+    long made0 = shared ? cu_adapt_memo_cost(shared) : 0;
+    cu_status st = parallel_clocked((int)N, jobs, maps_task, &x, "maps", progress, progress_ctx, &clk, err);
     for (size_t k = 0; k < N; k++)
         M->sims += sims[k];
+    clock_end(&clk, shared ? runs_since(shared, made0) : M->sims, &M->cost);
     free(sims);
     if (st)
         cu_adapt_maps_free(M);
@@ -340,7 +450,8 @@ typedef struct {
     cu_adapt_sens *s;
     cu_scene alt;
     cu_adapt_opts opts;
-    long *sims;
+    long *sims, *alt_sims; /* per point: both realities' runs, the alternative's */
+    cu_adapt_memo *memo;   /* the runs of the case's scene (the base reality only); NULL: none */
 } sens_ctx;
 
 static cu_status sens_task(void *data, int k, cu_error *err)
@@ -356,6 +467,7 @@ static cu_status sens_task(void *data, int k, cu_error *err)
         st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (workspace)");
         goto out;
     }
+    cu_adapt_ws_share(wb, x->memo); /* never wa: another scene, the same keys would mean other runs */
     cu_adapt_optimum ob, oa;
     cu_adapt_eval e;
     if ((st = cu_adapt_optimal(wb, m, v, &ob, err)) || (st = cu_adapt_optimal(wa, m, v, &oa, err)))
@@ -377,6 +489,7 @@ static cu_status sens_task(void *data, int k, cu_error *err)
         (st = cu_adapt_evaluate(wa, ob.area_m2, m, v, CU_ADAPT_INNER, &p->wrong_on_alt, err)))
         goto out;
     x->sims[k] = cu_adapt_ws_sims(wb) + cu_adapt_ws_sims(wa);
+    x->alt_sims[k] = cu_adapt_ws_sims(wa);
 out:
     cu_adapt_ws_free(wb);
     cu_adapt_ws_free(wa);
@@ -396,6 +509,13 @@ cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_ta
                                        cu_adapt_progress_fn progress, void *progress_ctx, cu_adapt_sens *S,
                                        cu_error *err)
 {
+    return cu_adapt_compute_sensitivity_shared(c, t, alt_position, jobs, progress, progress_ctx, NULL, S, err);
+}
+
+cu_status cu_adapt_compute_sensitivity_shared(const cu_adapt_case *c, const cu_adapt_table *t, int alt_position,
+                                              int jobs, cu_adapt_progress_fn progress, void *progress_ctx,
+                                              cu_adapt_memo *shared, cu_adapt_sens *S, cu_error *err)
+{
     memset(S, 0, sizeof *S);
     sens_ctx x;
     memset(&x, 0, sizeof x);
@@ -405,6 +525,7 @@ cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_ta
     x.alt = c->base;
     x.opts = c->opts;
     x.opts.final_check = 0;
+    x.memo = shared;
     char d[96];
     if (alt_position) {
         snprintf(S->what, sizeof S->what, "position");
@@ -429,8 +550,10 @@ cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_ta
     S->vel_m_s = malloc((size_t)S->nv * sizeof(double));
     S->pt = calloc(N, sizeof *S->pt);
     x.sims = calloc(N, sizeof *x.sims);
-    if (!S->mass_kg || !S->vel_m_s || !S->pt || !x.sims) {
+    x.alt_sims = calloc(N, sizeof *x.alt_sims);
+    if (!S->mass_kg || !S->vel_m_s || !S->pt || !x.sims || !x.alt_sims) {
         free(x.sims);
+        free(x.alt_sims);
         cu_adapt_sens_free(S);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (sensitivity)");
     }
@@ -438,12 +561,21 @@ cu_status cu_adapt_compute_sensitivity(const cu_adapt_case *c, const cu_adapt_ta
         S->mass_kg[i] = cu_adapt_grid_value(t->mass_min_kg, t->mass_max_kg, i, S->nm);
     for (int j = 0; j < S->nv; j++)
         S->vel_m_s[j] = cu_adapt_grid_value(t->vel_min_m_s, t->vel_max_m_s, j, S->nv);
-    cu_status st = cu_adapt_parallel((int)N, jobs, sens_task, &x, alt_position ? "sensitivity: position"
-                                                                               : "sensitivity: impactor",
-                                     progress, progress_ctx, err);
+    stage_clock clk;
+    clock_begin(&clk, shared);
+    long made0 = shared ? cu_adapt_memo_cost(shared) : 0;
+    cu_status st = parallel_clocked((int)N, jobs, sens_task, &x,
+                                    alt_position ? "sensitivity: position" : "sensitivity: impactor", progress,
+                                    progress_ctx, &clk, err);
     for (size_t k = 0; k < N; k++)
         S->sims += x.sims[k];
+    /* with a memo: the base reality's runs made through it, and every run of the other reality */
+    long alt_runs = 0;
+    for (size_t k = 0; shared && k < N; k++)
+        alt_runs += x.alt_sims[k];
+    clock_end(&clk, shared ? runs_since(shared, made0) + alt_runs : S->sims, &S->cost);
     free(x.sims);
+    free(x.alt_sims);
     if (st)
         cu_adapt_sens_free(S);
     return st;
