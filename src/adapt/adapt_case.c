@@ -10,6 +10,7 @@
 
 #include "datapath.h"
 #include "fsutil.h"
+#include "model_ref.h"
 #include "yamlio.h"
 
 #define TRY(x)                                                                                      \
@@ -272,7 +273,8 @@ static cu_status check_uncertainty(const cu_uncert *u, cu_error *err)
 {
     for (int i = 0; i < u->n; i++) {
         const cu_uparam *p = &u->p[i];
-        if (strncmp(p->key, "cushion.", 8) != 0 || p->relative)
+        /* a factor (relative: true) on a cushion key is a factor on the one cushion of the table */
+        if (strncmp(p->key, "cushion.", 8) != 0)
             return cu_error_set(err, CU_EINPUT, u->path, p->line, p->column, "uncertainty",
                                 "an adaptation takes the uncertainty of the cushion's own parameters (cushion.*), "
                                 "not %s: the mass and the speed are the table's axes, the scene is not the cushion's",
@@ -289,13 +291,16 @@ static cu_status check_uncertainty(const cu_uncert *u, cu_error *err)
     return CU_OK;
 }
 
-static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *c, cu_standard *std, cu_error *err)
+static cu_status load_model(const cu_ynode *a, cu_adapt_case *c, cu_ynode *mn, cu_calibrated *cal, cu_error *err);
+
+static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *c, cu_standard *std, cu_ynode *mn,
+                           cu_calibrated *cal, cu_error *err)
 {
     static const char *const root_keys[] = {"adapt", NULL};
     static const char *const keys[] = {"name",     "cushion", "standard", "impactor",  "position",
                                        "ground",   "horizontal_velocity", "ambient", "solver",
                                        "domain",   "errors",  "areas",    "limits",    "optimiser",
-                                       "maps",     "sensitivity", "uncertainty", NULL};
+                                       "maps",     "sensitivity", "uncertainty", "model", NULL};
     cu_ynode root = cu_yaml_root(doc);
     TRY(cu_ynode_expect(&root, CU_YMAPPING, err));
     TRY(cu_ymap_check_keys(&root, root_keys, err));
@@ -325,6 +330,7 @@ static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *
     cu_ynode amb;
     TRY(cu_ymap_get(&a, "ambient", CU_OPTIONAL, &amb, err));
     TRY(cu_ambient_from_node(&amb, &s->ambient, err));
+    TRY(load_model(&a, c, mn, cal, err));
 
     /* the standard: limits, gravity, default domain */
     cu_adapt_limits_default(&c->limits);
@@ -452,10 +458,10 @@ static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *
     TRY(load_optimiser(&a, &c->opts, err));
 
     c->map_nm = c->map_nv = 11;
-    cu_ynode mn;
-    TRY(optional_map(&a, "maps", &mn, err));
-    if (cu_ynode_present(&mn))
-        TRY(grid_points(&mn, &c->map_nm, &c->map_nv, 0, err));
+    cu_ynode maps;
+    TRY(optional_map(&a, "maps", &maps, err));
+    if (cu_ynode_present(&maps))
+        TRY(grid_points(&maps, &c->map_nm, &c->map_nv, 0, err));
 
     cu_ynode sen;
     TRY(optional_map(&a, "sensitivity", &sen, err));
@@ -491,13 +497,42 @@ static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *
     s->vent_area_m2 = s->cushion.vent_area_min_m2;
     s->outputs = 0;
 
-    /* the cushion's parameter uncertainty: its nominal values are the cushion file's */
+    /* the cushion's parameter uncertainty: its nominal values are the cushion file's, or the
+     * calibrated cushion's when the case names a model */
     cu_ynode un;
     TRY(cu_ymap_get(&a, "uncertainty", CU_OPTIONAL, &un, err));
     if (cu_ynode_present(&un)) {
         TRY(cu_uncert_load(&un, s, &c->uncert, err));
         snprintf(c->uncert.path, sizeof c->uncert.path, "%s", path);
+    }
+    if (cu_ynode_present(mn)) {
+        if (!cu_ynode_present(&un)) {
+            cu_uncert_defaults(&c->uncert);
+            snprintf(c->uncert.path, sizeof c->uncert.path, "%s", path);
+            c->uncert.line = mn->line;
+            c->uncert.column = mn->column;
+        }
+        TRY(cu_model_ref_add_uncert(mn, cal, &c->uncert, err));
+    }
+    if (c->uncert.n > 0)
         TRY(check_uncertainty(&c->uncert, err));
+    return CU_OK;
+}
+
+/* `model:` first, before the cushion is used: the fitted values make the case's cushion (the
+ * cushion file's SHA-256 stays the table's provenance; the model file's is kept beside it). */
+static cu_status load_model(const cu_ynode *a, cu_adapt_case *c, cu_ynode *mn, cu_calibrated *cal, cu_error *err)
+{
+    TRY(cu_ymap_get(a, "model", CU_OPTIONAL, mn, err));
+    if (!cu_ynode_present(mn))
+        return CU_OK;
+    TRY(cu_model_ref_load(mn, c->path, c->cushion_path, &c->base.cushion, c->model_path, sizeof c->model_path, cal,
+                          err));
+    TRY(cu_sha256_file(c->model_path, c->model_sha256, err));
+    c->model_n = cal->n;
+    for (int j = 0; j < cal->n; j++) {
+        c->model_param[j] = cal->param[j];
+        c->model_value[j] = cal->value[j];
     }
     return CU_OK;
 }
@@ -512,7 +547,17 @@ cu_status cu_adapt_case_load(const char *path, cu_adapt_case *c, cu_error *err)
         cu_yaml_free(doc);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (standard)");
     }
-    cu_status st = load_case(doc, path, c, std, err);
+    cu_calibrated *cal = calloc(1, sizeof *cal);
+    cu_status st = CU_OK;
+    if (!cal)
+        st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (model)");
+    cu_ynode mn;
+    memset(&mn, 0, sizeof mn);
+    if (!st)
+        st = load_case(doc, path, c, std, &mn, cal, err);
+    if (cal)
+        cu_calibrated_free(cal);
+    free(cal);
     free(std);
     cu_yaml_free(doc);
     return st;

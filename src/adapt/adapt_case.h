@@ -14,6 +14,9 @@
  *     optimiser: {...}                          # optional, see cu_adapt_opts
  *     maps: {mass_points: 11, velocity_points: 11}
  *     sensitivity: {grid: {...}, impactor: {...}, position: {...}}
+ *     model: calibrated.yaml                    # optional: cushion calibrate's fit of this cushion
+ *                                               # file (model_ref.h): fitted values, and their
+ *                                               # estimation error joins the uncertainty
  *     uncertainty: {...}                        # optional: the cushion's uncertain parameters,
  *                                               # as in a certify case (adapt_uncert.h)
  *
@@ -28,6 +31,7 @@
 #include "config.h"
 #include "config_load.h"
 #include "error.h"
+#include "calibrate.h"
 #include "standard.h"
 #include "uncert.h"
 
@@ -71,7 +75,15 @@ typedef struct {
     double alt_pos_x_m, alt_pos_y_m;
     char alt_position_text[128];
 
-    cu_uncert uncert;               /* `uncertainty:` (cushion keys only); n = 0 without (adapt_uncert.h) */
+    cu_uncert uncert;               /* `uncertainty:` (cushion keys only) and the model's estimation
+                                     * error; n = 0 without either (adapt_uncert.h) */
+    /* `model:` (model_ref.h): its fitted values are in base.cushion, their distribution in uncert;
+     * the table keeps them so that `cushion verify` rebuilds the fitted cushion from the file */
+    char model_path[CU_PATH_MAX];   /* "" when none */
+    char model_sha256[65];
+    int model_n;
+    cu_cal_param model_param[CU_CAL_NPARAM];
+    double model_value[CU_CAL_NPARAM];
 } cu_adapt_case;
 
 /* CU_EINPUT with file:line:col on any problem. */

@@ -1,7 +1,7 @@
 /* case.c -- certification case files -> cu_case (keys: docs/certify.md, "Case files"). */
 #include "case.h"
 
-#include "calibrated.h"
+#include "model_ref.h"
 #include "fsutil.h"
 
 #include <ctype.h>
@@ -419,88 +419,6 @@ static cu_status check_matrix(const cu_case *cs, cu_error *err)
 
 /* ---- uncertainty ------------------------------------------------------------------------- */
 
-/* The keys of uncert.c that the parameters of a calibration (calibrate.h) are. */
-static const char *cal_key(cu_cal_param p)
-{
-    switch (p) {
-    case CU_CAL_EXHAUST: return "cushion.exhaust_scale";
-    case CU_CAL_VENT_CD: return "cushion.vents.discharge_coefficient";
-    case CU_CAL_LEAKAGE: return "cushion.leakage.effective_area";
-    case CU_CAL_BULKHEAD_CD: return "cushion.bulkhead.discharge_coefficient";
-    case CU_CAL_FUNNEL: return "cushion.top_sheet.funnel_slope";
-    default: return NULL;
-    }
-}
-
-/* `model: FILE`: the case's cushion takes the calibrated values, and the calibration's estimation
- * error (normal, with its covariance) becomes part of the uncertainty.  The calibration must be of
- * this very cushion file: its parameters say nothing about another design. */
-static cu_status load_model(const cu_ynode *mn, cu_case *cs, cu_calibrated *cal, cu_error *err)
-{
-    char rel[CU_PATH_MAX];
-    TRY(cu_ynode_string(mn, rel, sizeof rel, err));
-    if (!rel[0])
-        return cu_ynode_error(mn, err, "expected a calibrated model file (cushion calibrate's <stem>-calibrated.yaml)");
-    if (cu_yaml_resolve_path(cs->path, rel, cs->model_path, sizeof cs->model_path))
-        return cu_ynode_error(mn, err, "the model file path is too long");
-    {
-        cu_ydoc *d; /* a missing file is reported at the `model:` key */
-        TRY(cu_yaml_load(cs->model_path, mn, &d, err));
-        cu_yaml_free(d);
-    }
-    TRY(cu_calibrated_load(cs->model_path, cal, err));
-    char sha[65] = "";
-    if (!cs->cushion_path[0])
-        return cu_ynode_error(mn, err, "a calibrated model applies to the cushion file it was calibrated for (%s); "
-                              "this case's cushion is inline: name that file",
-                              cal->nominal_cushion_file[0] ? cal->nominal_cushion_file : "named in the model file");
-    TRY(cu_sha256_file(cs->cushion_path, sha, err));
-    if (cal->nominal_cushion_sha256[0] && strcmp(sha, cal->nominal_cushion_sha256) != 0)
-        return cu_ynode_error(mn, err,
-                              "the calibrated model applies to the cushion file %s (SHA-256 %.16s...); this case "
-                              "certifies %s (SHA-256 %.16s...): a calibration says nothing about another cushion",
-                              cal->nominal_cushion_file, cal->nominal_cushion_sha256, cs->cushion_path, sha);
-    if (!cal->identifiable)
-        return cu_ynode_error(mn, err, "the calibration in %s does not identify its parameters (see its warnings): "
-                              "it gives no distribution to certify with", cs->model_path);
-    cu_cushion fitted;
-    cu_cal_apply(&cs->cushion, cal->param, cal->value, cal->n, &fitted);
-    cs->cushion = fitted;
-    return CU_OK;
-}
-
-/* The calibration's estimation error (normal, with its correlations) joins the uncertainty. */
-static cu_status add_model_params(const cu_ynode *mn, cu_case *cs, const cu_calibrated *cal, cu_error *err)
-{
-    if (!cs->uncert) {
-        cs->uncert = calloc(1, sizeof *cs->uncert);
-        if (!cs->uncert)
-            return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (uncertainty)");
-        cu_uncert_defaults(cs->uncert);
-        snprintf(cs->uncert->path, sizeof cs->uncert->path, "%s", cs->path);
-        cs->uncert->line = mn->line;
-        cs->uncert->column = mn->column;
-    }
-    int first = cs->uncert->n;
-    for (int j = 0; j < cal->n; j++) {
-        const char *key = cal_key(cal->param[j]);
-        if (!key)
-            return cu_ynode_error(mn, err, "the model file has a parameter this program cannot certify with");
-        double v = cal->value[j], se = cal->std_error[j], lo = cal->lower[j], hi = cal->upper[j];
-        if (cal->param[j] == CU_CAL_EXHAUST) /* a factor on the fitted cushion, which has v in it already */
-            se /= v, lo /= v, hi /= v, v = 1.0;
-        char why[256];
-        snprintf(why, sizeof why, "fitted by cushion calibrate to %zu drop tests (%s): %s = %.6g +- %.2g (1 sd)",
-                 cal->n_data, cal->case_name, cu_cal_param_name(cal->param[j]), cal->value[j], cal->std_error[j]);
-        TRY(cu_uncert_add_normal(cs->uncert, key, v, se, lo, hi, CU_UPROV_CALIBRATED, why, err));
-    }
-    for (int j = 0; j < cal->n; j++)
-        for (int k = 0; k < j; k++)
-            if (cal->corr[j][k] != 0.0 && isfinite(cal->corr[j][k]))
-                TRY(cu_uncert_set_correlation(cs->uncert, first + j, first + k, cal->corr[j][k], err));
-    return cu_uncert_finish(cs->uncert, err);
-}
-
 /* The nominal values of the uncertain keys are those every scene of the matrix shares: the
  * cushion, the ambient and the standard's ground friction (keys that differ from scene to scene
  * are relative factors, uncert.c). */
@@ -516,7 +434,8 @@ static cu_status load_uncertainty(const cu_ynode *cn, cu_case *cs, cu_error *err
         cal = calloc(1, sizeof *cal);
         if (!cal)
             return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (model)");
-        st = load_model(&mn, cs, cal, err);
+        st = cu_model_ref_load(&mn, cs->path, cs->cushion_path, &cs->cushion, cs->model_path, sizeof cs->model_path, cal,
+                               err);
     }
     if (!st && cu_ynode_present(&un)) {
         cu_scene *base = calloc(1, sizeof *base);
@@ -533,8 +452,20 @@ static cu_status load_uncertainty(const cu_ynode *cn, cu_case *cs, cu_error *err
         }
         free(base);
     }
+    if (!st && cal && !cs->uncert) {
+        cs->uncert = calloc(1, sizeof *cs->uncert);
+        if (!cs->uncert)
+            st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (uncertainty)");
+        else
+            cu_uncert_defaults(cs->uncert);
+        if (!st) {
+            snprintf(cs->uncert->path, sizeof cs->uncert->path, "%s", cs->path);
+            cs->uncert->line = mn.line;
+            cs->uncert->column = mn.column;
+        }
+    }
     if (!st && cal)
-        st = add_model_params(&mn, cs, cal, err);
+        st = cu_model_ref_add_uncert(&mn, cal, cs->uncert, err);
     if (cal) {
         cu_calibrated_free(cal);
         free(cal);

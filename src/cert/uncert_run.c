@@ -114,9 +114,7 @@ static int deciding(const cu_standard *std, int l)
 typedef struct {
     evaluator *ev;
     int limit;
-    double lo[CU_UNC_MAX_PARAMS], hi[CU_UNC_MAX_PARAMS];
     cu_unc_scene *out;
-    nlopt_opt opt;
 } local_ctx;
 
 static void note_point(cu_unc_scene *s, const cu_standard *std, const double *x, int n, const outcome *o)
@@ -136,29 +134,81 @@ static void note_point(cu_unc_scene *s, const cu_standard *std, const double *x,
     (void)std;
 }
 
-static double local_obj(unsigned n, const double *z, double *grad, void *data)
+static double local_obj(const double *x, void *data, int *stop)
+{
+    local_ctx *c = data;
+    outcome o;
+    evaluate(c->ev, x, &o);
+    note_point(c->out, c->ev->cert->cs->std, x, c->ev->u->n, &o);
+    if (c->out->robust_fail > 0)
+        *stop = 1; /* a FAIL is proved: searching on cannot change the verdict */
+    double r = o.reserve[c->limit];
+    return isfinite(r) ? r : -1e30; /* a point without a result is as bad as it gets */
+}
+
+/* ---- the local search, shared with adapt (uncert_run.h) ----------------------------------- */
+
+typedef struct {
+    const cu_uncert *u;
+    double lo[CU_UNC_MAX_PARAMS], hi[CU_UNC_MAX_PARAMS];
+    cu_unc_local_fn f;
+    void *ctx;
+    nlopt_opt opt;
+    int evals;
+} search_ctx;
+
+/* NLopt sees the box scaled to [0, 1]^n: one step size and tolerance fits every parameter */
+static double search_obj(unsigned n, const double *z, double *grad, void *data)
 {
     (void)grad;
-    local_ctx *c = data;
+    search_ctx *c = data;
     double x[CU_UNC_MAX_PARAMS];
     for (unsigned i = 0; i < n; i++)
         x[i] = c->lo[i] + z[i] * (c->hi[i] - c->lo[i]);
-    outcome o;
-    evaluate(c->ev, x, &o);
-    note_point(c->out, c->ev->cert->cs->std, x, (int)n, &o);
-    if (c->out->robust_fail > 0)
-        nlopt_force_stop(c->opt); /* a FAIL is proved: searching on cannot change the verdict */
-    double r = o.reserve[c->limit];
-    return isfinite(r) ? r : -1e30; /* a point without a result is as bad as it gets */
+    int stop = 0;
+    double y = c->f(x, c->ctx, &stop);
+    c->evals++;
+    if (stop)
+        nlopt_force_stop(c->opt);
+    return isnan(y) ? -1e30 : y;
+}
+
+int cu_unc_local_search(const cu_uncert *u, const double *x0, int maxeval, cu_unc_local_fn f, void *ctx)
+{
+    int n = u->n, L = u->robust_levels > 1 ? u->robust_levels : 2;
+    if (n < 1 || maxeval <= 0)
+        return 0;
+    search_ctx c = {.u = u, .f = f, .ctx = ctx};
+    double z[CU_UNC_MAX_PARAMS], zl[CU_UNC_MAX_PARAMS], zu[CU_UNC_MAX_PARAMS], step[CU_UNC_MAX_PARAMS];
+    for (int i = 0; i < n; i++) {
+        cu_uparam_box(u, i, &c.lo[i], &c.hi[i]);
+        z[i] = c.hi[i] > c.lo[i] ? (x0[i] - c.lo[i]) / (c.hi[i] - c.lo[i]) : 0.0;
+        z[i] = fmin(fmax(z[i], 0.0), 1.0);
+        zl[i] = 0.0;
+        zu[i] = 1.0;
+        step[i] = 0.5 / (double)(L - 1); /* half a grid cell: the grid's worst point is the start */
+    }
+    nlopt_opt opt = nlopt_create(n >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA, (unsigned)n);
+    if (!opt)
+        return 0;
+    c.opt = opt;
+    nlopt_set_lower_bounds(opt, zl);
+    nlopt_set_upper_bounds(opt, zu);
+    nlopt_set_min_objective(opt, search_obj, &c);
+    nlopt_set_initial_step(opt, step);
+    nlopt_set_maxeval(opt, maxeval);
+    nlopt_set_xtol_abs1(opt, 1e-4);
+    double fz;
+    nlopt_optimize(opt, z, &fz); /* every point it visits is f's to record */
+    nlopt_destroy(opt);
+    return c.evals;
 }
 
 static void robust_search(evaluator *ev, cu_unc_scene *s)
 {
     const cu_uncert *u = ev->u;
     int n = u->n, L = u->robust_levels;
-    double lo[CU_UNC_MAX_PARAMS], hi[CU_UNC_MAX_PARAMS], x[CU_UNC_MAX_PARAMS];
-    for (int i = 0; i < n; i++)
-        cu_uparam_box(u, i, &lo[i], &hi[i]);
+    double x[CU_UNC_MAX_PARAMS];
     long total = 1;
     for (int i = 0; i < n; i++)
         total *= L;
@@ -191,28 +241,9 @@ static void robust_search(evaluator *ev, cu_unc_scene *s)
         if (isinf(k->worst_reserve))
             continue; /* never applicable */
         local_ctx lc = {.ev = ev, .limit = k->limit, .out = s};
-        double z[CU_UNC_MAX_PARAMS], zl[CU_UNC_MAX_PARAMS], zu[CU_UNC_MAX_PARAMS], step[CU_UNC_MAX_PARAMS];
-        for (int i = 0; i < n; i++) {
-            lc.lo[i] = lo[i];
-            lc.hi[i] = hi[i];
-            z[i] = hi[i] > lo[i] ? (k->worst_x[i] - lo[i]) / (hi[i] - lo[i]) : 0.0;
-            zl[i] = 0.0;
-            zu[i] = 1.0;
-            step[i] = 0.5 / (double)(L - 1);
-        }
-        nlopt_opt opt = nlopt_create(n >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA, (unsigned)n);
-        if (!opt)
-            continue;
-        nlopt_set_lower_bounds(opt, zl);
-        nlopt_set_upper_bounds(opt, zu);
-        lc.opt = opt;
-        nlopt_set_min_objective(opt, local_obj, &lc);
-        nlopt_set_initial_step(opt, step);
-        nlopt_set_maxeval(opt, u->robust_local_evals);
-        nlopt_set_xtol_abs1(opt, 1e-4);
-        double f;
-        nlopt_optimize(opt, z, &f); /* every point it visits is recorded by note_point */
-        nlopt_destroy(opt);
+        double x0[CU_UNC_MAX_PARAMS];
+        memcpy(x0, k->worst_x, sizeof x0); /* note_point moves worst_x while the search runs */
+        cu_unc_local_search(u, x0, u->robust_local_evals, local_obj, &lc); /* note_point records each point */
     }
 }
 

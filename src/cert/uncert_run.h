@@ -82,6 +82,15 @@ typedef struct cu_unc_result {
     double wall_s;
 } cu_unc_result;
 
+/* The robust rule's local search, for certify's criteria and adapt's (adapt_uncert.c): a bounded
+ * local minimisation of f over the robust box of u from x0 (NLopt BOBYQA, COBYLA in one
+ * dimension, on the box scaled to [0, 1]^n; initial step half a grid cell of robust_levels), at
+ * most maxeval evaluations.  f returns the value to minimise (NaN counts as -1e30: a point without
+ * a result is the worst) and sets *stop to end the search (a FAIL that nothing can undo); it
+ * records what it needs of every point.  Returns the number of evaluations. */
+typedef double (*cu_unc_local_fn)(const double *x, void *ctx, int *stop);
+int cu_unc_local_search(const cu_uncert *u, const double *x0, int maxeval, cu_unc_local_fn f, void *ctx);
+
 /* cert must have been run (cu_certify_run).  cu_unc_result_free() afterwards. */
 cu_status cu_uncert_run(const cu_certification *cert, const cu_uncert *u, int jobs, cu_unc_result *res,
                         cu_error *err);
