@@ -38,6 +38,7 @@
 #define CU_ADAPT_MAX_AREAS 32 /* along each axis */
 #define CU_ADAPT_MAX_MAP 101  /* map points along each axis */
 #define CU_ADAPT_UNC_MAX_POINTS 65 /* parameter points per area: nominal + levels^n (adapt_uncert.h) */
+#define CU_ADAPT_UNC_MAX_EXTRA 8   /* parameter points the local search may add to an area (adapt_uncert.h) */
 
 typedef struct {
     char path[CU_PATH_MAX];

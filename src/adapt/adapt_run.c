@@ -199,12 +199,15 @@ cu_status cu_adapt_compute_table(const cu_adapt_case *c, cu_adapt_table *t, int 
     t->sims_total = t->passive.opt.sims;
     for (int i = 0; i < na; i++)
         t->sims_total += t->areas[i].r.sims;
+    if ((st = cu_adapt_unc_table_finish(t, err))) /* hook: the table keeps the points inspected below */
+        return st;
     st = inspect_table(&c->base.cushion, t, jobs, err);
     /* hook: with parameter uncertainty the inspector also sees the cushion of every parameter
-     * point (adapt_uncert.h); the nominal one (point 0) was inspected above */
-    for (int k = 1; !st && k < cu_adapt_unc_n_points(&c->uncert); k++) {
+     * point, those the local search added too (adapt_uncert.h); the nominal one (point 0) was
+     * inspected above */
+    for (int k = 1; !st && k < cu_adapt_unc_n_inspected(t->unc); k++) {
         cu_cushion ck;
-        if (!(st = cu_adapt_unc_cushion(c, k, &ck, err)))
+        if (!(st = cu_adapt_unc_cushion(c, t->unc, k, &ck, err)))
             st = inspect_table(&ck, t, jobs, err);
     }
     return st;

@@ -95,7 +95,116 @@ cu_status cu_adapt_table_init(cu_adapt_table *t, const cu_adapt_case *c, int K, 
             a->box.v_hi = a->v_hi + t->epsilon_m_s;
             a->r.box = a->box;
         }
+    if (c->uncert.n > 0) {
+        int oom = 0;
+        t->pbox = cu_adapt_pbox_from_case(c, &oom);
+        if (oom)
+            return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter box)");
+    }
     return CU_OK;
+}
+
+/* ---- the parameter box ------------------------------------------------------------------- */
+
+cu_adapt_pbox *cu_adapt_pbox_from_case(const cu_adapt_case *c, int *oom)
+{
+    *oom = 0;
+    if (c->uncert.n <= 0)
+        return NULL;
+    cu_adapt_pbox *b = calloc(1, sizeof *b);
+    if (!b) {
+        *oom = 1;
+        return NULL;
+    }
+    b->u = c->uncert;
+    snprintf(b->model_path, sizeof b->model_path, "%s", c->model_path);
+    snprintf(b->model_sha256, sizeof b->model_sha256, "%s", c->model_sha256);
+    b->model_n = c->model_n;
+    memcpy(b->model_param, c->model_param, sizeof b->model_param);
+    memcpy(b->model_value, c->model_value, sizeof b->model_value);
+    return b;
+}
+
+void cu_adapt_pbox_free(cu_adapt_pbox *b)
+{
+    if (b)
+        free(b->points);
+    free(b);
+}
+
+static int pdiff(double a, double b)
+{
+    if (isnan(a) || isnan(b))
+        return isnan(a) != isnan(b);
+    if (isinf(a) || isinf(b))
+        return a != b;
+    return fabs(a - b) > 1e-12 * fmax(1.0, fmax(fabs(a), fabs(b)));
+}
+
+int cu_adapt_pbox_differs(const cu_adapt_pbox *a, const cu_adapt_pbox *b, char *msg, size_t size)
+{
+    if (!a || !b) {
+        if (!a && !b)
+            return 0;
+        snprintf(msg, size, "%s", a ? "the table has a parameter box, the case none"
+                                    : "the case has a parameter box (uncertainty: or model:), the table none");
+        return -1;
+    }
+    const cu_uncert *u = &a->u, *v = &b->u;
+    if (u->n != v->n) {
+        snprintf(msg, size, "%d uncertain parameters against %d", u->n, v->n);
+        return -1;
+    }
+    for (int i = 0; i < u->n; i++) {
+        const cu_uparam *p = &u->p[i], *q = &v->p[i];
+        double plo, phi, qlo, qhi;
+        cu_uparam_box(u, i, &plo, &phi);
+        cu_uparam_box(v, i, &qlo, &qhi);
+        if (strcmp(p->key, q->key)) {
+            snprintf(msg, size, "parameter %d is %s against %s", i + 1, p->key, q->key);
+            return -1;
+        }
+        if (p->dist != q->dist || p->relative != q->relative || pdiff(p->a, q->a) || pdiff(p->b, q->b) ||
+            pdiff(p->lo, q->lo) || pdiff(p->hi, q->hi) || p->lo_given != q->lo_given || p->hi_given != q->hi_given) {
+            snprintf(msg, size, "%s: another distribution (%s %.6g, %.6g on [%.6g, %.6g] against %s %.6g, %.6g on "
+                     "[%.6g, %.6g])", p->key, cu_dist_kind_name(p->dist), p->mean, p->sd, p->lo, p->hi,
+                     cu_dist_kind_name(q->dist), q->mean, q->sd, q->lo, q->hi);
+            return -1;
+        }
+        if (pdiff(plo, qlo) || pdiff(phi, qhi)) {
+            snprintf(msg, size, "%s: box [%.6g, %.6g] against [%.6g, %.6g]", p->key, plo, phi, qlo, qhi);
+            return -1;
+        }
+        if (pdiff(p->nominal, q->nominal)) {
+            snprintf(msg, size, "%s: nominal %.9g against %.9g", p->key, p->nominal, q->nominal);
+            return -1;
+        }
+        for (int j = 0; j < u->n; j++)
+            if (pdiff(u->corr[i][j], v->corr[i][j])) {
+                snprintf(msg, size, "correlation of %s and %s: %.6g against %.6g", p->key, u->p[j].key,
+                         u->corr[i][j], v->corr[i][j]);
+                return -1;
+            }
+    }
+    if (u->robust_levels != v->robust_levels || u->robust_local_evals != v->robust_local_evals ||
+        pdiff(u->robust_tail, v->robust_tail)) {
+        snprintf(msg, size, "robust search: %d levels, %d local evaluations, tail %.3g against %d, %d, %.3g",
+                 u->robust_levels, u->robust_local_evals, u->robust_tail, v->robust_levels, v->robust_local_evals,
+                 v->robust_tail);
+        return -1;
+    }
+    if (strcmp(a->model_sha256, b->model_sha256) || a->model_n != b->model_n) {
+        snprintf(msg, size, "calibrated model %s%.16s against %s%.16s", a->model_sha256[0] ? "SHA-256 " : "none",
+                 a->model_sha256, b->model_sha256[0] ? "SHA-256 " : "none", b->model_sha256);
+        return -1;
+    }
+    for (int j = 0; j < a->model_n; j++)
+        if (a->model_param[j] != b->model_param[j] || pdiff(a->model_value[j], b->model_value[j])) {
+            snprintf(msg, size, "fitted %s %.9g against %.9g", cu_cal_param_name(a->model_param[j]),
+                     a->model_value[j], b->model_value[j]);
+            return -1;
+        }
+    return 0;
 }
 
 void cu_adapt_table_free(cu_adapt_table *t)
@@ -104,6 +213,8 @@ void cu_adapt_table_free(cu_adapt_table *t)
     t->areas = NULL;
     free(t->unc); /* parameter uncertainty: one allocation (adapt_uncert.c) */
     t->unc = NULL;
+    cu_adapt_pbox_free(t->pbox);
+    t->pbox = NULL;
 }
 
 void cu_adapt_table_scene(const cu_adapt_table *t, const cu_cushion *cushion, cu_scene *s)
@@ -254,6 +365,74 @@ static void weval(FILE *f, int ind, const char *key, const cu_adapt_eval *e)
 
 static const char *tf(int b) { return b ? "true" : "false"; }
 
+/* `parameter_uncertainty:` -- the box every setting holds over, with what it rests on; the
+ * numbers with 17 digits, so that the box read back is the box adapt searched (bit for bit). */
+static void wpbox(FILE *f, const cu_adapt_pbox *b)
+{
+    const cu_uncert *u = &b->u;
+    fputs("  parameter_uncertainty:\n", f);
+    fprintf(f, "    robust: {levels: %d, local_evaluations: %d, tail: ", u->robust_levels, u->robust_local_evals);
+    wnum(f, u->robust_tail);
+    fputs("}\n    parameters:\n", f);
+    for (int i = 0; i < u->n; i++) {
+        const cu_uparam *p = &u->p[i];
+        double lo, hi;
+        cu_uparam_box(u, i, &lo, &hi);
+        fputs("      - {key: ", f);
+        wstr(f, p->key);
+        fputs(", unit: ", f);
+        wstr(f, p->unit);
+        fprintf(f, ", distribution: %s, relative: %s, a: ", cu_dist_kind_name(p->dist), tf(p->relative));
+        wnum(f, p->a);
+        fputs(", b: ", f);
+        wnum(f, p->b);
+        fputs(", mean: ", f);
+        wnum(f, p->mean);
+        fputs(", sd: ", f);
+        wnum(f, p->sd);
+        fputs(", min: ", f);
+        wnum(f, p->lo);
+        fputs(", max: ", f);
+        wnum(f, p->hi);
+        fprintf(f, ", min_given: %s, max_given: %s, nominal: ", tf(p->lo_given), tf(p->hi_given));
+        wnum(f, p->nominal);
+        fputs(", box: ", f);
+        double bx[2] = {lo, hi};
+        wlist(f, bx, 2);
+        fprintf(f, ", provenance: %s, reason: ", cu_uprov_name(p->prov));
+        wstr(f, p->reason);
+        fputs("}\n", f);
+    }
+    fputs("    correlation:\n", f);
+    for (int i = 0; i < u->n; i++) {
+        fputs("      - ", f);
+        wlist(f, u->corr[i], u->n);
+        fputc('\n', f);
+    }
+    if (b->model_path[0]) {
+        fputs("    model:\n      file: ", f);
+        wstr(f, b->model_path);
+        fputs("\n      sha256: ", f);
+        wstr(f, b->model_sha256);
+        fputs("\n      fitted:\n", f);
+        for (int j = 0; j < b->model_n; j++) {
+            fprintf(f, "        - {parameter: %s, value: ", cu_cal_param_name(b->model_param[j]));
+            wnum(f, b->model_value[j]);
+            fputs("}\n", f);
+        }
+    } else {
+        fputs("    model: null\n", f);
+    }
+    /* the points the settings were inspected at: nominal and grid (they follow from the box), then
+     * those the local search added */
+    fprintf(f, "    grid_points: %d\n    points:\n", b->n_grid_points);
+    for (int k = 0; k < b->n_points; k++) {
+        fputs("      - ", f);
+        wlist(f, b->points + (size_t)k * (size_t)u->n, u->n);
+        fputc('\n', f);
+    }
+}
+
 cu_status cu_adapt_table_write(FILE *f, const cu_adapt_table *t, cu_error *err)
 {
     (void)err;
@@ -384,6 +563,8 @@ cu_status cu_adapt_table_write(FILE *f, const cu_adapt_table *t, cu_error *err)
     fprintf(f, "    final_check: {safe: %s, backoffs: %d}\n", tf(p->opt.final_safe), p->opt.backoffs);
     fprintf(f, "    simulations: %ld\n", p->opt.sims);
     fprintf(f, "  simulations_total: %ld\n", t->sims_total);
+    if (t->pbox)
+        wpbox(f, t->pbox);
     fputs("  areas:\n", f);
     int n = t->n_mass_areas * t->n_vel_areas;
     for (int i = 0; i < n; i++) {
@@ -735,13 +916,213 @@ static cu_status read_area(const cu_ynode *n, const cu_adapt_table *t, cu_adapt_
     return CU_OK;
 }
 
-static cu_status read_table(const cu_ydoc *doc, cu_adapt_table *t, cu_error *err)
+/* ---- reading the parameter box ------------------------------------------------------------ */
+
+static int slot_of(const char *key)
+{
+    for (size_t i = 0; cu_uparam_key(i); i++)
+        if (!strcmp(cu_uparam_key(i), key))
+            return (int)i;
+    return -1;
+}
+
+static int near_rel(double a, double b) { return fabs(a - b) <= 1e-12 * fmax(1.0, fmax(fabs(a), fabs(b))); }
+
+/* One parameter as wpbox wrote it.  Everything a hand edit could make inconsistent is checked:
+ * the box must follow from the distribution, the nominal lie in it. */
+static cu_status rparam(const cu_ynode *it, const cu_uncert *u, cu_uparam *p, cu_error *err)
+{
+    static const char *const keys[] = {"key", "unit", "distribution", "relative", "a", "b", "mean", "sd", "min",
+                                       "max", "min_given", "max_given", "nominal", "box", "provenance", "reason",
+                                       NULL};
+    static const char *const dists[] = {"uniform", "normal", "lognormal", NULL};
+    static const char *const provs[] = {"measured", "calibrated", "assumed", NULL};
+    memset(p, 0, sizeof *p);
+    p->line = it->line;
+    p->column = it->column;
+    TRY(cu_ynode_expect(it, CU_YMAPPING, err));
+    TRY(cu_ymap_check_keys(it, keys, err));
+    TRY(rstr(it, "key", p->key, sizeof p->key, err));
+    if ((p->slot = slot_of(p->key)) < 0 || strncmp(p->key, "cushion.", 8) != 0)
+        return cu_ynode_error(it, err, "'%s' is not a parameter of the cushion that can be uncertain", p->key);
+    TRY(rstr(it, "unit", p->unit, sizeof p->unit, err));
+    int d, pv;
+    TRY(cu_ymap_enum(it, "distribution", CU_REQUIRED, dists, &d, err));
+    TRY(cu_ymap_enum(it, "provenance", CU_REQUIRED, provs, &pv, err));
+    p->dist = (cu_dist_kind)d;
+    p->prov = (cu_uprov)pv;
+    TRY(cu_ymap_bool(it, "relative", CU_REQUIRED, &p->relative, err));
+    TRY(cu_ymap_bool(it, "min_given", CU_REQUIRED, &p->lo_given, err));
+    TRY(cu_ymap_bool(it, "max_given", CU_REQUIRED, &p->hi_given, err));
+    TRY(rnum(it, "a", &p->a, err));
+    TRY(rnum(it, "b", &p->b, err));
+    TRY(rnum(it, "mean", &p->mean, err));
+    TRY(rnum(it, "sd", &p->sd, err));
+    TRY(rnum(it, "min", &p->lo, err));
+    TRY(rnum(it, "max", &p->hi, err));
+    TRY(rnum(it, "nominal", &p->nominal, err));
+    TRY(rstr(it, "reason", p->reason, sizeof p->reason, err));
+    double box[2];
+    TRY(rlist(it, "box", box, 2, err));
+    /* null is an open side */
+    if (isnan(p->lo))
+        p->lo = -INFINITY;
+    if (isnan(p->hi))
+        p->hi = INFINITY;
+    if ((p->lo_given && !isfinite(p->lo)) || (p->hi_given && !isfinite(p->hi)) || !(p->hi > p->lo))
+        return cu_ynode_error(it, err, "%s: expected min < max (a given side finite)", p->key);
+    if (!isfinite(p->a) || !isfinite(p->b) || (p->dist != CU_DIST_UNIFORM && !(p->b > 0)) ||
+        (p->dist == CU_DIST_UNIFORM && (p->a != p->lo || p->b != p->hi || !p->lo_given || !p->hi_given)))
+        return cu_ynode_error(it, err, "%s: the distribution's parameters a, b are not those of a %s distribution",
+                              p->key, dists[d]);
+    if (!(p->nominal >= p->lo && p->nominal <= p->hi))
+        return cu_ynode_error(it, err, "%s: the nominal value %.9g is outside [%.9g, %.9g]", p->key, p->nominal, p->lo,
+                              p->hi);
+    /* the box as the program computes it from the distribution, not as the file says */
+    cu_uncert one = *u;
+    one.n = 1;
+    one.p[0] = *p;
+    double lo, hi;
+    cu_uparam_box(&one, 0, &lo, &hi);
+    if (!near_rel(lo, box[0]) || !near_rel(hi, box[1]))
+        return cu_ynode_error(it, err, "%s: the box [%.9g, %.9g] does not follow from the distribution ([%.9g, %.9g])",
+                              p->key, box[0], box[1], lo, hi);
+    return CU_OK;
+}
+
+static cu_status rpbox(const cu_ynode *n, const char *path, int n_areas, cu_adapt_pbox *b, cu_error *err)
+{
+    static const char *const keys[] = {"robust", "parameters", "correlation", "model", "grid_points", "points", NULL};
+    static const char *const rkeys[] = {"levels", "local_evaluations", "tail", NULL};
+    static const char *const mkeys[] = {"file", "sha256", "fitted", NULL};
+    static const char *const fkeys[] = {"parameter", "value", NULL};
+    cu_uncert *u = &b->u;
+    cu_uncert_defaults(u);
+    snprintf(u->path, sizeof u->path, "%s", path);
+    u->line = n->line;
+    u->column = n->column;
+    TRY(cu_ynode_expect(n, CU_YMAPPING, err));
+    TRY(cu_ymap_check_keys(n, keys, err));
+    cu_ynode r, m, ps, c;
+    TRY(rmap(n, "robust", rkeys, &r, err));
+    long lv, le;
+    TRY(cu_ymap_int(&r, "levels", CU_REQUIRED, 2, CU_ADAPT_UNC_MAX_POINTS - 1, &lv, err));
+    TRY(cu_ymap_int(&r, "local_evaluations", CU_REQUIRED, 0, 100000, &le, err));
+    u->robust_levels = (int)lv;
+    u->robust_local_evals = (int)le;
+    TRY(rnum(&r, "tail", &u->robust_tail, err));
+    if (!(u->robust_tail > 0 && u->robust_tail < 0.5))
+        return cu_ynode_error(&r, err, "expected a tail in (0, 0.5), got %g", u->robust_tail);
+    TRY(cu_ymap_get(n, "parameters", CU_REQUIRED, &ps, err));
+    TRY(cu_ynode_expect(&ps, CU_YSEQUENCE, err));
+    size_t np = cu_yseq_size(&ps);
+    if (np < 1 || np > CU_UNC_MAX_PARAMS)
+        return cu_ynode_error(&ps, err, "expected 1 to %d parameters, got %zu", CU_UNC_MAX_PARAMS, np);
+    for (size_t i = 0; i < np; i++) {
+        cu_ynode it = cu_yseq_item(&ps, i);
+        TRY(rparam(&it, u, &u->p[i], err));
+        for (size_t j = 0; j < i; j++)
+            if (u->p[j].slot == u->p[i].slot)
+                return cu_ynode_error(&it, err, "'%s' is listed twice", u->p[i].key);
+        u->n = (int)i + 1;
+    }
+    TRY(cu_ymap_get(n, "correlation", CU_REQUIRED, &c, err));
+    TRY(cu_ynode_expect(&c, CU_YSEQUENCE, err));
+    if ((int)cu_yseq_size(&c) != u->n)
+        return cu_ynode_error(&c, err, "expected a %d x %d correlation matrix", u->n, u->n);
+    for (int i = 0; i < u->n; i++) {
+        cu_ynode row = cu_yseq_item(&c, (size_t)i);
+        TRY(cu_ynode_expect(&row, CU_YSEQUENCE, err));
+        if ((int)cu_yseq_size(&row) != u->n)
+            return cu_ynode_error(&row, err, "expected %d numbers, got %d", u->n, (int)cu_yseq_size(&row));
+        for (int j = 0; j < u->n; j++) {
+            cu_ynode x = cu_yseq_item(&row, (size_t)j);
+            TRY(cu_ynode_number(&x, CU_ANY, &u->corr[i][j], err));
+        }
+    }
+    for (int i = 0; i < u->n; i++)
+        for (int j = 0; j < u->n; j++) {
+            double rho = u->corr[i][j];
+            if (i == j ? rho != 1.0 : !(fabs(rho) < 1.0) || rho != u->corr[j][i])
+                return cu_ynode_error(&c, err, "not a correlation matrix at [%d, %d]", i + 1, j + 1);
+            if (i != j && rho != 0.0)
+                u->correlated = 1;
+        }
+    TRY(cu_uncert_finish(u, err));
+    TRY(cu_ymap_get(n, "model", CU_OPTIONAL, &m, err));
+    if (cu_ynode_kind(&m) == CU_YMAPPING) {
+        TRY(cu_ymap_check_keys(&m, mkeys, err));
+        TRY(rstr(&m, "file", b->model_path, sizeof b->model_path, err));
+        TRY(rstr(&m, "sha256", b->model_sha256, sizeof b->model_sha256, err));
+        cu_ynode fl;
+        TRY(cu_ymap_get(&m, "fitted", CU_REQUIRED, &fl, err));
+        TRY(cu_ynode_expect(&fl, CU_YSEQUENCE, err));
+        if (cu_yseq_size(&fl) < 1 || cu_yseq_size(&fl) > CU_CAL_NPARAM)
+            return cu_ynode_error(&fl, err, "expected 1 to %d fitted parameters", CU_CAL_NPARAM);
+        for (size_t j = 0; j < cu_yseq_size(&fl); j++) {
+            cu_ynode it = cu_yseq_item(&fl, j);
+            TRY(cu_ynode_expect(&it, CU_YMAPPING, err));
+            TRY(cu_ymap_check_keys(&it, fkeys, err));
+            char name[64];
+            TRY(rstr(&it, "parameter", name, sizeof name, err));
+            int k = -1;
+            for (int q = 0; q < CU_CAL_NPARAM; q++)
+                if (!strcmp(name, cu_cal_param_name((cu_cal_param)q)))
+                    k = q;
+            if (k < 0)
+                return cu_ynode_error(&it, err, "unknown fitted parameter '%s'", name);
+            b->model_param[j] = (cu_cal_param)k;
+            TRY(rnum(&it, "value", &b->model_value[j], err));
+            if (!isfinite(b->model_value[j]) || !(b->model_value[j] > 0))
+                return cu_ynode_error(&it, err, "expected a positive fitted value");
+            b->model_n = (int)j + 1;
+        }
+    } else if (cu_ynode_kind(&m) != CU_YNULL && cu_ynode_kind(&m) != CU_YABSENT) {
+        return cu_ynode_error(&m, err, "expected the calibrated model (file, sha256, fitted) or null");
+    }
+    long ng;
+    int max_points = CU_ADAPT_UNC_MAX_POINTS + n_areas * CU_ADAPT_UNC_MAX_EXTRA;
+    TRY(cu_ymap_int(n, "grid_points", CU_REQUIRED, 1, max_points, &ng, err));
+    b->n_grid_points = (int)ng;
+    cu_ynode pl;
+    TRY(cu_ymap_get(n, "points", CU_REQUIRED, &pl, err));
+    TRY(cu_ynode_expect(&pl, CU_YSEQUENCE, err));
+    int npts = (int)cu_yseq_size(&pl);
+    if (npts < b->n_grid_points || npts > max_points)
+        return cu_ynode_error(&pl, err, "expected %d to %d parameter points, got %d", b->n_grid_points, max_points,
+                              npts);
+    b->points = calloc((size_t)npts * (size_t)u->n, sizeof *b->points);
+    if (!b->points)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter points)");
+    b->n_points = npts;
+    for (int k = 0; k < npts; k++) {
+        cu_ynode it = cu_yseq_item(&pl, (size_t)k);
+        double *x = b->points + (size_t)k * (size_t)u->n;
+        TRY(cu_ynode_expect(&it, CU_YSEQUENCE, err));
+        if ((int)cu_yseq_size(&it) != u->n)
+            return cu_ynode_error(&it, err, "expected %d numbers, got %d", u->n, (int)cu_yseq_size(&it));
+        for (int i = 0; i < u->n; i++) {
+            cu_ynode xi = cu_yseq_item(&it, (size_t)i);
+            TRY(cu_ynode_number(&xi, CU_ANY, &x[i], err));
+            double lo, hi;
+            cu_uparam_box(u, i, &lo, &hi);
+            /* the nominal point may lie outside the robust box of an open distribution: its support */
+            if (!(x[i] >= fmin(lo, u->p[i].nominal) - 1e-12 * fabs(lo) &&
+                  x[i] <= fmax(hi, u->p[i].nominal) + 1e-12 * fabs(hi)))
+                return cu_ynode_error(&xi, err, "%s = %.9g is outside the box [%.9g, %.9g]", u->p[i].key, x[i], lo,
+                                      hi);
+        }
+    }
+    return CU_OK;
+}
+
+static cu_status read_table(const cu_ydoc *doc, const char *path, cu_adapt_table *t, cu_error *err)
 {
     static const char *const root_keys[] = {"adaptation_table", NULL};
     static const char *const keys[] = {"format", "name", "program", "provenance", "cushion", "ambient", "limits",
                                        "scene", "solver", "optimiser", "domain", "estimation_error",
                                        "lookup_rule", "areas_grid", "mass_edges_kg", "velocity_edges_m_s",
-                                       "passive", "simulations_total", "areas", NULL};
+                                       "passive", "simulations_total", "parameter_uncertainty", "areas", NULL};
     static const char *const prog_keys[] = {"name", "version", NULL};
     static const char *const prov_keys[] = {"case", "cushion", "standard", NULL};
     static const char *const file_keys[] = {"file", "sha256", NULL};
@@ -933,6 +1314,14 @@ static cu_status read_table(const cu_ydoc *doc, cu_adapt_table *t, cu_error *err
         t->areas[ix] = tmp;
     }
     free(seen);
+    cu_ynode pu;
+    if (!st)
+        st = cu_ymap_get(&a, "parameter_uncertainty", CU_OPTIONAL, &pu, err);
+    if (!st && cu_ynode_present(&pu)) {
+        if (!(t->pbox = calloc(1, sizeof *t->pbox)))
+            return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter box)");
+        st = rpbox(&pu, path, na, t->pbox, err);
+    }
     return st;
 }
 
@@ -941,7 +1330,7 @@ cu_status cu_adapt_table_read(const char *path, cu_adapt_table *t, cu_error *err
     memset(t, 0, sizeof *t);
     cu_ydoc *doc = NULL;
     TRY(cu_yaml_load(path, NULL, &doc, err));
-    cu_status st = read_table(doc, t, err);
+    cu_status st = read_table(doc, path, t, err);
     cu_yaml_free(doc);
     if (st)
         cu_adapt_table_free(t);

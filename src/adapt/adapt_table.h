@@ -20,9 +20,11 @@
 
 #include "adapt.h"
 #include "adapt_case.h"
+#include "calibrate.h"
 #include "case.h"
 #include "config.h"
 #include "error.h"
+#include "uncert.h"
 
 #define CU_ADAPT_TABLE_FORMAT 1
 
@@ -38,6 +40,24 @@ typedef struct {
     double mass_kg, velocity_m_s;
     cu_adapt_optimum opt;
 } cu_adapt_passive;
+
+/* The parameter box of a table made with parameter uncertainty (adapt_uncert.h), as written in
+ * the table (`parameter_uncertainty:`) and read back: every uncertain parameter with its
+ * distribution, box and provenance, the calibrated model when the case named one, and every
+ * parameter point the printed settings were inspected at -- what `cushion verify` checks each
+ * area over (adapt_verify.h). */
+typedef struct {
+    cu_uncert u;                    /* parameters, distributions, correlations, robust levels (uncert.h);
+                                     * nominal values as in the case (the fitted cushion's) */
+    char model_path[CU_PATH_MAX];   /* the case's `model:` file, "" when none */
+    char model_sha256[65];
+    int model_n;                    /* fitted values, applied to the cushion file as calibrate did */
+    cu_cal_param model_param[CU_CAL_NPARAM];
+    double model_value[CU_CAL_NPARAM];
+    int n_points;                   /* the inspected parameter points: nominal, grid, then those the */
+    int n_grid_points;              /*   local search added (n_grid_points = nominal + grid) */
+    double *points;                 /* n_points x u.n (SI, the parameters' order) */
+} cu_adapt_pbox;
 
 typedef struct {
     int format;
@@ -72,6 +92,8 @@ typedef struct {
     /* parameter uncertainty of the cushion (adapt_uncert.h): where each area's worst case lies in
      * the parameter box; NULL without an `uncertainty:` block (and in a table read back) */
     struct cu_adapt_unc *unc;
+    /* the parameter box, written into the table and read back (NULL: made without uncertainty) */
+    cu_adapt_pbox *pbox;
 } cu_adapt_table;
 
 /* Set up an empty table for a case: header, provenance, domain, edges and the areas' bounds
@@ -85,6 +107,15 @@ void cu_adapt_table_scene(const cu_adapt_table *t, const cu_cushion *cushion, cu
 
 /* Does this cushion match the table's (vent range, size)?  0 yes; -1 no, with the reason in msg. */
 int cu_adapt_table_cushion_matches(const cu_adapt_table *t, const cu_cushion *c, char *msg, size_t size);
+
+/* Do two parameter boxes state the same uncertainty (parameters, distributions, boxes, nominal
+ * values, correlations, levels, model)?  0 yes; -1 no, the first difference in msg.  Either may be
+ * NULL (no box). */
+int cu_adapt_pbox_differs(const cu_adapt_pbox *a, const cu_adapt_pbox *b, char *msg, size_t size);
+/* A box from an adaptation case (its uncertainty and model; no points).  NULL without parameters
+ * or out of memory (*oom set). */
+cu_adapt_pbox *cu_adapt_pbox_from_case(const cu_adapt_case *c, int *oom);
+void cu_adapt_pbox_free(cu_adapt_pbox *b); /* NULL is allowed */
 
 cu_status cu_adapt_table_write(FILE *fp, const cu_adapt_table *t, cu_error *err);
 cu_status cu_adapt_table_save(const char *path, const cu_adapt_table *t, cu_error *err); /* atomic */

@@ -38,17 +38,11 @@ void cu_adapt_unc_scene(const cu_uncert *u, const double *x, const cu_scene *bas
         cu_uparam_apply(&u->p[i], out, x[i]);
 }
 
-cu_status cu_adapt_unc_cushion(const cu_adapt_case *c, int k, cu_cushion *out, cu_error *err)
+cu_status cu_adapt_unc_cushion(const cu_adapt_case *c, const cu_adapt_unc *x, int k, cu_cushion *out, cu_error *err)
 {
-    double x[CU_UNC_MAX_PARAMS];
-    cu_adapt_unc_point(&c->uncert, k, x);
-    cu_scene *s = malloc(sizeof *s); /* a scene is large */
-    if (!s)
-        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter uncertainty)");
-    cu_adapt_unc_scene(&c->uncert, x, &c->base, s);
-    *out = s->cushion;
-    free(s);
-    return CU_OK;
+    double p[CU_UNC_MAX_PARAMS];
+    cu_adapt_unc_inspected_point(x, k, p);
+    return cu_adapt_unc_apply_cushion(&c->uncert, p, &c->base.cushion, out, err);
 }
 
 cu_status cu_adapt_unc_table_init(const cu_adapt_case *c, cu_adapt_table *t, cu_error *err)
@@ -112,17 +106,130 @@ static int cmp_area(const void *pa, const void *pb)
     return (x > y) - (x < y);
 }
 
+/* ---- the local search at the chosen setting ---------------------------------------------- */
+
+typedef struct {
+    const cu_adapt_case *c;
+    const cu_adapt_box *box, *ab;
+    double A;                       /* the chosen setting */
+    int q;                          /* the criterion searched (WQ_*) */
+    cu_adapt_robust_result *r;      /* the area's result: its worst cases take what the search finds */
+    cu_adapt_unc_area *a;
+    cu_adapt_unc_local *loc;
+    cu_scene *s;                    /* work scene */
+    long sims;
+    int viol;                       /* CU_VIOL_* at the point found (0: none yet) */
+    double viol_x[CU_UNC_MAX_PARAMS];
+    cu_status st;
+    cu_error *err;
+} local_ctx;
+
+/* The criterion as the search minimises it: the acceleration up, the margins down. */
+static double local_value(int q, double v) { return q == WQ_ACCEL ? -v : v; }
+
+/* One point of the parameter box: adapt's own check of the chosen setting there (the worst case
+ * over B, re-run with error bars), so that a point found here is judged as a grid point is. */
+static double local_obj(const double *x, void *data, int *stop)
+{
+    local_ctx *lc = data;
+    const cu_uncert *u = &lc->c->uncert;
+    cu_adapt_unc_scene(u, x, &lc->c->base, lc->s);
+    cu_adapt_ws *w = cu_adapt_ws_alloc(lc->s, &lc->c->limits, &lc->c->opts);
+    cu_adapt_robust_result *T = malloc(sizeof *T);
+    if (!w || !T) {
+        cu_adapt_ws_free(w);
+        free(T);
+        lc->st = cu_error_set(lc->err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter uncertainty)");
+        *stop = 1;
+        return NAN;
+    }
+    int viol = 0;
+    lc->st = cu_adapt_check_setting(w, lc->A, lc->box, lc->ab, T, &viol, lc->err);
+    lc->sims += cu_adapt_ws_sims(w);
+    cu_adapt_ws_free(w);
+    lc->loc->evals++;
+    lc->a->local_evals++;
+    if (lc->st) {
+        free(T);
+        *stop = 1;
+        return NAN;
+    }
+    /* every quantity of every point visited counts: the area states the worst found anywhere */
+    for (int q = 0; q < WQ_COUNT; q++)
+        if (worse(q, quantity(T, q)->value, quantity(lc->r, q)->value)) {
+            *quantity(lc->r, q) = *quantity(T, q);
+            cu_adapt_unc_worst *uw = unc_quantity(lc->a, q);
+            uw->value = quantity(T, q)->value;
+            uw->point = -1;
+            memcpy(uw->x, x, (size_t)u->n * sizeof *x);
+        }
+    double v = quantity(T, lc->q)->value;
+    free(T);
+    if (worse(lc->q, v, lc->loc->value)) {
+        lc->loc->value = v;
+        memcpy(lc->loc->x, x, (size_t)u->n * sizeof *x);
+    }
+    if (viol) {
+        /* the setting fails for a cushion of the box: it cannot be the placard */
+        lc->viol = viol;
+        lc->loc->violated = viol;
+        memcpy(lc->viol_x, x, (size_t)u->n * sizeof *x);
+        *stop = 1;
+    }
+    return isnan(v) ? NAN : local_value(lc->q, v);
+}
+
+/* The local searches of the chosen setting A, one per criterion that can decide; returns with
+ * lc->viol set when one found a point where A fails. */
+static cu_status local_searches(local_ctx *lc)
+{
+    const cu_uncert *u = &lc->c->uncert;
+    static const int crit[3] = {WQ_ACCEL, WQ_CLEAR, WQ_STAB};
+    for (int i = 0; i < 3; i++) {
+        cu_adapt_unc_local *loc = &lc->a->local[i];
+        memset(loc, 0, sizeof *loc);
+        int q = crit[i];
+        const cu_adapt_unc_worst *w = unc_quantity(lc->a, q);
+        /* an acceleration without a limit decides nothing; a scene that cannot tip has no margin */
+        if (u->robust_local_evals <= 0 || (q == WQ_ACCEL && !isfinite(lc->c->limits.accel_limit_g)) ||
+            (q == WQ_STAB && isnan(w->value)))
+            continue;
+        loc->searched = 1;
+        loc->start_point = w->point;
+        loc->start_value = loc->value = w->value;
+        memcpy(loc->x, w->x, sizeof loc->x);
+        lc->q = q;
+        lc->loc = loc;
+        double x0[CU_UNC_MAX_PARAMS];
+        memcpy(x0, w->x, sizeof x0); /* w moves while the search runs */
+        cu_unc_local_search(u, x0, u->robust_local_evals, local_obj, lc);
+        if (lc->st || lc->viol)
+            return lc->st;
+    }
+    return CU_OK;
+}
+
+/* ---- one area ---------------------------------------------------------------------------- */
+
+/* Parameter point k of an area's set: the grid set, then the points the local search added. */
+static void area_point(const cu_uncert *u, const cu_adapt_unc_area *a, int n_grid_set, int k, double *x)
+{
+    if (k < n_grid_set)
+        cu_adapt_unc_point(u, k, x);
+    else
+        memcpy(x, a->added_x[k - n_grid_set], (size_t)u->n * sizeof *x);
+}
+
 cu_status cu_adapt_unc_area_solve(const cu_adapt_case *c, const cu_adapt_box *box, const cu_adapt_box *ab,
                                   cu_adapt_robust_result *r, cu_adapt_unc_area *a, cu_error *err)
 {
     const cu_uncert *u = &c->uncert;
-    int np = cu_adapt_unc_n_points(u);
+    int ng = cu_adapt_unc_n_points(u), cap = ng + CU_ADAPT_UNC_MAX_EXTRA;
     memset(a, 0, sizeof *a);
-    a->n_points = np;
     a->chosen_point = a->deciding_point = -1;
-    cu_adapt_ws **W = calloc((size_t)np, sizeof *W);
-    cu_adapt_robust_result *R = calloc((size_t)np, sizeof *R), *T = calloc((size_t)np, sizeof *T);
-    double (*cand)[2] = calloc((size_t)np, sizeof *cand); /* area, point */
+    cu_adapt_ws **W = calloc((size_t)cap, sizeof *W);
+    cu_adapt_robust_result *R = calloc((size_t)cap, sizeof *R), *T = calloc((size_t)cap, sizeof *T);
+    double (*cand)[2] = calloc((size_t)cap, sizeof *cand); /* area, point */
     cu_scene *s = malloc(sizeof *s);
     cu_status st = CU_OK;
     long sims = 0;
@@ -130,66 +237,89 @@ cu_status cu_adapt_unc_area_solve(const cu_adapt_case *c, const cu_adapt_box *bo
         st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter uncertainty)");
         goto out;
     }
-    /* every point's own robust setting */
-    int nc = 0, first_bad = -1;
-    for (int k = 0; k < np; k++) {
-        double x[CU_UNC_MAX_PARAMS];
-        cu_adapt_unc_point(u, k, x);
-        cu_adapt_unc_scene(u, x, &c->base, s);
-        if (!(W[k] = cu_adapt_ws_alloc(s, &c->limits, &c->opts))) {
-            st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (workspace)");
+    int np = 0, first_bad = -1;
+    for (;;) {
+        a->rounds++;
+        /* the own robust setting of every point not solved yet */
+        for (int k = np; k < ng + a->n_added; k++) {
+            double x[CU_UNC_MAX_PARAMS];
+            area_point(u, a, ng, k, x);
+            cu_adapt_unc_scene(u, x, &c->base, s);
+            if (!(W[k] = cu_adapt_ws_alloc(s, &c->limits, &c->opts))) {
+                st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (workspace)");
+                goto out;
+            }
+            if ((st = cu_adapt_robust(W[k], box, ab, &R[k], err)))
+                goto out;
+            a->own_area_m2[k] = R[k].feasible && R[k].printed.ok ? R[k].area_m2 : NAN;
+            if (R[k].feasible && R[k].printed.ok)
+                a->own_feasible++;
+            else if (first_bad < 0)
+                first_bad = k;
+        }
+        np = a->n_points = ng + a->n_added;
+        if (first_bad >= 0) {
+            /* a cushion in the box that no vent of this area keeps safe: no placard is safe for the box */
+            *r = R[first_bad];
+            r->feasible = r->final_safe = 0;
+            r->printed.ok = 0;
+            r->governing = CU_GOV_INFEASIBLE;
+            if (!r->violated)
+                r->violated = CU_VIOL_GROUND;
+            a->deciding_point = first_bad;
+            for (int q = 0; q < WQ_COUNT; q++) {
+                cu_adapt_unc_worst *w = unc_quantity(a, q);
+                w->value = quantity(r, q)->value;
+                w->point = first_bad;
+                area_point(u, a, ng, first_bad, w->x);
+            }
             goto out;
         }
-        if ((st = cu_adapt_robust(W[k], box, ab, &R[k], err)))
-            goto out;
-        a->own_area_m2[k] = R[k].feasible && R[k].printed.ok ? R[k].area_m2 : NAN;
-        if (R[k].feasible && R[k].printed.ok) {
-            a->own_feasible++;
+        /* the candidates, smallest vent first (ties: the lower point) */
+        int nc = 0;
+        for (int k = 0; k < np; k++) {
             cand[nc][0] = R[k].area_m2;
             cand[nc][1] = k;
             nc++;
-        } else if (first_bad < 0) {
-            first_bad = k;
         }
-    }
-    if (first_bad >= 0) {
-        /* a cushion in the box that no vent of this area keeps safe: no placard is safe for the box */
-        *r = R[first_bad];
-        r->feasible = r->final_safe = 0;
-        r->printed.ok = 0;
-        r->governing = CU_GOV_INFEASIBLE;
-        if (!r->violated)
-            r->violated = CU_VIOL_GROUND;
-        a->deciding_point = first_bad;
-        for (int q = 0; q < WQ_COUNT; q++) {
-            cu_adapt_unc_worst *w = unc_quantity(a, q);
-            w->value = quantity(r, q)->value;
-            w->point = first_bad;
-            cu_adapt_unc_point(u, first_bad, w->x);
-        }
-        goto out;
-    }
-    /* the candidates, smallest vent first (ties: the lower point) */
-    qsort(cand, (size_t)nc, sizeof *cand, cmp_area);
-    int last_viol = 0, last_bad = -1;
-    for (int ci = 0; ci < nc; ci++) {
-        if (ci > 0 && cand[ci][0] == cand[ci - 1][0])
-            continue;
-        double A = cand[ci][0];
-        int all_ok = 1;
-        for (int k = 0; k < np && all_ok; k++) {
-            int viol;
-            if ((st = cu_adapt_check_setting(W[k], A, box, ab, &T[k], &viol, err)))
-                goto out;
-            if (viol) {
-                all_ok = 0;
-                last_viol = viol;
-                last_bad = k;
+        qsort(cand, (size_t)nc, sizeof *cand, cmp_area);
+        int last_viol = 0, last_bad = -1, kc = -1;
+        double A = NAN;
+        for (int ci = 0; ci < nc && kc < 0; ci++) {
+            if (ci > 0 && cand[ci][0] == cand[ci - 1][0])
+                continue;
+            int all_ok = 1;
+            for (int k = 0; k < np && all_ok; k++) {
+                int viol;
+                if ((st = cu_adapt_check_setting(W[k], cand[ci][0], box, ab, &T[k], &viol, err)))
+                    goto out;
+                if (viol) {
+                    all_ok = 0;
+                    last_viol = viol;
+                    last_bad = k;
+                }
+            }
+            if (all_ok) {
+                A = cand[ci][0];
+                kc = (int)cand[ci][1];
             }
         }
-        if (!all_ok)
-            continue;
-        int kc = (int)cand[ci][1];
+        if (kc < 0) {
+            /* no candidate holds everywhere: the acceleration of one cushion against the clearance of another */
+            *r = R[0];
+            r->feasible = r->final_safe = 0;
+            r->printed.ok = 0;
+            r->governing = CU_GOV_INFEASIBLE;
+            r->violated = last_viol ? last_viol : CU_VIOL_ACCEL | CU_VIOL_CLEARANCE;
+            a->deciding_point = last_bad;
+            for (int q = 0; q < WQ_COUNT; q++) {
+                cu_adapt_unc_worst *w = unc_quantity(a, q);
+                w->value = quantity(r, q)->value;
+                w->point = 0;
+                cu_adapt_unc_point(u, 0, w->x);
+            }
+            goto out;
+        }
         /* the chosen point's result, its setting as printed, every worst case over the box of
          * parameters; the grids of the lookup's interpolation stay the nominal model's */
         *r = R[kc];
@@ -205,6 +335,7 @@ cu_status cu_adapt_unc_area_solve(const cu_adapt_case *c, const cu_adapt_box *bo
         memcpy(r->grid_clearance_m, T[0].grid_clearance_m, sizeof r->grid_clearance_m);
         memcpy(r->grid_stability, T[0].grid_stability, sizeof r->grid_stability);
         /* the safe interval ends where the first point's ends */
+        r->boundary_found = 0;
         for (int k = 0; k < np; k++)
             if (R[k].boundary_found && (!r->boundary_found || R[k].boundary_fail_m2 < r->boundary_fail_m2)) {
                 r->boundary_found = 1;
@@ -215,24 +346,35 @@ cu_status cu_adapt_unc_area_solve(const cu_adapt_case *c, const cu_adapt_box *bo
         for (int k = 0; k < np; k++)
             r->bound_m2 = fmin(r->bound_m2, R[k].bound_m2);
         merge_worst(u, T, np, r, a);
+        for (int q = 0; q < WQ_COUNT; q++) { /* merge_worst numbers the grid set only */
+            cu_adapt_unc_worst *w = unc_quantity(a, q);
+            area_point(u, a, ng, w->point, w->x);
+        }
         a->chosen_point = kc;
-        goto out;
-    }
-    /* no candidate holds everywhere: the acceleration of one cushion against the clearance of another */
-    *r = R[0];
-    r->feasible = r->final_safe = 0;
-    r->printed.ok = 0;
-    r->governing = CU_GOV_INFEASIBLE;
-    r->violated = last_viol ? last_viol : CU_VIOL_ACCEL | CU_VIOL_CLEARANCE;
-    a->deciding_point = last_bad;
-    for (int q = 0; q < WQ_COUNT; q++) {
-        cu_adapt_unc_worst *w = unc_quantity(a, q);
-        w->value = quantity(r, q)->value;
-        w->point = 0;
-        cu_adapt_unc_point(u, 0, w->x);
+        /* between the grid's points the criteria may be worse: the local search from the worst */
+        local_ctx lc = {.c = c, .box = box, .ab = ab, .A = A, .r = r, .a = a, .s = s, .err = err};
+        st = local_searches(&lc);
+        sims += lc.sims;
+        if (st)
+            goto out;
+        if (!lc.viol)
+            goto out; /* A holds wherever the searches looked */
+        if (a->n_added == CU_ADAPT_UNC_MAX_EXTRA) {
+            /* no room to take the point into the choice: no placard is shown safe for the box */
+            r->feasible = r->final_safe = 0;
+            r->printed.ok = 0;
+            r->governing = CU_GOV_INFEASIBLE;
+            r->violated = lc.viol;
+            a->chosen_point = -1;
+            a->deciding_point = -1;
+            goto out;
+        }
+        /* the point joins the set, with its own setting as a candidate, and the choice is made again */
+        memcpy(a->added_x[a->n_added], lc.viol_x, sizeof a->added_x[0]);
+        a->n_added++;
     }
 out:
-    for (int k = 0; W && k < np; k++) {
+    for (int k = 0; W && k < cap; k++) {
         if (W[k])
             sims += cu_adapt_ws_sims(W[k]);
         cu_adapt_ws_free(W[k]);
@@ -241,6 +383,66 @@ out:
         r->sims = sims;
     free(W), free(R), free(T), free(cand), free(s);
     return st;
+}
+
+/* ---- the points of the table's inspection ------------------------------------------------- */
+
+int cu_adapt_unc_n_inspected(const cu_adapt_unc *x)
+{
+    if (!x)
+        return 0;
+    int n = cu_adapt_unc_n_points(&x->u);
+    for (int i = 0; i < x->n_areas; i++)
+        n += x->areas[i].n_added;
+    return n;
+}
+
+void cu_adapt_unc_inspected_point(const cu_adapt_unc *x, int k, double *p)
+{
+    int ng = cu_adapt_unc_n_points(&x->u);
+    if (k < ng) {
+        cu_adapt_unc_point(&x->u, k, p);
+        return;
+    }
+    k -= ng;
+    for (int i = 0; i < x->n_areas; i++) {
+        if (k < x->areas[i].n_added) {
+            memcpy(p, x->areas[i].added_x[k], (size_t)x->u.n * sizeof *p);
+            return;
+        }
+        k -= x->areas[i].n_added;
+    }
+}
+
+cu_status cu_adapt_unc_table_finish(cu_adapt_table *t, cu_error *err)
+{
+    if (!t->unc || !t->pbox)
+        return CU_OK;
+    int n = cu_adapt_unc_n_inspected(t->unc), d = t->unc->u.n;
+    double *p = calloc((size_t)n * (size_t)d, sizeof *p);
+    if (!p)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter points)");
+    for (int k = 0; k < n; k++)
+        cu_adapt_unc_inspected_point(t->unc, k, p + (size_t)k * (size_t)d);
+    free(t->pbox->points);
+    t->pbox->points = p;
+    t->pbox->n_points = n;
+    t->pbox->n_grid_points = cu_adapt_unc_n_points(&t->unc->u);
+    return CU_OK;
+}
+
+cu_status cu_adapt_unc_apply_cushion(const cu_uncert *u, const double *p, const cu_cushion *base, cu_cushion *out,
+                                     cu_error *err)
+{
+    cu_scene *s = calloc(1, sizeof *s); /* a scene is large */
+    if (!s)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter uncertainty)");
+    s->cushion = *base;
+    for (int i = 0; i < u->n; i++)
+        cu_uparam_apply(&u->p[i], s, p[i]);
+    *out = s->cushion;
+    free(s);
+    return CU_OK;
 }
 
 /* ---- JSON ------------------------------------------------------------------------------------ */

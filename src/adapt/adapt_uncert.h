@@ -19,8 +19,18 @@
  *                         reject a smaller candidate;
  *   infeasible            when some parameter point has no safe setting, or no candidate holds at
  *                         every point: no placard can be safe for the whole box.
- * Every printed setting is finally inspected (adapt_run.c) at every parameter point by the
- * independent sampler of `cushion verify` with the cushion of that point.
+ *   local search          per criterion (clip acceleration when limited, clearance, stability when
+ *                         the scene can tip), a bounded local maximisation over P of the criterion's
+ *                         worst over B at the chosen setting, from the worst grid point, by the
+ *                         robust rule's NLopt search (cu_unc_local_search, `robust.local_evaluations`
+ *                         check runs each): the grid misses an interior worst case.  A point where
+ *                         the setting fails joins the parameter points (with its own setting as a
+ *                         candidate) and the choice is made again; without room for it
+ *                         (CU_ADAPT_UNC_MAX_EXTRA) the area is infeasible.
+ * Every printed setting is finally inspected (adapt_run.c) at every parameter point -- nominal,
+ * grid and the points the local search added -- by the independent sampler of `cushion verify`
+ * with the cushion of that point; the table keeps the box and those points, so a standalone
+ * `cushion verify` repeats that inspection (adapt_verify.h).
  *
  * The area's result (cu_adapt_robust_result) states the worst over B x P for each quantity; the
  * parameter point of each worst case is kept here (adaptation.json).
@@ -35,20 +45,36 @@
 #include "uncert.h"
 
 
+
 /* The worst case of one quantity over B x P at the area's setting. */
 typedef struct {
     double value;                 /* as in the area's result (with its error bar there) */
     double x[CU_UNC_MAX_PARAMS];  /* the parameter point (SI, the block's order) */
-    int point;                    /* index of that point (0: nominal) */
+    int point;                    /* index of that point (0: nominal); -1: a point of the local search */
 } cu_adapt_unc_worst;
 
+/* One criterion's local search at the chosen setting. */
 typedef struct {
-    int n_points;                 /* parameter points searched */
+    int searched;                 /* 0: not run (criterion not limited or not applicable, no evaluations) */
+    int evals;                    /* check runs */
+    int start_point;              /* the parameter point it started from (the worst of the set) */
+    double start_value, value;    /* the criterion's worst over B there, and the worst the search found */
+    double x[CU_UNC_MAX_PARAMS];  /* where (the start when nothing was worse) */
+    int violated;                 /* CU_VIOL_* of the setting at a point it found (0: none) */
+} cu_adapt_unc_local;
+
+typedef struct {
+    int n_points;                 /* parameter points of the set: nominal, grid, then those added */
+    int n_added;                  /* added by the local search (points n_points - n_added ...) */
+    double added_x[CU_ADAPT_UNC_MAX_EXTRA][CU_UNC_MAX_PARAMS];
     int own_feasible;             /* points with a safe setting of their own */
     int chosen_point;             /* the point whose own setting was taken; -1: none */
-    double own_area_m2[CU_ADAPT_UNC_MAX_POINTS]; /* each point's own printed setting; NaN: none */
+    double own_area_m2[CU_ADAPT_UNC_MAX_POINTS + CU_ADAPT_UNC_MAX_EXTRA]; /* each point's own printed setting; NaN: none */
     int deciding_point;           /* infeasible: the point that has no setting, or rejects the candidates */
     cu_adapt_unc_worst force, accel, clearance, stability;
+    cu_adapt_unc_local local[3];  /* clip acceleration, clearance, stability (last round) */
+    int rounds;                   /* choices made (1 + points added) */
+    long local_evals;             /* check runs of every local search of the area */
 } cu_adapt_unc_area;
 
 /* What a table made with parameter uncertainty carries besides the areas' results: one
@@ -59,15 +85,25 @@ typedef struct cu_adapt_unc {
     cu_adapt_unc_area areas[];    /* the table's order */
 } cu_adapt_unc;
 
-/* Number of parameter points (0 without parameters) and the k-th one (0: nominal). */
+/* Number of parameter points of the grid set (0 without parameters) and the k-th one (0: nominal). */
 int cu_adapt_unc_n_points(const cu_uncert *u);
 void cu_adapt_unc_point(const cu_uncert *u, int k, double *x);
+
+/* The points every printed setting of a table is inspected at: the grid set, then every point the
+ * local search added in any area (each area's in the table's order).  0 without parameters. */
+int cu_adapt_unc_n_inspected(const struct cu_adapt_unc *x);
+void cu_adapt_unc_inspected_point(const struct cu_adapt_unc *x, int k, double *p);
+/* The cushion c at parameter point p (SI, the block's order), applied to *base. */
+cu_status cu_adapt_unc_apply_cushion(const cu_uncert *u, const double *p, const cu_cushion *base, cu_cushion *out,
+                                     cu_error *err);
 /* The base scene with the parameters at x. */
 void cu_adapt_unc_scene(const cu_uncert *u, const double *x, const cu_scene *base, cu_scene *out);
 
-/* The case's cushion at parameter point k (CU_ENOMEM, reported in err, without a work scene:
- * the nominal cushion in its place would leave point k uninspected). */
-cu_status cu_adapt_unc_cushion(const cu_adapt_case *c, int k, cu_cushion *out, cu_error *err);
+/* The case's cushion at inspected point k of table x (cu_adapt_unc_inspected_point; CU_ENOMEM,
+ * reported in err, without a work scene: the nominal cushion in its place would leave point k
+ * uninspected). */
+cu_status cu_adapt_unc_cushion(const cu_adapt_case *c, const struct cu_adapt_unc *x, int k, cu_cushion *out,
+                               cu_error *err);
 
 /* One area: fills r (as cu_adapt_robust would, worst cases over B x P) and a. */
 cu_status cu_adapt_unc_area_solve(const cu_adapt_case *c, const cu_adapt_box *box, const cu_adapt_box *accel_box,
@@ -75,6 +111,9 @@ cu_status cu_adapt_unc_area_solve(const cu_adapt_case *c, const cu_adapt_box *bo
 
 /* Attach an empty cu_adapt_unc to a table set up for case c (cu_adapt_table_init done). */
 cu_status cu_adapt_unc_table_init(const cu_adapt_case *c, cu_adapt_table *t, cu_error *err);
+
+/* After the areas are solved: the table's parameter box (t->pbox) gets the inspected points. */
+cu_status cu_adapt_unc_table_finish(cu_adapt_table *t, cu_error *err);
 
 /* The "parameter_uncertainty" member of one area in adaptation.json (caller writes the key). */
 void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area);
