@@ -9,6 +9,7 @@
 #include "adapt_case.h"
 #include "adapt.h"
 #include "adapt_run.h"
+#include "adapt_uncert.h"
 #include "errest.h"
 #include "fsutil.h"
 #include "json.h"
@@ -33,6 +34,7 @@ void cu_verify_opts_default(cu_verify_opts *o)
     o->error_factor = 1.0;
     o->jobs = 1;
     o->progress = NULL;
+    o->case_path = NULL;
 }
 
 /* ---- simulation, the inspector's own --------------------------------------------------- */
@@ -508,20 +510,186 @@ static void vctx_init(vctx *x, const cu_adapt_table *t, const cu_verify_opts *o,
         x->o.grid = GRID_MAX;
 }
 
+/* ---- the parameter box --------------------------------------------------------------------- */
+
+static int rank(cu_verify_verdict v) { return v == CU_VERIFY_FAIL ? 2 : v == CU_VERIFY_INCONCLUSIVE ? 1 : 0; }
+
+/* Area results of parameter point k (b) into the areas' worst so far (a). */
+static void merge_area(cu_verify_area *a, const cu_verify_area *b, int k)
+{
+    a->sims += b->sims;
+    a->failed_runs += b->failed_runs;
+    if (b->accel.ok && (!a->accel.ok || b->accel.accel_g > a->accel.accel_g || isnan(a->accel.accel_g)))
+        a->accel = b->accel;
+    if (b->clearance.ok && (!a->clearance.ok || b->clearance.clearance_m < a->clearance.clearance_m))
+        a->clearance = b->clearance;
+    if (b->stability.ok && isfinite(b->stability.stability) &&
+        (!a->stability.ok || !(b->stability.stability >= a->stability.stability)))
+        a->stability = b->stability;
+    a->v_accel = worse(a->v_accel, b->v_accel);
+    a->v_clearance = worse(a->v_clearance, b->v_clearance);
+    a->v_stability = worse(a->v_stability, b->v_stability);
+    a->v_claims = worse(a->v_claims, b->v_claims);
+    a->v_overlap = worse(a->v_overlap, b->v_overlap);
+    a->overlap_area_m2 = fmin(a->overlap_area_m2, b->overlap_area_m2);
+    if (rank(b->verdict) > rank(a->verdict)) {
+        a->verdict = b->verdict;
+        a->point = k;
+        snprintf(a->reason, sizeof a->reason, "parameter point %d: %.290s", k, b->reason);
+    }
+}
+
+static void tally(const cu_adapt_table *t, cu_verify_result *r)
+{
+    r->n_pass = r->n_fail = r->n_inconclusive = 0;
+    r->overlap_ok = 1;
+    for (int i = 0; i < r->n_areas; i++) {
+        const cu_verify_area *a = &r->areas[i];
+        r->n_pass += a->verdict == CU_VERIFY_PASS;
+        r->n_fail += a->verdict == CU_VERIFY_FAIL;
+        r->n_inconclusive += a->verdict == CU_VERIFY_INCONCLUSIVE;
+        if (a->v_overlap != CU_VERIFY_PASS)
+            r->overlap_ok = 0;
+    }
+    (void)t;
+    r->verdict = CU_VERIFY_PASS;
+    if (r->n_inconclusive)
+        r->verdict = CU_VERIFY_INCONCLUSIVE;
+    if (r->n_fail || !r->coverage_ok || !r->provenance_ok || !r->overlap_ok || !r->box_ok)
+        r->verdict = CU_VERIFY_FAIL;
+}
+
+/* The points to check at: the box's grid set (rebuilt here), then the points the table says its
+ * local search added (only when the box is the table's own: they are points of that box). */
+static cu_status box_points(const cu_adapt_table *t, const cu_adapt_pbox *box, int added, cu_verify_result *r,
+                            cu_error *err)
+{
+    const cu_uncert *u = &box->u;
+    int ng = cu_adapt_unc_n_points(u);
+    int na = added && t->pbox ? t->pbox->n_points - t->pbox->n_grid_points : 0;
+    r->n_params = u->n;
+    r->n_grid_points = ng;
+    r->n_points = ng + na;
+    for (int i = 0; i < u->n; i++)
+        snprintf(r->param_keys[i], sizeof r->param_keys[i], "%s", u->p[i].key);
+    r->points = calloc((size_t)r->n_points * (size_t)u->n, sizeof *r->points);
+    if (!r->points)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter points)");
+    for (int k = 0; k < ng; k++)
+        cu_adapt_unc_point(u, k, r->points + (size_t)k * (size_t)u->n);
+    for (int k = 0; k < na; k++)
+        memcpy(r->points + (size_t)(ng + k) * (size_t)u->n,
+               t->pbox->points + (size_t)(t->pbox->n_grid_points + k) * (size_t)u->n, (size_t)u->n * sizeof(double));
+    return CU_OK;
+}
+
+/* Does the table's list of grid points follow from its own box? */
+static int table_grid_consistent(const cu_adapt_pbox *b)
+{
+    int ng = cu_adapt_unc_n_points(&b->u), n = b->u.n;
+    if (b->n_grid_points != ng || b->n_points < ng)
+        return 0;
+    for (int k = 0; k < ng; k++) {
+        double x[CU_UNC_MAX_PARAMS];
+        cu_adapt_unc_point(&b->u, k, x);
+        for (int i = 0; i < n; i++)
+            if (x[i] != b->points[(size_t)k * (size_t)n + (size_t)i])
+                return 0;
+    }
+    return 1;
+}
+
+/* ---- the inspector's verification of a table ----------------------------------------------- */
+
+static cu_status verify_over_box(const cu_adapt_table *t, const cu_cushion *trusted, const cu_adapt_pbox *box,
+                                 int added, vctx *x, cu_verify_result *r, cu_error *err)
+{
+    cu_status st;
+    if (!box) {
+        r->n_points = 1;
+        return verify_areas(t, trusted, x, r, err);
+    }
+    if ((st = box_points(t, box, added, r, err)))
+        return st;
+    cu_verify_result rk;
+    for (int k = 0; k < r->n_points; k++) {
+        cu_cushion ck;
+        if ((st = cu_adapt_unc_apply_cushion(&box->u, r->points + (size_t)k * (size_t)box->u.n, trusted, &ck, err)))
+            return st;
+        cu_verify_result *dst = k == 0 ? r : &rk;
+        if (k > 0) {
+            memset(&rk, 0, sizeof rk);
+            rk.provenance_ok = rk.box_ok = 1;
+        }
+        st = verify_areas(t, &ck, x, dst, err);
+        if (st) {
+            if (k > 0)
+                cu_verify_result_free(&rk);
+            return st;
+        }
+        if (k > 0) {
+            for (int i = 0; i < r->n_areas; i++)
+                merge_area(&r->areas[i], &rk.areas[i], k);
+            r->sims += rk.sims;
+            cu_verify_result_free(&rk);
+        }
+    }
+    /* a PASS holds at every point: its figures are the worst over them, say so */
+    for (int i = 0; i < r->n_areas && r->n_points > 1; i++) {
+        cu_verify_area *a = &r->areas[i];
+        if (a->verdict == CU_VERIFY_PASS)
+            snprintf(a->reason, sizeof a->reason,
+                     "at all %d parameter points: clip %.4g g, clearance %.4g m at worst, by more than the errors",
+                     r->n_points, a->accel.accel_g, a->clearance.clearance_m);
+    }
+    return CU_OK;
+}
+
 cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, const char *standard_path,
                           const cu_verify_opts *o, cu_verify_result *r, cu_error *err)
 {
     vctx x;
     vctx_init(&x, t, o, r);
+    r->box_ok = 1;
+    cu_status st = CU_OK;
+    cu_adapt_case *cs = NULL;
+    cu_adapt_pbox *case_box = NULL;
+    if (o->case_path) {
+        /* the inspector's own case: its box and model, read by adapt's loader */
+        if (!(cs = malloc(sizeof *cs)))
+            return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (case)");
+        if ((st = cu_adapt_case_load(o->case_path, cs, err)))
+            goto out;
+        if (!cs->cushion_path[0] && !cushion_path) {
+            st = cu_error_set(err, CU_EINPUT, o->case_path, 0, 0, "adapt.cushion",
+                              "the case's cushion is inline: give the cushion file with --cushion");
+            goto out;
+        }
+        if (!cushion_path)
+            cushion_path = cs->cushion_path;
+        snprintf(r->case_path, sizeof r->case_path, "%s", o->case_path);
+        snprintf(r->case_sha256, sizeof r->case_sha256, "%s", cs->case_sha256);
+        int oom = 0;
+        case_box = cu_adapt_pbox_from_case(cs, &oom);
+        if (oom) {
+            st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (parameter box)");
+            goto out;
+        }
+    }
     cu_cushion cushion;
     cu_ambient amb;
     cu_ambient_default(&amb);
-    cu_status st = cu_cushion_load(cushion_path, &cushion, &amb, err);
-    if (st)
-        return st;
+    if ((st = cu_cushion_load(cushion_path, &cushion, &amb, err)))
+        goto out;
     char sha[65];
     if ((st = cu_sha256_file(cushion_path, sha, err)))
-        return st;
+        goto out;
+    if (cs && cs->cushion_path[0] && strcmp(sha, cs->cushion_sha256)) {
+        st = cu_error_set(err, CU_EINPUT, o->case_path, 0, 0, "adapt.cushion",
+                          "the case names the cushion file %s (SHA-256 %.16s...), not %s (%.16s...)", cs->cushion_path,
+                          cs->cushion_sha256, cushion_path, sha);
+        goto out;
+    }
     snprintf(r->cushion_path, sizeof r->cushion_path, "%s", cushion_path);
     snprintf(r->cushion_sha256, sizeof r->cushion_sha256, "%s", sha);
     char msg[256];
@@ -542,17 +710,19 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
     snprintf(r->limits_note, sizeof r->limits_note, "limits as stated in the table (no standard given)");
     if (standard_path) {
         cu_standard *std = malloc(sizeof *std);
-        if (!std)
-            return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (standard)");
+        if (!std) {
+            st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (standard)");
+            goto out;
+        }
         if ((st = cu_standard_load(standard_path, std, err)) || (st = cu_sha256_file(standard_path, sha, err))) {
             free(std);
-            return st;
+            goto out;
         }
         snprintf(r->standard_path, sizeof r->standard_path, "%s", standard_path);
         snprintf(r->standard_sha256, sizeof r->standard_sha256, "%s", sha);
         if ((st = cu_adapt_limits_from_standard(std, &x.lim, err))) {
             free(std);
-            return st;
+            goto out;
         }
         x.o.error_factor = std->error_factor.value > 0 ? std->error_factor.value : o->error_factor;
         snprintf(r->limits_note, sizeof r->limits_note, "limits of the standard %.150s%s", std->name,
@@ -563,7 +733,53 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
                  !t->standard_sha256[0] ? "given, the table names none"
                  : strcmp(sha, t->standard_sha256) ? "differs from the table's" : "as in the table");
     }
-    return verify_areas(t, &cushion, &x, r, err);
+
+    /* the box, and the cushion it applies to */
+    const cu_adapt_pbox *box = cs ? case_box : t->pbox;
+    int added = 1; /* the table's added points are points of the box checked over */
+    if (cs) {
+        r->box_from_case = 1;
+        char why[400];
+        if (cu_adapt_pbox_differs(t->pbox, case_box, why, sizeof why)) {
+            r->box_ok = 0;
+            added = 0;
+            snprintf(r->box_note, sizeof r->box_note,
+                     "the table's parameter box is not the case's: %.300s; checked over the case's", why);
+        } else {
+            snprintf(r->box_note, sizeof r->box_note, "%s", box ? "the table's parameter box is the case's"
+                                                                : "no parameter uncertainty, in the table or the case");
+        }
+    } else {
+        snprintf(r->box_note, sizeof r->box_note, "%s",
+                 box ? "the table's own parameter box (no case file given to compare it with)"
+                     : "no parameter uncertainty in the table");
+    }
+    if (t->pbox && !table_grid_consistent(t->pbox)) {
+        r->box_ok = 0;
+        size_t len = strlen(r->box_note);
+        snprintf(r->box_note + len, sizeof r->box_note - len, "; the table's grid points are not those of its box");
+    }
+    cu_cushion trusted = cushion;
+    if (box && box->model_n > 0) {
+        if (cs) {
+            trusted = cs->base.cushion; /* the same file (SHA-256 above), fitted by the case's loader */
+            snprintf(r->model_path, sizeof r->model_path, "%s", cs->model_path);
+        } else {
+            cu_cal_apply(&cushion, box->model_param, box->model_value, box->model_n, &trusted);
+            snprintf(r->model_path, sizeof r->model_path, "%s", box->model_path);
+        }
+        snprintf(r->model_sha256, sizeof r->model_sha256, "%s", box->model_sha256);
+        size_t len = strlen(r->box_note);
+        snprintf(r->box_note + len, sizeof r->box_note - len, "; the cushion takes the fitted values of %s (%s)",
+                 r->model_path, cs ? "loaded and checked from the case's model file" : "as the table records them");
+    }
+    st = verify_over_box(t, &trusted, box, added, &x, r, err);
+    if (!st)
+        tally(t, r);
+out:
+    cu_adapt_pbox_free(case_box);
+    free(cs);
+    return st;
 }
 
 cu_status cu_adapt_verify_areas(const cu_adapt_table *t, const cu_cushion *cushion, const cu_verify_opts *o,
@@ -629,6 +845,8 @@ void cu_verify_result_free(cu_verify_result *r)
 {
     free(r->areas);
     r->areas = NULL;
+    free(r->points);
+    r->points = NULL;
 }
 
 /* ---- output ------------------------------------------------------------------------------ */
@@ -696,10 +914,10 @@ void cu_verify_write_json(FILE *fp, const cu_adapt_table *t, const char *table_p
     /* every file the verdict rests on, with its full SHA-256 */
     cu_json_key(&j, "inputs");
     cu_json_begin_array(&j);
-    const char *const roles[3] = {"settings table", "cushion", "standard"};
-    const char *paths[3] = {table_path, r->cushion_path, r->standard_path};
-    const char *shas[3] = {table_sha256, r->cushion_sha256, r->standard_sha256};
-    for (int k = 0; k < 3; k++) {
+    const char *const roles[5] = {"settings table", "cushion", "standard", "adaptation case", "calibrated model"};
+    const char *paths[5] = {table_path, r->cushion_path, r->standard_path, r->case_path, r->model_path};
+    const char *shas[5] = {table_sha256, r->cushion_sha256, r->standard_sha256, r->case_sha256, r->model_sha256};
+    for (int k = 0; k < 5; k++) {
         if (!paths[k] || !paths[k][0])
             continue;
         cu_json_begin_object(&j);
@@ -712,6 +930,29 @@ void cu_verify_write_json(FILE *fp, const cu_adapt_table *t, const char *table_p
     jcheck(&j, "coverage", r->coverage_ok, r->coverage_note);
     jcheck(&j, "provenance", r->provenance_ok, r->provenance_note);
     jcheck(&j, "overlap", r->overlap_ok, r->overlap_note);
+    /* the parameter points every area was checked at (one, the nominal cushion, without a box) */
+    cu_json_key(&j, "parameter_box");
+    cu_json_begin_object(&j);
+    cu_json_kv_bool(&j, "ok", r->box_ok);
+    cu_json_kv_string(&j, "note", r->box_note);
+    cu_json_kv_string(&j, "source", r->n_params == 0 ? "none" : r->box_from_case ? "case" : "table");
+    cu_json_key(&j, "parameters");
+    cu_json_begin_array(&j);
+    for (int i = 0; i < r->n_params; i++)
+        cu_json_string(&j, r->param_keys[i]);
+    cu_json_end_array(&j);
+    cu_json_kv_int(&j, "grid_points", r->n_params ? r->n_grid_points : 1);
+    cu_json_kv_int(&j, "points_checked", r->n_points);
+    cu_json_key(&j, "points");
+    cu_json_begin_array(&j);
+    for (int k = 0; k < r->n_points && r->n_params > 0; k++) {
+        cu_json_begin_array(&j);
+        for (int i = 0; i < r->n_params; i++)
+            cu_json_number(&j, r->points[(size_t)k * (size_t)r->n_params + (size_t)i]);
+        cu_json_end_array(&j);
+    }
+    cu_json_end_array(&j);
+    cu_json_end_object(&j);
     cu_json_key(&j, "limits");
     cu_json_begin_object(&j);
     jn(&j, "clip_accel_g", r->limits.accel_limit_g);
@@ -770,6 +1011,7 @@ void cu_verify_write_json(FILE *fp, const cu_adapt_table *t, const char *table_p
         jn(&j, "overlap_area_m2", v->overlap_area_m2);
         cu_json_kv_int(&j, "failed_runs", v->failed_runs);
         cu_json_kv_int(&j, "simulations", v->sims);
+        cu_json_kv_int(&j, "parameter_point", v->point);
         cu_json_end_object(&j);
     }
     cu_json_end_array(&j);
@@ -784,6 +1026,8 @@ void cu_verify_print(FILE *f, const cu_adapt_table *t, const cu_verify_result *r
     fprintf(f, "  coverage:   %s -- %s\n", r->coverage_ok ? "ok" : "FAIL", r->coverage_note);
     fprintf(f, "  provenance: %s -- %s\n", r->provenance_ok ? "ok" : "FAIL", r->provenance_note);
     fprintf(f, "  overlap:    %s -- %s\n", r->overlap_ok ? "ok" : "FAIL", r->overlap_note);
+    fprintf(f, "  parameters: %s -- %s; %d point%s checked\n", r->box_ok ? "ok" : "FAIL", r->box_note, r->n_points,
+            r->n_points == 1 ? "" : "s");
     fprintf(f, "  judged against: %s\n\n", r->limits_note);
     fprintf(f, "  %-6s %-12s %-12s %9s %-13s %10s %-13s %-12s %s\n", "area", "mass/kg", "speed/(m/s)", "vent/m^2",
             "verdict", "clip/g", "at (kg, m/s)", "clear/m", "reason");

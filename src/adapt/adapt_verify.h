@@ -17,6 +17,18 @@
  * enlarged by the stated errors (coverage); the cushion file's SHA-256 and data match the table's
  * (provenance); the lookup rule is Eq. 4.  The limits are the standard's when one is given, else
  * the table's own (said so in the result).
+ *
+ * Parameter uncertainty (adapt_uncert.h).  A table made over a parameter box holds every area
+ * only if it holds for every cushion of the box: each area is checked, as above, at every
+ * parameter point -- the nominal one, the grid of the box (rebuilt from the box, not taken from
+ * the table's list) and the points adapt's local search added (the table's list) -- with the
+ * cushion of that point, exactly the points adapt's own inspection saw; an area's verdict is its
+ * worst over the points, with the point named.  The box is the table's, or, given the adaptation
+ * case (opts.case_path: an inspector who trusts nothing), the case's: its `uncertainty:` block and
+ * its `model:` loaded by adapt's own loader (model_ref.h, SHA-256 checked).  A table whose box
+ * differs from the case's, or whose listed grid is not its box's, FAILs the box check (the areas
+ * are then checked over the case's box).  A calibrated model's fitted values are applied to the
+ * cushion file: the case's model when given, else the table's record of it.
  */
 #ifndef CU_ADAPT_VERIFY_H
 #define CU_ADAPT_VERIFY_H
@@ -34,6 +46,8 @@ typedef struct {
     double error_factor;  /* PASS needs the margin to exceed error_factor x error (the standard's, else 1) */
     int jobs;
     struct cu_progress *progress; /* a bar over the areas (progress.h); NULL: none */
+    const char *case_path;        /* the adaptation case whose parameter box (and model) to check
+                                   * against; NULL: the table's own box */
 } cu_verify_opts;
 
 void cu_verify_opts_default(cu_verify_opts *o);
@@ -58,14 +72,21 @@ typedef struct {
     double overlap_area_m2;    /* the smallest vent Eq. 4 gives to estimates in this area's core */
     int failed_runs;           /* runs that did not finish */
     long sims;
+    int point;                 /* the parameter point of the verdict (0: nominal; the only one without a box) */
 } cu_verify_area;
 
 typedef struct {
     cu_verify_verdict verdict;
-    int coverage_ok, provenance_ok, overlap_ok;
-    char coverage_note[320], provenance_note[512], overlap_note[320];
+    int coverage_ok, provenance_ok, overlap_ok, box_ok;
+    char coverage_note[320], provenance_note[512], overlap_note[320], box_note[512];
     /* what was verified against, with full SHA-256 (the report's cover lists them) */
     char cushion_path[CU_PATH_MAX], cushion_sha256[65], standard_path[CU_PATH_MAX], standard_sha256[65];
+    char case_path[CU_PATH_MAX], case_sha256[65], model_path[CU_PATH_MAX], model_sha256[65]; /* "" none */
+    /* the parameter points every area was checked at (n_points = 1, n_params = 0 without a box) */
+    int box_from_case;         /* the box is the case file's (else the table's) */
+    int n_params, n_points, n_grid_points;
+    char param_keys[CU_UNC_MAX_PARAMS][96];
+    double *points;            /* n_points x n_params */
     char limits_note[320];
     cu_adapt_limits limits;    /* what the areas were judged against */
     int n_areas;

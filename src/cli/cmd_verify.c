@@ -1,5 +1,7 @@
-/* cmd_verify.c -- `cushion verify TABLE.yaml --cushion FILE [--standard FILE] [--grid N] [--jobs N]
- * [--out DIR] [--json FILE|-] [--quiet]`: the inspector's independent check of a settings table. */
+/* cmd_verify.c -- `cushion verify TABLE.yaml --cushion FILE|--case CASE.yaml [--standard FILE] [--grid N]
+ * [--jobs N] [--out DIR] [--json FILE|-] [--quiet]`: the inspector's independent check of a settings
+ * table; --case takes the parameter box (and calibrated model) from the adaptation case instead of
+ * trusting the table's (adapt_verify.h). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,8 +13,8 @@
 #include "report.h"
 
 #define USAGE                                                                                       \
-    "usage: cushion verify TABLE.yaml --cushion FILE [--standard FILE] [--grid N] [--jobs N] [--out DIR] " \
-    "[--json FILE|-] [--quiet] [--pdf]\n"
+    "usage: cushion verify TABLE.yaml --cushion FILE|--case CASE.yaml [--standard FILE] [--grid N] [--jobs N] " \
+    "[--out DIR] [--json FILE|-] [--quiet] [--pdf]\n"
 
 static int usage(const char *msg)
 {
@@ -39,12 +41,14 @@ int cu_cmd_verify(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "--cushion") || !strcmp(a, "--standard") || !strcmp(a, "--grid") || !strcmp(a, "--jobs") ||
-            !strcmp(a, "-j") || !strcmp(a, "--out") || !strcmp(a, "--json")) {
+            !strcmp(a, "-j") || !strcmp(a, "--out") || !strcmp(a, "--json") || !strcmp(a, "--case")) {
             if (i + 1 >= argc)
                 return usage("an option needs a value");
             const char *v = argv[++i];
             if (!strcmp(a, "--cushion"))
                 cushion = v;
+            else if (!strcmp(a, "--case"))
+                o.case_path = v;
             else if (!strcmp(a, "--standard"))
                 standard = v;
             else if (!strcmp(a, "--out"))
@@ -64,8 +68,8 @@ int cu_cmd_verify(int argc, char **argv)
                 return usage(m);
         }
     }
-    if (!table || !cushion)
-        return usage("a settings table and --cushion FILE are needed");
+    if (!table || (!cushion && !o.case_path))
+        return usage("a settings table and --cushion FILE (or --case CASE.yaml) are needed");
     cu_error err;
     cu_error_clear(&err);
     cu_adapt_table *t = malloc(sizeof *t);
