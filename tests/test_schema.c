@@ -472,6 +472,19 @@ TEST(schema_adaptation_json_with_parameter_uncertainty)
                                 "\"points_with_own_settin\"") > 0);
     CHECK(violations_after_edit("schemas/adaptation-json.schema.json", json, "\"key\": \"cushion.",
                                 "\"key\": \"scene.") > 0);
+    CHECK(violations_after_edit("schemas/adaptation-json.schema.json", json, "\"local_search\"",
+                                "\"local_searc\"") > 0);
+    /* verify over the table's parameter box: verification.json names the points */
+    char table[1300], cushion[1200];
+    snprintf(table, sizeof table, "%s/adaptation.yaml", out);
+    snprintf(cushion, sizeof cushion, "%s/cases/demonstrator/cushion.yaml", cwd);
+    run("'%s' verify '%s' --cushion '%s' --grid 2 --jobs 2 --quiet --out '%s'", table, cushion, out);
+    snprintf(json, sizeof json, "%s/verification.json", out);
+    check_file("schemas/verification.schema.json", json);
+    CHECK(violations_after_edit("schemas/verification.schema.json", json, "\"parameter_box\"",
+                                "\"parameter_bo\"") > 0);
+    CHECK(violations_after_edit("schemas/verification.schema.json", json, "\"source\": \"table\"",
+                                "\"source\": \"tabel\"") > 0);
 }
 
 TEST(schema_results_json_with_uncertainty)

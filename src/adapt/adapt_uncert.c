@@ -488,6 +488,46 @@ void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area)
     point_json(j, "worst_accel", &x->u, &a->accel);
     point_json(j, "worst_clearance", &x->u, &a->clearance);
     point_json(j, "worst_stability", &x->u, &a->stability);
+    /* the points the local search added to the set (where an earlier choice failed), and each
+     * criterion's search at the final choice */
+    cu_json_key(j, "points_added");
+    cu_json_begin_array(j);
+    for (int k = 0; k < a->n_added; k++) {
+        cu_json_begin_array(j);
+        for (int i = 0; i < x->u.n; i++)
+            cu_json_number(j, a->added_x[k][i]);
+        cu_json_end_array(j);
+    }
+    cu_json_end_array(j);
+    cu_json_kv_int(j, "rounds", a->rounds);
+    cu_json_kv_int(j, "local_evaluations", a->local_evals);
+    cu_json_key(j, "local_search");
+    cu_json_begin_array(j);
+    static const char *const names[3] = {"clip_acceleration", "clearance", "stability"};
+    for (int c = 0; c < 3; c++) {
+        const cu_adapt_unc_local *l = &a->local[c];
+        cu_json_begin_object(j);
+        cu_json_kv_string(j, "criterion", names[c]);
+        cu_json_kv_bool(j, "searched", l->searched);
+        cu_json_kv_int(j, "evaluations", l->evals);
+        if (l->searched) {
+            cu_json_kv_int(j, "start_point", l->start_point);
+            cu_json_kv_real(j, "start_value", l->start_value);
+            cu_json_kv_real(j, "value", l->value);
+            cu_json_kv_bool(j, "worse_than_grid", worse(c == 0 ? WQ_ACCEL : c == 1 ? WQ_CLEAR : WQ_STAB, l->value,
+                                                         l->start_value));
+            cu_json_key(j, "parameters");
+            cu_json_begin_array(j);
+            for (int i = 0; i < x->u.n; i++)
+                cu_json_number(j, l->x[i]);
+            cu_json_end_array(j);
+            char v[128];
+            cu_adapt_viol_text(l->violated, v, sizeof v);
+            cu_json_kv_string(j, "violated", v);
+        }
+        cu_json_end_object(j);
+    }
+    cu_json_end_array(j);
     cu_json_end_object(j);
 }
 
@@ -496,7 +536,9 @@ void cu_adapt_unc_json(cu_json *j, const cu_adapt_unc *x)
     const cu_uncert *u = &x->u;
     cu_json_begin_object(j);
     cu_json_kv_int(j, "robust_levels", u->robust_levels);
+    cu_json_kv_int(j, "robust_local_evaluations", u->robust_local_evals);
     cu_json_kv_int(j, "parameter_points", cu_adapt_unc_n_points(u));
+    cu_json_kv_int(j, "inspected_points", cu_adapt_unc_n_inspected(x));
     cu_unc_params_json(j, u);
     cu_json_end_object(j);
 }
