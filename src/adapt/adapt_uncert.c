@@ -180,7 +180,8 @@ static double local_obj(const double *x, void *data, int *stop)
 }
 
 /* The local searches of the chosen setting A, one per criterion that can decide; returns with
- * lc->viol set when one found a point where A fails. */
+ * lc->viol set when one found a point where A fails.  Each search starts from the worst point of
+ * the set for its criterion as the grid left it (before any search moved it). */
 static cu_status local_searches(local_ctx *lc)
 {
     const cu_uncert *u = &lc->c->uncert;
@@ -191,20 +192,32 @@ static cu_status local_searches(local_ctx *lc)
         int q = crit[i];
         const cu_adapt_unc_worst *w = unc_quantity(lc->a, q);
         /* an acceleration without a limit decides nothing; a scene that cannot tip has no margin */
-        if (u->robust_local_evals <= 0 || (q == WQ_ACCEL && !isfinite(lc->c->limits.accel_limit_g)) ||
-            (q == WQ_STAB && isnan(w->value)))
-            continue;
-        loc->searched = 1;
+        loc->searched = u->robust_local_evals > 0 && !(q == WQ_ACCEL && !isfinite(lc->c->limits.accel_limit_g)) &&
+                        !(q == WQ_STAB && isnan(w->value));
         loc->start_point = w->point;
         loc->start_value = loc->value = w->value;
         memcpy(loc->x, w->x, sizeof loc->x);
-        lc->q = q;
+    }
+    for (int i = 0; i < 3; i++) {
+        cu_adapt_unc_local *loc = &lc->a->local[i];
+        if (!loc->searched)
+            continue;
+        lc->q = crit[i];
         lc->loc = loc;
         double x0[CU_UNC_MAX_PARAMS];
-        memcpy(x0, w->x, sizeof x0); /* w moves while the search runs */
+        memcpy(x0, loc->x, sizeof x0);
         cu_unc_local_search(u, x0, u->robust_local_evals, local_obj, lc);
         if (lc->st || lc->viol)
             return lc->st;
+    }
+    /* a point one search visited counts for every criterion: each reports the worst found */
+    for (int i = 0; i < 3; i++) {
+        cu_adapt_unc_local *loc = &lc->a->local[i];
+        const cu_adapt_unc_worst *w = unc_quantity(lc->a, crit[i]);
+        if (loc->searched && worse(crit[i], w->value, loc->value)) {
+            loc->value = w->value;
+            memcpy(loc->x, w->x, sizeof loc->x);
+        }
     }
     return CU_OK;
 }
@@ -511,8 +524,8 @@ void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area)
         cu_json_kv_bool(j, "searched", l->searched);
         cu_json_kv_int(j, "evaluations", l->evals);
         if (l->searched) {
-            cu_json_kv_int(j, "start_point", l->start_point);
-            cu_json_kv_real(j, "start_value", l->start_value);
+            cu_json_kv_int(j, "grid_point", l->start_point);
+            cu_json_kv_real(j, "grid_value", l->start_value);
             cu_json_kv_real(j, "value", l->value);
             cu_json_kv_bool(j, "worse_than_grid", worse(c == 0 ? WQ_ACCEL : c == 1 ? WQ_CLEAR : WQ_STAB, l->value,
                                                          l->start_value));

@@ -57,8 +57,8 @@ typedef struct {
 typedef struct {
     int searched;                 /* 0: not run (criterion not limited or not applicable, no evaluations) */
     int evals;                    /* check runs */
-    int start_point;              /* the parameter point it started from (the worst of the set) */
-    double start_value, value;    /* the criterion's worst over B there, and the worst the search found */
+    int start_point;              /* the point of the set it started from: the set's worst as the grid left it */
+    double start_value, value;    /* the criterion's worst over B there, and the worst any search found */
     double x[CU_UNC_MAX_PARAMS];  /* where (the start when nothing was worse) */
     int violated;                 /* CU_VIOL_* of the setting at a point it found (0: none) */
 } cu_adapt_unc_local;
