@@ -325,3 +325,129 @@ out:
     cu_adapt_table_free(back);
     free(t), free(back), free(c), free(cu);
 }
+
+/* ---- the local search ---------------------------------------------------------------------- */
+
+/* One SP 16 area of a light body on the pinned pocket cushion, the bulkhead opening uniform on
+ * [0.005, 0.115] m^2 at 2 levels (the grid: its two ends), local_evaluations as given; margin:
+ * the clearance margin (m), < 0 for the standard's. */
+static const char *write_pocket_case(const char *name, int local_evals, double margin)
+{
+    static char path[1024];
+    char cwd[900], lim[128] = "";
+    if (!getcwd(cwd, sizeof cwd))
+        return NULL;
+    if (margin >= 0)
+        snprintf(lim, sizeof lim, "  limits: {clearance_margin: %g m}\n", margin);
+    snprintf(path, sizeof path, "%s/%s.yaml", tst_tmpdir(), name);
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return NULL;
+    fprintf(f,
+            "adapt:\n  name: %s\n  cushion: %s/tests/data/sp16-cushion-pocket.yaml\n"
+            "  standard: %s/standards/din14151-3.yaml\n  impactor: {shape: sphere, radius: 0.3 m}\n"
+            "  position: centre\n  domain: {mass: {min: 45 kg, max: 55 kg}, velocity: {min: 14 m/s, max: 15 m/s}}\n"
+            "  errors: {mass: 10 kg, velocity: 0.7 m/s}\n  areas: {mass: 1, velocity: 1}\n%s"
+            "  uncertainty:\n    robust: {levels: 2, local_evaluations: %d}\n    parameters:\n"
+            "      - {key: cushion.bulkhead.opening_area, distribution: uniform, min: 0.005 m^2, max: 0.115 m^2, "
+            "provenance: assumed, reason: 'test: a pocket inside the box'}\n",
+            name, cwd, cwd, lim, local_evals);
+    fclose(f);
+    return path;
+}
+
+/* adapt's own check of the fixed vent at bulkhead opening x: the smallest clearance over the box */
+static double clearance_at(const cu_adapt_case *c, const cu_adapt_robust_result *r, double x)
+{
+    cu_scene *s = malloc(sizeof *s);
+    cu_adapt_robust_result *T = malloc(sizeof *T);
+    double v = NAN;
+    if (s && T) {
+        cu_adapt_unc_scene(&c->uncert, &x, &c->base, s);
+        cu_adapt_ws *w = cu_adapt_ws_alloc(s, &c->limits, &c->opts);
+        int viol;
+        cu_error err;
+        cu_error_clear(&err);
+        if (w && cu_adapt_check_setting(w, r->area_m2, &r->box, &r->accel_box, T, &viol, &err) == CU_OK)
+            v = T->clearance.value;
+        cu_adapt_ws_free(w);
+    }
+    free(s);
+    free(T);
+    return v;
+}
+
+TEST(adapt_local_search_finds_the_pocket_the_grid_misses)
+{
+    cu_adapt_case *c = calloc(1, sizeof *c), *cg = calloc(1, sizeof *cg);
+    cu_adapt_table *t = calloc(1, sizeof *t), *tg = calloc(1, sizeof *tg);
+    char grid_only[1100];
+    const char *pg = write_pocket_case("pocket-grid", 0, -1);
+    snprintf(grid_only, sizeof grid_only, "%s", pg ? pg : "");
+    const char *pl = write_pocket_case("pocket-local", 12, -1);
+    if (!pg || !pl || !table_of(grid_only, cg, tg) || !table_of(pl, c, t))
+        goto out;
+    const cu_adapt_robust_result *r = &t->areas[0].r, *rg = &tg->areas[0].r;
+    const cu_adapt_unc_area *ua = &t->unc->areas[0];
+    CHECK_INT(r->feasible, 1);
+    CHECK_INT(rg->feasible, 1);
+    /* brute force: adapt's own check of the setting at 45 bulkhead openings over the box */
+    double scan_min = INFINITY, scan_at = NAN, ends = fmin(clearance_at(c, r, 0.005), clearance_at(c, r, 0.115));
+    for (int k = 0; k <= 44; k++) {
+        double x = 0.005 + 0.0025 * k, v = clearance_at(c, r, x);
+        if (!(v >= scan_min)) {
+            scan_min = v;
+            scan_at = x;
+        }
+    }
+    printf("  clearance: grid (the box's ends) %.4f m, fine scan %.4f m at %.4f m^2, local search %.4f m at %.5f m^2\n",
+           ends, scan_min, scan_at, ua->local[1].value, ua->local[1].x[0]);
+    /* the grid sees the ends only: that is what the table without the local search states */
+    CHECK_REL(rg->clearance.value, ends, 1e-9);
+    CHECK(scan_min < ends - 0.1);                /* the pocket is there, and deep */
+    CHECK(scan_at > 0.03 && scan_at < 0.08);
+    /* the local search from the grid's worst point finds it, and the table states it */
+    CHECK_INT(ua->local[1].searched, 1);
+    CHECK_REL(ua->local[1].start_value, ends, 1e-9);
+    CHECK(ua->local[1].value < ends - 0.1);
+    CHECK(fabs(ua->local[1].value - scan_min) < 0.02);
+    CHECK(r->clearance.value == ua->local[1].value);
+    CHECK_INT(ua->clearance.point, -1);
+    CHECK(ua->local[1].x[0] > 0.03 && ua->local[1].x[0] < 0.08);
+    /* it is a worst case of the box: no scan point is worse by more than the scan's resolution */
+    CHECK(r->clearance.value >= scan_min - 0.02);
+out:
+    cu_adapt_table_free(t);
+    cu_adapt_table_free(tg);
+    free(t), free(tg), free(c), free(cg);
+}
+
+TEST(adapt_local_search_point_that_fails_joins_the_set)
+{
+    /* a clearance margin of 0.7 m: the box's ends keep it (0.83, 0.88 m), the pocket does not;
+     * the grid alone prints the fixed vent as safe, the local search finds the pocket, the point
+     * joins the set, has no setting of its own (the vent is fixed) and the area has none */
+    cu_adapt_case *c = calloc(1, sizeof *c), *cg = calloc(1, sizeof *cg);
+    cu_adapt_table *t = calloc(1, sizeof *t), *tg = calloc(1, sizeof *tg);
+    char grid_only[1100];
+    const char *pg = write_pocket_case("pocket-margin-grid", 0, 0.7);
+    snprintf(grid_only, sizeof grid_only, "%s", pg ? pg : "");
+    const char *pl = write_pocket_case("pocket-margin-local", 12, 0.7);
+    if (!pg || !pl || !table_of(grid_only, cg, tg) || !table_of(pl, c, t))
+        goto out;
+    CHECK_INT(tg->areas[0].r.feasible, 1); /* the grid's placard: unsafe in the pocket */
+    CHECK(clearance_at(cg, &tg->areas[0].r, 0.055) < 0.7);
+    const cu_adapt_unc_area *ua = &t->unc->areas[0];
+    CHECK_INT(t->areas[0].r.feasible, 0);
+    CHECK_INT(t->areas[0].r.printed.ok, 0);
+    CHECK_INT(ua->n_added, 1);
+    CHECK(ua->added_x[0][0] > 0.03 && ua->added_x[0][0] < 0.08);
+    CHECK_INT(ua->deciding_point, ua->n_points - 1); /* the added point has no setting */
+    CHECK(!isfinite(ua->own_area_m2[ua->n_points - 1]));
+    /* the written table lists the point; verify of the table fails the area */
+    CHECK(t->pbox && t->pbox->n_points == t->pbox->n_grid_points + 1);
+out:
+    cu_adapt_table_free(t);
+    cu_adapt_table_free(tg);
+    free(t), free(tg), free(c), free(cg);
+}
