@@ -4,7 +4,7 @@
 # The verbs and options are read from the program itself (`cushion --help`, `cushion help VERB`),
 # so the completion cannot drift from the program.  An option followed by an argument in its usage
 # (`--out DIR`, `--unit g|m/s^2|N|kN`) takes a value; the value is completed by what it names:
-# YAML files for --table, --cushion, --standard and --template, JSON for --with, directories for
+# YAML files for --table, --cushion, --case, --standard and --template, JSON for --with, directories for
 # DIR, files for FILE, and the literal choices of the usage (`g`, `kN`, `now`, `-`).
 
 _cushion_verbs()
@@ -54,7 +54,7 @@ _cushion()
     done <<< "$opts"
     if [ -n "$takes" ]; then
         case "$prev" in
-        --table|--cushion|--standard|--template) _cushion_files "$cur" yaml yml ;;
+        --table|--cushion|--case|--standard|--template) _cushion_files "$cur" yaml yml ;;
         --with) _cushion_files "$cur" json ;;
         *)
             local alt words=

@@ -1,4 +1,4 @@
-/* cmd_verify.c -- `cushion verify TABLE.yaml --cushion FILE|--case CASE.yaml [--standard FILE] [--grid N]
+/* cmd_verify.c -- `cushion verify TABLE.yaml --cushion FILE [--case CASE.yaml] [--standard FILE] [--grid N]
  * [--jobs N] [--out DIR] [--json FILE|-] [--quiet]`: the inspector's independent check of a settings
  * table; --case takes the parameter box (and calibrated model) from the adaptation case instead of
  * trusting the table's (adapt_verify.h). */
@@ -13,7 +13,7 @@
 #include "report.h"
 
 #define USAGE                                                                                       \
-    "usage: cushion verify TABLE.yaml --cushion FILE|--case CASE.yaml [--standard FILE] [--grid N] [--jobs N] " \
+    "usage: cushion verify TABLE.yaml --cushion FILE [--case CASE.yaml] [--standard FILE] [--grid N] [--jobs N] " \
     "[--out DIR] [--json FILE|-] [--quiet] [--pdf]\n"
 
 static int usage(const char *msg)
