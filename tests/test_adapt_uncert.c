@@ -10,6 +10,8 @@
 #include "adapt_run.h"
 #include "adapt_table.h"
 #include "adapt_uncert.h"
+#include "adapt_verify.h"
+#include "calibrated.h"
 #include "simulate.h"
 
 #include <math.h>
@@ -18,59 +20,44 @@
 #include <string.h>
 #include <unistd.h>
 
-/* The demonstrator cushion at the geometric funnel slope 1 (the bundled file carries the
- * FEM-calibrated 1.07): the area below was chosen where that cushion sits just under its limit
- * (59.65 g against 60 g), which the softer calibrated cushion does not (54.4 g). */
-static const char *demo_cushion_slope1(void)
-{
-    static char path[1024];
-    snprintf(path, sizeof path, "%s/demonstrator-cushion-slope1.yaml", tst_tmpdir());
-    FILE *in = fopen("cases/demonstrator/cushion.yaml", "r"), *out = fopen(path, "w");
-    int found = 0;
-    char line[1024];
-    while (in && out && fgets(line, sizeof line, in)) {
-        if (strncmp(line, "  top_sheet:", 12) == 0) {
-            fputs("  top_sheet: {funnel_slope: 1}\n", out);
-            found = 1;
-        } else {
-            fputs(line, out);
-        }
-    }
-    if (in)
-        fclose(in);
-    if (out)
-        fclose(out);
-    if (!found)
-        tst_fail(__FILE__, __LINE__, "cases/demonstrator/cushion.yaml has no top_sheet line to set");
-    return path;
-}
+#define PINNED "tests/data/demonstrator-cushion-slope1.yaml"
 
-/* One area of the demonstrator (plate, centre) at 17-21 kg and 9 m/s to vmax; with the vent
- * discharge coefficient uniform on [0.54, 0.66] when cd is set. */
-static const char *write_adapt_case(const char *name, double vmax, int cd)
+/* One demonstrator area (plate, centre, 17-21 kg, 9 m/s to vmax) on cushion (relative to the
+ * working directory); extra is appended to the adapt mapping (uncertainty:, model:). */
+static const char *write_case(const char *name, const char *cushion, double vmax, const char *extra)
 {
     static char path[1024];
     char cwd[900];
     if (!getcwd(cwd, sizeof cwd))
         return NULL;
-    const char *cushion = demo_cushion_slope1();
     snprintf(path, sizeof path, "%s/%s.yaml", tst_tmpdir(), name);
     FILE *f = fopen(path, "w");
     if (!f)
         return NULL;
     fprintf(f,
-            "adapt:\n  name: %s\n  cushion: %s\n"
+            "adapt:\n  name: %s\n  cushion: %s/%s\n"
             "  standard: %s/standards/paper-demonstrator.yaml\n"
             "  impactor: {shape: plate, width: 0.25 m, length: 0.25 m}\n  position: centre\n"
             "  domain: {mass: {min: 17 kg, max: 21 kg}, velocity: {min: 9 m/s, max: %g m/s}}\n"
-            "  errors: {mass: 2.5 kg, velocity: 0.5 m/s}\n  areas: {mass: 1, velocity: 1}\n",
-            name, cushion, cwd, vmax);
-    if (cd)
-        fprintf(f, "  uncertainty:\n    robust: {levels: 2}\n    parameters:\n"
-                   "      - {key: cushion.vents.discharge_coefficient, distribution: uniform, min: 0.54, max: 0.66, "
-                   "provenance: assumed, reason: 'fabric vents, +-10 %%'}\n");
+            "  errors: {mass: 2.5 kg, velocity: 0.5 m/s}\n  areas: {mass: 1, velocity: 1}\n%s",
+            name, cwd, cushion, cwd, vmax, extra ? extra : "");
     fclose(f);
     return path;
+}
+
+#define CD_BOX                                                                                                  \
+    "  uncertainty:\n    robust: {levels: 2}\n    parameters:\n"                                               \
+    "      - {key: cushion.vents.discharge_coefficient, distribution: uniform, min: 0.54, max: 0.66, "        \
+    "provenance: assumed, reason: 'fabric vents, +-10 %'}\n"
+
+/* One area of the demonstrator (plate, centre) at 17-21 kg and 9 m/s to vmax; with the vent
+ * discharge coefficient uniform on [0.54, 0.66] when cd is set.  The cushion at the geometric
+ * funnel slope 1 (the bundled file carries the FEM-calibrated 1.07): the area was chosen where
+ * that cushion sits just under its limit (59.65 g against 60 g), which the softer calibrated
+ * cushion does not (54.4 g). */
+static const char *write_adapt_case(const char *name, double vmax, int cd)
+{
+    return write_case(name, PINNED, vmax, cd ? CD_BOX : NULL);
 }
 
 /* adapt's table of a case (library call, 2 threads). */
@@ -302,4 +289,395 @@ TEST(adapt_uncert_rejects_keys_that_are_not_the_cushions)
     CHECK(strstr(err.message, "scene.ground.friction") != NULL);
     CHECK_INT(err.line, 11); /* the parameter's entry */
     free(c);
+}
+
+/* ---- issue 13's last parts for adapt and verify: `model:` in an adaptation case (model_ref.h),
+ * the parameter box in the written table and verify over it (adapt_table.h cu_adapt_pbox,
+ * adapt_verify.h), the local search over the box (adapt_uncert.h) against a fine scan.  The
+ * cushions are pinned (tests/data/): the bundled ones may be recalibrated. */
+
+TEST(adapt_pbox_model_applies_the_calibration_and_its_error)
+{
+    /* calibrate the pinned cushion's exhaust scale on the synthetic demonstrator records (true
+     * 1.4), then name the result in an adaptation case */
+    char cwd[900], vcase[1200], out[1200], model[1300], buf[1 << 14], extra[1500];
+    CHECK(getcwd(cwd, sizeof cwd) != NULL);
+    snprintf(vcase, sizeof vcase, "%s/pbox-validation.yaml", tst_tmpdir());
+    FILE *in = fopen("cases/demonstrator/validation.yaml", "r"), *o = fopen(vcase, "w");
+    CHECK(in && o);
+    if (!in || !o) {
+        if (in)
+            fclose(in);
+        if (o)
+            fclose(o);
+        return;
+    }
+    /* the same records, the pinned cushion, paths made absolute */
+    char line[2048];
+    while (fgets(line, sizeof line, in)) {
+        char *k = strstr(line, "cushion: ");
+        if (k && strstr(line, "cushion.yaml"))
+            fprintf(o, "%.*scushion: %s/%s\n", (int)(k - line), line, cwd, PINNED);
+        else if (strstr(line, "droptests/"))
+            fprintf(o, "%.*s%s/cases/demonstrator/%s", (int)(strstr(line, "droptests/") - line), line, cwd,
+                    strstr(line, "droptests/"));
+        else
+            fputs(line, o);
+    }
+    fclose(in);
+    fclose(o);
+    snprintf(out, sizeof out, "%s/pbox-cal", tst_tmpdir());
+    int rc = tst_run(buf, sizeof buf, "'%s' calibrate '%s' --fit exhaust --out '%s' 2>&1", tst_cushion_bin(), vcase,
+                     out);
+    if (rc != 0) {
+        tst_fail(__FILE__, __LINE__, "calibrate: exit %d: %.600s", rc, buf);
+        return;
+    }
+    snprintf(model, sizeof model, "%s/pbox-validation-calibrated.yaml", out);
+    cu_calibrated *cal = calloc(1, sizeof *cal);
+    cu_error err;
+    cu_error_clear(&err);
+    CHECK_INT(cu_calibrated_load(model, cal, &err), CU_OK);
+    CHECK_INT(cal->n, 1);
+    double k = cal->value[0], se = cal->std_error[0];
+    CHECK(k > 1.2 && k < 1.6 && se > 0); /* the records' truth is 1.4 */
+
+    snprintf(extra, sizeof extra, "  model: %s\n", model);
+    char path[1100]; /* write_case's buffer is reused below */
+    const char *pm = write_case("pbox-model", PINNED, 11.0, extra);
+    snprintf(path, sizeof path, "%s", pm ? pm : "");
+    cu_adapt_case *c = calloc(1, sizeof *c), *c0 = calloc(1, sizeof *c0);
+    CHECK_INT(cu_adapt_case_load(path, c, &err), CU_OK);
+    const char *p0 = write_case("pbox-nomodel", PINNED, 11.0, NULL);
+    CHECK_INT(cu_adapt_case_load(p0, c0, &err), CU_OK);
+    /* the fitted values: exhaust_scale multiplies the vents' coefficient and the leakage */
+    CHECK_REL(c->base.cushion.vent_cd, k * c0->base.cushion.vent_cd, 1e-12);
+    CHECK_REL(c->base.cushion.leakage_area_m2, k * c0->base.cushion.leakage_area_m2, 1e-12);
+    /* the estimation error joins the uncertainty: a factor on the fitted cushion */
+    CHECK_INT(c->uncert.n, 1);
+    CHECK(strcmp(c->uncert.p[0].key, "cushion.exhaust_scale") == 0);
+    CHECK_INT(c->uncert.p[0].prov, CU_UPROV_CALIBRATED);
+    CHECK_REL(c->uncert.p[0].mean, 1.0, 1e-15);
+    CHECK_REL(c->uncert.p[0].sd, se / k, 1e-12);
+    CHECK(strcmp(c->model_sha256, "") != 0);
+    CHECK_INT(c->model_n, 1);
+
+    /* a table of it carries the model and the box; a verify of it applies the fitted values */
+    cu_adapt_table *t = calloc(1, sizeof *t);
+    if (table_of(path, c, t)) {
+        CHECK(t->pbox != NULL);
+        CHECK(t->pbox && t->pbox->model_n == 1 && t->pbox->model_value[0] == k);
+        CHECK(t->pbox && t->pbox->n_points == t->pbox->n_grid_points + t->unc->areas[0].n_added);
+        cu_verify_opts vo;
+        cu_verify_opts_default(&vo);
+        vo.jobs = 2;
+        cu_verify_result vr;
+        CHECK_INT(cu_adapt_verify(t, c->cushion_path, NULL, &vo, &vr, &err), CU_OK);
+        CHECK_INT(vr.n_points, t->pbox ? t->pbox->n_points : -1);
+        CHECK(strstr(vr.box_note, "fitted values") != NULL);
+        /* with the case, the model is loaded and checked again: the same box */
+        vo.case_path = path;
+        cu_verify_result vc;
+        CHECK_INT(cu_adapt_verify(t, NULL, NULL, &vo, &vc, &err), CU_OK);
+        CHECK_INT(vc.box_ok, 1);
+        CHECK_INT(vc.verdict, vr.verdict);
+        CHECK(strcmp(vc.model_sha256, c->model_sha256) == 0);
+        cu_verify_result_free(&vc);
+        cu_verify_result_free(&vr);
+    }
+    cu_adapt_table_free(t);
+    free(t);
+
+    /* the calibration is of the pinned cushion file: another file is refused at the model key */
+    const char *pw = write_case("pbox-model-other", "cases/demonstrator/cushion-wide-vents.yaml", 11.0, extra);
+    cu_adapt_case *cw = calloc(1, sizeof *cw);
+    CHECK_INT(cu_adapt_case_load(pw, cw, &err), CU_EINPUT);
+    CHECK(strstr(err.message, "calibration says nothing about another cushion") != NULL);
+    CHECK_INT(err.line, 10);
+    cu_calibrated_free(cal);
+    free(cal), free(c), free(c0), free(cw);
+}
+
+TEST(adapt_pbox_table_round_trip_and_hostile_edits)
+{
+    cu_adapt_case *c = calloc(1, sizeof *c);
+    cu_adapt_table *t = calloc(1, sizeof *t), *back = calloc(1, sizeof *back);
+    const char *path = write_case("pbox-rt", PINNED, 11.0, CD_BOX);
+    char file[1200], bad[1200], msg[512];
+    cu_error err;
+    if (!path || !table_of(path, c, t))
+        goto out;
+    CHECK(t->pbox != NULL);
+    if (!t->pbox)
+        goto out;
+    CHECK_INT(t->pbox->n_grid_points, 3); /* nominal, 0.54, 0.66 */
+    CHECK_INT(t->pbox->points[0] == 0.6 && t->pbox->points[1] == 0.54 && t->pbox->points[2] == 0.66, 1);
+    snprintf(file, sizeof file, "%s/pbox-rt.yaml", tst_tmpdir());
+    cu_error_clear(&err);
+    CHECK_INT(cu_adapt_table_save(file, t, &err), CU_OK);
+    CHECK_INT(cu_adapt_table_read(file, back, &err), CU_OK);
+    CHECK(back->pbox != NULL);
+    if (!back->pbox)
+        goto out;
+    /* bit for bit: the box, the distribution, every point */
+    CHECK_INT(cu_adapt_pbox_differs(t->pbox, back->pbox, msg, sizeof msg), 0);
+    CHECK_INT(back->pbox->n_points, t->pbox->n_points);
+    for (int k = 0; k < t->pbox->n_points; k++)
+        CHECK(back->pbox->points[k] == t->pbox->points[k]);
+    double lo, hi;
+    cu_uparam_box(&back->pbox->u, 0, &lo, &hi);
+    CHECK(lo == 0.54 && hi == 0.66);
+    CHECK_INT(back->pbox->u.p[0].prov, CU_UPROV_ASSUMED);
+    CHECK(strcmp(back->pbox->u.p[0].reason, "fabric vents, +-10 %") == 0);
+
+    /* hand edits the reader must refuse: a box that does not follow from the distribution, a
+     * point outside it, a key that is not the cushion's */
+    static const char *const edits[][2] = {{"box: [0.54000000000000004", "box: [0.55000000000000004"},
+                                           {"      - [0.66000000000000003]", "      - [0.7]"},
+                                           {"key: \"cushion.vents.discharge_coefficient\"", "key: \"scene.ground.friction\""},
+                                           {"correlation:\n      - [1]", "correlation:\n      - [0.5]"}};
+    for (size_t e = 0; e < sizeof edits / sizeof edits[0]; e++) {
+        FILE *f = fopen(file, "r");
+        static char text[1 << 20];
+        size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
+        if (f)
+            fclose(f);
+        text[n] = '\0';
+        char *hit = strstr(text, edits[e][0]);
+        if (!hit) {
+            tst_fail(__FILE__, __LINE__, "'%s' not in the written table", edits[e][0]);
+            continue;
+        }
+        snprintf(bad, sizeof bad, "%s/pbox-bad-%zu.yaml", tst_tmpdir(), e);
+        f = fopen(bad, "w");
+        if (!f)
+            continue;
+        fwrite(text, 1, (size_t)(hit - text), f);
+        fputs(edits[e][1], f);
+        fputs(hit + strlen(edits[e][0]), f);
+        fclose(f);
+        cu_adapt_table *tb = calloc(1, sizeof *tb);
+        cu_error_clear(&err);
+        cu_status st = cu_adapt_table_read(bad, tb, &err);
+        if (st != CU_EINPUT)
+            tst_fail(__FILE__, __LINE__, "edit %zu (%s): read gives %d, not CU_EINPUT", e, edits[e][1], (int)st);
+        CHECK(err.line > 0);
+        cu_adapt_table_free(tb);
+        free(tb);
+    }
+out:
+    cu_adapt_table_free(t);
+    cu_adapt_table_free(back);
+    free(t), free(back), free(c);
+}
+
+TEST(adapt_pbox_verify_checks_every_point_of_the_box)
+{
+    /* At 9-11.9 m/s the nominal cushion has a setting (the vents fully open keep 60 g), the box's
+     * smallest coefficient 0.54 has none (test_adapt_uncert.c, by brute force).  A table made for
+     * the nominal cushion alone passes a verify of the nominal cushion; the same table handed to
+     * verify with the box (in the table, or from the case) fails at that point. */
+    cu_adapt_case *c = calloc(1, sizeof *c), *cu = calloc(1, sizeof *cu);
+    cu_adapt_table *t = calloc(1, sizeof *t), *back = calloc(1, sizeof *back);
+    const char *p0 = write_case("pbox-v-nominal", PINNED, 11.9, NULL);
+    char nominal_case[1100], file[1200];
+    snprintf(nominal_case, sizeof nominal_case, "%s", p0 ? p0 : "");
+    const char *pu = write_case("pbox-v-box", PINNED, 11.9, CD_BOX);
+    cu_error err;
+    cu_error_clear(&err);
+    if (!p0 || !pu || !table_of(nominal_case, c, t) || cu_adapt_case_load(pu, cu, &err))
+        goto out;
+    CHECK_INT(t->areas[0].r.feasible, 1);
+    CHECK(t->pbox == NULL);
+    cu_verify_opts vo;
+    cu_verify_opts_default(&vo);
+    vo.jobs = 2;
+    cu_verify_result vr;
+    CHECK_INT(cu_adapt_verify(t, c->cushion_path, NULL, &vo, &vr, &err), CU_OK);
+    CHECK_INT(vr.n_points, 1);
+    CHECK_INT(vr.verdict, CU_VERIFY_PASS); /* the nominal cushion: the table holds */
+    cu_verify_result_free(&vr);
+
+    /* the inspector's case has the box: the table has none (FAIL), and its area fails at the
+     * smallest coefficient, named as parameter point 1 */
+    vo.case_path = pu;
+    CHECK_INT(cu_adapt_verify(t, NULL, NULL, &vo, &vr, &err), CU_OK);
+    CHECK_INT(vr.box_ok, 0);
+    CHECK_INT(vr.box_from_case, 1);
+    CHECK_INT(vr.n_points, 3);
+    CHECK_INT(vr.verdict, CU_VERIFY_FAIL);
+    CHECK(vr.areas[0].verdict != CU_VERIFY_PASS);
+    CHECK_INT(vr.areas[0].point, 1);
+    CHECK(strstr(vr.areas[0].reason, "parameter point 1") != NULL);
+    cu_verify_result_free(&vr);
+
+    /* the same box written into the table (as adapt writes it): a standalone verify of the file
+     * checks every point without being told */
+    int oom = 0;
+    t->pbox = cu_adapt_pbox_from_case(cu, &oom);
+    CHECK(t->pbox != NULL);
+    if (!t->pbox)
+        goto out;
+    t->pbox->n_grid_points = t->pbox->n_points = cu_adapt_unc_n_points(&cu->uncert);
+    t->pbox->points = calloc((size_t)t->pbox->n_points, sizeof(double));
+    for (int k = 0; t->pbox->points && k < t->pbox->n_points; k++)
+        cu_adapt_unc_point(&cu->uncert, k, &t->pbox->points[k]);
+    snprintf(file, sizeof file, "%s/pbox-v.yaml", tst_tmpdir());
+    CHECK_INT(cu_adapt_table_save(file, t, &err), CU_OK);
+    CHECK_INT(cu_adapt_table_read(file, back, &err), CU_OK);
+    vo.case_path = NULL;
+    CHECK_INT(cu_adapt_verify(back, c->cushion_path, NULL, &vo, &vr, &err), CU_OK);
+    CHECK_INT(vr.box_ok, 1);
+    CHECK_INT(vr.n_points, 3);
+    CHECK_INT(vr.verdict, CU_VERIFY_FAIL);
+    CHECK_INT(vr.areas[0].point, 1);
+    /* the worst acceleration found is that of the smallest coefficient, above the limit */
+    CHECK(vr.areas[0].accel.accel_g > 60.0);
+    cu_verify_result_free(&vr);
+    /* with the case too: the boxes agree, the verdict stays */
+    vo.case_path = pu;
+    CHECK_INT(cu_adapt_verify(back, NULL, NULL, &vo, &vr, &err), CU_OK);
+    CHECK_INT(vr.box_ok, 1);
+    CHECK_INT(vr.verdict, CU_VERIFY_FAIL);
+    cu_verify_result_free(&vr);
+    /* and with a case of another box: reported */
+    const char *pw = write_case("pbox-v-wider", PINNED, 11.9,
+                                "  uncertainty:\n    robust: {levels: 2}\n    parameters:\n"
+                                "      - {key: cushion.vents.discharge_coefficient, distribution: uniform, min: 0.5, "
+                                "max: 0.66, provenance: assumed, reason: 'wider'}\n");
+    vo.case_path = pw;
+    CHECK_INT(cu_adapt_verify(back, NULL, NULL, &vo, &vr, &err), CU_OK);
+    CHECK_INT(vr.box_ok, 0);
+    CHECK(strstr(vr.box_note, "not the case's") != NULL);
+    cu_verify_result_free(&vr);
+out:
+    cu_adapt_table_free(t);
+    cu_adapt_table_free(back);
+    free(t), free(back), free(c), free(cu);
+}
+
+/* ---- the local search ---------------------------------------------------------------------- */
+
+/* One SP 16 area of a light body on the pinned pocket cushion, the bulkhead opening uniform on
+ * [0.005, 0.115] m^2 at 2 levels (the grid: its two ends), local_evaluations as given; margin:
+ * the clearance margin (m), < 0 for the standard's. */
+static const char *write_pocket_case(const char *name, int local_evals, double margin)
+{
+    static char path[1024];
+    char cwd[900], lim[128] = "";
+    if (!getcwd(cwd, sizeof cwd))
+        return NULL;
+    if (margin >= 0)
+        snprintf(lim, sizeof lim, "  limits: {clearance_margin: %g m}\n", margin);
+    snprintf(path, sizeof path, "%s/%s.yaml", tst_tmpdir(), name);
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return NULL;
+    fprintf(f,
+            "adapt:\n  name: %s\n  cushion: %s/tests/data/sp16-cushion-pocket.yaml\n"
+            "  standard: %s/standards/din14151-3.yaml\n  impactor: {shape: sphere, radius: 0.3 m}\n"
+            "  position: centre\n  domain: {mass: {min: 45 kg, max: 55 kg}, velocity: {min: 14 m/s, max: 15 m/s}}\n"
+            "  errors: {mass: 10 kg, velocity: 0.7 m/s}\n  areas: {mass: 1, velocity: 1}\n%s"
+            "  uncertainty:\n    robust: {levels: 2, local_evaluations: %d}\n    parameters:\n"
+            "      - {key: cushion.bulkhead.opening_area, distribution: uniform, min: 0.005 m^2, max: 0.115 m^2, "
+            "provenance: assumed, reason: 'test: a pocket inside the box'}\n",
+            name, cwd, cwd, lim, local_evals);
+    fclose(f);
+    return path;
+}
+
+/* adapt's own check of the fixed vent at bulkhead opening x: the smallest clearance over the box */
+static double clearance_at(const cu_adapt_case *c, const cu_adapt_robust_result *r, double x)
+{
+    cu_scene *s = malloc(sizeof *s);
+    cu_adapt_robust_result *T = malloc(sizeof *T);
+    double v = NAN;
+    if (s && T) {
+        cu_adapt_unc_scene(&c->uncert, &x, &c->base, s);
+        cu_adapt_ws *w = cu_adapt_ws_alloc(s, &c->limits, &c->opts);
+        int viol;
+        cu_error err;
+        cu_error_clear(&err);
+        if (w && cu_adapt_check_setting(w, r->area_m2, &r->box, &r->accel_box, T, &viol, &err) == CU_OK)
+            v = T->clearance.value;
+        cu_adapt_ws_free(w);
+    }
+    free(s);
+    free(T);
+    return v;
+}
+
+TEST(adapt_local_search_finds_the_pocket_the_grid_misses)
+{
+    cu_adapt_case *c = calloc(1, sizeof *c), *cg = calloc(1, sizeof *cg);
+    cu_adapt_table *t = calloc(1, sizeof *t), *tg = calloc(1, sizeof *tg);
+    char grid_only[1100];
+    const char *pg = write_pocket_case("pocket-grid", 0, -1);
+    snprintf(grid_only, sizeof grid_only, "%s", pg ? pg : "");
+    const char *pl = write_pocket_case("pocket-local", 12, -1);
+    if (!pg || !pl || !table_of(grid_only, cg, tg) || !table_of(pl, c, t))
+        goto out;
+    const cu_adapt_robust_result *r = &t->areas[0].r, *rg = &tg->areas[0].r;
+    const cu_adapt_unc_area *ua = &t->unc->areas[0];
+    CHECK_INT(r->feasible, 1);
+    CHECK_INT(rg->feasible, 1);
+    /* brute force: adapt's own check of the setting at 45 bulkhead openings over the box */
+    double scan_min = INFINITY, scan_at = NAN, ends = fmin(clearance_at(c, r, 0.005), clearance_at(c, r, 0.115));
+    for (int k = 0; k <= 44; k++) {
+        double x = 0.005 + 0.0025 * k, v = clearance_at(c, r, x);
+        if (!(v >= scan_min)) {
+            scan_min = v;
+            scan_at = x;
+        }
+    }
+    printf("  clearance: grid (the box's ends) %.4f m, fine scan %.4f m at %.4f m^2, local search %.4f m at %.5f m^2\n",
+           ends, scan_min, scan_at, ua->local[1].value, ua->local[1].x[0]);
+    /* the grid sees the ends only: that is what the table without the local search states */
+    CHECK_REL(rg->clearance.value, ends, 1e-9);
+    CHECK(scan_min < ends - 0.1);                /* the pocket is there, and deep */
+    CHECK(scan_at > 0.03 && scan_at < 0.08);
+    /* the local search from the grid's worst point finds it, and the table states it */
+    CHECK_INT(ua->local[1].searched, 1);
+    CHECK_REL(ua->local[1].start_value, ends, 1e-9);
+    CHECK(ua->local[1].value < ends - 0.1);
+    CHECK(fabs(ua->local[1].value - scan_min) < 0.02);
+    CHECK(r->clearance.value == ua->local[1].value);
+    CHECK_INT(ua->clearance.point, -1);
+    CHECK(ua->local[1].x[0] > 0.03 && ua->local[1].x[0] < 0.08);
+    /* it is a worst case of the box: no scan point is worse by more than the scan's resolution */
+    CHECK(r->clearance.value >= scan_min - 0.02);
+out:
+    cu_adapt_table_free(t);
+    cu_adapt_table_free(tg);
+    free(t), free(tg), free(c), free(cg);
+}
+
+TEST(adapt_local_search_point_that_fails_joins_the_set)
+{
+    /* a clearance margin of 0.7 m: the box's ends keep it (0.83, 0.88 m), the pocket does not;
+     * the grid alone prints the fixed vent as safe, the local search finds the pocket, the point
+     * joins the set, has no setting of its own (the vent is fixed) and the area has none */
+    cu_adapt_case *c = calloc(1, sizeof *c), *cg = calloc(1, sizeof *cg);
+    cu_adapt_table *t = calloc(1, sizeof *t), *tg = calloc(1, sizeof *tg);
+    char grid_only[1100];
+    const char *pg = write_pocket_case("pocket-margin-grid", 0, 0.7);
+    snprintf(grid_only, sizeof grid_only, "%s", pg ? pg : "");
+    const char *pl = write_pocket_case("pocket-margin-local", 12, 0.7);
+    if (!pg || !pl || !table_of(grid_only, cg, tg) || !table_of(pl, c, t))
+        goto out;
+    CHECK_INT(tg->areas[0].r.feasible, 1); /* the grid's placard: unsafe in the pocket */
+    CHECK(clearance_at(cg, &tg->areas[0].r, 0.055) < 0.7);
+    const cu_adapt_unc_area *ua = &t->unc->areas[0];
+    CHECK_INT(t->areas[0].r.feasible, 0);
+    CHECK_INT(t->areas[0].r.printed.ok, 0);
+    CHECK_INT(ua->n_added, 1);
+    CHECK(ua->added_x[0][0] > 0.03 && ua->added_x[0][0] < 0.08);
+    CHECK_INT(ua->deciding_point, ua->n_points - 1); /* the added point has no setting */
+    CHECK(!isfinite(ua->own_area_m2[ua->n_points - 1]));
+    /* the written table lists the point; verify of the table fails the area */
+    CHECK(t->pbox && t->pbox->n_points == t->pbox->n_grid_points + 1);
+out:
+    cu_adapt_table_free(t);
+    cu_adapt_table_free(tg);
+    free(t), free(tg), free(c), free(cg);
 }

@@ -1,5 +1,5 @@
 # tests/data/demonstrator-cushion-slope1.yaml -- the 1:2 demonstrator of cases/demonstrator/cushion.yaml
-# pinned for the tests of adapt over parameter uncertainty (test_adapt_pbox.c): at the geometric
+# pinned for the tests of adapt over parameter uncertainty (test_adapt_uncert.c): at the geometric
 # funnel slope 1, so that those tests do not move when the bundled file is recalibrated.
 # cases/demonstrator/cushion.yaml -- the paper's 1:2 scale laboratory demonstrator of the adaptive
 # rescue cushion (adaptive-rescue-cushion-paper.txt, Sec. 3.2.2 and Fig. 4, 8).

@@ -1,5 +1,5 @@
 # tests/data/sp16-cushion-pocket.yaml -- the SP 16 example of cases/sp16/cushion.yaml pinned for
-# test_adapt_pbox.c (the bundled file's funnel slope may be recalibrated), changed so that the
+# test_adapt_uncert.c (the bundled file's funnel slope may be recalibrated), changed so that the
 # smallest clearance of a light body (45-55 kg at 14-15 m/s, sphere, centre) has a pocket inside a
 # box of the bulkhead opening: inflated to 15 kPa above ambient, with a fixed vent of 0.3 m^2 (so
 # every setting is that vent) and a bulkhead opening of 0.005 m^2 (the box's lower end).  Between
