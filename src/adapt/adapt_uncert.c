@@ -555,3 +555,35 @@ void cu_adapt_unc_json(cu_json *j, const cu_adapt_unc *x)
     cu_unc_params_json(j, u);
     cu_json_end_object(j);
 }
+
+void cu_adapt_unc_print(FILE *f, const cu_adapt_table *t)
+{
+    const cu_adapt_unc *x = t->unc;
+    if (!x)
+        return;
+    const cu_uncert *u = &x->u;
+    fprintf(f, "\nparameter box (%d parameter%s, %d levels, local search %d evaluations per criterion):\n", u->n,
+            u->n == 1 ? "" : "s", u->robust_levels, u->robust_local_evals);
+    for (int i = 0; i < u->n; i++) {
+        double lo, hi;
+        cu_uparam_box(u, i, &lo, &hi);
+        fprintf(f, "  %-40s %-9s [%.6g, %.6g] %s, nominal %.6g (%s)\n", u->p[i].key, cu_dist_kind_name(u->p[i].dist),
+                lo, hi, u->p[i].unit, u->p[i].nominal, cu_uprov_name(u->p[i].prov));
+    }
+    if (t->pbox && t->pbox->model_path[0])
+        fprintf(f, "  calibrated model %s (fitted values in the cushion)\n", t->pbox->model_path);
+    int worse_areas = 0, added = 0;
+    for (int i = 0; i < x->n_areas; i++) {
+        const cu_adapt_unc_area *a = &x->areas[i];
+        added += a->n_added;
+        for (int c = 0; c < 3; c++)
+            if (a->local[c].searched && a->local[c].value != a->local[c].start_value) {
+                worse_areas++;
+                break;
+            }
+    }
+    fprintf(f, "  %d point%s per area (nominal and grid); the local search found worse than the grid in %d area%s and "
+               "added %d point%s; settings inspected at %d point%s\n",
+            cu_adapt_unc_n_points(u), cu_adapt_unc_n_points(u) == 1 ? "" : "s", worse_areas, worse_areas == 1 ? "" : "s",
+            added, added == 1 ? "" : "s", cu_adapt_unc_n_inspected(x), cu_adapt_unc_n_inspected(x) == 1 ? "" : "s");
+}

@@ -38,6 +38,8 @@
 #ifndef CU_ADAPT_UNCERT_H
 #define CU_ADAPT_UNCERT_H
 
+#include <stdio.h>
+
 #include "adapt.h"
 #include "adapt_case.h"
 #include "adapt_table.h"
@@ -114,6 +116,9 @@ cu_status cu_adapt_unc_table_init(const cu_adapt_case *c, cu_adapt_table *t, cu_
 
 /* After the areas are solved: the table's parameter box (t->pbox) gets the inspected points. */
 cu_status cu_adapt_unc_table_finish(cu_adapt_table *t, cu_error *err);
+
+/* The parameter box and what the searches found, for the terminal (nothing without a box). */
+void cu_adapt_unc_print(FILE *f, const cu_adapt_table *t);
 
 /* The "parameter_uncertainty" member of one area in adaptation.json (caller writes the key). */
 void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area);

@@ -6,6 +6,7 @@
 #include <time.h>
 
 #include "adapt_run.h"
+#include "adapt_uncert.h"
 #include "cli.h"
 #include "fsutil.h"
 #include "progress.h"
@@ -176,6 +177,7 @@ int cu_cmd_adapt(int argc, char **argv)
     }
     if (!quiet) {
         cu_adapt_print_table(stdout, t);
+        cu_adapt_unc_print(stdout, t); /* the parameter box, when the case has one */
         if (maps.nm)
             cu_adapt_print_maps(stdout, &maps);
         for (int i = 0; i < n_sens; i++)
