@@ -708,6 +708,11 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
     }
     x.lim = t->limits;
     snprintf(r->limits_note, sizeof r->limits_note, "limits as stated in the table (no standard given)");
+    /* the inspector's case names its standard: its limits, not the table's word for them
+     * (a standard given explicitly decides) */
+    int case_limits = cs && !standard_path;
+    if (case_limits && cs->standard_path[0])
+        standard_path = cs->standard_path;
     if (standard_path) {
         cu_standard *std = malloc(sizeof *std);
         if (!std) {
@@ -732,6 +737,12 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
         snprintf(r->provenance_note + len, sizeof r->provenance_note - len, "; standard file %s",
                  !t->standard_sha256[0] ? "given, the table names none"
                  : strcmp(sha, t->standard_sha256) ? "differs from the table's" : "as in the table");
+    }
+    if (case_limits) {
+        /* the case's own limits: its standard's with the case's `limits:` overrides */
+        x.lim = cs->limits;
+        snprintf(r->limits_note, sizeof r->limits_note, "limits of the case %.150s (%.120s)", o->case_path,
+                 cs->limits_source);
     }
 
     /* the box, and the cushion it applies to */
