@@ -412,7 +412,7 @@ TEST(adapt_pbox_table_round_trip_and_hostile_edits)
         goto out;
     CHECK_INT(t->pbox->n_grid_points, 3); /* nominal, 0.54, 0.66 */
     CHECK_INT(t->pbox->points[0] == 0.6 && t->pbox->points[1] == 0.54 && t->pbox->points[2] == 0.66, 1);
-    snprintf(file, sizeof file, "%s/pbox-rt.yaml", tst_tmpdir());
+    snprintf(file, sizeof file, "%s/pbox-rt-table.yaml", tst_tmpdir());
     cu_error_clear(&err);
     CHECK_INT(cu_adapt_table_save(file, t, &err), CU_OK);
     CHECK_INT(cu_adapt_table_read(file, back, &err), CU_OK);
@@ -429,6 +429,28 @@ TEST(adapt_pbox_table_round_trip_and_hostile_edits)
     CHECK(lo == 0.54 && hi == 0.66);
     CHECK_INT(back->pbox->u.p[0].prov, CU_UPROV_ASSUMED);
     CHECK(strcmp(back->pbox->u.p[0].reason, "fabric vents, +-10 %") == 0);
+
+    /* the program: verify of the written table against its own case passes (the box is feasible),
+     * against a case with another box it fails and says why */
+    {
+        static char out[1 << 15];
+        char case_copy[1100], vdir[1200];
+        snprintf(case_copy, sizeof case_copy, "%s", path);
+        snprintf(vdir, sizeof vdir, "%s/pbox-rt-verify", tst_tmpdir());
+        int rc = tst_run(out, sizeof out, "'%s' verify '%s' --case '%s' --grid 3 --jobs 2 --out '%s' 2>&1",
+                         tst_cushion_bin(), file, case_copy, vdir);
+        CHECK_INT(rc, 0);
+        CHECK(strstr(out, "parameters: ok -- the table's parameter box is the case's; 3 points checked") != NULL);
+        const char *pw = write_case("pbox-rt-other", PINNED, 11.0,
+                                    "  uncertainty:\n    robust: {levels: 3}\n    parameters:\n"
+                                    "      - {key: cushion.vents.discharge_coefficient, distribution: uniform, "
+                                    "min: 0.54, max: 0.66, provenance: assumed, reason: 'fabric vents, +-10 %'}\n");
+        rc = tst_run(out, sizeof out, "'%s' verify '%s' --case '%s' --grid 3 --jobs 2 --out '%s' 2>&1",
+                     tst_cushion_bin(), file, pw, vdir);
+        CHECK_INT(rc, 1);
+        CHECK(strstr(out, "parameters: FAIL -- the table's parameter box is not the case's: robust search: 2 levels") !=
+              NULL);
+    }
 
     /* hand edits the reader must refuse: a box that does not follow from the distribution, a
      * point outside it, a key that is not the cushion's */
