@@ -5,6 +5,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "adapt_memo.h"
 #include "adapt_run.h"
 #include "adapt_uncert.h"
 #include "cli.h"
@@ -105,6 +106,7 @@ int cu_cmd_adapt(int argc, char **argv)
     }
     memset(t, 0, sizeof *t);
     cu_progress *bar = cu_progress_open(stderr); /* NULL (silent) off a terminal */
+    struct cu_adapt_memo *memo = NULL;
     double t0 = now_s(), t_table = 0, t_maps = 0, t_sens = 0;
     if (cu_adapt_case_load(case_path, c, &err) || cu_adapt_table_init(t, c, K, L, &err)) {
         rc = cu_cli_report_error(&err);
@@ -125,7 +127,10 @@ int cu_cmd_adapt(int argc, char **argv)
     if (!quiet)
         fprintf(stderr, "adapt: %d x %d areas on %d thread%s ...\n", t->n_mass_areas, t->n_vel_areas, jobs,
                 jobs == 1 ? "" : "s");
-    if (cu_adapt_compute_table(c, t, jobs, cu_progress_report, bar, &err)) {
+    /* the runs of the case's own scene, shared by the table, the maps and the sensitivity
+     * studies (a run asked for twice is made once; the results are those of separate runs) */
+    memo = cu_adapt_case_memo_alloc();
+    if (cu_adapt_compute_table_shared(c, t, jobs, cu_progress_report, bar, memo, NULL, &err)) {
         rc = cu_cli_report_staged(&set, &err);
         goto done;
     }
@@ -137,7 +142,7 @@ int cu_cmd_adapt(int argc, char **argv)
     }
     if (c->map_nm > 0) {
         double t1 = now_s();
-        if (cu_adapt_compute_maps(c, t, jobs, cu_progress_report, bar, &maps, &err)) {
+        if (cu_adapt_compute_maps_shared(c, t, jobs, cu_progress_report, bar, memo, &maps, &err)) {
             rc = cu_cli_report_staged(&set, &err);
             goto done;
         }
@@ -148,7 +153,8 @@ int cu_cmd_adapt(int argc, char **argv)
         for (int alt_pos = 0; alt_pos < 2; alt_pos++) {
             if (alt_pos ? !c->has_alt_position : !c->has_alt_impactor)
                 continue;
-            if (cu_adapt_compute_sensitivity(c, t, alt_pos, jobs, cu_progress_report, bar, &sens[n_sens], &err)) {
+            if (cu_adapt_compute_sensitivity_shared(c, t, alt_pos, jobs, cu_progress_report, bar, memo, &sens[n_sens],
+                                                    &err)) {
                 rc = cu_cli_report_staged(&set, &err);
                 goto done;
             }
@@ -214,6 +220,7 @@ int cu_cmd_adapt(int argc, char **argv)
     if (cu_outset_commit(&set, &err))
         rc = cu_cli_report_staged(&set, &err);
 done:
+    cu_adapt_memo_free(memo);
     cu_outset_abort(&set);
     cu_progress_close(bar);
     cu_adapt_maps_free(&maps);
