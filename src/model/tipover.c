@@ -84,19 +84,31 @@ static double dst(const cu_tip_body *b, double m)
     return m > 0.0 ? b->destab_factor * m : m;
 }
 
-/* moment of the structure's weight about P: the part of its lever along the ground plane
- * (h_G sin(th + a)) tilts, the part across (B/2 cos(th + a)) restores */
-static double m_weight(const cu_tip_body *b, double th)
+/* moment of the structure's weight about P, from sA = sin(th + a), cA = cos(th + a): the part of
+ * its lever along the ground plane (h_G sin(th + a)) tilts, the part across (B/2 cos(th + a))
+ * restores */
+static double m_weight_sc(const cu_tip_body *b, double sA, double cA)
 {
-    double a = b->slope_rad, B2 = b->half_base_m, hG = b->com_height_m, W = b->mass_kg * b->gravity_m_s2;
-    return dst(b, W * hG * sin(th + a)) + dst(b, -W * B2 * cos(th + a));
+    double B2 = b->half_base_m, hG = b->com_height_m, W = b->mass_kg * b->gravity_m_s2;
+    return dst(b, W * hG * sA) + dst(b, -W * B2 * cA);
 }
 
-/* moment of a normal force Fn and a tangential force Ft at body point (d, h) */
+static double m_weight(const cu_tip_body *b, double th)
+{
+    return m_weight_sc(b, sin(th + b->slope_rad), cos(th + b->slope_rad));
+}
+
+/* moment of a normal force Fn and a tangential force Ft at body point (d, h), from s = sin(th),
+ * c = cos(th) */
+static double m_load_sc(const cu_tip_body *b, double s, double c, double Fn, double Ft, double d, double h)
+{
+    double X = d * c - h * s, Y = d * s + h * c;
+    return dst(b, Ft * Y) + dst(b, -Fn * X);
+}
+
 static double m_load(const cu_tip_body *b, double th, double Fn, double Ft, double d, double h)
 {
-    double X = d * cos(th) - h * sin(th), Y = d * sin(th) + h * cos(th);
-    return dst(b, Ft * Y) + dst(b, -Fn * X);
+    return m_load_sc(b, sin(th), cos(th), Fn, Ft, d, h);
 }
 
 static double m_static(const cu_tip_body *b, double th, double Fn, double Ft, double d, double h, cu_tip_tail mode)
@@ -199,14 +211,27 @@ static double base_accel(const cu_tip_body *b, const seg *g, double Fn, double F
 
 static double moment(const cu_tip_body *b, const seg *g, double th, double Fn, double d, double h, double as)
 {
+    /* The sines and cosines once, and none at th = 0, where a cushion on its base spends most of
+     * every run (the mode checks evaluate the moment there twice a piece): sin 0 = 0, cos 0 = 1
+     * and sin(0 + a) = sin a exactly, so the values are those of the library calls, bit for bit
+     * (they were 30 % of an edge scene's time). */
+    double s = 0.0, c = 1.0, sA, cA;
+    if (th != 0.0)
+        s = sin(th), c = cos(th);
+    if (b->slope_rad == 0.0)
+        sA = s, cA = c; /* th + 0 = th */
+    else if (th == 0.0)
+        sA = g->sa, cA = g->ca;
+    else
+        sA = sin(th + b->slope_rad), cA = cos(th + b->slope_rad);
     double Ft = jumper_ft(b, g, Fn);
-    double mj = m_load(b, th, Fn, Ft, d, h);
+    double mj = m_load_sc(b, s, c, Fn, Ft, d, h);
     if (g->worse)
         mj = fmax(0.0, mj);
     /* a base that slides towards P and is braked pushes its top over P (d'Alembert at the
      * centre of mass); an accelerating base pulls it back, which is left out (safe side) */
-    double trip = as < 0 ? -as * b->slide_mass_kg * (b->half_base_m * sin(th) + b->trip_height_m * cos(th)) : 0.0;
-    return mj + m_weight(b, th) + dst(b, trip);
+    double trip = as < 0 ? -as * b->slide_mass_kg * (b->half_base_m * s + b->trip_height_m * c) : 0.0;
+    return mj + m_weight_sc(b, sA, cA) + dst(b, trip);
 }
 
 /* The factor at which the moment at th = 0 would turn positive at seg time tau: restoring over
