@@ -288,10 +288,11 @@ static double clip_lower_bound(const double *t, const double *y, size_t n, doubl
     return c0 - 1e-9 * (fabs(c0) + fabs(y[im])) - 1e-300;
 }
 
-cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
-                                       double *level, double *t_start)
+/* The continuous clip of a signal already checked (signal_ok). */
+static cu_status clip_continuous_core(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level,
+                                      double *t_start)
 {
-    if (!signal_ok(s) || !isfinite(T_s) || T_s < 0)
+    if (!isfinite(T_s) || T_s < 0)
         return CU_EINPUT;
     const double *t = s->t, *y = s->y;
     const size_t n = s->n;
@@ -350,6 +351,12 @@ cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, do
     return CU_OK;
 }
 
+cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
+                                       double *level, double *t_start)
+{
+    return signal_ok(s) ? clip_continuous_core(ws, s, T_s, level, t_start) : CU_EINPUT;
+}
+
 /* --------------------------------------------------------------------------------------------
  * Cumulative clip for one duration: bracket narrowing on vertex levels.
  */
@@ -383,9 +390,10 @@ cu_status cu_metric_clip_cumulative(const cu_signal *s, double T_s, double *leve
     return st;
 }
 
-cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level)
+/* The cumulative clip of a signal already checked (signal_ok). */
+static cu_status clip_cumulative_core(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level)
 {
-    if (!signal_ok(s) || !isfinite(T_s) || T_s < 0)
+    if (!isfinite(T_s) || T_s < 0)
         return CU_EINPUT;
     const double *t = s->t, *y = s->y;
     const size_t n = s->n;
@@ -486,6 +494,11 @@ cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, do
     if (level)
         *level = c;
     return CU_OK;
+}
+
+cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level)
+{
+    return signal_ok(s) ? clip_cumulative_core(ws, s, T_s, level) : CU_EINPUT;
 }
 
 /* --------------------------------------------------------------------------------------------
@@ -635,11 +648,10 @@ cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double
     return st;
 }
 
-cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
-                           double *continuous, double *cumulative)
+/* The clip curve of a signal already checked (signal_ok). */
+static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                                 double *continuous, double *cumulative)
 {
-    if (!signal_ok(s))
-        return CU_EINPUT;
     if (nT == 0)
         return CU_OK;
     if (!T_s)
@@ -790,6 +802,12 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
     }
 
     return CU_OK;
+}
+
+cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                           double *continuous, double *cumulative)
+{
+    return signal_ok(s) ? clip_curve_core(ws, s, T_s, nT, continuous, cumulative) : CU_EINPUT;
 }
 
 /* --------------------------------------------------------------------------------------------
@@ -1084,5 +1102,49 @@ cu_status cu_metric_hic_pair_ws(cu_metrics_ws *ws, const cu_signal *s, double W1
         return CU_ENOMEM;
     hic_search(&h, W1_s, &r1[0], &r1[1], &r1[2]);
     hic_search(&h, W2_s, &r2[0], &r2[1], &r2[2]);
+    return CU_OK;
+}
+
+/* --------------------------------------------------------------------------------------------
+ * Every figure of one trace at once
+ */
+
+cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_impact_req *q, cu_impact_figs *f,
+                              double *curve_cont, double *curve_cum)
+{
+    f->peak = f->t_peak = f->clip = f->clip_t_start = f->clip_cum = NAN;
+    f->i_peak = 0;
+    for (int w = 0; w < 2; w++)
+        f->hic[w][0] = f->hic[w][1] = f->hic[w][2] = NAN;
+    f->curve_ok = 0;
+    /* one check of the whole signal for every figure below (it was a tenth of the metrics' time
+     * when each call checked it again) */
+    if (!signal_ok(s))
+        return CU_EINPUT;
+    f->peak = peak_of(s->y, s->n, &f->i_peak);
+    f->t_peak = s->t[f->i_peak];
+    cu_status st = clip_continuous_core(ws, s, q->clip_T_s, &f->clip, &f->clip_t_start);
+    if (st == CU_ENOMEM)
+        return st;
+    if (st != CU_OK)
+        f->clip = f->clip_t_start = NAN;
+    st = clip_cumulative_core(ws, s, q->clip_T_s, &f->clip_cum);
+    if (st == CU_ENOMEM)
+        return st;
+    if (st != CU_OK)
+        f->clip_cum = NAN;
+    if (q->curve_nT > 0) {
+        st = clip_curve_core(ws, s, q->curve_T_s, q->curve_nT, curve_cont, curve_cum);
+        if (st == CU_ENOMEM)
+            return st;
+        f->curve_ok = st == CU_OK;
+    }
+    if (q->hic_W_s[0] > 0 && q->hic_W_s[1] > 0 && isfinite(q->hic_W_s[0]) && isfinite(q->hic_W_s[1])) {
+        hic_prefix h;
+        if (hic_prefix_build(ws, s, &h) != CU_OK)
+            return CU_ENOMEM;
+        for (int w = 0; w < 2; w++)
+            hic_search(&h, q->hic_W_s[w], &f->hic[w][0], &f->hic[w][1], &f->hic[w][2]);
+    }
     return CU_OK;
 }

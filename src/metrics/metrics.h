@@ -61,4 +61,27 @@ cu_status cu_metric_hic_pair_ws(cu_metrics_ws *ws, const cu_signal *s, double W1
 cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
                            double *continuous, double *cumulative);
 
+/* Every impact figure of one trace in one call: the signal is checked once and each figure
+ * computed once on one workspace (issue 14: a scene's checks and repeated figures were a fifth of
+ * its metrics).  The same numbers as the single calls above. */
+typedef struct {
+    double clip_T_s;         /* duration of the continuous and the cumulative clip */
+    double hic_W_s[2];       /* HIC at these two window limits; both 0: no HIC */
+    const double *curve_T_s; /* clip curve durations (as cu_clip_curve); curve_nT 0: no curve */
+    size_t curve_nT;
+} cu_impact_req;
+
+typedef struct {
+    double peak, t_peak;       /* the largest sample (the first one of equal ones) and its time */
+    size_t i_peak;             /* its index */
+    double clip, clip_t_start; /* continuous clip and its window's start: NaN when shorter than T */
+    double clip_cum;           /* cumulative clip: NaN when shorter than T */
+    double hic[2][3];          /* {HIC, t1, t2} per window limit; NaN when not asked for */
+    int curve_ok;              /* 1: curve_cont / curve_cum hold the clip curve */
+} cu_impact_figs;
+
+/* CU_EINPUT (every figure NaN) when the signal is not a valid one; CU_ENOMEM. */
+cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_impact_req *q, cu_impact_figs *f,
+                              double *curve_cont, double *curve_cum);
+
 #endif

@@ -284,26 +284,11 @@ cu_status cu_simulate_cached(const cu_scene *scene, const cu_sim_opts *opts, cu_
         st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (metrics)");
         goto done;
     }
-    cu_signal sf = {series.t_s, series.force_N, series.n};
-    cu_signal sa = {series.t_s, series.accel_g, series.n};
-    r->peak_force_N = cu_metric_peak(&sf, &r->t_peak_s);
-    r->peak_accel_g = cu_metric_peak(&sa, NULL);
-    cu_signal sg = {series.t_s, series.ground_force_N, series.n};
-    r->peak_ground_force_N = cu_metric_peak(&sg, NULL);
-    /* A signal shorter than the window (a contact cut short by ground contact) has no clip:
-     * NaN, which every verdict treats as not passing. */
-    if (cu_metric_clip_continuous_ws(mws, &sf, 3e-3, &r->clip3ms_force_N, NULL) != CU_OK)
-        r->clip3ms_force_N = NAN;
-    if (cu_metric_clip_continuous_ws(mws, &sa, 3e-3, &r->clip3ms_accel_g, &r->clip3ms_t_start_s) != CU_OK)
-        r->clip3ms_accel_g = r->clip3ms_t_start_s = NAN;
-    if (cu_metric_clip_cumulative_ws(mws, &sa, 3e-3, &r->clip3ms_cumulative_accel_g) != CU_OK)
-        r->clip3ms_cumulative_accel_g = NAN;
-    if (cu_metric_clip_cumulative_ws(mws, &sf, 3e-3, &r->clip3ms_cumulative_force_N) != CU_OK)
-        r->clip3ms_cumulative_force_N = NAN;
+    /* The durations of the clip curve: 0, log-spaced from 0.1 ms to 150 ms, and the breakpoints of
+     * the usual limit curves (DIN's 3 ms, the paper's 30-100 ms) so the curve is exact there. */
+    double T[CU_CLIP_CURVE_N];
+    int m2 = 0;
     if (opts->what & CU_SIM_CLIP_CURVE) {
-        /* 0, log-spaced from 0.1 ms to 150 ms, and the breakpoints of the usual limit curves
-         * (DIN's 3 ms, the paper's 30-100 ms) so the curve is exact there */
-        double T[CU_CLIP_CURVE_N];
         int n = 0;
         T[n++] = 0.0;
         for (int k = 0; k <= 25 && n < CU_CLIP_CURVE_N - 5; k++)
@@ -315,26 +300,56 @@ cu_status cu_simulate_cached(const cu_scene *scene, const cu_sim_opts *opts, cu_
                 T[k] = T[k - 1];
                 T[k - 1] = tmp;
             }
-        int m2 = 0;
         for (int i = 0; i < n; i++)
             if (m2 == 0 || T[i] > T[m2 - 1] * (1 + 1e-9))
                 T[m2++] = T[i];
         while (m2 > 0 && T[m2 - 1] > series.t_s[series.n - 1] - series.t_s[0])
             m2--; /* a duration longer than the record has no clip */
         memcpy(r->clip_T_s, T, (size_t)m2 * sizeof *T);
-        if (cu_clip_curve_ws(mws, &sa, r->clip_T_s, (size_t)m2, r->clip_cont_g, r->clip_cum_g) == CU_OK)
-            r->n_clip = m2;
     }
+    /* Every figure is computed once, on the acceleration (issue 14): the force is m g times it
+     * sample by sample (accel_g = F / (m g), cu_model_observe), so the force's peak is at the same
+     * sample and its clips are m g times the acceleration's (to a rounding, 1e-16 relative), and
+     * the plate reads the contact force (ground_force_N = force_N). */
+    cu_signal sa = {series.t_s, series.accel_g, series.n};
+    cu_impact_req q = {3e-3, {0.0, 0.0}, r->clip_T_s, (size_t)m2};
+    if (opts->what & CU_SIM_HIC)
+        q.hic_W_s[0] = 15e-3, q.hic_W_s[1] = 36e-3;
+    cu_impact_figs fg;
+    st = cu_metric_impact_ws(mws, &sa, &q, &fg, r->clip_cont_g, r->clip_cum_g);
+    if (st == CU_ENOMEM) {
+        st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (metrics)");
+        goto done;
+    }
+    st = CU_OK; /* an invalid signal (a non-finite sample) gives NaN figures, which no verdict passes */
+    const double W = m->body_mass_kg * m->gravity_m_s2;
+    if (isnan(fg.peak)) {
+        r->peak_force_N = r->t_peak_s = r->peak_accel_g = r->peak_ground_force_N = NAN;
+    } else {
+        /* the force's own first largest sample: where the acceleration ties by a rounding of the
+         * division, the force may still tell two samples apart */
+        size_t im = 0;
+        for (size_t i = 1; i < series.n; i++)
+            if (series.force_N[i] > series.force_N[im])
+                im = i;
+        r->peak_force_N = series.force_N[im];
+        r->t_peak_s = series.t_s[im];
+        r->peak_accel_g = fg.peak;
+        r->peak_ground_force_N = r->peak_force_N;
+    }
+    /* A signal shorter than the window (a contact cut short by ground contact) has no clip:
+     * NaN, which every verdict treats as not passing. */
+    r->clip3ms_accel_g = fg.clip;
+    r->clip3ms_t_start_s = fg.clip_t_start;
+    r->clip3ms_force_N = W * fg.clip;
+    r->clip3ms_cumulative_accel_g = fg.clip_cum;
+    r->clip3ms_cumulative_force_N = W * fg.clip_cum;
+    if (fg.curve_ok)
+        r->n_clip = m2;
     if (opts->what & CU_SIM_HIC) {
         r->has_hic = 1;
-        /* both windows on one set of running integrals */
-        double h15[3], h36[3];
-        if (cu_metric_hic_pair_ws(mws, &sa, 15e-3, 36e-3, h15, h36) == CU_OK) {
-            r->hic15 = h15[0], r->hic15_t1_s = h15[1], r->hic15_t2_s = h15[2];
-            r->hic36 = h36[0], r->hic36_t1_s = h36[1], r->hic36_t2_s = h36[2];
-        } else {
-            r->hic15 = r->hic36 = NAN;
-        }
+        r->hic15 = fg.hic[0][0], r->hic15_t1_s = fg.hic[0][1], r->hic15_t2_s = fg.hic[0][2];
+        r->hic36 = fg.hic[1][0], r->hic36_t1_s = fg.hic[1][1], r->hic36_t2_s = fg.hic[1][2];
     }
 done:
     cu_metrics_ws_free(own_ws);
