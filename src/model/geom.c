@@ -356,7 +356,8 @@ void cu_geom_centroid(const cu_geom *g, double x, double *ex_m, double *ey_m)
     *ey_m = (1 - t) * g->ey[k] + t * g->ey[k + 1];
 }
 
-void cu_geom_eval(const cu_geom *g, double x, double *A_out, double *V_out)
+/* One point of the table's interpolant; inlined into both callers below. */
+static inline void eval_one(const cu_geom *g, double x, double *A_out, double *V_out)
 {
     /* x = 0 takes the limit from inside the contact: a plate touches with its whole face at once,
      * and the first stage of a step that starts at first contact must see that face. */
@@ -385,6 +386,22 @@ void cu_geom_eval(const cu_geom *g, double x, double *A_out, double *V_out)
     *A_out = a0 + t * (d0 + t * (c2 + t * c3));
     if (V_out)
         *V_out = g->V[k] + dx * t * (a0 + t * (d0 / 2.0 + t * (c2 / 3.0 + t * c3 / 4.0)));
+}
+
+void cu_geom_eval(const cu_geom *g, double x, double *A_out, double *V_out)
+{
+    eval_one(g, x, A_out, V_out);
+}
+
+/* The model reads the table at every chamber top at once, at each right-hand side and each
+ * resampled point (issue 14: the table was a sixth of a scene's cycles, most of it waiting on
+ * its two dependent divisions).  In one loop without calls the points' divisions overlap; each
+ * point is computed as cu_geom_eval computes it, so the numbers are the same to the bit. */
+void cu_geom_eval_depths(const cu_geom *g, double x, const double *depth_m, int n, double *A_out,
+                         double *V_out)
+{
+    for (int i = 0; i < n; i++)
+        eval_one(g, x - depth_m[i], &A_out[i], &V_out[i]);
 }
 
 /* Every input of cu_geom_build (see level sets and make_level_set: the cushion's width, length

@@ -54,6 +54,9 @@ cu_status cu_geom_build_cached(cu_geom_cache *cache, cu_geom *g, const cu_cushio
 /* Wetted area A(x) (m^2) and displaced volume Vd(x) (m^3); both 0 for x < 0 (no contact).
  * Vd may be NULL. */
 void cu_geom_eval(const cu_geom *g, double x_m, double *A_m2, double *Vd_m3);
+/* The same at x_m - depth_m[i] for i < n: A_m2[i], Vd_m3[i] (both required), bit for bit. */
+void cu_geom_eval_depths(const cu_geom *g, double x_m, const double *depth_m, int n, double *A_m2,
+                         double *Vd_m3);
 
 /* Centroid of the wetted region relative to the centre of the landing area (linear
  * interpolation of the tabulated values; used by the tip-over model, not by the ODE). */

@@ -137,8 +137,7 @@ static void chambers(const cu_model *m, const double y[], gas_state *g)
     /* A and Vd at each chamber's top depth; chamber i loses what the depression pushes past
      * its top and gains back what it pushes past its bottom (into the chamber below). */
     double A[CU_MAX_CHAMBERS + 1], Vd[CU_MAX_CHAMBERS + 1];
-    for (int i = 0; i <= m->n_ch; i++)
-        cu_geom_eval(&m->geom, x - m->depth_m[i], &A[i], &Vd[i]);
+    cu_geom_eval_depths(&m->geom, x, m->depth_m, m->n_ch + 1, A, Vd);
     for (int i = 0; i < m->n_ch; i++) {
         g->V[i] = chamber_volume(m, i, Vd);
         g->mdvdx[i] = A[i] - A[i + 1];
@@ -240,8 +239,7 @@ double cu_model_force_p(const cu_model *m, const double y[], double p_Pa[])
 {
     double x = y[m->ix];
     double A[CU_MAX_CHAMBERS + 1], Vd[CU_MAX_CHAMBERS + 1];
-    for (int i = 0; i <= m->n_ch; i++)
-        cu_geom_eval(&m->geom, x - m->depth_m[i], &A[i], &Vd[i]);
+    cu_geom_eval_depths(&m->geom, x, m->depth_m, m->n_ch + 1, A, Vd);
     double F = 0.0;
     for (int i = 0; i < m->n_ch; i++) {
         p_Pa[i] = (m->gas.gamma - 1.0) * chamber_energy(m, i, y) / chamber_volume(m, i, Vd);
