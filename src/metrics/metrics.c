@@ -575,14 +575,16 @@ static double run_length(const double *t, const double *y, size_t n, size_t L, s
     return right - left;
 }
 
-/* d(length)/d(-c) of the run [L, R]. */
-static double run_rate(const double *t, const double *y, size_t n, size_t L, size_t R)
+/* d(length)/d(-c) of the run [L, R]: the segments at its two ends straddle the level, and the
+ * sweep holds their dt/|dy| in slope[] (the same expression, set when the run's end vertex was
+ * visited), so no division is repeated here. */
+static double run_rate(const double *slope, size_t n, size_t L, size_t R)
 {
     double g = 0.0;
     if (L > 0)
-        g += (t[L] - t[L - 1]) / (y[L] - y[L - 1]);
+        g += slope[L - 1];
     if (R < n - 1)
-        g += (t[R + 1] - t[R]) / (y[R] - y[R + 1]);
+        g += slope[R];
     return g;
 }
 
@@ -749,14 +751,14 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
                 size_t Lc = partner[i - 1];
                 if (stamp[Lc] != gid)
                     take_piece(&acc, pc[Lc], pl[Lc], v, run_length(t, y, n, Lc, i - 1, v),
-                               run_rate(t, y, n, Lc, i - 1));
+                               run_rate(slope, n, Lc, i - 1));
                 L = Lc;
             }
             if (i + 1 < n && active[i + 1]) {
                 size_t Rc = partner[i + 1];
                 if (stamp[i + 1] != gid)
                     take_piece(&acc, pc[i + 1], pl[i + 1], v, run_length(t, y, n, i + 1, Rc, v),
-                               run_rate(t, y, n, i + 1, Rc));
+                               run_rate(slope, n, i + 1, Rc));
                 R = Rc;
             }
             active[i] = 1;
