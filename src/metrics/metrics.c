@@ -923,6 +923,36 @@ static double hic_pair_bound2(const hic_blk *bk, const double *t, size_t n, doub
     return bd * (1.0 + 1e-9);
 }
 
+/* A sharper test of the block pair (S, E), E >= S + 2, for the pairs the bound above lets
+ * through.  A window beats h = best iff I > phi(d) = h^0.4 d^0.6.  phi is concave, so on the
+ * pair's range of lengths [d_lo, d_hi] it lies above the line F + beta (d - d_lo) for any
+ * F <= phi(d_lo) and 0 <= beta <= phi'(d_hi) = 0.6 phi(d_hi) / d_hi (below the chord); take
+ * F = phi(d_lo) lowered far beyond rounding and beta = 0.6 F / d_hi.  With i in S, j in E,
+ * sl the last sample of S and e0 the first of E (d_lo = t_e0 - t_sl):
+ *   I - F - beta (d - d_lo) = (C_e0 - C_sl) - F + int_{t_e0}^{t_j} (y - beta) + int_{t_i}^{t_sl} (y - beta)
+ *                          <= (C_e0 - C_sl) - F + L_E max(ymax_E - beta, 0) + L_S max(ymax_S - beta, 0),
+ * L the blocks' durations.  When that is negative no window of the pair can win.  Unlike the
+ * bound's U^2.5 / d_lo^1.5 it charges the blocks' widths only with y - beta, beta being ~0.6 of
+ * the winning mean, where the best window's ends sit (there dHIC/dt = 0): on a broad pulse
+ * (SP 16 150 kg, HIC36) it drops most pairs the first bound keeps.  1: the pair cannot win. */
+static int hic_pair_cannot_win(const hic_blk *bk, const double *t, const double *C, size_t n, double W, size_t S,
+                               size_t E, double best2)
+{
+    if (E < S + 2 || !(best2 > 0))
+        return 0;
+    size_t s0 = S * HIC_BLOCK, sl = s0 + HIC_BLOCK - 1, e0 = E * HIC_BLOCK;
+    size_t el = e0 + HIC_BLOCK < n ? e0 + HIC_BLOCK - 1 : n - 1;
+    double d_lo = t[e0] - t[sl], d_hi = t[el] - t[s0];
+    d_hi = d_hi < W ? d_hi : W;
+    if (!(d_lo > 0) || !(d_hi >= d_lo))
+        return 0;
+    double F = pow(best2 * d_lo * d_lo * d_lo, 0.2) * (1.0 - 1e-9);
+    double beta = 0.6 * F / d_hi;
+    double gS = bk[S].ymax - beta, gE = bk[E].ymax - beta;
+    double G = (C[e0] - C[sl]) - F + (t[el] - t[e0]) * (gE > 0 ? gE : 0.0) + (t[sl] - t[s0]) * (gS > 0 ? gS : 0.0);
+    return G < -1e-9 * (fabs(C[e0]) + fabs(C[sl]) + F);
+}
+
 /* What HIC's search needs of the signal, whatever the window: the running integrals and the
  * block summaries.  HIC15 and HIC36 of one signal share them (issue 14). */
 typedef struct {
@@ -1013,12 +1043,23 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
             hic_offer(&b, C[j] - C[i], t[j] - t[i], t[i], t[j]);
     }
     for (size_t S = 0; S < nblk; S++) {
+        /* The row first: every window starting in S has I <= (max C over its reach) - (min C
+         * over S) and a mean below the largest y there, the pair bound's b2 over the whole row:
+         * a row that cannot win is skipped without its ~W / block pair bounds. */
+        size_t Eend = S + 1;
+        double cmax = bk[S].cmax, yrow = bk[S].ymax;
+        for (; Eend < nblk && t[Eend * HIC_BLOCK] - t[(S + 1) * HIC_BLOCK - 1] <= W; Eend++) {
+            cmax = bk[Eend].cmax > cmax ? bk[Eend].cmax : cmax;
+            yrow = bk[Eend].ymax > yrow ? bk[Eend].ymax : yrow;
+        }
+        double Ur = cmax - bk[S].cmin;
+        if (!(Ur > 0) || !(yrow > 0) || Ur * Ur * yrow * yrow * yrow * (1.0 + 1e-9) <= b.best2)
+            continue;
         double ymax = bk[S].ymax;
-        for (size_t E = S; E < nblk; E++) {
-            if (E > S && t[E * HIC_BLOCK] - t[(S + 1) * HIC_BLOCK - 1] > W)
-                break;
+        for (size_t E = S; E < Eend; E++) {
             ymax = bk[E].ymax > ymax ? bk[E].ymax : ymax;
-            if (hic_pair_bound2(bk, t, n, W, S, E, ymax) > b.best2)
+            if (hic_pair_bound2(bk, t, n, W, S, E, ymax) > b.best2 &&
+                !hic_pair_cannot_win(bk, t, C, n, W, S, E, b.best2))
                 hic_scan_pair(&b, t, C, Csub, n, W, S, E);
         }
     }
