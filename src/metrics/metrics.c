@@ -1171,16 +1171,27 @@ cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_im
         return st;
     if (st != CU_OK)
         f->clip = f->clip_t_start = NAN;
-    st = clip_cumulative_core(ws, s, q->clip_T_s, &f->clip_cum);
-    if (st == CU_ENOMEM)
-        return st;
-    if (st != CU_OK)
-        f->clip_cum = NAN;
     if (q->curve_nT > 0) {
         st = clip_curve_core(ws, s, q->curve_T_s, q->curve_nT, curve_cont, curve_cum);
         if (st == CU_ENOMEM)
             return st;
         f->curve_ok = st == CU_OK;
+    }
+    /* The cumulative clip is the curve's own where the curve has the duration: the sweep gives
+     * the same level as the bracket search to rounding (both exact for the PL signal;
+     * tests/test_metrics_fast.c holds them together to 1e-12), and the search is not run twice. */
+    size_t kc = q->curve_nT;
+    for (size_t k = 0; f->curve_ok && curve_cum && k < q->curve_nT; k++)
+        if (q->curve_T_s[k] == q->clip_T_s)
+            kc = k;
+    if (kc < q->curve_nT) {
+        f->clip_cum = curve_cum[kc];
+    } else {
+        st = clip_cumulative_core(ws, s, q->clip_T_s, &f->clip_cum);
+        if (st == CU_ENOMEM)
+            return st;
+        if (st != CU_OK)
+            f->clip_cum = NAN;
     }
     if (q->hic_W_s[0] > 0 && q->hic_W_s[1] > 0 && isfinite(q->hic_W_s[0]) && isfinite(q->hic_W_s[1])) {
         hic_prefix h;

@@ -63,7 +63,8 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
 
 /* Every impact figure of one trace in one call: the signal is checked once and each figure
  * computed once on one workspace (issue 14: a scene's checks and repeated figures were a fifth of
- * its metrics).  The same numbers as the single calls above. */
+ * its metrics).  The same numbers as the single calls above; the cumulative clip, where the clip
+ * curve is asked for and holds clip_T_s, is the curve's (the same level to rounding, ~1e-15). */
 typedef struct {
     double clip_T_s;         /* duration of the continuous and the cumulative clip */
     double hic_W_s[2];       /* HIC at these two window limits; both 0: no HIC */
