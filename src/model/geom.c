@@ -275,6 +275,7 @@ cu_status cu_geom_build(cu_geom *g, const cu_cushion *c, const cu_impactor *imp,
     g->area_top_m2 = c->width_m * c->length_m;
     g->x_max_m = x_max;
     g->dx_m = x_max / (CU_GEOM_NODES - 1);
+    g->inv_dx_per_m = 1.0 / g->dx_m;
     /* An impact at the centre wets a region symmetric about the centre in x and in y (the
      * level set of a centred core clipped by a centred rectangle): its centroid is the centre,
      * exactly.  That saves as much work as the area table itself. */
@@ -374,8 +375,15 @@ static inline void eval_one(const cu_geom *g, double x, double *A_out, double *V
             *V_out = g->V[k] + g->A[k] * (x - g->x_max_m);
         return;
     }
-    double u = x / g->dx_m;
+    /* The node index k = (int)(x / dx) from a product: x / dx and x * (1 / dx) differ by a few
+     * units in the last place, so their integer parts agree unless the quotient lies within
+     * 1e-9 of an integer, where the division decides as it always did.  The division left on
+     * the path is t's, which has to be x / dx's own rounding (the figures' bits depend on it). */
+    double u = x * g->inv_dx_per_m;
     int k = (int)u;
+    double fr = u - k;
+    if (!(fr > 1e-9 && fr < 1.0 - 1e-9))
+        k = (int)(x / g->dx_m);
     if (k > CU_GEOM_NODES - 2)
         k = CU_GEOM_NODES - 2;
     double dx = g->dx_m, t = (x - k * dx) / dx; /* t in [0, 1) */

@@ -23,6 +23,7 @@
 
 typedef struct {
     double dx_m;                  /* node spacing */
+    double inv_dx_per_m;          /* 1 / dx_m, for the node index only (cu_geom_eval) */
     double x_max_m;               /* last node; beyond it A stays A(x_max) */
     double A[CU_GEOM_NODES];      /* wetted area at nodes, m^2 */
     double dA[CU_GEOM_NODES];     /* dA/dx at nodes, m */
