@@ -725,6 +725,45 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
             csum_add(&Mc, rate * (v_prev - v));
         }
 
+        /* The common visit: one vertex at this level that extends one run, its one active
+         * neighbour above it and the other below.  On a pulse the sweep alternates between the
+         * rising and the falling flank in no pattern a branch predictor can learn, and the general
+         * code below branches on which side is active (issue 14: most of the curve's time was
+         * mispredictions).  Here the side is a selection of indices, and every number is computed
+         * by the same operations in the same order as the general code's -- the compensated sum S
+         * takes the left segment's term first, as there -- so the result is the same to the bit. */
+        if (g1 == g0 + 1) {
+            const size_t i = ord[g0].i;
+            if (i > 0 && i + 1 < n && active[i - 1] != active[i + 1]) {
+                const int aL = active[i - 1];
+                const size_t ja = aL ? i - 1 : i + 1, ji = aL ? i + 1 : i - 1; /* active, inactive */
+                const size_t sa = aL ? i - 1 : i, si = aL ? i : i - 1;         /* their segments */
+                if (y[ja] > v && y[ji] < v) {
+                    double snew = (t[si + 1] - t[si]) / (v - y[ji]);
+                    slope[si] = snew;
+                    csum_add(&S, aL ? -slope[sa] : snew);
+                    csum_add(&S, aL ? snew : -slope[sa]);
+                    const size_t pa = partner[ja];
+                    const size_t Lo = aL ? pa : ja, Ro = aL ? ja : pa; /* the run extended */
+                    take_piece(&acc, pc[Lo], pl[Lo], v, run_length(t, y, n, Lo, Ro, v), run_rate(slope, n, Lo, Ro));
+                    const size_t L = aL ? Lo : i, R = aL ? i : Ro;
+                    active[i] = 1;
+                    partner[L] = R;
+                    partner[R] = L;
+                    stamp[L] = gid;
+                    opened[L] = gid;
+                    pc[L] = v;
+                    pl[L] = run_length(t, y, n, L, R, v);
+                    for (double m1 = csum_value(&Mc); kc < nT && T_s[kc] <= m1; kc++)
+                        if (cumulative)
+                            cumulative[kc] = v;
+                    v_prev = v;
+                    g0 = g1;
+                    continue;
+                }
+            }
+        }
+
         size_t nt = 0;
         for (size_t q = g0; q < g1; q++) {
             const size_t i = ord[q].i;
