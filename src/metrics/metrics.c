@@ -999,6 +999,7 @@ typedef struct {
     size_t n, nblk;
     const double *C, *P, *Csub;
     const hic_blk *bk;
+    size_t *dq; /* scratch of 2 nblk indices: the row bound's sliding maxima (hic_search) */
 } hic_prefix;
 
 static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_prefix *h)
@@ -1009,7 +1010,8 @@ static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_pre
 
     const size_t nsub = (n + HIC_SUB - 1) / HIC_SUB;
     size_t szd = ws_round(n * sizeof(double)), szs = ws_round(nsub * sizeof(double));
-    unsigned char *mem = ws_get(ws, 2 * szd + szs + ws_round(nblk * sizeof(hic_blk)));
+    size_t szb = ws_round(nblk * sizeof(hic_blk));
+    unsigned char *mem = ws_get(ws, 2 * szd + szs + szb + 2 * ws_round(nblk * sizeof(size_t)));
     if (!mem)
         return CU_ENOMEM;
     double *C = (double *)mem;                  /* integral of y from t_0 to t_i */
@@ -1039,7 +1041,7 @@ static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_pre
             m = C[j] > m ? C[j] : m;
         Csub[q] = m;
     }
-    *h = (hic_prefix){t, y, n, nblk, C, P, Csub, bk};
+    *h = (hic_prefix){t, y, n, nblk, C, P, Csub, bk, (size_t *)(mem + 2 * szd + szs + szb)};
     return CU_OK;
 }
 
@@ -1081,16 +1083,28 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
         if (j > i)
             hic_offer(&b, C[j] - C[i], t[j] - t[i], t[i], t[j]);
     }
+    /* The row's reach [S, Eend) only moves forward with S: its largest C and y are kept by two
+     * monotone deques (front = the reach's maximum), O(1) a row instead of a pass over ~W / block
+     * blocks. */
+    size_t *dc = h->dq, *dy = h->dq + nblk;
+    size_t hc = 0, tc = 0, hy = 0, ty = 0, Eend = 0;
     for (size_t S = 0; S < nblk; S++) {
         /* The row first: every window starting in S has I <= (max C over its reach) - (min C
          * over S) and a mean below the largest y there, the pair bound's b2 over the whole row:
          * a row that cannot win is skipped without its ~W / block pair bounds. */
-        size_t Eend = S + 1;
-        double cmax = bk[S].cmax, yrow = bk[S].ymax;
-        for (; Eend < nblk && t[Eend * HIC_BLOCK] - t[(S + 1) * HIC_BLOCK - 1] <= W; Eend++) {
-            cmax = bk[Eend].cmax > cmax ? bk[Eend].cmax : cmax;
-            yrow = bk[Eend].ymax > yrow ? bk[Eend].ymax : yrow;
+        for (; Eend < nblk && (Eend == S || t[Eend * HIC_BLOCK] - t[(S + 1) * HIC_BLOCK - 1] <= W); Eend++) {
+            while (tc > hc && bk[dc[tc - 1]].cmax <= bk[Eend].cmax)
+                tc--;
+            dc[tc++] = Eend;
+            while (ty > hy && bk[dy[ty - 1]].ymax <= bk[Eend].ymax)
+                ty--;
+            dy[ty++] = Eend;
         }
+        while (dc[hc] < S)
+            hc++;
+        while (dy[hy] < S)
+            hy++;
+        double cmax = bk[dc[hc]].cmax, yrow = bk[dy[hy]].ymax;
         double Ur = cmax - bk[S].cmin;
         if (!(Ur > 0) || !(yrow > 0) || Ur * Ur * yrow * yrow * yrow * (1.0 + 1e-9) <= b.best2)
             continue;
