@@ -624,10 +624,10 @@ typedef struct {
 } curve_acc;
 
 /* A run held its interval over the level band [c_lo, c_hi], its length growing linearly from
- * L_hi (at c_hi) to L_lo (at c_lo) with rate g. */
-static void take_piece(curve_acc *acc, double c_hi, double L_hi, double c_lo, double L_lo, double g)
+ * L_hi (at c_hi) to L_lo (at c_lo) with rate g; k = count_le(T, nT, L_hi).  Returns a count near
+ * count_le(T, nT, L_lo), a hint for the run's next piece. */
+static size_t take_piece(curve_acc *acc, double c_hi, double L_hi, size_t k, double c_lo, double L_lo, double g)
 {
-    size_t k = count_le(acc->T, acc->nT, L_hi);
     if (k > 0 && c_hi > acc->hi_cand[k - 1])
         acc->hi_cand[k - 1] = c_hi;
     for (; k < acc->nT && acc->T[k] <= L_lo; k++) {
@@ -639,6 +639,18 @@ static void take_piece(curve_acc *acc, double c_hi, double L_hi, double c_lo, do
         if (c > acc->cont[k])
             acc->cont[k] = c;
     }
+    return k;
+}
+
+/* count_le(T, nT, x) found from a count k for a nearby x: a run's next piece starts about where
+ * its last one ended, so this is O(1) where the binary search took log2 nT steps at every piece. */
+static size_t count_le_from(const double *T, size_t nT, double x, size_t k)
+{
+    while (k > 0 && T[k - 1] > x)
+        k--;
+    while (k < nT && T[k] <= x)
+        k++;
+    return k;
 }
 
 cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double *continuous,
@@ -671,7 +683,7 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
     /* every array carved out of the workspace's one buffer */
     size_t szl = ws_round(n * sizeof(lev_idx)), szz = ws_round(n * sizeof(size_t)),
            szd = ws_round(n * sizeof(double)), szT = ws_round(nT * sizeof(double));
-    unsigned char *mem = ws_get(ws, 2 * szl + 4 * szz + 3 * szd + 2 * szT + ws_round(n));
+    unsigned char *mem = ws_get(ws, 2 * szl + 5 * szz + 3 * szd + 2 * szT + ws_round(n));
     if (!mem)
         return CU_ENOMEM;
     lev_idx *ord = (lev_idx *)mem;
@@ -680,6 +692,7 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
     size_t *stamp = (size_t *)(mem += szz);      /* group that formed the run starting here */
     size_t *opened = (size_t *)(mem += szz);     /* group that opened the piece starting here */
     size_t *touched = (size_t *)(mem += szz);
+    size_t *pk = (size_t *)(mem += szz);         /* count_le(T, nT, pl) of the open piece starting here */
     double *pc = (double *)(mem += szz);         /* open piece of the run starting here: c_hi */
     double *pl = (double *)(mem += szd);         /*   and its length at c_hi */
     double *slope = (double *)(mem += szd);      /* per segment: dt/|dy| while straddling */
@@ -745,7 +758,8 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
                     csum_add(&S, aL ? snew : -slope[sa]);
                     const size_t pa = partner[ja];
                     const size_t Lo = aL ? pa : ja, Ro = aL ? ja : pa; /* the run extended */
-                    take_piece(&acc, pc[Lo], pl[Lo], v, run_length(t, y, n, Lo, Ro, v), run_rate(slope, n, Lo, Ro));
+                    size_t kh = take_piece(&acc, pc[Lo], pl[Lo], pk[Lo], v, run_length(t, y, n, Lo, Ro, v),
+                                           run_rate(slope, n, Lo, Ro));
                     const size_t L = aL ? Lo : i, R = aL ? i : Ro;
                     active[i] = 1;
                     partner[L] = R;
@@ -754,6 +768,7 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
                     opened[L] = gid;
                     pc[L] = v;
                     pl[L] = run_length(t, y, n, L, R, v);
+                    pk[L] = count_le_from(T_s, nT, pl[L], kh);
                     for (double m1 = csum_value(&Mc); kc < nT && T_s[kc] <= m1; kc++)
                         if (cumulative)
                             cumulative[kc] = v;
@@ -789,14 +804,14 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
             if (i > 0 && active[i - 1]) {
                 size_t Lc = partner[i - 1];
                 if (stamp[Lc] != gid)
-                    take_piece(&acc, pc[Lc], pl[Lc], v, run_length(t, y, n, Lc, i - 1, v),
+                    take_piece(&acc, pc[Lc], pl[Lc], pk[Lc], v, run_length(t, y, n, Lc, i - 1, v),
                                run_rate(slope, n, Lc, i - 1));
                 L = Lc;
             }
             if (i + 1 < n && active[i + 1]) {
                 size_t Rc = partner[i + 1];
                 if (stamp[i + 1] != gid)
-                    take_piece(&acc, pc[i + 1], pl[i + 1], v, run_length(t, y, n, i + 1, Rc, v),
+                    take_piece(&acc, pc[i + 1], pl[i + 1], pk[i + 1], v, run_length(t, y, n, i + 1, Rc, v),
                                run_rate(slope, n, i + 1, Rc));
                 R = Rc;
             }
@@ -815,6 +830,7 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
             opened[L] = gid;
             pc[L] = v;
             pl[L] = run_length(t, y, n, L, partner[L], v);
+            pk[L] = count_le(T_s, nT, pl[L]);
         }
         for (double m1 = csum_value(&Mc); kc < nT && T_s[kc] <= m1; kc++)
             if (cumulative)
@@ -823,7 +839,7 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
         g0 = g1;
     }
     /* Every vertex is active: one run, the whole signal, for every level below the minimum. */
-    take_piece(&acc, v_prev, dur, v_prev, dur, 0.0);
+    take_piece(&acc, v_prev, dur, count_le(T_s, nT, dur), v_prev, dur, 0.0);
     /* Rounding in M may leave T == D just above the accumulated total. */
     for (; kc < nT && T_s[kc] <= dur; kc++)
         if (cumulative)
