@@ -156,38 +156,69 @@ TEST(hic_fast_matches_exhaustive_on_scene_like_pulses)
     }
 }
 
+/* Signals of eight kinds that stress the searches' bounds and the sweep's bookkeeping. */
+static fsig adversarial(unsigned long long *st, int kind)
+{
+    size_t n = 200 + (size_t)(urand(st) * 1200);
+    fsig s = fsig_new(n);
+    double tt = 0.0;
+    for (size_t i = 0; i < n; i++) {
+        s.t[i] = tt;
+        double dt = 5e-5;
+        if (kind == 5) /* very uneven: mostly tiny steps, now and then a long one */
+            dt = urand(st) < 0.05 ? 3e-3 * urand(st) + 1e-9 : 1e-6 + 1e-5 * urand(st);
+        else
+            dt *= 0.2 + urand(st);
+        tt += dt;
+        double x = (double)i / (double)n, y;
+        switch (kind) {
+        case 0: y = 40.0; break;                                  /* plateau: ties everywhere */
+        case 1: y = 50.0 * exp(-pow((x - 0.25) / 0.08, 2)) + 50.0 * exp(-pow((x - 0.75) / 0.08, 2)); break;
+        case 2: y = 20.0 + (i == n / 3 ? 900.0 : 0.0); break;     /* one spike on a baseline */
+        case 3: y = 30.0 * (urand(st) - 0.45); break;             /* noise around zero */
+        case 4: y = (i / 37) % 2 ? 60.0 : -5.0; break;            /* square wave: equal levels */
+        case 5: y = 45.0 * sin(6.0 * x) + 10.0 * urand(st); break;
+        case 6: y = -10.0 - urand(st); break;                     /* never positive: HIC 0 */
+        default: y = 70.0 * x * (1 - x) * 4 + 3.0 * sin(900.0 * x); break;
+        }
+        s.y[i] = y;
+    }
+    return s;
+}
+
 TEST(hic_fast_matches_exhaustive_on_adversarial_signals)
 {
     unsigned long long st = 99;
     for (int rep = 0; rep < 40; rep++) {
-        size_t n = 200 + (size_t)(urand(&st) * 1200);
-        fsig s = fsig_new(n);
-        double tt = 0.0;
-        int kind = rep % 8;
-        for (size_t i = 0; i < n; i++) {
-            s.t[i] = tt;
-            double dt = 5e-5;
-            if (kind == 5) /* very uneven: mostly tiny steps, now and then a long one */
-                dt = urand(&st) < 0.05 ? 3e-3 * urand(&st) + 1e-9 : 1e-6 + 1e-5 * urand(&st);
-            else
-                dt *= 0.2 + urand(&st);
-            tt += dt;
-            double x = (double)i / (double)n, y;
-            switch (kind) {
-            case 0: y = 40.0; break;                                  /* plateau: ties everywhere */
-            case 1: y = 50.0 * exp(-pow((x - 0.25) / 0.08, 2)) + 50.0 * exp(-pow((x - 0.75) / 0.08, 2)); break;
-            case 2: y = 20.0 + (i == n / 3 ? 900.0 : 0.0); break;     /* one spike on a baseline */
-            case 3: y = 30.0 * (urand(&st) - 0.45); break;            /* noise around zero */
-            case 4: y = (i / 37) % 2 ? 60.0 : -5.0; break;            /* square wave */
-            case 5: y = 45.0 * sin(6.0 * x) + 10.0 * urand(&st); break;
-            case 6: y = -10.0 - urand(&st); break;                    /* never positive: HIC 0 */
-            default: y = 70.0 * x * (1 - x) * 4 + 3.0 * sin(900.0 * x); break;
-            }
-            s.y[i] = y;
-        }
+        fsig s = adversarial(&st, rep % 8);
         check_hic(&s, 0.015);
         check_hic(&s, 0.036);
         check_hic(&s, 0.002);
+        fsig_free(&s);
+    }
+}
+
+TEST(clip_curve_matches_single_durations_on_adversarial_signals)
+{
+    /* the sweep's fast visit (one vertex extending one run) and its general code meet on every
+     * kind: ties (plateau, square wave) take the general code, flanks the fast one */
+    unsigned long long st = 4242;
+    for (int rep = 0; rep < 32; rep++) {
+        fsig s = adversarial(&st, rep % 8);
+        cu_signal v = {s.t, s.y, s.n};
+        double D = s.t[s.n - 1] - s.t[0], T[12], cc[12], cu[12], scale = 0.0;
+        for (int k = 0; k < 12; k++)
+            T[k] = k == 11 ? D : D * k / 11.0; /* up to the whole record, exactly */
+        for (size_t i = 0; i < s.n; i++)
+            scale = fmax(scale, fabs(s.y[i]));
+        CHECK_INT(cu_clip_curve(&v, T, 12, cc, cu), CU_OK);
+        for (int k = 0; k < 12; k++) {
+            double c, u;
+            CHECK_INT(cu_metric_clip_continuous(&v, T[k], &c, NULL), CU_OK);
+            CHECK_INT(cu_metric_clip_cumulative(&v, T[k], &u), CU_OK);
+            CHECK_NEAR(cc[k], c, 1e-12 * scale);
+            CHECK_NEAR(cu[k], u, 1e-12 * scale);
+        }
         fsig_free(&s);
     }
 }

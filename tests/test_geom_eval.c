@@ -1,0 +1,83 @@
+/* test_geom_eval.c -- the area table's evaluation of issue 14 against the one it replaced.
+ *
+ * cu_geom_eval finds the table's node from x * (1 / dx) and keeps the division only where the
+ * quotient is within 1e-9 of an integer, and cu_geom_eval_depths evaluates several chamber tops
+ * in one loop.  Both must give the old numbers to the bit: the right-hand side reads them, and a
+ * last-bit change moves the adaptive steps and with them every figure (docs/metrics.md, "What
+ * cannot be done").  The oracle below is the evaluation as it was, division first. */
+#include <math.h>
+#include <string.h>
+
+#include "config.h"
+#include "geom.h"
+#include "tst.h"
+
+static void eval_by_division(const cu_geom *g, double x, double *A_out, double *V_out)
+{
+    if (x < 0.0) {
+        *A_out = *V_out = 0.0;
+        return;
+    }
+    if (x >= g->x_max_m) {
+        int k = CU_GEOM_NODES - 1;
+        *A_out = g->A[k];
+        *V_out = g->V[k] + g->A[k] * (x - g->x_max_m);
+        return;
+    }
+    double u = x / g->dx_m;
+    int k = (int)u;
+    if (k > CU_GEOM_NODES - 2)
+        k = CU_GEOM_NODES - 2;
+    double dx = g->dx_m, t = (x - k * dx) / dx;
+    double a0 = g->A[k], a1 = g->A[k + 1], d0 = g->dA[k] * dx, d1 = g->dA[k + 1] * dx;
+    double c2 = 3.0 * (a1 - a0) - 2.0 * d0 - d1;
+    double c3 = 2.0 * (a0 - a1) + d0 + d1;
+    *A_out = a0 + t * (d0 + t * (c2 + t * c3));
+    *V_out = g->V[k] + dx * t * (a0 + t * (d0 / 2.0 + t * (c2 / 3.0 + t * c3 / 4.0)));
+}
+
+static int same_bits(double a, double b) { return memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(geom_eval_is_the_division_form_bit_for_bit)
+{
+    cu_scene sc;
+    cu_error e;
+    CHECK_INT(cu_scene_load("cases/sp16/central-150kg-16m.yaml", &sc, &e), CU_OK);
+    static cu_geom g;
+    CHECK_INT(cu_geom_build(&g, &sc.cushion, &sc.impactor, 0.0, 0.0, sc.cushion.height_m, &e), CU_OK);
+    unsigned long long st = 42;
+    long bad = 0, n = 0;
+    for (int k = 0; k < CU_GEOM_NODES + 2; k++) {
+        /* at each node and at the neighbouring doubles, where the quotient's integer part is
+         * decided by its last bits, then at random points of the interval after it */
+        double xk = k * g.dx_m;
+        double x = xk;
+        for (int s = 0; s < 8; s++)
+            x = nextafter(x, -INFINITY);
+        for (int s = 0; s < 40; s++) {
+            double xs[2] = {x, xk + g.dx_m * ((double)(st >> 11) / 9007199254740992.0)};
+            st = st * 6364136223846793005ULL + 1442695040888963407ULL;
+            for (int q = 0; q < 2; q++) {
+                double A, V, A0, V0;
+                cu_geom_eval(&g, xs[q], &A, &V);
+                eval_by_division(&g, xs[q], &A0, &V0);
+                bad += !same_bits(A, A0) || !same_bits(V, V0);
+                n++;
+            }
+            x = nextafter(x, INFINITY);
+        }
+    }
+    CHECK(n > 20000);
+    CHECK_INT(bad, 0);
+    /* several tops at once: each the single evaluation's numbers */
+    double depth[3] = {0.0, 0.45, sc.cushion.height_m}, A[3], V[3];
+    for (int s = 0; s < 1000; s++) {
+        double x = -0.1 + 2.2 * sc.cushion.height_m * s / 1000.0;
+        cu_geom_eval_depths(&g, x, depth, 3, A, V);
+        for (int i = 0; i < 3; i++) {
+            double A1, V1;
+            cu_geom_eval(&g, x - depth[i], &A1, &V1);
+            CHECK(same_bits(A[i], A1) && same_bits(V[i], V1));
+        }
+    }
+}
