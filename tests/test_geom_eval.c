@@ -1,4 +1,5 @@
-/* test_geom_eval.c -- the area table's evaluation of issue 14 against the one it replaced.
+/* test_geom_eval.c -- the area table's evaluation and the resampling's interpolation of issue 14
+ * against the ones they replaced.
  *
  * cu_geom_eval finds the table's node from x * (1 / dx) and keeps the division only where the
  * quotient is within 1e-9 of an integer, and cu_geom_eval_depths evaluates several chamber tops
@@ -10,6 +11,8 @@
 
 #include "config.h"
 #include "geom.h"
+#include "model.h"
+#include "solver.h"
 #include "tst.h"
 
 static void eval_by_division(const cu_geom *g, double x, double *A_out, double *V_out)
@@ -79,5 +82,45 @@ TEST(geom_eval_is_the_division_form_bit_for_bit)
             cu_geom_eval(&g, x - depth[i], &A1, &V1);
             CHECK(same_bits(A[i], A1) && same_bits(V[i], V1));
         }
+    }
+}
+
+/* The resampling's one call a step (cu_traj_interp_step_some) gives, at every point, the numbers
+ * of one cu_traj_interp_some call there -- on the quintic dense output of rk8pd and on the cubic
+ * of bsimp (no second derivatives). */
+TEST(step_interpolation_is_the_pointwise_one_bit_for_bit)
+{
+    for (int method = 0; method < 2; method++) {
+        cu_scene sc;
+        cu_error e;
+        CHECK_INT(cu_scene_load("cases/sp16/central-150kg-16m.yaml", &sc, &e), CU_OK);
+        if (method)
+            sc.solver.method = CU_METHOD_BSIMP;
+        static cu_model m;
+        CHECK_INT(cu_model_init(&m, &sc, &e), CU_OK);
+        cu_traj tr;
+        cu_run run;
+        cu_traj_init(&tr, m.dim);
+        CHECK_INT(cu_solve(&m, &sc.solver, &tr, &run, &e), CU_OK);
+        CHECK(tr.n > 10);
+        int idx[CU_MAX_STATE], n_idx = cu_model_force_state(&m, idx);
+        long bad = 0, pts = 0;
+        for (size_t k = 0; k + 1 < tr.n; k++) {
+            double t0 = tr.t[k], h = tr.t[k + 1] - t0;
+            if (!(h > 0))
+                continue;
+            int q = 1 + (int)(k % 23) * 5; /* 1 (no interior point) ... 111 points a step */
+            double ys[112 * CU_MAX_STATE], y[CU_MAX_STATE];
+            cu_traj_interp_step_some(&tr, k, q, idx, n_idx, ys);
+            for (int i = 1; i < q; i++) {
+                cu_traj_interp_some(&tr, k, t0 + h * i / q, idx, n_idx, y);
+                for (int j = 0; j < n_idx; j++)
+                    bad += !same_bits(ys[(i - 1) * m.dim + idx[j]], y[idx[j]]);
+                pts++;
+            }
+        }
+        CHECK(pts > 1000);
+        CHECK_INT(bad, 0);
+        cu_traj_free(&tr);
     }
 }

@@ -568,11 +568,20 @@ static void sort_levels(const double *y, size_t n, lev_idx *ord, lev_idx *tmp, s
 
 /* Length of {y >= c} around the run of active vertices [L, R] at level c, where c <= y of
  * every vertex of the run and the inactive neighbours lie strictly below the run's ends. */
+static inline double run_left(const double *t, const double *y, size_t L, double c)
+{
+    return L == 0 ? t[0] : t[L] - (t[L] - t[L - 1]) * ((y[L] - c) / (y[L] - y[L - 1]));
+}
+
+static inline double run_right(const double *t, const double *y, size_t n, size_t R, double c)
+{
+    return R == n - 1 ? t[n - 1] : t[R] + (t[R + 1] - t[R]) * ((y[R] - c) / (y[R] - y[R + 1]));
+}
+
 static double run_length(const double *t, const double *y, size_t n, size_t L, size_t R, double c)
 {
-    double left = L == 0 ? t[0] : t[L] - (t[L] - t[L - 1]) * ((y[L] - c) / (y[L] - y[L - 1]));
-    double right = R == n - 1 ? t[n - 1] : t[R] + (t[R + 1] - t[R]) * ((y[R] - c) / (y[R] - y[R + 1]));
-    return right - left;
+    double left = run_left(t, y, L, c);
+    return run_right(t, y, n, R, c) - left;
 }
 
 /* d(length)/d(-c) of the run [L, R]: the segments at its two ends straddle the level, and the
@@ -758,8 +767,12 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
                     csum_add(&S, aL ? snew : -slope[sa]);
                     const size_t pa = partner[ja];
                     const size_t Lo = aL ? pa : ja, Ro = aL ? ja : pa; /* the run extended */
-                    size_t kh = take_piece(&acc, pc[Lo], pl[Lo], pk[Lo], v, run_length(t, y, n, Lo, Ro, v),
-                                           run_rate(slope, n, Lo, Ro));
+                    /* The new run keeps the old one's far end at this level, and its end at i is
+                     * t[i] itself: (y[i] - v) / (y[i] - y[ji]) is 0, and t[i] -+ dt * (+-0) = t[i].
+                     * So its length is the old run's far end against t[i], as run_length would
+                     * compute it, without its two divisions. */
+                    const double left = run_left(t, y, Lo, v), right = run_right(t, y, n, Ro, v);
+                    size_t kh = take_piece(&acc, pc[Lo], pl[Lo], pk[Lo], v, right - left, run_rate(slope, n, Lo, Ro));
                     const size_t L = aL ? Lo : i, R = aL ? i : Ro;
                     active[i] = 1;
                     partner[L] = R;
@@ -767,7 +780,7 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
                     stamp[L] = gid;
                     opened[L] = gid;
                     pc[L] = v;
-                    pl[L] = run_length(t, y, n, L, R, v);
+                    pl[L] = (aL ? t[i] : right) - (aL ? left : t[i]);
                     pk[L] = count_le_from(T_s, nT, pl[L], kh);
                     for (double m1 = csum_value(&Mc); kc < nT && T_s[kc] <= m1; kc++)
                         if (cumulative)

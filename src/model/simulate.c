@@ -114,15 +114,23 @@ static void sample(const cu_model *m, cu_series *s, size_t j, double t, const do
 static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int full, int tail, cu_series *s,
                           double *peak_p, cu_error *err)
 {
-    size_t n = 1;
+    size_t n = 1, qmax = 1;
     for (size_t k = 0; k + 1 < tr->n; k++) {
         double h = tr->t[k + 1] - tr->t[k];
-        n += (size_t)fmax(1.0, ceil(h / dt));
+        size_t q = (size_t)fmax(1.0, ceil(h / dt));
+        n += q;
+        qmax = q > qmax ? q : qmax;
     }
     if (tail)
         n += 2;
-    if (series_alloc(s, n, m->n_ch, full))
+    /* Without the full series a step's interior points are interpolated in one call
+     * (cu_traj_interp_step_some: the same numbers, a fifth of the resampling's calls' cost) into
+     * rows of ys. */
+    double *ys = full ? NULL : malloc(qmax * (size_t)tr->dim * sizeof *ys); /* qmax >= 1: never 0 bytes */
+    if (series_alloc(s, n, m->n_ch, full) || (!full && !ys)) {
+        free(ys);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (time series)");
+    }
     double y[CU_MAX_STATE];
     /* Without the full series only the force's inputs need interpolating. */
     int idx[CU_MAX_STATE], n_idx = cu_model_force_state(m, idx);
@@ -140,15 +148,18 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
         }
         int q = (int)fmax(1.0, ceil(h / dt));
         size_t first = j - 1; /* the sample at the step's start */
+        if (!full)
+            cu_traj_interp_step_some(tr, k, q, idx, n_idx, ys);
         for (int i = 1; i <= q; i++) {
             double t = i == q ? tr->t[k + 1] : t0 + h * i / q;
+            const double *yi = y;
             if (i == q)
-                memcpy(y, tr->y + (k + 1) * tr->dim, tr->dim * sizeof *y);
+                yi = tr->y + (k + 1) * tr->dim;
             else if (full)
                 cu_traj_interp(tr, k, t, y);
             else
-                cu_traj_interp_some(tr, k, t, idx, n_idx, y);
-            sample(m, s, j++, t, y, full, peak_p);
+                yi = ys + (size_t)(i - 1) * tr->dim;
+            sample(m, s, j++, t, yi, full, peak_p);
         }
         if (tr->ymid) {
             /* the dense output's own error, at the midpoint where the quintic Hermite's is largest */
@@ -192,6 +203,7 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
             j++;
         }
     }
+    free(ys);
     s->n = j;
     s->sample_interval_s = dt;
     return CU_OK;

@@ -170,6 +170,34 @@ void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, 
     }
 }
 
+void cu_traj_interp_step_some(const cu_traj *tr, size_t k, int q, const int *idx, int n_idx, double *ys)
+{
+    int d = tr->dim;
+    const double t0 = tr->t[k], h = tr->t[k + 1] - t0;
+    const double *y0 = tr->y + k * d, *y1 = y0 + d, *f0 = tr->f + k * d, *f1 = f0 + d;
+    /* what step_weights decides per point holds for the whole step: decided once */
+    int quintic = tr->a && !isnan(tr->a[k * d]) && !isnan(tr->a[(k + 1) * d]);
+    const double *a0 = quintic ? tr->a + k * d : NULL, *a1 = quintic ? a0 + d : NULL;
+    for (int p = 1; p < q; p++) {
+        double *y = ys + (size_t)(p - 1) * d;
+        /* t and s exactly as the resampling and step_weights compute them */
+        double t = t0 + h * p / q, s = h > 0 ? (t - t0) / h : 0.0;
+        if (quintic) {
+            double w[6];
+            quintic_weights(h, s, w);
+            for (int j = 0; j < n_idx; j++) {
+                int i = idx[j];
+                y[i] = w[0] * y0[i] + w[1] * f0[i] + w[2] * a0[i] + w[3] * y1[i] + w[4] * f1[i] + w[5] * a1[i];
+            }
+        } else {
+            for (int j = 0; j < n_idx; j++) {
+                int i = idx[j];
+                y[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
+            }
+        }
+    }
+}
+
 /* CPU time of the calling thread: certify and adapt run scenes on several threads, and clock()
  * would charge each scene with all of them. */
 static double thread_cpu_s(void)
