@@ -104,7 +104,7 @@ static double hermite(double y0, double f0, double y1, double f1, double h, doub
  * at both ends; h and h^2 folded in).  Its error, s^3 (1-s)^3 h^6 y^(6)/720, is largest mid-step
  * like the cubic's, s^2 (1-s)^2 h^4 y''''/24, and two orders higher in h: the step cap no longer
  * has to keep the dense output fine (issue 14; docs/model.md, "Solver"). */
-static void quintic_weights(double h, double s, double w[6])
+static inline void quintic_weights(double h, double s, double w[6])
 {
     double s2 = s * s, s3 = s2 * s, u = 1.0 - s, u3 = u * u * u;
     double h0 = 1.0 - s3 * (10.0 - 15.0 * s + 6.0 * s2);
