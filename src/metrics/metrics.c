@@ -1037,6 +1037,7 @@ typedef struct {
     const double *C, *P, *Csub;
     const hic_blk *bk;
     size_t *dq; /* scratch of 2 nblk indices: the row bound's sliding maxima (hic_search) */
+    size_t ip;  /* the peak sample (the first of equal ones), where the search's seeds are centred */
 } hic_prefix;
 
 static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_prefix *h)
@@ -1078,7 +1079,9 @@ static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_pre
             m = C[j] > m ? C[j] : m;
         Csub[q] = m;
     }
-    *h = (hic_prefix){t, y, n, nblk, C, P, Csub, bk, (size_t *)(mem + 2 * szd + szs + szb)};
+    size_t ip;
+    peak_of(y, n, &ip);
+    *h = (hic_prefix){t, y, n, nblk, C, P, Csub, bk, (size_t *)(mem + 2 * szd + szs + szb), ip};
     return CU_OK;
 }
 
@@ -1095,8 +1098,7 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
      * bounds prune from the start; then every pair of blocks (start block S, end block E) whose
      * bound beats the best so far is searched.  Same windows as the exhaustive search, and the
      * same maximum. */
-    size_t ip;
-    peak_of(y, n, &ip);
+    const size_t ip = h->ip;
     for (double d = W; d > 1e-3 * W; d *= 0.8) {
         /* i: the first sample at most d/2 before the peak; j: the last at most d after i */
         size_t lo = 0, hi = ip;
