@@ -145,18 +145,15 @@ void cu_traj_interp(const cu_traj *tr, size_t k, double t, double *y)
                  : hermite(y0[i], f0[i], y1[i], f1[i], h, s);
 }
 
-void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, int n_idx, double *y)
+/* The components idx[] of the state inside step k at s (the quintic's weights w when quintic,
+ * else the cubic at h, s).  Two loops, not one with the choice inside: this runs at every sample
+ * of the resampling. */
+static inline void interp_components(const cu_traj *tr, size_t k, int quintic, double h, double s, const double w[6],
+                                     const int *idx, int n_idx, double *y)
 {
     int d = tr->dim;
-    if (k + 1 >= tr->n) {
-        for (int j = 0; j < n_idx; j++)
-            y[idx[j]] = tr->y[k * d + idx[j]];
-        return;
-    }
-    double h, s, w[6];
     const double *y0 = tr->y + k * d, *y1 = y0 + d, *f0 = tr->f + k * d, *f1 = f0 + d;
-    /* two loops, not one with the choice inside: this runs at every sample of the resampling */
-    if (step_weights(tr, k, t, &h, &s, w)) {
+    if (quintic) {
         const double *a0 = tr->a + k * d, *a1 = a0 + d;
         for (int j = 0; j < n_idx; j++) {
             int i = idx[j];
@@ -170,31 +167,31 @@ void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, 
     }
 }
 
+void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, int n_idx, double *y)
+{
+    int d = tr->dim;
+    if (k + 1 >= tr->n) {
+        for (int j = 0; j < n_idx; j++)
+            y[idx[j]] = tr->y[k * d + idx[j]];
+        return;
+    }
+    double h, s, w[6];
+    int q = step_weights(tr, k, t, &h, &s, w);
+    interp_components(tr, k, q, h, s, w, idx, n_idx, y);
+}
+
 void cu_traj_interp_step_some(const cu_traj *tr, size_t k, int q, const int *idx, int n_idx, double *ys)
 {
     int d = tr->dim;
     const double t0 = tr->t[k], h = tr->t[k + 1] - t0;
-    const double *y0 = tr->y + k * d, *y1 = y0 + d, *f0 = tr->f + k * d, *f1 = f0 + d;
     /* what step_weights decides per point holds for the whole step: decided once */
     int quintic = tr->a && !isnan(tr->a[k * d]) && !isnan(tr->a[(k + 1) * d]);
-    const double *a0 = quintic ? tr->a + k * d : NULL, *a1 = quintic ? a0 + d : NULL;
     for (int p = 1; p < q; p++) {
-        double *y = ys + (size_t)(p - 1) * d;
         /* t and s exactly as the resampling and step_weights compute them */
-        double t = t0 + h * p / q, s = h > 0 ? (t - t0) / h : 0.0;
-        if (quintic) {
-            double w[6];
+        double t = t0 + h * p / q, s = h > 0 ? (t - t0) / h : 0.0, w[6];
+        if (quintic)
             quintic_weights(h, s, w);
-            for (int j = 0; j < n_idx; j++) {
-                int i = idx[j];
-                y[i] = w[0] * y0[i] + w[1] * f0[i] + w[2] * a0[i] + w[3] * y1[i] + w[4] * f1[i] + w[5] * a1[i];
-            }
-        } else {
-            for (int j = 0; j < n_idx; j++) {
-                int i = idx[j];
-                y[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
-            }
-        }
+        interp_components(tr, k, quintic, h, s, w, idx, n_idx, ys + (size_t)(p - 1) * d);
     }
 }
 
