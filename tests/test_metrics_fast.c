@@ -20,6 +20,7 @@
 #include "simulate.h"
 #include "tst.h"
 
+/* A signal whose samples this file owns: t and y in one block (t first). */
 typedef struct {
     double *t, *y;
     size_t n;
@@ -27,15 +28,11 @@ typedef struct {
 
 static fsig fsig_new(size_t n)
 {
-    fsig s = {malloc(n * sizeof(double)), malloc(n * sizeof(double)), n};
-    return s;
+    double *b = malloc(2 * n * sizeof *b);
+    return (fsig){b, b + n, n};
 }
 
-static void fsig_free(fsig *s)
-{
-    free(s->t);
-    free(s->y);
-}
+static void fsig_free(fsig *s) { free(s->t); }
 
 static double urand(unsigned long long *st)
 {
@@ -55,6 +52,17 @@ static double integral_to(const fsig *s, const double *C, size_t *k, double x)
     return C[j] + 0.5 * (x - ta) * (s->y[j] + yx);
 }
 
+/* The integral of the signal from t[0] to every sample (trapezoids: exact for the interpolant);
+ * the caller frees it. */
+static double *running_integral(const fsig *s)
+{
+    double *C = malloc(s->n * sizeof *C);
+    C[0] = 0.0;
+    for (size_t k = 0; k + 1 < s->n; k++)
+        C[k + 1] = C[k] + 0.5 * (s->t[k + 1] - s->t[k]) * (s->y[k] + s->y[k + 1]);
+    return C;
+}
+
 /* I^5 / d^3 > bI^5 / bd^3, by plain products (HIC = d (I/d)^2.5 is monotone in it). */
 static int better(double I, double d, double bI, double bd)
 {
@@ -67,10 +75,7 @@ static int better(double I, double d, double bI, double bd)
 static double hic_exhaustive(const fsig *s, double W)
 {
     size_t n = s->n;
-    double *C = malloc(n * sizeof *C);
-    C[0] = 0.0;
-    for (size_t k = 0; k + 1 < n; k++)
-        C[k + 1] = C[k] + 0.5 * (s->t[k + 1] - s->t[k]) * (s->y[k] + s->y[k + 1]);
+    double *C = running_integral(s);
     double bI = 0.0, bd = 1.0; /* best window so far: I^5 / d^3 = bI^5 / bd^3 (0: none) */
     for (size_t i = 0; i < n; i++)
         for (size_t j = i + 1; j < n && s->t[j] - s->t[i] <= W; j++) {
@@ -100,11 +105,8 @@ static double hic_exhaustive(const fsig *s, double W)
 /* HIC of the window [a, b] of the signal. */
 static double hic_of_window(const fsig *s, double a, double b)
 {
-    size_t n = s->n, k = 0;
-    double *C = malloc(n * sizeof *C);
-    C[0] = 0.0;
-    for (size_t j = 0; j + 1 < n; j++)
-        C[j + 1] = C[j] + 0.5 * (s->t[j + 1] - s->t[j]) * (s->y[j] + s->y[j + 1]);
+    size_t k = 0;
+    double *C = running_integral(s);
     double Ia = integral_to(s, C, &k, a);
     double I = integral_to(s, C, &k, b) - Ia;
     free(C);
