@@ -124,3 +124,46 @@ TEST(step_interpolation_is_the_pointwise_one_bit_for_bit)
         cu_traj_free(&tr);
     }
 }
+
+/* The resampling's batched forces (cu_model_force_rows) are cu_model_force_p's at every row, and
+ * the pressures' maxima the largest of its pressures, bit for bit -- over batches of every size
+ * around the internal one, on states from the SP 16 scene's own trajectory. */
+TEST(batched_forces_are_the_single_ones_bit_for_bit)
+{
+    cu_scene sc;
+    cu_error e;
+    CHECK_INT(cu_scene_load("cases/sp16/central-150kg-16m.yaml", &sc, &e), CU_OK);
+    static cu_model m;
+    CHECK_INT(cu_model_init(&m, &sc, &e), CU_OK);
+    cu_traj tr;
+    cu_run run;
+    cu_traj_init(&tr, m.dim);
+    CHECK_INT(cu_solve(&m, &sc.solver, &tr, &run, &e), CU_OK);
+    int idx[CU_MAX_STATE], n_idx = cu_model_force_state(&m, idx);
+    static double ys[300 * CU_MAX_STATE];
+    double F[300];
+    long bad = 0, rows = 0;
+    for (size_t k = 0; k + 1 < tr.n; k += 3) {
+        int q = 1 + (int)(k * 37 % 250); /* 1 ... 250 rows: one batch, a few, a partial last one */
+        if (!(tr.t[k + 1] > tr.t[k]))
+            continue;
+        cu_traj_interp_step_some(&tr, k, q + 1, idx, n_idx, ys);
+        double pmax[CU_MAX_CHAMBERS], pref[CU_MAX_CHAMBERS];
+        for (int i = 0; i < m.n_ch; i++)
+            pmax[i] = pref[i] = 0.0;
+        cu_model_force_rows(&m, ys, (size_t)m.dim, (size_t)q, F, pmax);
+        for (int r = 0; r < q; r++) {
+            double p[CU_MAX_CHAMBERS];
+            bad += !same_bits(F[r], cu_model_force_p(&m, ys + (size_t)r * m.dim, p));
+            for (int i = 0; i < m.n_ch; i++)
+                if (p[i] > pref[i])
+                    pref[i] = p[i];
+            rows++;
+        }
+        for (int i = 0; i < m.n_ch; i++)
+            bad += !same_bits(pmax[i], pref[i]);
+    }
+    CHECK(rows > 1000);
+    CHECK_INT(bad, 0);
+    cu_traj_free(&tr);
+}

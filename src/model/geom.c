@@ -412,6 +412,13 @@ void cu_geom_eval_depths(const cu_geom *g, double x, const double *depth_m, int 
         eval_one(g, x - depth_m[i], &A_out[i], &V_out[i]);
 }
 
+void cu_geom_eval_rows(const cu_geom *g, const double *x, size_t stride, size_t count, double depth_m, double *A_out,
+                       double *V_out)
+{
+    for (size_t j = 0; j < count; j++)
+        eval_one(g, x[j * stride] - depth_m, &A_out[j], &V_out[j]);
+}
+
 /* Every input of cu_geom_build (see level sets and make_level_set: the cushion's width, length
  * and funnel slope, the impactor's shape and sizes, the landing point and the table's depth).
  * A new input of the geometry must be added here, or a hit would return stale tables. */

@@ -58,6 +58,10 @@ void cu_geom_eval(const cu_geom *g, double x_m, double *A_m2, double *Vd_m3);
 /* The same at x_m - depth_m[i] for i < n: A_m2[i], Vd_m3[i] (both required), bit for bit. */
 void cu_geom_eval_depths(const cu_geom *g, double x_m, const double *depth_m, int n, double *A_m2,
                          double *Vd_m3);
+/* The same at x_m[j * stride] - depth_m for j < count (the depth of one chamber top below many
+ * states' x): A_m2[j], Vd_m3[j], bit for bit; the resampling's batches (cu_model_force_rows). */
+void cu_geom_eval_rows(const cu_geom *g, const double *x_m, size_t stride, size_t count, double depth_m, double *A_m2,
+                       double *Vd_m3);
 
 /* Centroid of the wetted region relative to the centre of the landing area (linear
  * interpolation of the tabulated values; used by the tip-over model, not by the ODE). */

@@ -248,6 +248,37 @@ double cu_model_force_p(const cu_model *m, const double y[], double p_Pa[])
     return F;
 }
 
+/* Rows per batch of cu_model_force_rows: the tables' values of a batch stay on the stack. */
+#define CU_FORCE_BATCH 64
+
+void cu_model_force_rows(const cu_model *m, const double *ys, size_t stride, size_t count, double *F_out,
+                         double *p_max)
+{
+    double A[CU_MAX_CHAMBERS + 1][CU_FORCE_BATCH], Vd[CU_MAX_CHAMBERS + 1][CU_FORCE_BATCH];
+    for (size_t j0 = 0; j0 < count; j0 += CU_FORCE_BATCH) {
+        const size_t nb = count - j0 < CU_FORCE_BATCH ? count - j0 : CU_FORCE_BATCH;
+        const double *yb = ys + j0 * stride;
+        /* the table at each chamber top for the whole batch: long loops without calls, where one
+         * state's divisions overlap the next one's */
+        for (int i = 0; i <= m->n_ch; i++)
+            cu_geom_eval_rows(&m->geom, yb + m->ix, stride, nb, m->depth_m[i], A[i], Vd[i]);
+        for (size_t j = 0; j < nb; j++) {
+            const double *y = yb + j * stride;
+            double Vdj[CU_MAX_CHAMBERS + 1], F = 0.0;
+            for (int i = 0; i <= m->n_ch; i++)
+                Vdj[i] = Vd[i][j];
+            /* cu_model_force_p's operations, in its order */
+            for (int i = 0; i < m->n_ch; i++) {
+                double p = (m->gas.gamma - 1.0) * chamber_energy(m, i, y) / chamber_volume(m, i, Vdj);
+                F += (p - m->p_amb_Pa) * (A[i][j] - A[i + 1][j]);
+                if (p > p_max[i])
+                    p_max[i] = p;
+            }
+            F_out[j0 + j] = F;
+        }
+    }
+}
+
 /* The event functions call this several times a step: the force-only path, without the
  * temperatures and masses the full gas state computes (the same number, cu_model_force_p). */
 double cu_model_force(const cu_model *m, const double y[])

@@ -93,6 +93,12 @@ double cu_model_force(const cu_model *m, const double y[]);
  * same numbers as cu_model_observe's, bit for bit, from the state components x and U_i only
  * (cu_model_force_state lists them).  For the dense resampling, which needs nothing else. */
 double cu_model_force_p(const cu_model *m, const double y[], double p_Pa[]);
+/* cu_model_force_p at count states, the rows of ys (stride doubles apart; only the components
+ * cu_model_force_state lists are read): the forces into F_out[0..count), each chamber's pressure
+ * folded into p_max[] (raised where larger).  The same numbers, bit for bit, in batches whose
+ * table look-ups run in one loop (the resampling's; issue 14). */
+void cu_model_force_rows(const cu_model *m, const double *ys, size_t stride, size_t count, double *F_out,
+                         double *p_max);
 
 /* The state components cu_model_force_p reads (x, then U of each chamber) into idx; returns
  * their count.  A caller interpolating the state may interpolate only these. */

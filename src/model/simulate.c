@@ -123,10 +123,12 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
     }
     if (tail)
         n += 2;
-    /* Without the full series a step's interior points are interpolated in one call
-     * (cu_traj_interp_step_some: the same numbers, a fifth of the resampling's calls' cost) into
-     * rows of ys. */
-    double *ys = full ? NULL : malloc(qmax * (size_t)tr->dim * sizeof *ys); /* qmax >= 1: never 0 bytes */
+    /* Without the full series a step is resampled in batches: its interior points interpolated
+     * in one call (cu_traj_interp_step_some) into the rows of ys, the step's end state after them,
+     * and the forces of all rows in one call (cu_model_force_rows) into Fq -- the same numbers as
+     * point by point, with the calls and the table look-ups' waits of 5000 points overlapped. */
+    double *ys = full ? NULL : malloc(qmax * ((size_t)tr->dim + 1) * sizeof *ys); /* qmax >= 1 */
+    double *Fq = ys ? ys + qmax * (size_t)tr->dim : NULL;
     if (series_alloc(s, n, m->n_ch, full) || (!full && !ys)) {
         free(ys);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (time series)");
@@ -148,18 +150,27 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
         }
         int q = (int)fmax(1.0, ceil(h / dt));
         size_t first = j - 1; /* the sample at the step's start */
-        if (!full)
+        if (!full) {
+            const double W = m->body_mass_kg * m->gravity_m_s2;
             cu_traj_interp_step_some(tr, k, q, idx, n_idx, ys);
-        for (int i = 1; i <= q; i++) {
-            double t = i == q ? tr->t[k + 1] : t0 + h * i / q;
-            const double *yi = y;
-            if (i == q)
-                yi = tr->y + (k + 1) * tr->dim;
-            else if (full)
-                cu_traj_interp(tr, k, t, y);
-            else
-                yi = ys + (size_t)(i - 1) * tr->dim;
-            sample(m, s, j++, t, yi, full, peak_p);
+            memcpy(ys + (size_t)(q - 1) * tr->dim, tr->y + (k + 1) * tr->dim, tr->dim * sizeof *ys);
+            cu_model_force_rows(m, ys, (size_t)tr->dim, (size_t)q, Fq, peak_p);
+            for (int i = 1; i <= q; i++, j++) { /* sample()'s force-only branch, row by row */
+                double F = Fq[i - 1];
+                s->t_s[j] = i == q ? tr->t[k + 1] : t0 + h * i / q;
+                s->force_N[j] = F;
+                s->accel_g[j] = F / W;
+                s->ground_force_N[j] = F; /* the plate reads the contact force (cu_model_observe) */
+            }
+        } else {
+            for (int i = 1; i <= q; i++) {
+                double t = i == q ? tr->t[k + 1] : t0 + h * i / q;
+                if (i == q)
+                    memcpy(y, tr->y + (k + 1) * tr->dim, tr->dim * sizeof *y);
+                else
+                    cu_traj_interp(tr, k, t, y);
+                sample(m, s, j++, t, y, full, peak_p);
+            }
         }
         if (tr->ymid) {
             /* the dense output's own error, at the midpoint where the quintic Hermite's is largest */
