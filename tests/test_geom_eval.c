@@ -85,24 +85,31 @@ TEST(geom_eval_is_the_division_form_bit_for_bit)
     }
 }
 
+/* The SP 16 150 kg scene's model and trajectory, with the given method (CU_METHOD_AUTO: the
+ * scene's own). */
+static void solve_sp16(cu_model *m, cu_traj *tr, cu_method method)
+{
+    cu_scene sc;
+    cu_error e;
+    CHECK_INT(cu_scene_load("cases/sp16/central-150kg-16m.yaml", &sc, &e), CU_OK);
+    if (method != CU_METHOD_AUTO)
+        sc.solver.method = method;
+    CHECK_INT(cu_model_init(m, &sc, &e), CU_OK);
+    cu_run run;
+    cu_traj_init(tr, m->dim);
+    CHECK_INT(cu_solve(m, &sc.solver, tr, &run, &e), CU_OK);
+    CHECK(tr->n > 10);
+}
+
 /* The resampling's one call a step (cu_traj_interp_step_some) gives, at every point, the numbers
  * of one cu_traj_interp_some call there -- on the quintic dense output of rk8pd and on the cubic
  * of bsimp (no second derivatives). */
 TEST(step_interpolation_is_the_pointwise_one_bit_for_bit)
 {
     for (int method = 0; method < 2; method++) {
-        cu_scene sc;
-        cu_error e;
-        CHECK_INT(cu_scene_load("cases/sp16/central-150kg-16m.yaml", &sc, &e), CU_OK);
-        if (method)
-            sc.solver.method = CU_METHOD_BSIMP;
         static cu_model m;
-        CHECK_INT(cu_model_init(&m, &sc, &e), CU_OK);
         cu_traj tr;
-        cu_run run;
-        cu_traj_init(&tr, m.dim);
-        CHECK_INT(cu_solve(&m, &sc.solver, &tr, &run, &e), CU_OK);
-        CHECK(tr.n > 10);
+        solve_sp16(&m, &tr, method ? CU_METHOD_BSIMP : CU_METHOD_AUTO);
         int idx[CU_MAX_STATE], n_idx = cu_model_force_state(&m, idx);
         long bad = 0, pts = 0;
         for (size_t k = 0; k + 1 < tr.n; k++) {
@@ -130,15 +137,9 @@ TEST(step_interpolation_is_the_pointwise_one_bit_for_bit)
  * around the internal one, on states from the SP 16 scene's own trajectory. */
 TEST(batched_forces_are_the_single_ones_bit_for_bit)
 {
-    cu_scene sc;
-    cu_error e;
-    CHECK_INT(cu_scene_load("cases/sp16/central-150kg-16m.yaml", &sc, &e), CU_OK);
     static cu_model m;
-    CHECK_INT(cu_model_init(&m, &sc, &e), CU_OK);
     cu_traj tr;
-    cu_run run;
-    cu_traj_init(&tr, m.dim);
-    CHECK_INT(cu_solve(&m, &sc.solver, &tr, &run, &e), CU_OK);
+    solve_sp16(&m, &tr, CU_METHOD_AUTO);
     int idx[CU_MAX_STATE], n_idx = cu_model_force_state(&m, idx);
     static double ys[300 * CU_MAX_STATE];
     double F[300];
