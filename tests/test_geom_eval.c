@@ -117,12 +117,13 @@ TEST(step_interpolation_is_the_pointwise_one_bit_for_bit)
             if (!(h > 0))
                 continue;
             int q = 1 + (int)(k % 23) * 5; /* 1 (no interior point) ... 111 points a step */
-            double ys[112 * CU_MAX_STATE], y[CU_MAX_STATE];
-            cu_traj_interp_step_some(&tr, k, q, idx, n_idx, ys);
+            double ys[112 * CU_MAX_STATE], y[CU_MAX_STATE], ts[112];
+            cu_traj_interp_step_some(&tr, k, q, idx, n_idx, ys, ts);
             for (int i = 1; i < q; i++) {
                 cu_traj_interp_some(&tr, k, t0 + h * i / q, idx, n_idx, y);
                 for (int j = 0; j < n_idx; j++)
                     bad += !same_bits(ys[(i - 1) * m.dim + idx[j]], y[idx[j]]);
+                bad += !same_bits(ts[i - 1], t0 + h * i / q); /* the resampling's sample time */
                 pts++;
             }
         }
@@ -148,7 +149,7 @@ TEST(batched_forces_are_the_single_ones_bit_for_bit)
         int q = 1 + (int)(k * 37 % 250); /* 1 ... 250 rows: one batch, a few, a partial last one */
         if (!(tr.t[k + 1] > tr.t[k]))
             continue;
-        cu_traj_interp_step_some(&tr, k, q + 1, idx, n_idx, ys);
+        cu_traj_interp_step_some(&tr, k, q + 1, idx, n_idx, ys, NULL);
         double pmax[CU_MAX_CHAMBERS], pref[CU_MAX_CHAMBERS];
         for (int i = 0; i < m.n_ch; i++)
             pmax[i] = pref[i] = 0.0;

@@ -152,12 +152,13 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
         size_t first = j - 1; /* the sample at the step's start */
         if (!full) {
             const double W = m->body_mass_kg * m->gravity_m_s2;
-            cu_traj_interp_step_some(tr, k, q, idx, n_idx, ys);
+            cu_traj_interp_step_some(tr, k, q, idx, n_idx, ys, s->t_s + j); /* the times too */
             memcpy(ys + (size_t)(q - 1) * tr->dim, tr->y + (k + 1) * tr->dim, tr->dim * sizeof *ys);
             cu_model_force_rows(m, ys, (size_t)tr->dim, (size_t)q, Fq, peak_p);
             for (int i = 1; i <= q; i++, j++) { /* sample()'s force-only branch, row by row */
                 double F = Fq[i - 1];
-                s->t_s[j] = i == q ? tr->t[k + 1] : t0 + h * i / q;
+                if (i == q)
+                    s->t_s[j] = tr->t[k + 1];
                 s->force_N[j] = F;
                 s->accel_g[j] = F / W;
                 s->ground_force_N[j] = F; /* the plate reads the contact force (cu_model_observe) */

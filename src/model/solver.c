@@ -180,7 +180,7 @@ void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, 
     interp_components(tr, k, q, h, s, w, idx, n_idx, y);
 }
 
-void cu_traj_interp_step_some(const cu_traj *tr, size_t k, int q, const int *idx, int n_idx, double *ys)
+void cu_traj_interp_step_some(const cu_traj *tr, size_t k, int q, const int *idx, int n_idx, double *ys, double *ts)
 {
     int d = tr->dim;
     const double t0 = tr->t[k], h = tr->t[k + 1] - t0;
@@ -189,6 +189,8 @@ void cu_traj_interp_step_some(const cu_traj *tr, size_t k, int q, const int *idx
     for (int p = 1; p < q; p++) {
         /* t and s exactly as the resampling and step_weights compute them */
         double t = t0 + h * p / q, s = h > 0 ? (t - t0) / h : 0.0, w[6];
+        if (ts)
+            ts[p - 1] = t;
         if (quintic)
             quintic_weights(h, s, w);
         interp_components(tr, k, quintic, h, s, w, idx, n_idx, ys + (size_t)(p - 1) * d);

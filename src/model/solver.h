@@ -41,9 +41,10 @@ void cu_traj_interp(const cu_traj *tr, size_t k, double t, double *y);
  * values, bit for bit, for a caller that reads only those (the force-only resampling). */
 void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, int n_idx, double *y);
 /* The same at the q - 1 points t[k] + h i / q, i = 1 .. q-1, inside step k (h = t[k+1] - t[k]):
- * point i into row i-1 of ys (rows of dim doubles), bit for bit what cu_traj_interp_some gives
- * at each, for the resampling, which takes exactly these points (one call a step, not a point). */
-void cu_traj_interp_step_some(const cu_traj *tr, size_t k, int q, const int *idx, int n_idx, double *ys);
+ * point i into row i-1 of ys (rows of dim doubles) and its time into ts[i-1] (ts may be NULL),
+ * bit for bit what cu_traj_interp_some gives at each, for the resampling, which takes exactly
+ * these points (one call a step, not a point). */
+void cu_traj_interp_step_some(const cu_traj *tr, size_t k, int q, const int *idx, int n_idx, double *ys, double *ts);
 
 typedef enum { CU_END_REST = 0, CU_END_SEPARATED, CU_END_GROUND, CU_END_MAX_TIME } cu_end_reason;
 const char *cu_end_reason_name(cu_end_reason r);
