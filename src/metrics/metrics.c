@@ -946,8 +946,17 @@ typedef struct {
 /* Every window [t_i, t_j], i in block S, j in block E, t_j - t_i <= W, that can still beat
  * b->best.  Per start i and sub-block of HIC_SUB end samples: I <= max C over the sub-block - C_i
  * and d >= its first d, so a sub-block whose bound U^5 <= best^2 d^3 is skipped. */
+/* The line below phi(d) = best^0.4 d^0.6 of a block pair (hic_pair_cannot_win): a window of the
+ * pair beats the best only if I > F + beta (d - d_lo) - margin.  ok 0: no line (adjacent blocks). */
+typedef struct {
+    int ok;
+    double F, beta, d_lo;
+    double slackE; /* max(ymax_E - beta, 0): what y - beta can add per second inside block E */
+    double margin; /* 1e-9 of the terms, far above rounding */
+} hic_line;
+
 static void hic_scan_pair(hic_best *b, const double *t, const double *C, const double *Csub, size_t n, double W,
-                          size_t S, size_t E)
+                          size_t S, size_t E, const hic_line *ln)
 {
     size_t i0 = S * HIC_BLOCK, i1 = i0 + HIC_BLOCK < n ? i0 + HIC_BLOCK : n;
     size_t j0 = E * HIC_BLOCK, j1 = j0 + HIC_BLOCK < n ? j0 + HIC_BLOCK : n;
@@ -963,10 +972,19 @@ static void hic_scan_pair(hic_best *b, const double *t, const double *C, const d
                 j = jend;
                 continue;
             }
+            /* the pair's line, per start and sub-block: I - line(d) <= its value at the
+             * sub-block's first end + the sub-block's duration times what y - beta can add */
+            if (ln->ok && (C[j] - Ci) - ln->F - ln->beta * (d0 - ln->d_lo) + (t[jend - 1] - t[j]) * ln->slackE <
+                              -ln->margin) {
+                j = jend;
+                continue;
+            }
             for (; j < jend; j++) {
                 double d = t[j] - ti;
                 if (d > W)
                     break;
+                if (ln->ok && (C[j] - Ci) - ln->F - ln->beta * (d - ln->d_lo) < -ln->margin)
+                    continue; /* below the line, so below phi: cannot win */
                 hic_offer(b, C[j] - Ci, d, ti, t[j]);
             }
         }
@@ -1010,10 +1028,13 @@ static double hic_pair_bound2(const hic_blk *bk, const double *t, size_t n, doub
  * L the blocks' durations.  When that is negative no window of the pair can win.  Unlike the
  * bound's U^2.5 / d_lo^1.5 it charges the blocks' widths only with y - beta, beta being ~0.6 of
  * the winning mean, where the best window's ends sit (there dHIC/dt = 0): on a broad pulse
- * (SP 16 150 kg, HIC36) it drops most pairs the first bound keeps.  1: the pair cannot win. */
+ * (SP 16 150 kg, HIC36) it drops most pairs the first bound keeps.  1: the pair cannot win;
+ * else *ln gets the line, for the pair's search to test each start's sub-blocks and windows
+ * against (ln->ok 0: none). */
 static int hic_pair_cannot_win(const hic_blk *bk, const double *t, const double *C, size_t n, double W, size_t S,
-                               size_t E, double best2)
+                               size_t E, double best2, hic_line *ln)
 {
+    *ln = (hic_line){0, 0.0, 0.0, 0.0, 0.0, 0.0};
     if (E < S + 2 || !(best2 > 0))
         return 0;
     size_t s0 = S * HIC_BLOCK, sl = s0 + HIC_BLOCK - 1, e0 = E * HIC_BLOCK;
@@ -1025,8 +1046,16 @@ static int hic_pair_cannot_win(const hic_blk *bk, const double *t, const double 
     double F = pow(best2 * d_lo * d_lo * d_lo, 0.2) * (1.0 - 1e-9);
     double beta = 0.6 * F / d_hi;
     double gS = bk[S].ymax - beta, gE = bk[E].ymax - beta;
-    double G = (C[e0] - C[sl]) - F + (t[el] - t[e0]) * (gE > 0 ? gE : 0.0) + (t[sl] - t[s0]) * (gS > 0 ? gS : 0.0);
-    return G < -1e-9 * (fabs(C[e0]) + fabs(C[sl]) + F);
+    gS = gS > 0 ? gS : 0.0;
+    gE = gE > 0 ? gE : 0.0;
+    double G = (C[e0] - C[sl]) - F + (t[el] - t[e0]) * gE + (t[sl] - t[s0]) * gS;
+    if (G < -1e-9 * (fabs(C[e0]) + fabs(C[sl]) + F))
+        return 1;
+    /* the pair is searched: its line for the search's own tests, with a margin on the largest C
+     * of both blocks (the terms the tests subtract) */
+    double cabs = fmax(fmax(fabs(bk[S].cmin), fabs(bk[S].cmax)), fmax(fabs(bk[E].cmin), fabs(bk[E].cmax)));
+    *ln = (hic_line){1, F, beta, d_lo, gE, 1e-9 * (2.0 * cabs + F)};
+    return 0;
 }
 
 /* What HIC's search needs of the signal, whatever the window: the running integrals and the
@@ -1150,9 +1179,10 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
         double ymax = bk[S].ymax;
         for (size_t E = S; E < Eend; E++) {
             ymax = bk[E].ymax > ymax ? bk[E].ymax : ymax;
+            hic_line ln;
             if (hic_pair_bound2(bk, t, n, W, S, E, ymax) > b.best2 &&
-                !hic_pair_cannot_win(bk, t, C, n, W, S, E, b.best2))
-                hic_scan_pair(&b, t, C, Csub, n, W, S, E);
+                !hic_pair_cannot_win(bk, t, C, n, W, S, E, b.best2, &ln))
+                hic_scan_pair(&b, t, C, Csub, n, W, S, E, &ln);
         }
     }
 
