@@ -90,6 +90,14 @@ static size_t seg_at(const double *t, size_t n, double x)
     return lo;
 }
 
+/* seg_at(t, n, x) walked to from a segment k at or before it (t[k] <= x): the same segment. */
+static size_t seg_from(const double *t, size_t n, double x, size_t k)
+{
+    while (k + 2 < n && t[k + 1] <= x)
+        k++;
+    return k;
+}
+
 static double peak_of(const double *y, size_t n, size_t *at)
 {
     size_t im = 0;
@@ -288,10 +296,11 @@ static double clip_lower_bound(const double *t, const double *y, size_t n, doubl
     return c0 - 1e-9 * (fabs(c0) + fabs(y[im])) - 1e-300;
 }
 
-cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
-                                       double *level, double *t_start)
+/* The continuous clip of a signal already checked (signal_ok). */
+static cu_status clip_continuous_core(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level,
+                                      double *t_start)
 {
-    if (!signal_ok(s) || !isfinite(T_s) || T_s < 0)
+    if (!isfinite(T_s) || T_s < 0)
         return CU_EINPUT;
     const double *t = s->t, *y = s->y;
     const size_t n = s->n;
@@ -350,6 +359,12 @@ cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, do
     return CU_OK;
 }
 
+cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
+                                       double *level, double *t_start)
+{
+    return signal_ok(s) ? clip_continuous_core(ws, s, T_s, level, t_start) : CU_EINPUT;
+}
+
 /* --------------------------------------------------------------------------------------------
  * Cumulative clip for one duration: bracket narrowing on vertex levels.
  */
@@ -383,9 +398,10 @@ cu_status cu_metric_clip_cumulative(const cu_signal *s, double T_s, double *leve
     return st;
 }
 
-cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level)
+/* The cumulative clip of a signal already checked (signal_ok). */
+static cu_status clip_cumulative_core(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level)
 {
-    if (!signal_ok(s) || !isfinite(T_s) || T_s < 0)
+    if (!isfinite(T_s) || T_s < 0)
         return CU_EINPUT;
     const double *t = s->t, *y = s->y;
     const size_t n = s->n;
@@ -488,6 +504,11 @@ cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, do
     return CU_OK;
 }
 
+cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level)
+{
+    return signal_ok(s) ? clip_cumulative_core(ws, s, T_s, level) : CU_EINPUT;
+}
+
 /* --------------------------------------------------------------------------------------------
  * Clip curve: one sweep over the vertices by decreasing level.
  */
@@ -555,21 +576,32 @@ static void sort_levels(const double *y, size_t n, lev_idx *ord, lev_idx *tmp, s
 
 /* Length of {y >= c} around the run of active vertices [L, R] at level c, where c <= y of
  * every vertex of the run and the inactive neighbours lie strictly below the run's ends. */
-static double run_length(const double *t, const double *y, size_t n, size_t L, size_t R, double c)
+static inline double run_left(const double *t, const double *y, size_t L, double c)
 {
-    double left = L == 0 ? t[0] : t[L] - (t[L] - t[L - 1]) * ((y[L] - c) / (y[L] - y[L - 1]));
-    double right = R == n - 1 ? t[n - 1] : t[R] + (t[R + 1] - t[R]) * ((y[R] - c) / (y[R] - y[R + 1]));
-    return right - left;
+    return L == 0 ? t[0] : t[L] - (t[L] - t[L - 1]) * ((y[L] - c) / (y[L] - y[L - 1]));
 }
 
-/* d(length)/d(-c) of the run [L, R]. */
-static double run_rate(const double *t, const double *y, size_t n, size_t L, size_t R)
+static inline double run_right(const double *t, const double *y, size_t n, size_t R, double c)
+{
+    return R == n - 1 ? t[n - 1] : t[R] + (t[R + 1] - t[R]) * ((y[R] - c) / (y[R] - y[R + 1]));
+}
+
+static double run_length(const double *t, const double *y, size_t n, size_t L, size_t R, double c)
+{
+    double left = run_left(t, y, L, c);
+    return run_right(t, y, n, R, c) - left;
+}
+
+/* d(length)/d(-c) of the run [L, R]: the segments at its two ends straddle the level, and the
+ * sweep holds their dt/|dy| in slope[] (the same expression, set when the run's end vertex was
+ * visited), so no division is repeated here. */
+static double run_rate(const double *slope, size_t n, size_t L, size_t R)
 {
     double g = 0.0;
     if (L > 0)
-        g += (t[L] - t[L - 1]) / (y[L] - y[L - 1]);
+        g += slope[L - 1];
     if (R < n - 1)
-        g += (t[R + 1] - t[R]) / (y[R] - y[R + 1]);
+        g += slope[R];
     return g;
 }
 
@@ -609,10 +641,10 @@ typedef struct {
 } curve_acc;
 
 /* A run held its interval over the level band [c_lo, c_hi], its length growing linearly from
- * L_hi (at c_hi) to L_lo (at c_lo) with rate g. */
-static void take_piece(curve_acc *acc, double c_hi, double L_hi, double c_lo, double L_lo, double g)
+ * L_hi (at c_hi) to L_lo (at c_lo) with rate g; k = count_le(T, nT, L_hi).  Returns a count near
+ * count_le(T, nT, L_lo), a hint for the run's next piece. */
+static size_t take_piece(curve_acc *acc, double c_hi, double L_hi, size_t k, double c_lo, double L_lo, double g)
 {
-    size_t k = count_le(acc->T, acc->nT, L_hi);
     if (k > 0 && c_hi > acc->hi_cand[k - 1])
         acc->hi_cand[k - 1] = c_hi;
     for (; k < acc->nT && acc->T[k] <= L_lo; k++) {
@@ -624,6 +656,18 @@ static void take_piece(curve_acc *acc, double c_hi, double L_hi, double c_lo, do
         if (c > acc->cont[k])
             acc->cont[k] = c;
     }
+    return k;
+}
+
+/* count_le(T, nT, x) found from a count k for a nearby x: a run's next piece starts about where
+ * its last one ended, so this is O(1) where the binary search took log2 nT steps at every piece. */
+static size_t count_le_from(const double *T, size_t nT, double x, size_t k)
+{
+    while (k > 0 && T[k - 1] > x)
+        k--;
+    while (k < nT && T[k] <= x)
+        k++;
+    return k;
 }
 
 cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double *continuous,
@@ -635,11 +679,10 @@ cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double
     return st;
 }
 
-cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
-                           double *continuous, double *cumulative)
+/* The clip curve of a signal already checked (signal_ok). */
+static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                                 double *continuous, double *cumulative)
 {
-    if (!signal_ok(s))
-        return CU_EINPUT;
     if (nT == 0)
         return CU_OK;
     if (!T_s)
@@ -657,7 +700,7 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
     /* every array carved out of the workspace's one buffer */
     size_t szl = ws_round(n * sizeof(lev_idx)), szz = ws_round(n * sizeof(size_t)),
            szd = ws_round(n * sizeof(double)), szT = ws_round(nT * sizeof(double));
-    unsigned char *mem = ws_get(ws, 2 * szl + 4 * szz + 3 * szd + 2 * szT + ws_round(n));
+    unsigned char *mem = ws_get(ws, 2 * szl + 5 * szz + 3 * szd + 2 * szT + ws_round(n));
     if (!mem)
         return CU_ENOMEM;
     lev_idx *ord = (lev_idx *)mem;
@@ -666,6 +709,7 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
     size_t *stamp = (size_t *)(mem += szz);      /* group that formed the run starting here */
     size_t *opened = (size_t *)(mem += szz);     /* group that opened the piece starting here */
     size_t *touched = (size_t *)(mem += szz);
+    size_t *pk = (size_t *)(mem += szz);         /* count_le(T, nT, pl) of the open piece starting here */
     double *pc = (double *)(mem += szz);         /* open piece of the run starting here: c_hi */
     double *pl = (double *)(mem += szd);         /*   and its length at c_hi */
     double *slope = (double *)(mem += szd);      /* per segment: dt/|dy| while straddling */
@@ -711,6 +755,51 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
             csum_add(&Mc, rate * (v_prev - v));
         }
 
+        /* The common visit: one vertex at this level that extends one run, its one active
+         * neighbour above it and the other below.  On a pulse the sweep alternates between the
+         * rising and the falling flank in no pattern a branch predictor can learn, and the general
+         * code below branches on which side is active (issue 14: most of the curve's time was
+         * mispredictions).  Here the side is a selection of indices, and every number is computed
+         * by the same operations in the same order as the general code's -- the compensated sum S
+         * takes the left segment's term first, as there -- so the result is the same to the bit. */
+        if (g1 == g0 + 1) {
+            const size_t i = ord[g0].i;
+            if (i > 0 && i + 1 < n && active[i - 1] != active[i + 1]) {
+                const int aL = active[i - 1];
+                const size_t ja = aL ? i - 1 : i + 1, ji = aL ? i + 1 : i - 1; /* active, inactive */
+                const size_t sa = aL ? i - 1 : i, si = aL ? i : i - 1;         /* their segments */
+                if (y[ja] > v && y[ji] < v) {
+                    double snew = (t[si + 1] - t[si]) / (v - y[ji]);
+                    slope[si] = snew;
+                    csum_add(&S, aL ? -slope[sa] : snew);
+                    csum_add(&S, aL ? snew : -slope[sa]);
+                    const size_t pa = partner[ja];
+                    const size_t Lo = aL ? pa : ja, Ro = aL ? ja : pa; /* the run extended */
+                    /* The new run keeps the old one's far end at this level, and its end at i is
+                     * t[i] itself: (y[i] - v) / (y[i] - y[ji]) is 0, and t[i] -+ dt * (+-0) = t[i].
+                     * So its length is the old run's far end against t[i], as run_length would
+                     * compute it, without its two divisions. */
+                    const double left = run_left(t, y, Lo, v), right = run_right(t, y, n, Ro, v);
+                    size_t kh = take_piece(&acc, pc[Lo], pl[Lo], pk[Lo], v, right - left, run_rate(slope, n, Lo, Ro));
+                    const size_t L = aL ? Lo : i, R = aL ? i : Ro;
+                    active[i] = 1;
+                    partner[L] = R;
+                    partner[R] = L;
+                    stamp[L] = gid;
+                    opened[L] = gid;
+                    pc[L] = v;
+                    pl[L] = (aL ? t[i] : right) - (aL ? left : t[i]);
+                    pk[L] = count_le_from(T_s, nT, pl[L], kh);
+                    for (double m1 = csum_value(&Mc); kc < nT && T_s[kc] <= m1; kc++)
+                        if (cumulative)
+                            cumulative[kc] = v;
+                    v_prev = v;
+                    g0 = g1;
+                    continue;
+                }
+            }
+        }
+
         size_t nt = 0;
         for (size_t q = g0; q < g1; q++) {
             const size_t i = ord[q].i;
@@ -736,15 +825,15 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
             if (i > 0 && active[i - 1]) {
                 size_t Lc = partner[i - 1];
                 if (stamp[Lc] != gid)
-                    take_piece(&acc, pc[Lc], pl[Lc], v, run_length(t, y, n, Lc, i - 1, v),
-                               run_rate(t, y, n, Lc, i - 1));
+                    take_piece(&acc, pc[Lc], pl[Lc], pk[Lc], v, run_length(t, y, n, Lc, i - 1, v),
+                               run_rate(slope, n, Lc, i - 1));
                 L = Lc;
             }
             if (i + 1 < n && active[i + 1]) {
                 size_t Rc = partner[i + 1];
                 if (stamp[i + 1] != gid)
-                    take_piece(&acc, pc[i + 1], pl[i + 1], v, run_length(t, y, n, i + 1, Rc, v),
-                               run_rate(t, y, n, i + 1, Rc));
+                    take_piece(&acc, pc[i + 1], pl[i + 1], pk[i + 1], v, run_length(t, y, n, i + 1, Rc, v),
+                               run_rate(slope, n, i + 1, Rc));
                 R = Rc;
             }
             active[i] = 1;
@@ -762,6 +851,7 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
             opened[L] = gid;
             pc[L] = v;
             pl[L] = run_length(t, y, n, L, partner[L], v);
+            pk[L] = count_le(T_s, nT, pl[L]);
         }
         for (double m1 = csum_value(&Mc); kc < nT && T_s[kc] <= m1; kc++)
             if (cumulative)
@@ -770,7 +860,7 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
         g0 = g1;
     }
     /* Every vertex is active: one run, the whole signal, for every level below the minimum. */
-    take_piece(&acc, v_prev, dur, v_prev, dur, 0.0);
+    take_piece(&acc, v_prev, dur, count_le(T_s, nT, dur), v_prev, dur, 0.0);
     /* Rounding in M may leave T == D just above the accumulated total. */
     for (; kc < nT && T_s[kc] <= dur; kc++)
         if (cumulative)
@@ -790,6 +880,12 @@ cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *
     }
 
     return CU_OK;
+}
+
+cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                           double *continuous, double *cumulative)
+{
+    return signal_ok(s) ? clip_curve_core(ws, s, T_s, nT, continuous, cumulative) : CU_EINPUT;
 }
 
 /* --------------------------------------------------------------------------------------------
@@ -850,8 +946,17 @@ typedef struct {
 /* Every window [t_i, t_j], i in block S, j in block E, t_j - t_i <= W, that can still beat
  * b->best.  Per start i and sub-block of HIC_SUB end samples: I <= max C over the sub-block - C_i
  * and d >= its first d, so a sub-block whose bound U^5 <= best^2 d^3 is skipped. */
+/* The line below phi(d) = best^0.4 d^0.6 of a block pair (hic_pair_cannot_win): a window of the
+ * pair beats the best only if I > F + beta (d - d_lo) - margin.  ok 0: no line (adjacent blocks). */
+typedef struct {
+    int ok;
+    double F, beta, d_lo;
+    double slackE; /* max(ymax_E - beta, 0): what y - beta can add per second inside block E */
+    double margin; /* 1e-9 of the terms, far above rounding */
+} hic_line;
+
 static void hic_scan_pair(hic_best *b, const double *t, const double *C, const double *Csub, size_t n, double W,
-                          size_t S, size_t E)
+                          size_t S, size_t E, const hic_line *ln)
 {
     size_t i0 = S * HIC_BLOCK, i1 = i0 + HIC_BLOCK < n ? i0 + HIC_BLOCK : n;
     size_t j0 = E * HIC_BLOCK, j1 = j0 + HIC_BLOCK < n ? j0 + HIC_BLOCK : n;
@@ -867,10 +972,19 @@ static void hic_scan_pair(hic_best *b, const double *t, const double *C, const d
                 j = jend;
                 continue;
             }
+            /* the pair's line, per start and sub-block: I - line(d) <= its value at the
+             * sub-block's first end + the sub-block's duration times what y - beta can add */
+            if (ln->ok && (C[j] - Ci) - ln->F - ln->beta * (d0 - ln->d_lo) + (t[jend - 1] - t[j]) * ln->slackE <
+                              -ln->margin) {
+                j = jend;
+                continue;
+            }
             for (; j < jend; j++) {
                 double d = t[j] - ti;
                 if (d > W)
                     break;
+                if (ln->ok && (C[j] - Ci) - ln->F - ln->beta * (d - ln->d_lo) < -ln->margin)
+                    continue; /* below the line, so below phi: cannot win */
                 hic_offer(b, C[j] - Ci, d, ti, t[j]);
             }
         }
@@ -903,6 +1017,47 @@ static double hic_pair_bound2(const hic_blk *bk, const double *t, size_t n, doub
     return bd * (1.0 + 1e-9);
 }
 
+/* A sharper test of the block pair (S, E), E >= S + 2, for the pairs the bound above lets
+ * through.  A window beats h = best iff I > phi(d) = h^0.4 d^0.6.  phi is concave, so on the
+ * pair's range of lengths [d_lo, d_hi] it lies above the line F + beta (d - d_lo) for any
+ * F <= phi(d_lo) and 0 <= beta <= phi'(d_hi) = 0.6 phi(d_hi) / d_hi (below the chord); take
+ * F = phi(d_lo) lowered far beyond rounding and beta = 0.6 F / d_hi.  With i in S, j in E,
+ * sl the last sample of S and e0 the first of E (d_lo = t_e0 - t_sl):
+ *   I - F - beta (d - d_lo) = (C_e0 - C_sl) - F + int_{t_e0}^{t_j} (y - beta) + int_{t_i}^{t_sl} (y - beta)
+ *                          <= (C_e0 - C_sl) - F + L_E max(ymax_E - beta, 0) + L_S max(ymax_S - beta, 0),
+ * L the blocks' durations.  When that is negative no window of the pair can win.  Unlike the
+ * bound's U^2.5 / d_lo^1.5 it charges the blocks' widths only with y - beta, beta being ~0.6 of
+ * the winning mean, where the best window's ends sit (there dHIC/dt = 0): on a broad pulse
+ * (SP 16 150 kg, HIC36) it drops most pairs the first bound keeps.  1: the pair cannot win;
+ * else *ln gets the line, for the pair's search to test each start's sub-blocks and windows
+ * against (ln->ok 0: none). */
+static int hic_pair_cannot_win(const hic_blk *bk, const double *t, const double *C, size_t n, double W, size_t S,
+                               size_t E, double best2, hic_line *ln)
+{
+    *ln = (hic_line){0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    if (E < S + 2 || !(best2 > 0))
+        return 0;
+    size_t s0 = S * HIC_BLOCK, sl = s0 + HIC_BLOCK - 1, e0 = E * HIC_BLOCK;
+    size_t el = e0 + HIC_BLOCK < n ? e0 + HIC_BLOCK - 1 : n - 1;
+    double d_lo = t[e0] - t[sl], d_hi = t[el] - t[s0];
+    d_hi = d_hi < W ? d_hi : W;
+    if (!(d_lo > 0) || !(d_hi >= d_lo))
+        return 0;
+    double F = pow(best2 * d_lo * d_lo * d_lo, 0.2) * (1.0 - 1e-9);
+    double beta = 0.6 * F / d_hi;
+    double gS = bk[S].ymax - beta, gE = bk[E].ymax - beta;
+    gS = gS > 0 ? gS : 0.0;
+    gE = gE > 0 ? gE : 0.0;
+    double G = (C[e0] - C[sl]) - F + (t[el] - t[e0]) * gE + (t[sl] - t[s0]) * gS;
+    if (G < -1e-9 * (fabs(C[e0]) + fabs(C[sl]) + F))
+        return 1;
+    /* the pair is searched: its line for the search's own tests, with a margin on the largest C
+     * of both blocks (the terms the tests subtract) */
+    double cabs = fmax(fmax(fabs(bk[S].cmin), fabs(bk[S].cmax)), fmax(fabs(bk[E].cmin), fabs(bk[E].cmax)));
+    *ln = (hic_line){1, F, beta, d_lo, gE, 1e-9 * (2.0 * cabs + F)};
+    return 0;
+}
+
 /* What HIC's search needs of the signal, whatever the window: the running integrals and the
  * block summaries.  HIC15 and HIC36 of one signal share them (issue 14). */
 typedef struct {
@@ -910,6 +1065,8 @@ typedef struct {
     size_t n, nblk;
     const double *C, *P, *Csub;
     const hic_blk *bk;
+    size_t *dq; /* scratch of 2 nblk indices: the row bound's sliding maxima (hic_search) */
+    size_t ip;  /* the peak sample (the first of equal ones), where the search's seeds are centred */
 } hic_prefix;
 
 static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_prefix *h)
@@ -920,7 +1077,8 @@ static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_pre
 
     const size_t nsub = (n + HIC_SUB - 1) / HIC_SUB;
     size_t szd = ws_round(n * sizeof(double)), szs = ws_round(nsub * sizeof(double));
-    unsigned char *mem = ws_get(ws, 2 * szd + szs + ws_round(nblk * sizeof(hic_blk)));
+    size_t szb = ws_round(nblk * sizeof(hic_blk));
+    unsigned char *mem = ws_get(ws, 2 * szd + szs + szb + 2 * ws_round(nblk * sizeof(size_t)));
     if (!mem)
         return CU_ENOMEM;
     double *C = (double *)mem;                  /* integral of y from t_0 to t_i */
@@ -950,7 +1108,9 @@ static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_pre
             m = C[j] > m ? C[j] : m;
         Csub[q] = m;
     }
-    *h = (hic_prefix){t, y, n, nblk, C, P, Csub, bk};
+    size_t ip;
+    peak_of(y, n, &ip);
+    *h = (hic_prefix){t, y, n, nblk, C, P, Csub, bk, (size_t *)(mem + 2 * szd + szs + szb), ip};
     return CU_OK;
 }
 
@@ -967,8 +1127,7 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
      * bounds prune from the start; then every pair of blocks (start block S, end block E) whose
      * bound beats the best so far is searched.  Same windows as the exhaustive search, and the
      * same maximum. */
-    size_t ip;
-    peak_of(y, n, &ip);
+    const size_t ip = h->ip;
     for (double d = W; d > 1e-3 * W; d *= 0.8) {
         /* i: the first sample at most d/2 before the peak; j: the last at most d after i */
         size_t lo = 0, hi = ip;
@@ -992,32 +1151,61 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
         if (j > i)
             hic_offer(&b, C[j] - C[i], t[j] - t[i], t[i], t[j]);
     }
+    /* The row's reach [S, Eend) only moves forward with S: its largest C and y are kept by two
+     * monotone deques (front = the reach's maximum), O(1) a row instead of a pass over ~W / block
+     * blocks. */
+    size_t *dc = h->dq, *dy = h->dq + nblk;
+    size_t hc = 0, tc = 0, hy = 0, ty = 0, Eend = 0;
     for (size_t S = 0; S < nblk; S++) {
+        /* The row first: every window starting in S has I <= (max C over its reach) - (min C
+         * over S) and a mean below the largest y there, the pair bound's b2 over the whole row:
+         * a row that cannot win is skipped without its ~W / block pair bounds. */
+        for (; Eend < nblk && (Eend == S || t[Eend * HIC_BLOCK] - t[(S + 1) * HIC_BLOCK - 1] <= W); Eend++) {
+            while (tc > hc && bk[dc[tc - 1]].cmax <= bk[Eend].cmax)
+                tc--;
+            dc[tc++] = Eend;
+            while (ty > hy && bk[dy[ty - 1]].ymax <= bk[Eend].ymax)
+                ty--;
+            dy[ty++] = Eend;
+        }
+        while (dc[hc] < S)
+            hc++;
+        while (dy[hy] < S)
+            hy++;
+        double cmax = bk[dc[hc]].cmax, yrow = bk[dy[hy]].ymax;
+        double Ur = cmax - bk[S].cmin;
+        if (!(Ur > 0) || !(yrow > 0) || Ur * Ur * yrow * yrow * yrow * (1.0 + 1e-9) <= b.best2)
+            continue;
         double ymax = bk[S].ymax;
-        for (size_t E = S; E < nblk; E++) {
-            if (E > S && t[E * HIC_BLOCK] - t[(S + 1) * HIC_BLOCK - 1] > W)
-                break;
+        for (size_t E = S; E < Eend; E++) {
             ymax = bk[E].ymax > ymax ? bk[E].ymax : ymax;
-            if (hic_pair_bound2(bk, t, n, W, S, E, ymax) > b.best2)
-                hic_scan_pair(&b, t, C, Csub, n, W, S, E);
+            hic_line ln;
+            if (hic_pair_bound2(bk, t, n, W, S, E, ymax) > b.best2 &&
+                !hic_pair_cannot_win(bk, t, C, n, W, S, E, b.best2, &ln))
+                hic_scan_pair(&b, t, C, Csub, n, W, S, E, &ln);
         }
     }
 
     /* Windows of length exactly W anchored at a sample (the other end between samples).  The
      * integral of y+ up to the next vertex bounds I: windows that cannot win are not built, and
-     * a block of HIC_BLOCK anchors is skipped at once on the bound of its widest reach. */
+     * a block of HIC_BLOCK anchors is skipped at once on the bound of its widest reach.
+     * The segments holding the far ends only move forward from block to block: they are walked to
+     * (seg_from), not searched for (the binary searches, ~1000 a scene, mispredicted at every
+     * level, were a third of the search's time). */
     const double W3 = W * W * W;
+    size_t kb = 0, ks = 0;
     for (size_t i0 = 0; i0 < n; i0 += HIC_BLOCK) {
         size_t i1 = i0 + HIC_BLOCK < n ? i0 + HIC_BLOCK : n; /* anchors i0 .. i1-1 */
         if (t[i0] + W > t[n - 1])
             break;
         if (t[i1 - 1] + W <= t[n - 1]) {
-            size_t kb = seg_at(t, n, t[i1 - 1] + W);
+            kb = seg_from(t, n, t[i1 - 1] + W, kb);
             double Ub = P[kb + 1] - P[i0];
             if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
                 continue;
         }
-        for (size_t i = i0, k = seg_at(t, n, t[i0] + W); i < i1; i++) {
+        ks = seg_from(t, n, t[i0] + W, ks);
+        for (size_t i = i0, k = ks; i < i1; i++) {
             double te = t[i] + W;
             if (te > t[n - 1])
                 break;
@@ -1030,13 +1218,14 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
             hic_offer(&b, C[k] - C[i] + 0.5 * (te - t[k]) * (y[k] + ye), W, t[i], te);
         }
     }
+    size_t kj = 0;
     for (size_t j0 = 0; j0 < n; j0 += HIC_BLOCK) {
         size_t j1 = j0 + HIC_BLOCK < n ? j0 + HIC_BLOCK : n; /* anchors j0 .. j1-1 */
         if (t[j1 - 1] - W < t[0])
             continue;
         size_t k = 0;
         if (t[j0] - W >= t[0]) {
-            k = seg_at(t, n, t[j0] - W);
+            k = kj = seg_from(t, n, t[j0] - W, kj);
             double Ub = P[j1 - 1] - P[k];
             if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
                 continue;
@@ -1084,5 +1273,60 @@ cu_status cu_metric_hic_pair_ws(cu_metrics_ws *ws, const cu_signal *s, double W1
         return CU_ENOMEM;
     hic_search(&h, W1_s, &r1[0], &r1[1], &r1[2]);
     hic_search(&h, W2_s, &r2[0], &r2[1], &r2[2]);
+    return CU_OK;
+}
+
+/* --------------------------------------------------------------------------------------------
+ * Every figure of one trace at once
+ */
+
+cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_impact_req *q, cu_impact_figs *f,
+                              double *curve_cont, double *curve_cum)
+{
+    f->peak = f->t_peak = f->clip = f->clip_t_start = f->clip_cum = NAN;
+    f->i_peak = 0;
+    for (int w = 0; w < 2; w++)
+        f->hic[w][0] = f->hic[w][1] = f->hic[w][2] = NAN;
+    f->curve_ok = 0;
+    /* one check of the whole signal for every figure below (it was a tenth of the metrics' time
+     * when each call checked it again) */
+    if (!signal_ok(s))
+        return CU_EINPUT;
+    f->peak = peak_of(s->y, s->n, &f->i_peak);
+    f->t_peak = s->t[f->i_peak];
+    cu_status st = clip_continuous_core(ws, s, q->clip_T_s, &f->clip, &f->clip_t_start);
+    if (st == CU_ENOMEM)
+        return st;
+    if (st != CU_OK)
+        f->clip = f->clip_t_start = NAN;
+    if (q->curve_nT > 0) {
+        st = clip_curve_core(ws, s, q->curve_T_s, q->curve_nT, curve_cont, curve_cum);
+        if (st == CU_ENOMEM)
+            return st;
+        f->curve_ok = st == CU_OK;
+    }
+    /* The cumulative clip is the curve's own where the curve has the duration: the sweep gives
+     * the same level as the bracket search to rounding (both exact for the PL signal;
+     * tests/test_metrics_fast.c holds them together to 1e-12), and the search is not run twice. */
+    size_t kc = q->curve_nT;
+    for (size_t k = 0; f->curve_ok && curve_cum && k < q->curve_nT; k++)
+        if (q->curve_T_s[k] == q->clip_T_s)
+            kc = k;
+    if (kc < q->curve_nT) {
+        f->clip_cum = curve_cum[kc];
+    } else {
+        st = clip_cumulative_core(ws, s, q->clip_T_s, &f->clip_cum);
+        if (st == CU_ENOMEM)
+            return st;
+        if (st != CU_OK)
+            f->clip_cum = NAN;
+    }
+    if (q->hic_W_s[0] > 0 && q->hic_W_s[1] > 0 && isfinite(q->hic_W_s[0]) && isfinite(q->hic_W_s[1])) {
+        hic_prefix h;
+        if (hic_prefix_build(ws, s, &h) != CU_OK)
+            return CU_ENOMEM;
+        for (int w = 0; w < 2; w++)
+            hic_search(&h, q->hic_W_s[w], &f->hic[w][0], &f->hic[w][1], &f->hic[w][2]);
+    }
     return CU_OK;
 }

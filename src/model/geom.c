@@ -275,6 +275,7 @@ cu_status cu_geom_build(cu_geom *g, const cu_cushion *c, const cu_impactor *imp,
     g->area_top_m2 = c->width_m * c->length_m;
     g->x_max_m = x_max;
     g->dx_m = x_max / (CU_GEOM_NODES - 1);
+    g->inv_dx_per_m = 1.0 / g->dx_m;
     /* An impact at the centre wets a region symmetric about the centre in x and in y (the
      * level set of a centred core clipped by a centred rectangle): its centroid is the centre,
      * exactly.  That saves as much work as the area table itself. */
@@ -356,7 +357,8 @@ void cu_geom_centroid(const cu_geom *g, double x, double *ex_m, double *ey_m)
     *ey_m = (1 - t) * g->ey[k] + t * g->ey[k + 1];
 }
 
-void cu_geom_eval(const cu_geom *g, double x, double *A_out, double *V_out)
+/* One point of the table's interpolant; inlined into both callers below. */
+static inline void eval_one(const cu_geom *g, double x, double *A_out, double *V_out)
 {
     /* x = 0 takes the limit from inside the contact: a plate touches with its whole face at once,
      * and the first stage of a step that starts at first contact must see that face. */
@@ -373,8 +375,15 @@ void cu_geom_eval(const cu_geom *g, double x, double *A_out, double *V_out)
             *V_out = g->V[k] + g->A[k] * (x - g->x_max_m);
         return;
     }
-    double u = x / g->dx_m;
+    /* The node index k = (int)(x / dx) from a product: x / dx and x * (1 / dx) differ by a few
+     * units in the last place, so their integer parts agree unless the quotient lies within
+     * 1e-9 of an integer, where the division decides as it always did.  The division left on
+     * the path is t's, which has to be x / dx's own rounding (the figures' bits depend on it). */
+    double u = x * g->inv_dx_per_m;
     int k = (int)u;
+    double fr = u - k;
+    if (!(fr > 1e-9 && fr < 1.0 - 1e-9))
+        k = (int)(x / g->dx_m);
     if (k > CU_GEOM_NODES - 2)
         k = CU_GEOM_NODES - 2;
     double dx = g->dx_m, t = (x - k * dx) / dx; /* t in [0, 1) */
@@ -385,6 +394,29 @@ void cu_geom_eval(const cu_geom *g, double x, double *A_out, double *V_out)
     *A_out = a0 + t * (d0 + t * (c2 + t * c3));
     if (V_out)
         *V_out = g->V[k] + dx * t * (a0 + t * (d0 / 2.0 + t * (c2 / 3.0 + t * c3 / 4.0)));
+}
+
+void cu_geom_eval(const cu_geom *g, double x, double *A_out, double *V_out)
+{
+    eval_one(g, x, A_out, V_out);
+}
+
+/* The model reads the table at every chamber top at once, at each right-hand side and each
+ * resampled point (issue 14: the table was a sixth of a scene's cycles, most of it waiting on
+ * its two dependent divisions).  In one loop without calls the points' divisions overlap; each
+ * point is computed as cu_geom_eval computes it, so the numbers are the same to the bit. */
+void cu_geom_eval_depths(const cu_geom *g, double x, const double *depth_m, int n, double *A_out,
+                         double *V_out)
+{
+    for (int i = 0; i < n; i++)
+        eval_one(g, x - depth_m[i], &A_out[i], &V_out[i]);
+}
+
+void cu_geom_eval_rows(const cu_geom *g, const double *x, size_t stride, size_t count, double depth_m, double *A_out,
+                       double *V_out)
+{
+    for (size_t j = 0; j < count; j++)
+        eval_one(g, x[j * stride] - depth_m, &A_out[j], &V_out[j]);
 }
 
 /* Every input of cu_geom_build (see level sets and make_level_set: the cushion's width, length

@@ -104,7 +104,7 @@ static double hermite(double y0, double f0, double y1, double f1, double h, doub
  * at both ends; h and h^2 folded in).  Its error, s^3 (1-s)^3 h^6 y^(6)/720, is largest mid-step
  * like the cubic's, s^2 (1-s)^2 h^4 y''''/24, and two orders higher in h: the step cap no longer
  * has to keep the dense output fine (issue 14; docs/model.md, "Solver"). */
-static void quintic_weights(double h, double s, double w[6])
+static inline void quintic_weights(double h, double s, double w[6])
 {
     double s2 = s * s, s3 = s2 * s, u = 1.0 - s, u3 = u * u * u;
     double h0 = 1.0 - s3 * (10.0 - 15.0 * s + 6.0 * s2);
@@ -145,18 +145,15 @@ void cu_traj_interp(const cu_traj *tr, size_t k, double t, double *y)
                  : hermite(y0[i], f0[i], y1[i], f1[i], h, s);
 }
 
-void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, int n_idx, double *y)
+/* The components idx[] of the state inside step k at s (the quintic's weights w when quintic,
+ * else the cubic at h, s).  Two loops, not one with the choice inside: this runs at every sample
+ * of the resampling. */
+static inline void interp_components(const cu_traj *tr, size_t k, int quintic, double h, double s, const double w[6],
+                                     const int *idx, int n_idx, double *y)
 {
     int d = tr->dim;
-    if (k + 1 >= tr->n) {
-        for (int j = 0; j < n_idx; j++)
-            y[idx[j]] = tr->y[k * d + idx[j]];
-        return;
-    }
-    double h, s, w[6];
     const double *y0 = tr->y + k * d, *y1 = y0 + d, *f0 = tr->f + k * d, *f1 = f0 + d;
-    /* two loops, not one with the choice inside: this runs at every sample of the resampling */
-    if (step_weights(tr, k, t, &h, &s, w)) {
+    if (quintic) {
         const double *a0 = tr->a + k * d, *a1 = a0 + d;
         for (int j = 0; j < n_idx; j++) {
             int i = idx[j];
@@ -167,6 +164,36 @@ void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, 
             int i = idx[j];
             y[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
         }
+    }
+}
+
+void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, int n_idx, double *y)
+{
+    int d = tr->dim;
+    if (k + 1 >= tr->n) {
+        for (int j = 0; j < n_idx; j++)
+            y[idx[j]] = tr->y[k * d + idx[j]];
+        return;
+    }
+    double h, s, w[6];
+    int q = step_weights(tr, k, t, &h, &s, w);
+    interp_components(tr, k, q, h, s, w, idx, n_idx, y);
+}
+
+void cu_traj_interp_step_some(const cu_traj *tr, size_t k, int q, const int *idx, int n_idx, double *ys, double *ts)
+{
+    int d = tr->dim;
+    const double t0 = tr->t[k], h = tr->t[k + 1] - t0;
+    /* what step_weights decides per point holds for the whole step: decided once */
+    int quintic = tr->a && !isnan(tr->a[k * d]) && !isnan(tr->a[(k + 1) * d]);
+    for (int p = 1; p < q; p++) {
+        /* t and s exactly as the resampling and step_weights compute them */
+        double t = t0 + h * p / q, s = h > 0 ? (t - t0) / h : 0.0, w[6];
+        if (ts)
+            ts[p - 1] = t;
+        if (quintic)
+            quintic_weights(h, s, w);
+        interp_components(tr, k, quintic, h, s, w, idx, n_idx, ys + (size_t)(p - 1) * d);
     }
 }
 
