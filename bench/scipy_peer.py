@@ -3,9 +3,9 @@
 scipy's solve_ivp, to measure Cushion's solver against a plain scientific-Python one (issue 14).
 
 Scene: cases/sp16/central-150kg-16m.yaml on cases/sp16/cushion.yaml (values copied below, with
-the loader's defaults from docs/input.md: dead volume 0.5 %, fabric 1 mm, funnel slope 1, inlet
-Cd 0.6 in the vent chamber, 10 Pa flow regularisation).  Written from the equations of
-docs/model.md, not from the C code: sphere depression with a 45 degree funnel (Sec. 3), the
+the loader's defaults from docs/input.md: dead volume 0.5 %, fabric 1 mm, inlet Cd 0.6 in the
+vent chamber, 10 Pa flow regularisation; the cushion file's FEM-calibrated funnel slope 1.54).  Written from the equations of
+docs/model.md, not from the C code: sphere depression with a funnel of slope s (Sec. 3), the
 257-node monotone cubic Hermite area table with its exactly integrated volume, chamber volumes
 and the virtual-work force (Sec. 4), the regularised isentropic orifice law on every path and
 the first law per chamber (Sec. 5).
@@ -33,7 +33,7 @@ H = 1.7                     # m, cushion height
 HCH = [0.85, 0.85]          # m, chamber heights, top to bottom
 DEAD = 0.005                # dead volume fraction of each chamber
 T_FAB = 1e-3                # m, fabric thickness
-SLOPE = 1.0                 # funnel slope
+SLOPE = 1.54                # funnel slope: cases/sp16/cushion.yaml's top_sheet.funnel_slope (calibrated)
 R_SPH = 0.3                 # m, sphere radius
 MASS = 150.0                # kg
 G = 9.81                    # m/s^2

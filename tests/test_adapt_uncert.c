@@ -450,6 +450,15 @@ TEST(adapt_pbox_table_round_trip_and_hostile_edits)
         CHECK_INT(rc, 1);
         CHECK(strstr(out, "parameters: FAIL -- the table's parameter box is not the case's: robust search: 2 levels") !=
               NULL);
+        /* the same box, but the case's domain widened to 14 m/s: the table does not cover the
+         * case's jumpers, and the case is not the one it was made from (a review found this
+         * passing: only the box, model and limits were compared) */
+        const char *pwide = write_case("pbox-rt-wide", PINNED, 14.0, CD_BOX);
+        rc = tst_run(out, sizeof out, "'%s' verify '%s' --case '%s' --grid 3 --jobs 2 --out '%s' 2>&1",
+                     tst_cushion_bin(), file, pwide, vdir);
+        CHECK_INT(rc, 1);
+        CHECK(strstr(out, "parameters: ok") != NULL);
+        CHECK(strstr(out, "provenance: FAIL -- the case file's SHA-256") != NULL);
     }
 
     /* hand edits the reader must refuse: a box that does not follow from the distribution, a
@@ -507,8 +516,12 @@ TEST(adapt_pbox_verify_checks_every_point_of_the_box)
     const char *pu = write_case("pbox-v-box", PINNED, 11.9, CD_BOX);
     cu_error err;
     cu_error_clear(&err);
-    if (!p0 || !pu || !table_of(nominal_case, c, t) || cu_adapt_case_load(pu, cu, &err))
+    if (!p0 || !pu || !table_of(nominal_case, c, t))
         goto out;
+    if (cu_adapt_case_load(pu, cu, &err)) {
+        tst_fail(__FILE__, __LINE__, "%s: %s", pu, err.message); /* not a silent pass */
+        goto out;
+    }
     CHECK_INT(t->areas[0].r.feasible, 1);
     CHECK(t->pbox == NULL);
     cu_verify_opts vo;

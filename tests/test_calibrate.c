@@ -502,6 +502,7 @@ TEST(calibrate_per_record_fits_show_tests_that_disagree)
     /* the joint interval holds neither truth; the hull holds both */
     CHECK(!(r.ci_low[0] <= 1.2 && 1.2 <= r.ci_high[0]) && !(r.ci_low[0] <= 1.6 && 1.6 <= r.ci_high[0]));
     CHECK(r.hull_low[0] <= 1.2 && r.hull_high[0] >= 1.6);
+    CHECK(r.hull_low[0] >= r.lower[0] && r.hull_high[0] <= r.upper[0]); /* never past the parameter's box */
     char warn[16][320];
     int nw = cu_cal_warnings(&r, warn, 16), found = 0;
     for (int k = 0; k < nw; k++)

@@ -48,7 +48,7 @@ TEST(certify_reruns_a_scene_whose_energy_audit_fails)
     CHECK_INT(cu_certify_run(&cert, 1, &err), CU_OK);
     CHECK(sc->refined_from_rtol == 1e-8);
     CHECK(strstr(sc->refine_cause, "energy audit") != NULL);
-    CHECK(sc->scene.solver.rtol == 1e-10);
+    CHECK(sc->scene.solver.rtol == 1e-8); /* the case's, for whatever copies the scene (an uncertainty study) */
     CHECK(sc->energy_ok && sc->res.energy_residual_rel <= energy_max);
     CHECK_INT(sc->verdict, CU_VERDICT_PASS);
     CHECK(strstr(sc->reason, "re-run at rtol 1e-10") != NULL);

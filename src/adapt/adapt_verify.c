@@ -747,6 +747,17 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
     } else {
         snprintf(r->provenance_note, sizeof r->provenance_note, "cushion file SHA-256 %.16s... as in the table", sha);
     }
+    /* The inspector's own case must be the case the table was made from: its domain, estimation
+     * errors, areas, impactor, position, ground and solver decide what the table has to cover,
+     * and only the box, model and limits are compared below -- a case widened to 14 m/s passed a
+     * table made for 11 m/s.  Any edit of the case file is a FAIL here (make the table again). */
+    if (cs && strcmp(cs->case_sha256, t->case_sha256)) {
+        r->provenance_ok = 0;
+        snprintf(r->provenance_note, sizeof r->provenance_note,
+                 "the case file's SHA-256 %.16s... is not the table's %.16s...: the table was made from another "
+                 "case (domain, errors, areas, scene) -- make it again from this one",
+                 cs->case_sha256, t->case_sha256[0] ? t->case_sha256 : "(none recorded)");
+    }
     x.lim = t->limits;
     snprintf(r->limits_note, sizeof r->limits_note, "limits as stated in the table (no standard given)");
     /* the inspector's case names its standard: its limits, not the table's word for them

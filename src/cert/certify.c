@@ -490,12 +490,15 @@ void cu_certify_run_scene(const cu_standard *std, cu_cert_scene *sc, cu_metrics_
         cu_cert_scene_release(sc);
         sc->scene.solver.rtol = rtol / CU_CERT_REFINE_FACTOR;
         run_once(std, sc, ws);
+        /* the scene keeps the case's tolerance: an uncertainty study copies it for its points,
+         * which are re-run on doubt themselves, not all at the finer tolerance */
+        sc->scene.solver.rtol = rtol;
         sc->refined_from_rtol = rtol;
         sc->cpu_s += cpu_first;
         size_t k = strlen(sc->reason);
         if (k + 1 < sizeof sc->reason)
             snprintf(sc->reason + k, sizeof sc->reason - k, " (re-run at rtol %.3g: at %.3g %s)",
-                     sc->scene.solver.rtol, rtol, sc->refine_cause);
+                     rtol / CU_CERT_REFINE_FACTOR, rtol, sc->refine_cause);
     }
     sc->wall_s = now_s() - t0;
 }

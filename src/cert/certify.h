@@ -72,7 +72,7 @@ typedef struct {
     int env_ok[CU_STD_MAX_CURVES];
     /* re-run on doubt: > 0 when the first run, at this rtol, was not trusted (its energy audit
      * failed or its check run ended differently) and the figures come from a re-run at
-     * scene.solver.rtol = refined_from_rtol / CU_CERT_REFINE_FACTOR; 0 otherwise */
+     * refined_from_rtol / CU_CERT_REFINE_FACTOR (scene.solver.rtol keeps the case's); 0 otherwise */
     double refined_from_rtol;
     char refine_cause[96];
     /* the decision */

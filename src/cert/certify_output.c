@@ -470,7 +470,8 @@ static void json_scene(cu_json *j, const cu_certification *cert, const cu_cert_s
         cu_json_kv_null(j, "refined_from_rtol");
         cu_json_kv_null(j, "refine_cause");
     }
-    cu_json_kv_number(j, "rtol", sc->scene.solver.rtol);
+    cu_json_kv_number(j, "rtol", sc->refined_from_rtol > 0 ? sc->refined_from_rtol / CU_CERT_REFINE_FACTOR
+                                                            : sc->scene.solver.rtol);
     cu_json_end_object(j);
 
     cu_json_key(j, "clip");

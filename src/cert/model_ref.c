@@ -52,7 +52,12 @@ cu_status cu_model_ref_load(const cu_ynode *mn, const char *case_path, const cha
                               "this case's cushion is inline: name that file",
                               cal->nominal_cushion_file[0] ? cal->nominal_cushion_file : "named in the model file");
     TRY(cu_sha256_file(cushion_path, sha, err));
-    if (cal->nominal_cushion_sha256[0] && strcmp(sha, cal->nominal_cushion_sha256) != 0)
+    if (!cal->nominal_cushion_sha256[0])
+        return cu_ynode_error(mn, err,
+                              "the calibration in %s names no cushion file (its validation case had the cushion "
+                              "inline): it cannot be shown to apply to %s; calibrate against a cushion file",
+                              model_path, cushion_path);
+    if (strcmp(sha, cal->nominal_cushion_sha256) != 0)
         return cu_ynode_error(mn, err,
                               "the calibrated model applies to the cushion file %s (SHA-256 %.16s...); this case "
                               "certifies %s (SHA-256 %.16s...): a calibration says nothing about another cushion",

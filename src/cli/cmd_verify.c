@@ -94,6 +94,7 @@ int cu_cmd_verify(int argc, char **argv)
     cu_progress_close(o.progress);
     if (vst) {
         rc = cu_cli_report_error(&err);
+        cu_verify_result_free(&r); /* what the failed run had allocated (it starts from zero) */
         goto done;
     }
     char path[CU_PATH_MAX + 64];

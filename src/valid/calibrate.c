@@ -838,8 +838,13 @@ static cu_status fit_records(const cu_validation *vc, const cu_cal_opts *opts, c
         cu_error e1;
         for (int j = 0; j < CU_CAL_NPARAM; j++)
             r->record_value[i * CU_CAL_NPARAM + (size_t)j] = NAN;
-        if (cu_cal_fit(&v1, &r->rec[i], &one, &ri, &e1) != CU_OK)
+        if (cu_cal_fit(&v1, &r->rec[i], &one, &ri, &e1) != CU_OK) {
+            /* the test the model cannot fit alone may be the one that disagrees most: nothing
+             * is known about the parameter beyond its box (safe side, not a silent drop) */
+            for (int j = 0; j < r->n; j++)
+                r->model_form[j] = 1, r->hull_low[j] = r->lower[j], r->hull_high[j] = r->upper[j];
             continue;
+        }
         for (int j = 0; j < r->n; j++) {
             double v = ri.value[j];
             r->record_value[i * CU_CAL_NPARAM + (size_t)j] = v;
@@ -847,18 +852,30 @@ static cu_status fit_records(const cu_validation *vc, const cu_cal_opts *opts, c
             r->record_high[j] = fmax(r->record_high[j], v);
             r->record_at_bound[i] |= ri.at_bound[j];
             double lo = ri.identifiable ? ri.ci_low[j] : v, hi = ri.identifiable ? ri.ci_high[j] : v;
+            if (!isfinite(lo) || !isfinite(hi)) {
+                /* no interval for this test (its covariance failed): as above, its box */
+                r->model_form[j] = 1;
+                lo = r->lower[j];
+                hi = r->upper[j];
+            }
             r->hull_low[j] = fmin(r->hull_low[j], lo);
             r->hull_high[j] = fmax(r->hull_high[j], hi);
             double half = 0.5 * (hi - lo) * zb / z95;
-            if (fabs(v - r->value[j]) > half)
+            if (!(fabs(v - r->value[j]) <= half))
                 r->model_form[j] = 1;
         }
         r->records_fitted++;
         cu_cal_result_free(&ri);
     }
     r->has_records_fit = 1;
-    for (int j = 0; j < r->n && r->records_fitted == 0; j++)
-        r->record_low[j] = r->record_high[j] = NAN;
+    for (int j = 0; j < r->n; j++) {
+        if (r->records_fitted == 0)
+            r->record_low[j] = r->record_high[j] = NAN;
+        /* within the parameter's box: a single test's interval (few degrees of freedom, a wide t
+         * quantile) can reach past it, to coefficients no cushion has */
+        r->hull_low[j] = fmax(r->hull_low[j], r->lower[j]);
+        r->hull_high[j] = fmin(r->hull_high[j], r->upper[j]);
+    }
     return CU_OK;
 }
 

@@ -267,8 +267,11 @@ static cu_status calibration_from_node(const cu_ynode *cal, cu_calibrated *c, cu
         TRY(cu_ymap_bool(&p, "tests_disagree", CU_OPTIONAL, &c->tests_disagree[a], err));
         c->hull_low[a] = c->hull_high[a] = NAN;
         if (c->tests_disagree[a]) {
-            TRY(cu_ymap_number(&p, "hull_low", CU_REQUIRED, CU_RANGE(-INFINITY, c->value[a], 0), &c->hull_low[a], err));
-            TRY(cu_ymap_number(&p, "hull_high", CU_REQUIRED, CU_RANGE(c->value[a], INFINITY, 0), &c->hull_high[a],
+            /* inside the parameter's bounds: a hull past them would put coefficients no cushion has
+             * into a certification */
+            TRY(cu_ymap_number(&p, "hull_low", CU_REQUIRED, CU_RANGE(c->lower[a], c->value[a], 0), &c->hull_low[a],
+                               err));
+            TRY(cu_ymap_number(&p, "hull_high", CU_REQUIRED, CU_RANGE(c->value[a], c->upper[a], 0), &c->hull_high[a],
                                err));
         }
     }
