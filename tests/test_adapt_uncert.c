@@ -496,6 +496,45 @@ TEST(adapt_pbox_table_round_trip_and_hostile_edits)
         cu_adapt_table_free(tb);
         free(tb);
     }
+    /* an edit the reader accepts but verify must not: the box's nominal vent coefficient moved off
+     * the cushion file's 0.6 (point 0 would check another cushion) */
+    {
+        FILE *f = fopen(file, "r");
+        static char text[1 << 20];
+        size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
+        if (f)
+            fclose(f);
+        text[n] = '\0';
+        const char *from = "nominal: 0.59999999999999998";
+        char *hit = strstr(text, from);
+        CHECK(hit != NULL);
+        snprintf(bad, sizeof bad, "%s/pbox-bad-nominal.yaml", tst_tmpdir());
+        f = hit ? fopen(bad, "w") : NULL;
+        if (f) {
+            fwrite(text, 1, (size_t)(hit - text), f);
+            fputs("nominal: 0.56", f);
+            fputs(hit + strlen(from), f);
+            fclose(f);
+            cu_adapt_table *tb = calloc(1, sizeof *tb);
+            cu_error_clear(&err);
+            CHECK_INT(cu_adapt_table_read(bad, tb, &err), CU_OK);
+            cu_verify_opts vo;
+            cu_verify_opts_default(&vo);
+            vo.jobs = 2;
+            vo.grid = 3;
+            cu_verify_result vr;
+            if (cu_adapt_verify(tb, c->cushion_path, NULL, &vo, &vr, &err) == CU_OK) {
+                CHECK(!vr.box_ok);
+                CHECK(strstr(vr.box_note, "is not the cushion's") != NULL);
+                CHECK_INT(vr.verdict, CU_VERIFY_FAIL);
+                cu_verify_result_free(&vr);
+            } else {
+                tst_fail(__FILE__, __LINE__, "verify: %s", err.message);
+            }
+            cu_adapt_table_free(tb);
+            free(tb);
+        }
+    }
 out:
     cu_adapt_table_free(t);
     cu_adapt_table_free(back);

@@ -836,6 +836,23 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
         snprintf(r->box_note + len, sizeof r->box_note - len, "; the cushion takes the fitted values of %s (%s)",
                  r->model_path, cs ? "loaded and checked from the case's model file" : "as the table records them");
     }
+    /* The box's nominal point is the cushion as it is: a nominal value of an absolute key that is
+     * not the trusted cushion's would put another cushion at point 0 (a hand edit of the table's
+     * box, or a table made for an edited cushion file with the same name) */
+    if (box) {
+        cu_scene ts;
+        cu_adapt_table_scene(t, &trusted, &ts);
+        for (int i = 0; i < box->u.n; i++) {
+            const cu_uparam *p = &box->u.p[i];
+            double v = p->relative ? 1.0 : cu_uparam_get(p, &ts);
+            if (v != p->nominal) {
+                r->box_ok = 0;
+                size_t len = strlen(r->box_note);
+                snprintf(r->box_note + len, sizeof r->box_note - len,
+                         "; the box's nominal %s = %.17g is not the cushion's %.17g", p->key, p->nominal, v);
+            }
+        }
+    }
     st = verify_over_box(t, &trusted, box, added, &x, r, err);
     if (!st)
         tally(t, r);
