@@ -112,3 +112,28 @@ TEST(rest_during_a_brief_pass_through_the_weight_is_found_at_every_accuracy)
             CHECK_NEAR(r.run.t_end_s, t_ref, 1e-4);
     }
 }
+
+/* Not a rest at a chamber top: a 5 kg body at 10 m/s on the SP 16 cushion (central-75kg-16m.yaml
+ * with mass and speed changed) enters the rest band just as it reaches the bulkhead level, still
+ * sinking at 0.6 m/s, and past the top the force drops to 0.7 of the weight.  The run must go on
+ * to its real rest, 4.4 cm deeper (a review found the first version of the chamber-top fix
+ * ending it there); the minimum clearance is the deeper one. */
+TEST(no_rest_at_a_chamber_top_while_the_body_still_sinks)
+{
+    cu_scene s;
+    if (tst_load_scene("cases/sp16/central-75kg-16m.yaml", &s))
+        return;
+    s.cushion.funnel_slope = 1.54; /* as reviewed */
+    s.impactor.mass_kg = 5.0;
+    s.drop_kind = CU_DROP_VELOCITY;
+    s.drop_value = s.impact_velocity_m_s = 10.0;
+    cu_sim_result r;
+    cu_error e;
+    if (cu_simulate(&s, NULL, &r, NULL, &e) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "%s", e.message);
+        return;
+    }
+    CHECK_INT(r.end, CU_END_REST);
+    CHECK(r.run.t_end_s > 0.2);        /* not the chamber-top moment at 0.146 s */
+    CHECK(r.min_clearance_m < 0.81);   /* 0.803 m, not 0.847 m */
+}

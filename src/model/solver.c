@@ -586,6 +586,12 @@ static int rest_pass(ctx *c, double t0, const double *y0, double ta, double fa, 
         }
         term_values(m, yt, &g);
         if (g.rest <= 0) {
+            /* a rest only where the force holds the body: rising through the weight while it
+             * sinks, falling while it rises.  A force falling through the weight under a sinking
+             * body lets it sink on (a 50 kg body at 3 m/s 'rested' at 25 ms, 1.5 cm short of its
+             * depth; a review found it) */
+            if ((fb_ - fa) * g.v < 0)
+                return 0;
             *tc = t;
             memcpy(yb, yt, (size_t)m->dim * sizeof *yb);
             return 1;
@@ -781,7 +787,11 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
             term_vals ga, gk;
             term_values(m, yprev, &ga);
             term_values(m, ykink, &gk);
-            if (terminal_any_v(&ga, &gk) != EV_MAXCOMP) {
+            event_kind kb = terminal_any_v(&ga, &gk);
+            /* not a rest: at a chamber top the body is still moving through the cushion's
+             * geometry, and past it a plate's force drops (a rest accepted there ended a 5 kg run
+             * 4.4 cm short of the depth it reached; a review found it) */
+            if (kb != EV_MAXCOMP && kb != EV_REST) {
                 t = tk;
                 memcpy(y, ykink, n * sizeof *y);
                 cu_model_rhs(t, y, f, m);
