@@ -851,9 +851,10 @@ static cu_status fit_records(const cu_validation *vc, const cu_cal_opts *opts, c
             r->record_low[j] = fmin(r->record_low[j], v);
             r->record_high[j] = fmax(r->record_high[j], v);
             r->record_at_bound[i] |= ri.at_bound[j];
-            double lo = ri.identifiable ? ri.ci_low[j] : v, hi = ri.identifiable ? ri.ci_high[j] : v;
+            double lo = ri.identifiable ? ri.ci_low[j] : NAN, hi = ri.identifiable ? ri.ci_high[j] : NAN;
             if (!isfinite(lo) || !isfinite(hi)) {
-                /* no interval for this test (its covariance failed): as above, its box */
+                /* no interval for this test (it does not identify the parameter alone, or its
+                 * covariance failed): as above, its box */
                 r->model_form[j] = 1;
                 lo = r->lower[j];
                 hi = r->upper[j];
