@@ -198,13 +198,7 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (scene)");
     }
     long cost = 0;
-    *s = w->base;
-    s->impactor.mass_kg = m;
-    s->drop_kind = CU_DROP_VELOCITY;
-    s->drop_value = v;
-    s->impact_velocity_m_s = v;
-    s->vent_area_m2 = A;
-    s->outputs = 0;
+    cu_adapt_scene_at(&w->base, A, m, v, s);
     cu_sim_opts so = {0, 0.0};
     if (level == CU_ADAPT_INNER) {
         s->solver.rtol = fmax(w->opt.inner_rtol, w->base.solver.rtol);
@@ -1408,4 +1402,15 @@ out:
     r->sims = w->sims - s0;
     ptset_free(&S);
     return st;
+}
+
+void cu_adapt_scene_at(const cu_scene *base, double A_m2, double m_kg, double v_m_s, cu_scene *s)
+{
+    if (s != base)
+        *s = *base;
+    s->impactor.mass_kg = m_kg;
+    s->drop_kind = CU_DROP_VELOCITY;
+    s->drop_value = s->impact_velocity_m_s = v_m_s;
+    s->vent_area_m2 = A_m2;
+    s->outputs = 0;
 }

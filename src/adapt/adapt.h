@@ -256,4 +256,8 @@ double cu_adapt_opening(const cu_cushion *c, double area_m2);
  * lo + (hi - lo)): the grids of the worst-case searches, the inspector and the maps. */
 double cu_adapt_grid_value(double lo, double hi, int i, int n);
 
+/* The case's scene at one evaluation point: *base with vent area A_m2, impactor mass m_kg and
+ * impact speed v_m_s (a velocity drop), no outputs.  s may be base. */
+void cu_adapt_scene_at(const cu_scene *base, double A_m2, double m_kg, double v_m_s, cu_scene *s);
+
 #endif

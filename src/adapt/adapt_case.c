@@ -491,11 +491,7 @@ static cu_status load_case(const cu_ydoc *doc, const char *path, cu_adapt_case *
 
     /* the base scene starts from a valid impact so it loads and checks like any scene; every
      * evaluation then sets its own mass and speed */
-    s->impactor.mass_kg = c->mass_max_kg;
-    s->drop_kind = CU_DROP_VELOCITY;
-    s->drop_value = s->impact_velocity_m_s = c->vel_max_m_s;
-    s->vent_area_m2 = s->cushion.vent_area_min_m2;
-    s->outputs = 0;
+    cu_adapt_scene_at(s, s->cushion.vent_area_min_m2, c->mass_max_kg, c->vel_max_m_s, s);
 
     /* the cushion's parameter uncertainty: its nominal values are the cushion file's, or the
      * calibrated cushion's when the case names a model */

@@ -90,11 +90,7 @@ static cu_status run(const vctx *x, double A, double m, double v, int with_error
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
     }
     long cost = 0;
-    *s = x->base;
-    s->impactor.mass_kg = m;
-    s->drop_kind = CU_DROP_VELOCITY;
-    s->drop_value = s->impact_velocity_m_s = v;
-    s->vent_area_m2 = A;
+    cu_adapt_scene_at(&x->base, A, m, v, s);
     memset(p, 0, sizeof *p);
     p->area_m2 = A;
     p->mass_kg = m;
