@@ -20,20 +20,25 @@
 
 #define LIFTOFF_SCENE "tests/data/liftoff/plate-50kg.yaml"
 
-TEST(liftoff_next_to_a_chamber_top_is_found_at_every_accuracy)
+/* One numerical setting of a scene: method, rtol and step cap (0: the scene's). */
+typedef struct {
+    cu_method method;
+    double rtol, max_step_s;
+} setting;
+
+/* Run `path` (funnel slope set when slope > 0) at each setting; every run must end with `want`,
+ * and at the first run's end time (to t_tol) and, when the end is a separation, its rebound speed
+ * (to 1e-3 m/s).  Returns the first run's end time (NaN when it failed). */
+static double same_end_at_every_setting(const char *path, double slope, const setting *runs, size_t n,
+                                        cu_end_reason want, double t_tol)
 {
-    static const struct {
-        cu_method method;
-        double rtol, max_step_s;
-    } runs[] = {
-        {CU_METHOD_RK8PD, 1e-8, 0.0},     {CU_METHOD_RK8PD, 1e-12, 0.2e-3}, {CU_METHOD_BSIMP, 1e-8, 0.0},
-        {CU_METHOD_BSIMP, 1e-10, 0.0},    {CU_METHOD_AUTO, 1e-6, 0.0},      {CU_METHOD_RK8PD, 1e-5, 5e-3},
-    };
     double t_ref = NAN, v_ref = NAN;
-    for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++) {
+    for (size_t k = 0; k < n; k++) {
         cu_scene s;
-        if (tst_load_scene(LIFTOFF_SCENE, &s))
-            return;
+        if (tst_load_scene(path, &s))
+            return NAN;
+        if (slope > 0)
+            s.cushion.funnel_slope = slope;
         s.solver.method = runs[k].method;
         s.solver.rtol = runs[k].rtol;
         if (runs[k].max_step_s > 0)
@@ -44,19 +49,32 @@ TEST(liftoff_next_to_a_chamber_top_is_found_at_every_accuracy)
             tst_fail(__FILE__, __LINE__, "run %zu: %s", k, e.message);
             continue;
         }
-        if (r.end != CU_END_SEPARATED)
-            tst_fail(__FILE__, __LINE__, "run %zu (%s, rtol %g): ended %s, not separated", k,
-                     cu_method_name(runs[k].method), runs[k].rtol, cu_end_reason_name(r.end));
+        if (r.end != want)
+            tst_fail(__FILE__, __LINE__, "run %zu (%s, rtol %g, cap %g s): ended %s, not %s", k,
+                     cu_method_name(runs[k].method), runs[k].rtol, runs[k].max_step_s, cu_end_reason_name(r.end),
+                     cu_end_reason_name(want));
         if (k == 0) {
             t_ref = r.run.t_end_s;
             v_ref = r.rebound_velocity_m_s;
-            /* the lift-off is the one next to the bulkhead level (x = 1.25 m), not a later one */
-            CHECK(t_ref > 0.14 && t_ref < 0.15);
         } else {
-            CHECK_NEAR(r.run.t_end_s, t_ref, 1e-5);
-            CHECK_NEAR(r.rebound_velocity_m_s, v_ref, 1e-3);
+            CHECK_NEAR(r.run.t_end_s, t_ref, t_tol);
+            if (want == CU_END_SEPARATED)
+                CHECK_NEAR(r.rebound_velocity_m_s, v_ref, 1e-3);
         }
     }
+    return t_ref;
+}
+
+TEST(liftoff_next_to_a_chamber_top_is_found_at_every_accuracy)
+{
+    static const setting runs[] = {
+        {CU_METHOD_RK8PD, 1e-8, 0.0},  {CU_METHOD_RK8PD, 1e-12, 0.2e-3}, {CU_METHOD_BSIMP, 1e-8, 0.0},
+        {CU_METHOD_BSIMP, 1e-10, 0.0}, {CU_METHOD_AUTO, 1e-6, 0.0},      {CU_METHOD_RK8PD, 1e-5, 5e-3},
+    };
+    double t_ref = same_end_at_every_setting(LIFTOFF_SCENE, 0.0, runs, sizeof runs / sizeof runs[0],
+                                             CU_END_SEPARATED, 1e-5);
+    /* the lift-off is the one next to the bulkhead level (x = 1.25 m), not a later one */
+    CHECK(t_ref > 0.14 && t_ref < 0.15);
     /* and the default run's error bars see a check run that agrees */
     cu_scene s;
     if (tst_load_scene(LIFTOFF_SCENE, &s))
@@ -80,37 +98,12 @@ TEST(liftoff_next_to_a_chamber_top_is_found_at_every_accuracy)
  * depending on their steps, and the check run disagreed. */
 TEST(rest_during_a_brief_pass_through_the_weight_is_found_at_every_accuracy)
 {
-    static const struct {
-        cu_method method;
-        double rtol, max_step_s;
-    } runs[] = {
+    static const setting runs[] = {
         {CU_METHOD_RK8PD, 1e-8, 0.0},  {CU_METHOD_RK8PD, 1e-8, 1e-3}, {CU_METHOD_RK8PD, 1e-3, 0.0},
         {CU_METHOD_RK8PD, 1e-5, 5e-3}, {CU_METHOD_BSIMP, 1e-10, 0.0}, {CU_METHOD_RK8PD, 1e-12, 0.2e-3},
     };
-    double t_ref = NAN;
-    for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++) {
-        cu_scene s;
-        if (tst_load_scene("tests/extreme/light-1kg-17.7.yaml", &s))
-            return;
-        s.cushion.funnel_slope = 1.54;
-        s.solver.method = runs[k].method;
-        s.solver.rtol = runs[k].rtol;
-        if (runs[k].max_step_s > 0)
-            s.solver.max_step_s = runs[k].max_step_s;
-        cu_sim_result r;
-        cu_error e;
-        if (cu_simulate(&s, NULL, &r, NULL, &e) != CU_OK) {
-            tst_fail(__FILE__, __LINE__, "run %zu: %s", k, e.message);
-            continue;
-        }
-        if (r.end != CU_END_REST)
-            tst_fail(__FILE__, __LINE__, "run %zu (%s, rtol %g, cap %g s): ended %s, not at rest", k,
-                     cu_method_name(runs[k].method), runs[k].rtol, runs[k].max_step_s, cu_end_reason_name(r.end));
-        if (k == 0)
-            t_ref = r.run.t_end_s;
-        else
-            CHECK_NEAR(r.run.t_end_s, t_ref, 1e-4);
-    }
+    same_end_at_every_setting("tests/extreme/light-1kg-17.7.yaml", 1.54, runs, sizeof runs / sizeof runs[0],
+                              CU_END_REST, 1e-4);
 }
 
 /* Not a rest at a chamber top: a 5 kg body at 10 m/s on the SP 16 cushion (central-75kg-16m.yaml
