@@ -576,7 +576,7 @@ static int rest_pass(ctx *c, double t0, const double *y0, double ta, double fa, 
     cu_model *m = c->m;
     term_vals g;
     double yt[CU_MAX_STATE]; /* yb is the caller's bracket: written only when the rest is found */
-    for (int it = 0; it < 6; it++) {
+    for (int it = 0; it < 6; it++) { /* the band is ~0.2 W wide: a few secant steps land in it */
         double t = ta - fa * (tb_ - ta) / (fb_ - fa);
         if (!(t > ta && t < tb_))
             t = 0.5 * (ta + tb_);
@@ -806,8 +806,9 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
              * below is put on the far side.  Left on the far side, the backward probe of its
              * second derivative straddled the jump (a plate's force) and the quintic of the step
              * overshot by 13 g mid-step at rtol 1e-3 (seen by the midpoint check). */
-            double dir_k = y[m->iv] >= 0 ? 1.0 : -1.0;
-            y[m->ix] = m->depth_m[kink] - dir_k * 1e-12 * m->scale[m->ix];
+            /* dir: the side the body moves to; hair: the offset from the top, 1e-12 of the length scale */
+            const double dir = y[m->iv] >= 0 ? 1.0 : -1.0, hair = 1e-12 * m->scale[m->ix];
+            y[m->ix] = m->depth_m[kink] - dir * hair;
             cu_model_rhs(t, y, f, m);
             cu_model_observe(m, y, &ob);
             double rk = fabs(ob.energy_J - E0) / m->energy_ref_J;
@@ -820,7 +821,6 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
                 status = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (trajectory)");
                 goto done;
             }
-            double dir = y[m->iv] >= 0 ? 1.0 : -1.0, hair = 1e-12 * m->scale[m->ix];
             double lift_before = liftoff_of(m, cu_model_force(m, y));
             y[m->ix] = m->depth_m[kink] + dir * hair;
             cu_model_rhs(t, y, f, m);
