@@ -31,7 +31,12 @@
  * every other figure within 1e-9.  Re-recorded (issue 17, same day) when the SP 16 cushions took
  * the FEM-calibrated funnel slope 1.54 (was the geometric 1): every cases/sp16 scene and the SP 16
  * based tests/extreme scenes moved (150 kg at the centre: peak force 82.0 -> 55.4 kN, clearance
- * 0.47 m -> 0.9 mm); the demonstrator scenes did not.  It is a regression check, not a statement of truth: when a change is meant to move figures (a model
+ * 0.47 m -> 0.9 mm); the demonstrator scenes did not.  Re-recorded (issue 13 cost, 2026-12-18)
+ * for the tip-over load factor's new search (tipover.c: runs decided by energy in the conservative
+ * tail, regula falsi on the energy excess) and the record's RK4 steps capped at the tail's step:
+ * two figures moved, the stability margin of tests/extreme/edge-impact.yaml by 1.9e-7 and of
+ * horizontal-slope.yaml by 5.1e-7 relative -- both within the search's resolution (lambda to
+ * 1e-6), every other figure within 1e-12.  It is a regression check, not a statement of truth: when a change is meant to move figures (a model
  * fix), re-record it in that commit and say so.
  *
  * Values whose scale is not their own (a time near 0, a margin crossing 0) are compared to

@@ -178,6 +178,8 @@ typedef struct {
     double t_slide;
     double t_stick;
     double lam_lift; /* the smallest R / D at th = 0 seen: below this factor the base cannot lift */
+    int no_lift;     /* a run of the load factor's search: lam_lift is not needed (it does not
+                      * depend on the factor and comes from the run at factor 1) */
 } track;
 
 static void seg_at(const seg *g, double tau, double *Fn, double *d, double *h)
@@ -209,21 +211,61 @@ static double base_accel(const cu_tip_body *b, const seg *g, double Fn, double F
     return (D - b->friction * N) / b->slide_mass_kg;
 }
 
-static double moment(const cu_tip_body *b, const seg *g, double th, double Fn, double d, double h, double as)
+/* sin and cos of th and of th + a (a: the ground slope) */
+typedef struct {
+    double th, s, c, sA, cA;
+} trig;
+
+/* By the library, and none at th = 0, where a cushion on its base spends most of every run (the
+ * mode checks evaluate the moment there twice a piece): sin 0 = 0, cos 0 = 1 and sin(0 + a) =
+ * sin a exactly, so the values are those of the library calls, bit for bit (they were 30 % of an
+ * edge scene's time). */
+static void trig_at(const cu_tip_body *b, const seg *g, double th, trig *t)
 {
-    /* The sines and cosines once, and none at th = 0, where a cushion on its base spends most of
-     * every run (the mode checks evaluate the moment there twice a piece): sin 0 = 0, cos 0 = 1
-     * and sin(0 + a) = sin a exactly, so the values are those of the library calls, bit for bit
-     * (they were 30 % of an edge scene's time). */
-    double s = 0.0, c = 1.0, sA, cA;
+    t->th = th;
+    t->s = 0.0, t->c = 1.0;
     if (th != 0.0)
-        s = sin(th), c = cos(th);
+        t->s = sin(th), t->c = cos(th);
     if (b->slope_rad == 0.0)
-        sA = s, cA = c; /* th + 0 = th */
+        t->sA = t->s, t->cA = t->c; /* th + 0 = th */
     else if (th == 0.0)
-        sA = g->sa, cA = g->ca;
+        t->sA = g->sa, t->cA = g->ca;
     else
-        sA = sin(th + b->slope_rad), cA = cos(th + b->slope_rad);
+        t->sA = sin(th + b->slope_rad), t->cA = cos(th + b->slope_rad);
+}
+
+/* The same at th = t0->th + dl for the small dl between the stages of one RK4 step (at most the
+ * step times the rate: 1e-5 rad in the record), by the angle sums with sin dl and cos dl from
+ * their series; the first omitted terms, dl^9 / 9! and dl^8 / 8!, are below 1e-20 relative for
+ * |dl| <= 0.01, so the values agree with the library's to its rounding.  Larger dl: the library. */
+static void trig_shift(const cu_tip_body *b, const seg *g, const trig *t0, double th, trig *t)
+{
+    double dl = th - t0->th;
+    if (dl == 0.0) {
+        *t = *t0;
+        return;
+    }
+    if (!(fabs(dl) <= 1e-2)) {
+        trig_at(b, g, th, t);
+        return;
+    }
+    double d2 = dl * dl;
+    double sd = dl * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+    double cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
+    t->th = th;
+    t->s = t0->s * cd + t0->c * sd;
+    t->c = t0->c * cd - t0->s * sd;
+    if (b->slope_rad == 0.0) {
+        t->sA = t->s, t->cA = t->c;
+    } else {
+        t->sA = t0->sA * cd + t0->cA * sd;
+        t->cA = t0->cA * cd - t0->sA * sd;
+    }
+}
+
+static double moment_trig(const cu_tip_body *b, const seg *g, const trig *t, double Fn, double d, double h, double as)
+{
+    double s = t->s, c = t->c;
     double Ft = jumper_ft(b, g, Fn);
     double mj = m_load_sc(b, s, c, Fn, Ft, d, h);
     if (g->worse)
@@ -231,7 +273,14 @@ static double moment(const cu_tip_body *b, const seg *g, double th, double Fn, d
     /* a base that slides towards P and is braked pushes its top over P (d'Alembert at the
      * centre of mass); an accelerating base pulls it back, which is left out (safe side) */
     double trip = as < 0 ? -as * b->slide_mass_kg * (b->half_base_m * s + b->trip_height_m * c) : 0.0;
-    return mj + m_weight_sc(b, sA, cA) + dst(b, trip);
+    return mj + m_weight_sc(b, t->sA, t->cA) + dst(b, trip);
+}
+
+static double moment(const cu_tip_body *b, const seg *g, double th, double Fn, double d, double h, double as)
+{
+    trig t;
+    trig_at(b, g, th, &t);
+    return moment_trig(b, g, &t, Fn, d, h, as);
 }
 
 /* The factor at which the moment at th = 0 would turn positive at seg time tau: restoring over
@@ -254,14 +303,20 @@ static double lift_factor(const cu_tip_body *b, const seg *g, double tau)
     return Dm > 0 ? R / Dm : INFINITY;
 }
 
-static void deriv(const cu_tip_body *b, const seg *g, double tau, const tstate *y, tstate *dy)
+/* The derivatives at y; t0: the trigonometry at a nearby tilt (the step's start) to shift from. */
+static void deriv(const cu_tip_body *b, const seg *g, double tau, const tstate *y, const trig *t0, tstate *dy)
 {
     double Fn, d, h;
     seg_at(g, tau, &Fn, &d, &h);
     double Ft = jumper_ft(b, g, Fn);
     double as = base_accel(b, g, Fn, Ft);
     dy->th = g->pinned ? 0.0 : y->om;
-    dy->om = g->pinned ? 0.0 : moment(b, g, y->th, Fn, d, h, as) / b->inertia_pivot_kg_m2;
+    dy->om = 0.0;
+    if (!g->pinned) {
+        trig t;
+        trig_shift(b, g, t0, y->th, &t);
+        dy->om = moment_trig(b, g, &t, Fn, d, h, as) / b->inertia_pivot_kg_m2;
+    }
     double gs = b->gravity_m_s2 * g->sa;
     dy->u = g->jumper && g->jslide ? gs - b->friction * Fn / b->jumper_mass_kg : 0.0;
     if (!g->jumper)
@@ -282,13 +337,18 @@ static void axpy(tstate *r, const tstate *y, double c, const tstate *k)
 static void rk4(const cu_tip_body *b, const seg *g, double tau, double h, const tstate *y, tstate *out)
 {
     tstate k1, k2, k3, k4, tmp;
-    deriv(b, g, tau, y, &k1);
+    trig t0;
+    if (g->pinned)
+        t0.th = t0.s = t0.sA = 0.0, t0.c = t0.cA = 1.0; /* not used: no moment while pinned */
+    else
+        trig_at(b, g, y->th, &t0); /* once per step; the later stages shift from it */
+    deriv(b, g, tau, y, &t0, &k1);
     axpy(&tmp, y, 0.5 * h, &k1);
-    deriv(b, g, tau + 0.5 * h, &tmp, &k2);
+    deriv(b, g, tau + 0.5 * h, &tmp, &t0, &k2);
     axpy(&tmp, y, 0.5 * h, &k2);
-    deriv(b, g, tau + 0.5 * h, &tmp, &k3);
+    deriv(b, g, tau + 0.5 * h, &tmp, &t0, &k3);
     axpy(&tmp, y, h, &k3);
-    deriv(b, g, tau + h, &tmp, &k4);
+    deriv(b, g, tau + h, &tmp, &t0, &k4);
     out->th = y->th + h / 6.0 * (k1.th + 2 * k2.th + 2 * k3.th + k4.th);
     out->om = y->om + h / 6.0 * (k1.om + 2 * k2.om + 2 * k3.om + k4.om);
     out->u = y->u + h / 6.0 * (k1.u + 2 * k2.u + 2 * k3.u + k4.u);
@@ -352,7 +412,11 @@ static void advance(track *k, seg *g, double tau, double h, tstate *y)
     const cu_tip_body *b = k->b;
     for (int split = 0; h > 0.0; split++) {
         set_modes(b, g, tau, y, tau + h);
-        k->lam_lift = fmin(k->lam_lift, fmin(lift_factor(b, g, tau), lift_factor(b, g, tau + h)));
+        if (!k->no_lift)
+            k->lam_lift = fmin(k->lam_lift, fmin(lift_factor(b, g, tau), lift_factor(b, g, tau + h)));
+        if (g->pinned && !g->jslide && !g->bslide)
+            return; /* held on its base, nothing sliding: every derivative is 0, and the step below
+                     * would return y bit for bit (the state of most samples of a wall impact) */
         if (!g->pinned && y->th <= 0.0 && y->om <= 0.0 && split < MAX_SPLITS) {
             /* lifts off inside the piece: find where the moment at th = 0 turns positive */
             double Fn, d, hh;
@@ -481,8 +545,64 @@ static void hist_resample(const hist *H, cu_tip_result *r)
     r->n_hist = CU_TIP_HIST_N;
 }
 
-cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, double *theta,
-                           double *omega, cu_error *err)
+/* ---- deciding a run without following it to its end ---------------------------------------- */
+
+/* What the load factor's search needs of a run: does it tip, and, where the run ended in the
+ * conservative phase below, how much kinetic energy it had beyond the barrier (J): a number that
+ * changes sign at the factor sought and is smooth in the factor, so the search can interpolate. */
+typedef struct {
+    int tips;
+    double excess_J; /* NaN when the run was decided otherwise (tipped during the record, settled) */
+} tip_decision;
+
+/* int_{a}^{b} M(th) dth of the tail's moment (constant loads, modes frozen) by composite 5-point
+ * Gauss-Legendre on n panels. */
+static double moment_integral(const cu_tip_body *b, const seg *g, double Fn, double d, double h, double lo,
+                              double hi, int n)
+{
+    static const double X[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                0.9061798459386640};
+    static const double W[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                                0.2369268850561891};
+    double w = (hi - lo) / n, sum = 0.0;
+    for (int p = 0; p < n; p++) {
+        double c = lo + (p + 0.5) * w;
+        for (int q = 0; q < 5; q++)
+            sum += W[q] * moment(b, g, c + 0.5 * w * X[q], Fn, d, h, 0.0);
+    }
+    return 0.5 * w * sum;
+}
+
+/* The tail once the base and the jumper are held by friction: the loads are constant and no mode
+ * can change any more (see the tail loop), so the tilt is a conservative one-degree-of-freedom
+ * motion, I_P om' = M(th), with M the static moment of Sec. 11.3, negative on [0, th_nr) by the
+ * definition of th_nr.  From (th0 < th_nr, om0) it passes th_nr exactly when its kinetic energy
+ * covers the work the restoring moment takes on the way:
+ *     E = I_P om0^2 / 2 + int_{th0}^{th_nr} M dth  >= 0   (and om0 >= 0);
+ * otherwise it turns back (or is already falling), lands on its base and stays there.  E = 0 is
+ * the run that creeps up to th_nr and lingers, which the integrated tail counts as undecided and
+ * so as tipping: here too.  The quadrature's error (two resolutions compared, the difference
+ * taken three times over) is added to E: a doubtful case tips (the margin's safe side). */
+static void decide_conservative(const cu_tip_body *b, const seg *g, const tstate *y, double th_nr,
+                                tip_decision *dec)
+{
+    double Fn, d, h;
+    seg_at(g, 0.0, &Fn, &d, &h);
+    double ke = 0.5 * b->inertia_pivot_kg_m2 * y->om * y->om;
+    double i16 = moment_integral(b, g, Fn, d, h, y->th, th_nr, 16);
+    double i32 = moment_integral(b, g, Fn, d, h, y->th, th_nr, 32);
+    double e = ke + i32, tol = 3.0 * fabs(i32 - i16) + 1e-12 * (ke + fabs(i32));
+    dec->excess_J = y->om >= 0.0 ? e : NAN;
+    dec->tips = y->om >= 0.0 && e >= -tol;
+}
+
+/* The run: the full one (dec == NULL: every figure and the history) or, for the load factor's
+ * search, only its decision (dec != NULL: it ends as soon as the answer is known -- at the tilt of
+ * no return, or where the tail becomes conservative -- and keeps no history).  Both integrate the
+ * same steps up to that point, so they agree wherever the decided run ends by tipping or
+ * settling during the integrated part. */
+static cu_status run_tilt(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, double *theta,
+                          double *omega, tip_decision *dec, cu_error *err)
 {
     memset(res, 0, sizeof *res);
     res->tip_time_s = res->slide_time_s = res->jumper_stick_time_s = NAN;
@@ -495,7 +615,7 @@ cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_r
     /* the static loads after the record decide the tilt of no return */
     double Fr = b->jumper_mass_kg * gr * ca, Ftr = fmin(b->jumper_mass_kg * gr * sa, mu * Fr);
     double th_nr = cu_tip_no_return_rad(b, Fr, Ftr, L->d_m[last], L->h_m[last], L->tail);
-    track k = {b, 0.0, L->t_s[0], 0.0, th_nr, fmin(2.0 * th_nr, 0.5 * M_PI), 0, NAN, 0, NAN, NAN, INFINITY};
+    track k = {b, 0.0, L->t_s[0], 0.0, th_nr, fmin(2.0 * th_nr, 0.5 * M_PI), 0, NAN, 0, NAN, NAN, INFINITY, dec != NULL};
     res->no_return_tilt_rad = th_nr;
     if (!(th_nr > 0.0)) {
         /* it does not stand even without the impact */
@@ -504,6 +624,11 @@ cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_r
         res->min_margin = res->tilt_margin = -1.0;
         res->t_min_margin_s = L->t_s[0];
         res->end_time_s = L->t_s[0];
+        if (dec) {
+            dec->tips = 1;
+            dec->excess_J = NAN;
+            return CU_OK;
+        }
         for (size_t i = 0; i < n; i++) {
             if (theta)
                 theta[i] = 0.0;
@@ -516,18 +641,36 @@ cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_r
     tstate y = {0.0, 0.0, L->u0_m_s > 0 ? L->u0_m_s : 0.0, 0.0, 0.0};
     int stopped = 0;
     cu_status st = CU_OK;
-    if (hist_push(&H, L->t_s[0], 0.0, 0.0))
+    if (dec) {
+        dec->tips = 0;
+        dec->excess_J = NAN;
+    }
+    if (!dec && hist_push(&H, L->t_s[0], 0.0, 0.0))
         goto nomem;
     if (theta)
         theta[0] = 0.0;
     if (omega)
         omega[0] = 0.0;
+    const double step_cap = L->tail_step_s > 0 ? L->tail_step_s : TAIL_STEP_S;
     for (size_t i = 0; i + 1 < n; i++) {
         if (!stopped) {
             seg g = {L->t_s[i], L->t_s[i + 1] - L->t_s[i], L->Fn_N[i], L->Fn_N[i + 1], L->d_m[i], L->d_m[i + 1],
                      L->h_m[i], L->h_m[i + 1], 1, 0, 0, 0, 0, sa, ca};
-            if (g.h > 0.0)
-                advance(&k, &g, 0.0, g.h, &y);
+            if (g.h > 0.0) {
+                /* one RK4 step per sample interval, but none longer than the tail's step: the
+                 * samples are dense while the body is in contact, but after a rebound the record
+                 * can end with one long interval of free flight (0.15 s on the SP 16 edge), where
+                 * a single step was 1e-6 off in the load factor and 7e-6 in the largest tilt */
+                int ns = g.h > step_cap ? (int)ceil(g.h / step_cap) : 1;
+                for (int q = 0; q < ns; q++) {
+                    double ta = g.h * q / ns, tb = q + 1 == ns ? g.h : g.h * (q + 1) / ns;
+                    advance(&k, &g, ta, tb - ta, &y);
+                }
+            }
+            if (dec && k.tipped) {
+                dec->tips = 1;
+                return CU_OK;
+            }
             if (k.tipped && y.th >= k.th_stop)
                 stopped = 1;
         }
@@ -535,7 +678,7 @@ cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_r
             theta[i + 1] = y.th;
         if (omega)
             omega[i + 1] = y.om;
-        if (hist_push(&H, L->t_s[i + 1], y.th, y.om))
+        if (!dec && hist_push(&H, L->t_s[i + 1], y.th, y.om))
             goto nomem;
     }
     /* the tail: constant static loads until the cushion is back on its base or has fallen */
@@ -549,19 +692,33 @@ cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_r
          * braking base's) or makes one smaller (mu F_n -> the weight's share): nothing can tilt
          * it any more */
         set_modes(b, &g, 0.0, &y, ht);
-        k.lam_lift = fmin(k.lam_lift, lift_factor(b, &g, 0.0));
+        if (!k.no_lift)
+            k.lam_lift = fmin(k.lam_lift, lift_factor(b, &g, 0.0));
         if (y.th <= 0.0 && y.om <= 0.0 && g.pinned)
             break;
+        if (dec && !g.jslide && !g.bslide && !g.pinned) {
+            decide_conservative(b, &g, &y, th_nr, dec);
+            return CU_OK;
+        }
         if (t >= tmax) {
             res->undecided = 1;
             break;
         }
         advance(&k, &g, 0.0, ht, &y);
         t += ht;
-        if (hist_push(&H, t, y.th, y.om))
+        if (!dec && hist_push(&H, t, y.th, y.om))
             goto nomem;
+        if (dec && k.tipped) {
+            dec->tips = 1;
+            return CU_OK;
+        }
         if (k.tipped && y.th >= k.th_stop)
             stopped = 1;
+    }
+    if (dec) {
+        /* settled (no tip) or out of time (undecided: counted as tipping) */
+        dec->tips = res->undecided;
+        return CU_OK;
     }
     res->end_time_s = t;
     res->max_tilt_rad = k.thmax;
@@ -588,41 +745,107 @@ out:
     return st;
 }
 
+cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, double *theta,
+                           double *omega, cu_error *err)
+{
+    return run_tilt(b, L, res, theta, omega, NULL, err);
+}
+
 /* ---- the margin: the factor on the destabilising actions at which it tips ----------------- */
 
-static cu_status tips_at(const cu_tip_body *b0, const cu_tip_loads *L, double lam, int *tips, cu_error *err)
+static cu_status tips_at(const cu_tip_body *b0, const cu_tip_loads *L, double lam, tip_decision *dec,
+                        cu_error *err)
 {
     cu_tip_body b = *b0;
     b.destab_factor = lam;
     cu_tip_result *r = malloc(sizeof *r);
     if (!r)
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (tip-over)");
-    cu_status st = cu_tip_integrate(&b, L, r, NULL, NULL, err);
-    /* lingering on the brink until the tail's end is counted as tipping (safe side) */
-    *tips = r->tipped || r->undecided;
+    cu_status st = run_tilt(&b, L, r, NULL, NULL, dec, err);
     free(r);
     return st;
 }
 
-/* lambda* by doubling and bisection (on log lambda), assuming that more destabilising load never
- * tips less; the margin is 1 - 1 / lo with lo the largest factor seen not to tip, so the
- * bisection's own error lies on the safe side. */
+/* lambda* between lo (seen not to tip) and hi (seen to tip) to a relative LAMBDA_RTOL.  Where both
+ * ends were decided in the conservative tail, their energy excesses (< 0 at lo, >= 0 at hi) are a
+ * smooth function of lambda with its root at lambda*: regula falsi with the Illinois weight on the
+ * end kept twice, a step at least a quarter of the tolerance inside the bracket (so that the
+ * bracket closes once the estimate has converged), and bisection on log lambda whenever an end
+ * has no excess or two interpolated steps did not halve the bracket.  Every step keeps the bracket
+ * (lo does not tip, hi tips), so the answer has the bisection's guarantee with far fewer runs. */
+static cu_status refine_bracket(const cu_tip_body *b, const cu_tip_loads *L, double *plo, double *phi_,
+                                double flo, double fhi, int *runs, cu_error *err)
+{
+    double lo = *plo, hi = *phi_;
+    int kept = 0; /* +1: lo kept in the last step(s), -1: hi kept */
+    int interp = 0;
+    double width0 = hi - lo;
+    while (lo > 0.0 && isfinite(hi) && hi / lo - 1.0 > LAMBDA_RTOL) {
+        double x;
+        int secant = isfinite(flo) && isfinite(fhi) && flo < 0.0 && fhi >= 0.0 && fhi > flo;
+        if (secant && interp >= 2 && hi - lo > 0.5 * width0)
+            secant = 0; /* interpolation stalls: bisect once */
+        if (secant) {
+            x = lo + (hi - lo) * (-flo / (fhi - flo));
+            double tol = 0.25 * LAMBDA_RTOL * lo;
+            x = fmin(fmax(x, lo + tol), hi - tol);
+            interp++;
+        } else {
+            x = sqrt(lo * hi);
+            interp = 0;
+            width0 = hi - lo;
+        }
+        tip_decision d;
+        cu_status st = tips_at(b, L, x, &d, err);
+        if (st)
+            return st;
+        (*runs)++;
+        if (d.tips) {
+            hi = x;
+            fhi = d.excess_J;
+            if (kept == 1 && isfinite(flo))
+                flo *= 0.5; /* Illinois: lo kept twice */
+            kept = 1;
+        } else {
+            lo = x;
+            flo = d.excess_J;
+            if (kept == -1 && isfinite(fhi))
+                fhi *= 0.5;
+            kept = -1;
+        }
+        if (!secant)
+            width0 = hi - lo;
+    }
+    *plo = lo;
+    *phi_ = hi;
+    return CU_OK;
+}
+
+/* lambda* by bracketing (doubling or halving from 1 or from the lift factor) and then
+ * refine_bracket, assuming that more destabilising load never tips less; the margin is
+ * 1 - 1 / lo with lo the largest factor seen not to tip, so the search's own error lies on the
+ * safe side. */
 static cu_status load_factor(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, cu_error *err)
 {
-    int t1 = res->tipped || res->undecided, tips = 0;
-    double lo, hi;
+    int t1 = res->tipped || res->undecided, runs = 0;
+    double lo, hi, flo = NAN, fhi = NAN;
+    tip_decision d = {0, NAN};
     cu_status st;
     if (t1) {
         hi = 1.0, lo = 0.5;
         for (;;) {
-            if ((st = tips_at(b, L, lo, &tips, err)))
+            if ((st = tips_at(b, L, lo, &d, err)))
                 return st;
-            if (!tips || lo < LAMBDA_MIN)
+            runs++;
+            if (!d.tips || lo < LAMBDA_MIN)
                 break;
             hi = lo, lo *= 0.5;
+            fhi = d.excess_J;
         }
-        if (tips)
+        if (d.tips)
             lo = 0.0; /* tips under its own weight alone */
+        else
+            flo = d.excess_J;
     } else if (!(res->lift_factor < LAMBDA_MAX)) {
         lo = hi = INFINITY; /* no destabilising action at all, or none that could ever lift it */
     } else {
@@ -631,33 +854,33 @@ static cu_status load_factor(const cu_tip_body *b, const cu_tip_loads *L, cu_tip
         lo = fmax(1.0, res->lift_factor * (1.0 - 1e-6));
         int bracketed = 0;
         if (lo > 1.0) {
-            if ((st = tips_at(b, L, lo, &tips, err)))
+            if ((st = tips_at(b, L, lo, &d, err)))
                 return st;
-            if (tips)
-                hi = lo, lo = 1.0, bracketed = 1;
+            runs++;
+            if (d.tips)
+                hi = lo, lo = 1.0, bracketed = 1, fhi = d.excess_J;
+            else
+                flo = d.excess_J;
         }
         if (!bracketed) {
             hi = 2.0 * lo;
             for (;;) {
-                if ((st = tips_at(b, L, hi, &tips, err)))
+                if ((st = tips_at(b, L, hi, &d, err)))
                     return st;
-                if (tips || hi > LAMBDA_MAX)
+                runs++;
+                if (d.tips || hi > LAMBDA_MAX)
                     break;
                 lo = hi, hi *= 2.0;
+                flo = d.excess_J;
             }
+            fhi = d.excess_J;
         }
-        if (!tips)
+        if (!d.tips)
             hi = INFINITY;
     }
-    while (lo > 0.0 && isfinite(hi) && hi / lo - 1.0 > LAMBDA_RTOL) {
-        double mid = sqrt(lo * hi);
-        if ((st = tips_at(b, L, mid, &tips, err)))
-            return st;
-        if (tips)
-            hi = mid;
-        else
-            lo = mid;
-    }
+    if ((st = refine_bracket(b, L, &lo, &hi, flo, fhi, &runs, err)))
+        return st;
+    res->load_factor_runs = runs;
     res->load_factor = isfinite(hi) ? lo : INFINITY;
     double ml = isfinite(hi) ? (lo > 0.0 ? 1.0 - 1.0 / lo : -INFINITY) : 1.0;
     res->tilt_margin = res->min_margin;
@@ -670,38 +893,22 @@ static cu_status load_factor(const cu_tip_body *b, const cu_tip_loads *L, cu_tip
 
 /* ---- the scene -------------------------------------------------------------------------- */
 
-cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *t, const double *F, const double *x,
-                          size_t n, int separated, cu_tip_result *res, double *margin, double *theta, double *omega,
-                          cu_error *err)
+int cu_tip_loads_from_samples(const cu_scene *s, const cu_geom *geom, const double *t, const double *F,
+                              const double *x, size_t n, int separated, cu_tip_body *b, cu_tip_loads *L, double *Fn,
+                              double *d, double *h)
 {
-    memset(res, 0, sizeof *res);
-    res->applicable = cu_tipover_applicable(s);
-    if (n < 1)
-        return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "tip-over: no samples");
     const cu_cushion *c = &s->cushion;
     int ay = axis_y(s);
     double off = ay ? s->pos_y_m : s->pos_x_m;
     double dir = off < 0 ? -1.0 : 1.0; /* towards the pivot edge */
-    cu_tip_body b;
-    cu_tip_body_from_scene(s, &b);
-    double B2 = b.half_base_m, H = c->height_m, rf = 0.5 * c->frame_tube_diameter_m;
-    double D = ay ? c->width_m : c->length_m, B = 2.0 * B2;
+    cu_tip_body_from_scene(s, b);
+    double B2 = b->half_base_m, H = c->height_m, rf = 0.5 * c->frame_tube_diameter_m;
     /* On the tube (centre line on the wall line, the strip within r_f of it): the tube is far
      * too weak in bending to bridge a body's load to the corners ((pi/2) p_f r_f^3 against
      * F D / 4), so it bears where the body is; across the tube's width the bearing point is not
      * known, and its outermost possible place, r_f further out, bounds the lever arm */
     double to_wall = B2 - fabs(off);
     int on_tube = to_wall < rf;
-    double *Fn = malloc(n * sizeof *Fn), *d = malloc(n * sizeof *d), *h = malloc(n * sizeof *h);
-    double *th = theta ? theta : malloc(n * sizeof *th), *om = omega ? omega : malloc(n * sizeof *om);
-    if (!Fn || !d || !h || !th || !om) {
-        free(Fn), free(d), free(h);
-        if (!theta)
-            free(th);
-        if (!omega)
-            free(om);
-        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (tip-over)");
-    }
     for (size_t i = 0; i < n; i++) {
         double Fi = isfinite(F[i]) && F[i] > 0 ? F[i] : 0.0;
         double xi = isfinite(x[i]) ? x[i] : 0.0;
@@ -718,11 +925,45 @@ cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *
         h[i] = H;
     }
     double u_h = fabs(s->horizontal_velocity_m_s), a = s->ground_slope_rad;
-    cu_tip_loads L = {t, Fn, d, h, n, u_h * cos(a) + s->impact_velocity_m_s * sin(a),
+    cu_tip_loads l = {t, Fn, d, h, n, u_h * cos(a) + s->impact_velocity_m_s * sin(a),
                       separated ? CU_TIP_TAIL_WORSE : CU_TIP_TAIL_REST, 50.0 * (n > 1 ? (t[n - 1] - t[0]) / (n - 1) : 2e-5),
                       TAIL_MAX_S};
-    if (L.tail_step_s > TAIL_STEP_S || !(L.tail_step_s > 0))
-        L.tail_step_s = TAIL_STEP_S;
+    if (l.tail_step_s > TAIL_STEP_S || !(l.tail_step_s > 0))
+        l.tail_step_s = TAIL_STEP_S;
+    *L = l;
+    return on_tube;
+}
+
+cu_status cu_tip_load_factor(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, cu_error *err)
+{
+    return load_factor(b, L, res, err);
+}
+
+cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *t, const double *F, const double *x,
+                          size_t n, int separated, cu_tip_result *res, double *margin, double *theta, double *omega,
+                          cu_error *err)
+{
+    memset(res, 0, sizeof *res);
+    res->applicable = cu_tipover_applicable(s);
+    if (n < 1)
+        return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "tip-over: no samples");
+    const cu_cushion *c = &s->cushion;
+    int ay = axis_y(s);
+    double *Fn = malloc(n * sizeof *Fn), *d = malloc(n * sizeof *d), *h = malloc(n * sizeof *h);
+    double *th = theta ? theta : malloc(n * sizeof *th), *om = omega ? omega : malloc(n * sizeof *om);
+    if (!Fn || !d || !h || !th || !om) {
+        free(Fn), free(d), free(h);
+        if (!theta)
+            free(th);
+        if (!omega)
+            free(om);
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (tip-over)");
+    }
+    cu_tip_body b;
+    cu_tip_loads L;
+    int on_tube = cu_tip_loads_from_samples(s, geom, t, F, x, n, separated, &b, &L, Fn, d, h);
+    double B2 = b.half_base_m, D = ay ? c->width_m : c->length_m, B = 2.0 * B2;
+    double u_h = fabs(s->horizontal_velocity_m_s), a = s->ground_slope_rad;
     int applicable = res->applicable;
     cu_status st = cu_tip_integrate(&b, &L, res, th, om, err);
     res->applicable = applicable;

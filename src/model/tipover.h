@@ -33,6 +33,7 @@ typedef struct {
     int applicable;          /* 0: central impact, level ground, no horizontal speed: cannot tip */
     double min_margin;       /* stability margin: min(1 - 1 / load_factor, tilt_margin); <= 0: tips */
     double load_factor;      /* smallest factor on the destabilising actions that tips it (inf: none does) */
+    int load_factor_runs;    /* rigid-body runs its search took (cost; not a figure) */
     double lift_factor;      /* below this factor the base cannot even lift (restoring / destabilising at th = 0) */
     double tilt_margin;      /* 1 - max tilt / tilt of no return under the real loads (0 if undecided) */
     double t_min_margin_s;   /* time of the largest tilt */
@@ -106,6 +107,20 @@ double cu_tip_no_return_rad(const cu_tip_body *b, double Fn_N, double Ft_N, doub
  * its rate (rad/s) at each load sample. */
 cu_status cu_tip_integrate(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, double *theta,
                            double *omega, cu_error *err);
+
+/* The rigid-body problem of a scene's impact: the body (cu_tip_body_from_scene) and its loads from
+ * the dense samples (contact force F_N, penetration x_m at times t_s; separated: the body
+ * rebounded), with Fn_N, d_m, h_m (n each, the caller's) receiving the load's normal force and
+ * its point in the body.  L points into t_s and those arrays.  Returns 1 when the load bears on
+ * the frame tube.  What cu_tipover_eval integrates. */
+int cu_tip_loads_from_samples(const cu_scene *s, const cu_geom *geom, const double *t_s, const double *F_N,
+                              const double *x_m, size_t n, int separated, cu_tip_body *b, cu_tip_loads *L,
+                              double *Fn_N, double *d_m, double *h_m);
+
+/* After cu_tip_integrate of (b, L) into res at factor 1: the load factor lambda* (the smallest
+ * factor on the destabilising actions at which it tips, to a relative 1e-6, docs/model.md
+ * Sec. 11.3) into res->load_factor, the runs it took, and the margin into res->min_margin. */
+cu_status cu_tip_load_factor(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, cu_error *err);
 
 /* The scene's check over the impact's dense samples: contact force F (N) and penetration x (m)
  * at times t; separated: the body rebounded (the tail takes the worse of jumper present and
