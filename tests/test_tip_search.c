@@ -36,13 +36,15 @@ static int full_tips(const cu_tip_body *b0, const cu_tip_loads *L, double lam)
     return rc;
 }
 
-/* the search's answer at factor 1's run; runs: how many rigid-body runs it took */
-static double searched(const cu_tip_body *b, const cu_tip_loads *L, int *runs)
+/* the search's answer at factor 1's run (with a guess hint +- rel, NaN: none); runs: how many
+ * rigid-body runs it took */
+static double searched_hint(const cu_tip_body *b, const cu_tip_loads *L, double hint, double rel, int *runs)
 {
     cu_tip_result *r = malloc(sizeof *r);
     cu_error err;
     double lf = NAN;
-    if (r && cu_tip_integrate(b, L, r, NULL, NULL, &err) == CU_OK && cu_tip_load_factor(b, L, r, &err) == CU_OK) {
+    if (r && cu_tip_integrate(b, L, r, NULL, NULL, &err) == CU_OK &&
+        cu_tip_load_factor(b, L, hint, rel, r, &err) == CU_OK) {
         lf = r->load_factor;
         *runs = r->load_factor_runs;
     } else {
@@ -50,6 +52,11 @@ static double searched(const cu_tip_body *b, const cu_tip_loads *L, int *runs)
     }
     free(r);
     return lf;
+}
+
+static double searched(const cu_tip_body *b, const cu_tip_loads *L, int *runs)
+{
+    return searched_hint(b, L, NAN, 0.0, runs);
 }
 
 TEST(tip_search_box_kick_finds_the_closed_form_factor)
@@ -74,13 +81,14 @@ TEST(tip_search_box_kick_finds_the_closed_form_factor)
     b.destab_factor = 1.0;
     double I = b.inertia_pivot_kg_m2, W = M * g, B2 = 0.5 * B, hG = 0.5 * H;
     double J_unit = sqrt(2.0 * I * W * (sqrt(B2 * B2 + hG * hG) - hG)) / h; /* tips at lambda = 1 */
-    const double share[] = {0.3, 0.6, 0.9};
-    for (int k = 0; k < 3; k++) {
+    /* 1.3: tips at factor 1, lambda* < 1 (the search halves down from 1) */
+    const double share[] = {0.3, 0.6, 0.9, 1.3};
+    for (int k = 0; k < 4; k++) {
         double J = share[k] * J_unit, tau = 1e-9, P = J / (b.friction * tau);
         double t[2] = {0.0, tau}, Fn[2] = {P, P}, d[2] = {0.0, 0.0}, hh[2] = {h, h};
         cu_tip_loads L = {t, Fn, d, hh, 2, 1.0, CU_TIP_TAIL_NONE, 1e-3, 60.0};
         /* the closed form, by bisection on the energy balance */
-        double lo = 1.0, hi = 100.0;
+        double lo = 0.01, hi = 100.0;
         for (int it = 0; it < 200; it++) {
             double lam = 0.5 * (lo + hi);
             double e = 0.5 * pow(lam * J * h, 2) / I - W * (sqrt(B2 * B2 + lam * lam * hG * hG) - lam * hG);
@@ -98,6 +106,15 @@ TEST(tip_search_box_kick_finds_the_closed_form_factor)
         CHECK_INT(full_tips(&b, &L, lf), 0);
         CHECK_INT(full_tips(&b, &L, lf * (1.0 + 3e-6)), 1);
         printf("  kick %.1f J_1: lambda* %.9f (closed form %.9f) in %d runs\n", share[k], lf, closed, runs);
+        /* guesses, right and wrong on either side, change the runs only */
+        const double guess[] = {1.0, 1.3, 0.7, 4.0, 0.25};
+        for (int q = 0; q < 5; q++) {
+            int rh = 0;
+            double lh = searched_hint(&b, &L, closed * guess[q], 1e-4, &rh);
+            if (!(fabs(lh / closed - 1.0) < 3e-6))
+                tst_fail(__FILE__, __LINE__, "kick %.1f, guess %.2f x lambda*: %.9g, closed form %.9g", share[k],
+                         guess[q], lh, closed);
+        }
     }
 }
 
@@ -178,6 +195,22 @@ static void check_scene(const char *what, const cu_scene *s)
     /* the margin's safe side: the factor reported is never above the fully integrated one */
     CHECK(lf <= hi);
     printf("  %-34s lambda* %.8f (full bisection %.8f), %d runs\n", what, lf, lo, runs);
+    /* a guess (the check run's: the main run's factor) changes the runs, not the answer: right,
+     * a little off, and wrong on either side by far (each end of its bracket is checked) */
+    const double guess[] = {1.0, 1.00003, 0.99997, 1.3, 0.7, 3.0, 0.2};
+    for (int q = 0; q < 7; q++) {
+        int rh = 0;
+        double lh = searched_hint(&b, &L, lf * guess[q], 1e-4, &rh);
+        if (!(fabs(lh / lf - 1.0) < 2e-6))
+            tst_fail(__FILE__, __LINE__, "%s: with the guess %.5g x lambda*: %.9g, without %.9g", what, guess[q], lh, lf);
+        if (lh > 1.0)
+            CHECK_INT(full_tips(&b, &L, lh), 0);
+        CHECK_INT(full_tips(&b, &L, lh * (1.0 + 3e-6)), 1);
+        if (q == 0 && !(rh < runs))
+            tst_fail(__FILE__, __LINE__, "%s: the right guess took %d runs, none %d", what, rh, runs);
+        if (q == 0)
+            printf("  %-34s with the right guess: %d runs\n", "", rh);
+    }
 out:
     free(Fn), free(d), free(h);
     free(m);

@@ -149,7 +149,11 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
     cu_sim_result *r2 = malloc(sizeof *r2);
     cu_error e2;
     cu_error_clear(&e2);
-    cu_status st2 = r2 ? cu_simulate_cached(&tight, &o2, mws, gc, r2, NULL, &e2) : CU_ENOMEM;
+    /* the check run's load factor differs from the main run's by the discretisation only (1e-6
+     * on the SP 16 edge): its search starts from a bracket of 1e-4 around it, checked at both
+     * ends, instead of from the lift factor -- fewer rigid-body runs, the same guarantee */
+    double lf_hint = r->tip.applicable && isfinite(r->tip.load_factor) ? r->tip.load_factor : NAN;
+    cu_status st2 = r2 ? cu_simulate_cached_hint(&tight, &o2, lf_hint, 1e-4, mws, gc, r2, NULL, &e2) : CU_ENOMEM;
     cu_geom_cache_free(gc);
     cu_metrics_ws_free(mws);
     if (st2 != CU_OK) {

@@ -236,6 +236,13 @@ cu_status cu_simulate_ws(const cu_scene *scene, const cu_sim_opts *opts, cu_metr
 cu_status cu_simulate_cached(const cu_scene *scene, const cu_sim_opts *opts, cu_metrics_ws *mws,
                              cu_geom_cache *gcache, cu_sim_result *r, cu_series *out_series, cu_error *err)
 {
+    return cu_simulate_cached_hint(scene, opts, NAN, 0.0, mws, gcache, r, out_series, err);
+}
+
+cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts, double tip_lf_hint,
+                                  double tip_lf_hint_rel, cu_metrics_ws *mws, cu_geom_cache *gcache,
+                                  cu_sim_result *r, cu_series *out_series, cu_error *err)
+{
     cu_metrics_ws *own_ws = NULL;
     cu_sim_opts def = {CU_SIM_HIC, 0.0};
     if (!opts)
@@ -293,9 +300,9 @@ cu_status cu_simulate_cached(const cu_scene *scene, const cu_sim_opts *opts, cu_
             st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (stability margin)");
             goto done;
         }
-        st = cu_tipover_eval(scene, &m->geom, series.t_s, series.force_N, series.x_m, series.n,
-                             r->end == CU_END_SEPARATED, &r->tip, series.stability_margin, series.tilt_rad,
-                             series.tilt_rate_rad_s, err);
+        st = cu_tipover_eval_hint(scene, &m->geom, series.t_s, series.force_N, series.x_m, series.n,
+                                  r->end == CU_END_SEPARATED, tip_lf_hint, tip_lf_hint_rel, &r->tip,
+                                  series.stability_margin, series.tilt_rad, series.tilt_rate_rad_s, err);
         if (st)
             goto done;
     } else {

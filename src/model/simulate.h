@@ -114,4 +114,11 @@ cu_status cu_simulate_ws(const cu_scene *scene, const cu_sim_opts *opts, cu_metr
 cu_status cu_simulate_cached(const cu_scene *scene, const cu_sim_opts *opts, cu_metrics_ws *ws,
                              cu_geom_cache *gcache, cu_sim_result *res, cu_series *series, cu_error *err);
 
+/* The same with a guess of the tip-over load factor (cu_tip_load_factor's hint and its relative
+ * width; NaN: none), which only changes how many rigid-body runs its search takes: the check run
+ * of errest.c passes the main run's. */
+cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts, double tip_lf_hint,
+                                  double tip_lf_hint_rel, cu_metrics_ws *ws, cu_geom_cache *gcache,
+                                  cu_sim_result *res, cu_series *series, cu_error *err);
+
 #endif

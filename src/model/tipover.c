@@ -825,13 +825,72 @@ static cu_status refine_bracket(const cu_tip_body *b, const cu_tip_loads *L, dou
  * refine_bracket, assuming that more destabilising load never tips less; the margin is
  * 1 - 1 / lo with lo the largest factor seen not to tip, so the search's own error lies on the
  * safe side. */
-static cu_status load_factor(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, cu_error *err)
+static cu_status load_factor(const cu_tip_body *b, const cu_tip_loads *L, double hint, double hint_rel,
+                             cu_tip_result *res, cu_error *err)
 {
     int t1 = res->tipped || res->undecided, runs = 0;
     double lo, hi, flo = NAN, fhi = NAN;
     tip_decision d = {0, NAN};
     cu_status st;
-    if (t1) {
+    if (isfinite(hint) && hint > 0.0 && hint_rel > 0.0 && hint_rel < 0.5 &&
+        (t1 ? hint < 1.0 : hint > 1.0 && res->lift_factor < LAMBDA_MAX)) {
+        /* A guess (the main run's factor, for its check run): a bracket of +-hint_rel around it,
+         * each end checked by a run; where an end is wrong the bracket grows from it as below */
+        double a = hint * (1.0 - hint_rel), c = hint * (1.0 + hint_rel);
+        if (t1) {
+            /* it tips at 1: lambda* < 1; first the guess's upper end, then down from its lower */
+            int have_lo = 0;
+            hi = 1.0;
+            if (c < 1.0) {
+                if ((st = tips_at(b, L, c, &d, err)))
+                    return st;
+                runs++;
+                if (d.tips)
+                    hi = c, fhi = d.excess_J;
+                else
+                    lo = c, flo = d.excess_J, have_lo = 1; /* the guess was low: between it and 1 */
+            }
+            for (double x = a; !have_lo;) {
+                if ((st = tips_at(b, L, x, &d, err)))
+                    return st;
+                runs++;
+                if (!d.tips) {
+                    lo = x, flo = d.excess_J, have_lo = 1;
+                } else if (x < LAMBDA_MIN) {
+                    lo = 0.0, have_lo = 1; /* tips under its own weight alone */
+                } else {
+                    hi = x, fhi = d.excess_J;
+                    x *= 0.5;
+                }
+            }
+        } else {
+            lo = fmax(1.0, a);
+            int bracketed = 0;
+            if (lo > 1.0) {
+                if ((st = tips_at(b, L, lo, &d, err)))
+                    return st;
+                runs++;
+                if (d.tips)
+                    hi = lo, lo = 1.0, fhi = d.excess_J, bracketed = 1; /* the guess was high */
+                else
+                    flo = d.excess_J;
+            }
+            if (!bracketed) {
+                hi = c;
+                for (;;) {
+                    if ((st = tips_at(b, L, hi, &d, err)))
+                        return st;
+                    runs++;
+                    if (d.tips || hi > LAMBDA_MAX)
+                        break;
+                    lo = hi, flo = d.excess_J, hi *= 2.0;
+                }
+                fhi = d.excess_J;
+                if (!d.tips)
+                    hi = INFINITY;
+            }
+        }
+    } else if (t1) {
         hi = 1.0, lo = 0.5;
         for (;;) {
             if ((st = tips_at(b, L, lo, &d, err)))
@@ -934,14 +993,22 @@ int cu_tip_loads_from_samples(const cu_scene *s, const cu_geom *geom, const doub
     return on_tube;
 }
 
-cu_status cu_tip_load_factor(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, cu_error *err)
+cu_status cu_tip_load_factor(const cu_tip_body *b, const cu_tip_loads *L, double hint, double hint_rel,
+                             cu_tip_result *res, cu_error *err)
 {
-    return load_factor(b, L, res, err);
+    return load_factor(b, L, hint, hint_rel, res, err);
 }
 
 cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *t, const double *F, const double *x,
                           size_t n, int separated, cu_tip_result *res, double *margin, double *theta, double *omega,
                           cu_error *err)
+{
+    return cu_tipover_eval_hint(s, geom, t, F, x, n, separated, NAN, 0.0, res, margin, theta, omega, err);
+}
+
+cu_status cu_tipover_eval_hint(const cu_scene *s, const cu_geom *geom, const double *t, const double *F,
+                               const double *x, size_t n, int separated, double lf_hint, double lf_hint_rel,
+                               cu_tip_result *res, double *margin, double *theta, double *omega, cu_error *err)
 {
     memset(res, 0, sizeof *res);
     res->applicable = cu_tipover_applicable(s);
@@ -969,7 +1036,7 @@ cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *
     res->applicable = applicable;
     res->on_tube = on_tube;
     if (st == CU_OK)
-        st = load_factor(&b, &L, res, err);
+        st = load_factor(&b, &L, lf_hint, lf_hint_rel, res, err);
     if (st == CU_OK) {
         double Z = B * (B / 3.0 + D) / (2.0 * (B + D)), mu = s->ground_friction;
         double wt = s->impactor.mass_kg * s->ambient.gravity_m_s2 * sin(a);

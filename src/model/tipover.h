@@ -119,8 +119,12 @@ int cu_tip_loads_from_samples(const cu_scene *s, const cu_geom *geom, const doub
 
 /* After cu_tip_integrate of (b, L) into res at factor 1: the load factor lambda* (the smallest
  * factor on the destabilising actions at which it tips, to a relative 1e-6, docs/model.md
- * Sec. 11.3) into res->load_factor, the runs it took, and the margin into res->min_margin. */
-cu_status cu_tip_load_factor(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_result *res, cu_error *err);
+ * Sec. 11.3) into res->load_factor, the runs it took, and the margin into res->min_margin.
+ * hint (NaN or 0: none): a guess of lambda*, e.g. the main run's for its check run; the search
+ * then starts from the bracket hint (1 -+ hint_rel), each end checked by a run, and grows it from
+ * an end that proves wrong.  The answer has the same guarantee either way; only the runs differ. */
+cu_status cu_tip_load_factor(const cu_tip_body *b, const cu_tip_loads *L, double hint, double hint_rel,
+                             cu_tip_result *res, cu_error *err);
 
 /* The scene's check over the impact's dense samples: contact force F (N) and penetration x (m)
  * at times t; separated: the body rebounded (the tail takes the worse of jumper present and
@@ -129,5 +133,10 @@ cu_status cu_tip_load_factor(const cu_tip_body *b, const cu_tip_loads *L, cu_tip
 cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *t_s, const double *F_N,
                           const double *x_m, size_t n, int separated, cu_tip_result *res, double *margin,
                           double *theta, double *omega, cu_error *err);
+
+/* The same with a guess of the load factor (cu_tip_load_factor's hint, hint_rel). */
+cu_status cu_tipover_eval_hint(const cu_scene *s, const cu_geom *geom, const double *t_s, const double *F_N,
+                               const double *x_m, size_t n, int separated, double lf_hint, double lf_hint_rel,
+                               cu_tip_result *res, double *margin, double *theta, double *omega, cu_error *err);
 
 #endif
