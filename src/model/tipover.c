@@ -821,122 +821,93 @@ static cu_status refine_bracket(const cu_tip_body *b, const cu_tip_loads *L, dou
     return CU_OK;
 }
 
-/* lambda* by bracketing (doubling or halving from 1 or from the lift factor) and then
- * refine_bracket, assuming that more destabilising load never tips less; the margin is
- * 1 - 1 / lo with lo the largest factor seen not to tip, so the search's own error lies on the
- * safe side. */
+/* A bracket of lambda* as it is being found: lo does not tip, hi tips, with their energy excesses
+ * (NaN where a run was decided otherwise). */
+typedef struct {
+    double lo, flo, hi, fhi;
+    int runs;
+} bracket;
+
+/* One run at factor x, put on its side of the bracket; *tips says which. */
+static cu_status probe(const cu_tip_body *b, const cu_tip_loads *L, double x, bracket *k, int *tips, cu_error *err)
+{
+    tip_decision d;
+    cu_status st = tips_at(b, L, x, &d, err);
+    if (st)
+        return st;
+    k->runs++;
+    *tips = d.tips;
+    if (d.tips)
+        k->hi = x, k->fhi = d.excess_J;
+    else
+        k->lo = x, k->flo = d.excess_J;
+    return CU_OK;
+}
+
+/* Upwards from x, doubling until a run tips; beyond LAMBDA_MAX: does not tip at any factor. */
+static cu_status grow_up(const cu_tip_body *b, const cu_tip_loads *L, double x, bracket *k, cu_error *err)
+{
+    for (int tips = 0;; x *= 2.0) {
+        cu_status st = probe(b, L, x, k, &tips, err);
+        if (st || tips)
+            return st;
+        if (x > LAMBDA_MAX) {
+            k->hi = INFINITY;
+            return CU_OK;
+        }
+    }
+}
+
+/* Downwards from x, halving until a run does not tip; below LAMBDA_MIN: it tips under its own
+ * weight alone (lo = 0). */
+static cu_status grow_down(const cu_tip_body *b, const cu_tip_loads *L, double x, bracket *k, cu_error *err)
+{
+    for (int tips = 1;; x *= 0.5) {
+        cu_status st = probe(b, L, x, k, &tips, err);
+        if (st || !tips)
+            return st;
+        if (x < LAMBDA_MIN) {
+            k->lo = 0.0;
+            return CU_OK;
+        }
+    }
+}
+
+/* lambda* by bracketing and then refine_bracket, assuming that more destabilising load never tips
+ * less; the margin is 1 - 1 / lo with lo the largest factor seen not to tip, so the search's own
+ * error lies on the safe side.  The bracket starts from factor 1 (whose run is the caller's):
+ * halving below it when that run tips; else from the lift factor (below it nothing lifts;
+ * checked by a run, since the factor is taken at the sample ends only), doubling.  A guess
+ * (hint +- hint_rel) replaces those starting points by its two ends. */
 static cu_status load_factor(const cu_tip_body *b, const cu_tip_loads *L, double hint, double hint_rel,
                              cu_tip_result *res, cu_error *err)
 {
-    int t1 = res->tipped || res->undecided, runs = 0;
-    double lo, hi, flo = NAN, fhi = NAN;
-    tip_decision d = {0, NAN};
-    cu_status st;
-    if (isfinite(hint) && hint > 0.0 && hint_rel > 0.0 && hint_rel < 0.5 &&
-        (t1 ? hint < 1.0 : hint > 1.0 && res->lift_factor < LAMBDA_MAX)) {
-        /* A guess (the main run's factor, for its check run): a bracket of +-hint_rel around it,
-         * each end checked by a run; where an end is wrong the bracket grows from it as below */
-        double a = hint * (1.0 - hint_rel), c = hint * (1.0 + hint_rel);
-        if (t1) {
-            /* it tips at 1: lambda* < 1; first the guess's upper end, then down from its lower */
-            int have_lo = 0;
-            hi = 1.0;
-            if (c < 1.0) {
-                if ((st = tips_at(b, L, c, &d, err)))
-                    return st;
-                runs++;
-                if (d.tips)
-                    hi = c, fhi = d.excess_J;
-                else
-                    lo = c, flo = d.excess_J, have_lo = 1; /* the guess was low: between it and 1 */
-            }
-            for (double x = a; !have_lo;) {
-                if ((st = tips_at(b, L, x, &d, err)))
-                    return st;
-                runs++;
-                if (!d.tips) {
-                    lo = x, flo = d.excess_J, have_lo = 1;
-                } else if (x < LAMBDA_MIN) {
-                    lo = 0.0, have_lo = 1; /* tips under its own weight alone */
-                } else {
-                    hi = x, fhi = d.excess_J;
-                    x *= 0.5;
-                }
-            }
-        } else {
-            lo = fmax(1.0, a);
-            int bracketed = 0;
-            if (lo > 1.0) {
-                if ((st = tips_at(b, L, lo, &d, err)))
-                    return st;
-                runs++;
-                if (d.tips)
-                    hi = lo, lo = 1.0, fhi = d.excess_J, bracketed = 1; /* the guess was high */
-                else
-                    flo = d.excess_J;
-            }
-            if (!bracketed) {
-                hi = c;
-                for (;;) {
-                    if ((st = tips_at(b, L, hi, &d, err)))
-                        return st;
-                    runs++;
-                    if (d.tips || hi > LAMBDA_MAX)
-                        break;
-                    lo = hi, flo = d.excess_J, hi *= 2.0;
-                }
-                fhi = d.excess_J;
-                if (!d.tips)
-                    hi = INFINITY;
-            }
-        }
-    } else if (t1) {
-        hi = 1.0, lo = 0.5;
-        for (;;) {
-            if ((st = tips_at(b, L, lo, &d, err)))
-                return st;
-            runs++;
-            if (!d.tips || lo < LAMBDA_MIN)
-                break;
-            hi = lo, lo *= 0.5;
-            fhi = d.excess_J;
-        }
-        if (d.tips)
-            lo = 0.0; /* tips under its own weight alone */
-        else
-            flo = d.excess_J;
+    int t1 = res->tipped || res->undecided, tips = 0;
+    bracket k = {1.0, NAN, 1.0, NAN, 0};
+    cu_status st = CU_OK;
+    int hinted = isfinite(hint) && hint > 0.0 && hint_rel > 0.0 && hint_rel < 0.5 && (t1 ? hint < 1.0 : hint > 1.0);
+    double ga = hinted ? hint * (1.0 - hint_rel) : NAN, gc = hinted ? hint * (1.0 + hint_rel) : NAN;
+    if (t1) {
+        /* tips at 1: hi = 1 */
+        if (hinted && gc < 1.0 && (st = probe(b, L, gc, &k, &tips, err)))
+            return st;
+        if (!hinted || k.lo == 1.0) /* no guess, or its upper end tips too */
+            st = grow_down(b, L, hinted ? ga : 0.5, &k, err);
     } else if (!(res->lift_factor < LAMBDA_MAX)) {
-        lo = hi = INFINITY; /* no destabilising action at all, or none that could ever lift it */
+        k.lo = k.hi = INFINITY; /* no destabilising action at all, or none that could ever lift it */
     } else {
-        /* below the lift factor nothing lifts; start the search there (checked, since the
-         * factor is taken at the sample ends only) */
-        lo = fmax(1.0, res->lift_factor * (1.0 - 1e-6));
-        int bracketed = 0;
-        if (lo > 1.0) {
-            if ((st = tips_at(b, L, lo, &d, err)))
-                return st;
-            runs++;
-            if (d.tips)
-                hi = lo, lo = 1.0, bracketed = 1, fhi = d.excess_J;
-            else
-                flo = d.excess_J;
-        }
-        if (!bracketed) {
-            hi = 2.0 * lo;
-            for (;;) {
-                if ((st = tips_at(b, L, hi, &d, err)))
-                    return st;
-                runs++;
-                if (d.tips || hi > LAMBDA_MAX)
-                    break;
-                lo = hi, hi *= 2.0;
-                flo = d.excess_J;
-            }
-            fhi = d.excess_J;
-        }
-        if (!d.tips)
-            hi = INFINITY;
+        /* does not tip at 1: lo = 1 */
+        double first = fmax(1.0, hinted ? ga : res->lift_factor * (1.0 - 1e-6));
+        if (first > 1.0 && (st = probe(b, L, first, &k, &tips, err)))
+            return st;
+        if (!(first > 1.0 && tips))
+            st = grow_up(b, L, hinted ? gc : 2.0 * first, &k, err);
     }
+    if (st)
+        return st;
+    double lo = k.lo, hi = k.hi;
+    int runs = k.runs;
+    double flo = k.flo, fhi = k.fhi;
     if ((st = refine_bracket(b, L, &lo, &hi, flo, fhi, &runs, err)))
         return st;
     res->load_factor_runs = runs;
