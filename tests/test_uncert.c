@@ -12,6 +12,7 @@
 #include "calibrated.h"
 #include "case.h"
 #include "droptest.h"
+#include "model_ref.h"
 #include "certify.h"
 #include "tst.h"
 #include "uncert.h"
@@ -230,6 +231,32 @@ TEST(uncert_block_errors_point_at_the_key)
 
 /* ---- on a real scene ----------------------------------------------------------------------- */
 
+/* What a test needs of a scene's robust verdict beyond the verdict: whether the epistemic rule
+ * decided it, and the epistemic values it rests on (the slope of the funnel, in the tests below). */
+typedef struct {
+    int epi_rule, epi_pass, epi_fail, slope;  /* slope: index of the funnel slope in the parameters, -1 */
+    long nodes, nodes_failing;
+    double fail_x[CU_UNC_MAX_PARAMS], pass_x[CU_UNC_MAX_PARAMS];
+    char reason[768];
+} scene_out;
+
+static void scene_out_of(const cu_unc_scene *sc, const cu_uncert *u, scene_out *o)
+{
+    memset(o, 0, sizeof *o);
+    o->slope = -1;
+    for (int i = 0; i < u->n; i++)
+        if (!strcmp(u->p[i].key, "cushion.top_sheet.funnel_slope"))
+            o->slope = i;
+    o->epi_rule = sc->robust_epistemic;
+    o->epi_pass = sc->epi_pass_set;
+    o->epi_fail = sc->epi_fail_set || sc->fail_x_set;
+    o->nodes = sc->epi_nodes;
+    o->nodes_failing = sc->epi_nodes_failing;
+    memcpy(o->fail_x, sc->epi_fail_set ? sc->epi_fail_x : sc->fail_x, sizeof o->fail_x);
+    memcpy(o->pass_x, sc->epi_pass_x, sizeof o->pass_x);
+    snprintf(o->reason, sizeof o->reason, "%s", sc->robust_reason);
+}
+
 static const char *write_case(const char *name, const char *block, const char *restrict_line)
 {
     static char path[2][1024];
@@ -360,7 +387,7 @@ TEST(uncert_results_identical_for_any_jobs)
 /* ---- calibrate -> certify ------------------------------------------------------------------ */
 
 static int certify_verdicts(const char *case_path, cu_verdict *nominal, cu_verdict *robust, cu_verdict *prob,
-                            int *n)
+                            int *n, scene_out *info)
 {
     cu_case *cs = calloc(1, sizeof *cs);
     cu_certification cert;
@@ -382,6 +409,8 @@ static int certify_verdicts(const char *case_path, cu_verdict *nominal, cu_verdi
         nominal[i] = cert.scenes[i].verdict;
         robust[i] = cs->uncert ? r->sc[i].robust : cert.scenes[i].verdict;
         prob[i] = cs->uncert ? r->sc[i].prob : cert.scenes[i].verdict;
+        if (info && cs->uncert)
+            scene_out_of(&r->sc[i], cs->uncert, &info[i]);
     }
     cu_unc_result_free(r);
     free(r);
@@ -472,8 +501,8 @@ TEST(uncert_calibrate_then_certify_round_trip)
 
     cu_verdict tn[8], tr[8], tp[8], cn[8], cr[8], cp[8];
     int nt = 0, nc = 0;
-    CHECK_INT(certify_verdicts(c_true, tn, tr, tp, &nt), CU_OK);
-    CHECK_INT(certify_verdicts(c_cal, cn, cr, cp, &nc), CU_OK);
+    CHECK_INT(certify_verdicts(c_true, tn, tr, tp, &nt, NULL), CU_OK);
+    CHECK_INT(certify_verdicts(c_cal, cn, cr, cp, &nc, NULL), CU_OK);
     CHECK_INT(nt, 3);
     CHECK_INT(nc, nt);
     int differs_from_uncalibrated = 0;
@@ -491,7 +520,7 @@ TEST(uncert_calibrate_then_certify_round_trip)
         write_text_file(c_nom, buf);
         cu_verdict un[8], ur[8], up[8];
         int nu = 0;
-        CHECK_INT(certify_verdicts(c_nom, un, ur, up, &nu), CU_OK);
+        CHECK_INT(certify_verdicts(c_nom, un, ur, up, &nu, NULL), CU_OK);
         for (int i = 0; i < nu && i < nt; i++)
             differs_from_uncalibrated += un[i] != tn[i];
     }
@@ -530,16 +559,30 @@ TEST(uncert_calibrate_then_certify_round_trip)
              cwd, tail);
     write_text_file(c_noisy, buf);
     int nn = 0;
-    CHECK_INT(certify_verdicts(c_noisy, cn, cr, cp, &nn), CU_OK);
+    scene_out info[8];
+    CHECK_INT(certify_verdicts(c_noisy, cn, cr, cp, &nn, info), CU_OK);
     CHECK_INT(nn, nt);
+    int open = 0;
     for (int i = 0; i < nn && i < nt; i++) {
         /* never a PASS the data cannot back: a scene that fails for the truth never passes */
         if (tn[i] != CU_VERDICT_PASS)
             CHECK(cr[i] != CU_VERDICT_PASS && cp[i] != CU_VERDICT_PASS);
-        /* and the robust verdict over the wide box is never better than the truth's */
-        if (tn[i] == CU_VERDICT_FAIL)
-            CHECK_INT(cr[i], CU_VERDICT_FAIL);
+        /* the calibrated exhaust scale is one value we do not know (epistemic): a robust FAIL must
+         * be one over the whole box (every epistemic value tried fails, none passes), and where the
+         * truth fails but the box also holds passing values the verdict is open, INCONCLUSIVE */
+        if (cr[i] == CU_VERDICT_FAIL) {
+            CHECK(info[i].epi_rule && !info[i].epi_pass);
+            CHECK(info[i].nodes > 0 && info[i].nodes_failing == info[i].nodes);
+        }
+        if (tn[i] == CU_VERDICT_FAIL && cr[i] != CU_VERDICT_FAIL) {
+            CHECK_INT(cr[i], CU_VERDICT_INCONCLUSIVE);
+            CHECK(info[i].epi_rule && info[i].epi_pass && info[i].epi_fail);
+            CHECK(strstr(info[i].reason, "cushion.exhaust_scale") != NULL);
+            open++;
+        }
     }
+    if (open)
+        printf("  note: %d scene(s) failing for the truth are INCONCLUSIVE over the noisy box\n", open);
 }
 
 /* ---- calibrate -> certify on records whose truth flips the verdict ---------------------------- */
@@ -589,7 +632,7 @@ static int synth_sp16_records(const char *dir, double slope, double force_noise_
 /* The SP 16 150 kg wall scene (about 1 cm of clearance at slope 1) certified in dir: with the
  * calibrated model when model is set, else with the cushion file at the given slope. */
 static int certify_wall(const char *dir, const char *name, int model, double slope, cu_verdict *nom,
-                        cu_verdict *rob, cu_verdict *prob)
+                        cu_verdict *rob, cu_verdict *prob, scene_out *info)
 {
     char cwd[900], path[1400], text[4096];
     if (!getcwd(cwd, sizeof cwd))
@@ -629,6 +672,8 @@ static int certify_wall(const char *dir, const char *name, int model, double slo
         *nom = cert.scenes[0].verdict;
         *rob = cs->uncert ? r->sc[0].robust : *nom;
         *prob = cs->uncert ? r->sc[0].prob : *nom;
+        if (info && cs->uncert)
+            scene_out_of(&r->sc[0], cs->uncert, info);
     }
     cu_unc_result_free(r);
     free(r);
@@ -676,14 +721,21 @@ TEST(uncert_calibration_flips_the_verdict_to_the_truths)
     if (!(fabs(v - 1.2) < 0.03 && se > 0 && se < 0.01))
         tst_fail(__FILE__, __LINE__, "calibrated slope %.5g +- %.3g, truth 1.2", v, se);
     cu_verdict dn, dr, dp, tn, tr, tp, cn, cr, cp;
-    if (certify_wall(dir, "default", 0, 1.0, &dn, &dr, &dp) || certify_wall(dir, "truth", 0, 1.2, &tn, &tr, &tp) ||
-        certify_wall(dir, "calibrated", 1, NAN, &cn, &cr, &cp))
+    scene_out info;
+    if (certify_wall(dir, "default", 0, 1.0, &dn, &dr, &dp, NULL) ||
+        certify_wall(dir, "truth", 0, 1.2, &tn, &tr, &tp, NULL) ||
+        certify_wall(dir, "calibrated", 1, NAN, &cn, &cr, &cp, &info))
         return;
     CHECK_INT(dn, CU_VERDICT_PASS);
     CHECK_INT(tn, CU_VERDICT_FAIL);   /* the verdict flips with the parameter ... */
     CHECK_INT(cn, tn);                /* ... and the calibrated model finds the truth's */
     CHECK_INT(cr, CU_VERDICT_FAIL);
     CHECK(cp != CU_VERDICT_PASS);
+    /* the calibrated slope is epistemic, so that FAIL is the epistemic rule's: good data put the
+     * whole box (1.2 +- a few hundredths) on the failing side */
+    CHECK(info.epi_rule);
+    CHECK(!info.epi_pass);
+    CHECK(info.nodes == 3 && info.nodes_failing == 3);
 }
 
 TEST(uncert_uninformative_records_leave_the_verdict_open)
@@ -708,9 +760,245 @@ TEST(uncert_uninformative_records_leave_the_verdict_open)
     if (!(se > 0.015))
         tst_fail(__FILE__, __LINE__, "noisy records: slope %.5g +- %.3g is not a wide interval", v, se);
     cu_verdict cn, cr, cp;
-    if (certify_wall(dir, "calibrated", 1, NAN, &cn, &cr, &cp))
+    scene_out info;
+    if (certify_wall(dir, "calibrated", 1, NAN, &cn, &cr, &cp, &info))
         return;
     CHECK_INT(cn, CU_VERDICT_PASS); /* at the fitted value */
-    CHECK(cr != CU_VERDICT_PASS);   /* over what the data allow */
+    /* over what the data allow: the slope is one value we do not know (epistemic, the joint
+     * estimate), its box holds slopes that pass and slopes that fail, so the data cannot decide --
+     * INCONCLUSIVE, not FAIL (docs/uncertainty.md, "Robust verdict") */
+    CHECK_INT(cr, CU_VERDICT_INCONCLUSIVE);
     CHECK(cp != CU_VERDICT_PASS);
+    /* ... and for that reason, not another (an inconclusive point, say): the epistemic rule decided,
+     * the reason names the slope, and a steeper slope fails where a flatter one passes */
+    CHECK(info.epi_rule);
+    CHECK(info.epi_pass && info.epi_fail);
+    CHECK(strstr(info.reason, "epistemic cushion.top_sheet.funnel_slope fails at") != NULL);
+    CHECK(strstr(info.reason, "the data cannot decide") != NULL);
+    CHECK(info.slope >= 0); /* the calibrated slope follows the block's parameter */
+    if (info.slope >= 0 && !(info.fail_x[info.slope] > info.pass_x[info.slope]))
+        tst_fail(__FILE__, __LINE__, "fails at slope %.4g, passes at %.4g: expected the steeper one to fail",
+                 info.fail_x[info.slope], info.pass_x[info.slope]);
+    CHECK(info.nodes_failing >= 1 && info.nodes_failing < info.nodes);
+}
+
+/* ---- nature: epistemic or variable ---------------------------------------------------------- */
+
+/* The SP 16 150 kg wall scene with the funnel slope uncertain on [lo, hi] (its nature as given,
+ * the cushion file's nominal slope the box's middle, so that the nominal lies in it) and a second
+ * parameter: extra (a block line) or a negligible variable one.  Cheap: one scene, 16 samples. */
+static int slope_case(const char *name, double lo, double hi, const char *nature, const char *extra, cu_verdict *nom,
+                      cu_verdict *rob, scene_out *info)
+{
+    char cwd[900], cushion[1400], path[1400], text[4096], buf[8192];
+    if (!getcwd(cwd, sizeof cwd))
+        return -1;
+    snprintf(cushion, sizeof cushion, "%s/epi-%s-cushion.yaml", tst_tmpdir(), name);
+    /* the pinned cushion with another nominal slope: the same file otherwise */
+    if (tst_run(buf, sizeof buf,
+                "sed 's/top_sheet: {funnel_slope: 1}/top_sheet: {funnel_slope: %.9g}/' "
+                "'%s/tests/data/sp16-geometric/cushion.yaml' > '%s' && grep -q 'funnel_slope: %.9g}' '%s'",
+                0.5 * (lo + hi), cwd, cushion, 0.5 * (lo + hi), cushion)) {
+        tst_fail(__FILE__, __LINE__, "cannot write %s: %s", cushion, buf);
+        return -1;
+    }
+    snprintf(path, sizeof path, "%s/epi-%s.yaml", tst_tmpdir(), name);
+    snprintf(text, sizeof text,
+             "certify:\n  name: %s\n  cushion: %s\n  standard: %s/standards/din14151-3.yaml\n  vents: {area: 0.5 m^2}\n"
+             "  solver: {method: auto, rtol: 1e-6}\n"
+             "  restrict: {masses: [150 kg], positions: [wall], impactors: [sphere]}\n"
+             "  uncertainty:\n    samples: 16\n    robust: {levels: 3, local_evaluations: 8}\n    parameters:\n"
+             "      - {key: cushion.top_sheet.funnel_slope, distribution: uniform, min: %.9g, max: %.9g, nature: %s, "
+             "provenance: assumed, reason: 'synthetic: the edge of the scene is known'}\n%s",
+             name, cushion, cwd, lo, hi, nature,
+             extra ? extra
+                   : "      - {key: cushion.bulkhead.discharge_coefficient, distribution: uniform, min: 0.5999, "
+                     "max: 0.6001, nature: variable, provenance: assumed, reason: 'a variable second parameter'}\n");
+    write_text_file(path, text);
+    cu_verdict p[8];
+    int n = 0;
+    if (certify_verdicts(path, nom, rob, p, &n, info) || n != 1) {
+        tst_fail(__FILE__, __LINE__, "%s: %d scenes", path, n);
+        return -1;
+    }
+    return 0;
+}
+
+TEST(uncert_epistemic_box_across_the_edge_is_inconclusive)
+{
+    /* Truth under control: the scene passes below an edge slope and fails above it (the geometric
+     * SP 16 cushion, 150 kg at the wall; monotone, checked in
+     * uncert_nominal_pass_robust_fail_and_pf_against_a_scan).  The edge found by bisection, then:
+     *   box across the edge, epistemic       -> INCONCLUSIVE (values that pass and values that fail)
+     *   the same box, variable               -> FAIL (every value occurs; one fails)
+     *   box wholly above the edge, epistemic -> FAIL (every value fails)
+     *   box wholly below the edge, epistemic -> PASS
+     *   below the edge, epistemic, with a variable jumper mass reaching a failing weight -> FAIL:
+     *     the variable parameter's failing values are met whatever the slope is. */
+    const char *path = write_case("edge", "", "restrict: {masses: [150 kg], positions: [wall], impactors: [sphere]}");
+    cu_case *cs = calloc(1, sizeof *cs);
+    cu_certification cert;
+    memset(&cert, 0, sizeof cert);
+    cu_error err;
+    cu_error_clear(&err);
+    cu_status st = cu_case_load(path, NULL, cs, &err);
+    if (!st)
+        st = cu_certify_prepare(cs, &cert, &err);
+    CHECK_INT(st, CU_OK);
+    if (st || cert.n_scenes != 1) {
+        cu_certification_free(&cert);
+        cu_case_free(cs);
+        free(cs);
+        return;
+    }
+    double a = 0.9, b = 1.1;
+    CHECK_INT(verdict_at_slope(&cert, a), CU_VERDICT_PASS);
+    CHECK_INT(verdict_at_slope(&cert, b), CU_VERDICT_FAIL);
+    for (int it = 0; it < 12; it++) {
+        double m = 0.5 * (a + b);
+        if (verdict_at_slope(&cert, m) == CU_VERDICT_PASS)
+            a = m;
+        else
+            b = m;
+    }
+    double edge = 0.5 * (a + b);
+    cu_certification_free(&cert);
+    cu_case_free(cs);
+    free(cs);
+    /* the cases' boxes stay 0.02 (~40 bisection widths) off the edge: clear of the doubtful band
+     * where the error bar decides */
+
+    cu_verdict nom, rob;
+    scene_out info;
+    /* across, epistemic */
+    if (!slope_case("across-epi", edge - 0.06, edge + 0.06, "epistemic", NULL, &nom, &rob, &info)) {
+        CHECK_INT(rob, CU_VERDICT_INCONCLUSIVE);
+        CHECK(info.epi_rule && info.epi_pass && info.epi_fail);
+        CHECK(strstr(info.reason, "epistemic cushion.top_sheet.funnel_slope fails at") != NULL);
+        if (!(info.pass_x[0] < edge && info.fail_x[0] > edge))
+            tst_fail(__FILE__, __LINE__, "edge %.4f: passes at %.4f, fails at %.4f", edge, info.pass_x[0],
+                     info.fail_x[0]);
+        CHECK(info.nodes == 3 && info.nodes_failing >= 1 && info.nodes_failing < 3);
+    }
+    /* across, variable: the strict rule */
+    if (!slope_case("across-var", edge - 0.06, edge + 0.06, "variable", NULL, &nom, &rob, &info)) {
+        CHECK_INT(rob, CU_VERDICT_FAIL);
+        CHECK(!info.epi_rule);
+        CHECK(strstr(info.reason, "a FAIL needs one") != NULL);
+    }
+    /* above the edge, epistemic: fails for every value */
+    if (!slope_case("above-epi", edge + 0.02, edge + 0.1, "epistemic", NULL, &nom, &rob, &info)) {
+        CHECK_INT(nom, CU_VERDICT_FAIL);
+        CHECK_INT(rob, CU_VERDICT_FAIL);
+        CHECK(info.epi_rule && !info.epi_pass);
+        CHECK(info.nodes == 3 && info.nodes_failing == 3);
+        CHECK(strstr(info.reason, "fails for every value of the epistemic cushion.top_sheet.funnel_slope") != NULL);
+    }
+    /* below the edge, epistemic: passes */
+    if (!slope_case("below-epi", edge - 0.1, edge - 0.02, "epistemic", NULL, &nom, &rob, &info)) {
+        CHECK_INT(nom, CU_VERDICT_PASS);
+        CHECK_INT(rob, CU_VERDICT_PASS);
+        CHECK(!info.epi_rule);
+    }
+    /* below the edge, epistemic, but a variable jumper mass up to 1.5 x 150 kg: at every slope some
+     * jumper fails (at 1.3 x the slope edge - 0.1 still passes: the heavy end must reach the
+     * ground for every slope), and the local search over the slope (the mass held at its worst)
+     * finds no pass */
+    if (!slope_case("below-epi-heavy", edge - 0.05, edge - 0.02, "epistemic",
+                    "      - {key: impactor.mass, relative: true, distribution: uniform, min: 0.95, max: 1.5, "
+                    "nature: variable, provenance: assumed, reason: 'a jumper heavier than the standard'}\n",
+                    &nom, &rob, &info)) {
+        CHECK_INT(rob, CU_VERDICT_FAIL);
+        if (rob != CU_VERDICT_FAIL)
+            tst_fail(__FILE__, __LINE__, "robust reason: %s", info.reason);
+        CHECK(info.epi_rule && !info.epi_pass);
+        CHECK(info.nodes == 3 && info.nodes_failing == 3);
+    }
+}
+
+TEST(uncert_bad_nature_is_an_input_error_with_position)
+{
+    /* in the loader: the position of the value and what was expected */
+    cu_uncert *u = calloc(1, sizeof *u);
+    cu_error err;
+    cu_error_clear(&err);
+    const char *y = "uncertainty:\n  parameters:\n"
+                    "    - {key: cushion.top_sheet.funnel_slope, distribution: uniform, min: 0.9, max: 1.1,\n"
+                    "       nature: unknowable, provenance: assumed, reason: r}\n";
+    CHECK_INT(load_block(y, u, &err), CU_EINPUT);
+    CHECK_INT(err.line, 4);
+    CHECK_INT(err.column, 16);
+    CHECK(strstr(err.message, "expected epistemic") != NULL && strstr(err.message, "or variable") != NULL);
+    CHECK(strstr(err.message, "unknowable") != NULL);
+    /* the two values, and the default */
+    const char *ok = "uncertainty:\n  parameters:\n"
+                     "    - {key: cushion.top_sheet.funnel_slope, distribution: uniform, min: 0.9, max: 1.1, "
+                     "nature: epistemic, provenance: assumed, reason: r}\n"
+                     "    - {key: cushion.vents.discharge_coefficient, distribution: uniform, min: 0.5, max: 0.7, "
+                     "nature: variable, provenance: assumed, reason: r}\n"
+                     "    - {key: scene.ground.friction, distribution: uniform, min: 0.2, max: 0.4, "
+                     "provenance: assumed, reason: r}\n";
+    CHECK_INT(load_block(ok, u, &err), CU_OK);
+    CHECK(u->n == 3 && u->p[0].epistemic == 1 && u->p[1].epistemic == 0 && u->p[2].epistemic == 0);
+    free(u);
+
+    /* from the command line: exit status 2, file:line:column: field '...nature': */
+    const char *path = write_case("bad-nature",
+                                  "  uncertainty:\n    parameters:\n"
+                                  "      - {key: cushion.top_sheet.funnel_slope, distribution: uniform, min: 0.9, "
+                                  "max: 1.1, nature: sometimes, provenance: assumed, reason: r}\n",
+                                  "restrict: {masses: [150 kg], positions: [wall], impactors: [sphere]}");
+    char buf[8192], want[1400], out[1200];
+    snprintf(out, sizeof out, "%s/bad-nature-out", tst_tmpdir());
+    int rc = tst_run(buf, sizeof buf, "'%s' certify '%s' --out '%s' 2>&1 >/dev/null", tst_cushion_bin(), path, out);
+    CHECK_INT(rc, 2);
+    /* the block is the case file's lines 8-10 (write_case); the value on line 10 */
+    snprintf(want, sizeof want, "%s:10:", path);
+    if (!strstr(buf, want))
+        tst_fail(__FILE__, __LINE__, "no '%s' in: %s", want, buf);
+    CHECK(strstr(buf, "nature': expected epistemic") != NULL);
+    CHECK(strstr(buf, "sometimes") != NULL);
+    CHECK(access(out, F_OK) != 0);
+}
+
+TEST(uncert_calibrated_parameters_nature_from_the_model_file)
+{
+    /* What model_ref.c builds from a calibration: the joint estimate of a parameter whose tests
+     * agree is one value we do not know (epistemic); a parameter whose tests disagree beyond their
+     * noise (calibrate --per-record, tests_disagree) carries the model form's spread, which each
+     * scene may meet: variable. */
+    cu_calibrated *cal = calloc(1, sizeof *cal);
+    cu_uncert *u = calloc(1, sizeof *u);
+    cu_error err;
+    cu_error_clear(&err);
+    snprintf(cal->case_name, sizeof cal->case_name, "synthetic");
+    cal->n = 2;
+    cal->n_data = 2;
+    cal->identifiable = 1;
+    cal->param[0] = CU_CAL_FUNNEL;
+    cal->value[0] = 1.2, cal->std_error[0] = 0.01, cal->lower[0] = 0.5, cal->upper[0] = 2.0;
+    cal->param[1] = CU_CAL_VENT_CD;
+    cal->value[1] = 0.6, cal->std_error[1] = 0.02, cal->lower[1] = 0.1, cal->upper[1] = 1.0;
+    cal->corr[0][0] = cal->corr[1][1] = 1.0;
+    cal->corr[0][1] = cal->corr[1][0] = 0.3;
+    cu_ynode none;
+    memset(&none, 0, sizeof none);
+    /* without tests_disagree: both epistemic, normal, correlated */
+    cu_uncert_defaults(u);
+    CHECK_INT(cu_model_ref_add_uncert(&none, cal, u, &err), CU_OK);
+    CHECK_INT(u->n, 2);
+    CHECK(u->p[0].epistemic == 1 && u->p[1].epistemic == 1);
+    CHECK(u->p[0].dist == CU_DIST_NORMAL && u->p[1].dist == CU_DIST_NORMAL);
+    /* the slope's tests disagree: variable, uniform on the hull; the other stays epistemic */
+    cal->tests_disagree[0] = 1;
+    cal->hull_low[0] = 1.1, cal->hull_high[0] = 1.3;
+    cu_uncert_defaults(u);
+    CHECK_INT(cu_model_ref_add_uncert(&none, cal, u, &err), CU_OK);
+    CHECK_INT(u->n, 2);
+    CHECK(u->p[0].epistemic == 0 && u->p[0].dist == CU_DIST_UNIFORM);
+    CHECK(u->p[1].epistemic == 1 && u->p[1].dist == CU_DIST_NORMAL);
+    CHECK(!strcmp(cu_uparam_nature_name(u->p[0].epistemic), "variable"));
+    CHECK(!strcmp(cu_uparam_nature_name(u->p[1].epistemic), "epistemic"));
+    free(u);
+    free(cal);
 }

@@ -7,7 +7,9 @@
  * cushion then takes the fitted values (cu_cal_apply, as the calibration applied them) and the
  * estimation error joins the uncertainty: each fitted parameter a normal distribution (mean the
  * fitted value, sd its standard error, truncated to the fit's bounds, provenance `calibrated`),
- * correlated as the fit's correlation matrix says.  exhaust_scale becomes the factor
+ * correlated as the fit's correlation matrix says, `nature: epistemic` (one value, unknown); a
+ * parameter whose tests disagree (`tests_disagree`) joins uniform on the hull, `variable` (the
+ * model form's spread, which every scene may meet).  exhaust_scale becomes the factor
  * `cushion.exhaust_scale` on the fitted cushion (mean 1, sd = standard error / value).
  * One loader for both verbs, so that a certification and a placard of one calibrated cushion
  * rest on the same model. */

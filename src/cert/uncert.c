@@ -101,6 +101,11 @@ const char *cu_uprov_name(cu_uprov p)
     return p == CU_UPROV_MEASURED ? "measured" : p == CU_UPROV_CALIBRATED ? "calibrated" : "assumed";
 }
 
+const char *cu_uparam_nature_name(int epistemic)
+{
+    return epistemic ? "epistemic" : "variable";
+}
+
 /* ---- distributions ---------------------------------------------------------------------- */
 
 /* CDF and inverse CDF of the untruncated distribution. */
@@ -273,7 +278,7 @@ double cu_sobol_first_order(const double *x, const double *y, size_t n, double *
 static cu_status read_param(const cu_ynode *it, const cu_scene *base, cu_uparam *p, cu_error *err)
 {
     static const char *const keys[] = {"key", "distribution", "min", "max", "mean", "sd", "relative",
-                                       "provenance", "reason", NULL};
+                                       "provenance", "reason", "nature", NULL};
     static const char *const dists[] = {"uniform", "normal", "lognormal", NULL};
     static const char *const provs[] = {"measured", "calibrated", "assumed", NULL};
     memset(p, 0, sizeof *p);
@@ -320,6 +325,23 @@ static cu_status read_param(const cu_ynode *it, const cu_scene *base, cu_uparam 
     cu_ynode rn = cu_ymap_find(it, "reason");
     if (!p->reason[0])
         return cu_ynode_error(&rn, err, "expected a reason: where the distribution comes from");
+    /* variable unless said otherwise: the strict rule (one failing value in the box is a FAIL) is
+     * the safe default; `epistemic` has to be claimed */
+    cu_ynode nn = cu_ymap_find(it, "nature");
+    p->epistemic = 0;
+    if (cu_ynode_present(&nn)) {
+        const char *t = cu_ynode_kind(&nn) == CU_YSCALAR ? cu_ynode_text(&nn) : NULL;
+        if (t && !strcmp(t, "epistemic"))
+            p->epistemic = 1;
+        else if (!t || strcmp(t, "variable")) {
+            char got[96];
+            cu_ynode_describe(&nn, got, sizeof got);
+            return cu_ynode_error(&nn, err,
+                                  "expected epistemic (one fixed value we do not know: the box is where it lies) or "
+                                  "variable (every value in the box occurs and must be safe), got %s",
+                                  got);
+        }
+    }
 
     cu_yrange phys = p->relative ? CU_RANGE(0.0, INFINITY, CU_MIN_EXCL)
                                  : CU_RANGE(sl->lo, sl->hi, sl->lo_excl ? CU_MIN_EXCL : 0);

@@ -7,7 +7,9 @@
  * distribution (uniform, normal, lognormal; normal and lognormal optionally truncated to
  * [min, max]), a provenance (measured, calibrated, assumed) with a reason, and may be correlated
  * with others through a Gaussian copula (the correlation is that of the underlying normal
- * scores).  A parameter whose value differs between the scenes of a matrix (the jumper's mass,
+ * scores), and a nature: `variable` (every value in the box occurs and must be safe; the default)
+ * or `epistemic` (one fixed value we do not know; the robust verdict is then INCONCLUSIVE, not
+ * FAIL, when the box holds values that pass and values that fail).  A parameter whose value differs between the scenes of a matrix (the jumper's mass,
  * the impact speed) is `relative: true`: its distribution is that of a factor on each scene's
  * own value (nominal 1).  Everything is SI inside.
  *
@@ -31,6 +33,8 @@ typedef enum { CU_UPROV_MEASURED = 0, CU_UPROV_CALIBRATED, CU_UPROV_ASSUMED } cu
 
 const char *cu_dist_kind_name(cu_dist_kind k);
 const char *cu_uprov_name(cu_uprov p);
+/* "epistemic" or "variable" (the `nature:` key and the results' "nature"). */
+const char *cu_uparam_nature_name(int epistemic);
 
 typedef struct {
     char key[96];           /* as written: "cushion.top_sheet.funnel_slope" */
@@ -43,6 +47,12 @@ typedef struct {
     int lo_given, hi_given; /* min/max written in the file (a physical bound of the key is not) */
     double nominal;         /* the value of the nominal case (cushion/scene file) */
     int relative;           /* the value is a factor on each scene's own value (nominal 1) */
+    /* `nature:` -- what the box means for the robust verdict (docs/uncertainty.md, "Robust verdict"):
+     * 0 variable (aleatory: every value in the box occurs -- friction on the day, manufacturing spread
+     * -- and each must be safe), 1 epistemic (one fixed value we do not know, e.g. a calibration's
+     * estimate: the box is where the truth lies, and a box that partly passes and partly fails
+     * cannot decide).  Default variable in the block; model_ref.c sets it for calibrated ones. */
+    int epistemic;
     cu_uprov prov;
     char reason[256];
     int line, column;       /* in the case file */
@@ -76,7 +86,8 @@ void cu_uncert_defaults(cu_uncert *u);
 
 /* Add a normal parameter (truncated to [lo, hi]) from a calibration: mean = the fitted value,
  * sd = its standard error; cushion.exhaust_scale is a factor on the scene as it is (its mean is
- * then the factor relative to the fitted cushion).  Then cu_uncert_set_correlation for each pair
+ * then the factor relative to the fitted cushion).  Both adders leave the parameter `variable`
+ * (epistemic = 0): the caller, who knows what the calibration says, sets u->p[u->n - 1].epistemic.  Then cu_uncert_set_correlation for each pair
  * and cu_uncert_finish to factor the correlation matrix. */
 cu_status cu_uncert_add_normal(cu_uncert *u, const char *key, double mean, double sd, double lo, double hi,
                                cu_uprov prov, const char *reason, cu_error *err);

@@ -122,6 +122,11 @@ static void note_point(cu_unc_scene *s, const cu_standard *std, const double *x,
     s->robust_evals++;
     s->robust_fail += o->verdict == CU_VERDICT_FAIL;
     s->robust_inconclusive += o->verdict == CU_VERDICT_INCONCLUSIVE;
+    if (o->verdict == CU_VERDICT_FAIL && !s->fail_x_set) {
+        /* the first failing point found, for the epistemic rule's reason when no grid node fails */
+        memcpy(s->fail_x, x, (size_t)n * sizeof(double));
+        s->fail_x_set = 1;
+    }
     for (int c = 0; c < s->n_crit; c++) {
         cu_unc_crit *k = &s->crit[c];
         double r = o->reserve[k->limit];
@@ -132,6 +137,16 @@ static void note_point(cu_unc_scene *s, const cu_standard *std, const double *x,
         }
     }
     (void)std;
+}
+
+/* The scene's reserve at a point: that of the criterion governing there (the smallest over the
+ * deciding criteria; -inf without a result).  > 0 for every criterion is what a PASS needs. */
+static double scene_reserve(const cu_unc_scene *s, const outcome *o)
+{
+    double r = INFINITY;
+    for (int c = 0; c < s->n_crit; c++)
+        r = fmin(r, o->reserve[s->crit[c].limit]);
+    return isnan(r) ? -INFINITY : r;
 }
 
 static double local_obj(const double *x, void *data, int *stop)
@@ -204,14 +219,177 @@ int cu_unc_local_search(const cu_uncert *u, const double *x0, int maxeval, cu_un
     return c.evals;
 }
 
-static void robust_search(evaluator *ev, cu_unc_scene *s)
+/* ---- the epistemic rule ------------------------------------------------------------------- */
+
+/* The grid seen as (epistemic node) x (variable node): parameter i of grid point g is at level
+ * (g / L^i) mod L; the epistemic node of g numbers the levels of the epistemic parameters alone
+ * (in the order of the block), so that every epistemic node holds the same L^(n - nE) points of
+ * the variable parameters. */
+static long epistemic_node(const cu_uncert *u, long g)
+{
+    long e = 0, w = 1;
+    for (int i = 0; i < u->n; i++) {
+        long lev = g % u->robust_levels;
+        g /= u->robust_levels;
+        if (u->p[i].epistemic) {
+            e += lev * w;
+            w *= u->robust_levels;
+        }
+    }
+    return e;
+}
+
+typedef struct {
+    evaluator *ev;
+    cu_unc_scene *out;
+    const cu_uncert *u;
+    double x[CU_UNC_MAX_PARAMS];   /* the full point: the variable parameters held at their worst node */
+    int idx[CU_UNC_MAX_PARAMS];    /* reduced parameter j is u->p[idx[j]] */
+    int ne;
+} epi_ctx;
+
+/* The local search over the epistemic parameters alone: maximise the scene's reserve (minimise
+ * its negative) and stop at the first passing point -- one epistemic value that passes is all an
+ * INCONCLUSIVE needs. */
+static double epi_obj(const double *xe, void *data, int *stop)
+{
+    epi_ctx *c = data;
+    double x[CU_UNC_MAX_PARAMS];
+    memcpy(x, c->x, sizeof x);
+    for (int j = 0; j < c->ne; j++)
+        x[c->idx[j]] = xe[j];
+    outcome o;
+    evaluate(c->ev, x, &o);
+    note_point(c->out, c->ev->cert->cs->std, x, c->u->n, &o);
+    c->out->epi_local_evals++;
+    if (o.verdict == CU_VERDICT_PASS && !c->out->epi_pass_set) {
+        memcpy(c->out->epi_pass_x, x, sizeof x);
+        c->out->epi_pass_set = 1;
+        c->out->epi_pass_local = 1;
+        *stop = 1;
+    }
+    double r = scene_reserve(c->out, &o);
+    return isfinite(r) ? -r : 1e30; /* no result: the least favourable */
+}
+
+/* After the whole grid: which epistemic nodes fail (some variable node fails there) and which pass
+ * (every variable node passes); when every node fails, a local search over the epistemic
+ * parameters from the most favourable node, the variable ones held at their worst node there.
+ * gres/gver: the scene's reserve and verdict at every grid point. */
+static cu_status epistemic_analysis(evaluator *ev, cu_unc_scene *s, const double *gres, const cu_verdict *gver,
+                                    long total)
+{
+    const cu_uncert *u = ev->u;
+    long ne = 1;
+    for (int i = 0; i < u->n; i++)
+        if (u->p[i].epistemic)
+            ne *= u->robust_levels;
+    double *emin = malloc((size_t)ne * sizeof *emin);
+    long *eworst = malloc((size_t)ne * sizeof *eworst);
+    unsigned char *efail = calloc((size_t)ne, 1), *eother = calloc((size_t)ne, 1);
+    if (!emin || !eworst || !efail || !eother) {
+        free(emin), free(eworst), free(efail), free(eother);
+        return CU_ENOMEM;
+    }
+    for (long e = 0; e < ne; e++) {
+        emin[e] = INFINITY;
+        eworst[e] = -1;
+    }
+    for (long g = 0; g < total; g++) {
+        long e = epistemic_node(u, g);
+        efail[e] |= gver[g] == CU_VERDICT_FAIL;
+        eother[e] |= gver[g] != CU_VERDICT_PASS; /* fails or is inconclusive */
+        if (eworst[e] < 0 || gres[g] < emin[e]) {
+            emin[e] = gres[g];
+            eworst[e] = g;
+        }
+    }
+    /* the most favourable failing-free node (a passing value), the least favourable failing one,
+     * and the most favourable of all (the local search's start); ties by node order */
+    long pass = -1, clean = -1, fail = -1, best = -1;
+    s->epi_nodes = ne;
+    s->epi_nodes_failing = 0;
+    for (long e = 0; e < ne; e++) {
+        s->epi_nodes_failing += efail[e];
+        if (!eother[e] && (pass < 0 || emin[e] > emin[pass]))
+            pass = e;
+        if (!efail[e] && (clean < 0 || emin[e] > emin[clean]))
+            clean = e;
+        if (efail[e] && (fail < 0 || emin[e] < emin[fail]))
+            fail = e;
+        if (best < 0 || emin[e] > emin[best])
+            best = e;
+    }
+    double x[CU_UNC_MAX_PARAMS];
+    if (fail >= 0) {
+        cu_uncert_grid_point(u, eworst[fail], x);
+        memcpy(s->epi_fail_x, x, sizeof x);
+        s->epi_fail_set = 1;
+    }
+    if (pass >= 0 || clean >= 0) {
+        /* a node where no variable value fails: one that passes everywhere when there is one */
+        cu_uncert_grid_point(u, eworst[pass >= 0 ? pass : clean], x);
+        memcpy(s->epi_pass_x, x, sizeof x);
+        s->epi_pass_set = 1;
+        s->epi_pass_clean_only = pass < 0; /* no failure there, but some point inconclusive */
+    }
+    long start = eworst[best];
+    free(emin), free(eworst), free(efail), free(eother);
+    if (s->epi_nodes_failing < ne || u->robust_local_evals <= 0 || start < 0)
+        return CU_OK;
+
+    /* every epistemic node fails somewhere: is there an epistemic value between the nodes where
+     * the scene passes?  The reduced problem has the epistemic parameters alone. */
+    cu_uncert *ru = calloc(1, sizeof *ru);
+    if (!ru)
+        return CU_ENOMEM;
+    epi_ctx c = {.ev = ev, .out = s, .u = u};
+    cu_uncert_grid_point(u, start, c.x);
+    double x0[CU_UNC_MAX_PARAMS];
+    ru->robust_levels = u->robust_levels;
+    ru->robust_tail = u->robust_tail;
+    for (int i = 0; i < u->n; i++)
+        if (u->p[i].epistemic) {
+            ru->p[c.ne] = u->p[i];
+            x0[c.ne] = c.x[i];
+            c.idx[c.ne++] = i;
+        }
+    ru->n = c.ne;
+    cu_unc_local_search(ru, x0, u->robust_local_evals, epi_obj, &c);
+    free(ru);
+    return CU_OK;
+}
+
+static int has_epistemic(const cu_uncert *u)
+{
+    for (int i = 0; i < u->n; i++)
+        if (u->p[i].epistemic)
+            return 1;
+    return 0;
+}
+
+static cu_status robust_search(evaluator *ev, cu_unc_scene *s)
 {
     const cu_uncert *u = ev->u;
     int n = u->n, L = u->robust_levels;
+    /* With an epistemic parameter a failing point does not end the search: whether the scene
+     * fails for every value the epistemic parameters may have needs the whole grid (the cost
+     * rises only for a scene that fails somewhere; one that does not runs the whole grid anyway). */
+    int epi = has_epistemic(u);
     double x[CU_UNC_MAX_PARAMS];
     long total = 1;
     for (int i = 0; i < n; i++)
         total *= L;
+    double *gres = NULL;
+    cu_verdict *gver = NULL;
+    if (epi) {
+        gres = malloc((size_t)total * sizeof *gres);
+        gver = malloc((size_t)total * sizeof *gver);
+        if (!gres || !gver) {
+            free(gres), free(gver);
+            return CU_ENOMEM;
+        }
+    }
     /* the nominal point is part of the box and of the search; the certification has run it */
     for (int i = 0; i < n; i++)
         x[i] = u->p[i].nominal;
@@ -223,18 +401,21 @@ static void robust_search(evaluator *ev, cu_unc_scene *s)
         evaluate(ev, x, &o);
     }
     note_point(s, ev->cert->cs->std, x, n, &o);
-    /* A FAIL needs one point of the box that fails, and no later point can undo it: the search
-     * stops at the first (the worst reserves are then those found up to there). */
-    if (s->robust_fail > 0)
-        return;
-    for (long g = 0; g < total && s->robust_fail == 0; g++) {
+    /* Without an epistemic parameter a FAIL needs one point of the box that fails, and no later
+     * point can undo it: the search stops at the first (the worst reserves are then those found
+     * up to there). */
+    for (long g = 0; g < total && (epi || s->robust_fail == 0); g++) {
         cu_uncert_grid_point(u, g, x);
         evaluate(ev, x, &o);
         note_point(s, ev->cert->cs->std, x, n, &o);
+        if (epi) {
+            gres[g] = scene_reserve(s, &o);
+            gver[g] = o.verdict;
+        }
     }
-    if (u->robust_local_evals <= 0)
-        return;
-    for (int c = 0; c < s->n_crit && s->robust_fail == 0; c++) {
+    /* the local searches hunt for a failing point: once one is known they cannot change the
+     * verdict (without epistemic parameters) or the epistemic rule's grid condition (with them) */
+    for (int c = 0; u->robust_local_evals > 0 && c < s->n_crit && s->robust_fail == 0; c++) {
         cu_unc_crit *k = &s->crit[c];
         if (!isfinite(k->worst_reserve) && k->worst_reserve < 0)
             continue; /* already no result somewhere: the verdict cannot become better */
@@ -245,6 +426,14 @@ static void robust_search(evaluator *ev, cu_unc_scene *s)
         memcpy(x0, k->worst_x, sizeof x0); /* note_point moves worst_x while the search runs */
         cu_unc_local_search(u, x0, u->robust_local_evals, local_obj, &lc); /* note_point records each point */
     }
+    /* always with epistemic parameters: a Monte Carlo sample may still find a failing point, and
+     * the verdict then needs to know the grid's passing epistemic values (no simulation is run
+     * here unless every epistemic node fails, which needs a failing point) */
+    cu_status st = CU_OK;
+    if (epi)
+        st = epistemic_analysis(ev, s, gres, gver, total);
+    free(gres), free(gver);
+    return st;
 }
 
 /* ---- one scene ---------------------------------------------------------------------------- */
@@ -277,6 +466,67 @@ static int in_box(const cu_uncert *u, const double *x)
     return 1;
 }
 
+/* The epistemic parameters' values at point x, in the block's order: "1.53" for one, "(1.53, 0.6)"
+ * for several (the reason names the keys once). */
+static int epi_values(const cu_uncert *u, const double *x, char *buf, size_t size)
+{
+    int o = 0, m = 0;
+    for (int i = 0; i < u->n; i++)
+        m += u->p[i].epistemic;
+    if (m > 1)
+        o += snprintf(buf + o, size - (size_t)o, "(");
+    for (int i = 0, j = 0; i < u->n && o >= 0 && (size_t)o < size; i++)
+        if (u->p[i].epistemic)
+            o += snprintf(buf + o, size - (size_t)o, "%s%.4g", j++ ? ", " : "", x[i]);
+    if (m > 1 && o >= 0 && (size_t)o < size)
+        o += snprintf(buf + o, size - (size_t)o, ")");
+    return o;
+}
+
+/* The robust verdict of a scene with a failing point and epistemic parameters (the rule in
+ * uncert_run.h).  FAIL needs: every epistemic grid node fails and the local search found no
+ * passing epistemic value; anything else is INCONCLUSIVE with a failing and a passing value. */
+static void epistemic_verdict(const cu_uncert *u, cu_unc_scene *s)
+{
+    char keys[400] = "", fv[160] = "", pv[160] = "";
+    int m = 0;
+    for (int i = 0; i < u->n; i++)
+        if (u->p[i].epistemic) {
+            size_t l = strlen(keys);
+            snprintf(keys + l, sizeof keys - l, "%s%s", m++ ? ", " : "", u->p[i].key);
+        }
+    s->robust_epistemic = 1;
+    long points = s->robust_evals + s->nominal_reused + s->mc_fail_in_box;
+    if (!s->epi_pass_set) {
+        s->robust = CU_VERDICT_FAIL;
+        epi_values(u, s->epi_fail_set ? s->epi_fail_x : s->fail_x, fv, sizeof fv);
+        if (u->robust_local_evals > 0)
+            snprintf(s->robust_reason, sizeof s->robust_reason,
+                     "fails for every value of the epistemic %s tried: at each of its %ld grid values some point "
+                     "fails (worst at %s), and a local search over %s from the most favourable one found no passing "
+                     "point in %ld runs (%ld of %ld evaluated points fail)",
+                     keys, s->epi_nodes, fv, m > 1 ? "them" : "it", s->epi_local_evals, s->robust_fail, points);
+        else
+            snprintf(s->robust_reason, sizeof s->robust_reason,
+                     "fails for every value of the epistemic %s tried: at each of its %ld grid values some point "
+                     "fails (worst at %s; no local search: local_evaluations 0) (%ld of %ld evaluated points fail)",
+                     keys, s->epi_nodes, fv, s->robust_fail, points);
+        return;
+    }
+    s->robust = CU_VERDICT_INCONCLUSIVE;
+    epi_values(u, s->epi_fail_set ? s->epi_fail_x : s->fail_x, fv, sizeof fv);
+    epi_values(u, s->epi_pass_x, pv, sizeof pv);
+    const char *how = s->epi_pass_local ? " (found by the local search, the variable parameters at their worst grid "
+                                          "node)"
+                      : s->epi_pass_clean_only ? " (no point fails there, some are inconclusive)"
+                                               : " (every grid point of the variable parameters passes there)";
+    snprintf(s->robust_reason, sizeof s->robust_reason,
+             "the epistemic %s fails at %s, %s at %s%s: the data cannot decide (%ld of %ld evaluated points fail; "
+             "%ld of %ld epistemic grid values fail)",
+             keys, fv, s->epi_pass_clean_only ? "does not fail" : "passes", pv, how, s->robust_fail, points,
+             s->epi_nodes_failing, s->epi_nodes);
+}
+
 static cu_status run_one(evaluator *ev, cu_unc_scene *s)
 {
     const cu_uncert *u = ev->u;
@@ -298,7 +548,9 @@ static cu_status run_one(evaluator *ev, cu_unc_scene *s)
 
     /* robust */
     long e0 = ev->evals;
-    robust_search(ev, s);
+    cu_status rst = robust_search(ev, s);
+    if (rst)
+        return rst;
     s->robust_evals = ev->evals - e0; /* simulations; the reused nominal point is not one */
 
     /* sensitivity: one at a time at the 5 % and 95 % quantiles, and central differences */
@@ -445,7 +697,9 @@ static cu_status run_one(evaluator *ev, cu_unc_scene *s)
             wmin = s->crit[c].worst_reserve;
             s->governing = c;
         }
-    if (s->robust_fail > 0) {
+    if (s->robust_fail > 0 && has_epistemic(u)) {
+        epistemic_verdict(u, s);
+    } else if (s->robust_fail > 0) {
         s->robust = CU_VERDICT_FAIL;
         snprintf(s->robust_reason, sizeof s->robust_reason,
                  "%ld of %ld evaluated parameter points in the box fail%s (the search stops at the first failing "
@@ -653,6 +907,7 @@ void cu_unc_params_json(cu_json *j, const cu_uncert *u)
         cu_json_kv_real(j, "box_min", lo);
         cu_json_kv_real(j, "box_max", hi);
         cu_json_kv_string(j, "provenance", cu_uprov_name(p->prov));
+        cu_json_kv_string(j, "nature", cu_uparam_nature_name(p->epistemic));
         cu_json_kv_string(j, "reason", p->reason);
         cu_json_end_object(j);
     }
@@ -691,6 +946,21 @@ void cu_unc_result_json(cu_json *j, const cu_unc_result *r, const cu_certificati
         cu_json_kv_string(j, "nominal_verdict", cu_verdict_name(sc->nominal));
         cu_json_kv_string(j, "robust_verdict", cu_verdict_name(sc->robust));
         cu_json_kv_string(j, "robust_reason", sc->robust_reason);
+        /* whether the FAIL / INCONCLUSIVE is the epistemic rule's, with the values it rests on */
+        cu_json_kv_bool(j, "robust_epistemic_rule", sc->robust_epistemic);
+        if (sc->robust_epistemic) {
+            if (sc->epi_fail_set || sc->fail_x_set)
+                num_array(j, "epistemic_failing_point", sc->epi_fail_set ? sc->epi_fail_x : sc->fail_x, u->n);
+            else
+                cu_json_kv_null(j, "epistemic_failing_point");
+            if (sc->epi_pass_set)
+                num_array(j, "epistemic_passing_point", sc->epi_pass_x, u->n);
+            else
+                cu_json_kv_null(j, "epistemic_passing_point");
+            cu_json_kv_int(j, "epistemic_grid_values", sc->epi_nodes);
+            cu_json_kv_int(j, "epistemic_grid_values_failing", sc->epi_nodes_failing);
+            cu_json_kv_int(j, "epistemic_local_simulations", sc->epi_local_evals);
+        }
         cu_json_kv_string(j, "probabilistic_verdict", cu_verdict_name(sc->prob));
         cu_json_kv_string(j, "probabilistic_reason", sc->prob_reason);
         cu_json_kv_real(j, "failure_probability", sc->pf);
@@ -757,9 +1027,12 @@ void cu_unc_print_table(FILE *fp, const cu_unc_result *r, const cu_certification
 {
     const cu_uncert *u = r->u;
     const cu_standard *std = cert->cs->std;
-    fprintf(fp, "\nuncertainty: %d parameter%s, box of %d levels + local search, %ld Monte Carlo samples per scene, "
-                "target P(fail) < %.3g at %.0f %% confidence\n",
-            u->n, u->n == 1 ? "" : "s", u->robust_levels, u->samples, u->target_pf, 100.0 * u->confidence);
+    int ne = 0;
+    for (int i = 0; i < u->n; i++)
+        ne += u->p[i].epistemic;
+    fprintf(fp, "\nuncertainty: %d parameter%s (%d epistemic), box of %d levels + local search, %ld Monte Carlo samples "
+                "per scene, target P(fail) < %.3g at %.0f %% confidence\n",
+            u->n, u->n == 1 ? "" : "s", ne, u->robust_levels, u->samples, u->target_pf, 100.0 * u->confidence);
     fprintf(fp, "   #  scene                               nominal       robust        P(fail) upper   prob.         "
                 "governing (worst reserve at)\n");
     for (size_t s = 0; s < r->n; s++) {
@@ -780,6 +1053,11 @@ void cu_unc_print_table(FILE *fp, const cu_unc_result *r, const cu_certification
                 cu_verdict_name(sc->prob),
                 worst);
     }
+    /* a verdict the epistemic rule decided says why: FAIL and INCONCLUSIVE differ in what to do next */
+    for (size_t s = 0; s < r->n; s++)
+        if (r->sc[s].robust_epistemic)
+            fprintf(fp, "  robust %s for %s: %s\n", cu_verdict_name(r->sc[s].robust), cert->scenes[r->sc[s].scene].id,
+                    r->sc[s].robust_reason);
     fprintf(fp, "over the uncertainty: robust %s, probabilistic %s (%ld simulations, %.2f s wall)\n",
             cu_verdict_name(r->robust), cu_verdict_name(r->prob), r->sims, r->wall_s);
 }

@@ -5,11 +5,18 @@
  *   robust         the worst case of every deciding criterion over the parameter box, searched
  *                  as adapt searches its (m, v) box: a full grid of `levels` per parameter, then
  *                  a bounded local minimisation of the criterion's reserve (NLopt) from the grid's
- *                  worst point.  PASS only when every evaluated point passes; FAIL when one fails;
- *                  INCONCLUSIVE otherwise.  A Monte Carlo sample inside the box that does not pass
- *                  overrules a robust PASS (the sampler that finds the worse case wins).  The
- *                  search stops at the first failing point (a FAIL needs one); the nominal point
- *                  is the certification's own run when the block's nominal values are the scene's.
+ *                  worst point.  PASS only when every evaluated point passes; FAIL when one fails
+ *                  and no parameter is epistemic; INCONCLUSIVE otherwise.  With epistemic
+ *                  parameters (one fixed value we do not know) a failing point is a FAIL only when
+ *                  the scene fails at every epistemic grid node (for some node of the variable
+ *                  ones) and a local search over the epistemic parameters from the most favourable
+ *                  node finds no passing point, else INCONCLUSIVE (the box holds values that pass
+ *                  and values that fail: the data cannot decide).  A Monte Carlo sample inside the
+ *                  box that does not pass overrules a robust PASS (the sampler that finds the worse
+ *                  case wins).  Without epistemic parameters the search stops at the first failing
+ *                  point (a FAIL needs one); with them the whole grid is evaluated.  The nominal
+ *                  point is the certification's own run when the block's nominal values are the
+ *                  scene's.
  *   probabilistic  P(the scene does not pass) by plain Monte Carlo over the distributions, with
  *                  an exact Clopper-Pearson interval; a sample that is INCONCLUSIVE counts as a
  *                  failure.  When the robust verdict is PASS the mass outside the box bounds
@@ -69,7 +76,20 @@ typedef struct {
     int governing;                   /* index into crit of the criterion with the smallest worst reserve */
     int n_crit;
     cu_unc_crit crit[CU_STD_MAX_LIMITS];
-    char robust_reason[256], prob_reason[256];
+    /* the epistemic rule (docs/uncertainty.md, "Robust verdict"): with an epistemic parameter a
+     * failing point is a FAIL only when every epistemic grid node fails for some node of the
+     * variable parameters and a local search over the epistemic parameters from the most
+     * favourable node finds no passing point; otherwise INCONCLUSIVE */
+    int robust_epistemic;            /* the robust FAIL / INCONCLUSIVE was decided by that rule */
+    long epi_nodes, epi_nodes_failing; /* epistemic grid nodes, and those where some point fails */
+    long epi_local_evals;            /* the local search over the epistemic parameters */
+    int epi_fail_set, epi_pass_set;  /* a failing / passing epistemic value was found */
+    int epi_pass_local;              /* the passing value is the local search's (variable ones at their worst node) */
+    int epi_pass_clean_only;         /* at the passing value no point fails but some are inconclusive */
+    double epi_fail_x[CU_UNC_MAX_PARAMS], epi_pass_x[CU_UNC_MAX_PARAMS]; /* whole points */
+    int fail_x_set;                  /* the first failing point found anywhere (grid, local, Monte Carlo) */
+    double fail_x[CU_UNC_MAX_PARAMS];
+    char robust_reason[768], prob_reason[256];
     double cpu_s;
 } cu_unc_scene;
 
