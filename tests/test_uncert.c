@@ -780,6 +780,7 @@ TEST(uncert_uninformative_records_leave_the_verdict_open)
         tst_fail(__FILE__, __LINE__, "fails at slope %.4g, passes at %.4g: expected the steeper one to fail",
                  info.fail_x[info.slope], info.pass_x[info.slope]);
     CHECK(info.nodes_failing >= 1 && info.nodes_failing < info.nodes);
+    printf("  note: slope %.4g +- %.3g; probabilistic %s; robust: %s\n", v, se, cu_verdict_name(cp), info.reason);
 }
 
 /* ---- nature: epistemic or variable ---------------------------------------------------------- */

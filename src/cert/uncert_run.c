@@ -520,11 +520,16 @@ static void epistemic_verdict(const cu_uncert *u, cu_unc_scene *s)
                                           "node)"
                       : s->epi_pass_clean_only ? " (no point fails there, some are inconclusive)"
                                                : " (every grid point of the variable parameters passes there)";
+    /* a calibrated value is decided by better data; an assumed or measured one by knowing it better */
+    int from_data = 1;
+    for (int i = 0; i < u->n; i++)
+        from_data &= !u->p[i].epistemic || u->p[i].prov == CU_UPROV_CALIBRATED;
     snprintf(s->robust_reason, sizeof s->robust_reason,
-             "the epistemic %s fails at %s, %s at %s%s: the data cannot decide (%ld of %ld evaluated points fail; "
-             "%ld of %ld epistemic grid values fail)",
-             keys, fv, s->epi_pass_clean_only ? "does not fail" : "passes", pv, how, s->robust_fail, points,
-             s->epi_nodes_failing, s->epi_nodes);
+             "the epistemic %s fails at %s, %s at %s%s: %s (%ld of %ld evaluated points fail; %ld of %ld epistemic "
+             "grid values fail)",
+             keys, fv, s->epi_pass_clean_only ? "does not fail" : "passes", pv, how,
+             from_data ? "the data cannot decide" : "what is known cannot decide (a measurement would)",
+             s->robust_fail, points, s->epi_nodes_failing, s->epi_nodes);
 }
 
 static cu_status run_one(evaluator *ev, cu_unc_scene *s)

@@ -28,7 +28,7 @@ static cu_status params_table(cu_rp *r, const cu_jval *params, cu_error *err)
         const cu_jval *p = cu_jv_item(params, i);
         const char *key = cu_jv_get_string(p, "key"), *dist = cu_jv_get_string(p, "distribution"),
                    *unit = cu_jv_get_string(p, "unit"), *prov = cu_jv_get_string(p, "provenance"),
-                   *why = cu_jv_get_string(p, "reason");
+                   *why = cu_jv_get_string(p, "reason"), *nat = cu_jv_get_string(p, "nature");
         char a[32], b[32], lo[32], hi[32], d[160];
         const char *u = unit && *unit ? cu_rp_unit(r, unit) : "";
         if (dist && !strcmp(dist, "uniform"))
@@ -45,7 +45,9 @@ static cu_status params_table(cu_rp *r, const cu_jval *params, cu_error *err)
             (st = cu_table_setf(t, row, 2, err, "%s-%s %s",
                                 cu_rp_num(lo, sizeof lo, cu_jv_get_number(p, "box_min"), 4),
                                 cu_rp_num(hi, sizeof hi, cu_jv_get_number(p, "box_max"), 4), u)) ||
-            (st = cu_table_set(t, row, 3, prov ? prov : "not stated", err)) ||
+            /* the nature decides how a partly failing box reads (epistemic: INCONCLUSIVE); results
+             * of an older version have none: every parameter was variable then */
+            (st = cu_table_setf(t, row, 3, err, "%s, %s", prov ? prov : "not stated", nat ? nat : "variable")) ||
             (st = cu_table_set(t, row, 4, why ? why : "", err)))
             return st;
         if (prov && !strcmp(prov, "assumed") && (st = cu_table_bold(t, row, 3, 1, err)))
@@ -226,13 +228,27 @@ cu_status cu_rp_uncertainty(cu_rp *r, const cu_ynode *sec, const char *title, in
                          "<b>robust</b> verdict is %s (the worst case over the box, searched on a grid of %ld levels "
                          "per input and by a local search from the grid's worst point) and the <b>probabilistic</b> "
                          "verdict is %s (P(fail) by Monte Carlo, %ld samples per scene, exact Clopper-Pearson "
-                         "bounds, target %s). The verdict a user acts on is PASS only when all three pass; "
-                         "method: docs/uncertainty.md.",
+                         "bounds, target %s). The verdict a user acts on is PASS only when all three pass. A "
+                         "<i>variable</i> input takes every value of its box, and one failing value is a robust "
+                         "FAIL; an <i>epistemic</i> input is one fixed value we do not know: a box holding values "
+                         "that pass and values that fail is robust INCONCLUSIVE (knowing the value decides), and "
+                         "FAIL only when every value tried fails; over it P(fail) is a degree of belief, not a "
+                         "frequency. Method: docs/uncertainty.md.",
                          rv ? rv : "?", (long)cu_jv_get_number(u, "robust_levels"), pv ? pv : "?",
                          (long)cu_jv_get_number(u, "samples_per_scene"),
                          cu_rp_num(tgt, sizeof tgt, cu_jv_get_number(u, "target_failure_probability"), 3))) ||
         (st = params_table(r, params, err)) || (st = verdict_table(r, scenes, err)))
         return st;
+    /* a robust verdict of the epistemic rule says which values pass and which fail: what to find out */
+    for (size_t i = 0; i < cu_jv_size(scenes); i++) {
+        const cu_jval *sc = cu_jv_item(scenes, i);
+        const char *id = cu_jv_get_string(sc, "id"), *why = cu_jv_get_string(sc, "robust_reason"),
+                   *v = cu_rp_verdict_word(cu_jv_get_string(sc, "robust_verdict"));
+        if (cu_jv_bool(cu_jv_get(sc, "robust_epistemic_rule"), 0) && why &&
+            (st = cu_rp_para(r, err, "<b>%s</b>, robust %s: %s.", cu_rp_esc(r, id ? id : "?"), v ? v : "?",
+                             cu_rp_esc(r, why))))
+            return st;
+    }
     const cu_jval *c = NULL, *s = governing(scenes, &c);
     if (s && c) {
         if ((st = cu_pdfdoc_heading(r->doc, 2, "What moves the governing criterion", err)) ||
