@@ -239,6 +239,29 @@ static long epistemic_node(const cu_uncert *u, long g)
     return e;
 }
 
+/* The epistemic node whose values point x has (every epistemic parameter at one of its levels, to
+ * rounding: the local search maps [0, 1] back to the box, so its end is lo + (hi - lo), not always
+ * hi to the last bit), or -1.  A failing point off the grid that sits on a node's epistemic
+ * values makes that node fail: it is one of the node's variable values. */
+static long node_of(const cu_uncert *u, const double *x)
+{
+    long e = 0, w = 1;
+    int L = u->robust_levels;
+    for (int i = 0; i < u->n; i++) {
+        if (!u->p[i].epistemic)
+            continue;
+        double lo, hi;
+        cu_uparam_box(u, i, &lo, &hi);
+        double t = (x[i] - lo) / (hi - lo) * (double)(L - 1);
+        long j = lround(t);
+        if (!(fabs(t - (double)j) <= 1e-9) || j < 0 || j >= L)
+            return -1;
+        e += j * w;
+        w *= L;
+    }
+    return e;
+}
+
 typedef struct {
     evaluator *ev;
     cu_unc_scene *out;
@@ -285,16 +308,18 @@ static cu_status epistemic_analysis(evaluator *ev, cu_unc_scene *s, const double
         if (u->p[i].epistemic)
             ne *= u->robust_levels;
     double *emin = malloc((size_t)ne * sizeof *emin);
-    long *eworst = malloc((size_t)ne * sizeof *eworst);
+    long *eworst = malloc((size_t)ne * sizeof *eworst), *efailg = malloc((size_t)ne * sizeof *efailg);
     unsigned char *efail = calloc((size_t)ne, 1), *eother = calloc((size_t)ne, 1);
-    if (!emin || !eworst || !efail || !eother) {
-        free(emin), free(eworst), free(efail), free(eother);
+    if (!emin || !eworst || !efailg || !efail || !eother) {
+        free(emin), free(eworst), free(efailg), free(efail), free(eother);
         return CU_ENOMEM;
     }
     for (long e = 0; e < ne; e++) {
         emin[e] = INFINITY;
-        eworst[e] = -1;
+        eworst[e] = efailg[e] = -1;
     }
+    /* per node: the smallest reserve and where (the variable parameters' worst node there), and
+     * the worst failing point (the smallest reserve can be an inconclusive run without a result) */
     for (long g = 0; g < total; g++) {
         long e = epistemic_node(u, g);
         efail[e] |= gver[g] == CU_VERDICT_FAIL;
@@ -303,6 +328,16 @@ static cu_status epistemic_analysis(evaluator *ev, cu_unc_scene *s, const double
             emin[e] = gres[g];
             eworst[e] = g;
         }
+        if (gver[g] == CU_VERDICT_FAIL && (efailg[e] < 0 || gres[g] < gres[efailg[e]]))
+            efailg[e] = g;
+    }
+    /* the per-criterion local searches run only while no point fails, so at most one failing
+     * point lies off the grid here (fail_x); on a node's epistemic values (a box end, typically)
+     * it is a failing variable value of that node */
+    long off = s->fail_x_set ? node_of(u, s->fail_x) : -1;
+    if (off >= 0) {
+        efail[off] = eother[off] = 1;
+        emin[off] = -INFINITY; /* it fails: nothing is less favourable */
     }
     /* the most favourable failing-free node (a passing value), the least favourable failing one,
      * and the most favourable of all (the local search's start); ties by node order */
@@ -322,7 +357,10 @@ static cu_status epistemic_analysis(evaluator *ev, cu_unc_scene *s, const double
     }
     double x[CU_UNC_MAX_PARAMS];
     if (fail >= 0) {
-        cu_uncert_grid_point(u, eworst[fail], x);
+        if (efailg[fail] < 0) /* the node's failing point is the off-grid one */
+            memcpy(x, s->fail_x, sizeof x);
+        else
+            cu_uncert_grid_point(u, efailg[fail], x);
         memcpy(s->epi_fail_x, x, sizeof x);
         s->epi_fail_set = 1;
     }
@@ -334,7 +372,7 @@ static cu_status epistemic_analysis(evaluator *ev, cu_unc_scene *s, const double
         s->epi_pass_clean_only = pass < 0; /* no failure there, but some point inconclusive */
     }
     long start = eworst[best];
-    free(emin), free(eworst), free(efail), free(eother);
+    free(emin), free(eworst), free(efailg), free(efail), free(eother);
     if (s->epi_nodes_failing < ne || u->robust_local_evals <= 0 || start < 0)
         return CU_OK;
 
