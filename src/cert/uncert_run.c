@@ -540,15 +540,16 @@ static void epistemic_verdict(const cu_uncert *u, cu_unc_scene *s)
         epi_values(u, s->epi_fail_set ? s->epi_fail_x : s->fail_x, fv, sizeof fv);
         if (u->robust_local_evals > 0)
             snprintf(s->robust_reason, sizeof s->robust_reason,
-                     "fails for every value of the epistemic %s tried: at each of its %ld grid values some point "
+                     "fails for every value of the epistemic %s tried: at each of %s %ld grid values some point "
                      "fails (worst at %s), and a local search over %s from the most favourable one found no passing "
                      "point in %ld runs (%ld of %ld evaluated points fail)",
-                     keys, s->epi_nodes, fv, m > 1 ? "them" : "it", s->epi_local_evals, s->robust_fail, points);
+                     keys, m > 1 ? "their" : "its", s->epi_nodes, fv, m > 1 ? "them" : "it", s->epi_local_evals,
+                     s->robust_fail, points);
         else
             snprintf(s->robust_reason, sizeof s->robust_reason,
-                     "fails for every value of the epistemic %s tried: at each of its %ld grid values some point "
+                     "fails for every value of the epistemic %s tried: at each of %s %ld grid values some point "
                      "fails (worst at %s; no local search: local_evaluations 0) (%ld of %ld evaluated points fail)",
-                     keys, s->epi_nodes, fv, s->robust_fail, points);
+                     keys, m > 1 ? "their" : "its", s->epi_nodes, fv, s->robust_fail, points);
         return;
     }
     s->robust = CU_VERDICT_INCONCLUSIVE;
@@ -563,9 +564,10 @@ static void epistemic_verdict(const cu_uncert *u, cu_unc_scene *s)
     for (int i = 0; i < u->n; i++)
         from_data &= !u->p[i].epistemic || u->p[i].prov == CU_UPROV_CALIBRATED;
     snprintf(s->robust_reason, sizeof s->robust_reason,
-             "the epistemic %s fails at %s, %s at %s%s: %s (%ld of %ld evaluated points fail; %ld of %ld epistemic "
+             "the epistemic %s %s at %s, %s at %s%s: %s (%ld of %ld evaluated points fail; %ld of %ld epistemic "
              "grid values fail)",
-             keys, fv, s->epi_pass_clean_only ? "does not fail" : "passes", pv, how,
+             keys, m > 1 ? "fail" : "fails", fv,
+             s->epi_pass_clean_only ? (m > 1 ? "do not fail" : "does not fail") : (m > 1 ? "pass" : "passes"), pv, how,
              from_data ? "the data cannot decide" : "what is known cannot decide (a measurement would)",
              s->robust_fail, points, s->epi_nodes_failing, s->epi_nodes);
 }
