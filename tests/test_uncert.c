@@ -1003,3 +1003,30 @@ TEST(uncert_calibrated_parameters_nature_from_the_model_file)
     free(u);
     free(cal);
 }
+
+TEST(uncert_epistemic_results_identical_for_any_jobs)
+{
+    /* The epistemic rule's whole grid and its local search run inside a scene's task, so the
+     * results stay byte-identical for any --jobs; two scenes, one of which the rule decides (the
+     * 150 kg sphere at the wall passes below a slope of about 1.01 and fails above). */
+    const char *path = write_case("jobs-epi",
+                                  "  uncertainty:\n    samples: 16\n    seed: 3\n    robust: {levels: 3, local_evaluations: 4}\n"
+                                  "    parameters:\n"
+                                  "      - {key: cushion.top_sheet.funnel_slope, distribution: uniform, min: 0.95, max: 1.07, "
+                                  "nature: epistemic, provenance: assumed, reason: 'across the edge'}\n"
+                                  "      - {key: cushion.leakage.effective_area, distribution: uniform, min: 0.0099 m^2, "
+                                  "max: 0.0101 m^2, nature: variable, provenance: assumed, reason: 'a variable one'}\n",
+                                  "restrict: {masses: [150 kg], positions: [wall], impactors: [sphere, plate]}");
+    char d1[1200], d2[1200], buf[8192];
+    snprintf(d1, sizeof d1, "%s/unc-epi-j1", tst_tmpdir());
+    snprintf(d2, sizeof d2, "%s/unc-epi-j2", tst_tmpdir());
+    int rc1 = tst_run(buf, sizeof buf, "'%s' certify '%s' --jobs 1 --out '%s'", tst_cushion_bin(), path, d1);
+    CHECK_INT(rc1, 1); /* not PASS over the uncertainty */
+    CHECK(strstr(buf, "robust INCONCLUSIVE for 150kg-16m-wall-sphere: the epistemic cushion.top_sheet.funnel_slope") !=
+          NULL);
+    int rc2 = tst_run(buf, sizeof buf, "'%s' certify '%s' --jobs 2 --out '%s'", tst_cushion_bin(), path, d2);
+    CHECK_INT(rc2, rc1);
+    CHECK_INT(tst_run(buf, sizeof buf, "cmp '%s/results.json' '%s/results.json'", d1, d2), 0);
+    CHECK_INT(tst_run(buf, sizeof buf, "grep -q '\"robust_epistemic_rule\": true' '%s/results.json'", d1), 0);
+    CHECK_INT(tst_run(buf, sizeof buf, "grep -q '\"nature\": \"epistemic\"' '%s/results.json'", d1), 0);
+}
