@@ -20,7 +20,7 @@ static cu_status params_table(cu_rp *r, const cu_jval *params, cu_error *err)
     if ((st = cu_table_column(t, 0, "Input", 2.2, CU_ALIGN_LEFT, 0, err)) ||
         (st = cu_table_column(t, 1, "Distribution", 1.7, CU_ALIGN_LEFT, 0, err)) ||
         (st = cu_table_column(t, 2, "Box (robust)", 1.3, CU_ALIGN_LEFT, 0, err)) ||
-        (st = cu_table_column(t, 3, "Provenance", 0.8, CU_ALIGN_LEFT, 0, err)) ||
+        (st = cu_table_column(t, 3, "Provenance, nature", 0.8, CU_ALIGN_LEFT, 0, err)) ||
         (st = cu_table_column(t, 4, "Reason", 3.0, CU_ALIGN_LEFT, 0, err)))
         return st;
     cu_table_font_size(t, 7.4);
