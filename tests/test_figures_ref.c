@@ -36,18 +36,23 @@
  * tail, regula falsi on the energy excess) and the record's RK4 steps capped at the tail's step:
  * two figures moved, the stability margin of tests/extreme/edge-impact.yaml by 1.9e-7 and of
  * horizontal-slope.yaml by 5.1e-7 relative -- both within the search's resolution (lambda to
- * 1e-6), every other figure within 1e-12.  It is a regression check, not a statement of truth: when a change is meant to move figures (a model
+ * 1e-6), every other figure within 1e-12.  Once more (same day) when the search took the factor-1
+ * run's energy excess as its first interpolation point, and with two new figures, the load
+ * factor and the tilt margin: since then the load factor and a margin set by it are compared to
+ * the search's resolution, not to 1e-9 (see figures()).  It is a regression check, not a statement of truth: when a change is meant to move figures (a model
  * fix), re-record it in that commit and say so.
  *
  * Values whose scale is not their own (a time near 0, a margin crossing 0) are compared to
  * 1e-9 of a scale: max(|ref|, scale of the quantity). */
 #include <dirent.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "config.h"
 #include "simulate.h"
+#include "tipover.h"
 #include "tst.h"
 
 #define REF_FILE "tests/data/figures_ref.txt"
@@ -57,6 +62,7 @@ typedef struct {
     char key[48];
     double v;
     double scale; /* absolute floor of the comparison */
+    double rel;   /* relative tolerance: 1e-9, or a search's own resolution */
 } fig;
 
 static int add(fig *f, int n, const char *key, double v, double scale)
@@ -66,6 +72,7 @@ static int add(fig *f, int n, const char *key, double v, double scale)
     snprintf(f[n].key, sizeof f[n].key, "%s", key);
     f[n].v = v;
     f[n].scale = scale;
+    f[n].rel = 1e-9;
     return n + 1;
 }
 
@@ -104,7 +111,17 @@ static int figures(const cu_sim_result *r, fig *f)
         n = add(f, n, k, r->peak_pressure_Pa[i], 1.0);
     }
     n = add(f, n, "tip_applicable", r->tip.applicable, 1.0);
+    /* The margin is min(1 - 1/lambda*, tilt margin), and lambda* is found by a search to a
+     * relative CU_TIP_LAMBDA_RTOL: any value in its last bracket is right, so the load factor and
+     * a margin set by it are compared to that resolution (twice it: 1 - 1/lambda moves by
+     * dlambda / lambda^2); the tilt margin, an integration's result, to 1e-9. */
+    double lam = r->tip.load_factor, lrel = 2.0 * CU_TIP_LAMBDA_RTOL;
     n = add(f, n, "tip_min_margin", r->tip.min_margin, 1e-3);
+    if (isfinite(lam) && lam > 0 && fabs(r->tip.min_margin - (1.0 - 1.0 / lam)) < 1e-12)
+        f[n - 1].rel = lrel / fmin(lam, 1.0) / fmax(fabs(r->tip.min_margin), 1e-3);
+    n = add(f, n, "tip_load_factor", isfinite(lam) ? lam : 1e300, 1.0);
+    f[n - 1].rel = lrel;
+    n = add(f, n, "tip_tilt_margin", r->tip.tilt_margin, 1e-3);
     n = add(f, n, "tip_t_min_margin_s", r->tip.t_min_margin_s, ts);
     n = add(f, n, "tip_tipped", r->tip.tipped, 1.0);
     n = add(f, n, "tip_time_s", r->tip.tip_time_s, ts);
@@ -229,7 +246,7 @@ TEST(bundled_scene_figures_match_recorded_reference)
                     tst_fail(__FILE__, __LINE__, "%s %s = %.17g, recorded %.17g", scene, key, a, v);
                 continue;
             }
-            double tol = 1e-9 * fmax(fabs(v), fs[k].scale);
+            double tol = fs[k].rel * fmax(fabs(v), fs[k].scale);
             if (!(fabs(a - v) <= tol))
                 tst_fail(__FILE__, __LINE__, "%s %s = %.17g, recorded %.17g (off by %.3g relative)", scene, key, a,
                          v, fabs(a - v) / fmax(fabs(v), fs[k].scale));

@@ -110,7 +110,7 @@ TEST(tip_search_box_kick_finds_the_closed_form_factor)
         const double guess[] = {1.0, 1.3, 0.7, 4.0, 0.25};
         for (int q = 0; q < 5; q++) {
             int rh = 0;
-            double lh = searched_hint(&b, &L, closed * guess[q], 1e-4, &rh);
+            double lh = searched_hint(&b, &L, closed * guess[q], q % 2 ? 0.45 * CU_TIP_LAMBDA_RTOL : 1e-3, &rh);
             if (!(fabs(lh / closed - 1.0) < 3e-6))
                 tst_fail(__FILE__, __LINE__, "kick %.1f, guess %.2f x lambda*: %.9g, closed form %.9g", share[k],
                          guess[q], lh, closed);
@@ -200,7 +200,7 @@ static void check_scene(const char *what, const cu_scene *s)
     const double guess[] = {1.0, 1.00003, 0.99997, 1.3, 0.7, 3.0, 0.2};
     for (int q = 0; q < 7; q++) {
         int rh = 0;
-        double lh = searched_hint(&b, &L, lf * guess[q], 1e-4, &rh);
+        double lh = searched_hint(&b, &L, lf * guess[q], 0.45 * CU_TIP_LAMBDA_RTOL, &rh); /* errest.c's width */
         if (!(fabs(lh / lf - 1.0) < 2e-6))
             tst_fail(__FILE__, __LINE__, "%s: with the guess %.5g x lambda*: %.9g, without %.9g", what, guess[q], lh, lf);
         if (lh > 1.0)

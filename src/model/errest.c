@@ -8,6 +8,7 @@
 
 #include "metrics.h"
 #include "solver.h"
+#include "tipover.h"
 
 /* Refinement of the check run (docs/model.md, "Numerical error"): every error source shrinks by
  * at least CU_ERR_Q_MIN = 4 in the asymptotic regime (sampling ~ dt^2, dense output ~ h^6, local
@@ -149,11 +150,13 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
     cu_sim_result *r2 = malloc(sizeof *r2);
     cu_error e2;
     cu_error_clear(&e2);
-    /* the check run's load factor differs from the main run's by the discretisation only (1e-6
-     * on the SP 16 edge): its search starts from a bracket of 1e-4 around it, checked at both
-     * ends, instead of from the lift factor -- fewer rigid-body runs, the same guarantee */
+    /* the check run's load factor differs from the main run's by the discretisation only (2e-8
+     * on the SP 16 edge): its search starts from a bracket just inside the search's resolution
+     * around it, both ends checked by a run (widened where an end proves wrong) -- 2 rigid-body
+     * runs instead of 7-16 when the two agree that closely, the same guarantee either way */
     double lf_hint = r->tip.applicable && isfinite(r->tip.load_factor) ? r->tip.load_factor : NAN;
-    cu_status st2 = r2 ? cu_simulate_cached_hint(&tight, &o2, lf_hint, 1e-4, mws, gc, r2, NULL, &e2) : CU_ENOMEM;
+    cu_status st2 =
+        r2 ? cu_simulate_cached_hint(&tight, &o2, lf_hint, 0.45 * CU_TIP_LAMBDA_RTOL, mws, gc, r2, NULL, &e2) : CU_ENOMEM;
     cu_geom_cache_free(gc);
     cu_metrics_ws_free(mws);
     if (st2 != CU_OK) {

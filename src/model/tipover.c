@@ -15,7 +15,7 @@
 #define TAIL_MAX_S 30.0
 #define MAX_SPLITS 12
 /* the load factor's search: relative resolution and range (beyond: "does not tip at any factor") */
-#define LAMBDA_RTOL 1e-6
+#define LAMBDA_RTOL CU_TIP_LAMBDA_RTOL
 #define LAMBDA_MAX 1e6
 #define LAMBDA_MIN 1e-6
 
@@ -605,6 +605,7 @@ static cu_status run_tilt(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_re
                           double *omega, tip_decision *dec, cu_error *err)
 {
     memset(res, 0, sizeof *res);
+    res->tail_excess_J = NAN;
     res->tip_time_s = res->slide_time_s = res->jumper_stick_time_s = NAN;
     if (L->n < 1)
         return cu_error_set(err, CU_EINTERNAL, NULL, 0, 0, NULL, "tip-over: no samples");
@@ -639,7 +640,7 @@ static cu_status run_tilt(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_re
     }
     hist H = {0};
     tstate y = {0.0, 0.0, L->u0_m_s > 0 ? L->u0_m_s : 0.0, 0.0, 0.0};
-    int stopped = 0;
+    int stopped = 0, conservative_seen = 0;
     cu_status st = CU_OK;
     if (dec) {
         dec->tips = 0;
@@ -696,9 +697,16 @@ static cu_status run_tilt(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_re
             k.lam_lift = fmin(k.lam_lift, lift_factor(b, &g, 0.0));
         if (y.th <= 0.0 && y.om <= 0.0 && g.pinned)
             break;
-        if (dec && !g.jslide && !g.bslide && !g.pinned) {
-            decide_conservative(b, &g, &y, th_nr, dec);
-            return CU_OK;
+        if (!g.jslide && !g.bslide && !g.pinned && (dec || !conservative_seen)) {
+            /* the tail has become conservative: a search's run is decided here; the full run
+             * notes the energy excess (the search's first interpolation point at this factor)
+             * and integrates on */
+            tip_decision here;
+            decide_conservative(b, &g, &y, th_nr, dec ? dec : &here);
+            if (dec)
+                return CU_OK;
+            res->tail_excess_J = here.excess_J;
+            conservative_seen = 1;
         }
         if (t >= tmax) {
             res->undecided = 1;
@@ -769,31 +777,28 @@ static cu_status tips_at(const cu_tip_body *b0, const cu_tip_loads *L, double la
 /* lambda* between lo (seen not to tip) and hi (seen to tip) to a relative LAMBDA_RTOL.  Where both
  * ends were decided in the conservative tail, their energy excesses (< 0 at lo, >= 0 at hi) are a
  * smooth function of lambda with its root at lambda*: regula falsi with the Illinois weight on the
- * end kept twice, a step at least a quarter of the tolerance inside the bracket (so that the
- * bracket closes once the estimate has converged), and bisection on log lambda whenever an end
- * has no excess or two interpolated steps did not halve the bracket.  Every step keeps the bracket
+ * end kept by two interpolations in a row, a step at least a quarter of the tolerance inside the
+ * bracket (so that the bracket closes once the estimate has converged), and bisection on log
+ * lambda whenever an end has no excess or three interpolations in a row did not halve the
+ * bracket.  Every step keeps the bracket
  * (lo does not tip, hi tips), so the answer has the bisection's guarantee with far fewer runs. */
 static cu_status refine_bracket(const cu_tip_body *b, const cu_tip_loads *L, double *plo, double *phi_,
                                 double flo, double fhi, int *runs, cu_error *err)
 {
     double lo = *plo, hi = *phi_;
-    int kept = 0; /* +1: lo kept in the last step(s), -1: hi kept */
-    int interp = 0;
-    double width0 = hi - lo;
+    int kept = 0;        /* +1: lo was kept by the last step, -1: hi */
+    int last_secant = 0; /* the last step interpolated */
+    int stall = 0;       /* interpolations in a row that did not halve the bracket */
     while (lo > 0.0 && isfinite(hi) && hi / lo - 1.0 > LAMBDA_RTOL) {
-        double x;
-        int secant = isfinite(flo) && isfinite(fhi) && flo < 0.0 && fhi >= 0.0 && fhi > flo;
-        if (secant && interp >= 2 && hi - lo > 0.5 * width0)
-            secant = 0; /* interpolation stalls: bisect once */
+        double x, w0 = hi - lo;
+        int secant = isfinite(flo) && isfinite(fhi) && flo < 0.0 && fhi >= 0.0 && fhi > flo && stall < 3;
         if (secant) {
             x = lo + (hi - lo) * (-flo / (fhi - flo));
             double tol = 0.25 * LAMBDA_RTOL * lo;
             x = fmin(fmax(x, lo + tol), hi - tol);
-            interp++;
         } else {
             x = sqrt(lo * hi);
-            interp = 0;
-            width0 = hi - lo;
+            stall = 0;
         }
         tip_decision d;
         cu_status st = tips_at(b, L, x, &d, err);
@@ -803,18 +808,19 @@ static cu_status refine_bracket(const cu_tip_body *b, const cu_tip_loads *L, dou
         if (d.tips) {
             hi = x;
             fhi = d.excess_J;
-            if (kept == 1 && isfinite(flo))
-                flo *= 0.5; /* Illinois: lo kept twice */
+            if (secant && last_secant && kept == 1 && isfinite(flo))
+                flo *= 0.5; /* Illinois: lo kept by two interpolations in a row */
             kept = 1;
         } else {
             lo = x;
             flo = d.excess_J;
-            if (kept == -1 && isfinite(fhi))
+            if (secant && last_secant && kept == -1 && isfinite(fhi))
                 fhi *= 0.5;
             kept = -1;
         }
-        if (!secant)
-            width0 = hi - lo;
+        if (secant)
+            stall = hi - lo > 0.5 * w0 ? stall + 1 : 0;
+        last_secant = secant;
     }
     *plo = lo;
     *phi_ = hi;
@@ -873,35 +879,59 @@ static cu_status grow_down(const cu_tip_body *b, const cu_tip_loads *L, double x
     }
 }
 
+/* From a guess: factors hint (1 -+ r) on side dir (-1: looking for one that does not tip below
+ * the guess, +1: one that tips above it), r growing 8-fold from rel while the run lands on the
+ * wrong side (which narrows the other side of the bracket); an end already known beyond the
+ * next factor stands; far from the guess the plain halving or doubling takes over. */
+static cu_status expand(const cu_tip_body *b, const cu_tip_loads *L, double hint, double rel, int dir, bracket *k,
+                        cu_error *err)
+{
+    for (double r = rel;; r *= 8.0) {
+        double x = hint * (1.0 + dir * r);
+        if (dir < 0 && x <= k->lo)
+            return CU_OK;
+        if (dir > 0 && x >= k->hi)
+            return CU_OK;
+        if (dir < 0 && r > 0.5)
+            return grow_down(b, L, x, k, err);
+        if (dir > 0 && r > 1.0)
+            return grow_up(b, L, x, k, err);
+        int tips;
+        cu_status st = probe(b, L, x, k, &tips, err);
+        if (st || tips == (dir > 0))
+            return st;
+    }
+}
+
 /* lambda* by bracketing and then refine_bracket, assuming that more destabilising load never tips
  * less; the margin is 1 - 1 / lo with lo the largest factor seen not to tip, so the search's own
- * error lies on the safe side.  The bracket starts from factor 1 (whose run is the caller's):
+ * error lies on the safe side.  The bracket starts from factor 1, whose run is the caller's (and
+ * whose tail's energy excess, if it became conservative, is the first interpolation point):
  * halving below it when that run tips; else from the lift factor (below it nothing lifts;
  * checked by a run, since the factor is taken at the sample ends only), doubling.  A guess
- * (hint +- hint_rel) replaces those starting points by its two ends. */
+ * (hint +- hint_rel) replaces those starting points by its two ends, widened 8-fold at a time
+ * where an end proves wrong. */
 static cu_status load_factor(const cu_tip_body *b, const cu_tip_loads *L, double hint, double hint_rel,
                              cu_tip_result *res, cu_error *err)
 {
     int t1 = res->tipped || res->undecided, tips = 0;
-    bracket k = {1.0, NAN, 1.0, NAN, 0};
+    /* factor 0 never tips (nothing destabilises), factor 1 is the caller's run */
+    bracket k = t1 ? (bracket){0.0, NAN, 1.0, res->tail_excess_J, 0} : (bracket){1.0, res->tail_excess_J, INFINITY, NAN, 0};
     cu_status st = CU_OK;
     int hinted = isfinite(hint) && hint > 0.0 && hint_rel > 0.0 && hint_rel < 0.5 && (t1 ? hint < 1.0 : hint > 1.0);
-    double ga = hinted ? hint * (1.0 - hint_rel) : NAN, gc = hinted ? hint * (1.0 + hint_rel) : NAN;
-    if (t1) {
-        /* tips at 1: hi = 1 */
-        if (hinted && gc < 1.0 && (st = probe(b, L, gc, &k, &tips, err)))
-            return st;
-        if (!hinted || k.lo == 1.0) /* no guess, or its upper end tips too */
-            st = grow_down(b, L, hinted ? ga : 0.5, &k, err);
-    } else if (!(res->lift_factor < LAMBDA_MAX)) {
+    if (!t1 && !(res->lift_factor < LAMBDA_MAX)) {
         k.lo = k.hi = INFINITY; /* no destabilising action at all, or none that could ever lift it */
+    } else if (hinted) {
+        if (!(st = expand(b, L, hint, hint_rel, -1, &k, err)))
+            st = expand(b, L, hint, hint_rel, +1, &k, err);
+    } else if (t1) {
+        st = grow_down(b, L, 0.5, &k, err);
     } else {
-        /* does not tip at 1: lo = 1 */
-        double first = fmax(1.0, hinted ? ga : res->lift_factor * (1.0 - 1e-6));
+        double first = fmax(1.0, res->lift_factor * (1.0 - 1e-6));
         if (first > 1.0 && (st = probe(b, L, first, &k, &tips, err)))
             return st;
         if (!(first > 1.0 && tips))
-            st = grow_up(b, L, hinted ? gc : 2.0 * first, &k, err);
+            st = grow_up(b, L, 2.0 * first, &k, err);
     }
     if (st)
         return st;

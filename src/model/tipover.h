@@ -26,6 +26,9 @@
 #include "error.h"
 #include "geom.h"
 
+/* the relative resolution of the load factor's search (cu_tip_load_factor) */
+#define CU_TIP_LAMBDA_RTOL 1e-6
+
 /* tilt history kept in the result (impact and the tail after it, resampled uniformly in time) */
 #define CU_TIP_HIST_N 200
 
@@ -34,6 +37,8 @@ typedef struct {
     double min_margin;       /* stability margin: min(1 - 1 / load_factor, tilt_margin); <= 0: tips */
     double load_factor;      /* smallest factor on the destabilising actions that tips it (inf: none does) */
     int load_factor_runs;    /* rigid-body runs its search took (cost; not a figure) */
+    double tail_excess_J;    /* where the tail became conservative: kinetic energy beyond the
+                              * barrier to th_nr (docs/model.md Sec. 11.3; NaN: it never did) */
     double lift_factor;      /* below this factor the base cannot even lift (restoring / destabilising at th = 0) */
     double tilt_margin;      /* 1 - max tilt / tilt of no return under the real loads (0 if undecided) */
     double t_min_margin_s;   /* time of the largest tilt */
