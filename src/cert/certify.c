@@ -431,7 +431,9 @@ static void run_once(const cu_standard *std, cu_cert_scene *sc, cu_metrics_ws *w
     cu_sim_opts o = {CU_SIM_HIC | CU_SIM_SERIES, 0.0};
     memset(&sc->series, 0, sizeof sc->series);
     sc->clip_figure = NAN;
-    sc->sim_status = cu_simulate_with_errors(&sc->scene, &o, &sc->res, &sc->series, &sc->errs, &e);
+    /* a parameter variation's load factor lies near its nominal scene's: +-1 % first */
+    sc->sim_status = cu_simulate_with_errors_hint(&sc->scene, &o, sc->tip_lf_hint, 1e-2, &sc->res, &sc->series,
+                                                  &sc->errs, &e);
     if (sc->sim_status != CU_OK) {
         cu_error_format(&e, sc->sim_message, sizeof sc->sim_message);
         cu_series_free(&sc->series);

@@ -58,6 +58,9 @@ typedef struct {
     int load, position, impactor; /* indices into the standard's axes */
     char position_text[128];    /* cu_position_describe */
     cu_scene scene;
+    /* a guess of the tip-over load factor (NaN or 0: none), e.g. the nominal scene's for a
+     * parameter variation of it: only the search's cost depends on it (cu_tip_load_factor) */
+    double tip_lf_hint;
     /* the run */
     cu_status sim_status;
     char sim_message[CU_ERR_TEXT];

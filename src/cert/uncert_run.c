@@ -81,6 +81,9 @@ static void evaluate(evaluator *ev, const double *x, outcome *o)
     t->impactor = ev->base->impactor;
     snprintf(t->id, sizeof t->id, "%s", ev->base->id);
     t->scene = ev->base->scene;
+    /* the nominal run's load factor as the search's guess (the same for every thread: the
+     * results do not depend on the schedule) */
+    t->tip_lf_hint = ev->base->res.tip.applicable ? ev->base->res.tip.load_factor : NAN;
     for (int i = 0; i < ev->u->n; i++)
         cu_uparam_apply(&ev->u->p[i], &t->scene, x[i]);
     cu_certify_run_scene(std, t, ev->ws);

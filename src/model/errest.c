@@ -114,6 +114,13 @@ static double curve_difference(const cu_series *ser, const cu_sim_result *r2)
 cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_result *r,
                                   cu_series *series, cu_sim_errors *e, cu_error *err)
 {
+    return cu_simulate_with_errors_hint(scene, opts, NAN, 0.0, r, series, e, err);
+}
+
+cu_status cu_simulate_with_errors_hint(const cu_scene *scene, const cu_sim_opts *opts, double tip_lf_hint,
+                                       double tip_lf_hint_rel, cu_sim_result *r, cu_series *series,
+                                       cu_sim_errors *e, cu_error *err)
+{
     memset(e, 0, sizeof *e);
     cu_series own;
     memset(&own, 0, sizeof own);
@@ -125,7 +132,7 @@ cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts
     /* One metrics workspace for both runs, too (NULL: each run allocates its own). */
     cu_geom_cache *gc = cu_geom_cache_alloc();
     cu_metrics_ws *mws = cu_metrics_ws_alloc();
-    cu_status st = cu_simulate_cached(scene, &o1, mws, gc, r, ser, err);
+    cu_status st = cu_simulate_cached_hint(scene, &o1, tip_lf_hint, tip_lf_hint_rel, mws, gc, r, ser, err);
     if (st) {
         cu_geom_cache_free(gc);
         cu_metrics_ws_free(mws);

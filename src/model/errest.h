@@ -43,6 +43,13 @@ typedef struct {
 cu_status cu_simulate_with_errors(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_result *res,
                                   cu_series *series, cu_sim_errors *errs, cu_error *err);
 
+/* The same with a guess of the main run's tip-over load factor (hint +- hint_rel, NaN: none; e.g.
+ * a nominal scene's for its parameter variations), which changes only how many rigid-body runs its
+ * search takes (cu_tip_load_factor). */
+cu_status cu_simulate_with_errors_hint(const cu_scene *scene, const cu_sim_opts *opts, double tip_lf_hint,
+                                       double tip_lf_hint_rel, cu_sim_result *res, cu_series *series,
+                                       cu_sim_errors *errs, cu_error *err);
+
 /* The scene and options of the check run (for callers that evaluate their own figure on it, so
  * that every check run refines the same knobs). */
 void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_scene *check, cu_sim_opts *check_opts);
