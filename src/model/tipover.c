@@ -303,25 +303,34 @@ static double lift_factor(const cu_tip_body *b, const seg *g, double tau)
     return Dm > 0 ? R / Dm : INFINITY;
 }
 
-/* The derivatives at y; t0: the trigonometry at a nearby tilt (the step's start) to shift from. */
-static void deriv(const cu_tip_body *b, const seg *g, double tau, const tstate *y, const trig *t0, tstate *dy)
+/* The loads of a segment at one time: what every stage at that time shares. */
+typedef struct {
+    double Fn, d, h, Ft, as;
+} loads_at;
+
+static void loads_of(const cu_tip_body *b, const seg *g, double tau, loads_at *q)
 {
-    double Fn, d, h;
-    seg_at(g, tau, &Fn, &d, &h);
-    double Ft = jumper_ft(b, g, Fn);
-    double as = base_accel(b, g, Fn, Ft);
+    seg_at(g, tau, &q->Fn, &q->d, &q->h);
+    q->Ft = jumper_ft(b, g, q->Fn);
+    q->as = base_accel(b, g, q->Fn, q->Ft);
+}
+
+/* The derivatives at y under the loads q; t0: the trigonometry at a nearby tilt (the step's
+ * start) to shift from. */
+static void deriv(const cu_tip_body *b, const seg *g, const loads_at *q, const tstate *y, const trig *t0, tstate *dy)
+{
     dy->th = g->pinned ? 0.0 : y->om;
     dy->om = 0.0;
     if (!g->pinned) {
         trig t;
         trig_shift(b, g, t0, y->th, &t);
-        dy->om = moment_trig(b, g, &t, Fn, d, h, as) / b->inertia_pivot_kg_m2;
+        dy->om = moment_trig(b, g, &t, q->Fn, q->d, q->h, q->as) / b->inertia_pivot_kg_m2;
     }
     double gs = b->gravity_m_s2 * g->sa;
-    dy->u = g->jumper && g->jslide ? gs - b->friction * Fn / b->jumper_mass_kg : 0.0;
+    dy->u = g->jumper && g->jslide ? gs - b->friction * q->Fn / b->jumper_mass_kg : 0.0;
     if (!g->jumper)
         dy->u = 0.0;
-    dy->vs = as;
+    dy->vs = q->as;
     dy->s = y->vs;
 }
 
@@ -342,13 +351,17 @@ static void rk4(const cu_tip_body *b, const seg *g, double tau, double h, const 
         t0.th = t0.s = t0.sA = 0.0, t0.c = t0.cA = 1.0; /* not used: no moment while pinned */
     else
         trig_at(b, g, y->th, &t0); /* once per step; the later stages shift from it */
-    deriv(b, g, tau, y, &t0, &k1);
+    loads_at qa, qm, qb; /* at the start, the middle (two stages) and the end */
+    loads_of(b, g, tau, &qa);
+    loads_of(b, g, tau + 0.5 * h, &qm);
+    loads_of(b, g, tau + h, &qb);
+    deriv(b, g, &qa, y, &t0, &k1);
     axpy(&tmp, y, 0.5 * h, &k1);
-    deriv(b, g, tau + 0.5 * h, &tmp, &t0, &k2);
+    deriv(b, g, &qm, &tmp, &t0, &k2);
     axpy(&tmp, y, 0.5 * h, &k2);
-    deriv(b, g, tau + 0.5 * h, &tmp, &t0, &k3);
+    deriv(b, g, &qm, &tmp, &t0, &k3);
     axpy(&tmp, y, h, &k3);
-    deriv(b, g, tau + h, &tmp, &t0, &k4);
+    deriv(b, g, &qb, &tmp, &t0, &k4);
     out->th = y->th + h / 6.0 * (k1.th + 2 * k2.th + 2 * k3.th + k4.th);
     out->om = y->om + h / 6.0 * (k1.om + 2 * k2.om + 2 * k3.om + k4.om);
     out->u = y->u + h / 6.0 * (k1.u + 2 * k2.u + 2 * k3.u + k4.u);
