@@ -18,6 +18,7 @@
 #include "simulate.h"
 #include "standard.h"
 #include "tipover.h"
+#include "uncert_run.h"
 
 #define GRID_MAX 15
 #define OVERLAP_GRID 3
@@ -36,6 +37,7 @@ void cu_verify_opts_default(cu_verify_opts *o)
     o->jobs = 1;
     o->progress = NULL;
     o->case_path = NULL;
+    o->local_evals = -1;
 }
 
 /* ---- simulation, the inspector's own --------------------------------------------------- */
@@ -297,11 +299,11 @@ static cu_status search_box(const vctx *x, double A, double Ac, const cu_adapt_b
     return CU_OK;
 }
 
-static cu_status verify_area_on(const vctx *x, int i, cu_error *err)
+/* Area i of the table checked at the cushion of x into *o. */
+static cu_status verify_area_on(const vctx *x, int i, cu_verify_area *o, cu_error *err)
 {
     const cu_adapt_table *t = x->t;
     const cu_adapt_area *a = &t->areas[i];
-    cu_verify_area *o = &x->out[i];
     memset(o, 0, sizeof *o);
     const cu_cushion *c = &x->base.cushion;
     double A = a->r.area_m2;
@@ -470,7 +472,7 @@ static cu_status verify_area(void *data, int i, cu_error *err)
     vctx x = *(const vctx *)data;
     x.gc = cu_geom_cache_alloc();
     x.mws = cu_metrics_ws_alloc();
-    cu_status st = verify_area_on(&x, i, err);
+    cu_status st = verify_area_on(&x, i, &x.out[i], err);
     cu_geom_cache_free(x.gc);
     cu_metrics_ws_free(x.mws);
     return st;
@@ -547,22 +549,56 @@ static void vctx_init(vctx *x, const cu_adapt_table *t, const cu_verify_opts *o,
         x->o.grid = GRID_MAX;
 }
 
+/* The scene of x at cushion c: the table's scene with that cushion (its gravity the table's). */
+static void vctx_at(vctx *x, const cu_cushion *c)
+{
+    cu_adapt_table_scene(x->t, c, &x->base);
+    x->base.ambient.gravity_m_s2 = x->t->ambient.gravity_m_s2;
+    x->can_tip = cu_tipover_applicable(&x->base);
+}
+
 /* ---- the parameter box --------------------------------------------------------------------- */
 
 static int rank(cu_verify_verdict v) { return v == CU_VERIFY_FAIL ? 2 : v == CU_VERIFY_INCONCLUSIVE ? 1 : 0; }
 
-/* Area results of parameter point k (b) into the areas' worst so far (a). */
-static void merge_area(cu_verify_area *a, const cu_verify_area *b, int k)
+/* A parameter point as text, for a reason: "(0.0551, 1.2)". */
+static void point_text(const double *x, int n, char *buf, size_t len)
 {
+    size_t k = 0;
+    buf[0] = '\0';
+    for (int i = 0; i < n && k + 1 < len; i++) {
+        int w = snprintf(buf + k, len - k, "%s%.6g", i ? ", " : "(", x[i]);
+        if (w < 0)
+            return;
+        k += (size_t)w;
+    }
+    if (k + 1 < len)
+        snprintf(buf + k, len - k, ")");
+}
+
+/* Area results at parameter point k (b; k = -1: a point of the inspector's search) with values
+ * x[0..n-1] into the area's worst so far (a).  Each worst figure keeps where in the box it lies. */
+static void merge_area(cu_verify_area *a, const cu_verify_area *b, int k, const double *x, int n)
+{
+    size_t xs = (size_t)n * sizeof *x;
     a->sims += b->sims;
     a->failed_runs += b->failed_runs;
-    if (b->accel.ok && (!a->accel.ok || b->accel.accel_g > a->accel.accel_g || isnan(a->accel.accel_g)))
+    if (b->accel.ok && (!a->accel.ok || b->accel.accel_g > a->accel.accel_g || isnan(a->accel.accel_g))) {
         a->accel = b->accel;
-    if (b->clearance.ok && (!a->clearance.ok || b->clearance.clearance_m < a->clearance.clearance_m))
+        a->worst_point[QA] = k;
+        memcpy(a->worst_x[QA], x, xs);
+    }
+    if (b->clearance.ok && (!a->clearance.ok || b->clearance.clearance_m < a->clearance.clearance_m)) {
         a->clearance = b->clearance;
+        a->worst_point[QC] = k;
+        memcpy(a->worst_x[QC], x, xs);
+    }
     if (b->stability.ok && isfinite(b->stability.stability) &&
-        (!a->stability.ok || !(b->stability.stability >= a->stability.stability)))
+        (!a->stability.ok || !(b->stability.stability >= a->stability.stability))) {
         a->stability = b->stability;
+        a->worst_point[QS] = k;
+        memcpy(a->worst_x[QS], x, xs);
+    }
     a->v_accel = worse(a->v_accel, b->v_accel);
     a->v_clearance = worse(a->v_clearance, b->v_clearance);
     a->v_stability = worse(a->v_stability, b->v_stability);
@@ -572,7 +608,15 @@ static void merge_area(cu_verify_area *a, const cu_verify_area *b, int k)
     if (rank(b->verdict) > rank(a->verdict)) {
         a->verdict = b->verdict;
         a->point = k;
-        snprintf(a->reason, sizeof a->reason, "parameter point %d: %.290s", k, b->reason);
+        memcpy(a->point_x, x, xs);
+        if (k >= 0) {
+            snprintf(a->reason, sizeof a->reason, "parameter point %d: %.290s", k, b->reason);
+        } else {
+            char pt[120];
+            point_text(x, n, pt, sizeof pt);
+            snprintf(a->reason, sizeof a->reason, "parameter point %.60s of the inspector's search: %.200s", pt,
+                     b->reason);
+        }
     }
 }
 
@@ -638,6 +682,220 @@ static int table_grid_consistent(const cu_adapt_pbox *b)
 
 /* ---- the inspector's verification of a table ----------------------------------------------- */
 
+/* ---- the inspector's own search over the parameter box -------------------------------------- */
+
+/* What every area's search shares (read only inside the tasks). */
+typedef struct {
+    const vctx *x;                 /* the limits, options and table; its scene is set per point */
+    const cu_cushion *trusted;     /* the cushion the box's parameters are applied to */
+    const cu_uncert *u;
+    cu_verify_result *r;
+    int evals;                     /* per quantity */
+    int can_tip;                   /* the nominal scene can tip: its stability margin is searched */
+    long *runs;                    /* per area: the runs its search made (each once) */
+} box_search;
+
+/* One quantity's search of one area (one task's). */
+typedef struct {
+    const box_search *bs;
+    int i, q;
+    cu_verify_area *a;             /* the area's result: every point evaluated is merged into it */
+    cu_verify_search *s;
+    const double *x0;              /* this search's start, a point of the checked set */
+    int cap;                       /* room in a->search_x and vals, points */
+    double *vals;                  /* the three quantities at each point of a->search_x */
+    cu_status st;
+    cu_error *err;
+} point_search;
+
+/* The quantity q of an area's check at one cushion, as the inspector judges it (the worst point
+ * re-run with error bars); NaN when that run did not finish (the worst there is). */
+static double area_value(const cu_verify_area *b, int q)
+{
+    const cu_verify_point *p = q == QA ? &b->accel : q == QC ? &b->clearance : &b->stability;
+    if (!p->ok)
+        return NAN;
+    return q == QA ? p->accel_g : q == QC ? p->clearance_m : p->stability;
+}
+
+/* v worse than w for quantity q (acceleration up, margins down, NaN the worst) */
+static int value_worse(int q, double v, double w)
+{
+    if (isnan(v))
+        return !isnan(w);
+    if (isnan(w))
+        return 0;
+    return q == QA ? v > w : v < w;
+}
+
+/* One point of the box: the area's whole check at the cushion of x (verify_area_on, with runs
+ * shared only among this point's own runs: the memo's key is the vent, mass and speed, not the
+ * cushion), merged into the area's result -- the point joins the checked set. */
+static double search_obj(const double *xp, void *data, int *stop)
+{
+    point_search *ps = data;
+    const box_search *bs = ps->bs;
+    int n = bs->u->n;
+    /* A point already checked is not run again (the same cushion gives the same runs): the start
+     * -- NLopt's first evaluation, the point of the checked set where the quantity is worst, to
+     * the rounding of the search's scaling -- and a point an earlier search of this area visited. */
+    int at_start = 1;
+    for (int i = 0; i < n; i++) {
+        double lo, hi;
+        cu_uparam_box(bs->u, i, &lo, &hi);
+        at_start &= fabs(xp[i] - ps->x0[i]) <= 1e-12 * fmax(hi - lo, fabs(ps->x0[i]));
+    }
+    if (at_start && !isnan(ps->s->start_value))
+        return ps->q == QA ? -ps->s->start_value : ps->s->start_value;
+    for (int k = 0; k < ps->a->search_points; k++)
+        if (!memcmp(ps->a->search_x + (size_t)k * (size_t)n, xp, (size_t)n * sizeof *xp)) {
+            double v = ps->vals[3 * k + ps->q];
+            return isnan(v) ? NAN : ps->q == QA ? -v : v;
+        }
+    vctx *x = malloc(sizeof *x); /* a scene is large; this runs inside NLopt on a task's stack */
+    cu_verify_area *b = malloc(sizeof *b);
+    cu_cushion *ck = malloc(sizeof *ck);
+    if (!x || !b || !ck) {
+        free(x), free(b), free(ck);
+        ps->st = cu_error_set(ps->err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (verification search)");
+        *stop = 1;
+        return NAN;
+    }
+    *x = *bs->x;
+    if ((ps->st = cu_adapt_unc_apply_cushion(bs->u, xp, bs->trusted, ck, ps->err))) {
+        free(x), free(b), free(ck);
+        *stop = 1;
+        return NAN;
+    }
+    vctx_at(x, ck);
+    x->memo = cu_adapt_memo_alloc(sizeof(cu_verify_point));
+    x->gc = cu_geom_cache_alloc(); /* per point: its tables are of this cushion */
+    x->mws = cu_metrics_ws_alloc();
+    ps->st = verify_area_on(x, ps->i, b, ps->err);
+    if (x->memo)
+        bs->runs[ps->i] += cu_adapt_memo_cost(x->memo);
+    else
+        bs->runs[ps->i] = -1;
+    cu_adapt_memo_free(x->memo);
+    cu_geom_cache_free(x->gc);
+    cu_metrics_ws_free(x->mws);
+    free(x), free(ck);
+    if (ps->st) {
+        free(b);
+        *stop = 1;
+        return NAN;
+    }
+    cu_verify_area *a = ps->a;
+    if (a->search_points == ps->cap) {
+        int cap = ps->cap ? 2 * ps->cap : 16;
+        double *nx = realloc(a->search_x, (size_t)cap * (size_t)n * sizeof *nx);
+        if (nx)
+            a->search_x = nx;
+        double *nv = nx ? realloc(ps->vals, (size_t)cap * 3 * sizeof *nv) : NULL;
+        if (!nv) {
+            free(b);
+            ps->st = cu_error_set(ps->err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (verification search)");
+            *stop = 1;
+            return NAN;
+        }
+        ps->vals = nv;
+        ps->cap = cap;
+    }
+    for (int q = 0; q < 3; q++)
+        ps->vals[3 * a->search_points + q] = area_value(b, q);
+    memcpy(a->search_x + (size_t)a->search_points * (size_t)n, xp, (size_t)n * sizeof *xp);
+    a->search_points++;
+    a->search_sims += b->sims;
+    ps->s->evals++;
+    merge_area(a, b, -1, xp, n);
+    double v = area_value(b, ps->q);
+    if (value_worse(ps->q, v, ps->s->value)) {
+        ps->s->value = v;
+        memcpy(ps->s->x, xp, (size_t)n * sizeof *xp);
+    }
+    /* a FAIL cannot be made worse: the search has what it needs */
+    if (b->verdict == CU_VERIFY_FAIL)
+        *stop = 1;
+    free(b);
+    if (isnan(v))
+        return NAN;
+    return ps->q == QA ? -v : v; /* the search minimises: the acceleration up, the margins down */
+}
+
+/* Area i's searches, one per deciding quantity, each from the point of the checked set where that
+ * quantity is worst for the area as the grid (and the table's listed points) left it. */
+static cu_status search_area(void *data, int i, cu_error *err)
+{
+    const box_search *bs = data;
+    cu_verify_area *a = &bs->r->areas[i];
+    int n = bs->u->n;
+    static const char *const names[3] = {"clip acceleration", "clearance", "stability margin"};
+    int start[3];
+    double x0[3][CU_UNC_MAX_PARAMS];
+    for (int q = 0; q < 3; q++) {
+        cu_verify_search *s = &a->search[q];
+        memset(s, 0, sizeof *s);
+        start[q] = a->worst_point[q];
+        memcpy(x0[q], a->worst_x[q], sizeof x0[q]);
+        s->start_point = start[q];
+        const cu_verify_point *p = q == QA ? &a->accel : q == QC ? &a->clearance : &a->stability;
+        s->start_value = s->value = p->ok ? (q == QA ? p->accel_g : q == QC ? p->clearance_m : p->stability) : NAN;
+        memcpy(s->x, x0[q], sizeof s->x);
+    }
+    if (bs->evals <= 0) {
+        snprintf(a->search_note, sizeof a->search_note, "no search over the parameter box (0 evaluations asked)");
+        return CU_OK;
+    }
+    if (a->verdict == CU_VERIFY_FAIL) {
+        /* nothing the search finds can make the verdict worse; its runs would buy nothing */
+        snprintf(a->search_note, sizeof a->search_note, "not searched: the area fails already at parameter point %d",
+                 a->point);
+        return CU_OK;
+    }
+    point_search ps = {.bs = bs, .i = i, .a = a, .err = err};
+    int searched = 0;
+    for (int q = 0; q < 3 && a->verdict != CU_VERIFY_FAIL; q++) {
+        /* an acceleration without a limit decides nothing; a scene that cannot tip has no margin */
+        if (q == QA && !isfinite(bs->x->lim.accel_limit_g))
+            continue;
+        if (q == QS && (!bs->can_tip || isnan(a->search[QS].start_value)))
+            continue;
+        ps.q = q;
+        ps.s = &a->search[q];
+        ps.x0 = x0[q];
+        ps.s->searched = 1;
+        searched++;
+        cu_unc_local_search(bs->u, x0[q], bs->evals, search_obj, &ps);
+        if (ps.st) {
+            free(ps.vals);
+            return ps.st;
+        }
+    }
+    free(ps.vals);
+    /* a point one search visited counts for every quantity: each reports the worst found */
+    for (int q = 0; q < 3; q++) {
+        cu_verify_search *s = &a->search[q];
+        const cu_verify_point *p = q == QA ? &a->accel : q == QC ? &a->clearance : &a->stability;
+        double v = p->ok ? (q == QA ? p->accel_g : q == QC ? p->clearance_m : p->stability) : NAN;
+        if (s->searched && a->worst_point[q] < 0 && value_worse(q, v, s->value)) {
+            s->value = v;
+            memcpy(s->x, a->worst_x[q], (size_t)n * sizeof *s->x);
+        }
+    }
+    char found[160] = "";
+    for (int q = 0; q < 3; q++)
+        if (a->search[q].searched && value_worse(q, a->search[q].value, a->search[q].start_value)) {
+            char pt[80];
+            point_text(a->search[q].x, n, pt, sizeof pt);
+            snprintf(found, sizeof found, "; worse %s than the grid's %.5g: %.5g at %s", names[q],
+                     a->search[q].start_value, a->search[q].value, pt);
+            break;
+        }
+    snprintf(a->search_note, sizeof a->search_note, "%d search%s, %d points evaluated%.120s", searched,
+             searched == 1 ? "" : "es", a->search_points, found[0] ? found : "; none worse than the checked set");
+    return CU_OK;
+}
+
 static cu_status verify_over_box(const cu_adapt_table *t, const cu_cushion *trusted, const cu_adapt_pbox *box,
                                  int added, vctx *x, cu_verify_result *r, cu_error *err)
 {
@@ -648,10 +906,12 @@ static cu_status verify_over_box(const cu_adapt_table *t, const cu_cushion *trus
     }
     if ((st = box_points(t, box, added, r, err)))
         return st;
+    int n = box->u.n;
     cu_verify_result rk;
     for (int k = 0; k < r->n_points; k++) {
         cu_cushion ck;
-        if ((st = cu_adapt_unc_apply_cushion(&box->u, r->points + (size_t)k * (size_t)box->u.n, trusted, &ck, err)))
+        const double *xk = r->points + (size_t)k * (size_t)n;
+        if ((st = cu_adapt_unc_apply_cushion(&box->u, xk, trusted, &ck, err)))
             return st;
         cu_verify_result *dst = k == 0 ? r : &rk;
         if (k > 0) {
@@ -664,20 +924,59 @@ static cu_status verify_over_box(const cu_adapt_table *t, const cu_cushion *trus
                 cu_verify_result_free(&rk);
             return st;
         }
-        if (k > 0) {
+        if (k == 0) {
+            /* the nominal point's figures are where the worst ones lie so far */
+            for (int i = 0; i < r->n_areas; i++) {
+                cu_verify_area *a = &r->areas[i];
+                memcpy(a->point_x, xk, (size_t)n * sizeof *xk);
+                for (int q = 0; q < 3; q++)
+                    memcpy(a->worst_x[q], xk, (size_t)n * sizeof *xk);
+            }
+        } else {
             for (int i = 0; i < r->n_areas; i++)
-                merge_area(&r->areas[i], &rk.areas[i], k);
+                merge_area(&r->areas[i], &rk.areas[i], k, xk, n);
             r->sims += rk.sims;
+            r->sims_run = r->sims_run >= 0 && rk.sims_run >= 0 ? r->sims_run + rk.sims_run : -1;
             cu_verify_result_free(&rk);
         }
     }
+
+    /* The inspector's own search between the points: the grid misses a worst case inside the box
+     * (a pocket), and the table's listed points are the manufacturer's word -- deleted, or from a
+     * weaker search, they prove nothing.  Each area's searches run inside its own task, so the
+     * results are the same for any number of threads. */
+    r->local_evals = x->o.local_evals >= 0 ? x->o.local_evals
+                                           : box->u.robust_local_evals > CU_VERIFY_LOCAL_EVALS_MIN
+                                                 ? box->u.robust_local_evals
+                                                 : CU_VERIFY_LOCAL_EVALS_MIN;
+    vctx nominal = *x;
+    vctx_at(&nominal, trusted);
+    long *runs = calloc((size_t)(r->n_areas > 0 ? r->n_areas : 1), sizeof *runs);
+    if (!runs)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (verification search)");
+    box_search bs = {.x = x, .trusted = trusted, .u = &box->u, .r = r, .evals = r->local_evals,
+                     .can_tip = nominal.can_tip, .runs = runs};
+    st = cu_adapt_parallel(r->n_areas, x->o.jobs, search_area, &bs, "verify: search over the parameter box",
+                           cu_progress_report, x->o.progress, err);
+    for (int i = 0; i < r->n_areas; i++) {
+        const cu_verify_area *a = &r->areas[i];
+        r->search_points += a->search_points;
+        r->search_sims += a->search_sims;
+        r->sims += a->search_sims;
+        r->sims_run = r->sims_run >= 0 && runs[i] >= 0 ? r->sims_run + runs[i] : -1;
+    }
+    free(runs);
+    if (st)
+        return st;
+
     /* a PASS holds at every point: its figures are the worst over them, say so */
-    for (int i = 0; i < r->n_areas && r->n_points > 1; i++) {
+    for (int i = 0; i < r->n_areas; i++) {
         cu_verify_area *a = &r->areas[i];
         if (a->verdict == CU_VERIFY_PASS)
             snprintf(a->reason, sizeof a->reason,
-                     "at all %d parameter points: clip %.4g g, clearance %.4g m at worst, by more than the errors",
-                     r->n_points, a->accel.accel_g, a->clearance.clearance_m);
+                     "at all %d parameter points and %d of the inspector's search: clip %.4g g, clearance %.4g m at "
+                     "worst, by more than the errors",
+                     r->n_points, a->search_points, a->accel.accel_g, a->clearance.clearance_m);
     }
     return CU_OK;
 }
@@ -877,9 +1176,7 @@ static cu_status verify_areas(const cu_adapt_table *t, const cu_cushion *cushion
     vctx x = *xp;
     cu_status st;
     r->limits = x.lim;
-    cu_adapt_table_scene(t, cushion, &x.base);
-    x.base.ambient.gravity_m_s2 = t->ambient.gravity_m_s2;
-    x.can_tip = cu_tipover_applicable(&x.base);
+    vctx_at(&x, cushion);
     check_coverage(t, r);
 
     int na = t->n_mass_areas * t->n_vel_areas;
@@ -922,6 +1219,8 @@ static cu_status verify_areas(const cu_adapt_table *t, const cu_cushion *cushion
 
 void cu_verify_result_free(cu_verify_result *r)
 {
+    for (int i = 0; r->areas && i < r->n_areas; i++)
+        free(r->areas[i].search_x);
     free(r->areas);
     r->areas = NULL;
     free(r->points);
@@ -962,6 +1261,60 @@ static void jpoint(cu_json *j, const char *k, const cu_verify_point *p, int what
     }
     cu_json_kv_bool(j, "finished", p->ok);
     cu_json_kv_bool(j, "consistent", p->consistent);
+    cu_json_end_object(j);
+}
+
+static void jvalues(cu_json *j, const char *k, const double *x, int n)
+{
+    if (k)
+        cu_json_key(j, k);
+    cu_json_begin_array(j);
+    for (int i = 0; i < n; i++)
+        cu_json_number(j, x[i]);
+    cu_json_end_array(j);
+}
+
+/* An area's parameter points: the verdict's, the worst figures', and the inspector's search. */
+static void jsearch(cu_json *j, const cu_verify_area *v, int n)
+{
+    static const char *const names[3] = {"clip_acceleration", "clearance", "stability"};
+    jvalues(j, "parameter_values", v->point_x, n);
+    cu_json_key(j, "worst_parameter_points");
+    cu_json_begin_object(j);
+    for (int q = 0; q < 3; q++) {
+        cu_json_key(j, names[q]);
+        cu_json_begin_object(j);
+        cu_json_kv_int(j, "point", v->worst_point[q]);
+        jvalues(j, "parameters", v->worst_x[q], n);
+        cu_json_end_object(j);
+    }
+    cu_json_end_object(j);
+    cu_json_key(j, "parameter_search");
+    cu_json_begin_object(j);
+    cu_json_kv_string(j, "note", v->search_note);
+    cu_json_kv_int(j, "points_evaluated", v->search_points);
+    cu_json_kv_int(j, "simulations", v->search_sims);
+    cu_json_key(j, "searches");
+    cu_json_begin_array(j);
+    for (int q = 0; q < 3; q++) {
+        const cu_verify_search *s = &v->search[q];
+        cu_json_begin_object(j);
+        cu_json_kv_string(j, "criterion", names[q]);
+        cu_json_kv_bool(j, "searched", s->searched);
+        cu_json_kv_int(j, "evaluations", s->evals);
+        cu_json_kv_int(j, "start_point", s->start_point);
+        jn(j, "start_value", s->start_value);
+        jn(j, "value", s->value);
+        cu_json_kv_bool(j, "worse_than_start", value_worse(q, s->value, s->start_value));
+        jvalues(j, "parameters", s->x, n);
+        cu_json_end_object(j);
+    }
+    cu_json_end_array(j);
+    cu_json_key(j, "points");
+    cu_json_begin_array(j);
+    for (int k = 0; k < v->search_points; k++)
+        jvalues(j, NULL, v->search_x + (size_t)k * (size_t)n, n);
+    cu_json_end_array(j);
     cu_json_end_object(j);
 }
 
@@ -1022,6 +1375,10 @@ void cu_verify_write_json(FILE *fp, const cu_adapt_table *t, const char *table_p
     cu_json_end_array(&j);
     cu_json_kv_int(&j, "grid_points", r->n_params ? r->n_grid_points : 1);
     cu_json_kv_int(&j, "points_checked", r->n_points);
+    /* the inspector's own search between the points (per area below) */
+    cu_json_kv_int(&j, "local_evaluations", r->local_evals);
+    cu_json_kv_int(&j, "search_points", r->search_points);
+    cu_json_kv_int(&j, "search_simulations", r->search_sims);
     cu_json_key(&j, "points");
     cu_json_begin_array(&j);
     for (int k = 0; k < r->n_points && r->n_params > 0; k++) {
@@ -1091,6 +1448,8 @@ void cu_verify_write_json(FILE *fp, const cu_adapt_table *t, const char *table_p
         cu_json_kv_int(&j, "failed_runs", v->failed_runs);
         cu_json_kv_int(&j, "simulations", v->sims);
         cu_json_kv_int(&j, "parameter_point", v->point);
+        if (r->n_params > 0)
+            jsearch(&j, v, r->n_params);
         cu_json_end_object(&j);
     }
     cu_json_end_array(&j);
@@ -1120,6 +1479,16 @@ void cu_verify_print(FILE *f, const cu_adapt_table *t, const cu_verify_result *r
         snprintf(at, sizeof at, "%.3g, %.3g", v->accel.mass_kg, v->accel.velocity_m_s);
         fprintf(f, "  %-6s %-12s %-12s %9.5g %-13s %10.4g %-13s %-12.4g %s\n", id, ms, vs, a->r.area_m2,
                 cu_verify_verdict_name(v->verdict), v->accel.accel_g, at, v->clearance.clearance_m, v->reason);
+    }
+    if (r->n_params > 0) {
+        fprintf(f, "\n  the inspector's search over the parameter box (%d evaluations per quantity, from its own "
+                   "points): %ld point%s, %ld simulations\n",
+                r->local_evals, r->search_points, r->search_points == 1 ? "" : "s", r->search_sims);
+        for (int i = 0; i < r->n_areas; i++) {
+            char id[32];
+            snprintf(id, sizeof id, "%d,%d", t->areas[i].k + 1, t->areas[i].l + 1);
+            fprintf(f, "  %-6s %s\n", id, r->areas[i].search_note);
+        }
     }
     fprintf(f, "\n  %d PASS, %d FAIL, %d INCONCLUSIVE; %ld simulations\n", r->n_pass, r->n_fail, r->n_inconclusive, r->sims);
     fprintf(f, "verdict: %s\n", cu_verify_verdict_name(r->verdict));

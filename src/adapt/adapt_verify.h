@@ -23,7 +23,15 @@
  * parameter point -- the nominal one, the grid of the box (rebuilt from the box, not taken from
  * the table's list) and the points adapt's local search added (the table's list) -- with the
  * cushion of that point, exactly the points adapt's own inspection saw; an area's verdict is its
- * worst over the points, with the point named.  The box is the table's, or, given the adaptation
+ * worst over the points, with the point named.  Then the inspector's own search: per area and per
+ * deciding quantity (the clip acceleration when limited, the clearance, the stability margin where
+ * the scene can tip), a bounded local search over the box (cu_unc_local_search, the robust rule's
+ * NLopt search) from the point of the checked set where that quantity is worst for the area, of
+ * the area's worst over its (mass, speed) box at the cushion of a point -- each evaluation is the
+ * area's whole check at that cushion, so every point the search visits joins the checked set and
+ * the worst verdict wins.  It starts from the inspector's points and sees nothing of adapt's
+ * search: a table whose search was weaker, or whose listed points were deleted, is still caught
+ * where the worst point lies off the grid.  The box is the table's, or, given the adaptation
  * case (opts.case_path: an inspector who trusts nothing), the case's: its `uncertainty:` block and
  * its `model:` loaded by adapt's own loader (model_ref.h, SHA-256 checked).  A table whose box
  * differs from the case's, or whose listed grid is not its box's, FAILs the box check (the areas
@@ -48,7 +56,15 @@ typedef struct {
     struct cu_progress *progress; /* a bar over the areas (progress.h); NULL: none */
     const char *case_path;        /* the adaptation case whose parameter box (and model) to check
                                    * against; NULL: the table's own box */
+    int local_evals;              /* the inspector's local search over a parameter box: evaluations
+                                   * per quantity; < 0 (default): the box's robust.local_evaluations,
+                                   * but at least CU_VERIFY_LOCAL_EVALS_MIN; 0: none (the grid only) */
 } cu_verify_opts;
+
+/* The fewest evaluations per quantity the inspector's search makes unless told otherwise: the
+ * uncertainty block's own default (uncert.c).  The table's `local_evaluations` is the
+ * manufacturer's word; a table written with 0 must not switch off the inspector's search. */
+#define CU_VERIFY_LOCAL_EVALS_MIN 24
 
 void cu_verify_opts_default(cu_verify_opts *o);
 
@@ -64,6 +80,16 @@ typedef struct {
     int end;                    /* cu_end_reason of the run, -1 when it did not finish */
 } cu_verify_point;
 
+/* The inspector's local search over the parameter box for one quantity of one area. */
+typedef struct {
+    int searched;               /* 0: not run (no box, no evaluations, not deciding, or the area failed already) */
+    int evals;                  /* parameter points it evaluated (each the area's whole check there) */
+    int start_point;            /* the point of the checked set it started from (index into points) */
+    double start_value;         /* the quantity's worst over the area's box there */
+    double value;               /* the worst any point of the search gave (start_value when none was worse) */
+    double x[CU_UNC_MAX_PARAMS];/* where (the start when nothing was worse) */
+} cu_verify_search;
+
 typedef struct {
     cu_verify_verdict verdict;
     char reason[320];
@@ -72,7 +98,19 @@ typedef struct {
     double overlap_area_m2;    /* the smallest vent Eq. 4 gives to estimates in this area's core */
     int failed_runs;           /* runs that did not finish */
     long sims;
-    int point;                 /* the parameter point of the verdict (0: nominal; the only one without a box) */
+    int point;                 /* the parameter point of the verdict (0: nominal; the only one without a box;
+                                * -1: a point of the inspector's own search, values in point_x) */
+    double point_x[CU_UNC_MAX_PARAMS]; /* the values of that point (with a box) */
+    /* where each worst figure above lies in the box: accel, clearance, stability (index into the
+     * result's points, -1 a point of the search) */
+    int worst_point[3];
+    double worst_x[3][CU_UNC_MAX_PARAMS];
+    /* the inspector's own search over the box (clip acceleration, clearance, stability) */
+    cu_verify_search search[3];
+    int search_points;         /* points the searches evaluated: they joined the checked set */
+    double *search_x;          /* search_points x n_params, in the order evaluated */
+    long search_sims;          /* their runs (in sims too) */
+    char search_note[160];     /* why a search did not run, or what it did */
 } cu_verify_area;
 
 typedef struct {
@@ -87,6 +125,9 @@ typedef struct {
     int n_params, n_points, n_grid_points;
     char param_keys[CU_UNC_MAX_PARAMS][96];
     double *points;            /* n_points x n_params */
+    int local_evals;           /* the inspector's search: evaluations per quantity (0: none) */
+    long search_points;        /* points all areas' searches evaluated */
+    long search_sims;          /* their runs (in sims too) */
     char limits_note[320];
     cu_adapt_limits limits;    /* what the areas were judged against */
     int n_areas;
