@@ -1,7 +1,8 @@
 /* cmd_verify.c -- `cushion verify TABLE.yaml --cushion FILE [--case CASE.yaml] [--standard FILE] [--grid N]
- * [--jobs N] [--out DIR] [--json FILE|-] [--quiet]`: the inspector's independent check of a settings
- * table; --case takes the parameter box (and calibrated model) from the adaptation case instead of
- * trusting the table's (adapt_verify.h). */
+ * [--local-evaluations N] [--jobs N] [--out DIR] [--json FILE|-] [--quiet]`: the inspector's independent
+ * check of a settings table; --case takes the parameter box (and calibrated model) from the adaptation
+ * case instead of trusting the table's; --local-evaluations sets the inspector's own search over the
+ * box (adapt_verify.h). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,8 +14,8 @@
 #include "report.h"
 
 #define USAGE                                                                                       \
-    "usage: cushion verify TABLE.yaml --cushion FILE [--case CASE.yaml] [--standard FILE] [--grid N] [--jobs N] " \
-    "[--out DIR] [--json FILE|-] [--quiet] [--pdf]\n"
+    "usage: cushion verify TABLE.yaml --cushion FILE [--case CASE.yaml] [--standard FILE] [--grid N] "           \
+    "[--local-evaluations N] [--jobs N] [--out DIR] [--json FILE|-] [--quiet] [--pdf]\n"
 
 static int usage(const char *msg)
 {
@@ -41,7 +42,8 @@ int cu_cmd_verify(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "--cushion") || !strcmp(a, "--standard") || !strcmp(a, "--grid") || !strcmp(a, "--jobs") ||
-            !strcmp(a, "-j") || !strcmp(a, "--out") || !strcmp(a, "--json") || !strcmp(a, "--case")) {
+            !strcmp(a, "-j") || !strcmp(a, "--out") || !strcmp(a, "--json") || !strcmp(a, "--case") ||
+            !strcmp(a, "--local-evaluations")) {
             if (i + 1 >= argc)
                 return usage("an option needs a value");
             const char *v = argv[++i];
@@ -55,6 +57,11 @@ int cu_cmd_verify(int argc, char **argv)
                 out_dir = v;
             else if (!strcmp(a, "--json"))
                 json = v;
+            else if (!strcmp(a, "--local-evaluations")) {
+                /* the inspector's own search over a parameter box (0: the grid and listed points only) */
+                if (whole(v, 0, 100000, &o.local_evals))
+                    return usage("--local-evaluations needs a whole number from 0 to 100000");
+            }
             else if (!strcmp(a, "--grid") ? whole(v, 2, 15, &o.grid) : whole(v, 1, 256, &o.jobs))
                 return usage(!strcmp(a, "--grid") ? "--grid needs a whole number from 2 to 15"
                                                   : "--jobs needs a whole number from 1 to 256");

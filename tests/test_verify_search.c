@@ -1,0 +1,396 @@
+/* test_verify_search.c -- the inspector's own local search over a parameter box (adapt_verify.h):
+ * `cushion verify` searches between the points it checks, from its own worst points, so that a
+ * table whose search was off or weaker, or whose listed search points were deleted, does not pass
+ * where the worst cushion of the box lies off the grid.  The pocket: the pinned SP 16 cushion
+ * whose clearance drops from about 0.85 m to 0.61 m between bulkhead openings of 0.04 and 0.065
+ * m^2 (tests/data/sp16-cushion-pocket.yaml), a box of [0.005, 0.115] m^2 at 2 levels (the grid:
+ * its ends, 0.83 and 0.88 m) and a clearance margin of 0.7 m.
+ *
+ * Each test also runs verify with its search switched off (local_evals = 0: the grid and the
+ * table's listed points, what verify checked before it searched) and shows that verify passing
+ * the table: the test fails without the search. */
+#include "tst.h"
+
+#include "adapt.h"
+#include "adapt_case.h"
+#include "adapt_run.h"
+#include "adapt_table.h"
+#include "adapt_uncert.h"
+#include "adapt_verify.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* The pocket case: SP 16 light body (45-55 kg at 14-15 m/s, sphere, centre) on the pinned pocket
+ * cushion, the bulkhead opening uniform on [0.005, 0.115] m^2 at 2 levels, local_evals adapt's
+ * local search, margin the clearance margin (< 0: the standard's), n_mass mass areas. */
+static const char *write_pocket(const char *name, int local_evals, double margin, int n_mass, char *path,
+                                size_t len)
+{
+    char cwd[900], lim[128] = "";
+    if (!getcwd(cwd, sizeof cwd))
+        return NULL;
+    if (margin >= 0)
+        snprintf(lim, sizeof lim, "  limits: {clearance_margin: %g m}\n", margin);
+    snprintf(path, len, "%s/%s.yaml", tst_tmpdir(), name);
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return NULL;
+    fprintf(f,
+            "adapt:\n  name: %s\n  cushion: %s/tests/data/sp16-cushion-pocket.yaml\n"
+            "  standard: %s/standards/din14151-3.yaml\n  impactor: {shape: sphere, radius: 0.3 m}\n"
+            "  position: centre\n  domain: {mass: {min: 45 kg, max: 55 kg}, velocity: {min: 14 m/s, max: 15 m/s}}\n"
+            "  errors: {mass: 10 kg, velocity: 0.7 m/s}\n  areas: {mass: %d, velocity: 1}\n%s"
+            "  uncertainty:\n    robust: {levels: 2, local_evaluations: %d}\n    parameters:\n"
+            "      - {key: cushion.bulkhead.opening_area, distribution: uniform, min: 0.005 m^2, max: 0.115 m^2, "
+            "provenance: assumed, reason: 'test: a pocket inside the box'}\n",
+            name, cwd, cwd, n_mass, lim, local_evals);
+    fclose(f);
+    return path;
+}
+
+/* adapt's table of a case, written to file (as a manufacturer hands it over) */
+static int table_to_file(const char *case_path, const char *file, cu_adapt_case *c, cu_adapt_table *t)
+{
+    cu_error err;
+    cu_error_clear(&err);
+    cu_status st = cu_adapt_case_load(case_path, c, &err);
+    if (!st)
+        st = cu_adapt_table_init(t, c, 0, 0, &err);
+    if (!st)
+        st = cu_adapt_compute_table(c, t, 2, NULL, NULL, &err);
+    if (!st)
+        st = cu_adapt_table_save(file, t, &err);
+    if (st)
+        tst_fail(__FILE__, __LINE__, "%s: %s", case_path, err.message);
+    return st == CU_OK;
+}
+
+/* verify of the table in file against its cushion; local_evals as cu_verify_opts (-1 the default) */
+static int verify_file(const char *file, const char *cushion, int local_evals, int jobs, cu_verify_result *vr)
+{
+    cu_adapt_table *t = calloc(1, sizeof *t);
+    cu_error err;
+    cu_error_clear(&err);
+    cu_status st = cu_adapt_table_read(file, t, &err);
+    if (!st) {
+        cu_verify_opts vo;
+        cu_verify_opts_default(&vo);
+        vo.jobs = jobs;
+        vo.local_evals = local_evals;
+        st = cu_adapt_verify(t, cushion, NULL, &vo, vr, &err);
+    }
+    if (st)
+        tst_fail(__FILE__, __LINE__, "%s: %s", file, err.message);
+    cu_adapt_table_free(t);
+    free(t);
+    return st == CU_OK;
+}
+
+static int in_pocket(double x) { return x > 0.03 && x < 0.08; }
+
+TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
+{
+    /* adapt without its local search (local_evaluations: 0, the grid only) prints the fixed vent
+     * as safe: at the box's ends the clearance keeps 0.7 m.  In the pocket it does not. */
+    char cpath[1024], file[1200], cushion[1000], cwd[900];
+    CHECK(getcwd(cwd, sizeof cwd) != NULL);
+    snprintf(cushion, sizeof cushion, "%s/tests/data/sp16-cushion-pocket.yaml", cwd);
+    snprintf(file, sizeof file, "%s/vs-grid-table.yaml", tst_tmpdir());
+    cu_adapt_case *c = calloc(1, sizeof *c);
+    cu_adapt_table *t = calloc(1, sizeof *t);
+    cu_verify_result vr;
+    memset(&vr, 0, sizeof vr);
+    if (!write_pocket("vs-grid", 0, 0.7, 1, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
+        goto out;
+    CHECK_INT(t->areas[0].r.feasible, 1); /* the grid's placard */
+    CHECK(t->pbox && t->pbox->n_points == t->pbox->n_grid_points); /* nothing listed beyond the grid */
+
+    /* the verify of the grid and the listed points alone is fooled: the table passes */
+    if (!verify_file(file, cushion, 0, 2, &vr))
+        goto out;
+    CHECK_INT(vr.verdict, CU_VERIFY_PASS);
+    CHECK_INT(vr.search_points, 0);
+    CHECK(vr.areas[0].clearance.clearance_m > 0.8);
+    long sims_grid = vr.sims;
+    cu_verify_result_free(&vr);
+
+    /* the inspector's own search, by default (the table's 0 evaluations do not switch it off) */
+    if (!verify_file(file, cushion, -1, 2, &vr))
+        goto out;
+    const cu_verify_area *a = &vr.areas[0];
+    printf("  pocket: grid clearance %.4f m; the inspector's search %.4f m at %.5f m^2 (%d points, %ld of %ld "
+           "simulations); verdict %s at %.5f m^2\n",
+           a->search[1].start_value, a->search[1].value, a->search[1].x[0], a->search_points, a->search_sims, vr.sims,
+           cu_verify_verdict_name(a->verdict), a->point_x[0]);
+    CHECK_INT(vr.local_evals, CU_VERIFY_LOCAL_EVALS_MIN);
+    CHECK(vr.verdict != CU_VERIFY_PASS);
+    CHECK(a->verdict != CU_VERIFY_PASS);
+    CHECK_INT(a->point, -1); /* a point of the inspector's search, named */
+    CHECK(in_pocket(a->point_x[0]));
+    CHECK(strstr(a->reason, "of the inspector's search") != NULL);
+    /* the clearance search started at the grid's worst (a box end) and found the pocket */
+    CHECK_INT(a->search[1].searched, 1);
+    CHECK(a->search[1].start_value > 0.8);
+    CHECK(a->search[1].value < 0.7);
+    CHECK(in_pocket(a->search[1].x[0]));
+    CHECK(a->clearance.clearance_m < 0.7);
+    CHECK_INT(a->worst_point[1], -1);
+    /* the counts: every point of the search is in the area's and the table's */
+    CHECK(a->search_points > 0 && a->search_points <= 3 * CU_VERIFY_LOCAL_EVALS_MIN);
+    CHECK_INT(vr.search_points, a->search_points);
+    CHECK(vr.search_sims == a->search_sims && a->search_sims > 0);
+    CHECK(vr.sims == sims_grid + vr.search_sims);
+    CHECK(a->search_x != NULL && in_pocket(a->search_x[a->search_points - 1]));
+    cu_verify_result_free(&vr);
+
+    /* the program: exit 1, the search in the text and in verification.json */
+    {
+        static char out[1 << 15];
+        char vdir[1300], json[1400];
+        snprintf(vdir, sizeof vdir, "%s/vs-grid-verify", tst_tmpdir());
+        int rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion '%s' --jobs 2 --out '%s' 2>&1",
+                         tst_cushion_bin(), file, cushion, vdir);
+        CHECK_INT(rc, 1);
+        CHECK(strstr(out, "the inspector's search over the parameter box (24 evaluations per quantity") != NULL);
+        CHECK(strstr(out, "verdict: FAIL") != NULL || strstr(out, "verdict: INCONCLUSIVE") != NULL);
+        snprintf(json, sizeof json, "%s/verification.json", vdir);
+        FILE *f = fopen(json, "r");
+        static char text[1 << 18];
+        size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
+        if (f)
+            fclose(f);
+        text[n] = '\0';
+        CHECK(strstr(text, "\"parameter_search\"") != NULL);
+        CHECK(strstr(text, "\"parameter_point\": -1") != NULL);
+        CHECK(strstr(text, "\"local_evaluations\": 24") != NULL);
+        /* the inspector may switch the search off, explicitly: then the grid decides (PASS) */
+        rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion '%s' --local-evaluations 0 --jobs 2 --out '%s' 2>&1",
+                     tst_cushion_bin(), file, cushion, vdir);
+        CHECK_INT(rc, 0);
+        rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion '%s' --local-evaluations x 2>&1", tst_cushion_bin(),
+                     file, cushion);
+        CHECK_INT(rc, 2);
+        CHECK(strstr(out, "--local-evaluations needs a whole number") != NULL);
+    }
+out:
+    cu_adapt_table_free(t);
+    free(t), free(c);
+}
+
+/* text with from replaced by to (once; 0 when from is not there) */
+static int edit(char *text, size_t cap, const char *from, const char *to)
+{
+    char *hit = strstr(text, from);
+    if (!hit)
+        return 0;
+    size_t lf = strlen(from), lt = strlen(to), rest = strlen(hit + lf);
+    if (strlen(text) - lf + lt + 1 > cap)
+        return 0;
+    memmove(hit + lt, hit + lf, rest + 1);
+    memcpy(hit, to, lt);
+    return 1;
+}
+
+TEST(adapt_verify_search_hostile_table_without_its_listed_points)
+{
+    /* adapt with its local search finds the pocket, lists the point and gives the area no safe
+     * setting.  A hostile edit deletes the listed point, calls the area safe and raises its stated
+     * worst clip to what an inspector finds at the grid: verify of the grid and the listed points
+     * passes it; the inspector's own search does not. */
+    char cpath[1024], file[1200], bad[1200], cushion[1000], cwd[900];
+    CHECK(getcwd(cwd, sizeof cwd) != NULL);
+    snprintf(cushion, sizeof cushion, "%s/tests/data/sp16-cushion-pocket.yaml", cwd);
+    snprintf(file, sizeof file, "%s/vs-local-table.yaml", tst_tmpdir());
+    snprintf(bad, sizeof bad, "%s/vs-local-hostile.yaml", tst_tmpdir());
+    cu_adapt_case *c = calloc(1, sizeof *c);
+    cu_adapt_table *t = calloc(1, sizeof *t);
+    cu_verify_result vr;
+    static char text[1 << 20];
+    if (!write_pocket("vs-local", 12, 0.7, 1, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
+        goto out;
+    CHECK_INT(t->areas[0].r.feasible, 0);
+    CHECK(t->pbox && t->pbox->n_points == t->pbox->n_grid_points + 1);
+    if (!t->pbox || t->pbox->n_points != 4)
+        goto out;
+    FILE *f = fopen(file, "r");
+    size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
+    if (f)
+        fclose(f);
+    text[n] = '\0';
+    /* the listed point, as the table writes it */
+    char listed[300], grid_end[128], with[256];
+    snprintf(grid_end, sizeof grid_end, "      - [%.17g]\n", t->pbox->points[2]);
+    snprintf(listed, sizeof listed, "%s      - [%.17g]\n", grid_end, t->pbox->points[3]);
+    CHECK(in_pocket(t->pbox->points[3]));
+    char clip[160], clip_to[160];
+    snprintf(clip, sizeof clip, "worst_clip_accel: {value_g: %.17g,", t->areas[0].r.accel.value);
+    snprintf(clip_to, sizeof clip_to, "worst_clip_accel: {value_g: %.17g,", 45.0);
+    snprintf(with, sizeof with, "%s", grid_end);
+    int ok = edit(text, sizeof text, listed, with) &&
+             edit(text, sizeof text, "      feasible: false\n      converged: true\n      governing: infeasible",
+                  "      feasible: true\n      converged: true\n      governing: vents_fully_open") &&
+             edit(text, sizeof text, "      final_check: {safe: false, backoffs: 0}\n      violated: [clearance_margin]\n"
+                                     "      placard_setting: {safe: false,",
+                  "      final_check: {safe: true, backoffs: 0}\n      violated: []\n      placard_setting: {safe: true,") &&
+             edit(text, sizeof text, clip, clip_to);
+    if (!ok) {
+        tst_fail(__FILE__, __LINE__, "the written table is not as this test expects it");
+        goto out;
+    }
+    f = fopen(bad, "w");
+    CHECK(f != NULL);
+    if (!f)
+        goto out;
+    fputs(text, f);
+    fclose(f);
+
+    /* what the reader makes of it: a feasible area over a box with the grid's points only */
+    if (!verify_file(bad, cushion, 0, 2, &vr))
+        goto out;
+    CHECK_INT(vr.n_points, 3);
+    CHECK_INT(vr.box_ok, 1);
+    CHECK_INT(vr.verdict, CU_VERIFY_PASS); /* fooled without a search of its own */
+    cu_verify_result_free(&vr);
+
+    if (!verify_file(bad, cushion, -1, 2, &vr))
+        goto out;
+    printf("  hostile table: verdict %s, parameter point %.5f m^2 (%d search points), clearance %.4f m\n",
+           cu_verify_verdict_name(vr.areas[0].verdict), vr.areas[0].point_x[0], vr.areas[0].search_points,
+           vr.areas[0].clearance.clearance_m);
+    CHECK(vr.verdict != CU_VERIFY_PASS);
+    CHECK(vr.areas[0].verdict != CU_VERIFY_PASS);
+    CHECK_INT(vr.areas[0].point, -1);
+    CHECK(in_pocket(vr.areas[0].point_x[0]));
+    CHECK(vr.areas[0].clearance.clearance_m < 0.7);
+    cu_verify_result_free(&vr);
+    /* the untouched table fails as it says (no safe setting), with or without the search */
+    if (!verify_file(file, cushion, -1, 2, &vr))
+        goto out;
+    CHECK_INT(vr.verdict, CU_VERIFY_FAIL);
+    CHECK(strstr(vr.areas[0].search_note, "not searched: the area fails already") != NULL);
+    CHECK_INT(vr.search_points, 0);
+    cu_verify_result_free(&vr);
+out:
+    cu_adapt_table_free(t);
+    free(t), free(c);
+}
+
+TEST(adapt_verify_search_is_the_same_for_any_number_of_threads)
+{
+    /* two areas, the standard's margin (the pocket's 0.61 m keeps it): each area's search runs in
+     * the area's task, its runs shared only within it; verification.json is byte for byte the same
+     * on 1 and 2 threads */
+    char cpath[1024], file[1200], cushion[1000], cwd[900];
+    CHECK(getcwd(cwd, sizeof cwd) != NULL);
+    snprintf(cushion, sizeof cushion, "%s/tests/data/sp16-cushion-pocket.yaml", cwd);
+    snprintf(file, sizeof file, "%s/vs-jobs-table.yaml", tst_tmpdir());
+    cu_adapt_case *c = calloc(1, sizeof *c);
+    cu_adapt_table *t = calloc(1, sizeof *t);
+    static char out[1 << 15], j1[1 << 18], j2[1 << 18];
+    if (!write_pocket("vs-jobs", 0, -1, 2, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
+        goto out;
+    char *bufs[2] = {j1, j2};
+    for (int k = 0; k < 2; k++) {
+        char vdir[1300], json[1400];
+        snprintf(vdir, sizeof vdir, "%s/vs-jobs-%d", tst_tmpdir(), k + 1);
+        int rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion '%s' --grid 3 --local-evaluations 6 --jobs %d "
+                                          "--quiet --out '%s' 2>&1",
+                         tst_cushion_bin(), file, cushion, k + 1, vdir);
+        CHECK(rc == 0 || rc == 1);
+        snprintf(json, sizeof json, "%s/verification.json", vdir);
+        FILE *f = fopen(json, "r");
+        size_t n = f ? fread(bufs[k], 1, sizeof j1 - 1, f) : 0;
+        if (f)
+            fclose(f);
+        bufs[k][n] = '\0';
+        CHECK(n > 0);
+    }
+    CHECK(strstr(j1, "\"search_points\": 0") == NULL); /* the search ran */
+    CHECK(strcmp(j1, j2) == 0);
+out:
+    cu_adapt_table_free(t);
+    free(t), free(c);
+}
+
+TEST(adapt_verify_search_does_not_fail_tables_safe_over_the_box)
+{
+    /* Tables that hold over the whole box are not failed by the search:
+     * (1) one demonstrator area at 9-11 m/s over a +-10 % vent coefficient (monotone: the grid's
+     *     ends hold the worst case, the search confirms them): PASS, the search's points counted;
+     * (2) the pocket with the standard's clearance margin (0 m), adapt's local search on: the
+     *     inspector's search finds the pocket's clearance (worse than its grid), which keeps the
+     *     margin -- no FAIL.  Not a PASS: at 0.06 m^2 of bulkhead the check run with every
+     *     discretisation refined ends the rebound otherwise (error bar unbounded: INCONCLUSIVE),
+     *     a point adapt's own inspection, which sees its listed points only, never ran. */
+    char cpath[1024], file[1200], cushion[1000], cwd[900];
+    CHECK(getcwd(cwd, sizeof cwd) != NULL);
+    snprintf(cushion, sizeof cushion, "%s/tests/data/sp16-cushion-pocket.yaml", cwd);
+    snprintf(file, sizeof file, "%s/vs-safe-table.yaml", tst_tmpdir());
+    cu_adapt_case *c = calloc(1, sizeof *c);
+    cu_adapt_table *t = calloc(1, sizeof *t);
+    cu_verify_result vr;
+    if (!write_pocket("vs-safe", 12, -1, 1, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
+        goto demo;
+    CHECK_INT(t->areas[0].r.feasible, 1);
+    if (verify_file(file, cushion, -1, 2, &vr)) {
+        const cu_verify_area *a = &vr.areas[0];
+        printf("  pocket, standard's margin %.3g m: verdict %s; clearance grid %.4f m, the inspector's search "
+               "%.4f m at %.5f m^2; %d search points, %ld of %ld simulations\n",
+               vr.limits.clearance_margin_m, cu_verify_verdict_name(vr.verdict), a->search[1].start_value,
+               a->search[1].value, a->search[1].x[0], a->search_points, a->search_sims, vr.sims);
+        CHECK(vr.verdict != CU_VERIFY_FAIL);
+        CHECK(a->v_clearance != CU_VERIFY_FAIL);
+        CHECK(a->search_points > 0);
+        CHECK(vr.search_sims > 0 && vr.sims > vr.search_sims);
+        CHECK(a->search[1].value < a->search[1].start_value - 0.1); /* the pocket, found */
+        CHECK(a->search[1].value > vr.limits.clearance_margin_m + 0.5);
+        CHECK(in_pocket(a->search[1].x[0]));
+        cu_verify_result_free(&vr);
+    }
+demo:
+    cu_adapt_table_free(t);
+    memset(t, 0, sizeof *t);
+    {
+        char path[1100];
+        snprintf(path, sizeof path, "%s/vs-demo.yaml", tst_tmpdir());
+        snprintf(cushion, sizeof cushion, "%s/tests/data/demonstrator-cushion-slope1.yaml", cwd);
+        snprintf(file, sizeof file, "%s/vs-demo-table.yaml", tst_tmpdir());
+        FILE *f = fopen(path, "w");
+        CHECK(f != NULL);
+        if (!f)
+            goto out;
+        fprintf(f,
+                "adapt:\n  name: demo\n  cushion: %s\n  standard: %s/standards/paper-demonstrator.yaml\n"
+                "  impactor: {shape: plate, width: 0.25 m, length: 0.25 m}\n  position: centre\n"
+                "  domain: {mass: {min: 17 kg, max: 21 kg}, velocity: {min: 9 m/s, max: 11 m/s}}\n"
+                "  errors: {mass: 2.5 kg, velocity: 0.5 m/s}\n  areas: {mass: 1, velocity: 1}\n"
+                "  uncertainty:\n    robust: {levels: 2}\n    parameters:\n"
+                "      - {key: cushion.vents.discharge_coefficient, distribution: uniform, min: 0.54, max: 0.66, "
+                "provenance: assumed, reason: 'fabric vents, +-10 %%'}\n",
+                cushion, cwd);
+        fclose(f);
+        memset(c, 0, sizeof *c);
+        if (!table_to_file(path, file, c, t))
+            goto out;
+        CHECK_INT(t->areas[0].r.feasible, 1);
+        if (verify_file(file, cushion, -1, 2, &vr)) {
+            const cu_verify_area *a = &vr.areas[0];
+            printf("  demonstrator: verdict %s, %d search points, %ld of %ld simulations; clip %.5g g (grid %.5g g)\n",
+                   cu_verify_verdict_name(vr.verdict), a->search_points, a->search_sims, vr.sims, a->search[0].value,
+                   a->search[0].start_value);
+            CHECK_INT(vr.verdict, CU_VERIFY_PASS);
+            CHECK_INT(vr.local_evals, CU_VERIFY_LOCAL_EVALS_MIN);
+            CHECK(a->search_points > 0 && a->search_points <= 3 * CU_VERIFY_LOCAL_EVALS_MIN);
+            CHECK(vr.search_sims > 0);
+            CHECK(strstr(a->reason, "at all 3 parameter points and") != NULL);
+            cu_verify_result_free(&vr);
+        }
+    }
+out:
+    cu_adapt_table_free(t);
+    free(t), free(c);
+}
