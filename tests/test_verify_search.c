@@ -52,14 +52,14 @@ static const char *write_pocket(const char *name, int local_evals, double margin
     return path;
 }
 
-/* adapt's table of a case, written to file (as a manufacturer hands it over) */
-static int table_to_file(const char *case_path, const char *file, cu_adapt_case *c, cu_adapt_table *t)
+/* adapt's table of a case (K x L areas, 0: the case's), written to file (as a manufacturer hands it over) */
+static int table_to_file_kl(const char *case_path, int K, int L, const char *file, cu_adapt_case *c, cu_adapt_table *t)
 {
     cu_error err;
     cu_error_clear(&err);
     cu_status st = cu_adapt_case_load(case_path, c, &err);
     if (!st)
-        st = cu_adapt_table_init(t, c, 0, 0, &err);
+        st = cu_adapt_table_init(t, c, K, L, &err);
     if (!st)
         st = cu_adapt_compute_table(c, t, 2, NULL, NULL, &err);
     if (!st)
@@ -67,6 +67,11 @@ static int table_to_file(const char *case_path, const char *file, cu_adapt_case 
     if (st)
         tst_fail(__FILE__, __LINE__, "%s: %s", case_path, err.message);
     return st == CU_OK;
+}
+
+static int table_to_file(const char *case_path, const char *file, cu_adapt_case *c, cu_adapt_table *t)
+{
+    return table_to_file_kl(case_path, 0, 0, file, c, t);
 }
 
 /* verify of the table in file against its cushion; local_evals as cu_verify_opts (-1 the default) */
@@ -325,7 +330,9 @@ TEST(adapt_verify_search_does_not_fail_tables_safe_over_the_box)
      *     inspector's search finds the pocket's clearance (worse than its grid), which keeps the
      *     margin -- no FAIL.  Not a PASS: at 0.06 m^2 of bulkhead the check run with every
      *     discretisation refined ends the rebound otherwise (error bar unbounded: INCONCLUSIVE),
-     *     a point adapt's own inspection, which sees its listed points only, never ran. */
+     *     a point adapt's own inspection, which sees its listed points only, never ran;
+     * (3) the bundled SP 16 case over its funnel slope x vent coefficient box, two of its areas,
+     *     verified against the case (--case): PASS, two parameters (BOBYQA). */
     char cpath[1024], file[1200], cushion[1000], cwd[900];
     CHECK(getcwd(cwd, sizeof cwd) != NULL);
     snprintf(cushion, sizeof cushion, "%s/tests/data/sp16-cushion-pocket.yaml", cwd);
@@ -389,6 +396,34 @@ demo:
             CHECK(strstr(a->reason, "at all 3 parameter points and") != NULL);
             cu_verify_result_free(&vr);
         }
+    }
+    cu_adapt_table_free(t);
+    memset(t, 0, sizeof *t);
+    memset(c, 0, sizeof *c);
+    snprintf(file, sizeof file, "%s/vs-sp16-table.yaml", tst_tmpdir());
+    if (table_to_file_kl("cases/sp16/adapt-uncertainty.yaml", 2, 1, file, c, t)) {
+        cu_adapt_table *back = calloc(1, sizeof *back);
+        cu_error err;
+        cu_error_clear(&err);
+        cu_verify_opts vo;
+        cu_verify_opts_default(&vo);
+        vo.jobs = 2;
+        vo.case_path = "cases/sp16/adapt-uncertainty.yaml";
+        if (cu_adapt_table_read(file, back, &err) == CU_OK && cu_adapt_verify(back, NULL, NULL, &vo, &vr, &err) == CU_OK) {
+            printf("  SP 16 over slope x coefficient, 2 areas: verdict %s, %d parameter points, %ld search points, %ld of "
+                   "%ld simulations\n",
+                   cu_verify_verdict_name(vr.verdict), vr.n_points, vr.search_points, vr.search_sims, vr.sims);
+            CHECK_INT(vr.n_params, 2);
+            CHECK_INT(vr.box_ok, 1);
+            CHECK_INT(vr.verdict, CU_VERIFY_PASS);
+            for (int i = 0; i < vr.n_areas; i++)
+                CHECK(vr.areas[i].search_points > 0);
+            cu_verify_result_free(&vr);
+        } else {
+            tst_fail(__FILE__, __LINE__, "%s: %s", file, err.message);
+        }
+        cu_adapt_table_free(back);
+        free(back);
     }
 out:
     cu_adapt_table_free(t);
