@@ -82,3 +82,84 @@ double cu_orifice_flow(const cu_gas *gas, double cda_m2, double p1, double T1, d
     double b = (fp * dp_reg - f) / (2.0 * dp_reg * dp_reg * dp_reg);
     return sign * (a * dp + b * dp * dp * dp);
 }
+
+/* cu_orifice_flow's branches, split where the effective area enters: every product and quotient
+ * below is the one cu_orifice_flow / cu_orifice_flow_exact / exact_and_slope form, in their order
+ * ((cda p_up) / root, then x coef, then x sqrt(psi); k = cda / root, then x p_seam x coef x
+ * sqrt(psi) and (k coef) x the slope's bracket), with a choked flow's missing square root as a
+ * factor 1, which is exact.  tests/test_physics.c holds the two forms to the same bits. */
+void cu_orifice_pair(const cu_gas *gas, double p1, double T1, double p2, double T2, double dp_reg,
+                     cu_flow_pair *k)
+{
+    double sign = p1 >= p2 ? 1.0 : -1.0;
+    double p_up = sign > 0 ? p1 : p2, T_up = sign > 0 ? T1 : T2, p_dn = sign > 0 ? p2 : p1;
+    double dp = p_up - p_dn;
+    k->sign = sign;
+    k->dp_Pa = dp;
+    k->zero = 0;
+    k->root = 1.0;
+    k->slope_term = 1.0;
+    if (dp >= dp_reg || dp_reg <= 0.0) {
+        k->kind = 1;
+        k->p_up_Pa = p_up;
+        if (p_up <= p_dn) {
+            k->zero = 1;
+            return;
+        }
+        double r = p_dn / p_up;
+        k->inv_root = sqrt(gas->R_J_kgK * T_up);
+        if (r <= gas->crit_ratio) {
+            k->choke = gas->choke_coef;
+            return;
+        }
+        double q, sp = psi(gas, r, &q);
+        (void)q;
+        k->choke = gas->sub_coef;
+        if (sp > 0.0)
+            k->root = sqrt(sp);
+        else
+            k->zero = 1;
+        return;
+    }
+    k->kind = 2;
+    double pu = p_dn + dp_reg;
+    k->seam_p_Pa = pu;
+    double r = p_dn / pu;
+    k->inv_root = sqrt(gas->R_J_kgK * T_up);
+    if (r <= gas->crit_ratio) {
+        k->choke = gas->choke_coef;
+        return;
+    }
+    double q, sp = psi(gas, r, &q);
+    k->choke = gas->sub_coef;
+    if (!(sp > 0.0)) {
+        k->zero = 1;
+        return;
+    }
+    double ds = q * (2.0 * gas->exp_1g * q / r - (1.0 + gas->exp_1g));
+    double rs = sqrt(sp);
+    k->root = rs;
+    k->slope_term = rs - r * ds / (2.0 * rs);
+}
+
+double cu_orifice_pair_flow(const cu_flow_pair *k, double cda_m2, double dp_reg)
+{
+    if (cda_m2 <= 0.0)
+        return 0.0;
+    if (k->kind == 1) {
+        if (k->zero)
+            return k->sign * 0.0;
+        double scale = cda_m2 * k->p_up_Pa / k->inv_root;
+        return k->sign * (scale * k->choke * k->root);
+    }
+    double f = 0.0, fp = 0.0;
+    if (!k->zero) {
+        double kk = cda_m2 / k->inv_root;
+        f = kk * k->seam_p_Pa * k->choke * k->root;
+        fp = kk * k->choke * k->slope_term;
+    }
+    double dp = k->dp_Pa;
+    double a = (3.0 * f - fp * dp_reg) / (2.0 * dp_reg);
+    double b = (fp * dp_reg - f) / (2.0 * dp_reg * dp_reg * dp_reg);
+    return k->sign * (a * dp + b * dp * dp * dp);
+}

@@ -33,4 +33,28 @@ double cu_orifice_flow_exact(const cu_gas *gas, double cda_m2, double p_up_Pa, d
 double cu_orifice_flow(const cu_gas *gas, double cda_m2, double p1_Pa, double T1_K, double p2_Pa,
                        double T2_K, double dp_reg_Pa);
 
+/* cu_orifice_flow in two parts, for the paths that join the same two gas states (a chamber's vent,
+ * its leakage and its inlet valve all lead to the ambient): what depends on the two states only --
+ * the direction, the donor, the pressure ratio's power (the law's one pow), the square roots --
+ * once per pair (cu_orifice_pair), then each path's flow from its effective area
+ * (cu_orifice_pair_flow).  The same numbers as cu_orifice_flow, bit for bit: the same operations
+ * in the same order, only not repeated (issue 14: the pow was a fifth of the run time, and of a
+ * chamber's three paths to the ambient two repeated it). */
+typedef struct {
+    int kind;          /* 0: no flow (equal pressures, unregularised), 1: exact law, 2: regularised cubic */
+    double sign;       /* +1: side 1 -> 2, -1: back-flow */
+    double p_up_Pa;    /* donor pressure (exact law) */
+    double dp_Pa;      /* p_up - p_down */
+    double inv_root;   /* sqrt(R T_up), the divisor of every flow */
+    double choke;      /* exact law: choke_coef or sub_coef; cubic: choke_coef or sub_coef */
+    double root;       /* exact law: sqrt(psi) or 1 (choked); cubic: sqrt(psi) at the seam or 1 */
+    double seam_p_Pa;  /* cubic: p_down + dp_reg, where the cubic meets the law */
+    double slope_term; /* cubic: the bracket of the law's slope at the seam (or 1 when choked) */
+    int zero;          /* the law's value is 0 (psi not positive at the evaluated ratio) */
+} cu_flow_pair;
+
+void cu_orifice_pair(const cu_gas *gas, double p1_Pa, double T1_K, double p2_Pa, double T2_K, double dp_reg_Pa,
+                     cu_flow_pair *k);
+double cu_orifice_pair_flow(const cu_flow_pair *k, double cda_m2, double dp_reg_Pa);
+
 #endif

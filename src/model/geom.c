@@ -321,6 +321,18 @@ cu_status cu_geom_build(cu_geom *g, const cu_cushion *c, const cu_impactor *imp,
         double dx = g->dx_m;
         g->V[k + 1] = g->V[k] + dx * 0.5 * (g->A[k] + g->A[k + 1]) + dx * dx * (g->dA[k] - g->dA[k + 1]) / 12.0;
     }
+    for (int k = 0; k + 1 < CU_GEOM_NODES; k++) {
+        /* Hermite basis, in powers of t: A = a0 + d0 t + c2 t^2 + c3 t^3 */
+        double dx = g->dx_m, a0 = g->A[k], a1 = g->A[k + 1], d0 = g->dA[k] * dx, d1 = g->dA[k + 1] * dx;
+        double c2 = 3.0 * (a1 - a0) - 2.0 * d0 - d1;
+        double c3 = 2.0 * (a0 - a1) + d0 + d1;
+        g->seg[k].a0 = a0;
+        g->seg[k].d0 = d0;
+        g->seg[k].c2 = c2;
+        g->seg[k].c3 = c3;
+        g->seg[k].c2_3 = c2 / 3.0;
+        g->seg[k].v0 = g->V[k];
+    }
     return CU_OK;
 }
 
@@ -387,13 +399,11 @@ static inline void eval_one(const cu_geom *g, double x, double *A_out, double *V
     if (k > CU_GEOM_NODES - 2)
         k = CU_GEOM_NODES - 2;
     double dx = g->dx_m, t = (x - k * dx) / dx; /* t in [0, 1) */
-    double a0 = g->A[k], a1 = g->A[k + 1], d0 = g->dA[k] * dx, d1 = g->dA[k + 1] * dx;
-    /* Hermite basis, in powers of t: A = a0 + d0 t + c2 t^2 + c3 t^3 */
-    double c2 = 3.0 * (a1 - a0) - 2.0 * d0 - d1;
-    double c3 = 2.0 * (a0 - a1) + d0 + d1;
+    /* the interval's polynomial, its coefficients from the build (cu_geom.seg) */
+    const double a0 = g->seg[k].a0, d0 = g->seg[k].d0, c2 = g->seg[k].c2, c3 = g->seg[k].c3;
     *A_out = a0 + t * (d0 + t * (c2 + t * c3));
     if (V_out)
-        *V_out = g->V[k] + dx * t * (a0 + t * (d0 / 2.0 + t * (c2 / 3.0 + t * c3 / 4.0)));
+        *V_out = g->seg[k].v0 + dx * t * (a0 + t * (d0 / 2.0 + t * (g->seg[k].c2_3 + t * c3 / 4.0)));
 }
 
 void cu_geom_eval(const cu_geom *g, double x, double *A_out, double *V_out)

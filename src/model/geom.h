@@ -29,6 +29,14 @@ typedef struct {
     double dA[CU_GEOM_NODES];     /* dA/dx at nodes, m */
     double V[CU_GEOM_NODES];      /* displaced volume at nodes, m^3 (exact integral of the interpolant) */
     double ex[CU_GEOM_NODES], ey[CU_GEOM_NODES]; /* centroid of the wetted region from the centre, m */
+    /* The interpolant of interval k in powers of t = (x - k dx) / dx: A = a0 + t (d0 + t (c2 + t c3))
+     * (m^2) and Vd = V[k] + dx t (a0 + t (d0 / 2 + t (c2 / 3 + t c3 / 4))) (m^3), with d0 = dA[k] dx
+     * and c2, c3 from the Hermite conditions; c2_3 = c2 / 3.  Computed once when the table is
+     * built, by the operations cu_geom_eval used to repeat at every point (issue 14), so the values
+     * are the same to the bit. */
+    struct {
+        double a0, d0, c2, c3, c2_3, v0;
+    } seg[CU_GEOM_NODES - 1];
     double area_top_m2;           /* landing area W x L */
 } cu_geom;
 

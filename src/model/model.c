@@ -15,6 +15,7 @@ static void add_path(cu_model *m, cu_path_kind kind, int a, int b, double cda, i
     p->b = b;
     p->cda_m2 = cda;
     p->one_way = one_way;
+    p->pair = -1; /* set once the chamber count is known (cu_model_init_cached) */
 }
 
 cu_status cu_model_init(cu_model *m, const cu_scene *s, cu_error *err)
@@ -59,6 +60,9 @@ cu_status cu_model_init_cached(cu_model *m, const cu_scene *s, cu_geom_cache *ca
 
     int has_mass[CU_MAX_CHAMBERS] = {0}, to_ambient = 0;
     for (int k = 0; k < m->n_paths; k++) {
+        /* every path runs from chamber a to the ambient or to the chamber below (b = a + 1), so
+         * the pair of states is named by a and whether b is the ambient */
+        m->path[k].pair = m->path[k].b < 0 ? m->path[k].a : m->n_ch + m->path[k].a;
         has_mass[m->path[k].a] = 1;
         if (m->path[k].b >= 0)
             has_mass[m->path[k].b] = 1;
@@ -177,6 +181,11 @@ int cu_model_rhs(double t, const double y[], double dydt[], void *params)
     if (m->iE >= 0)
         dydt[m->iE] = 0.0;
     const double cp = m->gas.cp_J_kgK;
+    /* the part of the orifice law that depends on the two states only, once per pair of states
+     * (a chamber's vent and leakage both lead to the ambient): the same flows as cu_orifice_flow
+     * per path, bit for bit, with one pow a pair instead of one a path */
+    cu_flow_pair pk[2 * CU_MAX_CHAMBERS];
+    unsigned char have[2 * CU_MAX_CHAMBERS] = {0};
     for (int k = 0; k < m->n_paths; k++) {
         const cu_path *p = &m->path[k];
         double pa = g.p[p->a], Ta = g.T[p->a];
@@ -187,7 +196,11 @@ int cu_model_rhs(double t, const double y[], double dydt[], void *params)
          * stops, so the valve is closed and its law not evaluated. */
         if (p->one_way && pa >= pb)
             continue;
-        double mdot = cu_orifice_flow(&m->gas, p->cda_m2, pa, Ta, pb, Tb, m->dp_reg_Pa); /* a -> b */
+        if (!have[p->pair]) {
+            cu_orifice_pair(&m->gas, pa, Ta, pb, Tb, m->dp_reg_Pa, &pk[p->pair]);
+            have[p->pair] = 1;
+        }
+        double mdot = cu_orifice_pair_flow(&pk[p->pair], p->cda_m2, m->dp_reg_Pa); /* a -> b */
         if (p->one_way && mdot > 0.0)
             mdot = 0.0;
         double H = mdot * cp * (mdot > 0.0 ? Ta : Tb); /* donor enthalpy */

@@ -30,6 +30,9 @@ typedef struct {
     int a, b;
     double cda_m2;  /* discharge coefficient x area */
     int one_way;    /* inlet valve: only b -> a (ambient into chamber) */
+    int pair;       /* the two gas states it joins: chamber a and the ambient share index a, the
+                     * bulkhead below chamber a has n_ch + a (cu_model_rhs computes each pair's
+                     * part of the orifice law once, gas.h cu_orifice_pair) */
 } cu_path;
 
 typedef struct {
