@@ -425,8 +425,24 @@ void cu_geom_eval_depths(const cu_geom *g, double x, const double *depth_m, int 
 void cu_geom_eval_rows(const cu_geom *g, const double *x, size_t stride, size_t count, double depth_m, double *A_out,
                        double *V_out)
 {
-    for (size_t j = 0; j < count; j++)
-        eval_one(g, x[j * stride] - depth_m, &A_out[j], &V_out[j]);
+    const double dx = g->dx_m, inv = g->inv_dx_per_m;
+    for (size_t j = 0; j < count; j++) {
+        double xj = x[j * stride] - depth_m;
+        if (xj < 0.0 || xj >= g->x_max_m) { /* outside the table: eval_one's ends, as they are */
+            eval_one(g, xj, &A_out[j], &V_out[j]);
+            continue;
+        }
+        /* eval_one without its divisions: the node from the product, t from a product too.  At a
+         * node the product may pick the interval on either side, with t a rounding outside
+         * [0, 1); the interpolant is C1 there, so either gives the node's values to a rounding. */
+        int k = (int)(xj * inv);
+        if (k > CU_GEOM_NODES - 2)
+            k = CU_GEOM_NODES - 2;
+        double t = (xj - k * dx) * inv;
+        const double a0 = g->seg[k].a0, d0 = g->seg[k].d0, c2 = g->seg[k].c2, c3 = g->seg[k].c3;
+        A_out[j] = a0 + t * (d0 + t * (c2 + t * c3));
+        V_out[j] = g->seg[k].v0 + dx * t * (a0 + t * (d0 / 2.0 + t * (g->seg[k].c2_3 + t * c3 / 4.0)));
+    }
 }
 
 /* Every input of cu_geom_build (see level sets and make_level_set: the cushion's width, length

@@ -67,7 +67,9 @@ void cu_geom_eval(const cu_geom *g, double x_m, double *A_m2, double *Vd_m3);
 void cu_geom_eval_depths(const cu_geom *g, double x_m, const double *depth_m, int n, double *A_m2,
                          double *Vd_m3);
 /* The same at x_m[j * stride] - depth_m for j < count (the depth of one chamber top below many
- * states' x): A_m2[j], Vd_m3[j], bit for bit; the resampling's batches (cu_model_force_rows). */
+ * states' x): A_m2[j], Vd_m3[j], without a division (the interval's t from x times 1 / dx), so
+ * within a rounding of cu_geom_eval, not to the bit: for the resampling (cu_model_force_rows), whose
+ * values feed no step of the integration; the right-hand side keeps cu_geom_eval_depths. */
 void cu_geom_eval_rows(const cu_geom *g, const double *x_m, size_t stride, size_t count, double depth_m, double *A_m2,
                        double *Vd_m3);
 

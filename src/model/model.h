@@ -96,10 +96,12 @@ double cu_model_force(const cu_model *m, const double y[]);
  * same numbers as cu_model_observe's, bit for bit, from the state components x and U_i only
  * (cu_model_force_state lists them).  For the dense resampling, which needs nothing else. */
 double cu_model_force_p(const cu_model *m, const double y[], double p_Pa[]);
-/* cu_model_force_p at count states, the rows of ys (stride doubles apart; only the components
- * cu_model_force_state lists are read): the forces into F_out[0..count), each chamber's pressure
- * folded into p_max[] (raised where larger).  The same numbers, bit for bit, in batches whose
- * table look-ups run in one loop (the resampling's; issue 14). */
+/* The resampling's force: cu_model_force_p at count states, the rows of ys (stride doubles apart;
+ * only the components cu_model_force_state lists are read): the forces into F_out[0..count), each
+ * chamber's pressure folded into p_max[] (raised where larger).  In batches whose table look-ups
+ * run in one loop, without the table's divisions (cu_geom_eval_rows): within a rounding of
+ * cu_model_force_p (~1e-16 relative), not to the bit -- the samples feed no step of the
+ * integration, so the figures move by that rounding only (issue 14). */
 void cu_model_force_rows(const cu_model *m, const double *ys, size_t stride, size_t count, double *F_out,
                          double *p_max);
 

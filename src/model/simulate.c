@@ -60,54 +60,43 @@ static int series_alloc(cu_series *s, size_t n, int n_ch, int full)
     return ok ? 0 : -1;
 }
 
+/* One sample at state y: the force as the resampling computes it at every point
+ * (cu_model_force_rows), the acceleration F (1 / (m g)) with inv_W = 1 / (m g), and with the full
+ * series the rest of the observation.  The force and acceleration do not come from the
+ * observation, so that the full series and the force-only one hold the same numbers. */
 static void sample(const cu_model *m, cu_series *s, size_t j, double t, const double *y, int full,
-                   double *peak_p)
+                   double inv_W, double *peak_p)
 {
-    if (!full) {
-        /* The metrics read force and acceleration only: the force-only evaluation gives the same
-         * numbers without the full observation (issue 14: the resampling was a fifth of a scene). */
-        double p[CU_MAX_CHAMBERS];
-        double F = cu_model_force_p(m, y, p);
-        s->t_s[j] = t;
-        s->force_N[j] = F;
-        s->accel_g[j] = F / (m->body_mass_kg * m->gravity_m_s2);
-        s->ground_force_N[j] = F; /* the plate reads the contact force (cu_model_observe) */
-        for (int i = 0; i < m->n_ch; i++)
-            if (p[i] > peak_p[i])
-                peak_p[i] = p[i];
+    double F;
+    cu_model_force_rows(m, y, 0, 1, &F, peak_p);
+    s->t_s[j] = t;
+    s->force_N[j] = F;
+    s->accel_g[j] = F * inv_W;
+    s->ground_force_N[j] = F; /* the plate reads the contact force (cu_model_observe) */
+    if (!full)
         return;
-    }
     cu_obs o;
     cu_model_observe(m, y, &o);
-    s->t_s[j] = t;
-    s->force_N[j] = o.force_N;
-    s->accel_g[j] = o.accel_g;
-    s->ground_force_N[j] = o.ground_force_N;
+    s->x_m[j] = o.x_m;
+    s->v_m_s[j] = o.v_m_s;
+    s->clearance_m[j] = o.clearance_m;
     for (int i = 0; i < m->n_ch; i++)
-        if (o.p_Pa[i] > peak_p[i])
-            peak_p[i] = o.p_Pa[i];
-    if (full) {
-        s->x_m[j] = o.x_m;
-        s->v_m_s[j] = o.v_m_s;
-        s->clearance_m[j] = o.clearance_m;
-        for (int i = 0; i < m->n_ch; i++)
-            s->p_Pa[i][j] = o.p_Pa[i];
-        /* Relative to the cushion at rest: U + p_amb V changes by megajoules of air that merely
-         * leaves at ambient enthalpy; what counts is the part above that, c_p T_amb per kg gone. */
-        double M = 0.0, M0 = 0.0, U0 = 0.0, V0 = 0.0;
-        for (int i = 0; i < m->n_ch; i++) {
-            M += o.m_kg[i];
-            M0 += m->mass_const_kg[i];
-            U0 += m->y0[m->iU[i]];
-            V0 += m->vol0_m3[i];
-        }
-        double gone = m->gas.cp_J_kgK * m->T_amb_K * (M0 - M);
-        double vented = o.vented_J - gone;
-        double stored = (o.gas_J + o.ambient_work_J) - (U0 + m->p_amb_Pa * V0) + gone;
-        double parts[CU_ENERGY_PARTS] = {o.kinetic_J, o.potential_J, stored, vented};
-        for (int i = 0; i < CU_ENERGY_PARTS; i++)
-            s->energy_J[i][j] = parts[i];
+        s->p_Pa[i][j] = o.p_Pa[i];
+    /* Relative to the cushion at rest: U + p_amb V changes by megajoules of air that merely
+     * leaves at ambient enthalpy; what counts is the part above that, c_p T_amb per kg gone. */
+    double M = 0.0, M0 = 0.0, U0 = 0.0, V0 = 0.0;
+    for (int i = 0; i < m->n_ch; i++) {
+        M += o.m_kg[i];
+        M0 += m->mass_const_kg[i];
+        U0 += m->y0[m->iU[i]];
+        V0 += m->vol0_m3[i];
     }
+    double gone = m->gas.cp_J_kgK * m->T_amb_K * (M0 - M);
+    double vented = o.vented_J - gone;
+    double stored = (o.gas_J + o.ambient_work_J) - (U0 + m->p_amb_Pa * V0) + gone;
+    double parts[CU_ENERGY_PARTS] = {o.kinetic_J, o.potential_J, stored, vented};
+    for (int i = 0; i < CU_ENERGY_PARTS; i++)
+        s->energy_J[i][j] = parts[i];
 }
 
 /* Dense resampling: every accepted step cut into pieces no longer than dt. */
@@ -136,22 +125,24 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
     double y[CU_MAX_STATE];
     /* Without the full series only the force's inputs need interpolating. */
     int idx[CU_MAX_STATE], n_idx = cu_model_force_state(m, idx);
+    /* one product a sample, not a division (the same in both branches, so that the full series
+     * and the force-only one agree to the bit) */
+    const double inv_W = 1.0 / (m->body_mass_kg * m->gravity_m_s2);
     size_t j = 0;
-    sample(m, s, j++, tr->t[0], tr->y, full, peak_p);
+    sample(m, s, j++, tr->t[0], tr->y, full, inv_W, peak_p);
     for (size_t k = 0; k + 1 < tr->n; k++) {
         double t0 = tr->t[k], h = tr->t[k + 1] - t0;
         if (h <= 0.0) {
             /* the two sides of a discontinuity recorded at one time (solver.c): a jump, drawn as
              * a rise over a picosecond so that time stays strictly increasing */
             memcpy(y, tr->y + (k + 1) * tr->dim, tr->dim * sizeof *y);
-            sample(m, s, j, s->t_s[j - 1] + 1e-12 * fmax(1.0, fabs(t0)), y, full, peak_p);
+            sample(m, s, j, s->t_s[j - 1] + 1e-12 * fmax(1.0, fabs(t0)), y, full, inv_W, peak_p);
             j++;
             continue;
         }
         int q = (int)fmax(1.0, ceil(h / dt));
         size_t first = j - 1; /* the sample at the step's start */
         if (!full) {
-            const double W = m->body_mass_kg * m->gravity_m_s2;
             cu_traj_interp_step_some(tr, k, q, idx, n_idx, ys, s->t_s + j); /* the times too */
             memcpy(ys + (size_t)(q - 1) * tr->dim, tr->y + (k + 1) * tr->dim, tr->dim * sizeof *ys);
             cu_model_force_rows(m, ys, (size_t)tr->dim, (size_t)q, Fq, peak_p);
@@ -160,17 +151,19 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
                 if (i == q)
                     s->t_s[j] = tr->t[k + 1];
                 s->force_N[j] = F;
-                s->accel_g[j] = F / W;
+                s->accel_g[j] = F * inv_W;
                 s->ground_force_N[j] = F; /* the plate reads the contact force (cu_model_observe) */
             }
         } else {
+            const double iq = 1.0 / q;
             for (int i = 1; i <= q; i++) {
-                double t = i == q ? tr->t[k + 1] : t0 + h * i / q;
+                /* the points and times cu_traj_interp_step_some takes */
+                double si = cu_traj_sample_s(i, iq), t = i == q ? tr->t[k + 1] : t0 + h * si;
                 if (i == q)
                     memcpy(y, tr->y + (k + 1) * tr->dim, tr->dim * sizeof *y);
                 else
-                    cu_traj_interp(tr, k, t, y);
-                sample(m, s, j++, t, y, full, peak_p);
+                    cu_traj_interp_s(tr, k, si, y);
+                sample(m, s, j++, t, y, full, inv_W, peak_p);
             }
         }
         if (tr->ymid) {

@@ -99,34 +99,66 @@ static double hermite(double y0, double f0, double y1, double f1, double h, doub
     return (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * h * f0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * h * f1;
 }
 
-/* The weights of the quintic Hermite interpolant on a step of length h at s in [0, 1]: y(s) =
- * w[0] y0 + w[1] f0 + w[2] a0 + w[3] y1 + w[4] f1 + w[5] a1 (value, first and second derivative
- * at both ends; h and h^2 folded in).  Its error, s^3 (1-s)^3 h^6 y^(6)/720, is largest mid-step
- * like the cubic's, s^2 (1-s)^2 h^4 y''''/24, and two orders higher in h: the step cap no longer
- * has to keep the dense output fine (issue 14; docs/model.md, "Solver"). */
-static inline void quintic_weights(double h, double s, double w[6])
+/* The quintic Hermite interpolant of one component on a step of length h, in powers of s in [0, 1]:
+ * y(s) = c[0] + s (c[1] + s (c[2] + s (c[3] + s (c[4] + s c[5])))), the unique quintic with
+ * value, first and second derivative y0, f0, a0 at s = 0 and y1, f1, a1 at s = 1 (the
+ * derivatives per second, so h and h^2 enter).  Its error, s^3 (1-s)^3 h^6 y^(6)/720, is largest
+ * mid-step like the cubic's, s^2 (1-s)^2 h^4 y^(4)/24, and two orders higher in h: the step cap no
+ * longer has to keep the dense output fine (issue 14; docs/model.md, "Solver").  With c0..c2 from
+ * the start, D = y1 - c0 - c1 - c2, E = h f1 - c1 - 2 c2 and F = h^2 a1 - 2 c2 are what c3..c5
+ * must add to the value, the slope and the curvature at s = 1: c3 + c4 + c5 = D,
+ * 3 c3 + 4 c4 + 5 c5 = E, 6 c3 + 12 c4 + 20 c5 = F.  Evaluated by Horner, 5 products a point,
+ * where the Lagrange-type weights took ~20 operations a point and 6 products a component
+ * (issue 14: the resampling's interpolation was a tenth of a scene). */
+static inline void quintic_coefs(double y0, double f0, double a0, double y1, double f1, double a1, double h,
+                                 double c[6])
 {
-    double s2 = s * s, s3 = s2 * s, u = 1.0 - s, u3 = u * u * u;
-    double h0 = 1.0 - s3 * (10.0 - 15.0 * s + 6.0 * s2);
-    w[0] = h0;
-    w[3] = 1.0 - h0;
-    w[1] = h * s * u3 * (1.0 + 3.0 * s);
-    w[4] = -h * s3 * u * (4.0 - 3.0 * s);
-    w[2] = 0.5 * h * h * s2 * u3;
-    w[5] = 0.5 * h * h * s3 * u * u;
+    double hh = h * h;
+    c[0] = y0;
+    c[1] = h * f0;
+    c[2] = 0.5 * hh * a0;
+    double D = (y1 - y0) - c[1] - c[2];
+    double E = (h * f1 - c[1]) - 2.0 * c[2];
+    double F = hh * a1 - 2.0 * c[2];
+    c[3] = 10.0 * D - 4.0 * E + 0.5 * F;
+    c[4] = -15.0 * D + 7.0 * E - F;
+    c[5] = 6.0 * D - 3.0 * E + 0.5 * F;
 }
 
-/* h and s of step k at t, and the quintic's weights in w; 0 when an end of the step has no
- * second derivative (its probe failed): then the cubic is used. */
-static int step_weights(const cu_traj *tr, size_t k, double t, double *h_out, double *s_out, double w[6])
+/* The cubic Hermite of y0, f0, y1, f1 the same way (c[4] = c[5] = 0): where a step end has no
+ * second derivative (its probe failed, or an implicit method's run). */
+static inline void cubic_coefs(double y0, double f0, double y1, double f1, double h, double c[6])
 {
-    double t0 = tr->t[k], h = tr->t[k + 1] - t0, s = h > 0 ? (t - t0) / h : 0.0;
-    *h_out = h;
-    *s_out = s;
-    if (!tr->a || isnan(tr->a[k * tr->dim]) || isnan(tr->a[(k + 1) * tr->dim]))
-        return 0;
-    quintic_weights(h, s, w);
-    return 1;
+    c[0] = y0;
+    c[1] = h * f0;
+    double d = y1 - y0, e = h * f1;
+    c[2] = 3.0 * d - 2.0 * c[1] - e;
+    c[3] = -2.0 * d + c[1] + e;
+    c[4] = c[5] = 0.0;
+}
+
+static inline double poly5(const double c[6], double s)
+{
+    return c[0] + s * (c[1] + s * (c[2] + s * (c[3] + s * (c[4] + s * c[5]))));
+}
+
+/* The quintic when both ends of step k have a second derivative, else the cubic. */
+static inline int step_quintic(const cu_traj *tr, size_t k)
+{
+    return tr->a && !isnan(tr->a[k * tr->dim]) && !isnan(tr->a[(k + 1) * tr->dim]);
+}
+
+/* Component i's polynomial on step k (h its length, quintic from step_quintic). */
+static inline void comp_coefs(const cu_traj *tr, size_t k, int quintic, double h, int i, double c[6])
+{
+    int d = tr->dim;
+    const double *y0 = tr->y + k * d, *f0 = tr->f + k * d;
+    if (quintic) {
+        const double *a0 = tr->a + k * d;
+        quintic_coefs(y0[i], f0[i], a0[i], y0[d + i], f0[d + i], a0[d + i], h, c);
+    } else {
+        cubic_coefs(y0[i], f0[i], y0[d + i], f0[d + i], h, c);
+    }
 }
 
 void cu_traj_interp(const cu_traj *tr, size_t k, double t, double *y)
@@ -136,34 +168,11 @@ void cu_traj_interp(const cu_traj *tr, size_t k, double t, double *y)
         memcpy(y, tr->y + k * d, d * sizeof *y);
         return;
     }
-    double h, s, w[6];
-    int q = step_weights(tr, k, t, &h, &s, w);
-    const double *y0 = tr->y + k * d, *y1 = y0 + d, *f0 = tr->f + k * d, *f1 = f0 + d;
-    const double *a0 = q ? tr->a + k * d : NULL, *a1 = q ? a0 + d : NULL;
-    for (int i = 0; i < d; i++)
-        y[i] = q ? w[0] * y0[i] + w[1] * f0[i] + w[2] * a0[i] + w[3] * y1[i] + w[4] * f1[i] + w[5] * a1[i]
-                 : hermite(y0[i], f0[i], y1[i], f1[i], h, s);
-}
-
-/* The components idx[] of the state inside step k at s (the quintic's weights w when quintic,
- * else the cubic at h, s).  Two loops, not one with the choice inside: this runs at every sample
- * of the resampling. */
-static inline void interp_components(const cu_traj *tr, size_t k, int quintic, double h, double s, const double w[6],
-                                     const int *idx, int n_idx, double *y)
-{
-    int d = tr->dim;
-    const double *y0 = tr->y + k * d, *y1 = y0 + d, *f0 = tr->f + k * d, *f1 = f0 + d;
-    if (quintic) {
-        const double *a0 = tr->a + k * d, *a1 = a0 + d;
-        for (int j = 0; j < n_idx; j++) {
-            int i = idx[j];
-            y[i] = w[0] * y0[i] + w[1] * f0[i] + w[2] * a0[i] + w[3] * y1[i] + w[4] * f1[i] + w[5] * a1[i];
-        }
-    } else {
-        for (int j = 0; j < n_idx; j++) {
-            int i = idx[j];
-            y[i] = hermite(y0[i], f0[i], y1[i], f1[i], h, s);
-        }
+    double t0 = tr->t[k], h = tr->t[k + 1] - t0, s = h > 0 ? (t - t0) / h : 0.0, c[6];
+    int quintic = step_quintic(tr, k);
+    for (int i = 0; i < d; i++) {
+        comp_coefs(tr, k, quintic, h, i, c);
+        y[i] = poly5(c, s);
     }
 }
 
@@ -175,25 +184,46 @@ void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, 
             y[idx[j]] = tr->y[k * d + idx[j]];
         return;
     }
-    double h, s, w[6];
-    int q = step_weights(tr, k, t, &h, &s, w);
-    interp_components(tr, k, q, h, s, w, idx, n_idx, y);
+    double t0 = tr->t[k], h = tr->t[k + 1] - t0, s = h > 0 ? (t - t0) / h : 0.0, c[6];
+    int quintic = step_quintic(tr, k);
+    for (int j = 0; j < n_idx; j++) {
+        comp_coefs(tr, k, quintic, h, idx[j], c);
+        y[idx[j]] = poly5(c, s);
+    }
+}
+
+void cu_traj_interp_s(const cu_traj *tr, size_t k, double s, double *y)
+{
+    int d = tr->dim;
+    if (k + 1 >= tr->n) {
+        memcpy(y, tr->y + k * d, d * sizeof *y);
+        return;
+    }
+    double h = tr->t[k + 1] - tr->t[k], c[6];
+    int quintic = step_quintic(tr, k);
+    for (int i = 0; i < d; i++) {
+        comp_coefs(tr, k, quintic, h, i, c);
+        y[i] = poly5(c, s);
+    }
 }
 
 void cu_traj_interp_step_some(const cu_traj *tr, size_t k, int q, const int *idx, int n_idx, double *ys, double *ts)
 {
     int d = tr->dim;
-    const double t0 = tr->t[k], h = tr->t[k + 1] - t0;
-    /* what step_weights decides per point holds for the whole step: decided once */
-    int quintic = tr->a && !isnan(tr->a[k * d]) && !isnan(tr->a[(k + 1) * d]);
+    const double t0 = tr->t[k], h = tr->t[k + 1] - t0, iq = 1.0 / q;
+    /* the polynomials once a step, not a point: the same numbers cu_traj_interp_s computes */
+    double c[CU_MAX_STATE][6];
+    int quintic = step_quintic(tr, k);
+    for (int j = 0; j < n_idx; j++)
+        comp_coefs(tr, k, quintic, h, idx[j], c[j]);
     for (int p = 1; p < q; p++) {
-        /* t and s exactly as the resampling and step_weights compute them */
-        double t = t0 + h * p / q, s = h > 0 ? (t - t0) / h : 0.0, w[6];
+        /* s and t as cu_traj_sample_s gives them: no division a point */
+        double s = cu_traj_sample_s(p, iq);
+        double *row = ys + (size_t)(p - 1) * d;
         if (ts)
-            ts[p - 1] = t;
-        if (quintic)
-            quintic_weights(h, s, w);
-        interp_components(tr, k, quintic, h, s, w, idx, n_idx, ys + (size_t)(p - 1) * d);
+            ts[p - 1] = t0 + h * s;
+        for (int j = 0; j < n_idx; j++)
+            row[idx[j]] = poly5(c[j], s);
     }
 }
 

@@ -40,10 +40,17 @@ void cu_traj_interp(const cu_traj *tr, size_t k, double t, double *y);
 /* The same for the n_idx components idx[] only (the others of y are left as they are): the same
  * values, bit for bit, for a caller that reads only those (the force-only resampling). */
 void cu_traj_interp_some(const cu_traj *tr, size_t k, double t, const int *idx, int n_idx, double *y);
-/* The same at the q - 1 points t[k] + h i / q, i = 1 .. q-1, inside step k (h = t[k+1] - t[k]):
- * point i into row i-1 of ys (rows of dim doubles) and its time into ts[i-1] (ts may be NULL),
- * bit for bit what cu_traj_interp_some gives at each, for the resampling, which takes exactly
- * these points (one call a step, not a point). */
+/* The state at the fraction s in [0, 1] of step k: cu_traj_interp's interpolant at t[k] + h s (h =
+ * t[k+1] - t[k]) with s given, not computed from a time. */
+void cu_traj_interp_s(const cu_traj *tr, size_t k, double s, double *y);
+/* The resampling's points inside a step cut into q pieces: point i = 1 .. q-1 at the fraction
+ * s_i = i (1 / q) and the time t[k] + h s_i (within a rounding of t[k] + h i / q, without the two
+ * divisions a point that form costs). */
+static inline double cu_traj_sample_s(int i, double inv_q) { return i * inv_q; }
+/* The components idx[] at the q - 1 points i = 1 .. q-1 of step k (cu_traj_sample_s): point i into
+ * row i-1 of ys (rows of dim doubles) and its time t[k] + h s_i into ts[i-1] (ts may be NULL), bit
+ * for bit what cu_traj_interp_s gives at s_i, for the resampling, which takes exactly these
+ * points (one call a step, not a point). */
 void cu_traj_interp_step_some(const cu_traj *tr, size_t k, int q, const int *idx, int n_idx, double *ys, double *ts);
 
 typedef enum { CU_END_REST = 0, CU_END_SEPARATED, CU_END_GROUND, CU_END_MAX_TIME } cu_end_reason;
