@@ -45,6 +45,7 @@
 #include "metrics.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -98,15 +99,29 @@ static size_t seg_from(const double *t, size_t n, double x, size_t k)
     return k;
 }
 
+/* The first largest sample.  The running maximum is kept in a register: comparing with y[im]
+ * made every sample wait for the load at the index the sample before may have changed (issue 14:
+ * this scan was a third of the cumulative clip's time in adapt). */
 static double peak_of(const double *y, size_t n, size_t *at)
 {
     size_t im = 0;
+    double best = y[0];
     for (size_t i = 1; i < n; i++)
-        if (y[i] > y[im])
+        if (y[i] > best) {
+            best = y[i];
             im = i;
+        }
     if (at)
         *at = im;
-    return y[im];
+    return best;
+}
+
+/* The peak's index: the caller's (im < n, from peak_of on the same signal) or scanned here. */
+static size_t peak_index(const double *y, size_t n, size_t im)
+{
+    if (im >= n)
+        peak_of(y, n, &im);
+    return im;
 }
 
 /* --------------------------------------------------------------------------------------------
@@ -298,7 +313,7 @@ static double clip_lower_bound(const double *t, const double *y, size_t n, doubl
 
 /* The continuous clip of a signal already checked (signal_ok). */
 static cu_status clip_continuous_core(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level,
-                                      double *t_start)
+                                      double *t_start, size_t im_known)
 {
     if (!isfinite(T_s) || T_s < 0)
         return CU_EINPUT;
@@ -308,8 +323,8 @@ static cu_status clip_continuous_core(cu_metrics_ws *ws, const cu_signal *s, dou
     if (T > t[n - 1] - t[0])
         return CU_EINPUT;
 
-    size_t im;
-    double p = peak_of(y, n, &im);
+    size_t im = peak_index(y, n, im_known);
+    double p = y[im];
     if (T == 0) {
         if (level)
             *level = p;
@@ -362,7 +377,7 @@ static cu_status clip_continuous_core(cu_metrics_ws *ws, const cu_signal *s, dou
 cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
                                        double *level, double *t_start)
 {
-    return signal_ok(s) ? clip_continuous_core(ws, s, T_s, level, t_start) : CU_EINPUT;
+    return signal_ok(s) ? clip_continuous_core(ws, s, T_s, level, t_start, SIZE_MAX) : CU_EINPUT;
 }
 
 /* --------------------------------------------------------------------------------------------
@@ -382,7 +397,7 @@ static double seg_measure(double lo, double hi, double dt, double c)
 /* A vertex level of segment k strictly inside (c_lo, c_hi), or NAN. */
 static double seg_pivot(const double *y, size_t k, double c_lo, double c_hi)
 {
-    double lo = fmin(y[k], y[k + 1]), hi = fmax(y[k], y[k + 1]);
+    double lo = min2(y[k], y[k + 1]), hi = max2(y[k], y[k + 1]);
     if (lo > c_lo && lo < c_hi)
         return lo;
     if (hi > c_lo && hi < c_hi)
@@ -399,7 +414,8 @@ cu_status cu_metric_clip_cumulative(const cu_signal *s, double T_s, double *leve
 }
 
 /* The cumulative clip of a signal already checked (signal_ok). */
-static cu_status clip_cumulative_core(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level)
+static cu_status clip_cumulative_core(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level,
+                                      size_t im_known)
 {
     if (!isfinite(T_s) || T_s < 0)
         return CU_EINPUT;
@@ -407,38 +423,41 @@ static cu_status clip_cumulative_core(cu_metrics_ws *ws, const cu_signal *s, dou
     const size_t n = s->n;
     if (T_s > t[n - 1] - t[0])
         return CU_EINPUT;
+    size_t im = peak_index(y, n, im_known);
     if (T_s == 0) {
         if (level)
-            *level = peak_of(y, n, NULL);
+            *level = y[im];
         return CU_OK;
     }
 
     size_t *act = (size_t *)ws_get(ws, (n - 1) * sizeof *act);
     if (!act)
         return CU_ENOMEM;
-    size_t na = n - 1;
-    for (size_t k = 0; k < na; k++)
-        act[k] = k;
     double c_lo = y[0];
     for (size_t i = 1; i < n; i++)
         c_lo = min2(c_lo, y[i]);
     /* A level held for T without interruption is held for T in all: start the bracket there,
      * so the first pass drops every segment below it (most of a pulse). */
-    if (T_s < t[n - 1] - t[0]) {
-        size_t im;
-        peak_of(y, n, &im);
+    if (T_s < t[n - 1] - t[0])
         c_lo = max2(c_lo, clip_lower_bound(t, y, n, T_s, im));
-    }
     /* Invariant: M(c_lo) >= T, and M(c) < T for every c >= c_hi. */
     double c_hi = INFINITY;
     double base = 0.0; /* measure of the dropped segments lying wholly at or above c_hi */
 
+    /* The first pass of the loop below over every segment, without the index list it starts
+     * from (c_hi is infinite: nothing lies wholly above it): the segments reaching above c_lo. */
+    size_t na = 0;
+    for (size_t k = 0; k + 1 < n; k++)
+        if (max2(y[k], y[k + 1]) > c_lo)
+            act[na++] = k;
+
     for (;;) {
-        /* Drop what the bracket no longer needs. */
+        /* Drop what the bracket no longer needs.  (min2 / max2 for fmin / fmax: the signal is
+         * finite, and a zero's sign decides no comparison here.) */
         size_t w = 0;
         for (size_t r = 0; r < na; r++) {
             size_t k = act[r];
-            double lo = fmin(y[k], y[k + 1]), hi = fmax(y[k], y[k + 1]);
+            double lo = min2(y[k], y[k + 1]), hi = max2(y[k], y[k + 1]);
             if (hi <= c_lo)
                 continue; /* contributes nothing for c > c_lo */
             if (lo >= c_hi) {
@@ -476,7 +495,7 @@ static cu_status clip_cumulative_core(cu_metrics_ws *ws, const cu_signal *s, dou
         double Mp = base;
         for (size_t r = 0; r < na; r++) {
             size_t k = act[r];
-            Mp += seg_measure(fmin(y[k], y[k + 1]), fmax(y[k], y[k + 1]), t[k + 1] - t[k], pivot);
+            Mp += seg_measure(min2(y[k], y[k + 1]), max2(y[k], y[k + 1]), t[k + 1] - t[k], pivot);
         }
         if (Mp >= T_s)
             c_lo = pivot;
@@ -488,7 +507,7 @@ static cu_status clip_cumulative_core(cu_metrics_ws *ws, const cu_signal *s, dou
     double M0 = base, S = 0.0;
     for (size_t r = 0; r < na; r++) {
         size_t k = act[r];
-        double lo = fmin(y[k], y[k + 1]), hi = fmax(y[k], y[k + 1]);
+        double lo = min2(y[k], y[k + 1]), hi = max2(y[k], y[k + 1]);
         double g = (t[k + 1] - t[k]) / (hi - lo);
         M0 += g * (hi - c_lo);
         S += g;
@@ -506,7 +525,7 @@ static cu_status clip_cumulative_core(cu_metrics_ws *ws, const cu_signal *s, dou
 
 cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level)
 {
-    return signal_ok(s) ? clip_cumulative_core(ws, s, T_s, level) : CU_EINPUT;
+    return signal_ok(s) ? clip_cumulative_core(ws, s, T_s, level, SIZE_MAX) : CU_EINPUT;
 }
 
 /* --------------------------------------------------------------------------------------------
@@ -1294,7 +1313,7 @@ cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_im
         return CU_EINPUT;
     f->peak = peak_of(s->y, s->n, &f->i_peak);
     f->t_peak = s->t[f->i_peak];
-    cu_status st = clip_continuous_core(ws, s, q->clip_T_s, &f->clip, &f->clip_t_start);
+    cu_status st = clip_continuous_core(ws, s, q->clip_T_s, &f->clip, &f->clip_t_start, f->i_peak);
     if (st == CU_ENOMEM)
         return st;
     if (st != CU_OK)
@@ -1315,7 +1334,7 @@ cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_im
     if (kc < q->curve_nT) {
         f->clip_cum = curve_cum[kc];
     } else {
-        st = clip_cumulative_core(ws, s, q->clip_T_s, &f->clip_cum);
+        st = clip_cumulative_core(ws, s, q->clip_T_s, &f->clip_cum, f->i_peak);
         if (st == CU_ENOMEM)
             return st;
         if (st != CU_OK)
