@@ -62,7 +62,19 @@ cu_status cu_model_init_cached(cu_model *m, const cu_scene *s, cu_geom_cache *ca
     for (int k = 0; k < m->n_paths; k++) {
         /* every path runs from chamber a to the ambient or to the chamber below (b = a + 1), so
          * the pair of states is named by a and whether b is the ambient */
-        m->path[k].pair = m->path[k].b < 0 ? m->path[k].a : m->n_ch + m->path[k].a;
+        cu_path *pth = &m->path[k];
+        pth->pair = pth->b < 0 ? pth->a : m->n_ch + pth->a;
+        int q = 0;
+        while (q < m->n_pairs && m->pair_id[q] != pth->pair)
+            q++;
+        if (q == m->n_pairs) {
+            m->pair_id[q] = pth->pair;
+            m->pair_a[q] = pth->a;
+            m->pair_b[q] = pth->b;
+            m->pair_one_way[q] = 1;
+            m->n_pairs++;
+        }
+        m->pair_one_way[q] &= pth->one_way;
         has_mass[m->path[k].a] = 1;
         if (m->path[k].b >= 0)
             has_mass[m->path[k].b] = 1;
@@ -170,22 +182,31 @@ int cu_model_rhs(double t, const double y[], double dydt[], void *params)
     chambers(m, y, &g);
     double v = y[m->iv];
     double F = force_of(m, &g);
-    dydt[m->ix] = v;
-    dydt[m->iv] = m->gravity_m_s2 - F / m->body_mass_kg;
-    for (int i = 0; i < m->n_ch; i++) {
+    const int nc = m->n_ch;
+    /* The chambers' and the ambient's rates summed in locals, in the order the paths come (the
+     * same sums to the bit as in dydt[] itself, where every update waited on the one before
+     * through memory); dm, dU of chamber i, dE of the ambient. */
+    double dm[CU_MAX_CHAMBERS], dU[CU_MAX_CHAMBERS], dE = 0.0;
+    for (int i = 0; i < nc; i++) {
         /* dU = -p dV: dV/dt = -mdvdx * v */
-        dydt[m->iU[i]] = g.p[i] * g.mdvdx[i] * v;
-        if (m->im[i] >= 0)
-            dydt[m->im[i]] = 0.0;
+        dU[i] = g.p[i] * g.mdvdx[i] * v;
+        dm[i] = 0.0;
     }
-    if (m->iE >= 0)
-        dydt[m->iE] = 0.0;
     const double cp = m->gas.cp_J_kgK;
-    /* the part of the orifice law that depends on the two states only, once per pair of states
-     * (a chamber's vent and leakage both lead to the ambient): the same flows as cu_orifice_flow
-     * per path, bit for bit, with one pow a pair instead of one a path */
+    /* The part of the orifice law that depends on the two states only, once per pair of states (a
+     * chamber's vent and leakage both lead to the ambient), and every pair before any path: the
+     * pairs' pows and square roots do not depend on each other, so they overlap in the processor
+     * rather than wait in turn behind each path's sums.  The same flows as cu_orifice_flow per
+     * path, bit for bit (gas.h).  A pair whose paths are all inlet valves is computed only when a
+     * valve is open (below). */
     cu_flow_pair pk[2 * CU_MAX_CHAMBERS];
-    unsigned char have[2 * CU_MAX_CHAMBERS] = {0};
+    for (int q = 0; q < m->n_pairs; q++) {
+        const int a = m->pair_a[q], b = m->pair_b[q];
+        double pa = g.p[a], pb = b >= 0 ? g.p[b] : m->p_amb_Pa;
+        if (m->pair_one_way[q] && pa >= pb)
+            continue;
+        cu_orifice_pair(&m->gas, pa, g.T[a], pb, b >= 0 ? g.T[b] : m->T_amb_K, m->dp_reg_Pa, &pk[m->pair_id[q]]);
+    }
     for (int k = 0; k < m->n_paths; k++) {
         const cu_path *p = &m->path[k];
         double pa = g.p[p->a], Ta = g.T[p->a];
@@ -196,27 +217,32 @@ int cu_model_rhs(double t, const double y[], double dydt[], void *params)
          * stops, so the valve is closed and its law not evaluated. */
         if (p->one_way && pa >= pb)
             continue;
-        if (!have[p->pair]) {
-            cu_orifice_pair(&m->gas, pa, Ta, pb, Tb, m->dp_reg_Pa, &pk[p->pair]);
-            have[p->pair] = 1;
-        }
         double mdot = cu_orifice_pair_flow(&pk[p->pair], p->cda_m2, m->dp_reg_Pa); /* a -> b */
         if (p->one_way && mdot > 0.0)
             mdot = 0.0;
         double H = mdot * cp * (mdot > 0.0 ? Ta : Tb); /* donor enthalpy */
-        dydt[m->im[p->a]] -= mdot;
-        dydt[m->iU[p->a]] -= H;
+        dm[p->a] -= mdot;
+        dU[p->a] -= H;
         if (p->b >= 0) {
-            dydt[m->im[p->b]] += mdot;
-            dydt[m->iU[p->b]] += H;
+            dm[p->b] += mdot;
+            dU[p->b] += H;
         } else {
-            dydt[m->iE] += H;
+            dE += H;
         }
     }
-    for (int i = 0; i < m->dim; i++)
-        if (!isfinite(dydt[i]))
-            return GSL_EBADFUNC;
-    return GSL_SUCCESS;
+    dydt[m->ix] = v;
+    dydt[m->iv] = m->gravity_m_s2 - F / m->body_mass_kg;
+    int finite = isfinite(dydt[m->iv]);
+    for (int i = 0; i < nc; i++) {
+        dydt[m->iU[i]] = dU[i];
+        if (m->im[i] >= 0)
+            dydt[m->im[i]] = dm[i];
+        finite &= isfinite(dU[i]) & isfinite(dm[i]);
+    }
+    if (m->iE >= 0)
+        dydt[m->iE] = dE;
+    finite &= isfinite(dE) & isfinite(v);
+    return finite ? GSL_SUCCESS : GSL_EBADFUNC;
 }
 
 int cu_model_jac(double t, const double y[], double *dfdy, double dfdt[], void *params)

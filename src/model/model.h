@@ -54,6 +54,10 @@ typedef struct {
     double dp_reg_Pa;
     int n_paths;
     cu_path path[CU_MAX_PATHS];
+    /* the pairs of gas states the paths join (cu_path.pair), in the order first used: the pair's
+     * index, its chamber a and b (-1: ambient), and whether all its paths are inlet valves */
+    int n_pairs;
+    int pair_id[CU_MAX_PATHS], pair_a[CU_MAX_PATHS], pair_b[CU_MAX_PATHS], pair_one_way[CU_MAX_PATHS];
     cu_geom geom;
 
     /* initial state and scales for the error control */
