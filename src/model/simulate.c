@@ -34,7 +34,9 @@ void cu_series_free(cu_series *s)
     memset(s, 0, sizeof *s);
 }
 
-static int series_alloc(cu_series *s, size_t n, int n_ch, int full)
+/* full: every series of CU_SIM_SERIES; want_x: the penetration too without the others (the
+ * tip-over check reads t, F and x only). */
+static int series_alloc(cu_series *s, size_t n, int n_ch, int full, int want_x)
 {
     memset(s, 0, sizeof *s);
     s->n_ch = n_ch;
@@ -43,11 +45,14 @@ static int series_alloc(cu_series *s, size_t n, int n_ch, int full)
     s->accel_g = malloc(n * sizeof(double));
     s->ground_force_N = malloc(n * sizeof(double));
     int ok = s->t_s && s->force_N && s->accel_g && s->ground_force_N;
-    if (full) {
+    if (want_x || full) {
         s->x_m = malloc(n * sizeof(double));
+        ok = ok && s->x_m;
+    }
+    if (full) {
         s->v_m_s = malloc(n * sizeof(double));
         s->clearance_m = malloc(n * sizeof(double));
-        ok = ok && s->x_m && s->v_m_s && s->clearance_m;
+        ok = ok && s->v_m_s && s->clearance_m;
         for (int i = 0; i < n_ch; i++) {
             s->p_Pa[i] = malloc(n * sizeof(double));
             ok = ok && s->p_Pa[i];
@@ -73,11 +78,12 @@ static void sample(const cu_model *m, cu_series *s, size_t j, double t, const do
     s->force_N[j] = F;
     s->accel_g[j] = F * inv_W;
     s->ground_force_N[j] = F; /* the plate reads the contact force (cu_model_observe) */
+    if (s->x_m)
+        s->x_m[j] = y[m->ix]; /* = cu_model_observe's x_m */
     if (!full)
         return;
     cu_obs o;
     cu_model_observe(m, y, &o);
-    s->x_m[j] = o.x_m;
     s->v_m_s[j] = o.v_m_s;
     s->clearance_m[j] = o.clearance_m;
     for (int i = 0; i < m->n_ch; i++)
@@ -100,8 +106,8 @@ static void sample(const cu_model *m, cu_series *s, size_t j, double t, const do
 }
 
 /* Dense resampling: every accepted step cut into pieces no longer than dt. */
-static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int full, int tail, cu_series *s,
-                          double *peak_p, cu_error *err)
+static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int full, int want_x, int tail,
+                          cu_series *s, double *peak_p, cu_error *err)
 {
     size_t n = 1, qmax = 1;
     for (size_t k = 0; k + 1 < tr->n; k++) {
@@ -118,7 +124,7 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
      * point by point, with the calls and the table look-ups' waits of 5000 points overlapped. */
     double *ys = full ? NULL : malloc(qmax * ((size_t)tr->dim + 1) * sizeof *ys); /* qmax >= 1 */
     double *Fq = ys ? ys + qmax * (size_t)tr->dim : NULL;
-    if (series_alloc(s, n, m->n_ch, full) || (!full && !ys)) {
+    if (series_alloc(s, n, m->n_ch, full, want_x) || (!full && !ys)) {
         free(ys);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (time series)");
     }
@@ -153,6 +159,8 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
                 s->force_N[j] = F;
                 s->accel_g[j] = F * inv_W;
                 s->ground_force_N[j] = F; /* the plate reads the contact force (cu_model_observe) */
+                if (s->x_m) /* the row's x: the interpolant's, as the full branch takes it */
+                    s->x_m[j] = ys[(size_t)(i - 1) * tr->dim + m->ix];
             }
         } else {
             const double iq = 1.0 / q;
@@ -193,8 +201,9 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
             s->force_N[j] = 0.0;
             s->accel_g[j] = 0.0;
             s->ground_force_N[j] = 0.0;
-            if (full) {
+            if (s->x_m)
                 s->x_m[j] = NAN;
+            if (full) {
                 s->v_m_s[j] = NAN;
                 s->clearance_m[j] = NAN;
                 /* the model stops at separation: what the chambers do afterwards was never
@@ -274,8 +283,11 @@ cu_status cu_simulate_cached(const cu_scene *scene, const cu_sim_opts *opts, cu_
 
     double dt = opts->sample_interval_s > 0 ? opts->sample_interval_s : CU_DEFAULT_SAMPLE_S;
     int tip = cu_tipover_applicable(scene);
-    int full = (opts->what & CU_SIM_SERIES) != 0 || tip;
-    st = resample(m, &tr, dt, full, r->end == CU_END_SEPARATED, &series, r->peak_pressure_Pa, err);
+    /* the tip-over check reads the time, the force and the penetration only: without CU_SIM_SERIES
+     * those come from the force-only resampling, which gives the full series' numbers to the bit
+     * (issue 14: the full observation at every sample was most of an edge scene's resampling) */
+    int full = (opts->what & CU_SIM_SERIES) != 0;
+    st = resample(m, &tr, dt, full, tip, r->end == CU_END_SEPARATED, &series, r->peak_pressure_Pa, err);
     if (st)
         goto done;
     if (tip) {

@@ -26,7 +26,8 @@ typedef struct {
     int n_ch;
     double *t_s, *force_N, *accel_g;
     double *ground_force_N;  /* what a force plate under the cushion reads, tared with the cushion on it */
-    /* only when the time series is asked for: */
+    /* only when the time series is asked for (x_m also for a scene that needs the tip-over
+     * check, which reads t, F and x): */
     double *x_m, *v_m_s, *clearance_m, *p_Pa[CU_MAX_CHAMBERS];
     /* After a separation the series ends with a free-flight tail of two samples: force and
      * acceleration 0 (nothing touches the body), everything else NaN (never computed). */
