@@ -332,6 +332,10 @@ cu_status cu_geom_build(cu_geom *g, const cu_cushion *c, const cu_impactor *imp,
         g->seg[k].c3 = c3;
         g->seg[k].c2_3 = c2 / 3.0;
         g->seg[k].v0 = g->V[k];
+        g->seg[k].v1 = dx * a0;
+        g->seg[k].v2 = dx * (d0 / 2.0);
+        g->seg[k].v3 = dx * (c2 / 3.0);
+        g->seg[k].v4 = dx * (c3 / 4.0);
     }
     return CU_OK;
 }
@@ -441,7 +445,7 @@ void cu_geom_eval_rows(const cu_geom *g, const double *x, size_t stride, size_t 
         double t = (xj - k * dx) * inv;
         const double a0 = g->seg[k].a0, d0 = g->seg[k].d0, c2 = g->seg[k].c2, c3 = g->seg[k].c3;
         A_out[j] = a0 + t * (d0 + t * (c2 + t * c3));
-        V_out[j] = g->seg[k].v0 + dx * t * (a0 + t * (d0 / 2.0 + t * (g->seg[k].c2_3 + t * c3 / 4.0)));
+        V_out[j] = g->seg[k].v0 + t * (g->seg[k].v1 + t * (g->seg[k].v2 + t * (g->seg[k].v3 + t * g->seg[k].v4)));
     }
 }
 

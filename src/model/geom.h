@@ -36,6 +36,11 @@ typedef struct {
      * are the same to the bit. */
     struct {
         double a0, d0, c2, c3, c2_3, v0;
+        /* Vd in powers of t with dx folded in, v0 + t (v1 + t (v2 + t (v3 + t v4))): v1 = dx a0,
+         * v2 = dx d0 / 2, v3 = dx c2 / 3, v4 = dx c3 / 4 -- for the resampling's look-up
+         * (cu_geom_eval_rows), which may round differently; the right-hand side's keeps the form
+         * above */
+        double v1, v2, v3, v4;
     } seg[CU_GEOM_NODES - 1];
     double area_top_m2;           /* landing area W x L */
 } cu_geom;

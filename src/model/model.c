@@ -294,6 +294,9 @@ void cu_model_force_rows(const cu_model *m, const double *ys, size_t stride, siz
                          double *p_max)
 {
     double A[CU_MAX_CHAMBERS + 1][CU_FORCE_BATCH], Vd[CU_MAX_CHAMBERS + 1][CU_FORCE_BATCH];
+    double pm[CU_MAX_CHAMBERS]; /* the maxima in locals: p_max[] may alias nothing, but the compiler cannot know */
+    for (int i = 0; i < m->n_ch; i++)
+        pm[i] = p_max[i];
     for (size_t j0 = 0; j0 < count; j0 += CU_FORCE_BATCH) {
         const size_t nb = count - j0 < CU_FORCE_BATCH ? count - j0 : CU_FORCE_BATCH;
         const double *yb = ys + j0 * stride;
@@ -310,12 +313,14 @@ void cu_model_force_rows(const cu_model *m, const double *ys, size_t stride, siz
             for (int i = 0; i < m->n_ch; i++) {
                 double p = (m->gas.gamma - 1.0) * chamber_energy(m, i, y) / chamber_volume(m, i, Vdj);
                 F += (p - m->p_amb_Pa) * (A[i][j] - A[i + 1][j]);
-                if (p > p_max[i])
-                    p_max[i] = p;
+                if (p > pm[i])
+                    pm[i] = p;
             }
             F_out[j0 + j] = F;
         }
     }
+    for (int i = 0; i < m->n_ch; i++)
+        p_max[i] = pm[i];
 }
 
 /* The event functions call this several times a step: the force-only path, without the
