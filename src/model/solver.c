@@ -637,6 +637,22 @@ static int rest_pass(ctx *c, double t0, const double *y0, double ta, double fa, 
     return 0;
 }
 
+/* A pass through the weight between two scan points a, b (<= CU_EVENT_SCAN_S apart) at which the
+ * body moves the same way at least twice the rest speed fast cannot hold a rest: its speed would
+ * have to fall below the rest speed inside the piece and come back, by at least the rest speed
+ * (>= 0.5 m/s) each way within 1 ms, and one of the two ways is against the contact force --
+ * sinking faster again after nearly stopping, or rising slower before nearly stopping, both
+ * driven by gravity and a sheet pulling the body (negative force), 50 g or more of it.  The
+ * secant search then finds nothing (every one of its states misses the speed condition by a
+ * wide margin), and the search is skipped: most passes are these, the force rising through the
+ * weight at the start of the impact and falling through it on the rebound, each search six
+ * re-integrations (issue 14: half the event location's steps in adapt).  The same results. */
+static int too_fast_to_rest(const cu_model *m, const term_vals *a, const term_vals *b)
+{
+    double v_rest = fmax(CU_REST_SPEED_FRAC * fabs(m->y0[m->iv]), CU_REST_SPEED_MIN_M_S);
+    return a->v * b->v > 0 && fabs(a->v) >= 2.0 * v_rest && fabs(b->v) >= 2.0 * v_rest;
+}
+
 /* Such an event can begin and end inside one step -- the rest conditions holding for less than a
  * step -- where the signs at the step's ends do not show it (with a 5 ms cap a demonstrator
  * scene missed its rest and sank on for 76 ms).  The step (t0, y0, f0) -> (t1, y1, f1) is
@@ -671,7 +687,7 @@ static event_kind terminal_inside(ctx *c, double t0, const double *y0, const dou
             term_values(m, ys, &gs);
         }
         event_kind k = j == q ? EV_MAXCOMP : terminal_any_v(&ga, &gs);
-        if (k == EV_MAXCOMP && ga.rest > 0 && (ga.lift - 1.0) * (gs.lift - 1.0) < 0) {
+        if (k == EV_MAXCOMP && ga.rest > 0 && (ga.lift - 1.0) * (gs.lift - 1.0) < 0 && !too_fast_to_rest(m, &ga, &gs)) {
             double tc;
             if (rest_pass(c, t0, y0, t0 + sa * h, ga.lift - 1.0, t0 + s * h, gs.lift - 1.0, &tc, yb, fail)) {
                 *tb = tc;
