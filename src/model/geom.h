@@ -29,6 +29,19 @@ typedef struct {
     double dA[CU_GEOM_NODES];     /* dA/dx at nodes, m */
     double V[CU_GEOM_NODES];      /* displaced volume at nodes, m^3 (exact integral of the interpolant) */
     double ex[CU_GEOM_NODES], ey[CU_GEOM_NODES]; /* centroid of the wetted region from the centre, m */
+    /* The interpolant of interval k in powers of t = (x - k dx) / dx: A = a0 + t (d0 + t (c2 + t c3))
+     * (m^2) and Vd = V[k] + dx t (a0 + t (d0 / 2 + t (c2 / 3 + t c3 / 4))) (m^3), with d0 = dA[k] dx
+     * and c2, c3 from the Hermite conditions; c2_3 = c2 / 3.  Computed once when the table is
+     * built, by the operations cu_geom_eval used to repeat at every point (issue 14), so the values
+     * are the same to the bit. */
+    struct {
+        double a0, d0, c2, c3, c2_3, v0;
+        /* Vd in powers of t with dx folded in, v0 + t (v1 + t (v2 + t (v3 + t v4))): v1 = dx a0,
+         * v2 = dx d0 / 2, v3 = dx c2 / 3, v4 = dx c3 / 4 -- for the resampling's look-up
+         * (cu_geom_eval_rows), which may round differently; the right-hand side's keeps the form
+         * above */
+        double v1, v2, v3, v4;
+    } seg[CU_GEOM_NODES - 1];
     double area_top_m2;           /* landing area W x L */
 } cu_geom;
 
@@ -59,7 +72,9 @@ void cu_geom_eval(const cu_geom *g, double x_m, double *A_m2, double *Vd_m3);
 void cu_geom_eval_depths(const cu_geom *g, double x_m, const double *depth_m, int n, double *A_m2,
                          double *Vd_m3);
 /* The same at x_m[j * stride] - depth_m for j < count (the depth of one chamber top below many
- * states' x): A_m2[j], Vd_m3[j], bit for bit; the resampling's batches (cu_model_force_rows). */
+ * states' x): A_m2[j], Vd_m3[j], without a division (the interval's t from x times 1 / dx), so
+ * within a rounding of cu_geom_eval, not to the bit: for the resampling (cu_model_force_rows), whose
+ * values feed no step of the integration; the right-hand side keeps cu_geom_eval_depths. */
 void cu_geom_eval_rows(const cu_geom *g, const double *x_m, size_t stride, size_t count, double depth_m, double *A_m2,
                        double *Vd_m3);
 

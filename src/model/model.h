@@ -30,6 +30,9 @@ typedef struct {
     int a, b;
     double cda_m2;  /* discharge coefficient x area */
     int one_way;    /* inlet valve: only b -> a (ambient into chamber) */
+    int pair;       /* the two gas states it joins: chamber a and the ambient share index a, the
+                     * bulkhead below chamber a has n_ch + a (cu_model_rhs computes each pair's
+                     * part of the orifice law once, gas.h cu_orifice_pair) */
 } cu_path;
 
 typedef struct {
@@ -51,6 +54,10 @@ typedef struct {
     double dp_reg_Pa;
     int n_paths;
     cu_path path[CU_MAX_PATHS];
+    /* the pairs of gas states the paths join (cu_path.pair), in the order first used: the pair's
+     * index, its chamber a and b (-1: ambient), and whether all its paths are inlet valves */
+    int n_pairs;
+    int pair_id[CU_MAX_PATHS], pair_a[CU_MAX_PATHS], pair_b[CU_MAX_PATHS], pair_one_way[CU_MAX_PATHS];
     cu_geom geom;
 
     /* initial state and scales for the error control */
@@ -93,10 +100,12 @@ double cu_model_force(const cu_model *m, const double y[]);
  * same numbers as cu_model_observe's, bit for bit, from the state components x and U_i only
  * (cu_model_force_state lists them).  For the dense resampling, which needs nothing else. */
 double cu_model_force_p(const cu_model *m, const double y[], double p_Pa[]);
-/* cu_model_force_p at count states, the rows of ys (stride doubles apart; only the components
- * cu_model_force_state lists are read): the forces into F_out[0..count), each chamber's pressure
- * folded into p_max[] (raised where larger).  The same numbers, bit for bit, in batches whose
- * table look-ups run in one loop (the resampling's; issue 14). */
+/* The resampling's force: cu_model_force_p at count states, the rows of ys (stride doubles apart;
+ * only the components cu_model_force_state lists are read): the forces into F_out[0..count), each
+ * chamber's pressure folded into p_max[] (raised where larger).  In batches whose table look-ups
+ * run in one loop, without the table's divisions (cu_geom_eval_rows): within a rounding of
+ * cu_model_force_p (~1e-16 relative), not to the bit -- the samples feed no step of the
+ * integration, so the figures move by that rounding only (issue 14). */
 void cu_model_force_rows(const cu_model *m, const double *ys, size_t stride, size_t count, double *F_out,
                          double *p_max);
 
