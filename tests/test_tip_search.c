@@ -143,8 +143,9 @@ static int sp16_scene(cu_scene *s, const char *cushion, double vent_m2, double s
     return 0;
 }
 
-/* The scene's search against full integration and an independent bisection by full runs. */
-static void check_scene(const char *what, const cu_scene *s)
+/* The scene's search against full integration and an independent bisection by full runs; with
+ * guesses: also the search from guesses right and wrong. */
+static void check_scene_g(const char *what, const cu_scene *s, int guesses)
 {
     cu_sim_result r;
     cu_series ser;
@@ -167,14 +168,23 @@ static void check_scene(const char *what, const cu_scene *s)
     int runs = 0;
     double lf = searched(&b, &L, &runs);
     /* the simulation reports the same search's answer */
-    CHECK_REL(r.tip.load_factor, lf, 0.0);
-    if (!(isfinite(lf) && lf > 0)) {
-        tst_fail(__FILE__, __LINE__, "%s: load factor %g (a finite one was expected)", what, lf);
+    if (!(r.tip.load_factor == lf))
+        tst_fail(__FILE__, __LINE__, "%s: the simulation reports %.17g, the search %.17g", what, r.tip.load_factor, lf);
+    if (isinf(lf) && lf > 0) {
+        /* nothing destabilises it: no factor tips it, not even a huge one */
+        CHECK_INT(full_tips(&b, &L, 1e5), 0);
+        printf("  %-34s lambda* inf (no destabilising action)\n", what);
         goto out;
     }
-    /* the answer is a factor that does not tip, and a hair above it tips, by full runs */
+    if (!(isfinite(lf) && lf > 0)) {
+        tst_fail(__FILE__, __LINE__, "%s: load factor %g", what, lf);
+        goto out;
+    }
+    /* the answer is a factor that does not tip, and a hair above it tips, by full runs: a hair,
+     * since the search's runs are decided by energy where the full run integrates its tail step
+     * by step (they differ by ~3e-8 in lambda* on the sweep below) */
     if (lf > 1.0) /* (a search ending at lo = 1 without the run there is factor 1's own run) */
-        CHECK_INT(full_tips(&b, &L, lf), 0);
+        CHECK_INT(full_tips(&b, &L, lf * (1.0 - 3e-7)), 0);
     CHECK_INT(full_tips(&b, &L, lf * (1.0 + 3e-6)), 1);
     /* bisection by full runs from a bracket checked around it, to 1e-7 */
     double lo = lf * 0.99, hi = lf * 1.01;
@@ -198,13 +208,13 @@ static void check_scene(const char *what, const cu_scene *s)
     /* a guess (the check run's: the main run's factor) changes the runs, not the answer: right,
      * a little off, and wrong on either side by far (each end of its bracket is checked) */
     const double guess[] = {1.0, 1.00003, 0.99997, 1.3, 0.7, 3.0, 0.2};
-    for (int q = 0; q < 7; q++) {
+    for (int q = 0; q < 7 && guesses; q++) {
         int rh = 0;
         double lh = searched_hint(&b, &L, lf * guess[q], 0.45 * CU_TIP_LAMBDA_RTOL, &rh); /* errest.c's width */
         if (!(fabs(lh / lf - 1.0) < 2e-6))
             tst_fail(__FILE__, __LINE__, "%s: with the guess %.5g x lambda*: %.9g, without %.9g", what, guess[q], lh, lf);
         if (lh > 1.0)
-            CHECK_INT(full_tips(&b, &L, lh), 0);
+            CHECK_INT(full_tips(&b, &L, lh * (1.0 - 3e-7)), 0);
         CHECK_INT(full_tips(&b, &L, lh * (1.0 + 3e-6)), 1);
         if (q == 0 && !(rh < runs))
             tst_fail(__FILE__, __LINE__, "%s: the right guess took %d runs, none %d", what, rh, runs);
@@ -215,6 +225,11 @@ out:
     free(Fn), free(d), free(h);
     free(m);
     cu_series_free(&ser);
+}
+
+static void check_scene(const char *what, const cu_scene *s)
+{
+    check_scene_g(what, s, 1);
 }
 
 TEST(tip_search_agrees_with_full_integration_on_sp16_impacts)
@@ -307,4 +322,28 @@ TEST(tip_record_with_a_long_free_flight_interval_is_integrated_finely)
     CHECK_NEAR(a->t_min_margin_s, b2->t_min_margin_s, 1e-6);
     free(a), free(b2), free(t2), free(F2), free(d2), free(h2), free(Fn), free(d), free(h), free(m);
     cu_series_free(&ser);
+}
+
+TEST(tip_search_sweep_of_light_to_heavy_bodies_near_the_wall)
+{
+    /* Bodies of 30-150 kg, 5-50 cm from the wall line, with and without sideways speed, on the
+     * small cushion at a small vent: runs that creep towards the tilt of no return in the tail,
+     * tails whose moment has kinks (a lever through zero, a rebound's max(0, .)), runs already
+     * falling back when the tail becomes conservative.  An independent review's sweep of 80
+     * scenes found the search 2.2e-6 low where the energy integral crossed a kink; kept here
+     * smaller. */
+    cu_scene s;
+    const double masses[] = {30.0, 60.0, 150.0}, offs[] = {0.05, 0.25, 0.5}, us[] = {0.0, 3.0};
+    for (int a = 0; a < 3; a++)
+        for (int q = 0; q < 3; q++)
+            for (int c = 0; c < 2; c++) {
+                if (sp16_scene(&s, "tests/data/sp16-geometric/cushion.yaml", 0.05, 0) != 0)
+                    return;
+                s.impactor.mass_kg = masses[a];
+                s.pos_x_m = 0.5 * s.cushion.width_m - offs[q];
+                s.horizontal_velocity_m_s = us[c];
+                char what[64];
+                snprintf(what, sizeof what, "%g kg, %g m from the wall, %g m/s", masses[a], offs[q], us[c]);
+                check_scene_g(what, &s, 0);
+            }
 }

@@ -568,10 +568,10 @@ typedef struct {
     double excess_J; /* NaN when the run was decided otherwise (tipped during the record, settled) */
 } tip_decision;
 
-/* int_{a}^{b} M(th) dth of the tail's moment (constant loads, modes frozen) by composite 5-point
- * Gauss-Legendre on n panels. */
-static double moment_integral(const cu_tip_body *b, const seg *g, double Fn, double d, double h, double lo,
-                              double hi, int n)
+/* int_{lo}^{hi} M(th) dth of the tail's moment (constant loads, modes frozen) by composite 5-point
+ * Gauss-Legendre on n panels: for a piece on which M is smooth. */
+static double moment_gauss(const cu_tip_body *b, const seg *g, double Fn, double d, double h, double lo, double hi,
+                           int n)
 {
     static const double X[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
                                 0.9061798459386640};
@@ -584,6 +584,69 @@ static double moment_integral(const cu_tip_body *b, const seg *g, double Fn, dou
             sum += W[q] * moment(b, g, c + 0.5 * w * X[q], Fn, d, h, 0.0);
     }
     return 0.5 * w * sum;
+}
+
+static int cmp_dbl(const void *pa, const void *pb)
+{
+    double a = *(const double *)pa, b = *(const double *)pb;
+    return a < b ? -1 : a > b;
+}
+
+/* the jumper's moment before the rebound's max(0, .): where it changes sign the tail's moment has
+ * a kink */
+static double jumper_moment(const cu_tip_body *b, const seg *g, double th, double Fn, double d, double h)
+{
+    return m_load_sc(b, sin(th), cos(th), Fn, jumper_ft(b, g, Fn), d, h);
+}
+
+/* The same integral cut where M is not smooth, each piece by moment_gauss on n panels.  M is a sum
+ * of terms A sin th + B cos th, each scaled by the load factor only where it tilts (dst), and
+ * after a rebound the jumper's part only where it is positive: its derivative jumps where a term
+ * changes sign -- the lever X = d cos th - h sin th (tan th = d / h), Y = d sin th + h cos th
+ * (tan th = -h / d), the weight's sin(th + a) and cos(th + a) -- and where the jumper's moment
+ * changes sign (found by bisection inside each piece: it is smooth there, and a combination of
+ * sin and cos has at most one root in a piece shorter than pi).  Across a kink Gauss converges as
+ * h^2 only and the two resolutions' difference understates the error; on the pieces it is
+ * spectral. */
+static double moment_integral(const cu_tip_body *b, const seg *g, double Fn, double d, double h, double lo,
+                              double hi, int n)
+{
+    const double PI = M_PI;
+    double cand[12], pts[16];
+    int nc = 0, np = 0;
+    double tx = atan2(d, h), ty = atan2(-h, d), a = b->slope_rad;
+    double c0[8] = {tx, tx + PI, ty, ty + PI, -a, PI - a, 0.5 * PI - a, -0.5 * PI - a};
+    for (int i = 0; i < 8; i++)
+        cand[nc++] = c0[i];
+    pts[np++] = lo;
+    for (int i = 0; i < nc; i++)
+        if (cand[i] > lo && cand[i] < hi)
+            pts[np++] = cand[i];
+    pts[np++] = hi;
+    qsort(pts, (size_t)np, sizeof *pts, cmp_dbl);
+    if (g->worse && g->jumper) {
+        int n0 = np;
+        for (int i = 0; i + 1 < n0; i++) {
+            double x0 = pts[i], x1 = pts[i + 1];
+            double f0 = jumper_moment(b, g, x0, Fn, d, h), f1 = jumper_moment(b, g, x1, Fn, d, h);
+            if (!((f0 < 0.0 && f1 > 0.0) || (f0 > 0.0 && f1 < 0.0)) || np >= 16)
+                continue;
+            for (int it = 0; it < 200 && x1 - x0 > 1e-15 * (1.0 + fabs(x0)); it++) {
+                double xm = 0.5 * (x0 + x1), fm = jumper_moment(b, g, xm, Fn, d, h);
+                if ((fm < 0.0) == (f0 < 0.0))
+                    x0 = xm, f0 = fm;
+                else
+                    x1 = xm;
+            }
+            pts[np++] = 0.5 * (x0 + x1);
+        }
+        qsort(pts, (size_t)np, sizeof *pts, cmp_dbl);
+    }
+    double sum = 0.0;
+    for (int i = 0; i + 1 < np; i++)
+        if (pts[i + 1] > pts[i])
+            sum += moment_gauss(b, g, Fn, d, h, pts[i], pts[i + 1], n);
+    return sum;
 }
 
 /* The tail once the base and the jumper are held by friction: the loads are constant and no mode
@@ -602,8 +665,8 @@ static void decide_conservative(const cu_tip_body *b, const seg *g, const tstate
     double Fn, d, h;
     seg_at(g, 0.0, &Fn, &d, &h);
     double ke = 0.5 * b->inertia_pivot_kg_m2 * y->om * y->om;
-    double i16 = moment_integral(b, g, Fn, d, h, y->th, th_nr, 16);
-    double i32 = moment_integral(b, g, Fn, d, h, y->th, th_nr, 32);
+    double i16 = moment_integral(b, g, Fn, d, h, y->th, th_nr, 8);
+    double i32 = moment_integral(b, g, Fn, d, h, y->th, th_nr, 16);
     double e = ke + i32, tol = 3.0 * fabs(i32 - i16) + 1e-12 * (ke + fabs(i32));
     dec->excess_J = y->om >= 0.0 ? e : NAN;
     dec->tips = y->om >= 0.0 && e >= -tol;
@@ -863,10 +926,13 @@ static cu_status probe(const cu_tip_body *b, const cu_tip_loads *L, double x, br
     return CU_OK;
 }
 
-/* Upwards from x, doubling until a run tips; beyond LAMBDA_MAX: does not tip at any factor. */
+/* Upwards from x, doubling until a run tips (or the bracket's known hi is reached: factor 1 for a
+ * run that tips there); beyond LAMBDA_MAX: does not tip at any factor. */
 static cu_status grow_up(const cu_tip_body *b, const cu_tip_loads *L, double x, bracket *k, cu_error *err)
 {
     for (int tips = 0;; x *= 2.0) {
+        if (x >= k->hi)
+            return CU_OK;
         cu_status st = probe(b, L, x, k, &tips, err);
         if (st || tips)
             return st;
@@ -877,11 +943,14 @@ static cu_status grow_up(const cu_tip_body *b, const cu_tip_loads *L, double x, 
     }
 }
 
-/* Downwards from x, halving until a run does not tip; below LAMBDA_MIN: it tips under its own
- * weight alone (lo = 0). */
+/* Downwards from x, halving until a run does not tip (or the bracket's known lo is reached:
+ * factor 1 for a run that does not tip there); below LAMBDA_MIN: it tips under its own weight
+ * alone (lo = 0). */
 static cu_status grow_down(const cu_tip_body *b, const cu_tip_loads *L, double x, bracket *k, cu_error *err)
 {
     for (int tips = 1;; x *= 0.5) {
+        if (x <= k->lo)
+            return CU_OK;
         cu_status st = probe(b, L, x, k, &tips, err);
         if (st || !tips)
             return st;
