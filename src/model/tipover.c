@@ -612,14 +612,13 @@ static double moment_integral(const cu_tip_body *b, const seg *g, double Fn, dou
                               double hi, int n)
 {
     const double PI = M_PI;
-    double cand[12], pts[16];
-    int nc = 0, np = 0;
+    double pts[16];
+    int np = 0;
     double tx = atan2(d, h), ty = atan2(-h, d), a = b->slope_rad;
-    double c0[8] = {tx, tx + PI, ty, ty + PI, -a, PI - a, 0.5 * PI - a, -0.5 * PI - a};
-    for (int i = 0; i < 8; i++)
-        cand[nc++] = c0[i];
+    /* the roots of X, Y, sin(th + a) and cos(th + a), each in both half-turns */
+    const double cand[8] = {tx, tx + PI, ty, ty + PI, -a, PI - a, 0.5 * PI - a, -0.5 * PI - a};
     pts[np++] = lo;
-    for (int i = 0; i < nc; i++)
+    for (int i = 0; i < 8; i++)
         if (cand[i] > lo && cand[i] < hi)
             pts[np++] = cand[i];
     pts[np++] = hi;
@@ -665,9 +664,9 @@ static void decide_conservative(const cu_tip_body *b, const seg *g, const tstate
     double Fn, d, h;
     seg_at(g, 0.0, &Fn, &d, &h);
     double ke = 0.5 * b->inertia_pivot_kg_m2 * y->om * y->om;
-    double i16 = moment_integral(b, g, Fn, d, h, y->th, th_nr, 8);
-    double i32 = moment_integral(b, g, Fn, d, h, y->th, th_nr, 16);
-    double e = ke + i32, tol = 3.0 * fabs(i32 - i16) + 1e-12 * (ke + fabs(i32));
+    double coarse = moment_integral(b, g, Fn, d, h, y->th, th_nr, 8);
+    double fine = moment_integral(b, g, Fn, d, h, y->th, th_nr, 16);
+    double e = ke + fine, tol = 3.0 * fabs(fine - coarse) + 1e-12 * (ke + fabs(fine));
     dec->excess_J = y->om >= 0.0 ? e : NAN;
     dec->tips = y->om >= 0.0 && e >= -tol;
 }
