@@ -30,7 +30,8 @@
  * Every printed setting is finally inspected (adapt_run.c) at every parameter point -- nominal,
  * grid and the points the local search added -- by the independent sampler of `cushion verify`
  * with the cushion of that point; the table keeps the box and those points, so a standalone
- * `cushion verify` repeats that inspection (adapt_verify.h).
+ * `cushion verify` repeats that inspection, and adds its own local search over the box from its
+ * own worst points, trusting none of the table's (adapt_verify.h).
  *
  * The area's result (cu_adapt_robust_result) states the worst over B x P for each quantity; the
  * parameter point of each worst case is kept here (adaptation.json).
