@@ -25,15 +25,29 @@ TEST(pair_flow_is_the_orifice_law_bit_for_bit)
     cu_gas g;
     cu_gas_init(&g, 1.4, 287.05);
     unsigned long long st = 7;
-    const double cda[4] = {0.6 * 0.3, 0.01, 0.6 * 0.05, 0.06};
+    const double cda[4] = {0.6 * 0.3, 0.01, 0.6 * 0.05, 1e-6};
     const double reg[3] = {10.0, 0.0, 1e3};
-    long bad = 0, n = 0, regimes[4] = {0, 0, 0, 0};
+    long bad = 0, n = 0, regimes[4] = {0, 0, 0, 0}, reversed_choked = 0;
     for (int i = 0; i < 200000; i++) {
         /* around the ambient, where the regularised cubic acts; across the choking ratio; equal
          * pressures; and either side the donor */
         double p1 = 101325.0, p2 = 101325.0;
-        int mode = i % 5;
-        if (mode == 0)
+        int mode = i % 8;
+        if (mode == 5) {
+            /* reversed and choked: the receiver far above the donor's choking ratio */
+            p2 = 101325.0 / (0.1 + 0.4 * uniform(&st));
+        } else if (mode == 6) {
+            /* a few ulps apart, either way: the subsonic law's psi at its zero */
+            p2 = 8e4 + 4e4 * uniform(&st);
+            p1 = p2;
+            int k = (int)(8.0 * uniform(&st)) - 4;
+            for (; k > 0; k--)
+                p1 = nextafter(p1, INFINITY);
+            for (; k < 0; k++)
+                p1 = nextafter(p1, 0.0);
+        } else if (mode == 7) {
+            p1 = p2 * (1.0 + 1e-12 * (uniform(&st) - 0.5));
+        } else if (mode == 0)
             p1 += 20.0 * (uniform(&st) - 0.5);
         else if (mode == 1)
             p1 = 101325.0 / (0.3 + 0.7 * uniform(&st));
@@ -43,13 +57,15 @@ TEST(pair_flow_is_the_orifice_law_bit_for_bit)
             p1 = p2 = 8e4 + 4e4 * uniform(&st);
         else
             p1 = p2 * (1.0 + 1e-4 * (uniform(&st) - 0.5));
-        double T1 = 250.0 + 100.0 * uniform(&st), T2 = 293.15;
+        double T1 = 250.0 + 100.0 * uniform(&st), T2 = i % 2 ? 293.15 : 200.0 + 200.0 * uniform(&st);
         double dr = reg[i % 3];
         cu_flow_pair k;
         cu_orifice_pair(&g, p1, T1, p2, T2, dr, &k);
         regimes[k.kind]++;
         if (k.kind == 1 && k.choke == g.choke_coef)
             regimes[3]++;
+        if (mode == 5)
+            reversed_choked += k.kind == 1 && k.choke == g.choke_coef;
         for (int c = 0; c < 4; c++) {
             double want = cu_orifice_flow(&g, cda[c], p1, T1, p2, T2, dr);
             double got = cu_orifice_pair_flow(&k, cda[c], dr);
@@ -64,4 +80,5 @@ TEST(pair_flow_is_the_orifice_law_bit_for_bit)
     CHECK_INT((int)bad, 0);
     /* every branch was taken: the exact law, the cubic, choked */
     CHECK(regimes[1] > 1000 && regimes[2] > 1000 && regimes[3] > 1000);
+    CHECK(reversed_choked > 1000); /* the receiver's side choked too (a review found it untested) */
 }

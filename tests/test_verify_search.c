@@ -180,6 +180,14 @@ TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
                      file, cushion);
         CHECK_INT(rc, 2);
         CHECK(strstr(out, "--local-evaluations needs a whole number") != NULL);
+        /* a blank or a sign in front is not a whole number either (strtol would skip them) */
+        const char *bad[] = {" 5", "+5", "-1", "5 ", ""};
+        for (int q = 0; q < 5; q++) {
+            rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion '%s' --local-evaluations '%s' 2>&1",
+                         tst_cushion_bin(), file, cushion, bad[q]);
+            if (rc != 2)
+                tst_fail(__FILE__, __LINE__, "--local-evaluations '%s': exit %d, expected 2", bad[q], rc);
+        }
     }
 out:
     cu_adapt_table_free(t);

@@ -3,6 +3,7 @@
  * check of a settings table; --case takes the parameter box (and calibrated model) from the adaptation
  * case instead of trusting the table's; --local-evaluations sets the inspector's own search over the
  * box (adapt_verify.h). */
+#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,8 +27,10 @@ static int usage(const char *msg)
 static int whole(const char *s, long lo, long hi, int *out)
 {
     char *end;
+    if (!isdigit((unsigned char)*s)) /* strtol would take a leading blank or sign */
+        return -1;
     long v = strtol(s, &end, 10);
-    if (*s == '\0' || *end || v < lo || v > hi)
+    if (*end || v < lo || v > hi)
         return -1;
     *out = (int)v;
     return 0;

@@ -642,8 +642,12 @@ static int rest_pass(ctx *c, double t0, const double *y0, double ta, double fa, 
  * have to fall below the rest speed inside the piece and come back, by at least the rest speed
  * (>= 0.5 m/s) each way within 1 ms, and one of the two ways is against the contact force --
  * sinking faster again after nearly stopping, or rising slower before nearly stopping, both
- * driven by gravity and a sheet pulling the body (negative force), 50 g or more of it.  The
- * secant search then finds nothing (every one of its states misses the speed condition by a
+ * driven by gravity and a sheet pulling the body (negative force), 50 g or more of it -- and a
+ * negative force ends the run first: the lift-off event (F = 0 while rising; a scan point with
+ * F < 0 is reported as the lift-off before any rest is looked for).  The speeds are those of the
+ * scan points on the cubic Hermite of the step's ends, so the margin of 2x the rest speed also
+ * covers that interpolation's error (the dense output's, measured at every step's midpoint by the
+ * error bars).  The secant search then finds nothing (every one of its states misses the speed condition by a
  * wide margin), and the search is skipped: most passes are these, the force rising through the
  * weight at the start of the impact and falling through it on the rebound, each search six
  * re-integrations (issue 14: half the event location's steps in adapt).  The same results. */
