@@ -88,6 +88,28 @@ double cu_orifice_flow(const cu_gas *gas, double cda_m2, double p1, double T1, d
  * ((cda p_up) / root, then x coef, then x sqrt(psi); k = cda / root, then x p_seam x coef x
  * sqrt(psi) and (k coef) x the slope's bracket), with a choked flow's missing square root as a
  * factor 1, which is exact.  tests/test_physics.c holds the two forms to the same bits. */
+/* The law's state for the upstream pressure pu > p_dn (the real one, or the regularisation's
+ * seam): the root of R T_up, the coefficient, and sqrt(psi) in k->root (1, exact, when choked;
+ * zero when psi rounds to nothing).  Returns 1 when nothing more is to be done (choked or no
+ * flow); else psi and its q through sp, q. */
+static int law_at(const cu_gas *gas, double pu, double T_up, double p_dn, cu_flow_pair *k, double *sp, double *q)
+{
+    double r = p_dn / pu;
+    k->inv_root = sqrt(gas->R_J_kgK * T_up);
+    if (r <= gas->crit_ratio) {
+        k->choke = gas->choke_coef;
+        return 1;
+    }
+    *sp = psi(gas, r, q);
+    k->choke = gas->sub_coef;
+    if (!(*sp > 0.0)) {
+        k->zero = 1;
+        return 1;
+    }
+    k->root = sqrt(*sp);
+    return 0;
+}
+
 void cu_orifice_pair(const cu_gas *gas, double p1, double T1, double p2, double T2, double dp_reg,
                      cu_flow_pair *k)
 {
@@ -99,46 +121,25 @@ void cu_orifice_pair(const cu_gas *gas, double p1, double T1, double p2, double 
     k->zero = 0;
     k->root = 1.0;
     k->slope_term = 1.0;
+    double sp, q;
     if (dp >= dp_reg || dp_reg <= 0.0) {
         k->kind = 1;
         k->p_up_Pa = p_up;
-        if (p_up <= p_dn) {
+        if (p_up <= p_dn)
             k->zero = 1;
-            return;
-        }
-        double r = p_dn / p_up;
-        k->inv_root = sqrt(gas->R_J_kgK * T_up);
-        if (r <= gas->crit_ratio) {
-            k->choke = gas->choke_coef;
-            return;
-        }
-        double q, sp = psi(gas, r, &q);
-        (void)q;
-        k->choke = gas->sub_coef;
-        if (sp > 0.0)
-            k->root = sqrt(sp);
         else
-            k->zero = 1;
+            law_at(gas, p_up, T_up, p_dn, k, &sp, &q);
         return;
     }
     k->kind = 2;
     double pu = p_dn + dp_reg;
     k->seam_p_Pa = pu;
+    if (law_at(gas, pu, T_up, p_dn, k, &sp, &q))
+        return;
+    /* the slope of the exact law at the seam, as exact_and_slope forms it */
     double r = p_dn / pu;
-    k->inv_root = sqrt(gas->R_J_kgK * T_up);
-    if (r <= gas->crit_ratio) {
-        k->choke = gas->choke_coef;
-        return;
-    }
-    double q, sp = psi(gas, r, &q);
-    k->choke = gas->sub_coef;
-    if (!(sp > 0.0)) {
-        k->zero = 1;
-        return;
-    }
     double ds = q * (2.0 * gas->exp_1g * q / r - (1.0 + gas->exp_1g));
-    double rs = sqrt(sp);
-    k->root = rs;
+    double rs = k->root;
     k->slope_term = rs - r * ds / (2.0 * rs);
 }
 
