@@ -4,6 +4,7 @@
  * made with the uncertainty keeps the limits at parameter points drawn inside the box, checked by
  * plain simulations (not adapt's search). */
 #include "tst.h"
+#include "tst_adapt.h"
 
 #include "adapt.h"
 #include "adapt_case.h"
@@ -632,32 +633,41 @@ out:
 
 /* ---- the local search ---------------------------------------------------------------------- */
 
-/* One SP 16 area of a light body on the pinned pocket cushion, the bulkhead opening uniform on
- * [0.005, 0.115] m^2 at 2 levels (the grid: its two ends), local_evaluations as given; margin:
- * the clearance margin (m), < 0 for the standard's. */
-static const char *write_pocket_case(const char *name, int local_evals, double margin)
+const char *tst_write_pocket_case(const char *name, int local_evals, double margin, int n_mass, char *path,
+                                  size_t len)
 {
-    static char path[1024];
     char cwd[900], lim[128] = "";
-    if (!getcwd(cwd, sizeof cwd))
+    if (!getcwd(cwd, sizeof cwd)) {
+        tst_fail(__FILE__, __LINE__, "getcwd failed"); /* a test that cannot set up fails */
         return NULL;
+    }
     if (margin >= 0)
         snprintf(lim, sizeof lim, "  limits: {clearance_margin: %g m}\n", margin);
-    snprintf(path, sizeof path, "%s/%s.yaml", tst_tmpdir(), name);
+    snprintf(path, len, "%s/%s.yaml", tst_tmpdir(), name);
     FILE *f = fopen(path, "w");
-    if (!f)
+    if (!f) {
+        tst_fail(__FILE__, __LINE__, "cannot write %s", path);
         return NULL;
+    }
     fprintf(f,
             "adapt:\n  name: %s\n  cushion: %s/tests/data/sp16-cushion-pocket.yaml\n"
             "  standard: %s/standards/din14151-3.yaml\n  impactor: {shape: sphere, radius: 0.3 m}\n"
             "  position: centre\n  domain: {mass: {min: 45 kg, max: 55 kg}, velocity: {min: 14 m/s, max: 15 m/s}}\n"
-            "  errors: {mass: 10 kg, velocity: 0.7 m/s}\n  areas: {mass: 1, velocity: 1}\n%s"
+            "  errors: {mass: 10 kg, velocity: 0.7 m/s}\n  areas: {mass: %d, velocity: 1}\n%s"
             "  uncertainty:\n    robust: {levels: 2, local_evaluations: %d}\n    parameters:\n"
             "      - {key: cushion.bulkhead.opening_area, distribution: uniform, min: 0.005 m^2, max: 0.115 m^2, "
             "provenance: assumed, reason: 'test: a pocket inside the box'}\n",
-            name, cwd, cwd, lim, local_evals);
+            name, cwd, cwd, n_mass, lim, local_evals);
     fclose(f);
     return path;
+}
+
+/* One area of the pocket case (tst_write_pocket_case); the path in a buffer of its own per call
+ * site's name, valid until the next call. */
+static const char *write_pocket_case(const char *name, int local_evals, double margin)
+{
+    static char path[1024];
+    return tst_write_pocket_case(name, local_evals, margin, 1, path, sizeof path);
 }
 
 /* adapt's own check of the fixed vent at bulkhead opening x: the smallest clearance over the box */

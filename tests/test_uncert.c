@@ -257,6 +257,24 @@ static void scene_out_of(const cu_unc_scene *sc, const cu_uncert *u, scene_out *
     snprintf(o->reason, sizeof o->reason, "%s", sc->robust_reason);
 }
 
+/* Load a case and prepare its certification (cert cleared first); slope: a funnel slope put into
+ * the loaded cushion before the preparation (NaN: the file's).  jobs > 0: the certification is
+ * run too, on that many threads. */
+static cu_status load_prepared(const char *path, double slope, int jobs, cu_case *cs, cu_certification *cert,
+                               cu_error *err)
+{
+    memset(cert, 0, sizeof *cert);
+    cu_error_clear(err);
+    cu_status st = cu_case_load(path, NULL, cs, err);
+    if (!st && !isnan(slope))
+        cs->cushion.funnel_slope = slope;
+    if (!st)
+        st = cu_certify_prepare(cs, cert, err);
+    if (!st && jobs > 0)
+        st = cu_certify_run(cert, jobs, err);
+    return st;
+}
+
 static const char *write_case(const char *name, const char *block, const char *restrict_line)
 {
     static char path[2][1024];
@@ -305,14 +323,8 @@ TEST(uncert_nominal_pass_robust_fail_and_pf_against_a_scan)
     CHECK(path != NULL);
     cu_case *cs = calloc(1, sizeof *cs);
     cu_certification cert;
-    memset(&cert, 0, sizeof cert);
     cu_error err;
-    cu_error_clear(&err);
-    cu_status st = cu_case_load(path, NULL, cs, &err);
-    if (st == CU_OK)
-        st = cu_certify_prepare(cs, &cert, &err);
-    if (st == CU_OK)
-        st = cu_certify_run(&cert, 1, &err);
+    cu_status st = load_prepared(path, NAN, 1, cs, &cert, &err);
     CHECK_INT(st, CU_OK);
     if (st != CU_OK || cert.n_scenes != 1 || !cs->uncert) {
         tst_fail(__FILE__, __LINE__, "setup: %s", err.message);
@@ -391,14 +403,8 @@ static int certify_verdicts(const char *case_path, cu_verdict *nominal, cu_verdi
 {
     cu_case *cs = calloc(1, sizeof *cs);
     cu_certification cert;
-    memset(&cert, 0, sizeof cert);
     cu_error err;
-    cu_error_clear(&err);
-    cu_status st = cu_case_load(case_path, NULL, cs, &err);
-    if (!st)
-        st = cu_certify_prepare(cs, &cert, &err);
-    if (!st)
-        st = cu_certify_run(&cert, 2, &err);
+    cu_status st = load_prepared(case_path, NAN, 2, cs, &cert, &err);
     cu_unc_result *r = calloc(1, sizeof *r);
     if (!st && cs->uncert)
         st = cu_uncert_run(&cert, cs->uncert, 2, r, &err);
@@ -653,16 +659,9 @@ static int certify_wall(const char *dir, const char *name, int model, double slo
     write_text_file(path, text);
     cu_case *cs = calloc(1, sizeof *cs);
     cu_certification cert;
-    memset(&cert, 0, sizeof cert);
     cu_error err;
-    cu_error_clear(&err);
-    cu_status st = cu_case_load(path, NULL, cs, &err);
-    if (!st && !model)
-        cs->cushion.funnel_slope = slope; /* the truth: the cushion the records were made with */
-    if (!st)
-        st = cu_certify_prepare(cs, &cert, &err);
-    if (!st)
-        st = cu_certify_run(&cert, 1, &err);
+    /* without the model: the truth, the cushion the records were made with */
+    cu_status st = load_prepared(path, model ? NAN : slope, 1, cs, &cert, &err);
     cu_unc_result *r = calloc(1, sizeof *r);
     if (!st && cs->uncert)
         st = cu_uncert_run(&cert, cs->uncert, 2, r, &err);
@@ -839,12 +838,8 @@ TEST(uncert_epistemic_box_across_the_edge_is_inconclusive)
     const char *path = write_case("edge", "", "restrict: {masses: [150 kg], positions: [wall], impactors: [sphere]}");
     cu_case *cs = calloc(1, sizeof *cs);
     cu_certification cert;
-    memset(&cert, 0, sizeof cert);
     cu_error err;
-    cu_error_clear(&err);
-    cu_status st = cu_case_load(path, NULL, cs, &err);
-    if (!st)
-        st = cu_certify_prepare(cs, &cert, &err);
+    cu_status st = load_prepared(path, NAN, 0, cs, &cert, &err);
     CHECK_INT(st, CU_OK);
     if (st || cert.n_scenes != 1) {
         cu_certification_free(&cert);

@@ -10,6 +10,7 @@
  * table's listed points, what verify checked before it searched) and shows that verify passing
  * the table: the test fails without the search. */
 #include "tst.h"
+#include "tst_adapt.h"
 
 #include "adapt.h"
 #include "adapt_case.h"
@@ -23,34 +24,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-
-/* The pocket case: SP 16 light body (45-55 kg at 14-15 m/s, sphere, centre) on the pinned pocket
- * cushion, the bulkhead opening uniform on [0.005, 0.115] m^2 at 2 levels, local_evals adapt's
- * local search, margin the clearance margin (< 0: the standard's), n_mass mass areas. */
-static const char *write_pocket(const char *name, int local_evals, double margin, int n_mass, char *path,
-                                size_t len)
-{
-    char cwd[900], lim[128] = "";
-    if (!getcwd(cwd, sizeof cwd))
-        return NULL;
-    if (margin >= 0)
-        snprintf(lim, sizeof lim, "  limits: {clearance_margin: %g m}\n", margin);
-    snprintf(path, len, "%s/%s.yaml", tst_tmpdir(), name);
-    FILE *f = fopen(path, "w");
-    if (!f)
-        return NULL;
-    fprintf(f,
-            "adapt:\n  name: %s\n  cushion: %s/tests/data/sp16-cushion-pocket.yaml\n"
-            "  standard: %s/standards/din14151-3.yaml\n  impactor: {shape: sphere, radius: 0.3 m}\n"
-            "  position: centre\n  domain: {mass: {min: 45 kg, max: 55 kg}, velocity: {min: 14 m/s, max: 15 m/s}}\n"
-            "  errors: {mass: 10 kg, velocity: 0.7 m/s}\n  areas: {mass: %d, velocity: 1}\n%s"
-            "  uncertainty:\n    robust: {levels: 2, local_evaluations: %d}\n    parameters:\n"
-            "      - {key: cushion.bulkhead.opening_area, distribution: uniform, min: 0.005 m^2, max: 0.115 m^2, "
-            "provenance: assumed, reason: 'test: a pocket inside the box'}\n",
-            name, cwd, cwd, n_mass, lim, local_evals);
-    fclose(f);
-    return path;
-}
 
 /* adapt's table of a case (K x L areas, 0: the case's), written to file (as a manufacturer hands it over) */
 static int table_to_file_kl(const char *case_path, int K, int L, const char *file, cu_adapt_case *c, cu_adapt_table *t)
@@ -109,7 +82,7 @@ TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
     cu_adapt_table *t = calloc(1, sizeof *t);
     cu_verify_result vr;
     memset(&vr, 0, sizeof vr);
-    if (!write_pocket("vs-grid", 0, 0.7, 1, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
+    if (!tst_write_pocket_case("vs-grid", 0, 0.7, 1, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
         goto out;
     CHECK_INT(t->areas[0].r.feasible, 1); /* the grid's placard */
     CHECK(t->pbox && t->pbox->n_points == t->pbox->n_grid_points); /* nothing listed beyond the grid */
@@ -223,7 +196,7 @@ TEST(adapt_verify_search_hostile_table_without_its_listed_points)
     cu_adapt_table *t = calloc(1, sizeof *t);
     cu_verify_result vr;
     static char text[1 << 20];
-    if (!write_pocket("vs-local", 12, 0.7, 1, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
+    if (!tst_write_pocket_case("vs-local", 12, 0.7, 1, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
         goto out;
     CHECK_INT(t->areas[0].r.feasible, 0);
     CHECK(t->pbox && t->pbox->n_points == t->pbox->n_grid_points + 1);
@@ -304,7 +277,7 @@ TEST(adapt_verify_search_is_the_same_for_any_number_of_threads)
     cu_adapt_case *c = calloc(1, sizeof *c);
     cu_adapt_table *t = calloc(1, sizeof *t);
     static char out[1 << 15], j1[1 << 18], j2[1 << 18];
-    if (!write_pocket("vs-jobs", 0, -1, 2, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
+    if (!tst_write_pocket_case("vs-jobs", 0, -1, 2, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
         goto out;
     char *bufs[2] = {j1, j2};
     for (int k = 0; k < 2; k++) {
@@ -348,7 +321,7 @@ TEST(adapt_verify_search_does_not_fail_tables_safe_over_the_box)
     cu_adapt_case *c = calloc(1, sizeof *c);
     cu_adapt_table *t = calloc(1, sizeof *t);
     cu_verify_result vr;
-    if (!write_pocket("vs-safe", 12, -1, 1, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
+    if (!tst_write_pocket_case("vs-safe", 12, -1, 1, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
         goto demo;
     CHECK_INT(t->areas[0].r.feasible, 1);
     if (verify_file(file, cushion, -1, 2, &vr)) {
