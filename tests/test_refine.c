@@ -62,3 +62,32 @@ TEST(certify_reruns_a_scene_whose_energy_audit_fails)
     cu_case_free(cs);
     free(cs);
 }
+
+TEST(check_run_whose_tolerance_cannot_be_finer_gives_no_error_bar)
+{
+    /* The check run asks for rtol / 100, but not below 1e-13: a run at 5e-13 would be checked at
+     * 1e-13, only 5x finer, and the difference between them would not be the run's tolerance
+     * error.  Such a check gives no bar (inconsistent, infinite) instead of a small one; at
+     * 1e-10 the check is 100x finer and the bars are finite. */
+    cu_scene *s = malloc(sizeof *s);
+    cu_sim_result *r = malloc(sizeof *r);
+    if (!s || !r || tst_load_scene("cases/sp16/central-150kg-16m.yaml", s)) {
+        free(s), free(r);
+        return;
+    }
+    cu_sim_errors e;
+    cu_error err;
+    cu_sim_opts o = {CU_SIM_HIC, 0.0};
+    s->solver.method = CU_METHOD_RK8PD;
+    s->solver.rtol = 1e-10;
+    CHECK_INT(cu_simulate_with_errors(s, &o, r, NULL, &e, &err), CU_OK);
+    CHECK_INT(e.tol_refined, 1);
+    CHECK_INT(e.consistent, 1);
+    CHECK(isfinite(e.peak_accel_g) && isfinite(e.min_clearance_m));
+    s->solver.rtol = 5e-13;
+    CHECK_INT(cu_simulate_with_errors(s, &o, r, NULL, &e, &err), CU_OK);
+    CHECK_INT(e.tol_refined, 0);
+    CHECK_INT(e.consistent, 0);
+    CHECK(isinf(e.peak_accel_g) && isinf(e.min_clearance_m));
+    free(s), free(r);
+}

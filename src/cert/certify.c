@@ -349,9 +349,14 @@ void cu_certify_decide_scene(const cu_standard *std, cu_cert_scene *sc)
     if (!sc->consistent) {
         sc->verdict = CU_VERDICT_INCONCLUSIVE;
         set_text(sc->governing_text, sizeof sc->governing_text, "numerics: check run");
-        set_text(sc->reason, sizeof sc->reason,
-                 "the check run at rtol %.3g ended differently (or failed): no error bar can be given",
-                 e->ref_rtol);
+        if (!e->tol_refined && sc->finished)
+            set_text(sc->reason, sizeof sc->reason,
+                     "the check run's tolerance %.3g is not finer than the run's (the floor of 1e-13): no error "
+                     "bar can be given", e->ref_rtol);
+        else
+            set_text(sc->reason, sizeof sc->reason,
+                     "the check run at rtol %.3g ended differently (or failed): no error bar can be given",
+                     e->ref_rtol);
         return;
     }
     if (!sc->energy_ok) {

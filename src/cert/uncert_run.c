@@ -161,7 +161,9 @@ static double local_obj(const double *x, void *data, int *stop)
     if (c->out->robust_fail > 0)
         *stop = 1; /* a FAIL is proved: searching on cannot change the verdict */
     double r = o.reserve[c->limit];
-    return isfinite(r) ? r : -1e30; /* a point without a result is as bad as it gets */
+    /* a point without a result (-inf) is as bad as it gets; one where the criterion does not
+     * apply (+inf) passes it, and must not draw the search towards it */
+    return isfinite(r) ? r : r > 0 ? 1e30 : -1e30;
 }
 
 /* ---- the local search, shared with adapt (uncert_run.h) ----------------------------------- */

@@ -16,6 +16,9 @@
  * the run, |e| <= |d| + |e|/2 gives |e| <= 2 |d|. */
 #define CU_ERR_TIGHTEN 100.0
 #define CU_ERR_MIN_RTOL 1e-13
+/* a check run whose tolerance the floor above keeps within this factor of the run's (a run at
+ * 1e-13, or auto's implicit fallback from 1e-11) does not see the tolerance's error: no bar */
+#define CU_ERR_MIN_REFINE 10.0
 #define CU_ERR_STEP_Q 2.0
 #define CU_ERR_SAMPLE_Q 2.0
 #define CU_ERR_FACTOR 2.0
@@ -150,6 +153,8 @@ cu_status cu_simulate_with_errors_hint(const cu_scene *scene, const cu_sim_opts 
     cu_sim_check_follow_run(scene, r, &tight);
     o2.what |= CU_SIM_CLIP_CURVE;
     e->ref_rtol = tight.solver.rtol;
+    /* the check asks for this tolerance (auto may go finer still, never coarser) */
+    e->tol_refined = tight.solver.rtol * CU_ERR_MIN_REFINE <= r->run.rtol;
     e->check_max_step_s = tight.solver.max_step_s;
     e->check_sample_interval_s = o2.sample_interval_s;
     e->sampling_accel_g = samp;
@@ -175,7 +180,8 @@ cu_status cu_simulate_with_errors_hint(const cu_scene *scene, const cu_sim_opts 
         return CU_OK;
     }
     e->cpu_s = r2->run.cpu_s;
-    e->consistent = r2->end == r->end && r2->ground_contact == r->ground_contact && r2->tip.tipped == r->tip.tipped;
+    e->consistent = e->tol_refined && r2->end == r->end && r2->ground_contact == r->ground_contact &&
+                    r2->tip.tipped == r->tip.tipped;
     double inf = e->consistent ? 0.0 : INFINITY;
 
     /* Floors (docs/model.md, "Numerical error"): the tolerance asked for, on the scale of the
@@ -217,8 +223,13 @@ cu_status cu_simulate_with_errors_hint(const cu_scene *scene, const cu_sim_opts 
         r->end == CU_END_SEPARATED ? d2(r->rebound_velocity_m_s, r2->rebound_velocity_m_s) + fl_v + inf : NAN;
     /* the margin 1 - M_o / M_cap is on the scale 1 (and M_o / M_cap may exceed it) */
     double fl_m = rtol * fmax(1.0, fabs(1.0 - r->tip.min_margin)) + CU_ERR_ULPS;
+    /* the load factor is found to a relative CU_TIP_LAMBDA_RTOL (its last bracket), which the
+     * check run need not see: both searches can end on the same factor, or the check's guess
+     * fixes the difference (docs/model.md Sec. 11.3); 1 - 1/lambda moves by dlambda / lambda^2 */
+    double lf = r->tip.load_factor;
+    double res_m = isfinite(lf) && lf > 0.0 ? CU_TIP_LAMBDA_RTOL / lf : 0.0;
     e->min_stability_margin =
-        r->tip.applicable ? d2(r->tip.min_margin, r2->tip.min_margin) + samp_margin + fl_m + inf : NAN;
+        r->tip.applicable ? d2(r->tip.min_margin, r2->tip.min_margin) + samp_margin + fl_m + res_m + inf : NAN;
     free(r2);
     if (!series)
         cu_series_free(&own);

@@ -28,7 +28,8 @@ typedef struct {
     double min_stability_margin;
     double sampling_accel_g;   /* the sampling part of the acceleration errors (incl. interp_accel_g) */
     double ref_rtol;           /* tolerance of the check run */
-    int consistent;            /* both runs ended the same way */
+    int consistent;            /* both runs ended the same way, and the check's tolerance was finer */
+    int tol_refined;           /* the check run's tolerance at least CU_ERR_MIN_REFINE finer than the run's */
     double cpu_s;              /* cost of the check run */
     double clip3ms_cumulative_force_N;
     /* bar on every level of the clip curve, continuous and cumulative, at every duration of the

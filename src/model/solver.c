@@ -732,6 +732,7 @@ static cu_status run_once(ctx *c, int detect_stiff, cu_traj *tr, cu_run *run, cu
     memset(run, 0, sizeof *run);
     run->v_rebound_m_s = NAN;
     run->method = c->method;
+    run->rtol = o->rtol;
     int want_mid = tr->want_mid;
     cu_traj_free(tr);
     cu_traj_init(tr, n);

@@ -70,6 +70,7 @@ typedef struct {
     unsigned long rhs_evals;       /* all right-hand-side evaluations incl. Jacobians */
     double cpu_s;
     cu_method method;              /* the method that produced the result */
+    double rtol;                   /* the tolerance it ran at (auto's implicit fallback asks 100x more) */
     int stiff_switch;              /* auto: 1 when it fell back to the implicit method */
     long explicit_steps;           /* auto after a switch: steps of the abandoned explicit run */
 } cu_run;
