@@ -551,7 +551,7 @@ struct adapt_figs {
 
 /* One in-process `cushion adapt` of case_path with K x L areas (maps map_n x map_n, 0: none;
  * sens: the sensitivity studies of the case) on jobs threads; share: the stages share the runs of
- * the case's scene (cu_adapt_case_memo_alloc), else as `cushion adapt` runs them; 0 ok. */
+ * the case's scene (cu_adapt_case_memo_alloc, as `cushion adapt` runs them), else each its own; 0 ok. */
 static int adapt_inproc(const char *case_path, int K, int L, int map_n, int sens, int jobs, int share, adapt_figs *f)
 {
     memset(f, 0, sizeof *f);
@@ -619,8 +619,8 @@ static void adapt_stages(void)
     adapt_figs f, f_shared;
     for (int share = 1; share >= 0; share--) {
         printf("\n== adapt %s 5x5 with maps (11 x 11) and sensitivity, in-process, --jobs 2 (issue 14: < 5 s)%s\n", cs,
-               share ? ",\n   the stages sharing the runs of the case's scene (cu_adapt_case_memo_alloc)"
-                     : ",\n   each stage on its own, as `cushion adapt` runs them");
+               share ? ",\n   the stages sharing the runs of the case's scene (cu_adapt_case_memo_alloc), as `cushion adapt` runs them"
+                     : ",\n   each stage on its own, without the shared runs (as before cu_adapt_case_memo_alloc)");
         if (adapt_inproc(cs, 5, 5, 11, 1, 2, share, share ? &f_shared : &f))
             return;
         adapt_report(share ? &f_shared : &f, share ? "adapt_sp16_shared" : "adapt_sp16");

@@ -838,8 +838,7 @@ static cu_status search_area(void *data, int i, cu_error *err)
         start[q] = a->worst_point[q];
         memcpy(x0[q], a->worst_x[q], sizeof x0[q]);
         s->start_point = start[q];
-        const cu_verify_point *p = q == QA ? &a->accel : q == QC ? &a->clearance : &a->stability;
-        s->start_value = s->value = p->ok ? (q == QA ? p->accel_g : q == QC ? p->clearance_m : p->stability) : NAN;
+        s->start_value = s->value = area_value(a, q);
         memcpy(s->x, x0[q], sizeof s->x);
     }
     if (bs->evals <= 0) {
@@ -875,8 +874,7 @@ static cu_status search_area(void *data, int i, cu_error *err)
     /* a point one search visited counts for every quantity: each reports the worst found */
     for (int q = 0; q < 3; q++) {
         cu_verify_search *s = &a->search[q];
-        const cu_verify_point *p = q == QA ? &a->accel : q == QC ? &a->clearance : &a->stability;
-        double v = p->ok ? (q == QA ? p->accel_g : q == QC ? p->clearance_m : p->stability) : NAN;
+        double v = area_value(a, q);
         if (s->searched && a->worst_point[q] < 0 && value_worse(q, v, s->value)) {
             s->value = v;
             memcpy(s->x, a->worst_x[q], (size_t)n * sizeof *s->x);

@@ -612,7 +612,8 @@ static double moment_integral(const cu_tip_body *b, const seg *g, double Fn, dou
                               double hi, int n)
 {
     const double PI = M_PI;
-    double pts[16];
+    /* the two ends, at most the 8 candidates, and a jumper root in each of the 9 pieces between */
+    double pts[2 + 8 + 9];
     int np = 0;
     double tx = atan2(d, h), ty = atan2(-h, d), a = b->slope_rad;
     /* the roots of X, Y, sin(th + a) and cos(th + a), each in both half-turns */
@@ -628,7 +629,7 @@ static double moment_integral(const cu_tip_body *b, const seg *g, double Fn, dou
         for (int i = 0; i + 1 < n0; i++) {
             double x0 = pts[i], x1 = pts[i + 1];
             double f0 = jumper_moment(b, g, x0, Fn, d, h), f1 = jumper_moment(b, g, x1, Fn, d, h);
-            if (!((f0 < 0.0 && f1 > 0.0) || (f0 > 0.0 && f1 < 0.0)) || np >= 16)
+            if (!((f0 < 0.0 && f1 > 0.0) || (f0 > 0.0 && f1 < 0.0)))
                 continue;
             for (int it = 0; it < 200 && x1 - x0 > 1e-15 * (1.0 + fabs(x0)); it++) {
                 double xm = 0.5 * (x0 + x1), fm = jumper_moment(b, g, xm, Fn, d, h);
@@ -1008,7 +1009,9 @@ static cu_status load_factor(const cu_tip_body *b, const cu_tip_loads *L, double
     } else if (t1) {
         st = grow_down(b, L, 0.5, &k, err);
     } else {
-        double first = fmax(1.0, res->lift_factor * (1.0 - 1e-6));
+        /* the lift factor is taken at the sample ends only: start a hair below it, by the
+         * search's resolution, and check */
+        double first = fmax(1.0, res->lift_factor * (1.0 - LAMBDA_RTOL));
         if (first > 1.0 && (st = probe(b, L, first, &k, &tips, err)))
             return st;
         if (!(first > 1.0 && tips))
