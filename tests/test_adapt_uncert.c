@@ -376,6 +376,21 @@ TEST(adapt_pbox_model_applies_the_calibration_and_its_error)
         CHECK_INT(cu_adapt_verify(t, c->cushion_path, NULL, &vo, &vr, &err), CU_OK);
         CHECK_INT(vr.n_points, t->pbox ? t->pbox->n_points : -1);
         CHECK(strstr(vr.box_note, "fitted values") != NULL);
+        /* without a case the fitted values are checked against the model file the table names */
+        CHECK(strstr(vr.box_note, "found in that file") != NULL);
+        CHECK_INT(vr.box_ok, 1);
+        if (t->pbox) {
+            /* a fitted value edited in the table: another cushion under every check -- FAIL */
+            double k0 = t->pbox->model_value[0];
+            t->pbox->model_value[0] = k0 * 1.01;
+            cu_verify_result ve;
+            CHECK_INT(cu_adapt_verify(t, c->cushion_path, NULL, &vo, &ve, &err), CU_OK);
+            CHECK_INT(ve.box_ok, 0);
+            CHECK_INT(ve.verdict, CU_VERIFY_FAIL);
+            CHECK(strstr(ve.box_note, "not those of its model file") != NULL);
+            cu_verify_result_free(&ve);
+            t->pbox->model_value[0] = k0;
+        }
         /* with the case, the model is loaded and checked again: the same box */
         vo.case_path = path;
         cu_verify_result vc;

@@ -11,6 +11,7 @@
 #include "adapt_memo.h"
 #include "adapt_run.h"
 #include "adapt_uncert.h"
+#include "calibrated.h"
 #include "errest.h"
 #include "fsutil.h"
 #include "json.h"
@@ -979,6 +980,46 @@ static cu_status verify_over_box(const cu_adapt_table *t, const cu_cushion *trus
     return CU_OK;
 }
 
+/* Without a case the fitted values are the table's word; where the model file the table names
+ * is at hand, it must be that file (SHA-256) and hold those values, bit for bit -- an edited
+ * fitted value would put another cushion under every check.  Not at hand: said, not assumed. */
+static int model_file_check(const cu_adapt_pbox *box, cu_verify_result *r)
+{
+    size_t len = strlen(r->box_note);
+    char sha[65];
+    cu_error e;
+    cu_error_clear(&e);
+    if (cu_sha256_file(box->model_path, sha, &e) != CU_OK) {
+        snprintf(r->box_note + len, sizeof r->box_note - len,
+                 "; the model file %s is not at hand: its fitted values are the table's word", box->model_path);
+        return 0;
+    }
+    if (strcmp(sha, box->model_sha256)) {
+        r->box_ok = 0;
+        snprintf(r->box_note + len, sizeof r->box_note - len, "; the model file %s is not the one the table names",
+                 box->model_path);
+        return 0;
+    }
+    cu_calibrated *cal = calloc(1, sizeof *cal);
+    if (!cal || cu_calibrated_load(box->model_path, cal, &e) != CU_OK) {
+        r->box_ok = 0;
+        snprintf(r->box_note + len, sizeof r->box_note - len, "; the model file %s cannot be read", box->model_path);
+        free(cal);
+        return 0;
+    }
+    int same = cal->n == box->model_n;
+    for (int j = 0; same && j < box->model_n; j++)
+        same = cal->param[j] == box->model_param[j] && cal->value[j] == box->model_value[j];
+    if (!same) {
+        r->box_ok = 0;
+        snprintf(r->box_note + len, sizeof r->box_note - len,
+                 "; the table's fitted values are not those of its model file %s", box->model_path);
+    }
+    cu_calibrated_free(cal);
+    free(cal);
+    return same;
+}
+
 cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, const char *standard_path,
                           const cu_verify_opts *o, cu_verify_result *r, cu_error *err)
 {
@@ -1116,6 +1157,7 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
         snprintf(r->box_note + len, sizeof r->box_note - len, "; the table's grid points are not those of its box");
     }
     cu_cushion trusted = cushion;
+    int checked = 0; /* the table's fitted values found in its model file */
     if (box && box->model_n > 0) {
         if (cs) {
             trusted = cs->base.cushion; /* the same file (SHA-256 above), fitted by the case's loader */
@@ -1123,11 +1165,14 @@ cu_status cu_adapt_verify(const cu_adapt_table *t, const char *cushion_path, con
         } else {
             cu_cal_apply(&cushion, box->model_param, box->model_value, box->model_n, &trusted);
             snprintf(r->model_path, sizeof r->model_path, "%s", box->model_path);
+            checked = model_file_check(box, r);
         }
         snprintf(r->model_sha256, sizeof r->model_sha256, "%s", box->model_sha256);
         size_t len = strlen(r->box_note);
         snprintf(r->box_note + len, sizeof r->box_note - len, "; the cushion takes the fitted values of %s (%s)",
-                 r->model_path, cs ? "loaded and checked from the case's model file" : "as the table records them");
+                 r->model_path, cs ? "loaded and checked from the case's model file"
+                                   : checked ? "as the table records them, found in that file"
+                                             : "as the table records them");
     }
     /* The box's nominal point is the cushion as it is: a nominal value of an absolute key that is
      * not the trusted cushion's would put another cushion at point 0 (a hand edit of the table's
