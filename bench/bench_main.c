@@ -180,11 +180,13 @@ static void write_work_precision(const cu_scene *base, const char *path)
     s.solver.rtol = 1e-12;
     s.solver.max_steps *= 100;
     s.solver.max_step_s = 1e-4; /* the reference of tests/test_errbar.c: no cap error left */
+    s.solver.max_step_auto = 0;
     if (cu_simulate(&s, &o, &ref, NULL, &e) != CU_OK) {
         fclose(f);
         return;
     }
     s.solver.max_step_s = base->solver.max_step_s;
+    s.solver.max_step_auto = base->solver.max_step_auto; /* the default cap, widening at a loose rtol */
     fprintf(f, "# rtol solve_cpu_s peak_rel_err clip_rel_err (Cushion, method %s)\n", cu_method_name(ref.run.method));
     printf("\n== work-precision: the same scene, solve only, default step cap, 5 us sampling, against rtol 1e-12\n"
            "  (error falling as the work grows: the tolerance, not the cap, governs)\n");

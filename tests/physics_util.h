@@ -34,7 +34,7 @@ static inline void phys_piston_scene(cu_scene *s)
     s->drop_kind = CU_DROP_VELOCITY;
     s->drop_value = s->impact_velocity_m_s = 8.5344;
     s->ground_friction = 0.3;
-    s->solver = (cu_solver_opts){CU_METHOD_RK8PD, 1e-10, 200000, 2.0, 1e-3, 10.0};
+    s->solver = (cu_solver_opts){CU_METHOD_RK8PD, 1e-10, 200000, 2.0, 1e-3, 0, 10.0};
     s->outputs = CU_OUT_SUMMARY;
 }
 
@@ -78,7 +78,7 @@ static inline void phys_sp16_scene(cu_scene *s, double body_kg, double v_m_s, do
     s->drop_value = s->impact_velocity_m_s = v_m_s;
     s->ground_friction = 0.3;
     s->vent_area_m2 = vent_m2;
-    s->solver = (cu_solver_opts){CU_METHOD_RK8PD, 1e-8, 200000, 2.0, 1e-3, 10.0};
+    s->solver = (cu_solver_opts){CU_METHOD_RK8PD, 1e-8, 200000, 2.0, 1e-3, 0, 10.0};
     s->outputs = CU_OUT_SUMMARY;
 }
 

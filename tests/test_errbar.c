@@ -27,6 +27,7 @@ static cu_status reference(const cu_scene *s, unsigned what, cu_sim_result *r, c
     cu_scene sr = *s;
     sr.solver.rtol = REF_RTOL;
     sr.solver.max_step_s = REF_CAP_S;
+    sr.solver.max_step_auto = 0;
     sr.solver.max_steps = 4000000;
     cu_sim_opts o = {what, REF_SAMPLE_S};
     cu_error e;
@@ -139,8 +140,10 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
         free(std);
         return;
     }
-    /* 2 ms: the default cap since issue 14 (1 ms before) */
-    const double rtols[] = {1e-3, 1e-5, 1e-8}, caps[] = {1e-3, 2e-3, 5e-3};
+    /* 2 ms: the default max_step since issue 14 (1 ms before); 0: the default cap as a scene
+     * without max_step gets it, widened at a tolerance looser than 1e-8 (issue 14: 20 ms at 1e-3
+     * on the SP 16), the others as a scene's max_step, a hard cap */
+    const double rtols[] = {1e-3, 1e-5, 1e-8}, caps[] = {1e-3, 2e-3, 5e-3, 0};
     int n_checked = 0, n_scenes = 0, seen[F_COUNT] = {0};
     for (size_t i = 0; i < sizeof matrix_scenes / sizeof *matrix_scenes; i++) {
         cu_scene s;
@@ -162,7 +165,10 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
             for (size_t b = 0; b < sizeof caps / sizeof *caps; b++) {
                 cu_scene x = s;
                 x.solver.rtol = rtols[a];
-                x.solver.max_step_s = caps[b];
+                if (caps[b] > 0) {
+                    x.solver.max_step_s = caps[b];
+                    x.solver.max_step_auto = 0;
+                }
                 cu_sim_errors er;
                 cu_sim_opts o = {CU_SIM_HIC, 0.0};
                 memset(&ser, 0, sizeof ser);
@@ -194,13 +200,13 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
                     if (!(eb[f] > 0))
                         tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: %s has a zero bar", matrix_scenes[i], rtols[a],
                                  caps[b], fig_name[f]);
-                    /* a bound that is useful at the 1 ms cap, and at the default 2 ms for rtol <=
+                    /* a bound that is useful at the 1 ms cap, and at the default cap (2 ms, or widened) for rtol <=
                      * 1e-5: 1 % of the figure (5 % at rtol 1e-3).  rtol 1e-3 at 2 ms is a loose run
                      * (the plate's 3 ms clip bar is ~150 g there), a 5 ms cap the user's choice of a
                      * coarse one, and the huge vents' 0.004 g pulse is pressure noise: they may have
                      * wide bars. */
                     double useful = rtols[a] > 1e-4 ? 0.05 : 0.01;
-                    int held = caps[b] <= 1e-3 || (caps[b] <= 2e-3 && rtols[a] <= 1e-5);
+                    int held = (caps[b] > 0 && caps[b] <= 1e-3) || (caps[b] <= 2e-3 && rtols[a] <= 1e-5);
                     if (held && !strstr(matrix_scenes[i], "huge-vents") &&
                         !(eb[f] <= useful * useful_scale(f, vref, &s)))
                         tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: %s bar %.3g is too wide to be useful",
@@ -276,7 +282,8 @@ TEST(ground_contact_edge_never_passes_at_a_loose_tolerance)
     s.cushion.funnel_slope = 1.0;
     int ic = cu_standard_find_limit(std, "ground_contact.min_clearance");
     CHECK(ic >= 0);
-    const double masses[] = {150.0, 120.0}, caps[] = {1e-3, 2e-3, 5e-3};
+    /* 0: the default cap, widened at rtol 1e-3 (issue 14) */
+    const double masses[] = {150.0, 120.0}, caps[] = {1e-3, 2e-3, 5e-3, 0};
     int unsafe_side = 0, n_violating = 0;
     for (size_t mi = 0; mi < sizeof masses / sizeof *masses; mi++) {
     s.impactor.mass_kg = masses[mi];
@@ -286,7 +293,10 @@ TEST(ground_contact_edge_never_passes_at_a_loose_tolerance)
     for (size_t b = 0; b < sizeof caps / sizeof *caps && ic >= 0 && isfinite(a_ref); b++) {
         cu_scene x = s;
         x.solver.rtol = 1e-3;
-        x.solver.max_step_s = caps[b];
+        if (caps[b] > 0) {
+            x.solver.max_step_s = caps[b];
+            x.solver.max_step_auto = 0;
+        }
         double a_loose = contact_edge(&x, 0.2, 1.0, 0);
         CHECK(isfinite(a_loose));
         if (!isfinite(a_loose))

@@ -41,8 +41,10 @@ static double same_end_at_every_setting(const char *path, double slope, const se
             s.cushion.funnel_slope = slope;
         s.solver.method = runs[k].method;
         s.solver.rtol = runs[k].rtol;
-        if (runs[k].max_step_s > 0)
+        if (runs[k].max_step_s > 0) {
             s.solver.max_step_s = runs[k].max_step_s;
+            s.solver.max_step_auto = 0;
+        }
         cu_sim_result r;
         cu_error e;
         if (cu_simulate(&s, NULL, &r, NULL, &e) != CU_OK) {

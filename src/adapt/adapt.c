@@ -203,6 +203,7 @@ cu_status cu_adapt_evaluate(cu_adapt_ws *w, double A, double m, double v, cu_ada
     if (level == CU_ADAPT_INNER) {
         s->solver.rtol = fmax(w->opt.inner_rtol, w->base.solver.rtol);
         s->solver.max_step_s = fmax(w->opt.inner_max_step_s, w->base.solver.max_step_s);
+        s->solver.max_step_auto = 0; /* inner_max_step is the inner runs' cap, never widened */
         so.sample_interval_s = w->opt.inner_sample_s;
     }
     /* The limit's clip differs from the 3 ms of the result (a scaled standard): computed here

@@ -46,6 +46,7 @@ void cu_solver_default(cu_solver_opts *opts)
     opts->max_steps = 200000;
     opts->max_time_s = 2.0;
     opts->max_step_s = 2e-3; /* and at most 1/50 of the pulse's time scale (cu_solver_step_cap_s) */
+    opts->max_step_auto = 1; /* both widen at a tolerance looser than 1e-8 */
     opts->flow_reg_dp_Pa = 10.0;
 }
 
@@ -166,6 +167,9 @@ cu_status cu_solver_from_node(const cu_ynode *node, cu_solver_opts *o, cu_error 
     TRY(cu_ymap_number(node, "rtol", CU_OPTIONAL, CU_RANGE(0.0, 1e-2, CU_MIN_EXCL), &o->rtol, err));
     TRY(cu_ymap_int(node, "max_steps", CU_OPTIONAL, 1, LONG_MAX, &o->max_steps, err));
     TRY(cu_ymap_quantity(node, "max_time", CU_OPTIONAL, CU_DIM_TIME, CU_POSITIVE, &o->max_time_s, err));
+    cu_ynode ms = cu_ymap_find(node, "max_step");
+    if (cu_ynode_present(&ms))
+        o->max_step_auto = 0; /* the scene's own cap is a hard one */
     TRY(cu_ymap_quantity(node, "max_step", CU_OPTIONAL, CU_DIM_TIME, CU_POSITIVE, &o->max_step_s, err));
     TRY(cu_ymap_quantity(node, "flow_regularisation", CU_OPTIONAL, CU_DIM_PRESSURE, CU_POSITIVE,
                          &o->flow_reg_dp_Pa, err));

@@ -29,9 +29,13 @@ void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_sc
 {
     *check = *scene;
     check->solver.rtol = fmax(scene->solver.rtol / CU_ERR_TIGHTEN, CU_ERR_MIN_RTOL);
-    /* the cap the run actually had (the scene's, or the pulse's time scale's if smaller) */
-    check->solver.max_step_s =
-        cu_solver_step_cap_s(&scene->solver, scene->cushion.height_m, scene->impact_velocity_m_s) / CU_ERR_STEP_Q;
+    /* the cap the run actually had (the scene's, or the pulse's time scale's if smaller, widened
+     * at a loose tolerance), halved, as a hard cap (the check does not widen it again; its cap is
+     * then min(this, T/50), finer still) */
+    check->solver.max_step_s = cu_solver_step_cap_s(&scene->solver, scene->solver.method, scene->cushion.height_m,
+                                                    scene->impact_velocity_m_s) /
+                               CU_ERR_STEP_Q;
+    check->solver.max_step_auto = 0;
     /* rtol / 100 costs rk8pd 100^(1/8) = 1.8x the steps, the halved cap 2x where it governs */
     check->solver.max_steps = scene->solver.max_steps * 4;
     *check_opts = opts ? *opts : (cu_sim_opts){CU_SIM_HIC, 0.0};
@@ -49,6 +53,10 @@ void cu_sim_check_follow_run(const cu_scene *scene, const cu_sim_result *r, cu_s
          * check refines the implicit run itself. */
         check->solver.method = CU_METHOD_BSIMP;
         check->solver.rtol = fmax(check->solver.rtol / CU_ERR_TIGHTEN, CU_ERR_MIN_RTOL);
+        /* and halves bsimp's cap, which was never widened (solver.c) */
+        check->solver.max_step_s =
+            cu_solver_step_cap_s(&scene->solver, CU_METHOD_BSIMP, scene->cushion.height_m, scene->impact_velocity_m_s) /
+            CU_ERR_STEP_Q;
     }
 }
 

@@ -28,6 +28,16 @@
 #define CU_PULSE_CAP_FRAC 0.02
 #define CU_PULSE_MIN_SPEED_M_S 1.0
 #define CU_CAP_RTOL_REF 1e-8 /* the default tolerance: below it the cap shrinks (cu_solver_step_cap_s) */
+/* Above the default tolerance the explicit Runge-Kutta methods' cap (the pulse's and the default
+ * max_step) widens like (rtol/1e-8)^(1/4), so that a looser tolerance buys speed rather than the
+ * cap governing every tolerance from 1e-3 to 1e-7 (issue 14: 97 steps at rtol 1e-3 and 1e-4
+ * alike, errors 3e-8 against 1e-3 asked).  The 1/4 is tuned, like the 1/50: it sits between
+ * rk8pd's own steps (they grow like rtol^(1/8), so 1/8 would leave the cap governing) and the
+ * h^3 of the local error the error control misses across the right-hand side's C1 kinks (1/3
+ * would let that error grow as fast as the tolerance).  On the SP 16 150 kg scene it gives errors
+ * of 0.5-1x rtol from 1e-6 to 1e-3 (docs/model.md, "Solver"); the error bars see the cap, since
+ * the check run halves it, and tests/test_errbar.c checks them on the widened cap. */
+#define CU_CAP_LOOSE_EXPONENT 0.25
 #define CU_OTHER_CAP_FRAC 0.5 /* method_numerics */
 /* rest: quasi-static settling, |v| < max(0.1 v0, 0.5 m/s) and |F - m g| < 0.1 m g.  The body then
  * sinks no faster than a person sitting down as the cushion vents; that slow settling is not
@@ -1042,29 +1052,46 @@ done:
     return status;
 }
 
-double cu_solver_step_cap_s(const cu_solver_opts *opts, double height_m, double impact_speed_m_s)
+/* explicit Runge-Kutta methods (and auto's first run): the quintic dense output and the cap that
+ * widens with a loose tolerance; the others keep the cubic and half the unwidened cap */
+static int method_is_rk(cu_method mth)
+{
+    return mth == CU_METHOD_AUTO || mth == CU_METHOD_RK8PD || mth == CU_METHOD_RKCK || mth == CU_METHOD_RKF45;
+}
+
+double cu_solver_step_cap_s(const cu_solver_opts *opts, cu_method method, double height_m, double impact_speed_m_s)
 {
     double pulse_s = height_m / fmax(fabs(impact_speed_m_s), CU_PULSE_MIN_SPEED_M_S);
+    double r = opts->rtol / CU_CAP_RTOL_REF;
+    if (r > 1.0 && method_is_rk(method) && opts->max_step_auto) {
+        /* looser than the default tolerance, with the default max_step: both caps widen.  A
+         * max_step the scene set keeps the cap as it was, min(max_step, T/50). */
+        double loose = pow(r, CU_CAP_LOOSE_EXPONENT);
+        return fmin(opts->max_step_s * loose, CU_PULSE_CAP_FRAC * pulse_s * loose);
+    }
     /* tighter than the default tolerance the cap shrinks like rtol^(1/8), so that the cap's own
      * error (~1e-8 of the SP 16's peak at 2 ms) does not stop rtol 1e-9 and 1e-10 buying accuracy
      * (2e-9 and 1e-10 with it; docs/model.md, "Solver") */
-    double tight = fmin(1.0, pow(opts->rtol / CU_CAP_RTOL_REF, 1.0 / 8.0));
+    double tight = fmin(1.0, pow(r, 1.0 / 8.0));
     return fmin(opts->max_step_s, CU_PULSE_CAP_FRAC * pulse_s * tight);
 }
 
 /* The dense output and cap of one method.  The explicit Runge-Kutta methods get the quintic and
- * cu_solver_step_cap_s.  The others keep the cubic and half that cap: at most 1 ms, the cap they were
+ * cu_solver_step_cap_s, widened at a loose tolerance.  The others keep the cubic and half the
+ * unwidened cap (a widened one broke bsimp on the huge vents: a 0.025 g peak for 0.0045 g at
+ * rtol 1e-5): at most 1 ms, the cap they were
  * validated with, under the default max_step of 2 ms; a scene's larger max_step raises it (the
  * check run's halved cap still halves theirs, errest.c).  On a stiff problem,
  * which is what they are for, an implicit method's steps leave the fast modes' residual in f, and
  * y'' = J f multiplies it by the stiff eigenvalues (huge vents, bsimp: a 1.4 g peak from the
  * quintic where the converged one is 0.0045 g); and their error control misjudges large steps
  * (at 5 ms bsimp's huge-vents peak was 4519 g, at 12 ms its low-drop HIC36 5e-4 off). */
-static void method_numerics(ctx *c, cu_method mth, double cap_s)
+static void method_numerics(ctx *c, cu_method mth, const cu_solver_opts *opts)
 {
-    int rk = mth == CU_METHOD_RK8PD || mth == CU_METHOD_RKCK || mth == CU_METHOD_RKF45;
+    int rk = method_is_rk(mth);
     c->method = mth;
     c->quintic = rk;
+    double cap_s = cu_solver_step_cap_s(opts, mth, c->m->scale[c->m->ix], c->m->y0[c->m->iv]);
     c->cap_s = rk ? cap_s : CU_OTHER_CAP_FRAC * cap_s;
 }
 
@@ -1073,14 +1100,13 @@ cu_status cu_solve(cu_model *m, const cu_solver_opts *opts, cu_traj *tr, cu_run 
     ctx c;
     memset(&c, 0, sizeof c);
     c.m = m;
-    double cap = cu_solver_step_cap_s(opts, m->scale[m->ix], m->y0[m->iv]);
     c.sys.function = cu_model_rhs;
     c.sys.jacobian = cu_model_jac;
     c.sys.dimension = (size_t)m->dim;
     c.sys.params = m;
     if (opts->method != CU_METHOD_AUTO) {
         c.opts = opts;
-        method_numerics(&c, opts->method, cap);
+        method_numerics(&c, opts->method, opts);
         return run_once(&c, 0, tr, run, err);
     }
     /* auto: the non-stiff 8th-order Runge-Kutta first; if its steps collapse (stiffness) or it
@@ -1088,7 +1114,7 @@ cu_status cu_solve(cu_model *m, const cu_solver_opts *opts, cu_traj *tr, cu_run 
      * Jacobian: in the stiff tests it is the implicit stepper whose error control holds at every
      * tolerance (rk4imp and msbdf misjudge the stiff pressure equalisation at loose tolerances). */
     c.opts = opts;
-    method_numerics(&c, CU_METHOD_RK8PD, cap);
+    method_numerics(&c, CU_METHOD_RK8PD, opts);
     cu_error e1;
     cu_error_clear(&e1);
     cu_status st = run_once(&c, 1, tr, run, &e1);
@@ -1105,7 +1131,7 @@ cu_status cu_solve(cu_model *m, const cu_solver_opts *opts, cu_traj *tr, cu_run 
     cu_solver_opts tight = *opts;
     tight.rtol = fmax(opts->rtol / 100.0, 1e-13);
     c.opts = &tight;
-    method_numerics(&c, CU_METHOD_BSIMP, cap);
+    method_numerics(&c, CU_METHOD_BSIMP, opts); /* the cap of the scene's tolerance, as before */
     st = run_once(&c, 0, tr, run, err);
     run->stiff_switch = 1;
     run->rhs_evals += evals1;

@@ -75,11 +75,14 @@ typedef struct {
     long explicit_steps;           /* auto after a switch: steps of the abandoned explicit run */
 } cu_run;
 
-/* The largest step a run takes: the scene's solver.max_step, and at most a fiftieth of the pulse's
- * time scale, the time the body takes to cross the cushion (height_m) at its impact speed (at
- * least 1 m/s), times (rtol / 1e-8)^(1/8) for tolerances tighter than 1e-8.  The error bar's check
- * run halves this (errest.c), so it refines the cap that actually applied. */
-double cu_solver_step_cap_s(const cu_solver_opts *opts, double height_m, double impact_speed_m_s);
+/* The largest step a run of `method` takes (auto: its first, explicit run): the scene's
+ * solver.max_step, and at most a fiftieth of the pulse's time scale, the time the body takes to
+ * cross the cushion (height_m) at its impact speed (at least 1 m/s); times (rtol / 1e-8)^(1/8)
+ * for tolerances tighter than 1e-8.  For a looser tolerance and an explicit Runge-Kutta method
+ * both widen by (rtol / 1e-8)^(1/4) where max_step is the default (max_step_auto); a max_step
+ * the scene set keeps min(max_step, T/50), as before the widening.  Implicit and multistep methods take half of the
+ * unwidened value (cu_solve).  The error bar's check run halves the cap that applied (errest.c). */
+double cu_solver_step_cap_s(const cu_solver_opts *opts, cu_method method, double height_m, double impact_speed_m_s);
 
 /* Integrate; on success traj holds the accepted steps up to the end event. */
 cu_status cu_solve(cu_model *m, const cu_solver_opts *opts, cu_traj *traj, cu_run *run, cu_error *err);
