@@ -1,10 +1,12 @@
 /* test_config.c -- scene and cushion loading: bundled cases, defaults, every key form, bad input. */
+#include <math.h>
 #include <string.h>
 #include <sys/stat.h>
 
 #include "bad_inputs.h"
 #include "config.h"
 #include "config_load.h"
+#include "solver.h"
 #include "tst.h"
 #include "yamlio.h"
 
@@ -51,7 +53,47 @@ TEST(config_defaults)
     CHECK_INT(o.max_steps, 200000);
     CHECK_NEAR(o.max_time_s, 2.0, 0);
     CHECK_NEAR(o.max_step_s, 2e-3, 0);
+    CHECK_INT(o.max_step_auto, 1);
     CHECK_NEAR(o.flow_reg_dp_Pa, 10.0, 0);
+}
+
+/* The step cap (docs/model.md, Sec. 8): unchanged at the default tolerance and below it; looser,
+ * an explicit Runge-Kutta run with the default max_step gets both caps widened by
+ * (rtol/1e-8)^(1/4); a max_step the scene gives, and the implicit methods, keep the old cap. */
+TEST(config_step_cap_widens_only_for_a_default_max_step_and_explicit_methods)
+{
+    cu_solver_opts o;
+    cu_solver_default(&o);
+    const double H = 1.7, v = 16.75, T50 = 0.02 * H / v; /* 2.03 ms */
+    CHECK_NEAR(cu_solver_step_cap_s(&o, CU_METHOD_AUTO, H, v), 2e-3, 0);
+    o.rtol = 1e-10;
+    CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_RK8PD, H, v), T50 * pow(1e-2, 1.0 / 8.0), 1e-14);
+    o.rtol = 1e-4; /* widened 10x */
+    CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_AUTO, H, v), 2e-2, 1e-14);
+    CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_RKF45, H, 1.0), 2e-2, 1e-14); /* max_step x 10 governs */
+    CHECK_NEAR(cu_solver_step_cap_s(&o, CU_METHOD_BSIMP, H, v), 2e-3, 0);
+    CHECK_NEAR(cu_solver_step_cap_s(&o, CU_METHOD_MSADAMS, H, v), 2e-3, 0);
+    o.max_step_auto = 0;
+    CHECK_NEAR(cu_solver_step_cap_s(&o, CU_METHOD_RK8PD, H, v), 2e-3, 0);
+    CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_RK8PD, H, 40.0), 0.02 * H / 40.0, 1e-14);
+
+    /* the flag as the YAML sets it: a given max_step is a hard cap */
+    const char *docs[2] = {"solver: {rtol: 1e-4}\n", "solver: {rtol: 1e-4, max_step: 2 ms}\n"};
+    for (int k = 0; k < 2; k++) {
+        cu_ydoc *d = NULL;
+        cu_error e;
+        cu_error_clear(&e);
+        cu_solver_opts p;
+        cu_solver_default(&p);
+        CHECK_INT(cu_yaml_load_string(docs[k], strlen(docs[k]), "solver.yaml", &d, &e), CU_OK);
+        if (!d)
+            continue;
+        cu_ynode root = cu_yaml_root(d), sn = cu_ymap_find(&root, "solver");
+        CHECK_INT(cu_solver_from_node(&sn, &p, &e), CU_OK);
+        CHECK_INT(p.max_step_auto, k == 0);
+        CHECK_NEAR(cu_solver_step_cap_s(&p, CU_METHOD_AUTO, H, v), k == 0 ? 2e-2 : 2e-3, 1e-15);
+        cu_yaml_free(d);
+    }
 }
 
 TEST(config_method_names_round_trip)

@@ -515,6 +515,7 @@ cu_status cu_adapt_table_write(FILE *f, const cu_adapt_table *t, cu_error *err)
     fprintf(f, "    max_steps: %ld\n", t->solver.max_steps);
     wkv(f, 4, "max_time_s", t->solver.max_time_s);
     wkv(f, 4, "max_step_s", t->solver.max_step_s);
+    fprintf(f, "    max_step_auto: %s\n", tf(t->solver.max_step_auto));
     wkv(f, 4, "flow_regularisation_Pa", t->solver.flow_reg_dp_Pa);
     const cu_adapt_opts *o = &t->opts;
     fputs("  optimiser:\n", f);
@@ -1139,7 +1140,7 @@ static cu_status read_table(const cu_ydoc *doc, const char *path, cu_adapt_table
     static const char *const imp_keys[] = {"shape", "radius_m", "width_m", "length_m", NULL};
     static const char *const pos_keys[] = {"x_m", "y_m", "description", NULL};
     static const char *const solv_keys[] = {"method", "rtol", "max_steps", "max_time_s", "max_step_s",
-                                            "flow_regularisation_Pa", NULL};
+                                            "max_step_auto", "flow_regularisation_Pa", NULL};
     static const char *const opt_keys[] = {"method", "nlopt_version", "scan_points", "bisect_steps", "inner_grid",
                                            "inner_maxeval", "local_maxeval", "max_rounds", "xtol", "ftol",
                                            "inner_rtol", "inner_max_step_s", "inner_sample_s", "final_check",
@@ -1232,6 +1233,10 @@ static cu_status read_table(const cu_ydoc *doc, const char *path, cu_adapt_table
     TRY(cu_ymap_int(&n, "max_steps", CU_REQUIRED, 1, 1000000000L, &t->solver.max_steps, err));
     TRY(rnum(&n, "max_time_s", &t->solver.max_time_s, err));
     TRY(rnum(&n, "max_step_s", &t->solver.max_step_s, err));
+    /* whether the cap widens at a loose tolerance (solver.h); a table written before the widening
+     * does not say, and its runs had the cap unwidened */
+    t->solver.max_step_auto = 0;
+    TRY(cu_ymap_bool(&n, "max_step_auto", CU_OPTIONAL, &t->solver.max_step_auto, err));
     TRY(rnum(&n, "flow_regularisation_Pa", &t->solver.flow_reg_dp_Pa, err));
     TRY(rmap(&a, "optimiser", opt_keys, &n, err));
     cu_adapt_opts *o = &t->opts;

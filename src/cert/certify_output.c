@@ -350,6 +350,7 @@ static void json_case(cu_json *j, const cu_case *cs, const cu_cert_inputs *input
     cu_json_kv_int(j, "max_steps", cs->solver.max_steps);
     cu_json_kv_number(j, "max_time_s", cs->solver.max_time_s);
     cu_json_kv_number(j, "max_step_s", cs->solver.max_step_s);
+    cu_json_kv_bool(j, "max_step_auto", cs->solver.max_step_auto);
     cu_json_kv_number(j, "flow_regularisation_Pa", cs->solver.flow_reg_dp_Pa);
     cu_json_end_object(j);
 
