@@ -57,9 +57,9 @@ TEST(config_defaults)
     CHECK_NEAR(o.flow_reg_dp_Pa, 10.0, 0);
 }
 
-/* The step cap (docs/model.md, Sec. 8): unchanged at the default tolerance and below it; looser,
- * an explicit Runge-Kutta run with the default max_step gets both caps widened by
- * (rtol/1e-8)^(1/4); a max_step the scene gives, and the implicit methods, keep the old cap. */
+/* The step cap (docs/model.md, Sec. 8): unchanged at rtol 1e-7 and tighter; looser, an explicit
+ * Runge-Kutta run with the default max_step gets both caps widened by (rtol/1e-7)^(1/3); a
+ * max_step the scene gives, and the implicit methods, keep the old cap. */
 TEST(config_step_cap_widens_only_for_a_default_max_step_and_explicit_methods)
 {
     cu_solver_opts o;
@@ -68,6 +68,10 @@ TEST(config_step_cap_widens_only_for_a_default_max_step_and_explicit_methods)
     CHECK_NEAR(cu_solver_step_cap_s(&o, CU_METHOD_AUTO, H, v), 2e-3, 0);
     o.rtol = 1e-10;
     CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_RK8PD, H, v), T50 * pow(1e-2, 1.0 / 8.0), 1e-14);
+    o.rtol = 1e-7;
+    CHECK_NEAR(cu_solver_step_cap_s(&o, CU_METHOD_RK8PD, H, v), 2e-3, 0);
+    o.rtol = 1e-6;
+    CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_RK8PD, H, v), 2e-3 * cbrt(10.0), 1e-14);
     o.rtol = 1e-4; /* widened 10x */
     CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_AUTO, H, v), 2e-2, 1e-14);
     CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_RKF45, H, 1.0), 2e-2, 1e-14); /* max_step x 10 governs */

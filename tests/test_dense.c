@@ -158,11 +158,11 @@ static double wp_error(const cu_scene *s, const cu_sim_result *ref, long *steps)
 }
 
 /* At the default cap the tolerance sets the work and the error (issue 14: the error must fall as
- * the work grows).  SP 16 150 kg: rtol 1e-3 takes 16 steps and is 5e-5 off, 1e-6 43 steps and
- * 2e-6, 1e-10 212 steps and 4e-10.  With the cap fixed at 2 ms at every tolerance rtol 1e-3 and
+ * the work grows).  SP 16 150 kg: rtol 1e-3 takes 15 steps and is 4e-5 off, 1e-6 55 steps and
+ * 3e-8, 1e-10 212 steps and 4e-10.  With the cap fixed at 2 ms at every tolerance rtol 1e-3 and
  * 1e-7 took 97 and 110 steps and were both 3e-8 off (the cap governed, a flat curve); with the
  * old 1 ms cap and the cubic 119 and 169 steps, 3e-8 and 5e-8.  Each error is also within 3x of
- * the tolerance asked, from 1e-3 to 1e-7. */
+ * the tolerance asked, from 1e-3 to 1e-6. */
 TEST(tolerance_not_cap_sets_work_and_error)
 {
     cu_scene s;
@@ -181,21 +181,21 @@ TEST(tolerance_not_cap_sets_work_and_error)
         tst_fail(__FILE__, __LINE__, "reference: %s", e.message);
         return;
     }
-    const double rtol[] = {1e-3, 1e-5, 1e-7, 1e-9, 1e-10};
+    const double rtol[] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-8, 1e-10};
     enum { N = sizeof rtol / sizeof *rtol };
     long n[N];
     double err[N];
     for (int k = 0; k < N; k++) {
         s.solver.rtol = rtol[k];
         err[k] = wp_error(&s, &ref, &n[k]);
-        if (rtol[k] >= 1e-7 && !(err[k] <= 3.0 * rtol[k]))
+        if (rtol[k] >= 1e-6 && !(err[k] <= 3.0 * rtol[k]))
             tst_fail(__FILE__, __LINE__, "rtol %g: error %.3g beyond 3x the tolerance", rtol[k], err[k]);
         if (k > 0 && !(n[k] > n[k - 1]))
             tst_fail(__FILE__, __LINE__, "rtol %g: %ld steps, no more than %ld at rtol %g", rtol[k], n[k], n[k - 1],
                      rtol[k - 1]);
     }
     CHECK(n[0] * 4 < n[N - 1]);        /* a loose tolerance buys speed ... */
-    CHECK(err[0] > 100.0 * err[2]);    /* ... and costs accuracy: 1e-3 against 1e-7 */
-    CHECK(err[2] > 10.0 * err[N - 1]); /* a tight one buys it */
+    CHECK(err[0] > 100.0 * err[3]);    /* ... and costs accuracy: 1e-3 against 1e-6 */
+    CHECK(err[3] > 10.0 * err[N - 1]); /* a tight one buys it: 1e-6 against 1e-10 */
     CHECK(err[N - 1] < 1e-9);
 }

@@ -117,9 +117,9 @@ static double useful_scale(int f, const double v[F_COUNT], const cu_scene *s)
     }
 }
 
-/* 14 scenes: the SP 16 and demonstrator cases and extreme ones (stiff huge vents, ground contact,
+/* 15 scenes: the SP 16 and demonstrator cases and extreme ones (stiff huge vents, ground contact,
  * a 1 kg body, a plate larger than the top, an edge impact, a slope with horizontal speed, a low
- * drop, fully open vents). */
+ * drop, fully open vents, the demonstrator's 5.7 kg at 3 m/s with open vents). */
 static const char *const matrix_scenes[] = {
     "cases/sp16/central-150kg-16m.yaml",     "cases/sp16/wall-75kg-16m.yaml",
     "cases/sp16/plate-150kg-16m.yaml",       "cases/sp16/offcentre-150kg-16m.yaml",
@@ -128,6 +128,8 @@ static const char *const matrix_scenes[] = {
     "tests/extreme/light-1kg-17.7.yaml",     "tests/extreme/plate-larger-than-top.yaml",
     "tests/extreme/edge-impact.yaml",        "tests/extreme/horizontal-slope.yaml",
     "tests/extreme/low-drop.yaml",           "tests/extreme/open-150kg-16m.yaml",
+    /* where the widened cap at a loose tolerance costs most accuracy (issue 14: 2e-3 off at 1e-4) */
+    "cases/demonstrator/m5.7-v3-open.yaml",
 };
 
 TEST(error_bars_bound_every_deciding_figure_at_every_setting)
@@ -141,7 +143,7 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
         return;
     }
     /* 2 ms: the default max_step since issue 14 (1 ms before); 0: the default cap as a scene
-     * without max_step gets it, widened at a tolerance looser than 1e-8 (issue 14: 20 ms at 1e-3
+     * without max_step gets it, widened at a tolerance looser than 1e-7 (issue 14: 43 ms at 1e-3
      * on the SP 16), the others as a scene's max_step, a hard cap */
     const double rtols[] = {1e-3, 1e-5, 1e-8}, caps[] = {1e-3, 2e-3, 5e-3, 0};
     int n_checked = 0, n_scenes = 0, seen[F_COUNT] = {0};

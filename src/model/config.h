@@ -96,7 +96,7 @@ typedef struct {
     double max_time_s;         /* end of the simulated time after impact */
     double max_step_s;         /* cap on the step (cu_solver_step_cap_s) */
     int max_step_auto;         /* 1: max_step is the default's, and the cap widens with a tolerance
-                                * looser than 1e-8; 0: the scene or the caller set it, no widening */
+                                * looser than 1e-7; 0: the scene or the caller set it, no widening */
     double flow_reg_dp_Pa;     /* orifice-law regularisation width near dp = 0 */
 } cu_solver_opts;
 

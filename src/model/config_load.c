@@ -46,7 +46,7 @@ void cu_solver_default(cu_solver_opts *opts)
     opts->max_steps = 200000;
     opts->max_time_s = 2.0;
     opts->max_step_s = 2e-3; /* and at most 1/50 of the pulse's time scale (cu_solver_step_cap_s) */
-    opts->max_step_auto = 1; /* both widen at a tolerance looser than 1e-8 */
+    opts->max_step_auto = 1; /* both widen at a tolerance looser than 1e-7 */
     opts->flow_reg_dp_Pa = 10.0;
 }
 

@@ -28,16 +28,16 @@
 #define CU_PULSE_CAP_FRAC 0.02
 #define CU_PULSE_MIN_SPEED_M_S 1.0
 #define CU_CAP_RTOL_REF 1e-8 /* the default tolerance: below it the cap shrinks (cu_solver_step_cap_s) */
-/* Above the default tolerance the explicit Runge-Kutta methods' cap (the pulse's and the default
- * max_step) widens like (rtol/1e-8)^(1/4), so that a looser tolerance buys speed rather than the
- * cap governing every tolerance from 1e-3 to 1e-7 (issue 14: 97 steps at rtol 1e-3 and 1e-4
- * alike, errors 3e-8 against 1e-3 asked).  The 1/4 is tuned, like the 1/50: it sits between
- * rk8pd's own steps (they grow like rtol^(1/8), so 1/8 would leave the cap governing) and the
- * h^3 of the local error the error control misses across the right-hand side's C1 kinks (1/3
- * would let that error grow as fast as the tolerance).  On the SP 16 150 kg scene it gives errors
- * of 0.5-1x rtol from 1e-6 to 1e-3 (docs/model.md, "Solver"); the error bars see the cap, since
- * the check run halves it, and tests/test_errbar.c checks them on the widened cap. */
-#define CU_CAP_LOOSE_EXPONENT 0.25
+/* Above rtol 1e-7 the explicit Runge-Kutta methods' cap (the pulse's and the default max_step)
+ * widens like (rtol/1e-7)^(1/3), so that a looser tolerance buys speed rather than the cap
+ * governing every tolerance from 1e-3 to 1e-7 (issue 14: 97 steps at rtol 1e-3 and 1e-4 alike,
+ * 3e-8 off where 1e-3 was asked).  The cap is there for the error the error control misses
+ * across the right-hand side's C1 kinks, ~h^3 per kink crossed; at the 2 ms cap it is ~3e-8 of
+ * the SP 16's peak, below a third of 1e-7, and widening h by (rtol/1e-7)^(1/3) keeps it below a
+ * third of the tolerance at every looser rtol (docs/model.md, "Solver").  The error bars see the
+ * cap, since the check run halves it; tests/test_errbar.c checks them on the widened cap. */
+#define CU_CAP_LOOSE_EXPONENT (1.0 / 3.0)
+#define CU_CAP_LOOSE_RTOL 1e-7
 #define CU_OTHER_CAP_FRAC 0.5 /* method_numerics */
 /* rest: quasi-static settling, |v| < max(0.1 v0, 0.5 m/s) and |F - m g| < 0.1 m g.  The body then
  * sinks no faster than a person sitting down as the cushion vents; that slow settling is not
@@ -1063,10 +1063,10 @@ double cu_solver_step_cap_s(const cu_solver_opts *opts, cu_method method, double
 {
     double pulse_s = height_m / fmax(fabs(impact_speed_m_s), CU_PULSE_MIN_SPEED_M_S);
     double r = opts->rtol / CU_CAP_RTOL_REF;
-    if (r > 1.0 && method_is_rk(method) && opts->max_step_auto) {
+    if (opts->rtol > CU_CAP_LOOSE_RTOL && method_is_rk(method) && opts->max_step_auto) {
         /* looser than the default tolerance, with the default max_step: both caps widen.  A
          * max_step the scene set keeps the cap as it was, min(max_step, T/50). */
-        double loose = pow(r, CU_CAP_LOOSE_EXPONENT);
+        double loose = pow(opts->rtol / CU_CAP_LOOSE_RTOL, CU_CAP_LOOSE_EXPONENT);
         return fmin(opts->max_step_s * loose, CU_PULSE_CAP_FRAC * pulse_s * loose);
     }
     /* tighter than the default tolerance the cap shrinks like rtol^(1/8), so that the cap's own
