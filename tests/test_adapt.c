@@ -327,8 +327,8 @@ TEST(adapt_table_file_round_trip_is_exact)
     CHECK_INT(cu_adapt_table_init(t, c, 3, 2, &err), CU_OK);
     synthetic_settings(t);
     t->areas[1].r.area_m2 = 0.1 / 3.0; /* a number that needs all 17 digits */
-    t->solver.max_step_auto = !t->solver.max_step_auto; /* whichever it was, the other comes back */
-    int want_auto = t->solver.max_step_auto;
+    t->solver.max_step_auto = 1; /* read back as written; absent, it reads 0 (below) */
+    int want_auto = 1;
     char p1[1200], p2[1200];
     snprintf(p1, sizeof p1, "%s/adapt-rt1.yaml", tst_tmpdir());
     snprintf(p2, sizeof p2, "%s/adapt-rt2.yaml", tst_tmpdir());
@@ -343,6 +343,13 @@ TEST(adapt_table_file_round_trip_is_exact)
     CHECK_INT(cu_adapt_table_save(p2, u, &err), CU_OK);
     char buf[512];
     CHECK_INT(tst_run(buf, sizeof buf, "cmp '%s' '%s'", p1, p2), 0);
+    /* a table written before the cap could widen does not name the flag: its runs had it unwidened */
+    char p3[1200];
+    snprintf(p3, sizeof p3, "%s/adapt-rt3.yaml", tst_tmpdir());
+    CHECK_INT(tst_run(buf, sizeof buf, "grep -v 'max_step_auto:' '%s' > '%s'", p1, p3), 0);
+    cu_adapt_table_free(u);
+    CHECK_INT(cu_adapt_table_read(p3, u, &err), CU_OK);
+    CHECK_INT(u->solver.max_step_auto, 0);
     cu_adapt_table_free(t);
     cu_adapt_table_free(u);
     free(t);

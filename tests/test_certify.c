@@ -12,6 +12,7 @@
 #include "certify.h"
 #include "certify_output.h"
 #include "certify_series.h"
+#include "solver.h"
 #include "standard.h"
 #include "tst.h"
 
@@ -515,6 +516,38 @@ TEST(certify_real_solver_failure_and_max_time_are_inconclusive)
     CHECK_INT(cert.scenes[0].res.end, CU_END_MAX_TIME);
     CHECK_INT(cert.scenes[0].verdict, CU_VERDICT_INCONCLUSIVE);
     CHECK_INT(cert.overall, CU_VERDICT_INCONCLUSIVE);
+    cu_certification_free(&cert);
+    cu_case_free(cs);
+out:
+    free(cs);
+}
+
+/* The re-run on doubt of a scene at a loose tolerance: the first run's step cap was widened
+ * (solver.h) and its energy audit failed (1.2e-3 of the impact energy at rtol 1e-3 on the SP 16
+ * central 150 kg); the re-run at rtol/100 holds the cap at the default tolerance's (2 ms here),
+ * passes the audit, and the scene keeps the case's settings for whoever copies it. */
+TEST(certify_rerun_on_doubt_holds_the_step_cap_a_loose_tolerance_widened)
+{
+    cu_case *cs = calloc(1, sizeof *cs);
+    cu_error err;
+    cu_certification cert;
+    if (prepare_din("loose.yaml",
+                    "  vents: {area: 0.3 m^2}\n  solver: {rtol: 1e-3}\n"
+                    "  restrict: {masses: [150 kg], positions: [centre], impactors: [sphere]}\n",
+                    cs, &cert))
+        goto out;
+    CHECK_INT(cu_certify_run(&cert, 1, &err), CU_OK);
+    const cu_cert_scene *sc = &cert.scenes[0];
+    CHECK(sc->refined_from_rtol == 1e-3);
+    CHECK(strstr(sc->refine_cause, "energy") != NULL);
+    CHECK(sc->energy_ok);
+    CHECK(sc->errs.run_max_step_s <= 2e-3);
+    CHECK(sc->errs.check_max_step_s * 2.0 <= sc->errs.run_max_step_s * (1.0 + 1e-12));
+    CHECK(sc->scene.solver.rtol == 1e-3);
+    CHECK_INT(sc->scene.solver.max_step_auto, 1);
+    /* what the first run had: the widened cap, 21.5x the default at 1e-3 */
+    CHECK(cu_solver_run_cap_s(&sc->scene.solver, CU_METHOD_RK8PD, sc->scene.cushion.height_m,
+                              sc->scene.impact_velocity_m_s) > 10.0 * sc->errs.run_max_step_s);
     cu_certification_free(&cert);
     cu_case_free(cs);
 out:

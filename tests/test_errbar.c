@@ -15,6 +15,7 @@
 #include "simulate.h"
 #include "standard.h"
 #include "scene_util.h"
+#include "solver.h"
 #include "tst.h"
 
 /* The reference of the issue: rtol 1e-12, a 0.1 ms cap, 5 us sampling (4x finer than the default). */
@@ -224,6 +225,68 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
             tst_fail(__FILE__, __LINE__, "%s checked only %d times", fig_name[f], seen[f]);
     CHECK(n_checked > 500);
     free(std);
+}
+
+/* ---- the check run's step cap ---------------------------------------------------------- */
+
+/* The check run steps under at most half the cap the run stepped under, on every path: each
+ * method the scene can name, auto with and without its stiff switch (and a check that switches
+ * itself), a max_step given or not, tolerances across the widening (solver.h) and the floor, fast
+ * and slow pulses (T/50 from 2 ms to 34 ms).  A check that does not refine the cap cannot see its
+ * error (issue 14: the cap widens at a loose tolerance, and a check widened the same way again
+ * would step as coarsely as the run on a slow pulse). */
+TEST(check_run_halves_the_step_cap_the_run_had_on_every_path)
+{
+    cu_scene s;
+    if (tst_load_scene("cases/sp16/central-150kg-16m.yaml", &s))
+        return;
+    const cu_method methods[] = {CU_METHOD_AUTO,    CU_METHOD_RK8PD, CU_METHOD_RKCK,   CU_METHOD_RKF45,
+                                 CU_METHOD_MSADAMS, CU_METHOD_MSBDF, CU_METHOD_RK4IMP, CU_METHOD_BSIMP};
+    const double rtols[] = {1e-3, 1e-5, 1e-7, 1e-8, 1e-10, 1e-13}, speeds[] = {16.75, 3.0, 1.0};
+    const double max_steps[] = {0, 2e-3, 5e-3}; /* 0: not given (the default, widening) */
+    int n = 0;
+    for (size_t im = 0; im < sizeof methods / sizeof *methods; im++)
+        for (size_t ir = 0; ir < sizeof rtols / sizeof *rtols; ir++)
+            for (size_t iv = 0; iv < sizeof speeds / sizeof *speeds; iv++)
+                for (size_t is = 0; is < sizeof max_steps / sizeof *max_steps; is++)
+                    for (int sw = 0; sw <= (methods[im] == CU_METHOD_AUTO); sw++) {
+                        cu_scene x = s;
+                        x.solver.method = methods[im];
+                        x.solver.rtol = rtols[ir];
+                        x.impact_velocity_m_s = speeds[iv];
+                        x.solver.max_step_auto = max_steps[is] == 0;
+                        if (max_steps[is] > 0)
+                            x.solver.max_step_s = max_steps[is];
+                        /* the method the run's figures came from */
+                        cu_method used = methods[im] == CU_METHOD_AUTO ? (sw ? CU_METHOD_BSIMP : CU_METHOD_RK8PD)
+                                                                       : methods[im];
+                        cu_sim_result r;
+                        memset(&r, 0, sizeof r);
+                        r.run.method = used;
+                        r.run.stiff_switch = sw;
+                        cu_scene chk;
+                        cu_sim_opts co;
+                        cu_sim_check_settings(&x, NULL, &chk, &co);
+                        cu_sim_check_follow_run(&x, &r, &chk);
+                        const double H = x.cushion.height_m, v = x.impact_velocity_m_s;
+                        double run_cap = cu_solver_run_cap_s(&x.solver, used, H, v);
+                        /* the check's own method, and auto's fallback should the check switch */
+                        cu_method cm = chk.solver.method == CU_METHOD_AUTO ? CU_METHOD_RK8PD : chk.solver.method;
+                        double caps[2] = {cu_solver_run_cap_s(&chk.solver, cm, H, v),
+                                          chk.solver.method == CU_METHOD_AUTO
+                                              ? cu_solver_run_cap_s(&chk.solver, CU_METHOD_BSIMP, H, v)
+                                              : 0.0};
+                        for (int k = 0; k < 2; k++) {
+                            n++;
+                            if (!(2.0 * caps[k] <= run_cap * (1.0 + 1e-12)))
+                                tst_fail(__FILE__, __LINE__,
+                                         "%s%s rtol %g, v %g m/s, max_step %g: the run's cap %.4g ms, the check's "
+                                         "%.4g ms",
+                                         cu_method_name(methods[im]), sw ? " (switched)" : "", rtols[ir], speeds[iv],
+                                         max_steps[is], 1e3 * run_cap, 1e3 * caps[k]);
+                        }
+                    }
+    CHECK(n > 800);
 }
 
 /* ---- the ground-contact edge ----------------------------------------------------------- */

@@ -495,11 +495,18 @@ void cu_certify_run_scene(const cu_standard *std, cu_cert_scene *sc, cu_metrics_
         set_text(sc->refine_cause, sizeof sc->refine_cause, "%s",
                  !sc->consistent ? "its check run ended differently" : "its energy audit failed");
         cu_cert_scene_release(sc);
+        /* finer, and with the step cap a loose tolerance would widen held at the default tolerance's
+         * (solver.h): the energy audit's 1e-6 policy is what the unwidened cap was tuned for, and
+         * at a widened one the re-run at rtol/100 kept failing it (SP 16 certify at rtol 1e-3: 20
+         * of 24 scenes INCONCLUSIVE on the energy audit, 6 with the cap held) */
+        int cap_auto = sc->scene.solver.max_step_auto;
         sc->scene.solver.rtol = rtol / CU_CERT_REFINE_FACTOR;
+        sc->scene.solver.max_step_auto = 0;
         run_once(std, sc, ws);
         /* the scene keeps the case's tolerance: an uncertainty study copies it for its points,
          * which are re-run on doubt themselves, not all at the finer tolerance */
         sc->scene.solver.rtol = rtol;
+        sc->scene.solver.max_step_auto = cap_auto;
         sc->refined_from_rtol = rtol;
         sc->cpu_s += cpu_first;
         size_t k = strlen(sc->reason);

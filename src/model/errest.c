@@ -163,7 +163,8 @@ cu_status cu_simulate_with_errors_hint(const cu_scene *scene, const cu_sim_opts 
     e->ref_rtol = tight.solver.rtol;
     /* the check asks for this tolerance (auto may go finer still, never coarser) */
     e->tol_refined = tight.solver.rtol * CU_ERR_MIN_REFINE <= r->run.rtol;
-    e->check_max_step_s = tight.solver.max_step_s;
+    e->run_max_step_s = cu_solver_run_cap_s(&scene->solver, r->run.method, scene->cushion.height_m,
+                                            scene->impact_velocity_m_s);
     e->check_sample_interval_s = o2.sample_interval_s;
     e->sampling_accel_g = samp;
     e->interp_accel_g = ser->interp_bound_accel_g;
@@ -188,7 +189,13 @@ cu_status cu_simulate_with_errors_hint(const cu_scene *scene, const cu_sim_opts 
         return CU_OK;
     }
     e->cpu_s = r2->run.cpu_s;
-    e->consistent = e->tol_refined && r2->end == r->end && r2->ground_contact == r->ground_contact &&
+    /* the cap the check actually stepped under (auto's check may have switched itself): a check
+     * not finer than half the run's would not see the cap's error -- no bar (by construction it
+     * always is; cu_sim_check_settings) */
+    e->check_max_step_s =
+        cu_solver_run_cap_s(&tight.solver, r2->run.method, scene->cushion.height_m, scene->impact_velocity_m_s);
+    e->cap_refined = e->check_max_step_s * CU_ERR_STEP_Q <= e->run_max_step_s * (1.0 + 1e-12);
+    e->consistent = e->tol_refined && e->cap_refined && r2->end == r->end && r2->ground_contact == r->ground_contact &&
                     r2->tip.tipped == r->tip.tipped;
     double inf = e->consistent ? 0.0 : INFINITY;
 
@@ -254,8 +261,9 @@ double cu_sim_errors_curve(const cu_sim_errors *e)
 void cu_sim_errors_json_members(cu_json *j, const cu_sim_errors *e)
 {
     cu_json_kv_string(j, "method", "2 |f(run) - f(check)| + sampling bound + tolerance floor; check: rtol/100, "
-                                   "max_step/2, sample interval/2");
+                                   "half the run's step cap, sample interval/2");
     cu_json_kv_number(j, "check_rtol", e->ref_rtol);
+    cu_json_kv_real(j, "run_max_step_s", e->run_max_step_s);
     cu_json_kv_real(j, "check_max_step_s", e->check_max_step_s);
     cu_json_kv_real(j, "check_sample_interval_s", e->check_sample_interval_s);
     cu_json_kv_bool(j, "consistent", e->consistent);

@@ -28,14 +28,17 @@ typedef struct {
     double min_stability_margin;
     double sampling_accel_g;   /* the sampling part of the acceleration errors (incl. interp_accel_g) */
     double ref_rtol;           /* tolerance of the check run */
-    int consistent;            /* both runs ended the same way, and the check's tolerance was finer */
+    int consistent;            /* both runs ended the same way, and the check's tolerance and cap were finer */
     int tol_refined;           /* the check run's tolerance at least CU_ERR_MIN_REFINE finer than the run's */
+    int cap_refined;           /* the check run's step cap at most 1/CU_ERR_STEP_Q of the run's */
     double cpu_s;              /* cost of the check run */
     double clip3ms_cumulative_force_N;
     /* bar on every level of the clip curve, continuous and cumulative, at every duration of the
      * check run's curve (and not below the peak and 3 ms bars): the envelope margin's error */
     double clip_curve_g;
-    double check_max_step_s, check_sample_interval_s; /* the check run's other knobs */
+    /* the step caps the run and the check run stepped under (cu_solver_run_cap_s), and the
+     * check's sampling interval */
+    double run_max_step_s, check_max_step_s, check_sample_interval_s;
     double floor_accel_g, floor_length_m; /* the floors in the bars (docs/model.md) */
     double interp_accel_g;     /* the dense output's part of sampling_accel_g (midpoint check) */
 } cu_sim_errors;

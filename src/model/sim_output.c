@@ -219,9 +219,9 @@ void cu_sim_print_summary(FILE *fp, const cu_sim_result *r, const cu_sim_errors 
             cu_method_name(r->run.method), r->rtol, r->run.steps, r->run.rhs_evals, r->run.cpu_s,
             r->run.stiff_switch ? " (auto: switched to implicit)" : "");
     if (e)
-        fprintf(fp, "  error bars             2 |f(run) - f(check)| + sampling bound + tolerance floor (check run at "
-                    "rtol %.0e, max_step %.3g ms, sampling %.3g us)\n",
-                e->ref_rtol, 1e3 * e->check_max_step_s, 1e6 * e->check_sample_interval_s);
+        fprintf(fp, "  error bars             2 |f(run) - f(check)| + sampling bound + tolerance floor (run's step cap "
+                    "%.3g ms; check run at rtol %.0e, step cap %.3g ms, sampling %.3g us)\n",
+                1e3 * e->run_max_step_s, e->ref_rtol, 1e3 * e->check_max_step_s, 1e6 * e->check_sample_interval_s);
 }
 
 /* One number of a series; in compact output a line break after every 16th, because readers

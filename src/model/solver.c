@@ -33,9 +33,11 @@
  * governing every tolerance from 1e-3 to 1e-7 (issue 14: 97 steps at rtol 1e-3 and 1e-4 alike,
  * 3e-8 off where 1e-3 was asked).  The cap is there for the error the error control misses
  * across the right-hand side's C1 kinks, ~h^3 per kink crossed; at the 2 ms cap it is ~3e-8 of
- * the SP 16's peak, below a third of 1e-7, and widening h by (rtol/1e-7)^(1/3) keeps it below a
- * third of the tolerance at every looser rtol (docs/model.md, "Solver").  The error bars see the
- * cap, since the check run halves it; tests/test_errbar.c checks them on the widened cap. */
+ * the SP 16's peak, below a third of 1e-7, and widening h by (rtol/1e-7)^(1/3) lets it grow like
+ * the tolerance: on that scene it stays below a third of it.  Not a bound: other scenes are
+ * further off (the demonstrator's 5.7 kg penetration 3.5 % at rtol 1e-4, the 75 kg wall scene's
+ * clip 23x rtol at 1e-6; docs/model.md, "Solver").  The error bars see the cap, since the check
+ * run halves it; tests/test_errbar.c checks them on the widened cap. */
 #define CU_CAP_LOOSE_EXPONENT (1.0 / 3.0)
 #define CU_CAP_LOOSE_RTOL 1e-7
 #define CU_OTHER_CAP_FRAC 0.5 /* method_numerics */
@@ -1086,13 +1088,17 @@ double cu_solver_step_cap_s(const cu_solver_opts *opts, cu_method method, double
  * y'' = J f multiplies it by the stiff eigenvalues (huge vents, bsimp: a 1.4 g peak from the
  * quintic where the converged one is 0.0045 g); and their error control misjudges large steps
  * (at 5 ms bsimp's huge-vents peak was 4519 g, at 12 ms its low-drop HIC36 5e-4 off). */
+double cu_solver_run_cap_s(const cu_solver_opts *opts, cu_method method, double height_m, double impact_speed_m_s)
+{
+    double cap_s = cu_solver_step_cap_s(opts, method, height_m, impact_speed_m_s);
+    return method_is_rk(method) ? cap_s : CU_OTHER_CAP_FRAC * cap_s;
+}
+
 static void method_numerics(ctx *c, cu_method mth, const cu_solver_opts *opts)
 {
-    int rk = method_is_rk(mth);
     c->method = mth;
-    c->quintic = rk;
-    double cap_s = cu_solver_step_cap_s(opts, mth, c->m->scale[c->m->ix], c->m->y0[c->m->iv]);
-    c->cap_s = rk ? cap_s : CU_OTHER_CAP_FRAC * cap_s;
+    c->quintic = method_is_rk(mth);
+    c->cap_s = cu_solver_run_cap_s(opts, mth, c->m->scale[c->m->ix], c->m->y0[c->m->iv]);
 }
 
 cu_status cu_solve(cu_model *m, const cu_solver_opts *opts, cu_traj *tr, cu_run *run, cu_error *err)

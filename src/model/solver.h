@@ -84,6 +84,10 @@ typedef struct {
  * unwidened value (cu_solve).  The error bar's check run halves the cap that applied (errest.c). */
 double cu_solver_step_cap_s(const cu_solver_opts *opts, cu_method method, double height_m, double impact_speed_m_s);
 
+/* The cap a run of `method` actually steps under: cu_solver_step_cap_s, halved for the implicit and
+ * multistep methods (auto's stiff fallback runs bsimp under the scene's own opts). */
+double cu_solver_run_cap_s(const cu_solver_opts *opts, cu_method method, double height_m, double impact_speed_m_s);
+
 /* Integrate; on success traj holds the accepted steps up to the end event. */
 cu_status cu_solve(cu_model *m, const cu_solver_opts *opts, cu_traj *traj, cu_run *run, cu_error *err);
 

@@ -111,6 +111,7 @@ cu_status cu_convergence_run(const cu_scene *scene, const cu_method *methods, in
      * alone is off by ~1e-5 in the 3 ms clip, whatever the tolerance. */
     if (!(ref_scene.solver.max_step_s > 0) || ref_scene.solver.max_step_s > CU_CONV_REF_MAX_STEP_S)
         ref_scene.solver.max_step_s = CU_CONV_REF_MAX_STEP_S;
+    ref_scene.solver.max_step_auto = 0; /* a hard cap (rtol 1e-12 would not widen it anyway) */
     cu_sim_result r;
     S->ref_rtol = CU_CONV_REF_RTOL;
     cu_progress_begin(progress, "convergence", (size_t)(2 + n_methods * n_rtols));

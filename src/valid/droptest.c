@@ -305,6 +305,9 @@ static cu_status validation_from_node(const cu_ynode *node, cu_validation *vc, c
     cu_solver_default(&vc->solver);
     TRY(cu_ymap_get(node, "solver", CU_OPTIONAL, &solver, err));
     TRY(cu_solver_from_node(&solver, &vc->solver, err));
+    /* the calibration's runs have no check run, so nothing would see what a step cap widened at a
+     * loose tolerance costs (solver.h): they keep the unwidened cap */
+    vc->solver.max_step_auto = 0;
 
     /* filter */
     vc->cfc = 60.0;
