@@ -406,13 +406,18 @@ static void ptset_promote(ptset *s, int pos)
 
 /* Do all points of S keep the upper-bound constraints (clearance, tip-over) at A?  *J gets the
  * largest clip force when they do, *amax (may be NULL) the largest clip acceleration; *kind the
- * violated constraint when not. */
+ * violated constraint when not.  Without amax (the bisection of the safe interval) the points of
+ * the acceleration box outside the box are not run: they count for *amax only, so their runs
+ * would decide nothing (SP 16 5x5: 396 of the areas' 6400 runs).  The answer is the
+ * same either way, and so is every result: a run's result depends on its key alone. */
 static cu_status all_feasible(cu_adapt_ws *w, double A, ptset *S, int *ok, double *J, double *amax,
                               cu_adapt_gov *kind, cu_error *err)
 {
     double jm = -INFINITY, am = -INFINITY;
     for (int pos = 0; pos < S->n; pos++) {
         int k = S->order[pos];
+        if (S->accel_only[k] && !amax)
+            continue;
         cu_adapt_eval e;
         cu_status st = cu_adapt_evaluate(w, A, S->m[k], S->v[k], CU_ADAPT_INNER, &e, err);
         if (st)
