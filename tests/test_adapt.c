@@ -111,6 +111,50 @@ TEST(adapt_eq2_optimum_matches_dense_scan)
     }
 }
 
+/* The maps' and studies' Eq. 2 refines on a grid of a quarter xtol (CU_ADAPT_FIGURE_GRID): the
+ * figure must stay the optimum the exact refinement finds -- the same governing constraint, the
+ * clip force within the loops' own noise (REFINE_GAIN x inner_rtol = 1e-5) of it, never past the
+ * boundary -- for fewer runs.  The points of the dense-scan test: two interior minima, one at
+ * the edge of ground contact, one fully open. */
+TEST(adapt_eq2_figure_grid_finds_the_exact_refinements_optimum)
+{
+    struct {
+        int plate;
+        double m, v;
+    } pts[] = {{0, 25, 15}, {0, 10, 8}, {1, 12, 7}, {1, 5, 15}};
+    long sims[2] = {0, 0};
+    for (size_t k = 0; k < sizeof pts / sizeof pts[0]; k++) {
+        cu_scene s;
+        if (tst_adapt_wide_scene(&s, pts[k].plate, 0))
+            return;
+        cu_adapt_limits lim;
+        cu_adapt_limits_default(&lim);
+        cu_adapt_optimum r[2];
+        for (int g = 0; g < 2; g++) {
+            cu_adapt_opts o;
+            cu_adapt_opts_default(&o);
+            CHECK(o.refine_grid == 0.0); /* a table's settings are refined exactly */
+            o.final_check = 0;
+            o.refine_grid = g ? CU_ADAPT_FIGURE_GRID : 0.0;
+            cu_adapt_ws *w = cu_adapt_ws_alloc(&s, &lim, &o);
+            cu_error err;
+            CHECK(w != NULL);
+            if (!w)
+                return;
+            CHECK_INT(cu_adapt_optimal(w, pts[k].m, pts[k].v, &r[g], &err), CU_OK);
+            sims[g] += r[g].sims;
+            cu_adapt_ws_free(w);
+        }
+        CHECK(r[1].feasible);
+        CHECK_INT(r[1].governing, r[0].governing);
+        CHECK(r[1].at.clear_ok && r[1].at.tip_ok);
+        CHECK(r[1].area_m2 <= r[1].bound_m2);
+        CHECK_REL(r[1].at.clip_force_N, r[0].at.clip_force_N, 1e-5);
+    }
+    printf("  Eq. 2 at 4 points: %ld runs on the figure grid, %ld exact\n", sims[1], sims[0]);
+    CHECK(sims[1] < sims[0]);
+}
+
 TEST(adapt_eq2_respects_the_stability_margin)
 {
     /* 25 cm from the wall: choose the stability limit between the margins at the two ends of

@@ -51,6 +51,7 @@ void cu_adapt_opts_default(cu_adapt_opts *o)
     o->inner_sample_s = 1e-4;
     o->final_check = 1;
     o->actuator_tol_m2 = 0.0;
+    o->refine_grid = 0.0;
 }
 
 static const char *const gov_names[CU_GOV_COUNT] = {
@@ -465,9 +466,8 @@ typedef struct {
     cu_error *err;
     int have;
     double best_A, best_J;
+    double A0, x0; /* the start: its vent exactly, and COBYLA's coordinate of it */
 } refine_ctx;
-
-static double area_of(const cu_adapt_ws *w, double u) { return w->a_min + u * (w->a_max - w->a_min); }
 
 static double refine_obj(unsigned n, const double *x, double *grad, void *data)
 {
@@ -487,7 +487,15 @@ static void refine_con(unsigned mc, double *res, unsigned n, const double *x, do
         res[i] = VIOLATED;
     if (c->st)
         return;
-    double A = area_of(w, x[0]);
+    /* For figures (opt.refine_grid > 0), COBYLA's vent on a grid refine_grid x xtol of the range
+     * apart through the start.  COBYLA moves the level t at a fixed vent about as often as it
+     * moves the vent, and its vent then differs from one already run in the last digits only:
+     * each such step was a run of its own (SP 16 5x5: a fifth of the maps' and studies' runs).
+     * The refinement stops at xtol, so it cannot resolve what a finer grid merges; the start
+     * stays exact (a cached run of the scan), as do the bracket's ends (clamped).  A table's
+     * settings keep the exact vents (refine_grid 0): their results stay those of before. */
+    double q = w->opt.refine_grid * w->opt.xtol, range = w->a_max - w->a_min;
+    double A = q > 0 ? c->A0 + round((x[0] - c->x0) / q) * q * range : w->a_min + x[0] * range;
     if (A < c->lo)
         A = c->lo;
     if (A > c->hi)
@@ -552,7 +560,7 @@ static cu_status refine(cu_adapt_ws *w, ptset *S, double lo, double hi, double A
         }
     }
     for (int pass = 0; pass < 4 && nact > 0; pass++) {
-        refine_ctx c = {w, S, act, nact, lo, hi, J0, NULL, CU_OK, err, 0, 0.0, 0.0};
+        refine_ctx c = {w, S, act, nact, lo, hi, J0, NULL, CU_OK, err, 0, 0.0, 0.0, A0, 0.0};
         unsigned mc = (unsigned)nact * (w->can_tip ? 4u : 3u);
         nlopt_opt opt = nlopt_create(NLOPT_LN_COBYLA, 2);
         if (!opt) {
@@ -562,6 +570,7 @@ static cu_status refine(cu_adapt_ws *w, ptset *S, double lo, double hi, double A
         c.opt = opt;
         double lb[2] = {(lo - w->a_min) / range, 0.0}, ub[2] = {(hi - w->a_min) / range, 100.0};
         double x[2] = {(A0 - w->a_min) / range, 1.0};
+        c.x0 = x[0];
         if (x[0] < lb[0])
             x[0] = lb[0];
         if (x[0] > ub[0])

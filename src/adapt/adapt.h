@@ -73,7 +73,14 @@ typedef struct {
     double inner_sample_s;   /* dense resampling interval inside the loops */
     int final_check;         /* 1: re-check the worst points at the scene's settings with error bars */
     double actuator_tol_m2;  /* the vents may open this much more than set: constraints are held at A + tol */
+    double refine_grid;      /* > 0: the refinement's vents on a grid this many xtol apart (figures only:
+                              * the maps and the studies, CU_ADAPT_FIGURE_GRID); 0: anywhere (default) */
 } cu_adapt_opts;
+
+/* The refinement's grid for figures (the maps' and the sensitivity studies' Eq. 2), in xtol:
+ * COBYLA then never runs a vent that differs from one it ran only in the last digits
+ * (docs/adaptation.md, "Speed").  A table's settings are refined exactly (0). */
+#define CU_ADAPT_FIGURE_GRID 0.25
 
 void cu_adapt_opts_default(cu_adapt_opts *o);
 
