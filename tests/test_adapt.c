@@ -111,12 +111,12 @@ TEST(adapt_eq2_optimum_matches_dense_scan)
     }
 }
 
-/* The maps' and studies' Eq. 2 refines on a grid of a quarter xtol (CU_ADAPT_FIGURE_GRID): the
- * figure must stay the optimum the exact refinement finds -- the same governing constraint, the
- * clip force within the loops' own noise (REFINE_GAIN x inner_rtol = 1e-5) of it, never past the
- * boundary -- for fewer runs.  The points of the dense-scan test: two interior minima, one at
+/* The maps' and studies' Eq. 2 refines to the figures' resolution (CU_ADAPT_FIGURE_RES) on a grid
+ * a quarter of it apart: the figure must stay the optimum the table's refinement finds -- the
+ * same governing constraint, the clip force within the loops' own noise (REFINE_GAIN x inner_rtol
+ * = 1e-5) of it, never past the boundary -- for fewer runs.  The points of the dense-scan test: two interior minima, one at
  * the edge of ground contact, one fully open. */
-TEST(adapt_eq2_figure_grid_finds_the_exact_refinements_optimum)
+TEST(adapt_eq2_figures_resolution_finds_the_tables_refinements_optimum)
 {
     struct {
         int plate;
@@ -133,9 +133,9 @@ TEST(adapt_eq2_figure_grid_finds_the_exact_refinements_optimum)
         for (int g = 0; g < 2; g++) {
             cu_adapt_opts o;
             cu_adapt_opts_default(&o);
-            CHECK(o.refine_grid == 0.0); /* a table's settings are refined exactly */
+            CHECK(o.refine_res == 0.0); /* a table's settings are refined to xtol, vents anywhere */
             o.final_check = 0;
-            o.refine_grid = g ? CU_ADAPT_FIGURE_GRID : 0.0;
+            o.refine_res = g ? CU_ADAPT_FIGURE_RES : 0.0;
             cu_adapt_ws *w = cu_adapt_ws_alloc(&s, &lim, &o);
             cu_error err;
             CHECK(w != NULL);
@@ -151,7 +151,7 @@ TEST(adapt_eq2_figure_grid_finds_the_exact_refinements_optimum)
         CHECK(r[1].area_m2 <= r[1].bound_m2);
         CHECK_REL(r[1].at.clip_force_N, r[0].at.clip_force_N, 1e-5);
     }
-    printf("  Eq. 2 at 4 points: %ld runs on the figure grid, %ld exact\n", sims[1], sims[0]);
+    printf("  Eq. 2 at 4 points: %ld runs at the figures' resolution, %ld at the table's\n", sims[1], sims[0]);
     CHECK(sims[1] < sims[0]);
 }
 

@@ -51,7 +51,7 @@ void cu_adapt_opts_default(cu_adapt_opts *o)
     o->inner_sample_s = 1e-4;
     o->final_check = 1;
     o->actuator_tol_m2 = 0.0;
-    o->refine_grid = 0.0;
+    o->refine_res = 0.0;
 }
 
 static const char *const gov_names[CU_GOV_COUNT] = {
@@ -469,6 +469,13 @@ typedef struct {
     double A0, x0; /* the start: its vent exactly, and COBYLA's coordinate of it */
 } refine_ctx;
 
+/* The refinement's stopping tolerance on the vent, a fraction of the range: xtol, or for figures
+ * their coarser resolution (opts.refine_res). */
+static double refine_xtol(const cu_adapt_ws *w)
+{
+    return w->opt.refine_res > w->opt.xtol ? w->opt.refine_res : w->opt.xtol;
+}
+
 static double refine_obj(unsigned n, const double *x, double *grad, void *data)
 {
     (void)n;
@@ -487,14 +494,13 @@ static void refine_con(unsigned mc, double *res, unsigned n, const double *x, do
         res[i] = VIOLATED;
     if (c->st)
         return;
-    /* For figures (opt.refine_grid > 0), COBYLA's vent on a grid refine_grid x xtol of the range
-     * apart through the start.  COBYLA moves the level t at a fixed vent about as often as it
-     * moves the vent, and its vent then differs from one already run in the last digits only:
-     * each such step was a run of its own (SP 16 5x5: a fifth of the maps' and studies' runs).
-     * The refinement stops at xtol, so it cannot resolve what a finer grid merges; the start
-     * stays exact (a cached run of the scan), as do the bracket's ends (clamped).  A table's
-     * settings keep the exact vents (refine_grid 0): their results stay those of before. */
-    double q = w->opt.refine_grid * w->opt.xtol, range = w->a_max - w->a_min;
+    /* For figures (opt.refine_res > 0), COBYLA's vent on a grid a quarter of the resolution apart
+     * through the start.  COBYLA moves the level t at a fixed vent about as often as it moves the
+     * vent, and its vent then differs from one already run in the last digits only: each such
+     * step was a run of its own.  The refinement stops at that resolution, so it cannot resolve
+     * what the grid merges; the start stays exact (a cached run of the scan), as do the
+     * bracket's ends (clamped).  A table's settings keep exact vents (refine_res 0). */
+    double q = w->opt.refine_res > 0 ? 0.25 * refine_xtol(w) : 0.0, range = w->a_max - w->a_min;
     double A = q > 0 ? c->A0 + round((x[0] - c->x0) / q) * q * range : w->a_min + x[0] * range;
     if (A < c->lo)
         A = c->lo;
@@ -576,7 +582,7 @@ static cu_status refine(cu_adapt_ws *w, ptset *S, double lo, double hi, double A
         if (x[0] > ub[0])
             x[0] = ub[0];
         double step[2] = {0.25 * (ub[0] - lb[0]), 0.05};
-        double xtol[2] = {w->opt.xtol, 1e-6};
+        double xtol[2] = {refine_xtol(w), 1e-6};
         double *tol = calloc(mc, sizeof *tol);
         if (!tol) {
             nlopt_destroy(opt);

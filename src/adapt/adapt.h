@@ -73,14 +73,17 @@ typedef struct {
     double inner_sample_s;   /* dense resampling interval inside the loops */
     int final_check;         /* 1: re-check the worst points at the scene's settings with error bars */
     double actuator_tol_m2;  /* the vents may open this much more than set: constraints are held at A + tol */
-    double refine_grid;      /* > 0: the refinement's vents on a grid this many xtol apart (figures only:
-                              * the maps and the studies, CU_ADAPT_FIGURE_GRID); 0: anywhere (default) */
+    double refine_res;       /* > 0, figures only (the maps and the studies, CU_ADAPT_FIGURE_RES): the
+                              * refinement resolves the vent to this fraction of the range (never finer
+                              * than xtol) and runs vents on a grid a quarter of it apart; 0 (default,
+                              * a table's settings): to xtol, vents anywhere */
 } cu_adapt_opts;
 
-/* The refinement's grid for figures (the maps' and the sensitivity studies' Eq. 2), in xtol:
- * COBYLA then never runs a vent that differs from one it ran only in the last digits
- * (docs/adaptation.md, "Speed").  A table's settings are refined exactly (0). */
-#define CU_ADAPT_FIGURE_GRID 0.25
+/* The resolution of the figures' refinement (the maps' and the sensitivity studies' Eq. 2), as a
+ * fraction of the vent range: where the minimum is interior the clip force is flat to the loops'
+ * noise over it, where a constraint decides the bisection's boundary (to xtol) is the answer
+ * (docs/adaptation.md, "Speed").  A table's settings are refined to xtol (refine_res 0). */
+#define CU_ADAPT_FIGURE_RES 5e-4
 
 void cu_adapt_opts_default(cu_adapt_opts *o);
 

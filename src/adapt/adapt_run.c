@@ -432,7 +432,7 @@ cu_status cu_adapt_compute_maps_shared(const cu_adapt_case *c, const cu_adapt_ta
         M->vel_m_s[j] = cu_adapt_grid_value(t->vel_min_m_s, t->vel_max_m_s, j, M->nv);
     maps_ctx x = {c, t, M, c->opts, sims, shared};
     x.opts.final_check = 0; /* maps are figures at the loops' tolerance (docs/adaptation.md) */
-    x.opts.refine_grid = CU_ADAPT_FIGURE_GRID;
+    x.opts.refine_res = CU_ADAPT_FIGURE_RES;
     stage_clock clk;
     clock_begin(&clk, shared);
     long made0 = shared ? cu_adapt_memo_cost(shared) : 0;
@@ -529,7 +529,7 @@ cu_status cu_adapt_compute_sensitivity_shared(const cu_adapt_case *c, const cu_a
     x.alt = c->base;
     x.opts = c->opts;
     x.opts.final_check = 0; /* figures, as the maps */
-    x.opts.refine_grid = CU_ADAPT_FIGURE_GRID;
+    x.opts.refine_res = CU_ADAPT_FIGURE_RES;
     x.memo = shared;
     char d[96];
     if (alt_position) {
