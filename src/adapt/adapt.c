@@ -51,6 +51,7 @@ void cu_adapt_opts_default(cu_adapt_opts *o)
     o->inner_sample_s = 1e-4;
     o->final_check = 1;
     o->actuator_tol_m2 = 0.0;
+    o->refine_res = 0.0;
 }
 
 static const char *const gov_names[CU_GOV_COUNT] = {
@@ -407,13 +408,18 @@ static void ptset_promote(ptset *s, int pos)
 
 /* Do all points of S keep the upper-bound constraints (clearance, tip-over) at A?  *J gets the
  * largest clip force when they do, *amax (may be NULL) the largest clip acceleration; *kind the
- * violated constraint when not. */
+ * violated constraint when not.  Without amax (the bisection of the safe interval) the points of
+ * the acceleration box outside the box are not run: they count for *amax only, so their runs
+ * would decide nothing (SP 16 5x5: 396 of the areas' 6400 runs).  The answer is the
+ * same either way, and so is every result: a run's result depends on its key alone. */
 static cu_status all_feasible(cu_adapt_ws *w, double A, ptset *S, int *ok, double *J, double *amax,
                               cu_adapt_gov *kind, cu_error *err)
 {
     double jm = -INFINITY, am = -INFINITY;
     for (int pos = 0; pos < S->n; pos++) {
         int k = S->order[pos];
+        if (S->accel_only[k] && !amax)
+            continue;
         cu_adapt_eval e;
         cu_status st = cu_adapt_evaluate(w, A, S->m[k], S->v[k], CU_ADAPT_INNER, &e, err);
         if (st)
@@ -461,9 +467,15 @@ typedef struct {
     cu_error *err;
     int have;
     double best_A, best_J;
+    double A0, x0; /* the start: its vent exactly, and COBYLA's coordinate of it */
 } refine_ctx;
 
-static double area_of(const cu_adapt_ws *w, double u) { return w->a_min + u * (w->a_max - w->a_min); }
+/* The refinement's stopping tolerance on the vent, a fraction of the range: xtol, or for figures
+ * their coarser resolution (opts.refine_res). */
+static double refine_xtol(const cu_adapt_ws *w)
+{
+    return w->opt.refine_res > w->opt.xtol ? w->opt.refine_res : w->opt.xtol;
+}
 
 static double refine_obj(unsigned n, const double *x, double *grad, void *data)
 {
@@ -483,7 +495,14 @@ static void refine_con(unsigned mc, double *res, unsigned n, const double *x, do
         res[i] = VIOLATED;
     if (c->st)
         return;
-    double A = area_of(w, x[0]);
+    /* For figures (opt.refine_res > 0), COBYLA's vent on a grid a quarter of the resolution apart
+     * through the start.  COBYLA moves the level t at a fixed vent about as often as it moves the
+     * vent, and its vent then differs from one already run in the last digits only: each such
+     * step was a run of its own.  The refinement stops at that resolution, so it cannot resolve
+     * what the grid merges; the start stays exact (a cached run of the scan), as do the
+     * bracket's ends (clamped).  A table's settings keep exact vents (refine_res 0). */
+    double q = w->opt.refine_res > 0 ? 0.25 * refine_xtol(w) : 0.0, range = w->a_max - w->a_min;
+    double A = q > 0 ? c->A0 + round((x[0] - c->x0) / q) * q * range : w->a_min + x[0] * range;
     if (A < c->lo)
         A = c->lo;
     if (A > c->hi)
@@ -548,7 +567,7 @@ static cu_status refine(cu_adapt_ws *w, ptset *S, double lo, double hi, double A
         }
     }
     for (int pass = 0; pass < 4 && nact > 0; pass++) {
-        refine_ctx c = {w, S, act, nact, lo, hi, J0, NULL, CU_OK, err, 0, 0.0, 0.0};
+        refine_ctx c = {w, S, act, nact, lo, hi, J0, NULL, CU_OK, err, 0, 0.0, 0.0, A0, 0.0};
         unsigned mc = (unsigned)nact * (w->can_tip ? 4u : 3u);
         nlopt_opt opt = nlopt_create(NLOPT_LN_COBYLA, 2);
         if (!opt) {
@@ -558,12 +577,13 @@ static cu_status refine(cu_adapt_ws *w, ptset *S, double lo, double hi, double A
         c.opt = opt;
         double lb[2] = {(lo - w->a_min) / range, 0.0}, ub[2] = {(hi - w->a_min) / range, 100.0};
         double x[2] = {(A0 - w->a_min) / range, 1.0};
+        c.x0 = x[0];
         if (x[0] < lb[0])
             x[0] = lb[0];
         if (x[0] > ub[0])
             x[0] = ub[0];
         double step[2] = {0.25 * (ub[0] - lb[0]), 0.05};
-        double xtol[2] = {w->opt.xtol, 1e-6};
+        double xtol[2] = {refine_xtol(w), 1e-6};
         double *tol = calloc(mc, sizeof *tol);
         if (!tol) {
             nlopt_destroy(opt);
