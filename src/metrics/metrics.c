@@ -698,20 +698,10 @@ cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double
     return st;
 }
 
-/* The clip curve of a signal already checked (signal_ok). */
-static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
-                                 double *continuous, double *cumulative)
+/* The clip curve by the sweep over every vertex (any signal; durations checked). */
+static cu_status clip_curve_sweep(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                                  double *continuous, double *cumulative)
 {
-    if (nT == 0)
-        return CU_OK;
-    if (!T_s)
-        return CU_EINPUT;
-    for (size_t k = 0; k < nT; k++)
-        if (!isfinite(T_s[k]) || T_s[k] < 0 || (k > 0 && T_s[k] < T_s[k - 1]))
-            return CU_EINPUT;
-    if (!continuous && !cumulative)
-        return CU_OK;
-
     const double *t = s->t, *y = s->y;
     const size_t n = s->n;
     const double dur = t[n - 1] - t[0];
@@ -899,6 +889,330 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
     }
 
     return CU_OK;
+}
+
+/* --------------------------------------------------------------------------------------------
+ * Clip curve of a signal with few humps: the superlevel sets followed outward from the peaks.
+ *
+ * {y >= c} is a union of intervals ("components").  As c drops a component grows at its two
+ * ends, two components merge at a valley vertex and a new one is born at a peak (the first
+ * vertex of a local-maximum plateau).  So the next vertex in the sweep's order (decreasing
+ * level, equal levels by index) is always a component's neighbour just outside it (its
+ * "frontier") or the next peak: with few peaks that order comes from comparing a few levels, and
+ * no sort of every vertex is needed (issue 14: the sort and the run bookkeeping of the general
+ * sweep were a fifth of a scene).  Between two visits every component's ends stay on fixed
+ * segments, so each length is linear in c; it is computed afresh from the end segments at every
+ * visit (no running sum to carry an error), and each T is read off where the longest component
+ * (continuous) or the sum of all (cumulative) first reaches it.  The sweep stops when every T
+ * has its level: vertices below the longest duration's level are never visited.  The definitions
+ * and the exactness are clip_curve_sweep's (docs/metrics.md); the numbers agree to rounding.
+ */
+
+#define CURVE_PEAKS_MAX 16 /* more peaks than this: clip_curve_sweep (each visit scans the frontiers) */
+
+/* A component: the vertices L..R, all visited; its ends lie on the segments L-1 and R, and move
+ * by gl, gr (that segment's dt/|dy|) per unit the level drops (0 at the signal's ends). */
+typedef struct {
+    size_t L, R;
+    double gl, gr;
+    double len; /* its length at the last visit's level */
+} fr_comp;
+
+typedef struct {
+    const double *t, *y;
+    size_t n;
+    const double *T;
+    size_t nT;
+    double *cont, *cum; /* per T: the continuous level (set for k < kc), the cumulative (k < ku) */
+    size_t kc, ku;      /* the first T without a continuous, a cumulative level; ku >= kc */
+    fr_comp comp[CURVE_PEAKS_MAX]; /* ordered by position */
+    size_t nc;
+    size_t peak[CURVE_PEAKS_MAX]; /* first vertex of each peak plateau, in the sweep's order */
+    size_t np, ip;                /* how many, the next one to be born */
+    double v_prev;                /* level of the last visit */
+    double M_prev;                /* the sum of the components' lengths there */
+} fr_sweep;
+
+/* dt/|dy| of segment k: +inf when it is flat (an end never moves along it: along() below). */
+static inline double seg_gain(const double *t, const double *y, size_t k)
+{
+    return (t[k + 1] - t[k]) / fabs(y[k + 1] - y[k]);
+}
+
+static inline double gain_left(const double *t, const double *y, size_t L)
+{
+    return L > 0 ? seg_gain(t, y, L - 1) : 0.0;
+}
+
+static inline double gain_right(const double *t, const double *y, size_t n, size_t R)
+{
+    return R + 1 < n ? seg_gain(t, y, R) : 0.0;
+}
+
+/* How far an end has moved along its segment at depth d below its vertex: 0 at d = 0 even on a
+ * flat segment, where g d would be inf * 0. */
+static inline double along(double g, double d) { return d > 0 ? g * d : 0.0; }
+
+/* Length of component c at level x, x at or below its end vertices and at or above its
+ * frontiers.  At its end vertices' own level the end is that vertex's time exactly. */
+static inline double comp_len(const double *t, const double *y, const fr_comp *c, double x)
+{
+    return (t[c->R] + along(c->gr, y[c->R] - x)) - (t[c->L] - along(c->gl, y[c->L] - x));
+}
+
+/* The level in [lo, hi] where a length that is len0 at hi and grows at rate g as the level drops
+ * reaches T (> len0); lo when it jumps past T at lo (a plateau, a birth, a merge). */
+static inline double level_at(double hi, double len0, double g, double T, double lo)
+{
+    double c = g > 0 ? hi - (T - len0) / g : lo;
+    return c < lo ? lo : c > hi ? hi : c;
+}
+
+/* Every T reached on the way down to level v, the next visit's, before that visit: there the
+ * components are those after the last visit, each length linear from its len at v_prev. */
+static void fr_band(fr_sweep *w, double v)
+{
+    const size_t nc = w->nc;
+    double lv[CURVE_PEAKS_MAX], Lmax = -INFINITY, M = 0.0, S = 0.0;
+    if (nc == 0)
+        return;
+    for (size_t j = 0; j < nc; j++) {
+        lv[j] = comp_len(w->t, w->y, &w->comp[j], v);
+        Lmax = max2(Lmax, lv[j]);
+        M += lv[j];
+        S += w->comp[j].gl + w->comp[j].gr;
+    }
+    for (; w->kc < w->nT && w->T[w->kc] <= Lmax; w->kc++) {
+        double T = w->T[w->kc], c = -INFINITY;
+        for (size_t j = 0; j < nc; j++)
+            if (lv[j] >= T)
+                c = max2(c, level_at(w->v_prev, w->comp[j].len, w->comp[j].gl + w->comp[j].gr, T, v));
+        w->cont[w->kc] = c;
+    }
+    for (; w->ku < w->nT && w->T[w->ku] <= M; w->ku++)
+        w->cum[w->ku] = level_at(w->v_prev, w->M_prev, S, w->T[w->ku], v);
+}
+
+/* After a visit at level v: the lengths there, jumps included, and every T they reach gets v. */
+static void fr_after(fr_sweep *w, double v)
+{
+    double Lmax = -INFINITY, M = 0.0;
+    for (size_t j = 0; j < w->nc; j++) {
+        double l = comp_len(w->t, w->y, &w->comp[j], v);
+        w->comp[j].len = l;
+        Lmax = max2(Lmax, l);
+        M += l;
+    }
+    for (; w->kc < w->nT && w->T[w->kc] <= Lmax; w->kc++)
+        w->cont[w->kc] = v;
+    for (; w->ku < w->nT && w->T[w->ku] <= M; w->ku++)
+        w->cum[w->ku] = v;
+    w->v_prev = v;
+    w->M_prev = M;
+}
+
+/* Vertex a comes before the current choice (i at level v; none yet: have 0) in the sweep. */
+static inline int fr_before(const double *y, size_t a, int have, size_t i, double v)
+{
+    return !have || y[a] > v || (y[a] == v && a < i);
+}
+
+/* Vertex i joins component j from its left (side 0) or right (side 1).  A valley vertex between
+ * two components is the frontier of both; fr_visit takes it as the right frontier of the left one
+ * (it scans the components by position and keeps the first of equal vertices), so a merge is
+ * found on the right side only. */
+static void fr_extend(fr_sweep *w, size_t j, int side, size_t i)
+{
+    fr_comp *c = w->comp;
+    if (side == 0) {
+        c[j].L = i;
+        c[j].gl = gain_left(w->t, w->y, i);
+    } else if (j + 1 < w->nc && c[j + 1].L == i + 1) {
+        c[j].R = c[j + 1].R;
+        c[j].gr = c[j + 1].gr;
+        memmove(c + j + 1, c + j + 2, (w->nc - j - 2) * sizeof *c);
+        w->nc--;
+    } else {
+        c[j].R = i;
+        c[j].gr = gain_right(w->t, w->y, w->n, i);
+    }
+}
+
+/* A component of one vertex, the peak i, in its place by position. */
+static void fr_birth(fr_sweep *w, size_t i)
+{
+    size_t p = 0;
+    while (p < w->nc && w->comp[p].L < i)
+        p++;
+    memmove(w->comp + p + 1, w->comp + p, (w->nc - p) * sizeof *w->comp);
+    w->comp[p] = (fr_comp){i, i, gain_left(w->t, w->y, i), gain_right(w->t, w->y, w->n, i), 0.0};
+    w->nc++;
+}
+
+/* One visit, any case: the next vertex among the frontiers and the next peak.  0: every vertex
+ * is visited. */
+static int fr_visit(fr_sweep *w)
+{
+    const double *y = w->y;
+    int have = 0, side = -1; /* side -1: a birth */
+    size_t i = 0, j = 0;
+    if (w->ip < w->np) {
+        i = w->peak[w->ip];
+        have = 1;
+    }
+    for (size_t q = 0; q < w->nc; q++) {
+        const fr_comp *c = &w->comp[q];
+        if (c->L > 0 && fr_before(y, c->L - 1, have, i, y[i])) {
+            i = c->L - 1, j = q, side = 0, have = 1;
+        }
+        if (c->R + 1 < w->n && fr_before(y, c->R + 1, have, i, y[i])) {
+            i = c->R + 1, j = q, side = 1, have = 1;
+        }
+    }
+    if (!have)
+        return 0;
+    const double v = y[i];
+    fr_band(w, v);
+    if (side < 0) {
+        fr_birth(w, i);
+        w->ip++;
+    } else {
+        fr_extend(w, j, side, i);
+    }
+    fr_after(w, v);
+    return 1;
+}
+
+/* The common visits, fast: while the signal's one component is all there is and no peak is due,
+ * each visit is a step on the higher of its two flanks.  The step is chosen by selection, not by
+ * a branch (the flanks interleave in no pattern a predictor can learn), and the loop stops before
+ * a visit on whose way down the next T is reached (fr_visit then makes it) or just after one that
+ * reaches it at its own level. */
+static void fr_run_one(fr_sweep *w)
+{
+    const double *t = w->t, *y = w->y;
+    const size_t n = w->n;
+    const double p_next = w->ip < w->np ? y[w->peak[w->ip]] : -INFINITY;
+    const double Tn = w->T[w->kc];
+    fr_comp c = w->comp[0];
+    double v = w->v_prev;
+    for (;;) {
+        double yl = c.L > 0 ? y[c.L - 1] : -INFINITY, yr = c.R + 1 < n ? y[c.R + 1] : -INFINITY;
+        int left = yl >= yr; /* equal levels: the lower index first */
+        double vn = left ? yl : yr;
+        if (!(vn > p_next) || comp_len(t, y, &c, vn) >= Tn)
+            break;
+        /* the new end vertex and the segment beyond it */
+        size_t e = left ? c.L - 1 : c.R + 1;
+        double g = left ? gain_left(t, y, e) : gain_right(t, y, n, e);
+        c.L = left ? e : c.L;
+        c.R = left ? c.R : e;
+        c.gl = left ? g : c.gl;
+        c.gr = left ? c.gr : g;
+        c.len = comp_len(t, y, &c, vn);
+        v = vn;
+        if (c.len >= Tn)
+            break;
+    }
+    w->comp[0] = c;
+    w->v_prev = v;
+    w->M_prev = c.len;
+    for (; w->kc < w->nT && w->T[w->kc] <= c.len; w->kc++)
+        w->cont[w->kc] = v;
+    for (; w->ku < w->nT && w->T[w->ku] <= c.len; w->ku++)
+        w->cum[w->ku] = v;
+}
+
+/* The peaks of y in the sweep's order (decreasing level, equal levels by index) into w; 0 when
+ * there are more than CURVE_PEAKS_MAX.  A peak is the first vertex of a plateau entered by a rise
+ * (or the signal's start) and left by a fall (or the signal's end): one pass, one comparison a
+ * vertex in the common case, a branch that follows the flanks (a plateau check per vertex was a
+ * third of the curve's time). */
+static int fr_find_peaks(fr_sweep *w)
+{
+    const double *y = w->y;
+    const size_t n = w->n;
+    size_t np = 0, a = 0; /* a: the vertex the last rise reached */
+    int up = 1;           /* the last change of level was a rise (the start counts as one) */
+    for (size_t i = 1; i < n; i++) {
+        if (y[i] > y[i - 1]) {
+            up = 1;
+            a = i;
+        } else if (y[i] < y[i - 1]) {
+            if (up) {
+                if (np == CURVE_PEAKS_MAX)
+                    return 0;
+                w->peak[np++] = a;
+            }
+            up = 0;
+        }
+    }
+    if (up) { /* the signal ends on that rise or a plateau after it */
+        if (np == CURVE_PEAKS_MAX)
+            return 0;
+        w->peak[np++] = a;
+    }
+    for (size_t q = 1; q < np; q++) /* insertion sort: a handful */
+        for (size_t k = q; k > 0 && (y[w->peak[k]] > y[w->peak[k - 1]] ||
+                                     (y[w->peak[k]] == y[w->peak[k - 1]] && w->peak[k] < w->peak[k - 1]));
+             k--) {
+            size_t x = w->peak[k];
+            w->peak[k] = w->peak[k - 1];
+            w->peak[k - 1] = x;
+        }
+    w->np = np;
+    return 1;
+}
+
+/* The clip curve by following the components (durations checked).  *done 0: too many peaks,
+ * nothing written. */
+static cu_status clip_curve_peaks(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                                  double *continuous, double *cumulative, int *done)
+{
+    fr_sweep w = {.t = s->t, .y = s->y, .n = s->n, .T = T_s, .nT = nT};
+    *done = 0;
+    if (!fr_find_peaks(&w))
+        return CU_OK;
+    double *mem = (double *)ws_get(ws, 2 * nT * sizeof(double));
+    if (!mem)
+        return CU_ENOMEM;
+    w.cont = mem;
+    w.cum = mem + nT;
+    while (w.kc < nT) {
+        if (w.nc == 1)
+            fr_run_one(&w);
+        if (w.kc == nT || !fr_visit(&w))
+            break;
+    }
+    const double dur = s->t[s->n - 1] - s->t[0];
+    for (size_t k = 0; k < nT; k++) {
+        if (continuous)
+            continuous[k] = T_s[k] > dur || k >= w.kc ? NAN : w.cont[k];
+        if (cumulative)
+            cumulative[k] = T_s[k] > dur || k >= w.ku ? NAN : w.cum[k];
+    }
+    *done = 1;
+    return CU_OK;
+}
+
+/* The clip curve of a signal already checked (signal_ok). */
+static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                                 double *continuous, double *cumulative)
+{
+    if (nT == 0)
+        return CU_OK;
+    if (!T_s)
+        return CU_EINPUT;
+    for (size_t k = 0; k < nT; k++)
+        if (!isfinite(T_s[k]) || T_s[k] < 0 || (k > 0 && T_s[k] < T_s[k - 1]))
+            return CU_EINPUT;
+    if (!continuous && !cumulative)
+        return CU_OK;
+    int done;
+    cu_status st = clip_curve_peaks(ws, s, T_s, nT, continuous, cumulative, &done);
+    if (st != CU_OK || done)
+        return st;
+    return clip_curve_sweep(ws, s, T_s, nT, continuous, cumulative);
 }
 
 cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,

@@ -1,0 +1,185 @@
+/* test_metrics_speed.c -- the clip curve's component sweep (issue 14) against the definitions.
+ *
+ * cu_clip_curve follows the components of {y >= c} outward from the peaks when a signal has at
+ * most 16 of them (metrics.c, clip_curve_peaks) and runs the sweep over every sorted vertex
+ * otherwise.  The first path is what every simulated scene takes; these signals are built to
+ * take it too -- a few humps, plateaus on top, at the valleys and at the ends, levels quantised
+ * so that vertices of different humps tie, uneven steps, the scene's zero tail after a tiny
+ * negative sample -- and signals around the 16-peak limit take both.  Each level is checked
+ * three ways: against the single-duration searches (an exact algorithm of its own, 1e-12), and
+ * against the definitions themselves, evaluated by brute force at the level found: the longest
+ * component of {y >= c} (continuous) or the measure of {y >= c} (cumulative) must reach T just
+ * below the level and fall short of it just above. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "metrics.h"
+#include "tst.h"
+
+typedef struct {
+    double *t, *y;
+    size_t n;
+} psig;
+
+static double prand(unsigned long long *st)
+{
+    *st = *st * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (double)(*st >> 11) / 9007199254740992.0;
+}
+
+/* The longest interval of {y >= c} (longest = 0) or the measure of {y >= c}, exact for the
+ * piecewise-linear signal: each segment's part at or above c, summed over a run of segments that
+ * touch (the run breaks where y < c at a vertex). */
+static double level_set(const psig *s, double c, int longest)
+{
+    double best = 0.0, run = 0.0, total = 0.0;
+    for (size_t k = 0; k + 1 < s->n; k++) {
+        double a = s->y[k], b = s->y[k + 1], dt = s->t[k + 1] - s->t[k], part;
+        if (a >= c && b >= c)
+            part = dt;
+        else if (a < c && b < c)
+            part = 0.0;
+        else
+            part = dt * (fmax(a, b) - c) / fabs(b - a);
+        total += part;
+        if (a < c) /* the run through vertex k ended there */
+            run = 0.0;
+        run += part;
+        if (run > best)
+            best = run;
+        if (b < c && a >= c) /* ends inside this segment */
+            run = 0.0;
+    }
+    return longest ? best : total;
+}
+
+/* A signal of `humps` bumps of random heights and widths, levels rounded to a grid of step q
+ * (0: not rounded), with a plateau of random length at the top of some humps, starting and
+ * ending either on a plateau or on a slope, and now and then the scene's ending: a tiny
+ * negative sample, then zeros. */
+static psig few_humps(unsigned long long *st, int humps, double q)
+{
+    size_t n = 300 + (size_t)(prand(st) * 1500);
+    psig s = {malloc(n * sizeof(double)), malloc(n * sizeof(double)), n};
+    double h[8], c[8], w[8];
+    for (int k = 0; k < humps; k++) {
+        h[k] = 5.0 + 60.0 * prand(st);
+        c[k] = (k + 0.5) / humps + 0.1 * (prand(st) - 0.5) / humps;
+        w[k] = (0.15 + 0.3 * prand(st)) / humps;
+    }
+    double base = prand(st) < 0.3 ? 3.0 : 0.0, cap = prand(st) < 0.5 ? 0.9 : 2.0, tt = 0.0;
+    int zero_tail = prand(st) < 0.3;
+    for (size_t i = 0; i < n; i++) {
+        s.t[i] = tt;
+        tt += 2e-5 * (0.2 + prand(st)) * (prand(st) < 0.02 ? 40.0 : 1.0);
+        double x = (double)i / (double)(n - 1), y = base;
+        for (int k = 0; k < humps; k++) {
+            double u = (x - c[k]) / w[k];
+            y += h[k] * exp(-u * u);
+        }
+        double top = cap * 60.0; /* clipped: a plateau on the highest humps */
+        y = y > top ? top : y;
+        if (q > 0)
+            y = q * floor(y / q + 0.5);
+        s.y[i] = y;
+    }
+    if (zero_tail && n > 10) {
+        s.y[n - 3] = -5e-13;
+        s.y[n - 2] = 0.0;
+        s.y[n - 1] = 0.0;
+        s.t[n - 1] = s.t[n - 2] + 0.15 * (s.t[n - 2] - s.t[0]);
+    }
+    return s;
+}
+
+/* Local-maximum plateaus of the signal (the count the curve's path depends on). */
+static int count_peaks(const psig *s)
+{
+    int np = 0, up = 1;
+    for (size_t i = 1; i < s->n; i++) {
+        if (s->y[i] > s->y[i - 1])
+            up = 1;
+        else if (s->y[i] < s->y[i - 1]) {
+            np += up;
+            up = 0;
+        }
+    }
+    return np + up;
+}
+
+/* The curve of s against the single-duration searches and the brute-force definitions. */
+static void check_curve(const psig *s)
+{
+    cu_signal v = {s->t, s->y, s->n};
+    double D = s->t[s->n - 1] - s->t[0], scale = 0.0, T[24], cc[24], cu[24];
+    for (size_t i = 0; i < s->n; i++)
+        scale = fmax(scale, fabs(s->y[i]));
+    scale += 1.0;
+    T[0] = 0.0;
+    for (int k = 1; k < 22; k++)
+        T[k] = D * pow((double)k / 22.0, 1.5);
+    T[22] = T[21]; /* a repeated duration */
+    T[23] = D;     /* the whole record exactly */
+    CHECK_INT(cu_clip_curve(&v, T, 24, cc, cu), CU_OK);
+    const double h = 1e-9 * scale;
+    for (int k = 0; k < 24; k++) {
+        double c, u;
+        CHECK_INT(cu_metric_clip_continuous(&v, T[k], &c, NULL), CU_OK);
+        CHECK_INT(cu_metric_clip_cumulative(&v, T[k], &u), CU_OK);
+        CHECK_NEAR(cc[k], c, 1e-12 * scale);
+        CHECK_NEAR(cu[k], u, 1e-12 * scale);
+        /* the definitions: reached just below the level, not just above it */
+        const double tol = 1e-9 * D;
+        CHECK(level_set(s, cc[k] - h, 1) >= T[k] - tol);
+        CHECK(level_set(s, cc[k] + h, 1) < T[k] + tol || T[k] == 0.0);
+        CHECK(level_set(s, cu[k] - h, 0) >= T[k] - tol);
+        CHECK(level_set(s, cu[k] + h, 0) < T[k] + tol || T[k] == 0.0);
+        CHECK(cu[k] >= cc[k] - 1e-12 * scale); /* cumulative >= continuous */
+    }
+    /* longer than the record: no level */
+    double Tl[2] = {0.5 * D, D * (1.0 + 1e-6)}, cl[2], ul[2];
+    CHECK_INT(cu_clip_curve(&v, Tl, 2, cl, ul), CU_OK);
+    CHECK(isnan(cl[1]) && isnan(ul[1]) && !isnan(cl[0]) && !isnan(ul[0]));
+}
+
+TEST(clip_curve_of_few_humps_matches_the_definitions)
+{
+    unsigned long long st = 1414;
+    const double grid[4] = {0.0, 0.5, 2.0, 7.0};
+    int fast = 0;
+    for (int rep = 0; rep < 160; rep++) {
+        psig s = few_humps(&st, 1 + rep % 6, grid[(rep / 6) % 4]);
+        fast += count_peaks(&s) <= 16;
+        check_curve(&s);
+        free(s.t);
+        free(s.y);
+    }
+    CHECK(fast > 120); /* most of them take the component sweep */
+}
+
+TEST(clip_curve_around_the_peak_limit)
+{
+    /* a square-ish wave of k teeth with equal tops and valleys (ties across teeth): 15 to 18
+     * peaks, the two paths on either side of the limit, and a long flat record */
+    unsigned long long st = 77;
+    for (int teeth = 14; teeth <= 18; teeth++) {
+        size_t n = 40 * (size_t)teeth + 3;
+        psig s = {malloc(n * sizeof(double)), malloc(n * sizeof(double)), n};
+        double tt = 0.0;
+        for (size_t i = 0; i < n; i++) {
+            s.t[i] = tt;
+            tt += 1e-5 * (0.5 + prand(&st));
+            size_t ph = i % 40;
+            s.y[i] = ph < 10 ? 2.0 * (double)ph : ph < 20 ? 20.0 : ph < 30 ? 20.0 - 2.0 * (double)(ph - 20) : 0.0;
+            if (teeth % 2 && (i / 40) % 3 == 1)
+                s.y[i] *= 0.5; /* lower teeth on some */
+        }
+        CHECK(count_peaks(&s) >= teeth);
+        check_curve(&s);
+        for (size_t i = 0; i < n; i++)
+            s.y[i] = 4.0; /* constant: one plateau, every duration at that level */
+        check_curve(&s);
+        free(s.t);
+        free(s.y);
+    }
+}
