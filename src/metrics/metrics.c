@@ -131,6 +131,7 @@ static size_t peak_index(const double *y, size_t n, size_t im)
 struct cu_metrics_ws {
     unsigned char *buf;
     size_t cap;
+    int lent; /* buf is the caller's (cu_metrics_ws_lend): never freed here */
 };
 
 cu_metrics_ws *cu_metrics_ws_alloc(void)
@@ -138,10 +139,30 @@ cu_metrics_ws *cu_metrics_ws_alloc(void)
     return calloc(1, sizeof(cu_metrics_ws));
 }
 
+cu_metrics_ws *cu_metrics_ws_lend(void *buf, size_t cap)
+{
+    cu_metrics_ws *ws = calloc(1, sizeof(cu_metrics_ws));
+    if (ws && buf) {
+        ws->buf = buf;
+        ws->cap = cap;
+        ws->lent = 1;
+    }
+    return ws;
+}
+
+/* The buffer's memory, where the workspace owns it. */
+static void ws_release(cu_metrics_ws *ws)
+{
+    if (!ws->lent)
+        free(ws->buf);
+    ws->buf = NULL;
+    ws->cap = 0;
+}
+
 void cu_metrics_ws_free(cu_metrics_ws *ws)
 {
     if (ws) {
-        free(ws->buf);
+        ws_release(ws);
         free(ws);
     }
 }
@@ -160,9 +181,10 @@ static unsigned char *ws_get(cu_metrics_ws *ws, size_t bytes)
         unsigned char *p = malloc(cap);
         if (!p)
             return NULL;
-        free(ws->buf);
+        ws_release(ws);
         ws->buf = p;
         ws->cap = cap;
+        ws->lent = 0;
     }
     return ws->buf;
 }
@@ -187,9 +209,9 @@ double cu_metric_peak(const cu_signal *s, double *t_at)
 
 cu_status cu_metric_clip_continuous(const cu_signal *s, double T_s, double *level, double *t_start)
 {
-    cu_metrics_ws ws = {NULL, 0};
+    cu_metrics_ws ws = {NULL, 0, 0};
     cu_status st = cu_metric_clip_continuous_ws(&ws, s, T_s, level, t_start);
-    free(ws.buf);
+    ws_release(&ws);
     return st;
 }
 
@@ -407,9 +429,9 @@ static double seg_pivot(const double *y, size_t k, double c_lo, double c_hi)
 
 cu_status cu_metric_clip_cumulative(const cu_signal *s, double T_s, double *level)
 {
-    cu_metrics_ws ws = {NULL, 0};
+    cu_metrics_ws ws = {NULL, 0, 0};
     cu_status st = cu_metric_clip_cumulative_ws(&ws, s, T_s, level);
-    free(ws.buf);
+    ws_release(&ws);
     return st;
 }
 
@@ -692,9 +714,9 @@ static size_t count_le_from(const double *T, size_t nT, double x, size_t k)
 cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double *continuous,
                         double *cumulative)
 {
-    cu_metrics_ws ws = {NULL, 0};
+    cu_metrics_ws ws = {NULL, 0, 0};
     cu_status st = cu_clip_curve_ws(&ws, s, T_s, nT, continuous, cumulative);
-    free(ws.buf);
+    ws_release(&ws);
     return st;
 }
 
@@ -1265,9 +1287,9 @@ static double seg_pos_area(const double *t, const double *y, size_t k)
 
 cu_status cu_metric_hic(const cu_signal *s, double W_s, double *hic, double *t1, double *t2)
 {
-    cu_metrics_ws ws = {NULL, 0};
+    cu_metrics_ws ws = {NULL, 0, 0};
     cu_status st = cu_metric_hic_ws(&ws, s, W_s, hic, t1, t2);
-    free(ws.buf);
+    ws_release(&ws);
     return st;
 }
 
@@ -1402,6 +1424,14 @@ typedef struct {
     size_t ip;  /* the peak sample (the first of equal ones), where the search's seeds are centred */
 } hic_prefix;
 
+/* Bytes of scratch hic_prefix_build carves for a signal of n samples. */
+static size_t hic_scratch(size_t n)
+{
+    const size_t nblk = (n + HIC_BLOCK - 1) / HIC_BLOCK, nsub = (n + HIC_SUB - 1) / HIC_SUB;
+    return 2 * ws_round(n * sizeof(double)) + ws_round(nsub * sizeof(double)) + ws_round(nblk * sizeof(hic_blk)) +
+           2 * ws_round(nblk * sizeof(size_t));
+}
+
 static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_prefix *h)
 {
     const double *t = s->t, *y = s->y;
@@ -1411,7 +1441,7 @@ static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_pre
     const size_t nsub = (n + HIC_SUB - 1) / HIC_SUB;
     size_t szd = ws_round(n * sizeof(double)), szs = ws_round(nsub * sizeof(double));
     size_t szb = ws_round(nblk * sizeof(hic_blk));
-    unsigned char *mem = ws_get(ws, 2 * szd + szs + szb + 2 * ws_round(nblk * sizeof(size_t)));
+    unsigned char *mem = ws_get(ws, hic_scratch(n));
     if (!mem)
         return CU_ENOMEM;
     double *C = (double *)mem;                  /* integral of y from t_0 to t_i */
@@ -1612,6 +1642,16 @@ cu_status cu_metric_hic_pair_ws(cu_metrics_ws *ws, const cu_signal *s, double W1
 /* --------------------------------------------------------------------------------------------
  * Every figure of one trace at once
  */
+
+size_t cu_metric_impact_scratch(size_t n, size_t curve_nT, int hic)
+{
+    size_t b = n * sizeof(size_t); /* the continuous clip's deque, the cumulative clip's list */
+    size_t bc = ws_round(2 * curve_nT * sizeof(double)); /* the curve's component sweep */
+    b = b > bc ? b : bc;
+    if (hic && hic_scratch(n) > b)
+        b = hic_scratch(n);
+    return b;
+}
 
 cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_impact_req *q, cu_impact_figs *f,
                               double *curve_cont, double *curve_cum)

@@ -48,6 +48,10 @@ cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double
 typedef struct cu_metrics_ws cu_metrics_ws;
 cu_metrics_ws *cu_metrics_ws_alloc(void); /* NULL when out of memory */
 void cu_metrics_ws_free(cu_metrics_ws *ws);  /* NULL is allowed */
+/* A workspace over the caller's memory buf (cap bytes, aligned for doubles), which stays the
+ * caller's: a call that needs more allocates a buffer of the workspace's own.  Lets a caller put
+ * the scratch into one block with memory of its own (cu_simulate: with the samples). */
+cu_metrics_ws *cu_metrics_ws_lend(void *buf, size_t cap);
 cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
                                        double *level, double *t_start);
 cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
@@ -80,6 +84,12 @@ typedef struct {
     double hic[2][3];          /* {HIC, t1, t2} per window limit; NaN when not asked for */
     int curve_ok;              /* 1: curve_cont / curve_cum hold the clip curve */
 } cu_impact_figs;
+
+/* Scratch bytes cu_metric_impact_ws needs at most for a signal of n samples, a clip curve of up to
+ * curve_nT durations and (hic != 0) HIC: a workspace this large is not grown by it -- except by
+ * the clip curve of a signal with more than 16 peaks, whose general sweep needs ~100 bytes a
+ * sample (measured data; a simulated pulse has a few). */
+size_t cu_metric_impact_scratch(size_t n, size_t curve_nT, int hic);
 
 /* CU_EINPUT (every figure NaN) when the signal is not a valid one; CU_ENOMEM. */
 cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_impact_req *q, cu_impact_figs *f,

@@ -35,11 +35,19 @@ void cu_series_free(cu_series *s)
 }
 
 /* full: every series of CU_SIM_SERIES; want_x: the penetration too without the others (the
- * tip-over check reads t, F and x only). */
-static int series_alloc(cu_series *s, size_t n, int n_ch, int full, int want_x)
+ * tip-over check reads t, F and x only).  block: the series of a run nobody keeps (run_block),
+ * carved out of it -- the plate's force is the contact force's array itself. */
+static int series_alloc(cu_series *s, size_t n, int n_ch, int full, int want_x, double *block)
 {
     memset(s, 0, sizeof *s);
     s->n_ch = n_ch;
+    if (block) {
+        s->t_s = block;
+        s->force_N = s->ground_force_N = block + n;
+        s->accel_g = block + 2 * n;
+        s->x_m = want_x ? block + 3 * n : NULL;
+        return 0;
+    }
     s->t_s = malloc(n * sizeof(double));
     s->force_N = malloc(n * sizeof(double));
     s->accel_g = malloc(n * sizeof(double));
@@ -105,9 +113,9 @@ static void sample(const cu_model *m, cu_series *s, size_t j, double t, const do
         s->energy_J[i][j] = parts[i];
 }
 
-/* Dense resampling: every accepted step cut into pieces no longer than dt. */
-static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int full, int want_x, int tail,
-                          cu_series *s, double *peak_p, cu_error *err)
+/* Samples of the dense resampling (every accepted step cut into pieces no longer than dt, and
+ * the free-flight tail's two) and the most pieces of one step. */
+static size_t resample_count(const cu_traj *tr, double dt, int tail, size_t *qmax_out)
 {
     size_t n = 1, qmax = 1;
     for (size_t k = 0; k + 1 < tr->n; k++) {
@@ -116,15 +124,25 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
         n += q;
         qmax = q > qmax ? q : qmax;
     }
-    if (tail)
-        n += 2;
+    if (qmax_out)
+        *qmax_out = qmax;
+    return tail ? n + 2 : n;
+}
+
+/* Dense resampling: every accepted step cut into pieces no longer than dt.  block: the series'
+ * memory (series_alloc), NULL: arrays of their own. */
+static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int full, int want_x, int tail,
+                          double *block, cu_series *s, double *peak_p, cu_error *err)
+{
+    size_t qmax;
+    const size_t n = resample_count(tr, dt, tail, &qmax);
     /* Without the full series a step is resampled in batches: its interior points interpolated
      * in one call (cu_traj_interp_step_some) into the rows of ys, the step's end state after them,
      * and the forces of all rows in one call (cu_model_force_rows) into Fq -- the same numbers as
      * point by point, with the calls and the table look-ups' waits of 5000 points overlapped. */
     double *ys = full ? NULL : malloc(qmax * ((size_t)tr->dim + 1) * sizeof *ys); /* qmax >= 1 */
     double *Fq = ys ? ys + qmax * (size_t)tr->dim : NULL;
-    if (series_alloc(s, n, m->n_ch, full, want_x) || (!full && !ys)) {
+    if (series_alloc(s, n, m->n_ch, full, want_x, block) || (!full && !ys)) {
         free(ys);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (time series)");
     }
@@ -223,6 +241,25 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
     return CU_OK;
 }
 
+/* A run whose series nobody keeps (no series asked for) holds its samples -- t, F, a, with the
+ * tip-over check x and the check's three results -- and, without a workspace from the caller, the
+ * metrics' scratch in one block.  Several blocks of a scene, each freed at its end, made glibc
+ * return the heap's top to the kernel after every scene and fault the pages in again at the next
+ * (issue 14: 117 page faults, a tenth of a scene): its trim threshold follows the largest block
+ * freed.  NULL when the series is kept (cu_series arrays of their own) or out of memory
+ * (*ws_bytes 0 then).  *ws_mem: where the scratch starts. */
+static double *run_block(size_t n, int tip, int own_ws, void **ws_mem, size_t *ws_bytes)
+{
+    size_t nser = (tip ? 7 : 3) * n; /* t, F, a; x and the three tip-over series */
+    nser += nser % 2;                /* the scratch 16-byte aligned, as malloc's */
+    *ws_bytes = own_ws ? cu_metric_impact_scratch(n, CU_CLIP_CURVE_N, 1) : 0;
+    double *b = malloc(nser * sizeof(double) + *ws_bytes);
+    if (!b)
+        *ws_bytes = 0;
+    *ws_mem = b ? b + nser : NULL;
+    return b;
+}
+
 cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_result *r, cu_series *out_series,
                       cu_error *err)
 {
@@ -246,6 +283,7 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
                                   cu_sim_result *r, cu_series *out_series, cu_error *err)
 {
     cu_metrics_ws *own_ws = NULL;
+    double *block = NULL; /* run_block */
     cu_sim_opts def = {CU_SIM_HIC, 0.0};
     if (!opts)
         opts = &def;
@@ -294,13 +332,26 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
      * those come from the force-only resampling, which gives the full series' numbers to the bit
      * (issue 14: the full observation at every sample was most of an edge scene's resampling) */
     int full = (opts->what & CU_SIM_SERIES) != 0;
-    st = resample(m, &tr, dt, full, tip, r->end == CU_END_SEPARATED, &series, r->peak_pressure_Pa, err);
+    const int tail = r->end == CU_END_SEPARATED;
+    size_t nb = resample_count(&tr, dt, tail, NULL), ws_bytes = 0;
+    void *ws_mem = NULL;
+    if (!out_series && !full && !(block = run_block(nb, tip, !mws, &ws_mem, &ws_bytes))) {
+        st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (time series)");
+        goto done;
+    }
+    st = resample(m, &tr, dt, full, tip, tail, block, &series, r->peak_pressure_Pa, err);
     if (st)
         goto done;
     if (tip) {
-        series.stability_margin = malloc(series.n * sizeof(double));
-        series.tilt_rad = malloc(series.n * sizeof(double));
-        series.tilt_rate_rad_s = malloc(series.n * sizeof(double));
+        if (block) {
+            series.stability_margin = block + 4 * nb;
+            series.tilt_rad = block + 5 * nb;
+            series.tilt_rate_rad_s = block + 6 * nb;
+        } else {
+            series.stability_margin = malloc(series.n * sizeof(double));
+            series.tilt_rad = malloc(series.n * sizeof(double));
+            series.tilt_rate_rad_s = malloc(series.n * sizeof(double));
+        }
         if (!series.stability_margin || !series.tilt_rad || !series.tilt_rate_rad_s) {
             st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (stability margin)");
             goto done;
@@ -315,8 +366,9 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
     }
 
     /* One scratch buffer for every metric: per-call buffers of this size are fresh pages each
-     * time (issue 14: page faults were 8 % of a scene). */
-    if (!mws && !(mws = own_ws = cu_metrics_ws_alloc())) {
+     * time (issue 14: page faults were 8 % of a scene); without the caller's, it is the run
+     * block's (run_block). */
+    if (!mws && !(mws = own_ws = ws_mem ? cu_metrics_ws_lend(ws_mem, ws_bytes) : cu_metrics_ws_alloc())) {
         st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (metrics)");
         goto done;
     }
@@ -389,7 +441,9 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
     }
 done:
     cu_metrics_ws_free(own_ws);
-    if (out_series && st == CU_OK)
+    if (block)
+        free(block); /* the series' arrays, the scratch: nothing in it was handed out */
+    else if (out_series && st == CU_OK)
         *out_series = series;
     else
         cu_series_free(&series);
