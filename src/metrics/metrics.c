@@ -933,7 +933,7 @@ static cu_status clip_curve_sweep(cu_metrics_ws *ws, const cu_signal *s, const d
 #define CURVE_PEAKS_MAX 16 /* more peaks than this: clip_curve_sweep (each visit scans the frontiers) */
 
 /* A component: the vertices L..R, all visited; its ends lie on the segments L-1 and R, and move
- * by gl, gr (that segment's dt/|dy|) per unit the level drops (0 at the signal's ends). */
+ * by gl, gr (that segment's dt/|dy|, seg_gain) per unit the level drops (0 at the signal's ends). */
 typedef struct {
     size_t L, R;
     double gl, gr;
@@ -955,10 +955,14 @@ typedef struct {
     double M_prev;                /* the sum of the components' lengths there */
 } fr_sweep;
 
-/* dt/|dy| of segment k: +inf when it is flat (an end never moves along it: along() below). */
+/* dt/|dy| of segment k; 0 when it is flat.  An end on a flat segment is always at its vertex
+ * (the segment's other vertex, at the same level, is visited next, before the level drops), so
+ * its distance below the vertex is 0 and the 0 stands for no movement -- where +inf would make
+ * inf * 0 a NaN -- and the band it would give a rate to has no width. */
 static inline double seg_gain(const double *t, const double *y, size_t k)
 {
-    return (t[k + 1] - t[k]) / fabs(y[k + 1] - y[k]);
+    double g = (t[k + 1] - t[k]) / fabs(y[k + 1] - y[k]);
+    return g < INFINITY ? g : 0.0;
 }
 
 static inline double gain_left(const double *t, const double *y, size_t L)
@@ -971,15 +975,13 @@ static inline double gain_right(const double *t, const double *y, size_t n, size
     return R + 1 < n ? seg_gain(t, y, R) : 0.0;
 }
 
-/* How far an end has moved along its segment at depth d below its vertex: 0 at d = 0 even on a
- * flat segment, where g d would be inf * 0. */
-static inline double along(double g, double d) { return d > 0 ? g * d : 0.0; }
-
 /* Length of component c at level x, x at or below its end vertices and at or above its
- * frontiers.  At its end vertices' own level the end is that vertex's time exactly. */
+ * frontiers: each end is its vertex's time moved out by gain times the depth below the vertex
+ * (0 at the vertex's own level: then the end is that vertex's time exactly).  No branch: which
+ * end is at its vertex alternates with the flank the sweep steps on. */
 static inline double comp_len(const double *t, const double *y, const fr_comp *c, double x)
 {
-    return (t[c->R] + along(c->gr, y[c->R] - x)) - (t[c->L] - along(c->gl, y[c->L] - x));
+    return (t[c->R] + c->gr * (y[c->R] - x)) - (t[c->L] - c->gl * (y[c->L] - x));
 }
 
 /* The level in [lo, hi] where a length that is len0 at hi and grows at rate g as the level drops
@@ -1107,9 +1109,10 @@ static int fr_visit(fr_sweep *w)
 
 /* The common visits, fast: while the signal's one component is all there is and no peak is due,
  * each visit is a step on the higher of its two flanks.  The step is chosen by selection, not by
- * a branch (the flanks interleave in no pattern a predictor can learn), and the loop stops before
- * a visit on whose way down the next T is reached (fr_visit then makes it) or just after one that
- * reaches it at its own level. */
+ * a branch (the flanks interleave in no pattern a predictor can learn).  Only the length after a
+ * step is computed: a T it reaches is reached on the way down from the last level or, where the
+ * step added a flat segment, at the step's own level -- level_at's clamp tells which, as fr_band
+ * and fr_after would.  The loop stops after that step (or before a step fr_visit must make). */
 static void fr_run_one(fr_sweep *w)
 {
     const double *t = w->t, *y = w->y;
@@ -1117,32 +1120,37 @@ static void fr_run_one(fr_sweep *w)
     const double p_next = w->ip < w->np ? y[w->peak[w->ip]] : -INFINITY;
     const double Tn = w->T[w->kc];
     fr_comp c = w->comp[0];
-    double v = w->v_prev;
+    double v = w->v_prev, len_prev = c.len, rate = c.gl + c.gr;
     for (;;) {
         double yl = c.L > 0 ? y[c.L - 1] : -INFINITY, yr = c.R + 1 < n ? y[c.R + 1] : -INFINITY;
         int left = yl >= yr; /* equal levels: the lower index first */
         double vn = left ? yl : yr;
-        if (!(vn > p_next) || comp_len(t, y, &c, vn) >= Tn)
+        if (!(vn > p_next))
             break;
         /* the new end vertex and the segment beyond it */
         size_t e = left ? c.L - 1 : c.R + 1;
         double g = left ? gain_left(t, y, e) : gain_right(t, y, n, e);
+        len_prev = c.len;
+        rate = c.gl + c.gr;
         c.L = left ? e : c.L;
         c.R = left ? c.R : e;
         c.gl = left ? g : c.gl;
         c.gr = left ? c.gr : g;
         c.len = comp_len(t, y, &c, vn);
-        v = vn;
-        if (c.len >= Tn)
+        if (c.len >= Tn) {
+            double hi = v;
+            for (; w->kc < w->nT && w->T[w->kc] <= c.len; w->kc++)
+                w->cont[w->kc] = level_at(hi, len_prev, rate, w->T[w->kc], vn);
+            for (; w->ku < w->nT && w->T[w->ku] <= c.len; w->ku++)
+                w->cum[w->ku] = level_at(hi, len_prev, rate, w->T[w->ku], vn);
+            v = vn;
             break;
+        }
+        v = vn;
     }
     w->comp[0] = c;
     w->v_prev = v;
     w->M_prev = c.len;
-    for (; w->kc < w->nT && w->T[w->kc] <= c.len; w->kc++)
-        w->cont[w->kc] = v;
-    for (; w->ku < w->nT && w->T[w->ku] <= c.len; w->ku++)
-        w->cum[w->ku] = v;
 }
 
 /* The peaks of y in the sweep's order (decreasing level, equal levels by index) into w; 0 when
@@ -1449,10 +1457,15 @@ static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_pre
     double *Csub = (double *)(mem + 2 * szd);   /* max of C over each sub-block of HIC_SUB samples */
     hic_blk *bk = (hic_blk *)(mem + 2 * szd + szs);
 
+    /* the running sums in registers: reading C[k] and P[k] back made each sample wait for the
+     * store before it (the same operations, so the same numbers) */
+    double c = 0.0, p = 0.0;
     C[0] = P[0] = 0.0;
     for (size_t k = 0; k + 1 < n; k++) {
-        C[k + 1] = C[k] + 0.5 * (t[k + 1] - t[k]) * (y[k] + y[k + 1]);
-        P[k + 1] = P[k] + seg_pos_area(t, y, k);
+        c += 0.5 * (t[k + 1] - t[k]) * (y[k] + y[k + 1]);
+        p += seg_pos_area(t, y, k);
+        C[k + 1] = c;
+        P[k + 1] = p;
     }
     for (size_t q = 0; q < nblk; q++) {
         size_t j = q * HIC_BLOCK, je = j + HIC_BLOCK < n ? j + HIC_BLOCK : n;
@@ -1561,13 +1574,16 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
         size_t i1 = i0 + HIC_BLOCK < n ? i0 + HIC_BLOCK : n; /* anchors i0 .. i1-1 */
         if (t[i0] + W > t[n - 1])
             break;
+        const size_t kprev = kb; /* the segment of an earlier block's reach: at or before t[i0] + W's */
         if (t[i1 - 1] + W <= t[n - 1]) {
             kb = seg_from(t, n, t[i1 - 1] + W, kb);
             double Ub = P[kb + 1] - P[i0];
             if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
                 continue;
         }
-        ks = seg_from(t, n, t[i0] + W, ks);
+        /* walked on from there, not from the last block searched: the blocks skipped in between
+         * were walked over by kb already */
+        ks = seg_from(t, n, t[i0] + W, ks > kprev ? ks : kprev);
         for (size_t i = i0, k = ks; i < i1; i++) {
             double te = t[i] + W;
             if (te > t[n - 1])

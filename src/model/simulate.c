@@ -129,6 +129,18 @@ static size_t resample_count(const cu_traj *tr, double dt, int tail, size_t *qma
     return tail ? n + 2 : n;
 }
 
+/* The larger of m and the largest |a[c+1] - 2 a[c] + a[c-1]| / 8 over c in [c0, c1): the
+ * sampling bound's term.  The running maximum stays in a register (kept in the series, it was
+ * loaded and stored at every sample: a tenth of the resampling's own time). */
+static double max_second_diff(const double *a, size_t c0, size_t c1, double m)
+{
+    for (size_t c = c0; c < c1; c++) {
+        double d = fabs(a[c + 1] - 2.0 * a[c] + a[c - 1]) / 8.0;
+        m = d > m ? d : m;
+    }
+    return m;
+}
+
 /* Dense resampling: every accepted step cut into pieces no longer than dt.  block: the series'
  * memory (series_alloc), NULL: arrays of their own. */
 static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int full, int want_x, int tail,
@@ -176,7 +188,8 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
                     s->t_s[j] = tr->t[k + 1];
                 s->force_N[j] = F;
                 s->accel_g[j] = F * inv_W;
-                s->ground_force_N[j] = F; /* the plate reads the contact force (cu_model_observe) */
+                if (s->ground_force_N != s->force_N) /* the run block's are one array */
+                    s->ground_force_N[j] = F; /* the plate reads the contact force (cu_model_observe) */
                 if (s->x_m) /* the row's x: the interpolant's, as the full branch takes it */
                     s->x_m[j] = ys[(size_t)(i - 1) * tr->dim + m->ix];
             }
@@ -200,14 +213,9 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
             s->interp_bound_accel_g = fmax(s->interp_bound_accel_g, fabs(Fi / W - Ft / W));
             s->interp_bound_force_N = fmax(s->interp_bound_force_N, fabs(Fi - Ft));
         }
-        for (size_t c = first + 1; c + 1 < j; c++) { /* second differences centred inside the step */
-            double da = fabs(s->accel_g[c + 1] - 2.0 * s->accel_g[c] + s->accel_g[c - 1]) / 8.0;
-            double dF = fabs(s->force_N[c + 1] - 2.0 * s->force_N[c] + s->force_N[c - 1]) / 8.0;
-            if (da > s->sampling_bound_accel_g)
-                s->sampling_bound_accel_g = da;
-            if (dF > s->sampling_bound_force_N)
-                s->sampling_bound_force_N = dF;
-        }
+        /* second differences centred inside the step */
+        s->sampling_bound_accel_g = max_second_diff(s->accel_g, first + 1, j - 1, s->sampling_bound_accel_g);
+        s->sampling_bound_force_N = max_second_diff(s->force_N, first + 1, j - 1, s->sampling_bound_force_N);
     }
     if (tail) {
         /* free flight after separation: zero force from just after the end (known: nothing
@@ -417,9 +425,13 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
         /* the force's own first largest sample: where the acceleration ties by a rounding of the
          * division, the force may still tell two samples apart */
         size_t im = 0;
+        double Fm = series.force_N[0]; /* in a register: comparing with force_N[im] made every
+                                        * sample wait for a load at the index just chosen */
         for (size_t i = 1; i < series.n; i++)
-            if (series.force_N[i] > series.force_N[im])
+            if (series.force_N[i] > Fm) {
+                Fm = series.force_N[i];
                 im = i;
+            }
         r->peak_force_N = series.force_N[im];
         r->t_peak_s = series.t_s[im];
         r->peak_accel_g = fg.peak;
