@@ -1490,6 +1490,33 @@ static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_pre
     return CU_OK;
 }
 
+/* A window of length W whose integral of y+ is at most Ub can beat the best: Ub^5 > best^2 W^3,
+ * with a margin far above rounding. */
+static inline int hic_w_may_win(const hic_best *b, double Ub, double W3)
+{
+    return Ub * Ub * Ub * Ub * Ub > b->best2 * W3 * (1.0 - 1e-9);
+}
+
+/* The block holding time x (t[q HIC_BLOCK] <= x, and x before the next block's start or no next
+ * block), walked to from block q at or before it. */
+static size_t blk_from(const double *t, size_t n, double x, size_t q)
+{
+    while ((q + 1) * HIC_BLOCK < n && t[(q + 1) * HIC_BLOCK] <= x)
+        q++;
+    return q;
+}
+
+/* For x in block q: a segment at or before x's (seg_at) and a sample at or after its far end. */
+static inline size_t blk_start(size_t n, size_t q)
+{
+    return q * HIC_BLOCK < n - 1 ? q * HIC_BLOCK : n - 2;
+}
+
+static inline size_t blk_end(size_t n, size_t q)
+{
+    return (q + 1) * HIC_BLOCK < n ? (q + 1) * HIC_BLOCK : n - 1;
+}
+
 /* The largest HIC over windows up to W_s on the prepared signal. */
 static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1, double *t2)
 {
@@ -1564,49 +1591,54 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
 
     /* Windows of length exactly W anchored at a sample (the other end between samples).  The
      * integral of y+ up to the next vertex bounds I: windows that cannot win are not built, and
-     * a block of HIC_BLOCK anchors is skipped at once on the bound of its widest reach.
-     * The segments holding the far ends only move forward from block to block: they are walked to
-     * (seg_from), not searched for (the binary searches, ~1000 a scene, mispredicted at every
-     * level, were a third of the search's time). */
+     * a block of HIC_BLOCK anchors is skipped at once on the bound of its widest reach -- first on
+     * the reach rounded out to whole blocks (P at a block's end), which needs only the block
+     * holding the far end, and so no walk over every sample (issue 14: walking the far ends' segments
+     * sample by sample was a third of the search); the exact bound and the windows then walk
+     * from that block's start.  The coarse bound is the larger (P does not fall), so the same
+     * blocks are searched. */
     const double W3 = W * W * W;
-    size_t kb = 0, ks = 0;
+    size_t qb = 0, qs = 0, kb = 0, ks = 0;
     for (size_t i0 = 0; i0 < n; i0 += HIC_BLOCK) {
         size_t i1 = i0 + HIC_BLOCK < n ? i0 + HIC_BLOCK : n; /* anchors i0 .. i1-1 */
         if (t[i0] + W > t[n - 1])
             break;
-        const size_t kprev = kb; /* the segment of an earlier block's reach: at or before t[i0] + W's */
         if (t[i1 - 1] + W <= t[n - 1]) {
-            kb = seg_from(t, n, t[i1 - 1] + W, kb);
-            double Ub = P[kb + 1] - P[i0];
-            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+            double x = t[i1 - 1] + W;
+            qb = blk_from(t, n, x, qb);
+            if (!hic_w_may_win(&b, P[blk_end(n, qb)] - P[i0], W3))
+                continue;
+            kb = seg_from(t, n, x, kb > blk_start(n, qb) ? kb : blk_start(n, qb));
+            if (!hic_w_may_win(&b, P[kb + 1] - P[i0], W3))
                 continue;
         }
-        /* walked on from there, not from the last block searched: the blocks skipped in between
-         * were walked over by kb already */
-        ks = seg_from(t, n, t[i0] + W, ks > kprev ? ks : kprev);
+        qs = blk_from(t, n, t[i0] + W, qs);
+        ks = seg_from(t, n, t[i0] + W, ks > blk_start(n, qs) ? ks : blk_start(n, qs));
         for (size_t i = i0, k = ks; i < i1; i++) {
             double te = t[i] + W;
             if (te > t[n - 1])
                 break;
             while (k + 2 < n && t[k + 1] <= te)
                 k++;
-            double Ub = P[k + 1] - P[i];
-            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+            if (!hic_w_may_win(&b, P[k + 1] - P[i], W3))
                 continue;
             double ye = seg_value(t, y, k, te);
             hic_offer(&b, C[k] - C[i] + 0.5 * (te - t[k]) * (y[k] + ye), W, t[i], te);
         }
     }
-    size_t kj = 0;
+    size_t qj = 0, kj = 0;
     for (size_t j0 = 0; j0 < n; j0 += HIC_BLOCK) {
         size_t j1 = j0 + HIC_BLOCK < n ? j0 + HIC_BLOCK : n; /* anchors j0 .. j1-1 */
         if (t[j1 - 1] - W < t[0])
             continue;
         size_t k = 0;
         if (t[j0] - W >= t[0]) {
-            k = kj = seg_from(t, n, t[j0] - W, kj);
-            double Ub = P[j1 - 1] - P[k];
-            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+            double x = t[j0] - W;
+            qj = blk_from(t, n, x, qj);
+            if (!hic_w_may_win(&b, P[j1 - 1] - P[blk_start(n, qj)], W3))
+                continue;
+            k = kj = seg_from(t, n, x, kj > blk_start(n, qj) ? kj : blk_start(n, qj));
+            if (!hic_w_may_win(&b, P[j1 - 1] - P[k], W3))
                 continue;
         }
         for (size_t j = j0; j < j1; j++) {
@@ -1615,8 +1647,7 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
                 continue;
             while (k + 2 < n && t[k + 1] <= ts)
                 k++;
-            double Ub = P[j] - P[k];
-            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+            if (!hic_w_may_win(&b, P[j] - P[k], W3))
                 continue;
             double ys = seg_value(t, y, k, ts);
             hic_offer(&b, C[j] - C[k + 1] + 0.5 * (t[k + 1] - ts) * (ys + y[k + 1]), W, ts, t[j]);
