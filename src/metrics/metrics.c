@@ -60,15 +60,24 @@ static int signal_ok(const cu_signal *s)
     /* t strictly increasing (a NaN fails the comparison) between two finite ends is finite
      * everywhere; y - y is 0 exactly for finite y and NaN for an infinity or a NaN. */
     const double *t = s->t, *y = s->y;
-    if (!isfinite(t[0]) || !isfinite(t[s->n - 1]))
+    const size_t n = s->n;
+    if (!isfinite(t[0]) || !isfinite(t[n - 1]))
         return 0;
-    double acc = y[0] - y[0];
-    for (size_t i = 1; i < s->n; i++) {
+    /* two sums of y - y, so that no sample waits for the addition of the one before */
+    double acc0 = y[0] - y[0], acc1 = 0.0;
+    size_t i = 1;
+    for (; i + 1 < n; i += 2) {
+        if (!(t[i] > t[i - 1]) || !(t[i + 1] > t[i]))
+            return 0;
+        acc0 += y[i] - y[i];
+        acc1 += y[i + 1] - y[i + 1];
+    }
+    if (i < n) {
         if (!(t[i] > t[i - 1]))
             return 0;
-        acc += y[i] - y[i];
+        acc0 += y[i] - y[i];
     }
-    return acc == 0.0;
+    return acc0 + acc1 == 0.0;
 }
 
 /* y on segment k (t_k <= x <= t_{k+1}) at time x. */
@@ -1132,11 +1141,14 @@ static void fr_run_one(fr_sweep *w)
         double g = left ? gain_left(t, y, e) : gain_right(t, y, n, e);
         len_prev = c.len;
         rate = c.gl + c.gr;
+        /* comp_len after the step, where the new end is t[e] itself: the other end's position,
+         * from the gain it already had, so that the division above only feeds later steps */
+        double far = left ? t[c.R] + c.gr * (y[c.R] - vn) : t[c.L] - c.gl * (y[c.L] - vn);
+        c.len = left ? far - t[e] : t[e] - far;
         c.L = left ? e : c.L;
         c.R = left ? c.R : e;
         c.gl = left ? g : c.gl;
         c.gr = left ? c.gr : g;
-        c.len = comp_len(t, y, &c, vn);
         if (c.len >= Tn) {
             double hi = v;
             for (; w->kc < w->nT && w->T[w->kc] <= c.len; w->kc++)
@@ -1440,7 +1452,8 @@ static size_t hic_scratch(size_t n)
            2 * ws_round(nblk * sizeof(size_t));
 }
 
-static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_prefix *h)
+/* im: the peak sample when the caller knows it (peak_index), else >= n. */
+static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, size_t im, hic_prefix *h)
 {
     const double *t = s->t, *y = s->y;
     const size_t n = s->n;
@@ -1484,8 +1497,7 @@ static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_pre
             m = C[j] > m ? C[j] : m;
         Csub[q] = m;
     }
-    size_t ip;
-    peak_of(y, n, &ip);
+    size_t ip = peak_index(y, n, im);
     *h = (hic_prefix){t, y, n, nblk, C, P, Csub, bk, (size_t *)(mem + 2 * szd + szs + szb), ip};
     return CU_OK;
 }
@@ -1667,7 +1679,7 @@ cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, do
     if (!signal_ok(s) || !isfinite(W_s) || !(W_s > 0))
         return CU_EINPUT;
     hic_prefix h;
-    if (hic_prefix_build(ws, s, &h) != CU_OK)
+    if (hic_prefix_build(ws, s, SIZE_MAX, &h) != CU_OK)
         return CU_ENOMEM;
     hic_search(&h, W_s, hic, t1, t2);
     return CU_OK;
@@ -1679,7 +1691,7 @@ cu_status cu_metric_hic_pair_ws(cu_metrics_ws *ws, const cu_signal *s, double W1
     if (!signal_ok(s) || !isfinite(W1_s) || !(W1_s > 0) || !isfinite(W2_s) || !(W2_s > 0))
         return CU_EINPUT;
     hic_prefix h;
-    if (hic_prefix_build(ws, s, &h) != CU_OK)
+    if (hic_prefix_build(ws, s, SIZE_MAX, &h) != CU_OK)
         return CU_ENOMEM;
     hic_search(&h, W1_s, &r1[0], &r1[1], &r1[2]);
     hic_search(&h, W2_s, &r2[0], &r2[1], &r2[2]);
@@ -1743,7 +1755,7 @@ cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_im
     }
     if (q->hic_W_s[0] > 0 && q->hic_W_s[1] > 0 && isfinite(q->hic_W_s[0]) && isfinite(q->hic_W_s[1])) {
         hic_prefix h;
-        if (hic_prefix_build(ws, s, &h) != CU_OK)
+        if (hic_prefix_build(ws, s, f->i_peak, &h) != CU_OK)
             return CU_ENOMEM;
         for (int w = 0; w < 2; w++)
             hic_search(&h, q->hic_W_s[w], &f->hic[w][0], &f->hic[w][1], &f->hic[w][2]);

@@ -130,15 +130,24 @@ static size_t resample_count(const cu_traj *tr, double dt, int tail, size_t *qma
 }
 
 /* The larger of m and the largest |a[c+1] - 2 a[c] + a[c-1]| / 8 over c in [c0, c1): the
- * sampling bound's term.  The running maximum stays in a register (kept in the series, it was
- * loaded and stored at every sample: a tenth of the resampling's own time). */
+ * sampling bound's term.  The running maximum stays in registers, two of them (kept in the
+ * series, it was loaded and stored at every sample; one register made every sample wait for the
+ * comparison before it); the maximum is exact, so the same number. */
 static double max_second_diff(const double *a, size_t c0, size_t c1, double m)
 {
-    for (size_t c = c0; c < c1; c++) {
-        double d = fabs(a[c + 1] - 2.0 * a[c] + a[c - 1]) / 8.0;
-        m = d > m ? d : m;
+    double m1 = m;
+    size_t c = c0;
+    for (; c + 1 < c1; c += 2) {
+        double d0 = fabs(a[c + 1] - 2.0 * a[c] + a[c - 1]) / 8.0;
+        double d1 = fabs(a[c + 2] - 2.0 * a[c + 1] + a[c]) / 8.0;
+        m = d0 > m ? d0 : m;
+        m1 = d1 > m1 ? d1 : m1;
     }
-    return m;
+    if (c < c1) {
+        double d0 = fabs(a[c + 1] - 2.0 * a[c] + a[c - 1]) / 8.0;
+        m = d0 > m ? d0 : m;
+    }
+    return m1 > m ? m1 : m;
 }
 
 /* Dense resampling: every accepted step cut into pieces no longer than dt.  block: the series'
