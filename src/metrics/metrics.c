@@ -63,21 +63,24 @@ static int signal_ok(const cu_signal *s)
     const size_t n = s->n;
     if (!isfinite(t[0]) || !isfinite(t[n - 1]))
         return 0;
-    /* two sums of y - y, so that no sample waits for the addition of the one before */
-    double acc0 = y[0] - y[0], acc1 = 0.0;
+    /* four sums of y - y and the order test as a flag, without an exit in the loop: no sample
+     * waits for the addition or the branch of the one before (this check was a tenth of the
+     * metrics' time) */
+    double a0 = y[0] - y[0], a1 = 0.0, a2 = 0.0, a3 = 0.0;
+    int ok = 1;
     size_t i = 1;
-    for (; i + 1 < n; i += 2) {
-        if (!(t[i] > t[i - 1]) || !(t[i + 1] > t[i]))
-            return 0;
-        acc0 += y[i] - y[i];
-        acc1 += y[i + 1] - y[i + 1];
+    for (; i + 3 < n; i += 4) {
+        ok &= (t[i] > t[i - 1]) & (t[i + 1] > t[i]) & (t[i + 2] > t[i + 1]) & (t[i + 3] > t[i + 2]);
+        a0 += y[i] - y[i];
+        a1 += y[i + 1] - y[i + 1];
+        a2 += y[i + 2] - y[i + 2];
+        a3 += y[i + 3] - y[i + 3];
     }
-    if (i < n) {
-        if (!(t[i] > t[i - 1]))
-            return 0;
-        acc0 += y[i] - y[i];
+    for (; i < n; i++) {
+        ok &= t[i] > t[i - 1];
+        a0 += y[i] - y[i];
     }
-    return acc0 + acc1 == 0.0;
+    return ok && (a0 + a1) + (a2 + a3) == 0.0;
 }
 
 /* y on segment k (t_k <= x <= t_{k+1}) at time x. */
@@ -108,21 +111,31 @@ static size_t seg_from(const double *t, size_t n, double x, size_t k)
     return k;
 }
 
-/* The first largest sample.  The running maximum is kept in a register: comparing with y[im]
- * made every sample wait for the load at the index the sample before may have changed (issue 14:
- * this scan was a third of the cumulative clip's time in adapt). */
+/* The first largest sample of a valid signal (signal_ok).  The largest value first, by four
+ * running maxima in registers (one made every sample wait for the comparison before it; a
+ * maximum held as y[im] waited for the load at the index just chosen -- issue 14), then the first
+ * sample holding it; y[im] is returned, so a -0 found first stays -0. */
 static double peak_of(const double *y, size_t n, size_t *at)
 {
+    double m0 = y[0], m1 = y[0], m2 = y[0], m3 = y[0];
+    size_t i = 1;
+    for (; i + 3 < n; i += 4) {
+        m0 = y[i] > m0 ? y[i] : m0;
+        m1 = y[i + 1] > m1 ? y[i + 1] : m1;
+        m2 = y[i + 2] > m2 ? y[i + 2] : m2;
+        m3 = y[i + 3] > m3 ? y[i + 3] : m3;
+    }
+    for (; i < n; i++)
+        m0 = y[i] > m0 ? y[i] : m0;
+    m0 = m1 > m0 ? m1 : m0;
+    m2 = m3 > m2 ? m3 : m2;
+    const double best = m2 > m0 ? m2 : m0;
     size_t im = 0;
-    double best = y[0];
-    for (size_t i = 1; i < n; i++)
-        if (y[i] > best) {
-            best = y[i];
-            im = i;
-        }
+    while (im + 1 < n && !(y[im] == best))
+        im++;
     if (at)
         *at = im;
-    return best;
+    return y[im];
 }
 
 /* The peak's index: the caller's (im < n, from peak_of on the same signal) or scanned here. */
@@ -1366,30 +1379,37 @@ static void hic_scan_pair(hic_best *b, const double *t, const double *C, const d
     }
 }
 
-/* Upper bound of HIC^2 over the windows from block S to block E (S <= E): with U the largest
+/* Upper bounds of HIC^2 over the windows from block S to block E (S <= E): with U the largest
  * rise of C from S to E, ymax the largest y from S's start to E's end, d_lo and d_hi the
  * shortest and longest admissible window, HIC = I mean^1.5 <= U ymax^1.5, HIC <= d_hi ymax^2.5
- * and HIC = I^2.5 / d^1.5 <= U^2.5 / d_lo^1.5.  0 when no window there can count. */
-static double hic_pair_bound2(const hic_blk *bk, const double *t, size_t n, double W, size_t S, size_t E,
-                              double ymax)
+ * and HIC = I^2.5 / d^1.5 <= U^2.5 / d_lo^1.5.  1 when each of the three bounds beats best2 (the
+ * square of the best HIC so far): a window of the pair may win. */
+static int hic_pair_may_win(const hic_blk *bk, const double *t, size_t n, double W, size_t S, size_t E,
+                            double ymax, double best2)
 {
     double U = bk[E].cmax - bk[S].cmin;
     if (!(U > 0) || !(ymax > 0))
-        return 0.0;
+        return 0;
+    /* each bound tested on its own, the division last: the pair fails as soon as one does (the
+     * same decision as their minimum's, the margin's product being monotone; most pairs fail on
+     * b2, and the division of every pair was most of the pair loop's time) */
+    double y3 = ymax * ymax * ymax;
+    double b2 = U * U * y3;
+    if (!(b2 * (1.0 + 1e-9) > best2)) /* a margin far above rounding: no window skipped by an ulp */
+        return 0;
     size_t s0 = S * HIC_BLOCK, e1 = (E + 1) * HIC_BLOCK < n ? (E + 1) * HIC_BLOCK - 1 : n - 1;
     double d_hi = t[e1] - t[s0];
     d_hi = d_hi < W ? d_hi : W;
-    double y3 = ymax * ymax * ymax;
-    double b2 = U * U * y3;
     double b3 = d_hi * d_hi * y3 * ymax * ymax;
-    double bd = b2 < b3 ? b2 : b3;
+    if (!(b3 * (1.0 + 1e-9) > best2))
+        return 0;
     if (E > S) {
         double d_lo = t[E * HIC_BLOCK] - t[(S + 1) * HIC_BLOCK - 1];
         double b1 = U * U * U * U * U / (d_lo * d_lo * d_lo);
-        bd = b1 < bd ? b1 : bd;
+        if (!(b1 * (1.0 + 1e-9) > best2))
+            return 0;
     }
-    /* a margin far above rounding, so that no window is skipped by an ulp */
-    return bd * (1.0 + 1e-9);
+    return 1;
 }
 
 /* A sharper test of the block pair (S, E), E >= S + 2, for the pairs the bound above lets
@@ -1452,6 +1472,41 @@ static size_t hic_scratch(size_t n)
            2 * ws_round(nblk * sizeof(size_t));
 }
 
+/* The running integrals C and P, the largest C of every sub-block and the block summaries, in
+ * one pass: the sums stay in registers (reading C[k] back made each sample wait for the store
+ * before it), and the minima and maxima, separate passes over C before, run beside the sums'
+ * additions, which they do not wait for.  The same operations on the same values, so the same
+ * numbers. */
+static void hic_prefix_fill(const double *t, const double *y, size_t n, double *C, double *P, double *Csub,
+                            hic_blk *bk)
+{
+    double c = 0.0, p = 0.0;
+    for (size_t q = 0; q * HIC_BLOCK < n; q++) {
+        const size_t j0 = q * HIC_BLOCK, je = j0 + HIC_BLOCK < n ? j0 + HIC_BLOCK : n;
+        hic_blk b = {INFINITY, -INFINITY, -INFINITY};
+        for (size_t u = j0; u < je; u += HIC_SUB) { /* HIC_SUB divides HIC_BLOCK */
+            const size_t ue = u + HIC_SUB < je ? u + HIC_SUB : je;
+            double m = -INFINITY;
+            for (size_t j = u; j < ue; j++) {
+                if (j > 0) {
+                    /* seg_pos_area's value where both ends are >= 0 is this very product */
+                    double ya = y[j - 1], yb = y[j], inc = 0.5 * (t[j] - t[j - 1]) * (ya + yb);
+                    c += inc;
+                    p += ya >= 0 && yb >= 0 ? inc : seg_pos_area(t, y, j - 1);
+                }
+                C[j] = c;
+                P[j] = p;
+                m = c > m ? c : m;
+                b.cmin = c < b.cmin ? c : b.cmin;
+                b.ymax = y[j] > b.ymax ? y[j] : b.ymax;
+            }
+            Csub[u / HIC_SUB] = m;
+            b.cmax = m > b.cmax ? m : b.cmax; /* the block's largest C: its sub-blocks' largest */
+        }
+        bk[q] = b;
+    }
+}
+
 /* im: the peak sample when the caller knows it (peak_index), else >= n. */
 static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, size_t im, hic_prefix *h)
 {
@@ -1470,33 +1525,7 @@ static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, size_t 
     double *Csub = (double *)(mem + 2 * szd);   /* max of C over each sub-block of HIC_SUB samples */
     hic_blk *bk = (hic_blk *)(mem + 2 * szd + szs);
 
-    /* the running sums in registers: reading C[k] and P[k] back made each sample wait for the
-     * store before it (the same operations, so the same numbers) */
-    double c = 0.0, p = 0.0;
-    C[0] = P[0] = 0.0;
-    for (size_t k = 0; k + 1 < n; k++) {
-        c += 0.5 * (t[k + 1] - t[k]) * (y[k] + y[k + 1]);
-        p += seg_pos_area(t, y, k);
-        C[k + 1] = c;
-        P[k + 1] = p;
-    }
-    for (size_t q = 0; q < nblk; q++) {
-        size_t j = q * HIC_BLOCK, je = j + HIC_BLOCK < n ? j + HIC_BLOCK : n;
-        hic_blk b = {C[j], C[j], y[j]};
-        for (j++; j < je; j++) {
-            b.cmin = C[j] < b.cmin ? C[j] : b.cmin;
-            b.cmax = C[j] > b.cmax ? C[j] : b.cmax;
-            b.ymax = y[j] > b.ymax ? y[j] : b.ymax;
-        }
-        bk[q] = b;
-    }
-    for (size_t q = 0; q < nsub; q++) {
-        size_t j = q * HIC_SUB, je = j + HIC_SUB < n ? j + HIC_SUB : n;
-        double m = C[j];
-        for (j++; j < je; j++)
-            m = C[j] > m ? C[j] : m;
-        Csub[q] = m;
-    }
+    hic_prefix_fill(t, y, n, C, P, Csub, bk);
     size_t ip = peak_index(y, n, im);
     *h = (hic_prefix){t, y, n, nblk, C, P, Csub, bk, (size_t *)(mem + 2 * szd + szs + szb), ip};
     return CU_OK;
@@ -1591,11 +1620,18 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
         double Ur = cmax - bk[S].cmin;
         if (!(Ur > 0) || !(yrow > 0) || Ur * Ur * yrow * yrow * yrow * (1.0 + 1e-9) <= b.best2)
             continue;
+        /* A pair whose rise of C is at most Umin fails the pair bound's b2 test even with the
+         * row's largest y: it is skipped on one comparison (issue 14: nine pairs in ten failed
+         * there, after the whole bound).  Umin is lowered by far more than rounding, and best2 only
+         * grows, so only pairs that the bound would skip are. */
+        double Umin = sqrt(b.best2 / (yrow * yrow * yrow * (1.0 + 1e-9))) * (1.0 - 1e-12);
         double ymax = bk[S].ymax;
         for (size_t E = S; E < Eend; E++) {
             ymax = bk[E].ymax > ymax ? bk[E].ymax : ymax;
+            if (bk[E].cmax - bk[S].cmin <= Umin)
+                continue;
             hic_line ln;
-            if (hic_pair_bound2(bk, t, n, W, S, E, ymax) > b.best2 &&
+            if (hic_pair_may_win(bk, t, n, W, S, E, ymax, b.best2) &&
                 !hic_pair_cannot_win(bk, t, C, n, W, S, E, b.best2, &ln))
                 hic_scan_pair(&b, t, C, Csub, n, W, S, E, &ln);
         }
@@ -1634,6 +1670,12 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
                 k++;
             if (!hic_w_may_win(&b, P[k + 1] - P[i], W3))
                 continue;
+            /* the window's integral with the far end's value bounded by the segment's larger end:
+             * a window it cannot win for is not built (the division of seg_value and the offer
+             * were most of these loops' time) */
+            double ymx = y[k] > y[k + 1] ? y[k] : y[k + 1];
+            if (b.best2 > 0 && !hic_w_may_win(&b, C[k] - C[i] + 0.5 * (te - t[k]) * (y[k] + ymx), W3))
+                continue;
             double ye = seg_value(t, y, k, te);
             hic_offer(&b, C[k] - C[i] + 0.5 * (te - t[k]) * (y[k] + ye), W, t[i], te);
         }
@@ -1660,6 +1702,9 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
             while (k + 2 < n && t[k + 1] <= ts)
                 k++;
             if (!hic_w_may_win(&b, P[j] - P[k], W3))
+                continue;
+            double ymx = y[k] > y[k + 1] ? y[k] : y[k + 1]; /* as above */
+            if (b.best2 > 0 && !hic_w_may_win(&b, C[j] - C[k + 1] + 0.5 * (t[k + 1] - ts) * (ymx + y[k + 1]), W3))
                 continue;
             double ys = seg_value(t, y, k, ts);
             hic_offer(&b, C[j] - C[k + 1] + 0.5 * (t[k + 1] - ts) * (ys + y[k + 1]), W, ts, t[j]);

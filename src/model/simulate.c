@@ -130,24 +130,26 @@ static size_t resample_count(const cu_traj *tr, double dt, int tail, size_t *qma
 }
 
 /* The larger of m and the largest |a[c+1] - 2 a[c] + a[c-1]| / 8 over c in [c0, c1): the
- * sampling bound's term.  The running maximum stays in registers, two of them (kept in the
- * series, it was loaded and stored at every sample; one register made every sample wait for the
- * comparison before it); the maximum is exact, so the same number. */
+ * sampling bound's term.  The running maxima stay in registers, two of them (kept in the series,
+ * it was loaded and stored at every sample; one register made every sample wait for the
+ * comparison before it), and the division by 8 is made once, on the largest (a non-decreasing
+ * function of it: the same number as the largest quotient). */
 static double max_second_diff(const double *a, size_t c0, size_t c1, double m)
 {
-    double m1 = m;
+    double m0 = 0.0, m1 = 0.0;
     size_t c = c0;
     for (; c + 1 < c1; c += 2) {
-        double d0 = fabs(a[c + 1] - 2.0 * a[c] + a[c - 1]) / 8.0;
-        double d1 = fabs(a[c + 2] - 2.0 * a[c + 1] + a[c]) / 8.0;
-        m = d0 > m ? d0 : m;
+        double d0 = fabs(a[c + 1] - 2.0 * a[c] + a[c - 1]);
+        double d1 = fabs(a[c + 2] - 2.0 * a[c + 1] + a[c]);
+        m0 = d0 > m0 ? d0 : m0;
         m1 = d1 > m1 ? d1 : m1;
     }
     if (c < c1) {
-        double d0 = fabs(a[c + 1] - 2.0 * a[c] + a[c - 1]) / 8.0;
-        m = d0 > m ? d0 : m;
+        double d0 = fabs(a[c + 1] - 2.0 * a[c] + a[c - 1]);
+        m0 = d0 > m0 ? d0 : m0;
     }
-    return m1 > m ? m1 : m;
+    double d = (m1 > m0 ? m1 : m0) / 8.0;
+    return d > m ? d : m;
 }
 
 /* Dense resampling: every accepted step cut into pieces no longer than dt.  block: the series'
