@@ -44,6 +44,7 @@
  */
 #include "metrics.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -1129,6 +1130,44 @@ static int fr_visit(fr_sweep *w)
     return 1;
 }
 
+/* The common visits far from the next T: while the one component's length cannot reach Tn in
+ * the next step, a step needs only which vertex comes next, not where the ends are -- the length
+ * after a step is at most the span from the new end vertex to the vertex beyond the far end
+ * (the far end lies on the segment before it), with a margin of a few roundings of the times.
+ * So these steps make no division and no interpolation; the ends' gains and the length are set
+ * once, where the skipping stops, the same numbers as stepping exactly would give. */
+static void fr_skip(fr_sweep *w, double Tn, double p_next)
+{
+    const double *t = w->t, *y = w->y;
+    const size_t n = w->n;
+    const double tol = 8 * DBL_EPSILON * (fabs(t[0]) > fabs(t[n - 1]) ? fabs(t[0]) : fabs(t[n - 1]));
+    fr_comp c = w->comp[0];
+    size_t L = c.L, R = c.R;
+    double v = w->v_prev;
+    for (;;) {
+        double yl = L > 0 ? y[L - 1] : -INFINITY, yr = R + 1 < n ? y[R + 1] : -INFINITY;
+        int left = yl >= yr;
+        double vn = left ? yl : yr;
+        size_t e = left ? L - 1 : R + 1;
+        double ub = left ? t[R + 1 < n ? R + 1 : n - 1] - t[e] : t[e] - t[L > 0 ? L - 1 : 0];
+        if (!(vn > p_next) || ub + tol >= Tn)
+            break;
+        L = left ? e : L;
+        R = left ? R : e;
+        v = vn;
+    }
+    if (L == c.L && R == c.R)
+        return;
+    c.L = L;
+    c.R = R;
+    c.gl = gain_left(t, y, L);
+    c.gr = gain_right(t, y, n, R);
+    c.len = comp_len(t, y, &c, v);
+    w->comp[0] = c;
+    w->v_prev = v;
+    w->M_prev = c.len;
+}
+
 /* The common visits, fast: while the signal's one component is all there is and no peak is due,
  * each visit is a step on the higher of its two flanks.  The step is chosen by selection, not by
  * a branch (the flanks interleave in no pattern a predictor can learn).  Only the length after a
@@ -1141,6 +1180,7 @@ static void fr_run_one(fr_sweep *w)
     const size_t n = w->n;
     const double p_next = w->ip < w->np ? y[w->peak[w->ip]] : -INFINITY;
     const double Tn = w->T[w->kc];
+    fr_skip(w, Tn, p_next);
     fr_comp c = w->comp[0];
     double v = w->v_prev, len_prev = c.len, rate = c.gl + c.gr;
     for (;;) {
