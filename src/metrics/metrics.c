@@ -54,7 +54,10 @@
  * Shared helpers
  */
 
-static int signal_ok(const cu_signal *s)
+/* signal_ok, with the largest sample value of a valid signal into *ymax: the peak's search rides
+ * on the check's pass (four running maxima beside its four sums; issue 14: a pass over the samples
+ * is ~4 us of a scene). */
+static int signal_scan(const cu_signal *s, double *ymax)
 {
     if (!s || !s->t || !s->y || s->n < 2)
         return 0;
@@ -68,6 +71,7 @@ static int signal_ok(const cu_signal *s)
      * waits for the addition or the branch of the one before (this check was a tenth of the
      * metrics' time) */
     double a0 = y[0] - y[0], a1 = 0.0, a2 = 0.0, a3 = 0.0;
+    double m0 = y[0], m1 = y[0], m2 = y[0], m3 = y[0];
     int ok = 1;
     size_t i = 1;
     for (; i + 3 < n; i += 4) {
@@ -76,13 +80,24 @@ static int signal_ok(const cu_signal *s)
         a1 += y[i + 1] - y[i + 1];
         a2 += y[i + 2] - y[i + 2];
         a3 += y[i + 3] - y[i + 3];
+        m0 = y[i] > m0 ? y[i] : m0;
+        m1 = y[i + 1] > m1 ? y[i + 1] : m1;
+        m2 = y[i + 2] > m2 ? y[i + 2] : m2;
+        m3 = y[i + 3] > m3 ? y[i + 3] : m3;
     }
     for (; i < n; i++) {
         ok &= t[i] > t[i - 1];
         a0 += y[i] - y[i];
+        m0 = y[i] > m0 ? y[i] : m0;
     }
+    m0 = m1 > m0 ? m1 : m0;
+    m2 = m3 > m2 ? m3 : m2;
+    if (ymax)
+        *ymax = m2 > m0 ? m2 : m0;
     return ok && (a0 + a1) + (a2 + a3) == 0.0;
 }
+
+static int signal_ok(const cu_signal *s) { return signal_scan(s, NULL); }
 
 /* y on segment k (t_k <= x <= t_{k+1}) at time x. */
 static double seg_value(const double *t, const double *y, size_t k, double x)
@@ -112,10 +127,22 @@ static size_t seg_from(const double *t, size_t n, double x, size_t k)
     return k;
 }
 
+/* The first sample of y holding the value best (a valid signal's largest); y[im] is returned,
+ * so a -0 found first stays -0. */
+static double first_at(const double *y, size_t n, double best, size_t *at)
+{
+    size_t im = 0;
+    while (im + 1 < n && !(y[im] == best))
+        im++;
+    if (at)
+        *at = im;
+    return y[im];
+}
+
 /* The first largest sample of a valid signal (signal_ok).  The largest value first, by four
  * running maxima in registers (one made every sample wait for the comparison before it; a
  * maximum held as y[im] waited for the load at the index just chosen -- issue 14), then the first
- * sample holding it; y[im] is returned, so a -0 found first stays -0. */
+ * sample holding it. */
 static double peak_of(const double *y, size_t n, size_t *at)
 {
     double m0 = y[0], m1 = y[0], m2 = y[0], m3 = y[0];
@@ -130,13 +157,7 @@ static double peak_of(const double *y, size_t n, size_t *at)
         m0 = y[i] > m0 ? y[i] : m0;
     m0 = m1 > m0 ? m1 : m0;
     m2 = m3 > m2 ? m3 : m2;
-    const double best = m2 > m0 ? m2 : m0;
-    size_t im = 0;
-    while (im + 1 < n && !(y[im] == best))
-        im++;
-    if (at)
-        *at = im;
-    return y[im];
+    return first_at(y, n, m2 > m0 ? m2 : m0, at);
 }
 
 /* The peak's index: the caller's (im < n, from peak_of on the same signal) or scanned here. */
@@ -1807,9 +1828,10 @@ cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_im
     f->curve_ok = 0;
     /* one check of the whole signal for every figure below (it was a tenth of the metrics' time
      * when each call checked it again) */
-    if (!signal_ok(s))
+    double ymax;
+    if (!signal_scan(s, &ymax))
         return CU_EINPUT;
-    f->peak = peak_of(s->y, s->n, &f->i_peak);
+    f->peak = first_at(s->y, s->n, ymax, &f->i_peak);
     f->t_peak = s->t[f->i_peak];
     cu_status st = clip_continuous_core(ws, s, q->clip_T_s, &f->clip, &f->clip_t_start, f->i_peak);
     if (st == CU_ENOMEM)

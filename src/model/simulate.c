@@ -260,6 +260,30 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
     return CU_OK;
 }
 
+/* The first largest of a[0..n-1] (finite, n >= 1): the largest by four running maxima in
+ * registers, then the first sample holding it (a maximum held as a[im] made every sample wait
+ * for the load at the index just chosen; one register, for the comparison before it). */
+static size_t first_largest(const double *a, size_t n)
+{
+    double m0 = a[0], m1 = a[0], m2 = a[0], m3 = a[0];
+    size_t i = 1;
+    for (; i + 3 < n; i += 4) {
+        m0 = a[i] > m0 ? a[i] : m0;
+        m1 = a[i + 1] > m1 ? a[i + 1] : m1;
+        m2 = a[i + 2] > m2 ? a[i + 2] : m2;
+        m3 = a[i + 3] > m3 ? a[i + 3] : m3;
+    }
+    for (; i < n; i++)
+        m0 = a[i] > m0 ? a[i] : m0;
+    m0 = m1 > m0 ? m1 : m0;
+    m2 = m3 > m2 ? m3 : m2;
+    const double m = m2 > m0 ? m2 : m0;
+    size_t im = 0;
+    while (im + 1 < n && !(a[im] == m))
+        im++;
+    return im;
+}
+
 /* A run whose series nobody keeps (no series asked for) holds its samples -- t, F, a, with the
  * tip-over check x and the check's three results -- and, without a workspace from the caller, the
  * metrics' scratch in one block.  Several blocks of a scene, each freed at its end, made glibc
@@ -435,14 +459,7 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
     } else {
         /* the force's own first largest sample: where the acceleration ties by a rounding of the
          * division, the force may still tell two samples apart */
-        size_t im = 0;
-        double Fm = series.force_N[0]; /* in a register: comparing with force_N[im] made every
-                                        * sample wait for a load at the index just chosen */
-        for (size_t i = 1; i < series.n; i++)
-            if (series.force_N[i] > Fm) {
-                Fm = series.force_N[i];
-                im = i;
-            }
+        size_t im = first_largest(series.force_N, series.n);
         r->peak_force_N = series.force_N[im];
         r->t_peak_s = series.t_s[im];
         r->peak_accel_g = fg.peak;
