@@ -21,7 +21,9 @@
  *   dropping segments that lie wholly above or below the bracket; once no vertex level lies
  *   inside, M is one straight line there and the crossing is solved exactly.
  *
- * Clip curve (cu_clip_curve), O(n log n + nT log nT) for both curves together:
+ * Clip curve (cu_clip_curve), both curves together.  A signal with at most 16 peaks (every
+ *   simulated pulse) follows the components of {y >= c} outward from its peaks, O(n + nT)
+ *   (clip_curve_peaks, below).  Any other, O(n log n + nT log nT), the sorted sweep:
  *   vertices are visited once in order of decreasing level (equal levels as one group).
  *   Continuous: the superlevel set {y >= c} is a union of intervals, one per run of active
  *   (visited) vertices; visiting a vertex creates, extends or merges runs.  Between two

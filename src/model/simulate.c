@@ -129,27 +129,24 @@ static size_t resample_count(const cu_traj *tr, double dt, int tail, size_t *qma
     return tail ? n + 2 : n;
 }
 
-/* The larger of m and the largest |a[c+1] - 2 a[c] + a[c-1]| / 8 over c in [c0, c1): the
- * sampling bound's term.  The running maxima stay in registers, two of them (kept in the series,
- * it was loaded and stored at every sample; one register made every sample wait for the
- * comparison before it), and the division by 8 is made once, on the largest (a non-decreasing
- * function of it: the same number as the largest quotient). */
-static double max_second_diff(const double *a, size_t c0, size_t c1, double m)
+/* The sampling bound's terms of a step: the larger of *ma and the largest |a[c+1] - 2 a[c] +
+ * a[c-1]| / 8 over c in [c0, c1), and the same of F into *mF.  The running maxima stay in
+ * registers (kept in the series, they were loaded and stored at every sample), one per series in
+ * one loop, and the division by 8 is made once, on the largest: a non-decreasing function of it,
+ * so the same number as the largest quotient. */
+static void max_second_diffs(const double *a, const double *F, size_t c0, size_t c1, double *ma, double *mF)
 {
-    double m0 = 0.0, m1 = 0.0;
-    size_t c = c0;
-    for (; c + 1 < c1; c += 2) {
-        double d0 = fabs(a[c + 1] - 2.0 * a[c] + a[c - 1]);
-        double d1 = fabs(a[c + 2] - 2.0 * a[c + 1] + a[c]);
-        m0 = d0 > m0 ? d0 : m0;
-        m1 = d1 > m1 ? d1 : m1;
+    double xa = 0.0, xF = 0.0;
+    for (size_t c = c0; c < c1; c++) {
+        double da = fabs(a[c + 1] - 2.0 * a[c] + a[c - 1]);
+        double dF = fabs(F[c + 1] - 2.0 * F[c] + F[c - 1]);
+        xa = da > xa ? da : xa;
+        xF = dF > xF ? dF : xF;
     }
-    if (c < c1) {
-        double d0 = fabs(a[c + 1] - 2.0 * a[c] + a[c - 1]);
-        m0 = d0 > m0 ? d0 : m0;
-    }
-    double d = (m1 > m0 ? m1 : m0) / 8.0;
-    return d > m ? d : m;
+    xa /= 8.0;
+    xF /= 8.0;
+    *ma = xa > *ma ? xa : *ma;
+    *mF = xF > *mF ? xF : *mF;
 }
 
 /* Dense resampling: every accepted step cut into pieces no longer than dt.  block: the series'
@@ -225,8 +222,7 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
             s->interp_bound_force_N = fmax(s->interp_bound_force_N, fabs(Fi - Ft));
         }
         /* second differences centred inside the step */
-        s->sampling_bound_accel_g = max_second_diff(s->accel_g, first + 1, j - 1, s->sampling_bound_accel_g);
-        s->sampling_bound_force_N = max_second_diff(s->force_N, first + 1, j - 1, s->sampling_bound_force_N);
+        max_second_diffs(s->accel_g, s->force_N, first + 1, j - 1, &s->sampling_bound_accel_g, &s->sampling_bound_force_N);
     }
     if (tail) {
         /* free flight after separation: zero force from just after the end (known: nothing
