@@ -137,11 +137,15 @@ static size_t resample_count(const cu_traj *tr, double dt, int tail, size_t *qma
 static void max_second_diffs(const double *a, const double *F, size_t c0, size_t c1, double *ma, double *mF)
 {
     double xa = 0.0, xF = 0.0;
-    for (size_t c = c0; c < c1; c++) {
-        double da = fabs(a[c + 1] - 2.0 * a[c] + a[c - 1]);
-        double dF = fabs(F[c + 1] - 2.0 * F[c] + F[c - 1]);
-        xa = da > xa ? da : xa;
-        xF = dF > xF ? dF : xF;
+    if (c0 < c1) {
+        double a0 = a[c0 - 1], a1 = a[c0], F0 = F[c0 - 1], F1 = F[c0]; /* the window slides */
+        for (size_t c = c0; c < c1; c++) {
+            double a2 = a[c + 1], F2 = F[c + 1];
+            double da = fabs(a2 - 2.0 * a1 + a0), dF = fabs(F2 - 2.0 * F1 + F0);
+            xa = da > xa ? da : xa;
+            xF = dF > xF ? dF : xF;
+            a0 = a1, a1 = a2, F0 = F1, F1 = F2;
+        }
     }
     xa /= 8.0;
     xF /= 8.0;
@@ -256,10 +260,11 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
     return CU_OK;
 }
 
-/* The first largest of a[0..n-1] (finite, n >= 1): the largest by four running maxima in
- * registers, then the first sample holding it (a maximum held as a[im] made every sample wait
- * for the load at the index just chosen; one register, for the comparison before it). */
-static size_t first_largest(const double *a, size_t n)
+/* The first largest of a[0..n-1] (finite, n >= 1), which lies at or after index from: the
+ * largest by four running maxima in registers, then the first sample holding it, from `from` on
+ * (a maximum held as a[im] made every sample wait for the load at the index just chosen; one
+ * register, for the comparison before it). */
+static size_t first_largest(const double *a, size_t n, size_t from)
 {
     double m0 = a[0], m1 = a[0], m2 = a[0], m3 = a[0];
     size_t i = 1;
@@ -274,7 +279,7 @@ static size_t first_largest(const double *a, size_t n)
     m0 = m1 > m0 ? m1 : m0;
     m2 = m3 > m2 ? m3 : m2;
     const double m = m2 > m0 ? m2 : m0;
-    size_t im = 0;
+    size_t im = from < n ? from : 0;
     while (im + 1 < n && !(a[im] == m))
         im++;
     return im;
@@ -454,8 +459,10 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
         r->peak_force_N = r->t_peak_s = r->peak_accel_g = r->peak_ground_force_N = NAN;
     } else {
         /* the force's own first largest sample: where the acceleration ties by a rounding of the
-         * division, the force may still tell two samples apart */
-        size_t im = first_largest(series.force_N, series.n);
+         * product, the force may still tell two samples apart.  Searched from the acceleration's
+         * first peak on: a = F (1/(m g)) rounds a larger F to an equal or larger a, so a sample
+         * with the largest F has the largest a, at or after that peak. */
+        size_t im = first_largest(series.force_N, series.n, fg.i_peak);
         r->peak_force_N = series.force_N[im];
         r->t_peak_s = series.t_s[im];
         r->peak_accel_g = fg.peak;
