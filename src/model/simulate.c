@@ -194,17 +194,19 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
             cu_traj_interp_step_some(tr, k, q, idx, n_idx, ys, s->t_s + j); /* the times too */
             memcpy(ys + (size_t)(q - 1) * tr->dim, tr->y + (k + 1) * tr->dim, tr->dim * sizeof *ys);
             cu_model_force_rows(m, ys, (size_t)tr->dim, (size_t)q, Fq, peak_p);
-            for (int i = 1; i <= q; i++, j++) { /* sample()'s force-only branch, row by row */
-                double F = Fq[i - 1];
-                if (i == q)
-                    s->t_s[j] = tr->t[k + 1];
-                s->force_N[j] = F;
-                s->accel_g[j] = F * inv_W;
-                if (s->ground_force_N != s->force_N) /* the run block's are one array */
-                    s->ground_force_N[j] = F; /* the plate reads the contact force (cu_model_observe) */
-                if (s->x_m) /* the row's x: the interpolant's, as the full branch takes it */
-                    s->x_m[j] = ys[(size_t)(i - 1) * tr->dim + m->ix];
+            /* sample()'s force-only branch, series by series (each loop without a branch) */
+            const size_t uq = (size_t)q;
+            for (size_t i = 0; i < uq; i++) {
+                s->force_N[j + i] = Fq[i];
+                s->accel_g[j + i] = Fq[i] * inv_W;
             }
+            if (s->ground_force_N != s->force_N) /* the run block's are one array */
+                memcpy(s->ground_force_N + j, Fq, uq * sizeof *Fq); /* the plate reads the contact force */
+            if (s->x_m) /* the row's x: the interpolant's, as the full branch takes it */
+                for (size_t i = 0; i < uq; i++)
+                    s->x_m[j + i] = ys[i * (size_t)tr->dim + m->ix];
+            s->t_s[j + uq - 1] = tr->t[k + 1]; /* the step's end at its own time */
+            j += uq;
         } else {
             const double iq = 1.0 / q;
             for (int i = 1; i <= q; i++) {
