@@ -1171,9 +1171,11 @@ static void fr_skip(fr_sweep *w, double Tn, double p_next)
         double yl = L > 0 ? y[L - 1] : -INFINITY, yr = R + 1 < n ? y[R + 1] : -INFINITY;
         int left = yl >= yr;
         double vn = left ? yl : yr;
+        if (!(vn > p_next)) /* a peak is due, or every vertex is in (vn is -inf: e below is none) */
+            break;
         size_t e = left ? L - 1 : R + 1;
         double ub = left ? t[R + 1 < n ? R + 1 : n - 1] - t[e] : t[e] - t[L > 0 ? L - 1 : 0];
-        if (!(vn > p_next) || ub + tol >= Tn)
+        if (ub + tol >= Tn)
             break;
         L = left ? e : L;
         R = left ? R : e;
