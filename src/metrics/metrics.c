@@ -1004,7 +1004,9 @@ typedef struct {
 /* dt/|dy| of segment k; 0 when it is flat.  An end on a flat segment is always at its vertex
  * (the segment's other vertex, at the same level, is visited next, before the level drops), so
  * its distance below the vertex is 0 and the 0 stands for no movement -- where +inf would make
- * inf * 0 a NaN -- and the band it would give a rate to has no width. */
+ * inf * 0 a NaN -- and the band it would give a rate to has no width.  (A segment whose dy is so
+ * small that dt/|dy| overflows, |dy| < dt / DBL_MAX, is taken as flat too: a level found on it
+ * is off by less than that |dy|, ~1e-300.) */
 static inline double seg_gain(const double *t, const double *y, size_t k)
 {
     double g = (t[k + 1] - t[k]) / fabs(y[k + 1] - y[k]);
