@@ -21,7 +21,9 @@
  *   dropping segments that lie wholly above or below the bracket; once no vertex level lies
  *   inside, M is one straight line there and the crossing is solved exactly.
  *
- * Clip curve (cu_clip_curve), O(n log n + nT log nT) for both curves together:
+ * Clip curve (cu_clip_curve), both curves together.  A signal with at most 16 peaks (every
+ *   simulated pulse) follows the components of {y >= c} outward from its peaks, O(n + nT)
+ *   (clip_curve_peaks, below).  Any other, O(n log n + nT log nT), the sorted sweep:
  *   vertices are visited once in order of decreasing level (equal levels as one group).
  *   Continuous: the superlevel set {y >= c} is a union of intervals, one per run of active
  *   (visited) vertices; visiting a vertex creates, extends or merges runs.  Between two
@@ -44,6 +46,7 @@
  */
 #include "metrics.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -53,23 +56,50 @@
  * Shared helpers
  */
 
-static int signal_ok(const cu_signal *s)
+/* signal_ok, with the largest sample value of a valid signal into *ymax: the peak's search rides
+ * on the check's pass (four running maxima beside its four sums; issue 14: a pass over the samples
+ * is ~4 us of a scene). */
+static int signal_scan(const cu_signal *s, double *ymax)
 {
     if (!s || !s->t || !s->y || s->n < 2)
         return 0;
     /* t strictly increasing (a NaN fails the comparison) between two finite ends is finite
      * everywhere; y - y is 0 exactly for finite y and NaN for an infinity or a NaN. */
     const double *t = s->t, *y = s->y;
-    if (!isfinite(t[0]) || !isfinite(t[s->n - 1]))
+    const size_t n = s->n;
+    if (!isfinite(t[0]) || !isfinite(t[n - 1]))
         return 0;
-    double acc = y[0] - y[0];
-    for (size_t i = 1; i < s->n; i++) {
-        if (!(t[i] > t[i - 1]))
-            return 0;
-        acc += y[i] - y[i];
+    /* four sums of y - y and the order test as a flag, without an exit in the loop: no sample
+     * waits for the addition or the branch of the one before (this check was a tenth of the
+     * metrics' time) */
+    double a0 = y[0] - y[0], a1 = 0.0, a2 = 0.0, a3 = 0.0;
+    double m0 = y[0], m1 = y[0], m2 = y[0], m3 = y[0];
+    int ok = 1;
+    size_t i = 1;
+    for (; i + 3 < n; i += 4) {
+        ok &= (t[i] > t[i - 1]) & (t[i + 1] > t[i]) & (t[i + 2] > t[i + 1]) & (t[i + 3] > t[i + 2]);
+        a0 += y[i] - y[i];
+        a1 += y[i + 1] - y[i + 1];
+        a2 += y[i + 2] - y[i + 2];
+        a3 += y[i + 3] - y[i + 3];
+        m0 = y[i] > m0 ? y[i] : m0;
+        m1 = y[i + 1] > m1 ? y[i + 1] : m1;
+        m2 = y[i + 2] > m2 ? y[i + 2] : m2;
+        m3 = y[i + 3] > m3 ? y[i + 3] : m3;
     }
-    return acc == 0.0;
+    for (; i < n; i++) {
+        ok &= t[i] > t[i - 1];
+        a0 += y[i] - y[i];
+        m0 = y[i] > m0 ? y[i] : m0;
+    }
+    m0 = m1 > m0 ? m1 : m0;
+    m2 = m3 > m2 ? m3 : m2;
+    if (ymax)
+        *ymax = m2 > m0 ? m2 : m0;
+    return ok && (a0 + a1) + (a2 + a3) == 0.0;
 }
+
+static int signal_ok(const cu_signal *s) { return signal_scan(s, NULL); }
 
 /* y on segment k (t_k <= x <= t_{k+1}) at time x. */
 static double seg_value(const double *t, const double *y, size_t k, double x)
@@ -99,21 +129,37 @@ static size_t seg_from(const double *t, size_t n, double x, size_t k)
     return k;
 }
 
-/* The first largest sample.  The running maximum is kept in a register: comparing with y[im]
- * made every sample wait for the load at the index the sample before may have changed (issue 14:
- * this scan was a third of the cumulative clip's time in adapt). */
-static double peak_of(const double *y, size_t n, size_t *at)
+/* The first sample of y holding the value best (a valid signal's largest); y[im] is returned,
+ * so a -0 found first stays -0. */
+static double first_at(const double *y, size_t n, double best, size_t *at)
 {
     size_t im = 0;
-    double best = y[0];
-    for (size_t i = 1; i < n; i++)
-        if (y[i] > best) {
-            best = y[i];
-            im = i;
-        }
+    while (im + 1 < n && !(y[im] == best))
+        im++;
     if (at)
         *at = im;
-    return best;
+    return y[im];
+}
+
+/* The first largest sample of a valid signal (signal_ok).  The largest value first, by four
+ * running maxima in registers (one made every sample wait for the comparison before it; a
+ * maximum held as y[im] waited for the load at the index just chosen -- issue 14), then the first
+ * sample holding it. */
+static double peak_of(const double *y, size_t n, size_t *at)
+{
+    double m0 = y[0], m1 = y[0], m2 = y[0], m3 = y[0];
+    size_t i = 1;
+    for (; i + 3 < n; i += 4) {
+        m0 = y[i] > m0 ? y[i] : m0;
+        m1 = y[i + 1] > m1 ? y[i + 1] : m1;
+        m2 = y[i + 2] > m2 ? y[i + 2] : m2;
+        m3 = y[i + 3] > m3 ? y[i + 3] : m3;
+    }
+    for (; i < n; i++)
+        m0 = y[i] > m0 ? y[i] : m0;
+    m0 = m1 > m0 ? m1 : m0;
+    m2 = m3 > m2 ? m3 : m2;
+    return first_at(y, n, m2 > m0 ? m2 : m0, at);
 }
 
 /* The peak's index: the caller's (im < n, from peak_of on the same signal) or scanned here. */
@@ -131,6 +177,7 @@ static size_t peak_index(const double *y, size_t n, size_t im)
 struct cu_metrics_ws {
     unsigned char *buf;
     size_t cap;
+    int lent; /* buf is the caller's (cu_metrics_ws_lend): never freed here */
 };
 
 cu_metrics_ws *cu_metrics_ws_alloc(void)
@@ -138,10 +185,30 @@ cu_metrics_ws *cu_metrics_ws_alloc(void)
     return calloc(1, sizeof(cu_metrics_ws));
 }
 
+cu_metrics_ws *cu_metrics_ws_lend(void *buf, size_t cap)
+{
+    cu_metrics_ws *ws = calloc(1, sizeof(cu_metrics_ws));
+    if (ws && buf) {
+        ws->buf = buf;
+        ws->cap = cap;
+        ws->lent = 1;
+    }
+    return ws;
+}
+
+/* The buffer's memory, where the workspace owns it. */
+static void ws_release(cu_metrics_ws *ws)
+{
+    if (!ws->lent)
+        free(ws->buf);
+    ws->buf = NULL;
+    ws->cap = 0;
+}
+
 void cu_metrics_ws_free(cu_metrics_ws *ws)
 {
     if (ws) {
-        free(ws->buf);
+        ws_release(ws);
         free(ws);
     }
 }
@@ -160,9 +227,10 @@ static unsigned char *ws_get(cu_metrics_ws *ws, size_t bytes)
         unsigned char *p = malloc(cap);
         if (!p)
             return NULL;
-        free(ws->buf);
+        ws_release(ws);
         ws->buf = p;
         ws->cap = cap;
+        ws->lent = 0;
     }
     return ws->buf;
 }
@@ -187,9 +255,9 @@ double cu_metric_peak(const cu_signal *s, double *t_at)
 
 cu_status cu_metric_clip_continuous(const cu_signal *s, double T_s, double *level, double *t_start)
 {
-    cu_metrics_ws ws = {NULL, 0};
+    cu_metrics_ws ws = {NULL, 0, 0};
     cu_status st = cu_metric_clip_continuous_ws(&ws, s, T_s, level, t_start);
-    free(ws.buf);
+    ws_release(&ws);
     return st;
 }
 
@@ -407,9 +475,9 @@ static double seg_pivot(const double *y, size_t k, double c_lo, double c_hi)
 
 cu_status cu_metric_clip_cumulative(const cu_signal *s, double T_s, double *level)
 {
-    cu_metrics_ws ws = {NULL, 0};
+    cu_metrics_ws ws = {NULL, 0, 0};
     cu_status st = cu_metric_clip_cumulative_ws(&ws, s, T_s, level);
-    free(ws.buf);
+    ws_release(&ws);
     return st;
 }
 
@@ -692,26 +760,16 @@ static size_t count_le_from(const double *T, size_t nT, double x, size_t k)
 cu_status cu_clip_curve(const cu_signal *s, const double *T_s, size_t nT, double *continuous,
                         double *cumulative)
 {
-    cu_metrics_ws ws = {NULL, 0};
+    cu_metrics_ws ws = {NULL, 0, 0};
     cu_status st = cu_clip_curve_ws(&ws, s, T_s, nT, continuous, cumulative);
-    free(ws.buf);
+    ws_release(&ws);
     return st;
 }
 
-/* The clip curve of a signal already checked (signal_ok). */
-static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
-                                 double *continuous, double *cumulative)
+/* The clip curve by the sweep over every vertex (any signal; durations checked). */
+static cu_status clip_curve_sweep(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                                  double *continuous, double *cumulative)
 {
-    if (nT == 0)
-        return CU_OK;
-    if (!T_s)
-        return CU_EINPUT;
-    for (size_t k = 0; k < nT; k++)
-        if (!isfinite(T_s[k]) || T_s[k] < 0 || (k > 0 && T_s[k] < T_s[k - 1]))
-            return CU_EINPUT;
-    if (!continuous && !cumulative)
-        return CU_OK;
-
     const double *t = s->t, *y = s->y;
     const size_t n = s->n;
     const double dur = t[n - 1] - t[0];
@@ -901,6 +959,384 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
     return CU_OK;
 }
 
+/* --------------------------------------------------------------------------------------------
+ * Clip curve of a signal with few humps: the superlevel sets followed outward from the peaks.
+ *
+ * {y >= c} is a union of intervals ("components").  As c drops a component grows at its two
+ * ends, two components merge at a valley vertex and a new one is born at a peak (the first
+ * vertex of a local-maximum plateau).  So the next vertex in the sweep's order (decreasing
+ * level, equal levels by index) is always a component's neighbour just outside it (its
+ * "frontier") or the next peak: with few peaks that order comes from comparing a few levels, and
+ * no sort of every vertex is needed (issue 14: the sort and the run bookkeeping of the general
+ * sweep were a fifth of a scene).  Between two visits every component's ends stay on fixed
+ * segments, so each length is linear in c; it is computed afresh from the end segments at every
+ * visit (no running sum to carry an error), and each T is read off where the longest component
+ * (continuous) or the sum of all (cumulative) first reaches it.  The sweep stops when every T
+ * has its level: vertices below the longest duration's level are never visited.  The definitions
+ * and the exactness are clip_curve_sweep's (docs/metrics.md); the numbers agree to rounding.
+ */
+
+#define CURVE_PEAKS_MAX 16 /* more peaks than this: clip_curve_sweep (each visit scans the frontiers) */
+
+/* A component: the vertices L..R, all visited; its ends lie on the segments L-1 and R, and move
+ * by gl, gr (that segment's dt/|dy|, seg_gain) per unit the level drops (0 at the signal's ends). */
+typedef struct {
+    size_t L, R;
+    double gl, gr;
+    double len; /* its length at the last visit's level */
+} fr_comp;
+
+typedef struct {
+    const double *t, *y;
+    size_t n;
+    const double *T;
+    size_t nT;
+    double *cont, *cum; /* per T: the continuous level (set for k < kc), the cumulative (k < ku) */
+    size_t kc, ku;      /* the first T without a continuous, a cumulative level; ku >= kc */
+    fr_comp comp[CURVE_PEAKS_MAX]; /* ordered by position */
+    size_t nc;
+    size_t peak[CURVE_PEAKS_MAX]; /* first vertex of each peak plateau, in the sweep's order */
+    size_t np, ip;                /* how many, the next one to be born */
+    double v_prev;                /* level of the last visit */
+    double M_prev;                /* the sum of the components' lengths there */
+} fr_sweep;
+
+/* dt/|dy| of segment k; 0 when it is flat.  An end on a flat segment is always at its vertex
+ * (the segment's other vertex, at the same level, is visited next, before the level drops), so
+ * its distance below the vertex is 0 and the 0 stands for no movement -- where +inf would make
+ * inf * 0 a NaN -- and the band it would give a rate to has no width.  (A segment whose dy is so
+ * small that dt/|dy| overflows, |dy| < dt / DBL_MAX, is taken as flat too: a level found on it
+ * is off by less than that |dy|, ~1e-300.) */
+static inline double seg_gain(const double *t, const double *y, size_t k)
+{
+    double g = (t[k + 1] - t[k]) / fabs(y[k + 1] - y[k]);
+    return g < INFINITY ? g : 0.0;
+}
+
+static inline double gain_left(const double *t, const double *y, size_t L)
+{
+    return L > 0 ? seg_gain(t, y, L - 1) : 0.0;
+}
+
+static inline double gain_right(const double *t, const double *y, size_t n, size_t R)
+{
+    return R + 1 < n ? seg_gain(t, y, R) : 0.0;
+}
+
+/* Length of component c at level x, x at or below its end vertices and at or above its
+ * frontiers: each end is its vertex's time moved out by gain times the depth below the vertex
+ * (0 at the vertex's own level: then the end is that vertex's time exactly).  No branch: which
+ * end is at its vertex alternates with the flank the sweep steps on. */
+static inline double comp_len(const double *t, const double *y, const fr_comp *c, double x)
+{
+    return (t[c->R] + c->gr * (y[c->R] - x)) - (t[c->L] - c->gl * (y[c->L] - x));
+}
+
+/* The level in [lo, hi] where a length that is len0 at hi and grows at rate g as the level drops
+ * reaches T (> len0); lo when it jumps past T at lo (a plateau, a birth, a merge). */
+static inline double level_at(double hi, double len0, double g, double T, double lo)
+{
+    double c = g > 0 ? hi - (T - len0) / g : lo;
+    return c < lo ? lo : c > hi ? hi : c;
+}
+
+/* Every T reached on the way down to level v, the next visit's, before that visit: there the
+ * components are those after the last visit, each length linear from its len at v_prev. */
+static void fr_band(fr_sweep *w, double v)
+{
+    const size_t nc = w->nc;
+    double lv[CURVE_PEAKS_MAX], Lmax = -INFINITY, M = 0.0, S = 0.0;
+    if (nc == 0)
+        return;
+    for (size_t j = 0; j < nc; j++) {
+        lv[j] = comp_len(w->t, w->y, &w->comp[j], v);
+        Lmax = max2(Lmax, lv[j]);
+        M += lv[j];
+        S += w->comp[j].gl + w->comp[j].gr;
+    }
+    for (; w->kc < w->nT && w->T[w->kc] <= Lmax; w->kc++) {
+        double T = w->T[w->kc], c = -INFINITY;
+        for (size_t j = 0; j < nc; j++)
+            if (lv[j] >= T)
+                c = max2(c, level_at(w->v_prev, w->comp[j].len, w->comp[j].gl + w->comp[j].gr, T, v));
+        w->cont[w->kc] = c;
+    }
+    for (; w->ku < w->nT && w->T[w->ku] <= M; w->ku++)
+        w->cum[w->ku] = level_at(w->v_prev, w->M_prev, S, w->T[w->ku], v);
+}
+
+/* After a visit at level v: the lengths there, jumps included, and every T they reach gets v. */
+static void fr_after(fr_sweep *w, double v)
+{
+    double Lmax = -INFINITY, M = 0.0;
+    for (size_t j = 0; j < w->nc; j++) {
+        double l = comp_len(w->t, w->y, &w->comp[j], v);
+        w->comp[j].len = l;
+        Lmax = max2(Lmax, l);
+        M += l;
+    }
+    for (; w->kc < w->nT && w->T[w->kc] <= Lmax; w->kc++)
+        w->cont[w->kc] = v;
+    for (; w->ku < w->nT && w->T[w->ku] <= M; w->ku++)
+        w->cum[w->ku] = v;
+    w->v_prev = v;
+    w->M_prev = M;
+}
+
+/* Vertex a comes before the current choice (i at level v; none yet: have 0) in the sweep. */
+static inline int fr_before(const double *y, size_t a, int have, size_t i, double v)
+{
+    return !have || y[a] > v || (y[a] == v && a < i);
+}
+
+/* Vertex i joins component j from its left (side 0) or right (side 1).  A valley vertex between
+ * two components is the frontier of both; fr_visit takes it as the right frontier of the left one
+ * (it scans the components by position and keeps the first of equal vertices), so a merge is
+ * found on the right side only. */
+static void fr_extend(fr_sweep *w, size_t j, int side, size_t i)
+{
+    fr_comp *c = w->comp;
+    if (side == 0) {
+        c[j].L = i;
+        c[j].gl = gain_left(w->t, w->y, i);
+    } else if (j + 1 < w->nc && c[j + 1].L == i + 1) {
+        c[j].R = c[j + 1].R;
+        c[j].gr = c[j + 1].gr;
+        memmove(c + j + 1, c + j + 2, (w->nc - j - 2) * sizeof *c);
+        w->nc--;
+    } else {
+        c[j].R = i;
+        c[j].gr = gain_right(w->t, w->y, w->n, i);
+    }
+}
+
+/* A component of one vertex, the peak i, in its place by position. */
+static void fr_birth(fr_sweep *w, size_t i)
+{
+    size_t p = 0;
+    while (p < w->nc && w->comp[p].L < i)
+        p++;
+    memmove(w->comp + p + 1, w->comp + p, (w->nc - p) * sizeof *w->comp);
+    w->comp[p] = (fr_comp){i, i, gain_left(w->t, w->y, i), gain_right(w->t, w->y, w->n, i), 0.0};
+    w->nc++;
+}
+
+/* One visit, any case: the next vertex among the frontiers and the next peak.  0: every vertex
+ * is visited. */
+static int fr_visit(fr_sweep *w)
+{
+    const double *y = w->y;
+    int have = 0, side = -1; /* side -1: a birth */
+    size_t i = 0, j = 0;
+    if (w->ip < w->np) {
+        i = w->peak[w->ip];
+        have = 1;
+    }
+    for (size_t q = 0; q < w->nc; q++) {
+        const fr_comp *c = &w->comp[q];
+        if (c->L > 0 && fr_before(y, c->L - 1, have, i, y[i])) {
+            i = c->L - 1, j = q, side = 0, have = 1;
+        }
+        if (c->R + 1 < w->n && fr_before(y, c->R + 1, have, i, y[i])) {
+            i = c->R + 1, j = q, side = 1, have = 1;
+        }
+    }
+    if (!have)
+        return 0;
+    const double v = y[i];
+    fr_band(w, v);
+    if (side < 0) {
+        fr_birth(w, i);
+        w->ip++;
+    } else {
+        fr_extend(w, j, side, i);
+    }
+    fr_after(w, v);
+    return 1;
+}
+
+/* The common visits far from the next T: while the one component's length cannot reach Tn in
+ * the next step, a step needs only which vertex comes next, not where the ends are -- the length
+ * after a step is at most the span from the new end vertex to the vertex beyond the far end
+ * (the far end lies on the segment before it), with a margin of a few roundings of the times.
+ * So these steps make no division and no interpolation; the ends' gains and the length are set
+ * once, where the skipping stops, the same numbers as stepping exactly would give. */
+static void fr_skip(fr_sweep *w, double Tn, double p_next)
+{
+    const double *t = w->t, *y = w->y;
+    const size_t n = w->n;
+    const double tol = 8 * DBL_EPSILON * (fabs(t[0]) > fabs(t[n - 1]) ? fabs(t[0]) : fabs(t[n - 1]));
+    fr_comp c = w->comp[0];
+    size_t L = c.L, R = c.R;
+    double v = w->v_prev;
+    for (;;) {
+        double yl = L > 0 ? y[L - 1] : -INFINITY, yr = R + 1 < n ? y[R + 1] : -INFINITY;
+        int left = yl >= yr;
+        double vn = left ? yl : yr;
+        if (!(vn > p_next)) /* a peak is due, or every vertex is in (vn is -inf: e below is none) */
+            break;
+        size_t e = left ? L - 1 : R + 1;
+        double ub = left ? t[R + 1 < n ? R + 1 : n - 1] - t[e] : t[e] - t[L > 0 ? L - 1 : 0];
+        if (ub + tol >= Tn)
+            break;
+        L = left ? e : L;
+        R = left ? R : e;
+        v = vn;
+    }
+    if (L == c.L && R == c.R)
+        return;
+    c.L = L;
+    c.R = R;
+    c.gl = gain_left(t, y, L);
+    c.gr = gain_right(t, y, n, R);
+    c.len = comp_len(t, y, &c, v);
+    w->comp[0] = c;
+    w->v_prev = v;
+    w->M_prev = c.len;
+}
+
+/* The common visits, fast: while the signal's one component is all there is and no peak is due,
+ * each visit is a step on the higher of its two flanks.  The step is chosen by selection, not by
+ * a branch (the flanks interleave in no pattern a predictor can learn).  Only the length after a
+ * step is computed: a T it reaches is reached on the way down from the last level or, where the
+ * step added a flat segment, at the step's own level -- level_at's clamp tells which, as fr_band
+ * and fr_after would.  The loop stops after that step (or before a step fr_visit must make). */
+static void fr_run_one(fr_sweep *w)
+{
+    const double *t = w->t, *y = w->y;
+    const size_t n = w->n;
+    const double p_next = w->ip < w->np ? y[w->peak[w->ip]] : -INFINITY;
+    const double Tn = w->T[w->kc];
+    fr_skip(w, Tn, p_next);
+    fr_comp c = w->comp[0];
+    double v = w->v_prev, len_prev = c.len, rate = c.gl + c.gr;
+    for (;;) {
+        double yl = c.L > 0 ? y[c.L - 1] : -INFINITY, yr = c.R + 1 < n ? y[c.R + 1] : -INFINITY;
+        int left = yl >= yr; /* equal levels: the lower index first */
+        double vn = left ? yl : yr;
+        if (!(vn > p_next))
+            break;
+        /* the new end vertex and the segment beyond it */
+        size_t e = left ? c.L - 1 : c.R + 1;
+        double g = left ? gain_left(t, y, e) : gain_right(t, y, n, e);
+        len_prev = c.len;
+        rate = c.gl + c.gr;
+        /* comp_len after the step, where the new end is t[e] itself: the other end's position,
+         * from the gain it already had, so that the division above only feeds later steps */
+        double far = left ? t[c.R] + c.gr * (y[c.R] - vn) : t[c.L] - c.gl * (y[c.L] - vn);
+        c.len = left ? far - t[e] : t[e] - far;
+        c.L = left ? e : c.L;
+        c.R = left ? c.R : e;
+        c.gl = left ? g : c.gl;
+        c.gr = left ? c.gr : g;
+        if (c.len >= Tn) {
+            double hi = v;
+            for (; w->kc < w->nT && w->T[w->kc] <= c.len; w->kc++)
+                w->cont[w->kc] = level_at(hi, len_prev, rate, w->T[w->kc], vn);
+            for (; w->ku < w->nT && w->T[w->ku] <= c.len; w->ku++)
+                w->cum[w->ku] = level_at(hi, len_prev, rate, w->T[w->ku], vn);
+            v = vn;
+            break;
+        }
+        v = vn;
+    }
+    w->comp[0] = c;
+    w->v_prev = v;
+    w->M_prev = c.len;
+}
+
+/* The peaks of y in the sweep's order (decreasing level, equal levels by index) into w; 0 when
+ * there are more than CURVE_PEAKS_MAX.  A peak is the first vertex of a plateau entered by a rise
+ * (or the signal's start) and left by a fall (or the signal's end): one pass, one comparison a
+ * vertex in the common case, a branch that follows the flanks (a plateau check per vertex was a
+ * third of the curve's time). */
+static int fr_find_peaks(fr_sweep *w)
+{
+    const double *y = w->y;
+    const size_t n = w->n;
+    size_t np = 0, a = 0; /* a: the vertex the last rise reached */
+    int up = 1;           /* the last change of level was a rise (the start counts as one) */
+    for (size_t i = 1; i < n; i++) {
+        if (y[i] > y[i - 1]) {
+            up = 1;
+            a = i;
+        } else if (y[i] < y[i - 1]) {
+            if (up) {
+                if (np == CURVE_PEAKS_MAX)
+                    return 0;
+                w->peak[np++] = a;
+            }
+            up = 0;
+        }
+    }
+    if (up) { /* the signal ends on that rise or a plateau after it */
+        if (np == CURVE_PEAKS_MAX)
+            return 0;
+        w->peak[np++] = a;
+    }
+    for (size_t q = 1; q < np; q++) /* insertion sort: a handful */
+        for (size_t k = q; k > 0 && (y[w->peak[k]] > y[w->peak[k - 1]] ||
+                                     (y[w->peak[k]] == y[w->peak[k - 1]] && w->peak[k] < w->peak[k - 1]));
+             k--) {
+            size_t x = w->peak[k];
+            w->peak[k] = w->peak[k - 1];
+            w->peak[k - 1] = x;
+        }
+    w->np = np;
+    return 1;
+}
+
+/* The clip curve by following the components (durations checked).  *done 0: too many peaks,
+ * nothing written. */
+static cu_status clip_curve_peaks(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                                  double *continuous, double *cumulative, int *done)
+{
+    fr_sweep w = {.t = s->t, .y = s->y, .n = s->n, .T = T_s, .nT = nT};
+    *done = 0;
+    if (!fr_find_peaks(&w))
+        return CU_OK;
+    double *mem = (double *)ws_get(ws, 2 * nT * sizeof(double));
+    if (!mem)
+        return CU_ENOMEM;
+    w.cont = mem;
+    w.cum = mem + nT;
+    while (w.kc < nT) {
+        if (w.nc == 1)
+            fr_run_one(&w);
+        if (w.kc == nT || !fr_visit(&w))
+            break;
+    }
+    const double dur = s->t[s->n - 1] - s->t[0];
+    for (size_t k = 0; k < nT; k++) {
+        if (continuous)
+            continuous[k] = T_s[k] > dur || k >= w.kc ? NAN : w.cont[k];
+        if (cumulative)
+            cumulative[k] = T_s[k] > dur || k >= w.ku ? NAN : w.cum[k];
+    }
+    *done = 1;
+    return CU_OK;
+}
+
+/* The clip curve of a signal already checked (signal_ok). */
+static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
+                                 double *continuous, double *cumulative)
+{
+    if (nT == 0)
+        return CU_OK;
+    if (!T_s)
+        return CU_EINPUT;
+    for (size_t k = 0; k < nT; k++)
+        if (!isfinite(T_s[k]) || T_s[k] < 0 || (k > 0 && T_s[k] < T_s[k - 1]))
+            return CU_EINPUT;
+    if (!continuous && !cumulative)
+        return CU_OK;
+    int done;
+    cu_status st = clip_curve_peaks(ws, s, T_s, nT, continuous, cumulative, &done);
+    if (st != CU_OK || done)
+        return st;
+    return clip_curve_sweep(ws, s, T_s, nT, continuous, cumulative);
+}
+
 cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
                            double *continuous, double *cumulative)
 {
@@ -951,9 +1387,9 @@ static double seg_pos_area(const double *t, const double *y, size_t k)
 
 cu_status cu_metric_hic(const cu_signal *s, double W_s, double *hic, double *t1, double *t2)
 {
-    cu_metrics_ws ws = {NULL, 0};
+    cu_metrics_ws ws = {NULL, 0, 0};
     cu_status st = cu_metric_hic_ws(&ws, s, W_s, hic, t1, t2);
-    free(ws.buf);
+    ws_release(&ws);
     return st;
 }
 
@@ -1010,30 +1446,37 @@ static void hic_scan_pair(hic_best *b, const double *t, const double *C, const d
     }
 }
 
-/* Upper bound of HIC^2 over the windows from block S to block E (S <= E): with U the largest
+/* Upper bounds of HIC^2 over the windows from block S to block E (S <= E): with U the largest
  * rise of C from S to E, ymax the largest y from S's start to E's end, d_lo and d_hi the
  * shortest and longest admissible window, HIC = I mean^1.5 <= U ymax^1.5, HIC <= d_hi ymax^2.5
- * and HIC = I^2.5 / d^1.5 <= U^2.5 / d_lo^1.5.  0 when no window there can count. */
-static double hic_pair_bound2(const hic_blk *bk, const double *t, size_t n, double W, size_t S, size_t E,
-                              double ymax)
+ * and HIC = I^2.5 / d^1.5 <= U^2.5 / d_lo^1.5.  1 when each of the three bounds beats best2 (the
+ * square of the best HIC so far): a window of the pair may win. */
+static int hic_pair_may_win(const hic_blk *bk, const double *t, size_t n, double W, size_t S, size_t E,
+                            double ymax, double best2)
 {
     double U = bk[E].cmax - bk[S].cmin;
     if (!(U > 0) || !(ymax > 0))
-        return 0.0;
+        return 0;
+    /* each bound tested on its own, the division last: the pair fails as soon as one does (the
+     * same decision as their minimum's, the margin's product being monotone; most pairs fail on
+     * b2, and the division of every pair was most of the pair loop's time) */
+    double y3 = ymax * ymax * ymax;
+    double b2 = U * U * y3;
+    if (!(b2 * (1.0 + 1e-9) > best2)) /* a margin far above rounding: no window skipped by an ulp */
+        return 0;
     size_t s0 = S * HIC_BLOCK, e1 = (E + 1) * HIC_BLOCK < n ? (E + 1) * HIC_BLOCK - 1 : n - 1;
     double d_hi = t[e1] - t[s0];
     d_hi = d_hi < W ? d_hi : W;
-    double y3 = ymax * ymax * ymax;
-    double b2 = U * U * y3;
     double b3 = d_hi * d_hi * y3 * ymax * ymax;
-    double bd = b2 < b3 ? b2 : b3;
+    if (!(b3 * (1.0 + 1e-9) > best2))
+        return 0;
     if (E > S) {
         double d_lo = t[E * HIC_BLOCK] - t[(S + 1) * HIC_BLOCK - 1];
         double b1 = U * U * U * U * U / (d_lo * d_lo * d_lo);
-        bd = b1 < bd ? b1 : bd;
+        if (!(b1 * (1.0 + 1e-9) > best2))
+            return 0;
     }
-    /* a margin far above rounding, so that no window is skipped by an ulp */
-    return bd * (1.0 + 1e-9);
+    return 1;
 }
 
 /* A sharper test of the block pair (S, E), E >= S + 2, for the pairs the bound above lets
@@ -1088,7 +1531,51 @@ typedef struct {
     size_t ip;  /* the peak sample (the first of equal ones), where the search's seeds are centred */
 } hic_prefix;
 
-static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_prefix *h)
+/* Bytes of scratch hic_prefix_build carves for a signal of n samples. */
+static size_t hic_scratch(size_t n)
+{
+    const size_t nblk = (n + HIC_BLOCK - 1) / HIC_BLOCK, nsub = (n + HIC_SUB - 1) / HIC_SUB;
+    return 2 * ws_round(n * sizeof(double)) + ws_round(nsub * sizeof(double)) + ws_round(nblk * sizeof(hic_blk)) +
+           2 * ws_round(nblk * sizeof(size_t));
+}
+
+/* The running integrals C and P, the largest C of every sub-block and the block summaries, in
+ * one pass: the sums stay in registers (reading C[k] back made each sample wait for the store
+ * before it), and the minima and maxima, separate passes over C before, run beside the sums'
+ * additions, which they do not wait for.  The same operations on the same values, so the same
+ * numbers. */
+static void hic_prefix_fill(const double *t, const double *y, size_t n, double *C, double *P, double *Csub,
+                            hic_blk *bk)
+{
+    double c = 0.0, p = 0.0;
+    for (size_t q = 0; q * HIC_BLOCK < n; q++) {
+        const size_t j0 = q * HIC_BLOCK, je = j0 + HIC_BLOCK < n ? j0 + HIC_BLOCK : n;
+        hic_blk b = {INFINITY, -INFINITY, -INFINITY};
+        for (size_t u = j0; u < je; u += HIC_SUB) { /* HIC_SUB divides HIC_BLOCK */
+            const size_t ue = u + HIC_SUB < je ? u + HIC_SUB : je;
+            double m = -INFINITY;
+            for (size_t j = u; j < ue; j++) {
+                if (j > 0) {
+                    /* seg_pos_area's value where both ends are >= 0 is this very product */
+                    double ya = y[j - 1], yb = y[j], inc = 0.5 * (t[j] - t[j - 1]) * (ya + yb);
+                    c += inc;
+                    p += ya >= 0 && yb >= 0 ? inc : seg_pos_area(t, y, j - 1);
+                }
+                C[j] = c;
+                P[j] = p;
+                m = c > m ? c : m;
+                b.cmin = c < b.cmin ? c : b.cmin;
+                b.ymax = y[j] > b.ymax ? y[j] : b.ymax;
+            }
+            Csub[u / HIC_SUB] = m;
+            b.cmax = m > b.cmax ? m : b.cmax; /* the block's largest C: its sub-blocks' largest */
+        }
+        bk[q] = b;
+    }
+}
+
+/* im: the peak sample when the caller knows it (peak_index), else >= n. */
+static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, size_t im, hic_prefix *h)
 {
     const double *t = s->t, *y = s->y;
     const size_t n = s->n;
@@ -1097,7 +1584,7 @@ static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_pre
     const size_t nsub = (n + HIC_SUB - 1) / HIC_SUB;
     size_t szd = ws_round(n * sizeof(double)), szs = ws_round(nsub * sizeof(double));
     size_t szb = ws_round(nblk * sizeof(hic_blk));
-    unsigned char *mem = ws_get(ws, 2 * szd + szs + szb + 2 * ws_round(nblk * sizeof(size_t)));
+    unsigned char *mem = ws_get(ws, hic_scratch(n));
     if (!mem)
         return CU_ENOMEM;
     double *C = (double *)mem;                  /* integral of y from t_0 to t_i */
@@ -1105,32 +1592,37 @@ static cu_status hic_prefix_build(cu_metrics_ws *ws, const cu_signal *s, hic_pre
     double *Csub = (double *)(mem + 2 * szd);   /* max of C over each sub-block of HIC_SUB samples */
     hic_blk *bk = (hic_blk *)(mem + 2 * szd + szs);
 
-    C[0] = P[0] = 0.0;
-    for (size_t k = 0; k + 1 < n; k++) {
-        C[k + 1] = C[k] + 0.5 * (t[k + 1] - t[k]) * (y[k] + y[k + 1]);
-        P[k + 1] = P[k] + seg_pos_area(t, y, k);
-    }
-    for (size_t q = 0; q < nblk; q++) {
-        size_t j = q * HIC_BLOCK, je = j + HIC_BLOCK < n ? j + HIC_BLOCK : n;
-        hic_blk b = {C[j], C[j], y[j]};
-        for (j++; j < je; j++) {
-            b.cmin = C[j] < b.cmin ? C[j] : b.cmin;
-            b.cmax = C[j] > b.cmax ? C[j] : b.cmax;
-            b.ymax = y[j] > b.ymax ? y[j] : b.ymax;
-        }
-        bk[q] = b;
-    }
-    for (size_t q = 0; q < nsub; q++) {
-        size_t j = q * HIC_SUB, je = j + HIC_SUB < n ? j + HIC_SUB : n;
-        double m = C[j];
-        for (j++; j < je; j++)
-            m = C[j] > m ? C[j] : m;
-        Csub[q] = m;
-    }
-    size_t ip;
-    peak_of(y, n, &ip);
+    hic_prefix_fill(t, y, n, C, P, Csub, bk);
+    size_t ip = peak_index(y, n, im);
     *h = (hic_prefix){t, y, n, nblk, C, P, Csub, bk, (size_t *)(mem + 2 * szd + szs + szb), ip};
     return CU_OK;
+}
+
+/* A window of length W whose integral of y+ is at most Ub can beat the best: Ub^5 > best^2 W^3,
+ * with a margin far above rounding. */
+static inline int hic_w_may_win(const hic_best *b, double Ub, double W3)
+{
+    return Ub * Ub * Ub * Ub * Ub > b->best2 * W3 * (1.0 - 1e-9);
+}
+
+/* The block holding time x (t[q HIC_BLOCK] <= x, and x before the next block's start or no next
+ * block), walked to from block q at or before it. */
+static size_t blk_from(const double *t, size_t n, double x, size_t q)
+{
+    while ((q + 1) * HIC_BLOCK < n && t[(q + 1) * HIC_BLOCK] <= x)
+        q++;
+    return q;
+}
+
+/* For x in block q: a segment at or before x's (seg_at) and a sample at or after its far end. */
+static inline size_t blk_start(size_t n, size_t q)
+{
+    return q * HIC_BLOCK < n - 1 ? q * HIC_BLOCK : n - 2;
+}
+
+static inline size_t blk_end(size_t n, size_t q)
+{
+    return (q + 1) * HIC_BLOCK < n ? (q + 1) * HIC_BLOCK : n - 1;
 }
 
 /* The largest HIC over windows up to W_s on the prepared signal. */
@@ -1195,11 +1687,18 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
         double Ur = cmax - bk[S].cmin;
         if (!(Ur > 0) || !(yrow > 0) || Ur * Ur * yrow * yrow * yrow * (1.0 + 1e-9) <= b.best2)
             continue;
+        /* A pair whose rise of C is at most Umin fails the pair bound's b2 test even with the
+         * row's largest y: it is skipped on one comparison (issue 14: nine pairs in ten failed
+         * there, after the whole bound).  Umin is lowered by far more than rounding, and best2 only
+         * grows, so only pairs that the bound would skip are. */
+        double Umin = sqrt(b.best2 / (yrow * yrow * yrow * (1.0 + 1e-9))) * (1.0 - 1e-12);
         double ymax = bk[S].ymax;
         for (size_t E = S; E < Eend; E++) {
             ymax = bk[E].ymax > ymax ? bk[E].ymax : ymax;
+            if (bk[E].cmax - bk[S].cmin <= Umin)
+                continue;
             hic_line ln;
-            if (hic_pair_bound2(bk, t, n, W, S, E, ymax) > b.best2 &&
+            if (hic_pair_may_win(bk, t, n, W, S, E, ymax, b.best2) &&
                 !hic_pair_cannot_win(bk, t, C, n, W, S, E, b.best2, &ln))
                 hic_scan_pair(&b, t, C, Csub, n, W, S, E, &ln);
         }
@@ -1207,46 +1706,60 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
 
     /* Windows of length exactly W anchored at a sample (the other end between samples).  The
      * integral of y+ up to the next vertex bounds I: windows that cannot win are not built, and
-     * a block of HIC_BLOCK anchors is skipped at once on the bound of its widest reach.
-     * The segments holding the far ends only move forward from block to block: they are walked to
-     * (seg_from), not searched for (the binary searches, ~1000 a scene, mispredicted at every
-     * level, were a third of the search's time). */
+     * a block of HIC_BLOCK anchors is skipped at once on the bound of its widest reach -- first on
+     * the reach rounded out to whole blocks (P at a block's end), which needs only the block
+     * holding the far end, and so no walk over every sample (issue 14: walking the far ends' segments
+     * sample by sample was a third of the search); the exact bound and the windows then walk
+     * from that block's start.  The coarse bound is the larger (P does not fall), so the same
+     * blocks are searched. */
     const double W3 = W * W * W;
-    size_t kb = 0, ks = 0;
+    size_t qb = 0, qs = 0, kb = 0, ks = 0;
     for (size_t i0 = 0; i0 < n; i0 += HIC_BLOCK) {
         size_t i1 = i0 + HIC_BLOCK < n ? i0 + HIC_BLOCK : n; /* anchors i0 .. i1-1 */
         if (t[i0] + W > t[n - 1])
             break;
         if (t[i1 - 1] + W <= t[n - 1]) {
-            kb = seg_from(t, n, t[i1 - 1] + W, kb);
-            double Ub = P[kb + 1] - P[i0];
-            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+            double x = t[i1 - 1] + W;
+            qb = blk_from(t, n, x, qb);
+            if (!hic_w_may_win(&b, P[blk_end(n, qb)] - P[i0], W3))
+                continue;
+            kb = seg_from(t, n, x, kb > blk_start(n, qb) ? kb : blk_start(n, qb));
+            if (!hic_w_may_win(&b, P[kb + 1] - P[i0], W3))
                 continue;
         }
-        ks = seg_from(t, n, t[i0] + W, ks);
+        qs = blk_from(t, n, t[i0] + W, qs);
+        ks = seg_from(t, n, t[i0] + W, ks > blk_start(n, qs) ? ks : blk_start(n, qs));
         for (size_t i = i0, k = ks; i < i1; i++) {
             double te = t[i] + W;
             if (te > t[n - 1])
                 break;
             while (k + 2 < n && t[k + 1] <= te)
                 k++;
-            double Ub = P[k + 1] - P[i];
-            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+            if (!hic_w_may_win(&b, P[k + 1] - P[i], W3))
+                continue;
+            /* the window's integral with the far end's value bounded by the segment's larger end:
+             * a window it cannot win for is not built (the division of seg_value and the offer
+             * were most of these loops' time) */
+            double ymx = y[k] > y[k + 1] ? y[k] : y[k + 1];
+            if (b.best2 > 0 && !hic_w_may_win(&b, C[k] - C[i] + 0.5 * (te - t[k]) * (y[k] + ymx), W3))
                 continue;
             double ye = seg_value(t, y, k, te);
             hic_offer(&b, C[k] - C[i] + 0.5 * (te - t[k]) * (y[k] + ye), W, t[i], te);
         }
     }
-    size_t kj = 0;
+    size_t qj = 0, kj = 0;
     for (size_t j0 = 0; j0 < n; j0 += HIC_BLOCK) {
         size_t j1 = j0 + HIC_BLOCK < n ? j0 + HIC_BLOCK : n; /* anchors j0 .. j1-1 */
         if (t[j1 - 1] - W < t[0])
             continue;
         size_t k = 0;
         if (t[j0] - W >= t[0]) {
-            k = kj = seg_from(t, n, t[j0] - W, kj);
-            double Ub = P[j1 - 1] - P[k];
-            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+            double x = t[j0] - W;
+            qj = blk_from(t, n, x, qj);
+            if (!hic_w_may_win(&b, P[j1 - 1] - P[blk_start(n, qj)], W3))
+                continue;
+            k = kj = seg_from(t, n, x, kj > blk_start(n, qj) ? kj : blk_start(n, qj));
+            if (!hic_w_may_win(&b, P[j1 - 1] - P[k], W3))
                 continue;
         }
         for (size_t j = j0; j < j1; j++) {
@@ -1255,8 +1768,10 @@ static void hic_search(const hic_prefix *h, double W_s, double *hic, double *t1,
                 continue;
             while (k + 2 < n && t[k + 1] <= ts)
                 k++;
-            double Ub = P[j] - P[k];
-            if (!(Ub * Ub * Ub * Ub * Ub > b.best2 * W3 * (1.0 - 1e-9)))
+            if (!hic_w_may_win(&b, P[j] - P[k], W3))
+                continue;
+            double ymx = y[k] > y[k + 1] ? y[k] : y[k + 1]; /* as above */
+            if (b.best2 > 0 && !hic_w_may_win(&b, C[j] - C[k + 1] + 0.5 * (t[k + 1] - ts) * (ymx + y[k + 1]), W3))
                 continue;
             double ys = seg_value(t, y, k, ts);
             hic_offer(&b, C[j] - C[k + 1] + 0.5 * (t[k + 1] - ts) * (ys + y[k + 1]), W, ts, t[j]);
@@ -1276,7 +1791,7 @@ cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, do
     if (!signal_ok(s) || !isfinite(W_s) || !(W_s > 0))
         return CU_EINPUT;
     hic_prefix h;
-    if (hic_prefix_build(ws, s, &h) != CU_OK)
+    if (hic_prefix_build(ws, s, SIZE_MAX, &h) != CU_OK)
         return CU_ENOMEM;
     hic_search(&h, W_s, hic, t1, t2);
     return CU_OK;
@@ -1288,7 +1803,7 @@ cu_status cu_metric_hic_pair_ws(cu_metrics_ws *ws, const cu_signal *s, double W1
     if (!signal_ok(s) || !isfinite(W1_s) || !(W1_s > 0) || !isfinite(W2_s) || !(W2_s > 0))
         return CU_EINPUT;
     hic_prefix h;
-    if (hic_prefix_build(ws, s, &h) != CU_OK)
+    if (hic_prefix_build(ws, s, SIZE_MAX, &h) != CU_OK)
         return CU_ENOMEM;
     hic_search(&h, W1_s, &r1[0], &r1[1], &r1[2]);
     hic_search(&h, W2_s, &r2[0], &r2[1], &r2[2]);
@@ -1298,6 +1813,16 @@ cu_status cu_metric_hic_pair_ws(cu_metrics_ws *ws, const cu_signal *s, double W1
 /* --------------------------------------------------------------------------------------------
  * Every figure of one trace at once
  */
+
+size_t cu_metric_impact_scratch(size_t n, size_t curve_nT, int hic)
+{
+    size_t b = n * sizeof(size_t); /* the continuous clip's deque, the cumulative clip's list */
+    size_t bc = ws_round(2 * curve_nT * sizeof(double)); /* the curve's component sweep */
+    b = b > bc ? b : bc;
+    if (hic && hic_scratch(n) > b)
+        b = hic_scratch(n);
+    return b;
+}
 
 cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_impact_req *q, cu_impact_figs *f,
                               double *curve_cont, double *curve_cum)
@@ -1309,9 +1834,10 @@ cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_im
     f->curve_ok = 0;
     /* one check of the whole signal for every figure below (it was a tenth of the metrics' time
      * when each call checked it again) */
-    if (!signal_ok(s))
+    double ymax;
+    if (!signal_scan(s, &ymax))
         return CU_EINPUT;
-    f->peak = peak_of(s->y, s->n, &f->i_peak);
+    f->peak = first_at(s->y, s->n, ymax, &f->i_peak);
     f->t_peak = s->t[f->i_peak];
     cu_status st = clip_continuous_core(ws, s, q->clip_T_s, &f->clip, &f->clip_t_start, f->i_peak);
     if (st == CU_ENOMEM)
@@ -1342,7 +1868,7 @@ cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_im
     }
     if (q->hic_W_s[0] > 0 && q->hic_W_s[1] > 0 && isfinite(q->hic_W_s[0]) && isfinite(q->hic_W_s[1])) {
         hic_prefix h;
-        if (hic_prefix_build(ws, s, &h) != CU_OK)
+        if (hic_prefix_build(ws, s, f->i_peak, &h) != CU_OK)
             return CU_ENOMEM;
         for (int w = 0; w < 2; w++)
             hic_search(&h, q->hic_W_s[w], &f->hic[w][0], &f->hic[w][1], &f->hic[w][2]);

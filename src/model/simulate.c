@@ -35,11 +35,19 @@ void cu_series_free(cu_series *s)
 }
 
 /* full: every series of CU_SIM_SERIES; want_x: the penetration too without the others (the
- * tip-over check reads t, F and x only). */
-static int series_alloc(cu_series *s, size_t n, int n_ch, int full, int want_x)
+ * tip-over check reads t, F and x only).  block: the series of a run nobody keeps (run_block),
+ * carved out of it -- the plate's force is the contact force's array itself. */
+static int series_alloc(cu_series *s, size_t n, int n_ch, int full, int want_x, double *block)
 {
     memset(s, 0, sizeof *s);
     s->n_ch = n_ch;
+    if (block) {
+        s->t_s = block;
+        s->force_N = s->ground_force_N = block + n;
+        s->accel_g = block + 2 * n;
+        s->x_m = want_x ? block + 3 * n : NULL;
+        return 0;
+    }
     s->t_s = malloc(n * sizeof(double));
     s->force_N = malloc(n * sizeof(double));
     s->accel_g = malloc(n * sizeof(double));
@@ -105,9 +113,9 @@ static void sample(const cu_model *m, cu_series *s, size_t j, double t, const do
         s->energy_J[i][j] = parts[i];
 }
 
-/* Dense resampling: every accepted step cut into pieces no longer than dt. */
-static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int full, int want_x, int tail,
-                          cu_series *s, double *peak_p, cu_error *err)
+/* Samples of the dense resampling (every accepted step cut into pieces no longer than dt, and
+ * the free-flight tail's two) and the most pieces of one step. */
+static size_t resample_count(const cu_traj *tr, double dt, int tail, size_t *qmax_out)
 {
     size_t n = 1, qmax = 1;
     for (size_t k = 0; k + 1 < tr->n; k++) {
@@ -116,15 +124,49 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
         n += q;
         qmax = q > qmax ? q : qmax;
     }
-    if (tail)
-        n += 2;
+    if (qmax_out)
+        *qmax_out = qmax;
+    return tail ? n + 2 : n;
+}
+
+/* The sampling bound's terms of a step: the larger of *ma and the largest |a[c+1] - 2 a[c] +
+ * a[c-1]| / 8 over c in [c0, c1), and the same of F into *mF.  The running maxima stay in
+ * registers (kept in the series, they were loaded and stored at every sample), one per series in
+ * one loop, and the division by 8 is made once, on the largest: a non-decreasing function of it,
+ * so the same number as the largest quotient. */
+static void max_second_diffs(const double *a, const double *F, size_t c0, size_t c1, double *ma, double *mF)
+{
+    double xa = 0.0, xF = 0.0;
+    if (c0 < c1) {
+        double a0 = a[c0 - 1], a1 = a[c0], F0 = F[c0 - 1], F1 = F[c0]; /* the window slides */
+        for (size_t c = c0; c < c1; c++) {
+            double a2 = a[c + 1], F2 = F[c + 1];
+            double da = fabs(a2 - 2.0 * a1 + a0), dF = fabs(F2 - 2.0 * F1 + F0);
+            xa = da > xa ? da : xa;
+            xF = dF > xF ? dF : xF;
+            a0 = a1, a1 = a2, F0 = F1, F1 = F2;
+        }
+    }
+    xa /= 8.0;
+    xF /= 8.0;
+    *ma = xa > *ma ? xa : *ma;
+    *mF = xF > *mF ? xF : *mF;
+}
+
+/* Dense resampling: every accepted step cut into pieces no longer than dt.  block: the series'
+ * memory (series_alloc), NULL: arrays of their own. */
+static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int full, int want_x, int tail,
+                          double *block, cu_series *s, double *peak_p, cu_error *err)
+{
+    size_t qmax;
+    const size_t n = resample_count(tr, dt, tail, &qmax);
     /* Without the full series a step is resampled in batches: its interior points interpolated
      * in one call (cu_traj_interp_step_some) into the rows of ys, the step's end state after them,
      * and the forces of all rows in one call (cu_model_force_rows) into Fq -- the same numbers as
      * point by point, with the calls and the table look-ups' waits of 5000 points overlapped. */
     double *ys = full ? NULL : malloc(qmax * ((size_t)tr->dim + 1) * sizeof *ys); /* qmax >= 1 */
     double *Fq = ys ? ys + qmax * (size_t)tr->dim : NULL;
-    if (series_alloc(s, n, m->n_ch, full, want_x) || (!full && !ys)) {
+    if (series_alloc(s, n, m->n_ch, full, want_x, block) || (!full && !ys)) {
         free(ys);
         return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (time series)");
     }
@@ -152,16 +194,19 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
             cu_traj_interp_step_some(tr, k, q, idx, n_idx, ys, s->t_s + j); /* the times too */
             memcpy(ys + (size_t)(q - 1) * tr->dim, tr->y + (k + 1) * tr->dim, tr->dim * sizeof *ys);
             cu_model_force_rows(m, ys, (size_t)tr->dim, (size_t)q, Fq, peak_p);
-            for (int i = 1; i <= q; i++, j++) { /* sample()'s force-only branch, row by row */
-                double F = Fq[i - 1];
-                if (i == q)
-                    s->t_s[j] = tr->t[k + 1];
-                s->force_N[j] = F;
-                s->accel_g[j] = F * inv_W;
-                s->ground_force_N[j] = F; /* the plate reads the contact force (cu_model_observe) */
-                if (s->x_m) /* the row's x: the interpolant's, as the full branch takes it */
-                    s->x_m[j] = ys[(size_t)(i - 1) * tr->dim + m->ix];
+            /* sample()'s force-only branch, series by series (each loop without a branch) */
+            const size_t uq = (size_t)q;
+            for (size_t i = 0; i < uq; i++) {
+                s->force_N[j + i] = Fq[i];
+                s->accel_g[j + i] = Fq[i] * inv_W;
             }
+            if (s->ground_force_N != s->force_N) /* the run block's are one array */
+                memcpy(s->ground_force_N + j, Fq, uq * sizeof *Fq); /* the plate reads the contact force */
+            if (s->x_m) /* the row's x: the interpolant's, as the full branch takes it */
+                for (size_t i = 0; i < uq; i++)
+                    s->x_m[j + i] = ys[i * (size_t)tr->dim + m->ix];
+            s->t_s[j + uq - 1] = tr->t[k + 1]; /* the step's end at its own time */
+            j += uq;
         } else {
             const double iq = 1.0 / q;
             for (int i = 1; i <= q; i++) {
@@ -182,14 +227,8 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
             s->interp_bound_accel_g = fmax(s->interp_bound_accel_g, fabs(Fi / W - Ft / W));
             s->interp_bound_force_N = fmax(s->interp_bound_force_N, fabs(Fi - Ft));
         }
-        for (size_t c = first + 1; c + 1 < j; c++) { /* second differences centred inside the step */
-            double da = fabs(s->accel_g[c + 1] - 2.0 * s->accel_g[c] + s->accel_g[c - 1]) / 8.0;
-            double dF = fabs(s->force_N[c + 1] - 2.0 * s->force_N[c] + s->force_N[c - 1]) / 8.0;
-            if (da > s->sampling_bound_accel_g)
-                s->sampling_bound_accel_g = da;
-            if (dF > s->sampling_bound_force_N)
-                s->sampling_bound_force_N = dF;
-        }
+        /* second differences centred inside the step */
+        max_second_diffs(s->accel_g, s->force_N, first + 1, j - 1, &s->sampling_bound_accel_g, &s->sampling_bound_force_N);
     }
     if (tail) {
         /* free flight after separation: zero force from just after the end (known: nothing
@@ -223,6 +262,50 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
     return CU_OK;
 }
 
+/* The first largest of a[0..n-1] (finite, n >= 1), which lies at or after index from: the
+ * largest by four running maxima in registers, then the first sample holding it, from `from` on
+ * (a maximum held as a[im] made every sample wait for the load at the index just chosen; one
+ * register, for the comparison before it). */
+static size_t first_largest(const double *a, size_t n, size_t from)
+{
+    double m0 = a[0], m1 = a[0], m2 = a[0], m3 = a[0];
+    size_t i = 1;
+    for (; i + 3 < n; i += 4) {
+        m0 = a[i] > m0 ? a[i] : m0;
+        m1 = a[i + 1] > m1 ? a[i + 1] : m1;
+        m2 = a[i + 2] > m2 ? a[i + 2] : m2;
+        m3 = a[i + 3] > m3 ? a[i + 3] : m3;
+    }
+    for (; i < n; i++)
+        m0 = a[i] > m0 ? a[i] : m0;
+    m0 = m1 > m0 ? m1 : m0;
+    m2 = m3 > m2 ? m3 : m2;
+    const double m = m2 > m0 ? m2 : m0;
+    size_t im = from < n ? from : 0;
+    while (im + 1 < n && !(a[im] == m))
+        im++;
+    return im;
+}
+
+/* A run whose series nobody keeps (no series asked for) holds its samples -- t, F, a, with the
+ * tip-over check x and the check's three results -- and, without a workspace from the caller, the
+ * metrics' scratch in one block.  Several blocks of a scene, each freed at its end, made glibc
+ * return the heap's top to the kernel after every scene and fault the pages in again at the next
+ * (issue 14: 117 page faults, a tenth of a scene): its trim threshold follows the largest block
+ * freed.  NULL when the series is kept (cu_series arrays of their own) or out of memory
+ * (*ws_bytes 0 then).  *ws_mem: where the scratch starts. */
+static double *run_block(size_t n, int tip, int own_ws, void **ws_mem, size_t *ws_bytes)
+{
+    size_t nser = (tip ? 7 : 3) * n; /* t, F, a; x and the three tip-over series */
+    nser += nser % 2;                /* the scratch 16-byte aligned, as malloc's */
+    *ws_bytes = own_ws ? cu_metric_impact_scratch(n, CU_CLIP_CURVE_N, 1) : 0;
+    double *b = malloc(nser * sizeof(double) + *ws_bytes);
+    if (!b)
+        *ws_bytes = 0;
+    *ws_mem = b ? b + nser : NULL;
+    return b;
+}
+
 cu_status cu_simulate(const cu_scene *scene, const cu_sim_opts *opts, cu_sim_result *r, cu_series *out_series,
                       cu_error *err)
 {
@@ -246,6 +329,7 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
                                   cu_sim_result *r, cu_series *out_series, cu_error *err)
 {
     cu_metrics_ws *own_ws = NULL;
+    double *block = NULL; /* run_block */
     cu_sim_opts def = {CU_SIM_HIC, 0.0};
     if (!opts)
         opts = &def;
@@ -294,13 +378,26 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
      * those come from the force-only resampling, which gives the full series' numbers to the bit
      * (issue 14: the full observation at every sample was most of an edge scene's resampling) */
     int full = (opts->what & CU_SIM_SERIES) != 0;
-    st = resample(m, &tr, dt, full, tip, r->end == CU_END_SEPARATED, &series, r->peak_pressure_Pa, err);
+    const int tail = r->end == CU_END_SEPARATED;
+    size_t nb = resample_count(&tr, dt, tail, NULL), ws_bytes = 0;
+    void *ws_mem = NULL;
+    if (!out_series && !full && !(block = run_block(nb, tip, !mws, &ws_mem, &ws_bytes))) {
+        st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (time series)");
+        goto done;
+    }
+    st = resample(m, &tr, dt, full, tip, tail, block, &series, r->peak_pressure_Pa, err);
     if (st)
         goto done;
     if (tip) {
-        series.stability_margin = malloc(series.n * sizeof(double));
-        series.tilt_rad = malloc(series.n * sizeof(double));
-        series.tilt_rate_rad_s = malloc(series.n * sizeof(double));
+        if (block) {
+            series.stability_margin = block + 4 * nb;
+            series.tilt_rad = block + 5 * nb;
+            series.tilt_rate_rad_s = block + 6 * nb;
+        } else {
+            series.stability_margin = malloc(series.n * sizeof(double));
+            series.tilt_rad = malloc(series.n * sizeof(double));
+            series.tilt_rate_rad_s = malloc(series.n * sizeof(double));
+        }
         if (!series.stability_margin || !series.tilt_rad || !series.tilt_rate_rad_s) {
             st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (stability margin)");
             goto done;
@@ -315,8 +412,9 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
     }
 
     /* One scratch buffer for every metric: per-call buffers of this size are fresh pages each
-     * time (issue 14: page faults were 8 % of a scene). */
-    if (!mws && !(mws = own_ws = cu_metrics_ws_alloc())) {
+     * time (issue 14: page faults were 8 % of a scene); without the caller's, it is the run
+     * block's (run_block). */
+    if (!mws && !(mws = own_ws = ws_mem ? cu_metrics_ws_lend(ws_mem, ws_bytes) : cu_metrics_ws_alloc())) {
         st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (metrics)");
         goto done;
     }
@@ -363,11 +461,10 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
         r->peak_force_N = r->t_peak_s = r->peak_accel_g = r->peak_ground_force_N = NAN;
     } else {
         /* the force's own first largest sample: where the acceleration ties by a rounding of the
-         * division, the force may still tell two samples apart */
-        size_t im = 0;
-        for (size_t i = 1; i < series.n; i++)
-            if (series.force_N[i] > series.force_N[im])
-                im = i;
+         * product, the force may still tell two samples apart.  Searched from the acceleration's
+         * first peak on: a = F (1/(m g)) rounds a larger F to an equal or larger a, so a sample
+         * with the largest F has the largest a, at or after that peak. */
+        size_t im = first_largest(series.force_N, series.n, fg.i_peak);
         r->peak_force_N = series.force_N[im];
         r->t_peak_s = series.t_s[im];
         r->peak_accel_g = fg.peak;
@@ -389,7 +486,9 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
     }
 done:
     cu_metrics_ws_free(own_ws);
-    if (out_series && st == CU_OK)
+    if (block)
+        free(block); /* the series' arrays, the scratch: nothing in it was handed out */
+    else if (out_series && st == CU_OK)
         *out_series = series;
     else
         cu_series_free(&series);
