@@ -141,11 +141,7 @@ static double first_at(const double *y, size_t n, double best, size_t *at)
     return y[im];
 }
 
-/* The first largest sample of a valid signal (signal_ok).  The largest value first, by four
- * running maxima in registers (one made every sample wait for the comparison before it; a
- * maximum held as y[im] waited for the load at the index just chosen -- issue 14), then the first
- * sample holding it. */
-static double peak_of(const double *y, size_t n, size_t *at)
+size_t cu_metric_first_largest(const double *y, size_t n, size_t from)
 {
     double m0 = y[0], m1 = y[0], m2 = y[0], m3 = y[0];
     size_t i = 1;
@@ -159,7 +155,21 @@ static double peak_of(const double *y, size_t n, size_t *at)
         m0 = y[i] > m0 ? y[i] : m0;
     m0 = m1 > m0 ? m1 : m0;
     m2 = m3 > m2 ? m3 : m2;
-    return first_at(y, n, m2 > m0 ? m2 : m0, at);
+    const double m = m2 > m0 ? m2 : m0;
+    size_t im = from < n ? from : 0;
+    while (im + 1 < n && !(y[im] == m))
+        im++;
+    return im;
+}
+
+/* The first largest sample of a valid signal (signal_ok); y[im] is returned, so a -0 found
+ * first stays -0. */
+static double peak_of(const double *y, size_t n, size_t *at)
+{
+    size_t im = cu_metric_first_largest(y, n, 0);
+    if (at)
+        *at = im;
+    return y[im];
 }
 
 /* The peak's index: the caller's (im < n, from peak_of on the same signal) or scanned here. */

@@ -262,31 +262,6 @@ static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int f
     return CU_OK;
 }
 
-/* The first largest of a[0..n-1] (finite, n >= 1), which lies at or after index from: the
- * largest by four running maxima in registers, then the first sample holding it, from `from` on
- * (a maximum held as a[im] made every sample wait for the load at the index just chosen; one
- * register, for the comparison before it). */
-static size_t first_largest(const double *a, size_t n, size_t from)
-{
-    double m0 = a[0], m1 = a[0], m2 = a[0], m3 = a[0];
-    size_t i = 1;
-    for (; i + 3 < n; i += 4) {
-        m0 = a[i] > m0 ? a[i] : m0;
-        m1 = a[i + 1] > m1 ? a[i + 1] : m1;
-        m2 = a[i + 2] > m2 ? a[i + 2] : m2;
-        m3 = a[i + 3] > m3 ? a[i + 3] : m3;
-    }
-    for (; i < n; i++)
-        m0 = a[i] > m0 ? a[i] : m0;
-    m0 = m1 > m0 ? m1 : m0;
-    m2 = m3 > m2 ? m3 : m2;
-    const double m = m2 > m0 ? m2 : m0;
-    size_t im = from < n ? from : 0;
-    while (im + 1 < n && !(a[im] == m))
-        im++;
-    return im;
-}
-
 /* A run whose series nobody keeps (no series asked for) holds its samples -- t, F, a, with the
  * tip-over check x and the check's three results -- and, without a workspace from the caller, the
  * metrics' scratch in one block.  Several blocks of a scene, each freed at its end, made glibc
@@ -464,7 +439,7 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
          * product, the force may still tell two samples apart.  Searched from the acceleration's
          * first peak on: a = F (1/(m g)) rounds a larger F to an equal or larger a, so a sample
          * with the largest F has the largest a, at or after that peak. */
-        size_t im = first_largest(series.force_N, series.n, fg.i_peak);
+        size_t im = cu_metric_first_largest(series.force_N, series.n, fg.i_peak);
         r->peak_force_N = series.force_N[im];
         r->t_peak_s = series.t_s[im];
         r->peak_accel_g = fg.peak;
