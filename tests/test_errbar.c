@@ -129,7 +129,7 @@ static const char *const matrix_scenes[] = {
     "tests/extreme/light-1kg-17.7.yaml",     "tests/extreme/plate-larger-than-top.yaml",
     "tests/extreme/edge-impact.yaml",        "tests/extreme/horizontal-slope.yaml",
     "tests/extreme/low-drop.yaml",           "tests/extreme/open-150kg-16m.yaml",
-    /* where the widened cap at a loose tolerance costs most accuracy (issue 14: 2e-3 off at 1e-4) */
+    /* where the widened cap at a loose tolerance costs most accuracy (issue 14: the penetration 3.5 % off at 1e-4) */
     "cases/demonstrator/m5.7-v3-open.yaml",
 };
 

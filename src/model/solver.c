@@ -1066,8 +1066,8 @@ double cu_solver_step_cap_s(const cu_solver_opts *opts, cu_method method, double
     double pulse_s = height_m / fmax(fabs(impact_speed_m_s), CU_PULSE_MIN_SPEED_M_S);
     double r = opts->rtol / CU_CAP_RTOL_REF;
     if (opts->rtol > CU_CAP_LOOSE_RTOL && method_is_rk(method) && opts->max_step_auto) {
-        /* looser than the default tolerance, with the default max_step: both caps widen.  A
-         * max_step the scene set keeps the cap as it was, min(max_step, T/50). */
+        /* looser than 1e-7, with the default max_step: both caps widen.  A max_step the scene
+         * set keeps the cap as it was, min(max_step, T/50). */
         double loose = pow(opts->rtol / CU_CAP_LOOSE_RTOL, CU_CAP_LOOSE_EXPONENT);
         return fmin(opts->max_step_s * loose, CU_PULSE_CAP_FRAC * pulse_s * loose);
     }
