@@ -183,3 +183,42 @@ TEST(clip_curve_around_the_peak_limit)
         free(s.y);
     }
 }
+
+/* A clock far from 0 (a logger's, 1.7e9 s since 1970) changes no level of the curve: the same
+ * signal on dyadic steps of 1/8192 s, so that every time difference is the same exact number at
+ * both origins, gives the same curve to 1e-12 of its peak on both paths (a few humps; 20 teeth).
+ * Lengths taken as differences of positions cancelled eps |t| ~ 2e-7 s there and put the
+ * cumulative curve 2.3e-4 of the peak low (a review's finding). */
+TEST(clip_curve_does_not_depend_on_the_clock_origin)
+{
+    unsigned long long st = 2718;
+    for (int kind = 0; kind < 2; kind++) {
+        size_t n = kind ? 803 : 400;
+        double *t0 = malloc(n * sizeof(double)), *t1 = malloc(n * sizeof(double)), *y = malloc(n * sizeof(double));
+        for (size_t i = 0; i < n; i++) {
+            t0[i] = (double)i / 8192.0;
+            t1[i] = 1.7e9 + t0[i];
+            double ph = (double)(i % 40);
+            y[i] = kind ? (ph < 20 ? ph : 40.0 - ph) * (1.0 + 0.3 * prand(&st))
+                        : 50.0 * sin(3.14159 * (double)i / (double)n) * (1.0 + 0.4 * sin(0.05 * (double)i));
+        }
+        cu_signal a = {t0, y, n}, b = {t1, y, n};
+        psig sa = {t0, y, n};
+        CHECK(kind ? count_peaks(&sa) > 16 : count_peaks(&sa) <= 16);
+        double T[12], ca[12], ua[12], cb[12], ub[12], peak = 0.0;
+        for (int k = 0; k < 12; k++)
+            T[k] = (t0[n - 1] - t0[0]) * (0.02 + 0.08 * k);
+        for (size_t i = 0; i < n; i++)
+            peak = fmax(peak, fabs(y[i]));
+        CHECK_INT(cu_clip_curve(&a, T, 12, ca, ua), CU_OK);
+        CHECK_INT(cu_clip_curve(&b, T, 12, cb, ub), CU_OK);
+        for (int k = 0; k < 12; k++) {
+            if (!(fabs(ca[k] - cb[k]) <= 1e-12 * peak) || !(fabs(ua[k] - ub[k]) <= 1e-12 * peak))
+                tst_fail(__FILE__, __LINE__, "%s, T %.4g s: continuous %.15g / %.15g, cumulative %.15g / %.15g",
+                         kind ? "20 teeth" : "few humps", T[k], ca[k], cb[k], ua[k], ub[k]);
+        }
+        free(t0);
+        free(t1);
+        free(y);
+    }
+}

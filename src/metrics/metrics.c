@@ -672,21 +672,22 @@ static void sort_levels(const double *y, size_t n, lev_idx *ord, lev_idx *tmp, s
 }
 
 /* Length of {y >= c} around the run of active vertices [L, R] at level c, where c <= y of
- * every vertex of the run and the inactive neighbours lie strictly below the run's ends. */
-static inline double run_left(const double *t, const double *y, size_t L, double c)
+ * every vertex of the run and the inactive neighbours lie strictly below the run's ends: the span
+ * t[R] - t[L] plus how far {y >= c} reaches beyond each end vertex.  Differences of times, not of
+ * positions, so that a clock far from 0 costs no digits (comp_len). */
+static inline double run_reach_left(const double *t, const double *y, size_t L, double c)
 {
-    return L == 0 ? t[0] : t[L] - (t[L] - t[L - 1]) * ((y[L] - c) / (y[L] - y[L - 1]));
+    return L == 0 ? 0.0 : (t[L] - t[L - 1]) * ((y[L] - c) / (y[L] - y[L - 1]));
 }
 
-static inline double run_right(const double *t, const double *y, size_t n, size_t R, double c)
+static inline double run_reach_right(const double *t, const double *y, size_t n, size_t R, double c)
 {
-    return R == n - 1 ? t[n - 1] : t[R] + (t[R + 1] - t[R]) * ((y[R] - c) / (y[R] - y[R + 1]));
+    return R == n - 1 ? 0.0 : (t[R + 1] - t[R]) * ((y[R] - c) / (y[R] - y[R + 1]));
 }
 
 static double run_length(const double *t, const double *y, size_t n, size_t L, size_t R, double c)
 {
-    double left = run_left(t, y, L, c);
-    return run_right(t, y, n, R, c) - left;
+    return (t[R] - t[L]) + run_reach_left(t, y, L, c) + run_reach_right(t, y, n, R, c);
 }
 
 /* d(length)/d(-c) of the run [L, R]: the segments at its two ends straddle the level, and the
@@ -866,8 +867,9 @@ static cu_status clip_curve_sweep(cu_metrics_ws *ws, const cu_signal *s, const d
                      * t[i] itself: (y[i] - v) / (y[i] - y[ji]) is 0, and t[i] -+ dt * (+-0) = t[i].
                      * So its length is the old run's far end against t[i], as run_length would
                      * compute it, without its two divisions. */
-                    const double left = run_left(t, y, Lo, v), right = run_right(t, y, n, Ro, v);
-                    size_t kh = take_piece(&acc, pc[Lo], pl[Lo], pk[Lo], v, right - left, run_rate(slope, n, Lo, Ro));
+                    const double reach_l = run_reach_left(t, y, Lo, v), reach_r = run_reach_right(t, y, n, Ro, v);
+                    size_t kh = take_piece(&acc, pc[Lo], pl[Lo], pk[Lo], v, (t[Ro] - t[Lo]) + reach_l + reach_r,
+                                           run_rate(slope, n, Lo, Ro));
                     const size_t L = aL ? Lo : i, R = aL ? i : Ro;
                     active[i] = 1;
                     partner[L] = R;
@@ -875,7 +877,7 @@ static cu_status clip_curve_sweep(cu_metrics_ws *ws, const cu_signal *s, const d
                     stamp[L] = gid;
                     opened[L] = gid;
                     pc[L] = v;
-                    pl[L] = (aL ? t[i] : right) - (aL ? left : t[i]);
+                    pl[L] = aL ? (t[i] - t[Lo]) + reach_l : (t[Ro] - t[i]) + reach_r;
                     pk[L] = count_le_from(T_s, nT, pl[L], kh);
                     for (double m1 = csum_value(&Mc); kc < nT && T_s[kc] <= m1; kc++)
                         if (cumulative)
@@ -1034,12 +1036,14 @@ static inline double gain_right(const double *t, const double *y, size_t n, size
 }
 
 /* Length of component c at level x, x at or below its end vertices and at or above its
- * frontiers: each end is its vertex's time moved out by gain times the depth below the vertex
- * (0 at the vertex's own level: then the end is that vertex's time exactly).  No branch: which
- * end is at its vertex alternates with the flank the sweep steps on. */
+ * frontiers: the span between its end vertices plus each end's gain times the depth below its
+ * vertex (0 at the vertex's own level).  The span is a difference of times, not of positions:
+ * far from t = 0 (a logger's clock at 1.7e9 s) positions cancel eps |t| (a review found the
+ * cumulative curve 2.3e-4 of the peak low).  No branch: which end is at its vertex alternates with
+ * the flank the sweep steps on. */
 static inline double comp_len(const double *t, const double *y, const fr_comp *c, double x)
 {
-    return (t[c->R] + c->gr * (y[c->R] - x)) - (t[c->L] - c->gl * (y[c->L] - x));
+    return (t[c->R] - t[c->L]) + c->gr * (y[c->R] - x) + c->gl * (y[c->L] - x);
 }
 
 /* The level in [lo, hi] where a length that is len0 at hi and grows at rate g as the level drops
@@ -1231,10 +1235,10 @@ static void fr_run_one(fr_sweep *w)
         double g = left ? gain_left(t, y, e) : gain_right(t, y, n, e);
         len_prev = c.len;
         rate = c.gl + c.gr;
-        /* comp_len after the step, where the new end is t[e] itself: the other end's position,
-         * from the gain it already had, so that the division above only feeds later steps */
-        double far = left ? t[c.R] + c.gr * (y[c.R] - vn) : t[c.L] - c.gl * (y[c.L] - vn);
-        c.len = left ? far - t[e] : t[e] - far;
+        /* comp_len after the step, where the new end is t[e] itself: the span to the other end
+         * and its extension from the gain it already had, so that the division above only feeds
+         * later steps (a difference of times, as in comp_len) */
+        c.len = left ? (t[c.R] - t[e]) + c.gr * (y[c.R] - vn) : (t[e] - t[c.L]) + c.gl * (y[c.L] - vn);
         c.L = left ? e : c.L;
         c.R = left ? c.R : e;
         c.gl = left ? g : c.gl;
