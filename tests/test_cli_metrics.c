@@ -1,5 +1,6 @@
 /* test_cli_metrics.c -- `cushion metrics` on CSV files with known pulses: printed and JSON values,
  * force columns, units, the clip curve, and exit status 2 with file:line:column on bad input. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -160,6 +161,66 @@ TEST(cli_metrics_clip_curve_json)
     rc = tst_run(out, sizeof out, "%s metrics %s --clip-curve", tst_cushion_bin(), path);
     CHECK_INT(rc, 0);
     CHECK(strstr(out, "clip curve") != NULL);
+}
+
+/* A logger's clock (1.7e9 s since 1970) instead of 0: the same figures, the times moved by the
+ * offset.  Dyadic steps (1/8192 s) make every time difference the same exact number at both
+ * origins.  The window searches worked on positions and lost eps |t| ~ 2e-7 s there (HIC15
+ * 1.8e-5 off, the 3 ms clip 5e-6 of the peak, the clip curve's cumulative levels 2.3e-4 low). */
+TEST(cli_metrics_do_not_depend_on_the_clock_origin)
+{
+    static char a[1 << 16], b[1 << 16], out2[1 << 16];
+    size_t la = 0, lb = 0;
+    la += (size_t)snprintf(a + la, sizeof a - la, "t [s],a [g]\n");
+    lb += (size_t)snprintf(b + lb, sizeof b - lb, "t [s],a [g]\n");
+    for (int i = 0; i < 800; i++) {
+        double t = i / 8192.0, x = i / 800.0;
+        double y = 60.0 * sin(3.14159265 * x) * (1.0 + 0.3 * sin(9.0 * x)); /* two humps */
+        la += (size_t)snprintf(a + la, sizeof a - la, "%.17g,%.17g\n", t, y);
+        lb += (size_t)snprintf(b + lb, sizeof b - lb, "%.17g,%.17g\n", 1.7e9 + t, y);
+    }
+    char pa[512], pb[512];
+    tmp_file(pa, sizeof pa, "clock0.csv", a);
+    tmp_file(pb, sizeof pb, "clock1.csv", b);
+    CHECK_INT(tst_run(out, sizeof out, "%s metrics %s --clip-curve --json -", tst_cushion_bin(), pa), 0);
+    CHECK_INT(tst_run(out2, sizeof out2, "%s metrics %s --clip-curve --json -", tst_cushion_bin(), pb), 0);
+    const char *same[] = {"peak_accel_g", "clip3ms_accel_g", "clip3ms_cumulative_accel_g", "hic15", "hic36"};
+    for (size_t k = 0; k < sizeof same / sizeof *same; k++) {
+        double x0 = json_num(out, same[k]), x1 = json_num(out2, same[k]);
+        CHECK(isfinite(x0));
+        if (!(fabs(x0 - x1) <= 1e-12 * fabs(x0)))
+            tst_fail(__FILE__, __LINE__, "%s: %.17g at t0 = 0, %.17g at 1.7e9 s", same[k], x0, x1);
+    }
+    const char *moved[] = {"peak_time_s", "clip3ms_start_s", "hic15_t1_s", "hic15_t2_s", "hic36_t1_s"};
+    for (size_t k = 0; k < sizeof moved / sizeof *moved; k++)
+        CHECK_NEAR(json_num(out2, moved[k]) - 1.7e9, json_num(out, moved[k]), 1e-6);
+    /* the curve, level by level */
+    const char *keys[2] = {"\"continuous_g\"", "\"cumulative_g\""};
+    for (int c = 0; c < 2; c++) {
+        const char *p = strstr(out, keys[c]), *q = strstr(out2, keys[c]);
+        CHECK(p && q);
+        if (!p || !q)
+            continue;
+        p = strchr(p, '[');
+        q = strchr(q, '[');
+        int n = 0;
+        while (p && q && *p != ']' && *q != ']') {
+            char *e1, *e2;
+            double x0 = strtod(p + 1, &e1), x1 = strtod(q + 1, &e2);
+            if (e1 == p + 1 || e2 == q + 1)
+                break; /* null: a duration longer than the record, in both */
+            if (!(fabs(x0 - x1) <= 1e-12 * 60.0))
+                tst_fail(__FILE__, __LINE__, "%s level %d: %.15g at t0 = 0, %.15g at 1.7e9 s", keys[c], n, x0, x1);
+            n++;
+            p = e1;
+            q = e2;
+            while (*p == ' ' || *p == '\n')
+                p++;
+            while (*q == ' ' || *q == '\n')
+                q++;
+        }
+        CHECK(n > 10);
+    }
 }
 
 TEST(cli_metrics_bad_input_exit_2)

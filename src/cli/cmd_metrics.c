@@ -257,9 +257,37 @@ static void print_table(FILE *fp, const metrics_args *a, const cu_csv *csv, size
     }
 }
 
-/* The metrics themselves; CU_OK or an error in err. */
+static cu_status compute_from_zero(const cu_signal *acc, const cu_signal *force, int want_curve, metrics_out *m,
+                                   cu_error *err);
+
+/* The metrics themselves; CU_OK or an error in err.  On times counted from the record's first
+ * sample, and the times found moved back: a logger's clock far from 0 (1.7e9 s since 1970) would
+ * otherwise cost the window searches the digits eps |t| (~2e-7 s there; HIC 1.8e-5 off, the 3 ms
+ * clip 5e-6 of the peak), while t - t[0] of two nearby times is exact. */
 static cu_status compute(const cu_signal *acc, const cu_signal *force, int want_curve, metrics_out *m,
                          cu_error *err)
+{
+    const size_t n = acc->n;
+    const double t0 = acc->t[0];
+    double *tz = malloc(n * sizeof *tz);
+    if (!tz)
+        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
+    for (size_t i = 0; i < n; i++)
+        tz[i] = acc->t[i] - t0;
+    cu_signal az = {tz, acc->y, n}, fz = {tz, force ? force->y : NULL, n};
+    cu_status st = compute_from_zero(&az, force ? &fz : NULL, want_curve, m, err);
+    m->peak_t += t0;
+    m->clip_start += t0;
+    m->hic15_t1 += t0;
+    m->hic15_t2 += t0;
+    m->hic36_t1 += t0;
+    m->hic36_t2 += t0;
+    free(tz);
+    return st;
+}
+
+static cu_status compute_from_zero(const cu_signal *acc, const cu_signal *force, int want_curve, metrics_out *m,
+                                   cu_error *err)
 {
     double dur = acc->t[acc->n - 1] - acc->t[0];
     m->peak_g = cu_metric_peak(acc, &m->peak_t);
