@@ -322,3 +322,37 @@ TEST(impact_figures_of_a_bad_signal_are_nan)
     CHECK(f.peak == 2.0 && isnan(f.clip) && isnan(f.clip_cum) && f.hic[0][0] > 0);
     cu_metrics_ws_free(ws);
 }
+
+/* Windows that start at a sample and end inside a steeply rising segment: a tall spike at the
+ * start, a low stretch, and the far end on a climb; coarse, uneven steps (about 4 ms) put the far
+ * end mid-segment, against the exhaustive search.  (The search bounds such a window's integral by
+ * the far segment's larger end before building it.  This family does not make that bound
+ * decisive: with the bound taken from the segment's start alone it still passes, as do the random
+ * families above -- the earlier block bounds decide first.) */
+TEST(hic_window_from_a_sample_ending_on_a_rising_segment)
+{
+    unsigned long long st = 4242;
+    const double Ws[2] = {0.015, 0.036};
+    for (int rep = 0; rep < 600; rep++) {
+        const double W = Ws[rep % 2];
+        size_t n = (size_t)(W / 0.004) + 8;
+        fsig s = fsig_new(n);
+        double tt = 0.0;
+        for (size_t i = 0; i < n; i++) {
+            s.t[i] = tt;
+            tt += 0.004 * (0.8 + 0.4 * urand(&st));
+            s.y[i] = 5.0 * urand(&st);
+        }
+        size_t a = 1 + (size_t)(3.0 * urand(&st));
+        s.y[a] = 1000.0 * (0.5 + urand(&st));
+        size_t k = a;
+        while (k + 2 < n && s.t[k + 1] <= s.t[a] + W)
+            k++;
+        if (k + 1 < n) {
+            s.y[k] = 5.0 * urand(&st);
+            s.y[k + 1] = 300.0 * (0.1 + urand(&st));
+        }
+        check_hic(&s, W);
+        fsig_free(&s);
+    }
+}
