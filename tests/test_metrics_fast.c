@@ -323,36 +323,31 @@ TEST(impact_figures_of_a_bad_signal_are_nan)
     cu_metrics_ws_free(ws);
 }
 
-/* Windows that start at a sample and end inside a steeply rising segment: a tall spike at the
- * start, a low stretch, and the far end on a climb; coarse, uneven steps (about 4 ms) put the far
- * end mid-segment, against the exhaustive search.  (The search bounds such a window's integral by
- * the far segment's larger end before building it.  This family does not make that bound
- * decisive: with the bound taken from the segment's start alone it still passes, as do the random
- * families above -- the earlier block bounds decide first.) */
-TEST(hic_window_from_a_sample_ending_on_a_rising_segment)
+/* Short, coarse records: 4 to 15 samples 2 to 10 ms apart and a window limit of 5 to 35 ms,
+ * so that the windows of length W end inside a segment as often as not (random values, ramps,
+ * a ramp that drops at its last sample, a wave), against the exhaustive search.  The search
+ * bounds a window from a sample by the far segment's larger end before building it; taken from
+ * the segment's start alone (the lower end on a rise) that bound skips winners here within the
+ * first 50 records, where the long records above never showed it (a review's mutation). */
+TEST(hic_short_coarse_records_match_exhaustive)
 {
     unsigned long long st = 4242;
-    const double Ws[2] = {0.015, 0.036};
-    for (int rep = 0; rep < 600; rep++) {
-        const double W = Ws[rep % 2];
-        size_t n = (size_t)(W / 0.004) + 8;
+    for (int rep = 0; rep < 3000; rep++) {
+        const int fam = rep % 4;
+        size_t n = 4 + (size_t)(12.0 * urand(&st));
         fsig s = fsig_new(n);
         double tt = 0.0;
         for (size_t i = 0; i < n; i++) {
             s.t[i] = tt;
-            tt += 0.004 * (0.8 + 0.4 * urand(&st));
-            s.y[i] = 5.0 * urand(&st);
+            tt += 0.002 + 0.008 * urand(&st);
+            switch (fam) {
+            case 0: s.y[i] = 100.0 * urand(&st); break;
+            case 1: s.y[i] = 10.0 * (double)i + 30.0 * urand(&st); break;
+            case 2: s.y[i] = i + 1 < n ? 10.0 * (double)i + 30.0 * urand(&st) : 0.0; break;
+            default: s.y[i] = 50.0 + 50.0 * sin(6.0 * urand(&st)); break;
+            }
         }
-        size_t a = 1 + (size_t)(3.0 * urand(&st));
-        s.y[a] = 1000.0 * (0.5 + urand(&st));
-        size_t k = a;
-        while (k + 2 < n && s.t[k + 1] <= s.t[a] + W)
-            k++;
-        if (k + 1 < n) {
-            s.y[k] = 5.0 * urand(&st);
-            s.y[k + 1] = 300.0 * (0.1 + urand(&st));
-        }
-        check_hic(&s, W);
+        check_hic(&s, 0.005 + 0.03 * urand(&st));
         fsig_free(&s);
     }
 }
