@@ -68,40 +68,56 @@ static double brute_force(cu_adapt_ws *w, const cu_scene *s, double m, double v,
     return best;
 }
 
+/* The Eq. 2 points of the tests below: two interior minima, one at the edge of ground contact,
+ * one fully open. */
+typedef struct {
+    int plate;
+    double m, v;
+    int at_ground_edge; /* the optimum sits where ground contact starts */
+} eq2_pt;
+static const eq2_pt eq2_pts[] = {{0, 25, 15, 1}, {0, 10, 8, 0}, {1, 12, 7, 0}, {1, 5, 15, 0}};
+
+/* A workspace for Eq. 2 on s at the default limits, without the final check, refining to
+ * refine_res (0: the table's exact refinement); NULL fails the test. */
+static cu_adapt_ws *eq2_ws(const cu_scene *s, double refine_res)
+{
+    cu_adapt_limits lim;
+    cu_adapt_limits_default(&lim);
+    cu_adapt_opts o;
+    cu_adapt_opts_default(&o);
+    CHECK(o.refine_res == 0.0); /* a table's settings are refined to xtol, vents anywhere */
+    o.final_check = 0;
+    o.refine_res = refine_res;
+    cu_adapt_ws *w = cu_adapt_ws_alloc(s, &lim, &o);
+    CHECK(w != NULL);
+    return w;
+}
+
 TEST(adapt_eq2_optimum_matches_dense_scan)
 {
-    struct {
-        int plate;
-        double m, v;
-        int at_ground_edge; /* the optimum sits where ground contact starts */
-    } pts[] = {{0, 25, 15, 1}, {0, 10, 8, 0}, {1, 12, 7, 0}, {1, 5, 15, 0}};
-    for (size_t k = 0; k < sizeof pts / sizeof pts[0]; k++) {
+    const size_t n_pts = sizeof eq2_pts / sizeof eq2_pts[0];
+    for (size_t k = 0; k < n_pts; k++) {
+        const eq2_pt *pt = &eq2_pts[k];
         cu_scene s;
-        if (tst_adapt_wide_scene(&s, pts[k].plate, 0))
+        if (tst_adapt_wide_scene(&s, pt->plate, 0))
             return;
-        cu_adapt_limits lim;
-        cu_adapt_limits_default(&lim);
-        cu_adapt_opts o;
-        cu_adapt_opts_default(&o);
-        o.final_check = 0;
-        cu_adapt_ws *w = cu_adapt_ws_alloc(&s, &lim, &o);
+        cu_adapt_ws *w = eq2_ws(&s, 0.0);
         cu_adapt_optimum r;
         cu_error err;
-        CHECK(w != NULL);
         if (!w)
             return;
-        CHECK_INT(cu_adapt_optimal(w, pts[k].m, pts[k].v, &r, &err), CU_OK);
-        double Ab, Fb = brute_force(w, &s, pts[k].m, pts[k].v, 400, &Ab);
+        CHECK_INT(cu_adapt_optimal(w, pt->m, pt->v, &r, &err), CU_OK);
+        double Ab, Fb = brute_force(w, &s, pt->m, pt->v, 400, &Ab);
         CHECK(r.feasible);
         CHECK(r.at.clear_ok && r.at.tip_ok);
         /* never worse than the dense scan by more than 0.5 %, and the scan cannot beat it either */
         CHECK_REL(r.at.clip_force_N, Fb, 0.005);
         CHECK(r.at.clip_force_N <= Fb * 1.005);
-        if (pts[k].at_ground_edge) {
+        if (pt->at_ground_edge) {
             CHECK_INT(r.governing, CU_GOV_GROUND);
             /* just above the optimum the sphere reaches the ground */
             cu_adapt_eval e;
-            CHECK_INT(cu_adapt_evaluate(w, r.area_m2 + 0.002, pts[k].m, pts[k].v, CU_ADAPT_INNER, &e, &err), CU_OK);
+            CHECK_INT(cu_adapt_evaluate(w, r.area_m2 + 0.002, pt->m, pt->v, CU_ADAPT_INNER, &e, &err), CU_OK);
             CHECK(e.ground_contact);
             CHECK(r.area_m2 < r.bound_m2 + 1e-12);
         } else {
@@ -114,34 +130,21 @@ TEST(adapt_eq2_optimum_matches_dense_scan)
 /* The maps' and studies' Eq. 2 refines to the figures' resolution (CU_ADAPT_FIGURE_RES) on a grid
  * a quarter of it apart: the figure must stay the optimum the table's refinement finds -- the
  * same governing constraint, the clip force within the loops' own noise (REFINE_GAIN x inner_rtol
- * = 1e-5) of it, never past the boundary -- for fewer runs.  The points of the dense-scan test: two interior minima, one at
- * the edge of ground contact, one fully open. */
+ * = 1e-5) of it, never past the boundary -- for fewer runs.  The points of the dense-scan test. */
 TEST(adapt_eq2_figures_resolution_finds_the_tables_refinements_optimum)
 {
-    struct {
-        int plate;
-        double m, v;
-    } pts[] = {{0, 25, 15}, {0, 10, 8}, {1, 12, 7}, {1, 5, 15}};
     long sims[2] = {0, 0};
-    for (size_t k = 0; k < sizeof pts / sizeof pts[0]; k++) {
+    for (size_t k = 0; k < sizeof eq2_pts / sizeof eq2_pts[0]; k++) {
         cu_scene s;
-        if (tst_adapt_wide_scene(&s, pts[k].plate, 0))
+        if (tst_adapt_wide_scene(&s, eq2_pts[k].plate, 0))
             return;
-        cu_adapt_limits lim;
-        cu_adapt_limits_default(&lim);
         cu_adapt_optimum r[2];
         for (int g = 0; g < 2; g++) {
-            cu_adapt_opts o;
-            cu_adapt_opts_default(&o);
-            CHECK(o.refine_res == 0.0); /* a table's settings are refined to xtol, vents anywhere */
-            o.final_check = 0;
-            o.refine_res = g ? CU_ADAPT_FIGURE_RES : 0.0;
-            cu_adapt_ws *w = cu_adapt_ws_alloc(&s, &lim, &o);
+            cu_adapt_ws *w = eq2_ws(&s, g ? CU_ADAPT_FIGURE_RES : 0.0);
             cu_error err;
-            CHECK(w != NULL);
             if (!w)
                 return;
-            CHECK_INT(cu_adapt_optimal(w, pts[k].m, pts[k].v, &r[g], &err), CU_OK);
+            CHECK_INT(cu_adapt_optimal(w, eq2_pts[k].m, eq2_pts[k].v, &r[g], &err), CU_OK);
             sims[g] += r[g].sims;
             cu_adapt_ws_free(w);
         }
