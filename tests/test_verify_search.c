@@ -47,6 +47,27 @@ static int table_to_file(const char *case_path, const char *file, cu_adapt_case 
     return table_to_file_kl(case_path, 0, 0, file, c, t);
 }
 
+/* A pocket table for a test: the case (tst_write_pocket_case: name, local_evals, margin, n_mass),
+ * the table made from it and written to <tmp>/<name>-table.yaml, and the pinned cushion's path
+ * for verify.  *c and *t are allocated here (freed by the caller, also on failure); 0 on failure. */
+typedef struct {
+    char cushion[1000], file[1200];
+    cu_adapt_case *c;
+    cu_adapt_table *t;
+} pocket_table;
+
+static int make_pocket_table(const char *name, int local_evals, double margin, int n_mass, pocket_table *p)
+{
+    char cpath[1024], cwd[900];
+    p->c = calloc(1, sizeof *p->c);
+    p->t = calloc(1, sizeof *p->t);
+    CHECK(getcwd(cwd, sizeof cwd) != NULL);
+    snprintf(p->cushion, sizeof p->cushion, "%s/tests/data/sp16-cushion-pocket.yaml", cwd);
+    snprintf(p->file, sizeof p->file, "%s/%s-table.yaml", tst_tmpdir(), name);
+    return p->c && p->t && tst_write_pocket_case(name, local_evals, margin, n_mass, cpath, sizeof cpath) &&
+           table_to_file(cpath, p->file, p->c, p->t);
+}
+
 /* verify of the table in file against its cushion; local_evals as cu_verify_opts (-1 the default) */
 static int verify_file(const char *file, const char *cushion, int local_evals, int jobs, cu_verify_result *vr)
 {
@@ -74,15 +95,14 @@ TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
 {
     /* adapt without its local search (local_evaluations: 0, the grid only) prints the fixed vent
      * as safe: at the box's ends the clearance keeps 0.7 m.  In the pocket it does not. */
-    char cpath[1024], file[1200], cushion[1000], cwd[900];
-    CHECK(getcwd(cwd, sizeof cwd) != NULL);
-    snprintf(cushion, sizeof cushion, "%s/tests/data/sp16-cushion-pocket.yaml", cwd);
-    snprintf(file, sizeof file, "%s/vs-grid-table.yaml", tst_tmpdir());
-    cu_adapt_case *c = calloc(1, sizeof *c);
-    cu_adapt_table *t = calloc(1, sizeof *t);
+    pocket_table pt;
     cu_verify_result vr;
     memset(&vr, 0, sizeof vr);
-    if (!tst_write_pocket_case("vs-grid", 0, 0.7, 1, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
+    int made = make_pocket_table("vs-grid", 0, 0.7, 1, &pt);
+    cu_adapt_case *c = pt.c;
+    cu_adapt_table *t = pt.t;
+    const char *file = pt.file, *cushion = pt.cushion;
+    if (!made)
         goto out;
     CHECK_INT(t->areas[0].r.feasible, 1); /* the grid's placard */
     CHECK(t->pbox && t->pbox->n_points == t->pbox->n_grid_points); /* nothing listed beyond the grid */
@@ -187,16 +207,16 @@ TEST(adapt_verify_search_hostile_table_without_its_listed_points)
      * setting.  A hostile edit deletes the listed point, calls the area safe and raises its stated
      * worst clip to what an inspector finds at the grid: verify of the grid and the listed points
      * passes it; the inspector's own search does not. */
-    char cpath[1024], file[1200], bad[1200], cushion[1000], cwd[900];
-    CHECK(getcwd(cwd, sizeof cwd) != NULL);
-    snprintf(cushion, sizeof cushion, "%s/tests/data/sp16-cushion-pocket.yaml", cwd);
-    snprintf(file, sizeof file, "%s/vs-local-table.yaml", tst_tmpdir());
+    char bad[1200];
+    pocket_table pt;
     snprintf(bad, sizeof bad, "%s/vs-local-hostile.yaml", tst_tmpdir());
-    cu_adapt_case *c = calloc(1, sizeof *c);
-    cu_adapt_table *t = calloc(1, sizeof *t);
     cu_verify_result vr;
     static char text[1 << 20];
-    if (!tst_write_pocket_case("vs-local", 12, 0.7, 1, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
+    int made = make_pocket_table("vs-local", 12, 0.7, 1, &pt);
+    cu_adapt_case *c = pt.c;
+    cu_adapt_table *t = pt.t;
+    const char *file = pt.file, *cushion = pt.cushion;
+    if (!made)
         goto out;
     CHECK_INT(t->areas[0].r.feasible, 0);
     CHECK(t->pbox && t->pbox->n_points == t->pbox->n_grid_points + 1);
@@ -270,14 +290,13 @@ TEST(adapt_verify_search_is_the_same_for_any_number_of_threads)
     /* two areas, the standard's margin (the pocket's 0.61 m keeps it): each area's search runs in
      * the area's task, its runs shared only within it; verification.json is byte for byte the same
      * on 1 and 2 threads */
-    char cpath[1024], file[1200], cushion[1000], cwd[900];
-    CHECK(getcwd(cwd, sizeof cwd) != NULL);
-    snprintf(cushion, sizeof cushion, "%s/tests/data/sp16-cushion-pocket.yaml", cwd);
-    snprintf(file, sizeof file, "%s/vs-jobs-table.yaml", tst_tmpdir());
-    cu_adapt_case *c = calloc(1, sizeof *c);
-    cu_adapt_table *t = calloc(1, sizeof *t);
+    pocket_table pt;
     static char out[1 << 15], j1[1 << 18], j2[1 << 18];
-    if (!tst_write_pocket_case("vs-jobs", 0, -1, 2, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
+    int made = make_pocket_table("vs-jobs", 0, -1, 2, &pt);
+    cu_adapt_case *c = pt.c;
+    cu_adapt_table *t = pt.t;
+    const char *file = pt.file, *cushion = pt.cushion;
+    if (!made)
         goto out;
     char *bufs[2] = {j1, j2};
     for (int k = 0; k < 2; k++) {
@@ -314,14 +333,14 @@ TEST(adapt_verify_search_does_not_fail_tables_safe_over_the_box)
      *     a point adapt's own inspection, which sees its listed points only, never ran;
      * (3) the bundled SP 16 case over its funnel slope x vent coefficient box, two of its areas,
      *     verified against the case (--case): PASS, two parameters (BOBYQA). */
-    char cpath[1024], file[1200], cushion[1000], cwd[900];
-    CHECK(getcwd(cwd, sizeof cwd) != NULL);
-    snprintf(cushion, sizeof cushion, "%s/tests/data/sp16-cushion-pocket.yaml", cwd);
-    snprintf(file, sizeof file, "%s/vs-safe-table.yaml", tst_tmpdir());
-    cu_adapt_case *c = calloc(1, sizeof *c);
-    cu_adapt_table *t = calloc(1, sizeof *t);
+    pocket_table pt;
     cu_verify_result vr;
-    if (!tst_write_pocket_case("vs-safe", 12, -1, 1, cpath, sizeof cpath) || !table_to_file(cpath, file, c, t))
+    int made = make_pocket_table("vs-safe", 12, -1, 1, &pt);
+    cu_adapt_case *c = pt.c;
+    cu_adapt_table *t = pt.t;
+    char *file = pt.file, *cushion = pt.cushion, cwd[900]; /* reused for the other two tables */
+    CHECK(getcwd(cwd, sizeof cwd) != NULL);
+    if (!made)
         goto demo;
     CHECK_INT(t->areas[0].r.feasible, 1);
     if (verify_file(file, cushion, -1, 2, &vr)) {
@@ -345,8 +364,8 @@ demo:
     {
         char path[1100];
         snprintf(path, sizeof path, "%s/vs-demo.yaml", tst_tmpdir());
-        snprintf(cushion, sizeof cushion, "%s/tests/data/demonstrator-cushion-slope1.yaml", cwd);
-        snprintf(file, sizeof file, "%s/vs-demo-table.yaml", tst_tmpdir());
+        snprintf(cushion, sizeof pt.cushion, "%s/tests/data/demonstrator-cushion-slope1.yaml", cwd);
+        snprintf(file, sizeof pt.file, "%s/vs-demo-table.yaml", tst_tmpdir());
         FILE *f = fopen(path, "w");
         CHECK(f != NULL);
         if (!f)
@@ -381,7 +400,7 @@ demo:
     cu_adapt_table_free(t);
     memset(t, 0, sizeof *t);
     memset(c, 0, sizeof *c);
-    snprintf(file, sizeof file, "%s/vs-sp16-table.yaml", tst_tmpdir());
+    snprintf(file, sizeof pt.file, "%s/vs-sp16-table.yaml", tst_tmpdir());
     if (table_to_file_kl("cases/sp16/adapt-uncertainty.yaml", 2, 1, file, c, t)) {
         cu_adapt_table *back = calloc(1, sizeof *back);
         cu_error err;
