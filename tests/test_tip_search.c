@@ -17,6 +17,7 @@
 #include "geom.h"
 #include "model.h"
 #include "simulate.h"
+#include "scene_util.h"
 #include "tipover.h"
 #include "tst.h"
 
@@ -121,26 +122,7 @@ TEST(tip_search_box_kick_finds_the_closed_form_factor)
 /* An SP 16 scene: the cushion file, a 150 kg sphere from 16 m, the vent area. */
 static int sp16_scene(cu_scene *s, const char *cushion, double vent_m2, double slope)
 {
-    memset(s, 0, sizeof *s);
-    cu_error err;
-    if (cu_cushion_load(cushion, &s->cushion, &s->ambient, &err) != CU_OK) {
-        tst_fail(__FILE__, __LINE__, "%s: %s", cushion, err.message);
-        return -1;
-    }
-    if (slope > 0)
-        s->cushion.funnel_slope = slope;
-    snprintf(s->name, sizeof s->name, "tip search");
-    s->impactor.shape = CU_SHAPE_SPHERE;
-    s->impactor.mass_kg = 150.0;
-    s->impactor.radius_m = 0.3;
-    s->drop_kind = CU_DROP_HEIGHT;
-    s->drop_value = 16.0;
-    s->impact_velocity_m_s = cu_drop_impact_velocity(CU_DROP_HEIGHT, 16.0, s->cushion.height_m, s->ambient.gravity_m_s2);
-    s->ground_friction = 0.3;
-    s->vent_area_m2 = vent_m2;
-    cu_solver_default(&s->solver);
-    s->outputs = CU_OUT_SUMMARY;
-    return 0;
+    return tst_sp16_sphere_scene(s, cushion, "tip search", 150.0, vent_m2, slope);
 }
 
 /* The scene's search against full integration and an independent bisection by full runs; with

@@ -14,6 +14,7 @@
 #include "geom.h"
 #include "model.h"
 #include "simulate.h"
+#include "scene_util.h"
 #include "tipover.h"
 #include "tst.h"
 
@@ -23,29 +24,11 @@
  * use that mass), a 75 kg sphere (r 0.3 m) from 16 m, passive vents 0.3 m^2, at the centre. */
 static int base_scene(cu_scene *s)
 {
-    memset(s, 0, sizeof *s);
-    cu_error err;
-    if (cu_cushion_load("cases/sp16/cushion-heavy.yaml", &s->cushion, &s->ambient, &err) != CU_OK) {
-        tst_fail(__FILE__, __LINE__, "cannot load the SP 16 cushion: %s", err.message);
-        return -1;
-    }
     /* The geometric funnel slope these tests were built with: at the bundled, FEM-calibrated 1.54
      * the 75 kg body at 0.3 m^2 reaches the ground 25 cm from the wall, which ends the run and
      * confounds the tip-over trends with ground contact (they test the tip-over model, not the
      * calibration). */
-    s->cushion.funnel_slope = 1.0;
-    snprintf(s->name, sizeof s->name, "tip-over test");
-    s->impactor.shape = CU_SHAPE_SPHERE;
-    s->impactor.mass_kg = 75.0;
-    s->impactor.radius_m = 0.3;
-    s->drop_kind = CU_DROP_HEIGHT;
-    s->drop_value = 16.0;
-    s->impact_velocity_m_s = cu_drop_impact_velocity(CU_DROP_HEIGHT, 16.0, s->cushion.height_m, s->ambient.gravity_m_s2);
-    s->ground_friction = 0.3;
-    s->vent_area_m2 = 0.3;
-    cu_solver_default(&s->solver);
-    s->outputs = CU_OUT_SUMMARY;
-    return 0;
+    return tst_sp16_sphere_scene(s, "cases/sp16/cushion-heavy.yaml", "tip-over test", 75.0, 0.3, 1.0);
 }
 
 static double min_margin(const cu_scene *s, int *tipped)
