@@ -484,19 +484,15 @@ TEST(adapt_pbox_table_round_trip_and_hostile_edits)
                                            {"key: \"cushion.vents.discharge_coefficient\"", "key: \"scene.ground.friction\""},
                                            {"correlation:\n      - [1]", "correlation:\n      - [0.5]"}};
     for (size_t e = 0; e < sizeof edits / sizeof edits[0]; e++) {
-        FILE *f = fopen(file, "r");
         static char text[1 << 20];
-        size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
-        if (f)
-            fclose(f);
-        text[n] = '\0';
+        tst_read_text(file, text, sizeof text);
         char *hit = strstr(text, edits[e][0]);
         if (!hit) {
             tst_fail(__FILE__, __LINE__, "'%s' not in the written table", edits[e][0]);
             continue;
         }
         snprintf(bad, sizeof bad, "%s/pbox-bad-%zu.yaml", tst_tmpdir(), e);
-        f = fopen(bad, "w");
+        FILE *f = fopen(bad, "w");
         if (!f)
             continue;
         fwrite(text, 1, (size_t)(hit - text), f);
@@ -515,17 +511,13 @@ TEST(adapt_pbox_table_round_trip_and_hostile_edits)
     /* an edit the reader accepts but verify must not: the box's nominal vent coefficient moved off
      * the cushion file's 0.6 (point 0 would check another cushion) */
     {
-        FILE *f = fopen(file, "r");
         static char text[1 << 20];
-        size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
-        if (f)
-            fclose(f);
-        text[n] = '\0';
+        tst_read_text(file, text, sizeof text);
         const char *from = "nominal: 0.59999999999999998";
         char *hit = strstr(text, from);
         CHECK(hit != NULL);
         snprintf(bad, sizeof bad, "%s/pbox-bad-nominal.yaml", tst_tmpdir());
-        f = hit ? fopen(bad, "w") : NULL;
+        FILE *f = hit ? fopen(bad, "w") : NULL;
         if (f) {
             fwrite(text, 1, (size_t)(hit - text), f);
             fputs("nominal: 0.56", f);

@@ -451,11 +451,7 @@ TEST(uncert_calibrate_then_certify_round_trip)
     CHECK_INT(rc, 0);
     /* the true cushion: the nominal one with the generator's exhaust scale */
     snprintf(path, sizeof path, "%s/cases/demonstrator/cushion.yaml", cwd);
-    FILE *f = fopen(path, "r");
-    size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
-    if (f)
-        fclose(f);
-    text[n] = '\0';
+    tst_read_text(path, text, sizeof text);
     CHECK(strstr(text, "vents:") != NULL);
     cu_cushion c;
     cu_ambient amb;
@@ -536,12 +532,8 @@ TEST(uncert_calibrate_then_certify_round_trip)
     /* noisy data: the same estimate with a standard error 300x larger (a data set far too noisy to
      * tell exhaust 1.0 from 1.4); written by editing the model file's error and covariance */
     snprintf(path, sizeof path, "%s/validation-calibrated.yaml", dir);
-    f = fopen(path, "r");
     static char model[1 << 16];
-    n = f ? fread(model, 1, sizeof model - 1, f) : 0;
-    if (f)
-        fclose(f);
-    model[n] = '\0';
+    tst_read_text(path, model, sizeof model);
     char *se = strstr(model, "std_error: "), *cov = strstr(model, "covariance:\n    - [");
     CHECK(se && cov);
     if (!se || !cov)

@@ -156,12 +156,8 @@ TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
         CHECK(strstr(out, "the inspector's search over the parameter box (24 evaluations per quantity") != NULL);
         CHECK(strstr(out, "verdict: FAIL") != NULL || strstr(out, "verdict: INCONCLUSIVE") != NULL);
         snprintf(json, sizeof json, "%s/verification.json", vdir);
-        FILE *f = fopen(json, "r");
         static char text[1 << 18];
-        size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
-        if (f)
-            fclose(f);
-        text[n] = '\0';
+        tst_read_text(json, text, sizeof text);
         CHECK(strstr(text, "\"parameter_search\"") != NULL);
         CHECK(strstr(text, "\"parameter_point\": -1") != NULL);
         CHECK(strstr(text, "\"local_evaluations\": 24") != NULL);
@@ -222,11 +218,7 @@ TEST(adapt_verify_search_hostile_table_without_its_listed_points)
     CHECK(t->pbox && t->pbox->n_points == t->pbox->n_grid_points + 1);
     if (!t->pbox || t->pbox->n_points != 4)
         goto out;
-    FILE *f = fopen(file, "r");
-    size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
-    if (f)
-        fclose(f);
-    text[n] = '\0';
+    tst_read_text(file, text, sizeof text);
     /* the listed point, as the table writes it */
     char listed[300], grid_end[128], with[256];
     snprintf(grid_end, sizeof grid_end, "      - [%.17g]\n", t->pbox->points[2]);
@@ -247,7 +239,7 @@ TEST(adapt_verify_search_hostile_table_without_its_listed_points)
         tst_fail(__FILE__, __LINE__, "the written table is not as this test expects it");
         goto out;
     }
-    f = fopen(bad, "w");
+    FILE *f = fopen(bad, "w");
     CHECK(f != NULL);
     if (!f)
         goto out;
@@ -307,11 +299,7 @@ TEST(adapt_verify_search_is_the_same_for_any_number_of_threads)
                          tst_cushion_bin(), file, cushion, k + 1, vdir);
         CHECK(rc == 0 || rc == 1);
         snprintf(json, sizeof json, "%s/verification.json", vdir);
-        FILE *f = fopen(json, "r");
-        size_t n = f ? fread(bufs[k], 1, sizeof j1 - 1, f) : 0;
-        if (f)
-            fclose(f);
-        bufs[k][n] = '\0';
+        size_t n = tst_read_text(json, bufs[k], sizeof j1);
         CHECK(n > 0);
     }
     CHECK(strstr(j1, "\"search_points\": 0") == NULL); /* the search ran */

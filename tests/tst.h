@@ -54,5 +54,8 @@ const char *tst_cushion_bin(void);  /* $CUSHION_BIN or ./cushion */
 const char *tst_tmpdir(void);       /* a fresh directory for this run */
 /* Run a shell command, capture stdout+stderr into buf; returns the exit status (or -1). */
 int tst_run(char *buf, size_t size, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* The file's text into buf (at most size - 1 bytes, NUL-terminated); its length, 0 when it cannot
+ * be read. */
+size_t tst_read_text(const char *path, char *buf, size_t size);
 
 #endif

@@ -60,6 +60,17 @@ const char *tst_tmpdir(void)
     return tmpdir;
 }
 
+size_t tst_read_text(const char *path, char *buf, size_t size)
+{
+    FILE *f = fopen(path, "r");
+    size_t n = f && size > 0 ? fread(buf, 1, size - 1, f) : 0;
+    if (f)
+        fclose(f);
+    if (size > 0)
+        buf[n] = '\0';
+    return n;
+}
+
 int tst_run(char *buf, size_t size, const char *fmt, ...)
 {
     char cmd[4096];
