@@ -99,7 +99,7 @@ static void synth(cu_cert_scene *sc, double clip, double err_g)
     sc->res.peak_accel_g = clip + 5.0;
     sc->res.clip3ms_accel_g = clip;
     sc->res.tip.applicable = 0;
-    sc->errs.consistent = 1;
+    sc->errs.consistent = sc->errs.tol_refined = sc->errs.cap_refined = 1;
     sc->errs.peak_accel_g = sc->errs.clip3ms_accel_g = sc->errs.clip3ms_cumulative_accel_g = err_g;
     sc->errs.hic15 = 0.01;
     sc->errs.min_clearance_m = 1e-6;
@@ -182,6 +182,23 @@ TEST(certify_scene_untrustworthy_runs_are_inconclusive)
     cu_certify_decide_scene(s, sc);
     CHECK_INT(sc->verdict, CU_VERDICT_INCONCLUSIVE);
     CHECK(strstr(sc->governing_text, "check run") != NULL);
+    CHECK(strstr(sc->reason, "ended differently") != NULL);
+
+    /* a check that could not refine the tolerance or the step cap: the reason says which */
+    synth(sc, 30.0, 1e-4);
+    sc->errs.consistent = sc->errs.tol_refined = 0;
+    sc->errs.ref_rtol = 1e-13;
+    sc->res.run.rtol = 5e-13;
+    cu_certify_decide_scene(s, sc);
+    CHECK_INT(sc->verdict, CU_VERDICT_INCONCLUSIVE);
+    CHECK(strstr(sc->reason, "not 10x finer") != NULL && strstr(sc->reason, "5e-13") != NULL);
+    synth(sc, 30.0, 1e-4);
+    sc->errs.consistent = sc->errs.cap_refined = 0;
+    sc->errs.run_max_step_s = 2e-3;
+    sc->errs.check_max_step_s = 2e-3;
+    cu_certify_decide_scene(s, sc);
+    CHECK_INT(sc->verdict, CU_VERDICT_INCONCLUSIVE);
+    CHECK(strstr(sc->reason, "step cap 2 ms is not half the run's 2 ms") != NULL);
 
     synth(sc, 30.0, 1e-4);
     sc->res.energy_residual_rel = 2e-6; /* above the standard's 1e-6 */

@@ -302,7 +302,8 @@ TEST(adapt_verify_search_is_the_same_for_any_number_of_threads)
         size_t n = tst_read_text(json, bufs[k], sizeof j1);
         CHECK(n > 0);
     }
-    CHECK(strstr(j1, "\"search_points\": 0") == NULL); /* the search ran */
+    const char *sp = strstr(j1, "\"search_points\": ");
+    CHECK(sp != NULL && atoi(sp + strlen("\"search_points\": ")) > 0); /* the search ran */
     CHECK(strcmp(j1, j2) == 0);
 out:
     cu_adapt_table_free(t);

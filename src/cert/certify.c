@@ -351,8 +351,12 @@ void cu_certify_decide_scene(const cu_standard *std, cu_cert_scene *sc)
         set_text(sc->governing_text, sizeof sc->governing_text, "numerics: check run");
         if (!e->tol_refined && sc->finished)
             set_text(sc->reason, sizeof sc->reason,
-                     "the check run's tolerance %.3g is not finer than the run's (the floor of 1e-13): no error "
-                     "bar can be given", e->ref_rtol);
+                     "the check run's tolerance %.3g is not 10x finer than the run's %.3g (the floor of 1e-13): "
+                     "no error bar can be given", e->ref_rtol, r->run.rtol);
+        else if (!e->cap_refined && sc->finished)
+            set_text(sc->reason, sizeof sc->reason,
+                     "the check run's step cap %.3g ms is not half the run's %.3g ms: no error bar can be given",
+                     1e3 * e->check_max_step_s, 1e3 * e->run_max_step_s);
         else
             set_text(sc->reason, sizeof sc->reason,
                      "the check run at rtol %.3g ended differently (or failed): no error bar can be given",
