@@ -289,6 +289,33 @@ TEST(check_run_halves_the_step_cap_the_run_had_on_every_path)
     CHECK(n > 800);
 }
 
+/* The check run halves the tip-over tail's RK4 step at any sampling: the step is 50 sample
+ * spacings but at most 1 ms, so at adapt's 0.1 ms inner sampling the run and a check at half
+ * the sampling both sat at 1 ms (a review found it); the check's cap is halved too. */
+TEST(check_run_halves_the_tip_tail_step_at_any_sampling)
+{
+    cu_scene s;
+    if (tst_load_scene("cases/sp16/edge-150kg-16m.yaml", &s))
+        return;
+    const double dts[] = {0.0, 1e-4, 4e-4};
+    for (size_t k = 0; k < sizeof dts / sizeof *dts; k++) {
+        cu_sim_opts o = {0, dts[k]}, co;
+        cu_scene chk;
+        cu_sim_check_settings(&s, &o, &chk, &co);
+        cu_sim_result r, rc;
+        cu_error e;
+        cu_error_clear(&e);
+        CHECK_INT(cu_simulate(&s, &o, &r, NULL, &e), CU_OK);
+        CHECK_INT(cu_simulate(&chk, &co, &rc, NULL, &e), CU_OK);
+        CHECK(r.tip.applicable && r.tip.tail_step_s > 0);
+        /* about half (0.495 of 0.9895 ms at the default sampling, whose spacing the free-flight
+         * tail makes a hair uneven): RK4's error falls 14x or more */
+        if (!(rc.tip.tail_step_s <= 0.51 * r.tip.tail_step_s))
+            tst_fail(__FILE__, __LINE__, "sampling %g s: the run's tail step %.4g ms, the check's %.4g ms", dts[k],
+                     1e3 * r.tip.tail_step_s, 1e3 * rc.tip.tail_step_s);
+    }
+}
+
 /* ---- the ground-contact edge ----------------------------------------------------------- */
 
 /* Vent area in [lo, hi] where the run of `s` (as given) just stops touching the ground, by

@@ -41,6 +41,7 @@ void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_sc
     *check_opts = opts ? *opts : (cu_sim_opts){CU_SIM_HIC, 0.0};
     double dt = check_opts->sample_interval_s > 0 ? check_opts->sample_interval_s : CU_DEFAULT_SAMPLE_S;
     check_opts->sample_interval_s = dt / CU_ERR_SAMPLE_Q;
+    check_opts->what |= CU_SIM_TIP_TAIL_HALF; /* and the tip-over tail's step cap (tipover.h) */
     check_opts->what &= ~(unsigned)CU_SIM_SERIES;
 }
 

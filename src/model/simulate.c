@@ -378,7 +378,8 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
             goto done;
         }
         st = cu_tipover_eval_hint(scene, &m->geom, series.t_s, series.force_N, series.x_m, series.n,
-                                  r->end == CU_END_SEPARATED, tip_lf_hint, tip_lf_hint_rel, &r->tip,
+                                  r->end == CU_END_SEPARATED, tip_lf_hint, tip_lf_hint_rel,
+                                  (opts->what & CU_SIM_TIP_TAIL_HALF) != 0, &r->tip,
                                   series.stability_margin, series.tilt_rad, series.tilt_rate_rad_s, err);
         if (st)
             goto done;

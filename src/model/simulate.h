@@ -54,6 +54,7 @@ enum {
     CU_SIM_SERIES = 1u << 1,   /* keep the full time series (x, v, clearance, pressures) */
     CU_SIM_CLIP_CURVE = 1u << 2, /* the clip curve c(T), continuous and cumulative (issue 8) */
     CU_SIM_DENSE_CHECK = 1u << 3, /* measure the dense output's error at every step's midpoint */
+    CU_SIM_TIP_TAIL_HALF = 1u << 4, /* the error bar's check run: the tip-over tail's step cap halved */
 };
 
 /* The default resampling interval, s (50 kHz); one constant for simulate.c and for errest.c,

@@ -1088,12 +1088,13 @@ cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *
                           size_t n, int separated, cu_tip_result *res, double *margin, double *theta, double *omega,
                           cu_error *err)
 {
-    return cu_tipover_eval_hint(s, geom, t, F, x, n, separated, NAN, 0.0, res, margin, theta, omega, err);
+    return cu_tipover_eval_hint(s, geom, t, F, x, n, separated, NAN, 0.0, 0, res, margin, theta, omega, err);
 }
 
 cu_status cu_tipover_eval_hint(const cu_scene *s, const cu_geom *geom, const double *t, const double *F,
                                const double *x, size_t n, int separated, double lf_hint, double lf_hint_rel,
-                               cu_tip_result *res, double *margin, double *theta, double *omega, cu_error *err)
+                               int tail_half, cu_tip_result *res, double *margin, double *theta, double *omega,
+                               cu_error *err)
 {
     memset(res, 0, sizeof *res);
     res->applicable = cu_tipover_applicable(s);
@@ -1114,10 +1115,15 @@ cu_status cu_tipover_eval_hint(const cu_scene *s, const cu_geom *geom, const dou
     cu_tip_body b;
     cu_tip_loads L;
     int on_tube = cu_tip_loads_from_samples(s, geom, t, F, x, n, separated, &b, &L, Fn, d, h);
+    /* the check run at half the sampling halves 50 spacings by itself; at the 1 ms cap it would
+     * not (adapt's 0.1 ms inner sampling: both at 1 ms), so its cap is halved too */
+    if (tail_half && L.tail_step_s > 0.5 * TAIL_STEP_S)
+        L.tail_step_s = 0.5 * TAIL_STEP_S;
     double B2 = b.half_base_m, D = ay ? c->width_m : c->length_m, B = 2.0 * B2;
     double u_h = fabs(s->horizontal_velocity_m_s), a = s->ground_slope_rad;
     int applicable = res->applicable;
     cu_status st = cu_tip_integrate(&b, &L, res, th, om, err);
+    res->tail_step_s = L.tail_step_s;
     res->applicable = applicable;
     res->on_tube = on_tube;
     if (st == CU_OK)

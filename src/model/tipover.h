@@ -52,6 +52,7 @@ typedef struct {
     double slide_distance_m; /* how far the base slid (to the end of the tail) */
     double jumper_stick_time_s; /* the jumper's friction has taken its tangential speed; NaN if never */
     double end_time_s;       /* end of the tail */
+    double tail_step_s;      /* the RK4 step after the record (and across a free-flight gap) */
     /* the inflated structure (Sec. 11): the side walls carry the moment about the base centre in
      * tension; wall margin 1 - demand / wrinkling moment, its minimum over the impact */
     double min_wall_margin;
@@ -139,9 +140,12 @@ cu_status cu_tipover_eval(const cu_scene *s, const cu_geom *geom, const double *
                           const double *x_m, size_t n, int separated, cu_tip_result *res, double *margin,
                           double *theta, double *omega, cu_error *err);
 
-/* The same with a guess of the load factor (cu_tip_load_factor's hint, hint_rel). */
+/* The same with a guess of the load factor (cu_tip_load_factor's hint, hint_rel); tail_half: the
+ * error bar's check run, whose tail step cap is half the run's (50 samples' spacing, at most 1 ms:
+ * at a coarse sampling both runs would sit at the 1 ms and the check would not refine it). */
 cu_status cu_tipover_eval_hint(const cu_scene *s, const cu_geom *geom, const double *t_s, const double *F_N,
                                const double *x_m, size_t n, int separated, double lf_hint, double lf_hint_rel,
-                               cu_tip_result *res, double *margin, double *theta, double *omega, cu_error *err);
+                               int tail_half, cu_tip_result *res, double *margin, double *theta, double *omega,
+                               cu_error *err);
 
 #endif
