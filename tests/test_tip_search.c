@@ -119,6 +119,43 @@ TEST(tip_search_box_kick_finds_the_closed_form_factor)
     }
 }
 
+/* Factor 1's run counts as tipping when the energy test -- the rule the search's other runs
+ * decide by -- says so, even where its integration settled: the box kicked to 0.9 of the tipping
+ * impulse (lambda* 1.09) with the factor-1 run's energy test forced to "tips" is bracketed below
+ * 1, so its margin is not positive (with the integration's answer alone it came out 1.09). */
+TEST(tip_search_takes_factor_one_as_tipping_when_its_energy_test_says_so)
+{
+    const double B = 3.5, H = 1.7, M = 50.0, h = 1.2, g = 9.81;
+    cu_tip_body b;
+    memset(&b, 0, sizeof b);
+    b.half_base_m = 0.5 * B;
+    b.com_height_m = 0.5 * H;
+    b.mass_kg = b.slide_mass_kg = M;
+    b.inertia_pivot_kg_m2 = M * (B * B + H * H) / 12.0 + M * 0.25 * (B * B + H * H);
+    b.jumper_mass_kg = 1e12;
+    b.friction = 0.5;
+    b.gravity_m_s2 = g;
+    b.trip_height_m = 0.5 * H;
+    b.destab_factor = 1.0;
+    double I = b.inertia_pivot_kg_m2, W = M * g, B2 = 0.5 * B, hG = 0.5 * H;
+    double J = 0.9 * sqrt(2.0 * I * W * (sqrt(B2 * B2 + hG * hG) - hG)) / h, tau = 1e-9, P = J / (b.friction * tau);
+    double t[2] = {0.0, tau}, Fn[2] = {P, P}, d[2] = {0.0, 0.0}, hh[2] = {h, h};
+    cu_tip_loads L = {t, Fn, d, hh, 2, 1.0, CU_TIP_TAIL_NONE, 1e-3, 60.0};
+    cu_tip_result *r = malloc(sizeof *r);
+    cu_error err;
+    if (!r || cu_tip_integrate(&b, &L, r, NULL, NULL, &err) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "tip-over run failed");
+        free(r);
+        return;
+    }
+    CHECK_INT(r->tipped || r->undecided, 0);
+    r->tail_energy_tips = 1;
+    CHECK_INT(cu_tip_load_factor(&b, &L, NAN, 0.0, r, &err), CU_OK);
+    CHECK(r->load_factor <= 1.0);
+    CHECK(r->min_margin <= 0.0);
+    free(r);
+}
+
 /* An SP 16 scene: the cushion file, a 150 kg sphere from 16 m, the vent area. */
 static int sp16_scene(cu_scene *s, const char *cushion, double vent_m2, double slope)
 {

@@ -782,6 +782,7 @@ static cu_status run_tilt(const cu_tip_body *b, const cu_tip_loads *L, cu_tip_re
             if (dec)
                 return CU_OK;
             res->tail_excess_J = here.excess_J;
+            res->tail_energy_tips = here.tips;
             conservative_seen = 1;
         }
         if (t >= tmax) {
@@ -996,7 +997,10 @@ static cu_status expand(const cu_tip_body *b, const cu_tip_loads *L, double hint
 static cu_status load_factor(const cu_tip_body *b, const cu_tip_loads *L, double hint, double hint_rel,
                              cu_tip_result *res, cu_error *err)
 {
-    int t1 = res->tipped || res->undecided, tips = 0;
+    /* factor 1 tips by the integration or by the energy test the search's other runs decide by,
+     * whichever says so: the two rules may differ at the boundary, and the bracket must not put
+     * factor 1 on the stable side where the search's own rule would tip it */
+    int t1 = res->tipped || res->undecided || res->tail_energy_tips, tips = 0;
     /* factor 0 never tips (nothing destabilises), factor 1 is the caller's run */
     bracket k = t1 ? (bracket){0.0, NAN, 1.0, res->tail_excess_J, 0} : (bracket){1.0, res->tail_excess_J, INFINITY, NAN, 0};
     cu_status st = CU_OK;

@@ -39,6 +39,7 @@ typedef struct {
     int load_factor_runs;    /* rigid-body runs its search took (cost; not a figure) */
     double tail_excess_J;    /* where the tail became conservative: kinetic energy beyond the
                               * barrier to th_nr (docs/model.md Sec. 11.3; NaN: it never did) */
+    int tail_energy_tips;    /* the energy test there (the load-factor search's rule) says it tips */
     double lift_factor;      /* below this factor the base cannot even lift (restoring / destabilising at th = 0) */
     double tilt_margin;      /* 1 - max tilt / tilt of no return under the real loads (0 if undecided) */
     double t_min_margin_s;   /* time of the largest tilt */
