@@ -376,10 +376,16 @@ typedef enum { EV_MAXCOMP, EV_GROUND, EV_SEPARATION, EV_REST, EV_LIFTOFF, EV_DEP
 /* The lift-off and rest event functions from the contact force F (N) at y. */
 static double liftoff_of(const cu_model *m, double F) { return F / (m->body_mass_kg * m->gravity_m_s2); }
 
+/* The rest speed v_r = max(0.1 v_0, 0.5 m/s), m/s: the rest event's and too_fast_to_rest's */
+static double rest_speed_m_s(const cu_model *m)
+{
+    return fmax(CU_REST_SPEED_FRAC * fabs(m->y0[m->iv]), CU_REST_SPEED_MIN_M_S);
+}
+
 static double rest_of(const cu_model *m, const double *y, double F)
 {
     /* <= 0 when both rest conditions hold; each term is relative to its own threshold */
-    double v_rest = fmax(CU_REST_SPEED_FRAC * fabs(m->y0[m->iv]), CU_REST_SPEED_MIN_M_S);
+    double v_rest = rest_speed_m_s(m);
     double W = m->body_mass_kg * m->gravity_m_s2;
     double a = (fabs(y[m->iv]) - v_rest) / v_rest;
     double b = (fabs(F - W) - CU_REST_FORCE_FRAC * W) / (CU_REST_FORCE_FRAC * W);
@@ -665,7 +671,7 @@ static int rest_pass(ctx *c, double t0, const double *y0, double ta, double fa, 
  * re-integrations (issue 14: half the event location's steps in adapt).  The same results. */
 static int too_fast_to_rest(const cu_model *m, const term_vals *a, const term_vals *b)
 {
-    double v_rest = fmax(CU_REST_SPEED_FRAC * fabs(m->y0[m->iv]), CU_REST_SPEED_MIN_M_S);
+    double v_rest = rest_speed_m_s(m);
     return a->v * b->v > 0 && fabs(a->v) >= 2.0 * v_rest && fabs(b->v) >= 2.0 * v_rest;
 }
 
