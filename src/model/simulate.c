@@ -153,13 +153,12 @@ static void max_second_diffs(const double *a, const double *F, size_t c0, size_t
     *mF = xF > *mF ? xF : *mF;
 }
 
-/* Dense resampling: every accepted step cut into pieces no longer than dt.  block: the series'
+/* Dense resampling: every accepted step cut into pieces no longer than dt, n samples and at most
+ * qmax pieces a step (resample_count, which the caller has run to size the block).  block: the series
  * memory (series_alloc), NULL: arrays of their own. */
 static cu_status resample(const cu_model *m, const cu_traj *tr, double dt, int full, int want_x, int tail,
-                          double *block, cu_series *s, double *peak_p, cu_error *err)
+                          size_t n, size_t qmax, double *block, cu_series *s, double *peak_p, cu_error *err)
 {
-    size_t qmax;
-    const size_t n = resample_count(tr, dt, tail, &qmax);
     /* Without the full series a step is resampled in batches: its interior points interpolated
      * in one call (cu_traj_interp_step_some) into the rows of ys, the step's end state after them,
      * and the forces of all rows in one call (cu_model_force_rows) into Fq -- the same numbers as
@@ -354,13 +353,13 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
      * (issue 14: the full observation at every sample was most of an edge scene's resampling) */
     int full = (opts->what & CU_SIM_SERIES) != 0;
     const int tail = r->end == CU_END_SEPARATED;
-    size_t nb = resample_count(&tr, dt, tail, NULL), ws_bytes = 0;
+    size_t qmax, nb = resample_count(&tr, dt, tail, &qmax), ws_bytes = 0;
     void *ws_mem = NULL;
     if (!out_series && !full && !(block = run_block(nb, tip, !mws, &ws_mem, &ws_bytes))) {
         st = cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory (time series)");
         goto done;
     }
-    st = resample(m, &tr, dt, full, tip, tail, block, &series, r->peak_pressure_Pa, err);
+    st = resample(m, &tr, dt, full, tip, tail, nb, qmax, block, &series, r->peak_pressure_Pa, err);
     if (st)
         goto done;
     if (tip) {
