@@ -24,6 +24,9 @@
 #define CU_ERR_FACTOR 2.0
 /* The floor never falls below a few units of rounding of the figure. */
 #define CU_ERR_ULPS (8.0 * DBL_EPSILON)
+/* The check run's load-factor search starts from the run's factor +- this fraction of the search's
+ * resolution (docs/model.md Sec. 11.3): a bracket just inside it, both ends checked by a run */
+#define CU_ERR_TIP_HINT_REL (0.45 * CU_TIP_LAMBDA_RTOL)
 
 void cu_sim_check_settings(const cu_scene *scene, const cu_sim_opts *opts, cu_scene *check, cu_sim_opts *check_opts)
 {
@@ -178,7 +181,7 @@ cu_status cu_simulate_with_errors_hint(const cu_scene *scene, const cu_sim_opts 
      * runs instead of 7-16 when the two agree that closely, the same guarantee either way */
     double lf_hint = r->tip.applicable && isfinite(r->tip.load_factor) ? r->tip.load_factor : NAN;
     cu_status st2 =
-        r2 ? cu_simulate_cached_hint(&tight, &o2, lf_hint, 0.45 * CU_TIP_LAMBDA_RTOL, mws, gc, r2, NULL, &e2) : CU_ENOMEM;
+        r2 ? cu_simulate_cached_hint(&tight, &o2, lf_hint, CU_ERR_TIP_HINT_REL, mws, gc, r2, NULL, &e2) : CU_ENOMEM;
     cu_geom_cache_free(gc);
     cu_metrics_ws_free(mws);
     if (st2 != CU_OK) {

@@ -667,6 +667,7 @@ static void decide_conservative(const cu_tip_body *b, const seg *g, const tstate
     double ke = 0.5 * b->inertia_pivot_kg_m2 * y->om * y->om;
     double coarse = moment_integral(b, g, Fn, d, h, y->th, th_nr, 8);
     double fine = moment_integral(b, g, Fn, d, h, y->th, th_nr, 16);
+    /* the quadrature's error three times over, and 1e-12 of the energies for rounding (J) */
     double e = ke + fine, tol = 3.0 * fabs(fine - coarse) + 1e-12 * (ke + fabs(fine));
     dec->excess_J = y->om >= 0.0 ? e : NAN;
     dec->tips = y->om >= 0.0 && e >= -tol;
