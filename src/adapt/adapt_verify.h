@@ -64,7 +64,7 @@ typedef struct {
 /* The fewest evaluations per quantity the inspector's search makes unless told otherwise: the
  * uncertainty block's own default (uncert.c).  The table's `local_evaluations` is the
  * manufacturer's word; a table written with 0 must not switch off the inspector's search. */
-#define CU_VERIFY_LOCAL_EVALS_MIN 24
+#define CU_VERIFY_LOCAL_EVALS_MIN CU_UNC_LOCAL_EVALS_DEFAULT
 
 void cu_verify_opts_default(cu_verify_opts *o);
 

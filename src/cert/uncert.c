@@ -647,6 +647,6 @@ void cu_uncert_defaults(cu_uncert *u)
     u->samples = 400;
     u->seed = 1;
     u->robust_levels = 3;
-    u->robust_local_evals = 24;
+    u->robust_local_evals = CU_UNC_LOCAL_EVALS_DEFAULT;
     u->robust_tail = 1e-4;
 }

@@ -36,6 +36,9 @@ const char *cu_uprov_name(cu_uprov p);
 /* "epistemic" or "variable" (the `nature:` key and the results' "nature"). */
 const char *cu_uparam_nature_name(int epistemic);
 
+/* The robust rule's local search budget per criterion unless the block says otherwise. */
+#define CU_UNC_LOCAL_EVALS_DEFAULT 24
+
 typedef struct {
     char key[96];           /* as written: "cushion.top_sheet.funnel_slope" */
     int slot;               /* index into the registry (uncert.c) */
@@ -70,7 +73,8 @@ typedef struct {
     long samples;            /* Monte Carlo samples per scene */
     uint64_t seed;
     int robust_levels;       /* grid levels per parameter (>= 2) */
-    int robust_local_evals;  /* NLopt evaluations of the local search per criterion (0: grid only) */
+    int robust_local_evals;  /* NLopt evaluations of the local search per criterion (0: grid only;
+                              * default CU_UNC_LOCAL_EVALS_DEFAULT) */
     double robust_tail;      /* unbounded parameters: the robust box is [q(tail/2), q(1 - tail/2)] */
     char path[CU_PATH_MAX];  /* the case file */
     int line, column;
