@@ -96,20 +96,18 @@ cu_status cu_model_ref_add_uncert(const cu_ynode *mn, const cu_calibrated *cal, 
                      "uniform on the hull %.6g .. %.6g of their intervals",
                      cal->n_data, cal->case_name, cu_cal_param_name(cal->param[j]), cal->hull_low[j],
                      cal->hull_high[j]);
-            TRY(cu_uncert_add_uniform(u, key, hl, hh, v, CU_UPROV_CALIBRATED, why, err));
             /* variable: no single value fits every test, so the spread is the model form's error,
              * which different scenes see differently -- every value of the hull may be the one a
              * scene meets, and each must be safe (the strict robust rule) */
-            u->p[u->n - 1].epistemic = 0;
+            TRY(cu_uncert_add_uniform(u, key, hl, hh, v, 0, CU_UPROV_CALIBRATED, why, err));
             continue;
         }
         snprintf(why, sizeof why, "fitted by cushion calibrate to %zu drop tests (%s): %s = %.6g +- %.2g (1 sd)",
                  cal->n_data, cal->case_name, cu_cal_param_name(cal->param[j]), cal->value[j], cal->std_error[j]);
-        TRY(cu_uncert_add_normal(u, key, v, se, lo, hi, CU_UPROV_CALIBRATED, why, err));
         /* epistemic: the tests agree on one value, and the joint estimate's distribution is where
          * that one value lies (the records' noise), not a spread the cushion shows from scene to
          * scene; a box that partly fails leaves the verdict open (docs/uncertainty.md) */
-        u->p[u->n - 1].epistemic = 1;
+        TRY(cu_uncert_add_normal(u, key, v, se, lo, hi, 1, CU_UPROV_CALIBRATED, why, err));
     }
     for (int j = 0; j < cal->n; j++)
         for (int k = 0; k < j; k++)

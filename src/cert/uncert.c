@@ -562,7 +562,7 @@ static int find_slot(const char *key)
 /* A parameter from a calibration (not from the block): the slot, the checks, the bookkeeping
  * shared by the normal and the uniform form. */
 static cu_status add_calibrated(cu_uncert *u, const char *key, cu_dist_kind dist, double a, double b, double lo, double hi,
-                                double nominal, cu_uprov prov, const char *reason, cu_error *err)
+                                double nominal, int epistemic, cu_uprov prov, const char *reason, cu_error *err)
 {
     int s = find_slot(key);
     if (s < 0)
@@ -599,6 +599,7 @@ static cu_status add_calibrated(cu_uncert *u, const char *key, cu_dist_kind dist
     snprintf(p->reason, sizeof p->reason, "%s", reason);
     p->line = u->line;
     p->column = u->column;
+    p->epistemic = epistemic;
     for (int i = 0; i <= u->n; i++)
         u->corr[u->n][i] = u->corr[i][u->n] = i == u->n;
     u->n++;
@@ -606,21 +607,21 @@ static cu_status add_calibrated(cu_uncert *u, const char *key, cu_dist_kind dist
 }
 
 cu_status cu_uncert_add_normal(cu_uncert *u, const char *key, double mean, double sd, double lo, double hi,
-                               cu_uprov prov, const char *reason, cu_error *err)
+                               int epistemic, cu_uprov prov, const char *reason, cu_error *err)
 {
     if (!(sd > 0) || !isfinite(mean) || !(hi > lo))
         return cu_error_set(err, CU_EINPUT, u->path, u->line, u->column, "model",
                             "the calibrated '%s' has no usable distribution (mean %g, sd %g)", key, mean, sd);
-    return add_calibrated(u, key, CU_DIST_NORMAL, mean, sd, lo, hi, mean, prov, reason, err);
+    return add_calibrated(u, key, CU_DIST_NORMAL, mean, sd, lo, hi, mean, epistemic, prov, reason, err);
 }
 
-cu_status cu_uncert_add_uniform(cu_uncert *u, const char *key, double lo, double hi, double nominal, cu_uprov prov,
-                                const char *reason, cu_error *err)
+cu_status cu_uncert_add_uniform(cu_uncert *u, const char *key, double lo, double hi, double nominal, int epistemic,
+                                cu_uprov prov, const char *reason, cu_error *err)
 {
     if (!(hi > lo) || !isfinite(lo) || !isfinite(hi) || !(nominal >= lo && nominal <= hi))
         return cu_error_set(err, CU_EINPUT, u->path, u->line, u->column, "model",
                             "the calibrated '%s' has no usable range (%g .. %g around %g)", key, lo, hi, nominal);
-    return add_calibrated(u, key, CU_DIST_UNIFORM, lo, hi, lo, hi, nominal, prov, reason, err);
+    return add_calibrated(u, key, CU_DIST_UNIFORM, lo, hi, lo, hi, nominal, epistemic, prov, reason, err);
 }
 
 cu_status cu_uncert_set_correlation(cu_uncert *u, int i, int j, double rho, cu_error *err)

@@ -90,15 +90,16 @@ void cu_uncert_defaults(cu_uncert *u);
 
 /* Add a normal parameter (truncated to [lo, hi]) from a calibration: mean = the fitted value,
  * sd = its standard error; cushion.exhaust_scale is a factor on the scene as it is (its mean is
- * then the factor relative to the fitted cushion).  Both adders leave the parameter `variable`
- * (epistemic = 0): the caller, who knows what the calibration says, sets u->p[u->n - 1].epistemic.  Then cu_uncert_set_correlation for each pair
- * and cu_uncert_finish to factor the correlation matrix. */
+ * then the factor relative to the fitted cushion).  epistemic: the parameter's nature (1: one
+ * fixed value we do not know, 0: variable), which the caller knows from what the calibration
+ * says.  Then cu_uncert_set_correlation for each pair and cu_uncert_finish to factor the
+ * correlation matrix. */
 cu_status cu_uncert_add_normal(cu_uncert *u, const char *key, double mean, double sd, double lo, double hi,
-                               cu_uprov prov, const char *reason, cu_error *err);
+                               int epistemic, cu_uprov prov, const char *reason, cu_error *err);
 /* Add a uniform parameter on [lo, hi] from a calibration whose tests disagree (calibrate
  * --per-record: the hull of the intervals is what is known, with no distribution inside it). */
-cu_status cu_uncert_add_uniform(cu_uncert *u, const char *key, double lo, double hi, double nominal, cu_uprov prov,
-                                const char *reason, cu_error *err);
+cu_status cu_uncert_add_uniform(cu_uncert *u, const char *key, double lo, double hi, double nominal, int epistemic,
+                                cu_uprov prov, const char *reason, cu_error *err);
 cu_status cu_uncert_set_correlation(cu_uncert *u, int i, int j, double rho, cu_error *err);
 cu_status cu_uncert_finish(cu_uncert *u, cu_error *err);
 
