@@ -1,5 +1,5 @@
-/* test_cli_input.c -- `cushion simulate` on bad input: exit status 2, a message on stderr of the
- * form "cushion: FILE:LINE:COL: field 'FIELD': ...", and no output file left behind. */
+/* test_cli_input.c -- bad input on the command line: `cushion simulate` on bad files (exit status 2, a message on stderr of the
+ * form "cushion: FILE:LINE:COL: field 'FIELD': ...", no output file left behind) and whole-number options of every verb. */
 #include <string.h>
 #include <unistd.h>
 
@@ -55,4 +55,26 @@ TEST(cli_simulate_missing_scene_file)
     CHECK(strstr(buf, missing) != NULL);
     CHECK(strstr(buf, "cannot read") != NULL);
     CHECK(access(out, F_OK) != 0);
+}
+
+/* Whole-number options take digits only, in every verb (cu_cli_whole): a sign, a leading blank
+ * or an empty value is exit 2 with the option named, where strtol alone took " 2" and "+2" as 2
+ * and "" as 0 (verify checked, the others did not; a review). */
+TEST(cli_whole_number_options_take_digits_only)
+{
+    static const char *const cmd[][2] = {
+        {"certify cases/sp16/certify.yaml --jobs", "--jobs"},
+        {"adapt cases/sp16/adapt.yaml --jobs", "--jobs"},
+        {"verify cases/sp16/adapt.yaml --jobs", "--jobs"},
+        {"convergence cases/sp16/central-150kg-16m.yaml --repeat", "--repeat"},
+        {"calibrate cases/demonstrator/validation.yaml --threads", "--threads"},
+    };
+    static const char *const bad[] = {"'+2'", "' 2'", "''", "2x", "-1"};
+    char out[4096];
+    for (size_t c = 0; c < sizeof cmd / sizeof cmd[0]; c++)
+        for (size_t b = 0; b < sizeof bad / sizeof bad[0]; b++) {
+            int rc = tst_run(out, sizeof out, "%s %s %s 2>&1", tst_cushion_bin(), cmd[c][0], bad[b]);
+            if (rc != 2 || !strstr(out, cmd[c][1]))
+                tst_fail(__FILE__, __LINE__, "%s %s: exit %d, %s", cmd[c][0], bad[b], rc, out);
+        }
 }

@@ -24,6 +24,10 @@ int cu_cmd_verify(int argc, char **argv);
  * message in msg ("unknown option '-x'", "only one NOUN") and -1. */
 int cu_cli_operand(const char *arg, const char **slot, const char *noun, char *msg, size_t size);
 
+/* A whole-number option value in [lo, hi] into *out: digits only (strtol alone would take a
+ * leading blank or sign, " 4" or "+4", and an empty string as 0); 0, or -1 when it is not one. */
+int cu_cli_whole(const char *s, long lo, long hi, int *out);
+
 /* Print an error record as "cushion: file:line:col: field 'f': message" on stderr and return
  * the exit status that goes with it (2 input, 3 solver, 4 I/O, 1 otherwise). */
 int cu_cli_report_error(const cu_error *err);

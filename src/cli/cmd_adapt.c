@@ -64,11 +64,8 @@ int cu_cmd_adapt(int argc, char **argv)
             } else if (!strcmp(a, "--out")) {
                 out_dir = v;
             } else {
-                char *end;
-                long n = strtol(v, &end, 10);
-                if (*end || n < 1 || n > 256)
+                if (cu_cli_whole(v, 1, 256, &jobs))
                     return usage("--jobs needs a whole number from 1 to 256");
-                jobs = (int)n;
             }
         } else if (!strcmp(a, "--no-maps")) {
             maps_on = 0;

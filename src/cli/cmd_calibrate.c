@@ -69,7 +69,7 @@ int cu_cmd_calibrate(int argc, char **argv)
 {
     const char *case_path = NULL, *fit = NULL, *out_dir = NULL;
     int pdf = 0, per_record = 0;
-    long threads = 0;
+    int threads = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "--fit") || !strcmp(a, "--out") || !strcmp(a, "--threads")) {
@@ -84,9 +84,7 @@ int cu_cmd_calibrate(int argc, char **argv)
             } else if (!strcmp(a, "--out")) {
                 out_dir = v;
             } else {
-                char *end;
-                threads = strtol(v, &end, 10);
-                if (*end || threads < 1 || threads > 64)
+                if (cu_cli_whole(v, 1, 64, &threads))
                     return usage("--threads expects a whole number from 1 to 64");
             }
         } else if (!strcmp(a, "--pdf")) {
@@ -106,7 +104,7 @@ int cu_cmd_calibrate(int argc, char **argv)
     cu_error_clear(&err);
     cu_cal_opts opts;
     memset(&opts, 0, sizeof opts);
-    opts.threads = (int)threads;
+    opts.threads = threads;
     opts.per_record = per_record;
     if (fit && cu_cal_parse_list(fit, opts.fit, &opts.n_fit, &err) != CU_OK) {
         cu_cli_report_error(&err);

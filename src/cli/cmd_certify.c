@@ -24,15 +24,7 @@ static int usage(const char *msg)
     return 2;
 }
 
-static int parse_jobs(const char *s, int *jobs)
-{
-    char *end;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end || v < 1 || v > 256)
-        return -1;
-    *jobs = (int)v;
-    return 0;
-}
+static int parse_jobs(const char *s, int *jobs) { return cu_cli_whole(s, 1, 256, jobs); }
 
 int cu_cmd_certify(int argc, char **argv)
 {

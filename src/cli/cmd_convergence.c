@@ -65,11 +65,8 @@ int cu_cmd_convergence(int argc, char **argv)
             if (!strcmp(a, "--out")) {
                 out = v;
             } else if (!strcmp(a, "--repeat")) {
-                char *end;
-                long r = strtol(v, &end, 10);
-                if (*end || r < 1 || r > 100)
+                if (cu_cli_whole(v, 1, 100, &repeat))
                     return usage("--repeat takes a whole number from 1 to 100");
-                repeat = (int)r;
             } else {
                 char buf[512];
                 snprintf(buf, sizeof buf, "%s", v);

@@ -24,18 +24,6 @@ static int usage(const char *msg)
     return 2;
 }
 
-static int whole(const char *s, long lo, long hi, int *out)
-{
-    char *end;
-    if (!isdigit((unsigned char)*s)) /* strtol would take a leading blank or sign */
-        return -1;
-    long v = strtol(s, &end, 10);
-    if (*end || v < lo || v > hi)
-        return -1;
-    *out = (int)v;
-    return 0;
-}
-
 int cu_cmd_verify(int argc, char **argv)
 {
     const char *table = NULL, *cushion = NULL, *standard = NULL, *out_dir = NULL, *json = NULL;
@@ -62,10 +50,10 @@ int cu_cmd_verify(int argc, char **argv)
                 json = v;
             else if (!strcmp(a, "--local-evaluations")) {
                 /* the inspector's own search over a parameter box (0: the grid and listed points only) */
-                if (whole(v, 0, 100000, &o.local_evals))
+                if (cu_cli_whole(v, 0, 100000, &o.local_evals))
                     return usage("--local-evaluations needs a whole number from 0 to 100000");
             }
-            else if (!strcmp(a, "--grid") ? whole(v, 2, 15, &o.grid) : whole(v, 1, 256, &o.jobs))
+            else if (!strcmp(a, "--grid") ? cu_cli_whole(v, 2, 15, &o.grid) : cu_cli_whole(v, 1, 256, &o.jobs))
                 return usage(!strcmp(a, "--grid") ? "--grid needs a whole number from 2 to 15"
                                                   : "--jobs needs a whole number from 1 to 256");
         } else if (!strcmp(a, "--quiet")) {

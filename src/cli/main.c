@@ -1,6 +1,8 @@
 /* main.c -- the cushion program: dispatches to the verbs (src/cli/cmd_*.c). */
 #include <gsl/gsl_errno.h>
+#include <ctype.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -151,3 +153,15 @@ int main(int argc, char **argv)
         }
     return v->run(argc - 1, argv + 1);
 }
+int cu_cli_whole(const char *s, long lo, long hi, int *out)
+{
+    char *end;
+    if (!isdigit((unsigned char)*s))
+        return -1;
+    long v = strtol(s, &end, 10);
+    if (*end || v < lo || v > hi)
+        return -1;
+    *out = (int)v;
+    return 0;
+}
+
