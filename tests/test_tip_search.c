@@ -60,6 +60,41 @@ static double searched(const cu_tip_body *b, const cu_tip_loads *L, int *runs)
     return searched_hint(b, L, NAN, 0.0, runs);
 }
 
+/* The kicked box of the closed-form tests: a rigid box B x H = 3.5 m x 1.7 m, 50 kg, kicked by a
+ * horizontal impulse at h = 1.2 m (as the friction of a short huge normal force through the
+ * pivot's vertical), share x the impulse that tips it at factor 1.  The loads point into k's
+ * arrays; *J_out (may be NULL) gets the impulse (N s). */
+typedef struct {
+    cu_tip_body b;
+    double t[2], Fn[2], d[2], h[2];
+    cu_tip_loads L;
+} kick_box;
+
+static const double KB_B = 3.5, KB_H = 1.7, KB_M = 50.0, KB_h = 1.2, KB_g = 9.81;
+
+static void kick_box_make(kick_box *k, double share, double *J_out)
+{
+    memset(k, 0, sizeof *k);
+    cu_tip_body *b = &k->b;
+    b->half_base_m = 0.5 * KB_B;
+    b->com_height_m = 0.5 * KB_H;
+    b->mass_kg = b->slide_mass_kg = KB_M;
+    b->inertia_pivot_kg_m2 = KB_M * (KB_B * KB_B + KB_H * KB_H) / 12.0 + KB_M * 0.25 * (KB_B * KB_B + KB_H * KB_H);
+    b->jumper_mass_kg = 1e12;
+    b->friction = 0.5;
+    b->gravity_m_s2 = KB_g;
+    b->trip_height_m = 0.5 * KB_H;
+    b->destab_factor = 1.0;
+    double I = b->inertia_pivot_kg_m2, W = KB_M * KB_g, B2 = 0.5 * KB_B, hG = 0.5 * KB_H;
+    double J = share * sqrt(2.0 * I * W * (sqrt(B2 * B2 + hG * hG) - hG)) / KB_h, tau = 1e-9, P = J / (b->friction * tau);
+    k->t[1] = tau;
+    k->Fn[0] = k->Fn[1] = P;
+    k->h[0] = k->h[1] = KB_h;
+    k->L = (cu_tip_loads){k->t, k->Fn, k->d, k->h, 2, 1.0, CU_TIP_TAIL_NONE, 1e-3, 60.0};
+    if (J_out)
+        *J_out = J;
+}
+
 TEST(tip_search_box_kick_finds_the_closed_form_factor)
 {
     /* A rigid box B x H, mass M, kicked by a horizontal impulse J at height h (as the friction of a
@@ -68,26 +103,15 @@ TEST(tip_search_box_kick_finds_the_closed_form_factor)
      * restoring W (B/2) cos th puts the tilt of no return at tan th_nr = B / (2 lambda h_G) with
      * the barrier W (sqrt((B/2)^2 + (lambda h_G)^2) - lambda h_G).  lambda* solves
      *     (lambda J h)^2 / (2 I_P) = W (sqrt((B/2)^2 + (lambda h_G)^2) - lambda h_G). */
-    const double B = 3.5, H = 1.7, M = 50.0, h = 1.2, g = 9.81;
-    cu_tip_body b;
-    memset(&b, 0, sizeof b);
-    b.half_base_m = 0.5 * B;
-    b.com_height_m = 0.5 * H;
-    b.mass_kg = b.slide_mass_kg = M;
-    b.inertia_pivot_kg_m2 = M * (B * B + H * H) / 12.0 + M * 0.25 * (B * B + H * H);
-    b.jumper_mass_kg = 1e12;
-    b.friction = 0.5;
-    b.gravity_m_s2 = g;
-    b.trip_height_m = 0.5 * H;
-    b.destab_factor = 1.0;
-    double I = b.inertia_pivot_kg_m2, W = M * g, B2 = 0.5 * B, hG = 0.5 * H;
-    double J_unit = sqrt(2.0 * I * W * (sqrt(B2 * B2 + hG * hG) - hG)) / h; /* tips at lambda = 1 */
     /* 1.3: tips at factor 1, lambda* < 1 (the search halves down from 1) */
     const double share[] = {0.3, 0.6, 0.9, 1.3};
     for (int k = 0; k < 4; k++) {
-        double J = share[k] * J_unit, tau = 1e-9, P = J / (b.friction * tau);
-        double t[2] = {0.0, tau}, Fn[2] = {P, P}, d[2] = {0.0, 0.0}, hh[2] = {h, h};
-        cu_tip_loads L = {t, Fn, d, hh, 2, 1.0, CU_TIP_TAIL_NONE, 1e-3, 60.0};
+        kick_box kb;
+        double J;
+        kick_box_make(&kb, share[k], &J);
+        const cu_tip_body b = kb.b;
+        const cu_tip_loads L = kb.L;
+        const double I = b.inertia_pivot_kg_m2, W = KB_M * KB_g, B2 = 0.5 * KB_B, hG = 0.5 * KB_H, h = KB_h;
         /* the closed form, by bisection on the energy balance */
         double lo = 0.01, hi = 100.0;
         for (int it = 0; it < 200; it++) {
@@ -125,22 +149,10 @@ TEST(tip_search_box_kick_finds_the_closed_form_factor)
  * 1, so its margin is not positive (with the integration's answer alone it came out 1.09). */
 TEST(tip_search_takes_factor_one_as_tipping_when_its_energy_test_says_so)
 {
-    const double B = 3.5, H = 1.7, M = 50.0, h = 1.2, g = 9.81;
-    cu_tip_body b;
-    memset(&b, 0, sizeof b);
-    b.half_base_m = 0.5 * B;
-    b.com_height_m = 0.5 * H;
-    b.mass_kg = b.slide_mass_kg = M;
-    b.inertia_pivot_kg_m2 = M * (B * B + H * H) / 12.0 + M * 0.25 * (B * B + H * H);
-    b.jumper_mass_kg = 1e12;
-    b.friction = 0.5;
-    b.gravity_m_s2 = g;
-    b.trip_height_m = 0.5 * H;
-    b.destab_factor = 1.0;
-    double I = b.inertia_pivot_kg_m2, W = M * g, B2 = 0.5 * B, hG = 0.5 * H;
-    double J = 0.9 * sqrt(2.0 * I * W * (sqrt(B2 * B2 + hG * hG) - hG)) / h, tau = 1e-9, P = J / (b.friction * tau);
-    double t[2] = {0.0, tau}, Fn[2] = {P, P}, d[2] = {0.0, 0.0}, hh[2] = {h, h};
-    cu_tip_loads L = {t, Fn, d, hh, 2, 1.0, CU_TIP_TAIL_NONE, 1e-3, 60.0};
+    kick_box kb;
+    kick_box_make(&kb, 0.9, NULL);
+    const cu_tip_body b = kb.b;
+    const cu_tip_loads L = kb.L;
     cu_tip_result *r = malloc(sizeof *r);
     cu_error err;
     if (!r || cu_tip_integrate(&b, &L, r, NULL, NULL, &err) != CU_OK) {
