@@ -33,7 +33,8 @@
 #include "metrics.h"
 #include "simulate.h"
 
-#define SCENE_RUNS 25
+#define SCENE_RUNS 51
+#define SCENE_WARMUP_S 0.3
 
 static double now_s(void)
 {
@@ -83,8 +84,8 @@ static double thread_cpu_s(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-/* Median wall time (ms) of SCENE_RUNS in-process runs of cu_simulate_ws after one warm-up, and
- * the median thread CPU time in *cpu_ms (less sensitive to a loaded machine); -1 on failure.
+/* Median wall time (ms) of SCENE_RUNS in-process runs of cu_simulate_ws after SCENE_WARMUP_S of
+ * warm-up runs, and the median thread CPU time in *cpu_ms (less sensitive to a loaded machine); -1 on failure.
  * ws NULL: every run allocates its own metrics workspace, as cu_simulate does. */
 static double scene_median_ms_gc(const cu_scene *s, unsigned what, cu_metrics_ws *ws, cu_geom_cache *gc,
                                  double *cpu_ms);
@@ -117,8 +118,16 @@ static double scene_median_ms_full(const cu_scene *s, const cu_sim_opts *opts, c
     cu_sim_result r;
     cu_error e;
     *cpu_ms = -1.0;
-    if (cu_simulate_cached(s, &o, ws, gc, &r, NULL, &e) != CU_OK)
-        return -1.0;
+    /* Warm-up: runs for SCENE_WARMUP_S first.  One run was not enough: the first figure of a
+     * process (scene_ms) came out 1.2-1.5 ms in about one process of four, thread CPU time
+     * included, while every later figure of the same process and the same runs in a loop of
+     * their own stayed at 0.96-1.0 ms -- the processor (a virtual machine's) reaching its clock
+     * only after some tens of milliseconds of work, longer than the 25 timed runs took. */
+    double tw = now_s();
+    do {
+        if (cu_simulate_cached(s, &o, ws, gc, &r, NULL, &e) != CU_OK)
+            return -1.0;
+    } while (now_s() - tw < SCENE_WARMUP_S);
     double w[SCENE_RUNS], c[SCENE_RUNS];
     for (int i = 0; i < SCENE_RUNS; i++) {
         double t0 = now_s(), c0 = thread_cpu_s();
