@@ -562,9 +562,9 @@ TEST(certify_rerun_on_doubt_holds_the_step_cap_a_loose_tolerance_widened)
     CHECK(sc->errs.check_max_step_s * 2.0 <= sc->errs.run_max_step_s * (1.0 + 1e-12));
     CHECK(sc->scene.solver.rtol == 1e-3);
     CHECK_INT(sc->scene.solver.max_step_auto, 1);
-    /* what the first run had: the widened cap, 21.5x the default at 1e-3 */
+    /* what the first run had: the widened cap, 4.6x the default at 1e-3 (10^4^(1/6)) */
     CHECK(cu_solver_run_cap_s(&sc->scene.solver, CU_METHOD_RK8PD, sc->scene.cushion.height_m,
-                              sc->scene.impact_velocity_m_s) > 10.0 * sc->errs.run_max_step_s);
+                              sc->scene.impact_velocity_m_s) > 4.0 * sc->errs.run_max_step_s);
     cu_certification_free(&cert);
     cu_case_free(cs);
 out:

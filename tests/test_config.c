@@ -58,7 +58,7 @@ TEST(config_defaults)
 }
 
 /* The step cap (docs/model.md, Sec. 8): unchanged at rtol 1e-7 and tighter; looser, an explicit
- * Runge-Kutta run with the default max_step gets both caps widened by (rtol/1e-7)^(1/3); a
+ * Runge-Kutta run with the default max_step gets both caps widened by (rtol/1e-7)^(1/6); a
  * max_step the scene gives, and the implicit methods, keep the old cap. */
 TEST(config_step_cap_widens_only_for_a_default_max_step_and_explicit_methods)
 {
@@ -71,10 +71,10 @@ TEST(config_step_cap_widens_only_for_a_default_max_step_and_explicit_methods)
     o.rtol = 1e-7;
     CHECK_NEAR(cu_solver_step_cap_s(&o, CU_METHOD_RK8PD, H, v), 2e-3, 0);
     o.rtol = 1e-6;
-    CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_RK8PD, H, v), 2e-3 * cbrt(10.0), 1e-14);
-    o.rtol = 1e-4; /* widened 10x */
-    CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_AUTO, H, v), 2e-2, 1e-14);
-    CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_RKF45, H, 1.0), 2e-2, 1e-14); /* max_step x 10 governs */
+    CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_RK8PD, H, v), 2e-3 * pow(10.0, 1.0 / 6.0), 1e-14);
+    o.rtol = 1e-4; /* widened 1000^(1/6) = sqrt(10) times */
+    CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_AUTO, H, v), 2e-3 * sqrt(10.0), 1e-14);
+    CHECK_REL(cu_solver_step_cap_s(&o, CU_METHOD_RKF45, H, 1.0), 2e-3 * sqrt(10.0), 1e-14); /* max_step x sqrt(10) governs */
     CHECK_NEAR(cu_solver_step_cap_s(&o, CU_METHOD_BSIMP, H, v), 2e-3, 0);
     CHECK_NEAR(cu_solver_step_cap_s(&o, CU_METHOD_MSADAMS, H, v), 2e-3, 0);
     o.max_step_auto = 0;
@@ -95,7 +95,7 @@ TEST(config_step_cap_widens_only_for_a_default_max_step_and_explicit_methods)
         cu_ynode root = cu_yaml_root(d), sn = cu_ymap_find(&root, "solver");
         CHECK_INT(cu_solver_from_node(&sn, &p, &e), CU_OK);
         CHECK_INT(p.max_step_auto, k == 0);
-        CHECK_NEAR(cu_solver_step_cap_s(&p, CU_METHOD_AUTO, H, v), k == 0 ? 2e-2 : 2e-3, 1e-15);
+        CHECK_NEAR(cu_solver_step_cap_s(&p, CU_METHOD_AUTO, H, v), k == 0 ? 2e-3 * sqrt(10.0) : 2e-3, 1e-15);
         cu_yaml_free(d);
     }
 }

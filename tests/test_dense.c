@@ -159,11 +159,14 @@ static double wp_error(const cu_scene *s, const cu_sim_result *ref, long *steps)
 }
 
 /* At the default cap the tolerance sets the work and the error (issue 14: the error must fall as
- * the work grows).  SP 16 150 kg: rtol 1e-3 takes 15 steps and is 4e-5 off, 1e-6 55 steps and
- * 3e-8, 1e-10 212 steps and 4e-10.  With the cap fixed at 2 ms at every tolerance rtol 1e-3 and
+ * the work grows).  SP 16 150 kg: rtol 1e-3 takes 26 steps and is 2.3e-6 off, 1e-6 77 steps and
+ * 7e-8, 1e-10 212 steps and 4e-10.  With the cap fixed at 2 ms at every tolerance rtol 1e-3 and
  * 1e-7 took 97 and 110 steps and were both 3e-8 off (the cap governed, a flat curve); with the
  * old 1 ms cap and the cubic 119 and 169 steps, 3e-8 and 5e-8.  Each error is also within 3x of
- * the tolerance asked, from 1e-3 to 1e-6. */
+ * the tolerance asked at 13 tolerances from 1e-3 to 1e-6, the ones between the decades too: with
+ * the cap widened as (rtol/1e-7)^(1/3) the decades were within 1x, but rtol 5e-4 was 1e-2 off
+ * (20x: one 34 ms step across the peak, whose quintic was 0.54 g off mid-step), 5e-5 9x and 2e-5
+ * 16x; with (rtol/1e-7)^(1/6) the worst is 1.8x, at 3e-4. */
 TEST(tolerance_not_cap_sets_work_and_error)
 {
     cu_scene s;
@@ -182,21 +185,31 @@ TEST(tolerance_not_cap_sets_work_and_error)
         tst_fail(__FILE__, __LINE__, "reference: %s", e.message);
         return;
     }
-    const double rtol[] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-8, 1e-10};
-    enum { N = sizeof rtol / sizeof *rtol };
+    /* the decades (dec 1) and the tolerances between them */
+    const double rtol[] = {1e-3, 5e-4, 3e-4, 2e-4, 1e-4, 5e-5, 3e-5, 2e-5, 1e-5, 5e-6, 3e-6, 2e-6, 1e-6, 1e-8, 1e-10};
+    const int dec[] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1};
+    enum { N = sizeof rtol / sizeof *rtol, I6 = 12 }; /* I6: rtol 1e-6 */
     long n[N];
     double err[N];
+    int last_dec = -1;
     for (int k = 0; k < N; k++) {
         s.solver.rtol = rtol[k];
         err[k] = wp_error(&s, &ref, &n[k]);
         if (rtol[k] >= 1e-6 && !(err[k] <= 3.0 * rtol[k]))
             tst_fail(__FILE__, __LINE__, "rtol %g: error %.3g beyond 3x the tolerance", rtol[k], err[k]);
-        if (k > 0 && !(n[k] > n[k - 1]))
-            tst_fail(__FILE__, __LINE__, "rtol %g: %ld steps, no more than %ld at rtol %g", rtol[k], n[k], n[k - 1],
+        /* more steps for a tighter tolerance: from decade to decade strictly, between them never fewer */
+        if (k > 0 && !(n[k] >= n[k - 1]))
+            tst_fail(__FILE__, __LINE__, "rtol %g: %ld steps, fewer than %ld at rtol %g", rtol[k], n[k], n[k - 1],
                      rtol[k - 1]);
+        if (dec[k]) {
+            if (last_dec >= 0 && !(n[k] > n[last_dec]))
+                tst_fail(__FILE__, __LINE__, "rtol %g: %ld steps, no more than %ld at rtol %g", rtol[k], n[k],
+                         n[last_dec], rtol[last_dec]);
+            last_dec = k;
+        }
     }
-    CHECK(n[0] * 4 < n[N - 1]);        /* a loose tolerance buys speed ... */
-    CHECK(err[0] > err[3]);            /* ... and costs accuracy: 1e-3 against 1e-6 */
-    CHECK(err[3] > 10.0 * err[N - 1]); /* a tight one buys it: 1e-6 against 1e-10 */
+    CHECK(n[0] * 4 < n[N - 1]);         /* a loose tolerance buys speed ... */
+    CHECK(err[0] > err[I6]);            /* ... and costs accuracy: 1e-3 against 1e-6 */
+    CHECK(err[I6] > 10.0 * err[N - 1]); /* a tight one buys it: 1e-6 against 1e-10 */
     CHECK(err[N - 1] < 1e-9);
 }

@@ -144,9 +144,10 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
         return;
     }
     /* 2 ms: the default max_step since issue 14 (1 ms before); 0: the default cap as a scene
-     * without max_step gets it, widened at a tolerance looser than 1e-7 (issue 14: 43 ms at 1e-3
-     * on the SP 16), the others as a scene's max_step, a hard cap */
-    const double rtols[] = {1e-3, 1e-5, 1e-8}, caps[] = {1e-3, 2e-3, 5e-3, 0};
+     * without max_step gets it, widened at a tolerance looser than 1e-7 (issue 14: 9.3 ms at 1e-3
+     * on the SP 16; 3e-4 and 5e-5 between the decades, where the dense output
+     * was furthest off), the others as a scene's max_step, a hard cap */
+    const double rtols[] = {1e-3, 3e-4, 5e-5, 1e-5, 1e-8}, caps[] = {1e-3, 2e-3, 5e-3, 0};
     int n_checked = 0, n_scenes = 0, seen[F_COUNT] = {0};
     for (size_t i = 0; i < sizeof matrix_scenes / sizeof *matrix_scenes; i++) {
         cu_scene s;

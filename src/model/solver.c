@@ -29,16 +29,20 @@
 #define CU_PULSE_MIN_SPEED_M_S 1.0
 #define CU_CAP_RTOL_REF 1e-8 /* the default tolerance: below it the cap shrinks (cu_solver_step_cap_s) */
 /* Above rtol 1e-7 the explicit Runge-Kutta methods' cap (the pulse's and the default max_step)
- * widens like (rtol/1e-7)^(1/3), so that a looser tolerance buys speed rather than the cap
- * governing every tolerance from 1e-3 to 1e-7 (issue 14: 97 steps at rtol 1e-3 and 1e-4 alike,
- * 3e-8 off where 1e-3 was asked).  The cap is there for the error the error control misses
- * across the right-hand side's C1 kinks, ~h^3 per kink crossed; at the 2 ms cap it is ~3e-8 of
- * the SP 16's peak, below a third of 1e-7, and widening h by (rtol/1e-7)^(1/3) lets it grow like
- * the tolerance: on that scene it stays below a third of it.  Not a bound: other scenes are
- * further off (the demonstrator's 5.7 kg penetration 3.5 % at rtol 1e-4, the 75 kg wall scene's
- * clip 23x rtol at 1e-6; docs/model.md, "Solver").  The error bars see the cap, since the check
- * run halves it; tests/test_errbar.c checks them on the widened cap. */
-#define CU_CAP_LOOSE_EXPONENT (1.0 / 3.0)
+ * widens like (rtol/1e-7)^(1/6), so that a looser tolerance buys speed rather than the cap
+ * governing every tolerance from 1e-3 to 1e-7 (issue 14: 97 steps at rtol 1e-3 and 1e-4 alike).
+ * What the cap bounds at a loose tolerance is the dense output's error, which the error control
+ * does not see: the quintic Hermite's is ~h^6 y^(6) s^3 (1-s)^3 / 720 inside a step, while the
+ * step's ends are rk8pd's and far more accurate.  Widening h by (rtol/1e-7)^(1/6) lets that
+ * error grow like the tolerance from where the 2 ms cap leaves it at 1e-7.  The exponent 1/3
+ * used before let it grow like rtol^2: rtol 5e-4 took one 34 ms step across the SP 16's peak,
+ * whose quintic was 0.54 g off mid-step, and the peak came out 1 % off (4.5e-4 at rtol 5e-5, 3e-4
+ * at 2e-5; only the decades had been looked at).  Where a step crosses a seam of the orifice
+ * law (the bulkhead's flow reversing, a valve opening) the quintic is worse than its h^6 says;
+ * those steps set the error at a loose tolerance (docs/model.md, "Solver").  Not a bound: the
+ * error bars see the cap, since the check run halves it; tests/test_errbar.c checks them on the
+ * widened cap, and tests/test_dense.c the error against the tolerance between the decades. */
+#define CU_CAP_LOOSE_EXPONENT (1.0 / 6.0)
 #define CU_CAP_LOOSE_RTOL 1e-7
 #define CU_OTHER_CAP_FRAC 0.5 /* method_numerics */
 /* rest: quasi-static settling, |v| < max(0.1 v0, 0.5 m/s) and |F - m g| < 0.1 m g.  The body then

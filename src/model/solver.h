@@ -79,7 +79,7 @@ typedef struct {
  * solver.max_step, and at most a fiftieth of the pulse's time scale, the time the body takes to
  * cross the cushion (height_m) at its impact speed (at least 1 m/s); times (rtol / 1e-8)^(1/8)
  * for tolerances tighter than 1e-8.  For an explicit Runge-Kutta method
- * both widen by (rtol / 1e-7)^(1/3) above rtol 1e-7 where max_step is the default (max_step_auto); a max_step
+ * both widen by (rtol / 1e-7)^(1/6) above rtol 1e-7 where max_step is the default (max_step_auto); a max_step
  * the scene set keeps min(max_step, T/50), as before the widening.  Implicit and multistep methods take half of the
  * unwidened value (cu_solve).  The error bar's check run halves the cap that applied (errest.c). */
 double cu_solver_step_cap_s(const cu_solver_opts *opts, cu_method method, double height_m, double impact_speed_m_s);
