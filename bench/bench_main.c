@@ -173,33 +173,18 @@ static void scene_cost(const cu_scene *s)
     printf("  error bar's check run (rtol/100), reported apart: %.3f ms (CPU %.3f ms)\n", w, cpu);
 }
 
-/* Solve-only work-precision of method auto (rk8pd here) on the scene, for bench/scipy_peer.py:
- * per rtol the smallest solve CPU time over repeats and the relative errors of the peak and the
- * 3 ms clip against an rtol 1e-12 run with a 0.1 ms cap, all resampled at 5 us so sampling stays
- * below the errors; the table is printed too. */
-static void write_work_precision(const cu_scene *base, const char *path)
+/* Solve-only work-precision on the scene, for bench/scipy_peer.py: per method and rtol the
+ * smallest solve CPU time over repeats and the relative errors of the peak and the 3 ms clip
+ * against an rtol 1e-12 run with a 0.1 ms cap, all resampled at 5 us so sampling stays below the
+ * errors.  Method auto (the default: rk8pd here) is printed; the other explicit Runge-Kutta
+ * methods (rkck, rkf45) go to the file too, because the peer takes the fastest of scipy's methods
+ * at each accuracy and so is compared with the fastest of Cushion's as well as with the default. */
+static void work_precision_rows(FILE *f, cu_scene s, const cu_sim_result *ref, cu_method method, int print)
 {
-    FILE *f = fopen(path, "w");
-    if (!f)
-        return;
     cu_sim_opts o = {0, 5e-6};
-    cu_scene s = *base;
-    cu_sim_result ref, r;
+    cu_sim_result r;
     cu_error e;
-    s.solver.rtol = 1e-12;
-    s.solver.max_steps *= 100;
-    s.solver.max_step_s = 1e-4; /* the reference of tests/test_errbar.c: no cap error left */
-    s.solver.max_step_auto = 0;
-    if (cu_simulate(&s, &o, &ref, NULL, &e) != CU_OK) {
-        fclose(f);
-        return;
-    }
-    s.solver.max_step_s = base->solver.max_step_s;
-    s.solver.max_step_auto = base->solver.max_step_auto; /* the default cap, widening at a loose rtol */
-    fprintf(f, "# rtol solve_cpu_s peak_rel_err clip_rel_err (Cushion, method %s)\n", cu_method_name(ref.run.method));
-    printf("\n== work-precision: the same scene, solve only, default step cap, 5 us sampling, against rtol 1e-12\n"
-           "  (error falling as the work grows: the tolerance, not the cap, governs)\n");
-    fprintf(f, "t_end_s %.17g\nreference %.17g %.17g\n", ref.duration_s, ref.peak_accel_g, ref.clip3ms_accel_g);
+    s.solver.method = method;
     const double tol[9] = {1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11};
     for (int k = 0; k < 9; k++) {
         s.solver.rtol = tol[k];
@@ -212,12 +197,42 @@ static void write_work_precision(const cu_scene *base, const char *path)
         }
         if (best < 0)
             continue;
-        double ep = fabs(r.peak_accel_g - ref.peak_accel_g) / ref.peak_accel_g;
-        double ec = fabs(r.clip3ms_accel_g - ref.clip3ms_accel_g) / ref.clip3ms_accel_g;
-        fprintf(f, "%.0e %.6e %.3e %.3e\n", tol[k], best, ep, ec);
-        printf("  rtol %-6.0e solve %7.3f ms CPU  %4ld steps  %5lu rhs evals  peak error %.1e  3 ms clip error %.1e\n",
-               tol[k], 1e3 * best, r.run.steps, r.run.rhs_evals, ep, ec);
+        double ep = fabs(r.peak_accel_g - ref->peak_accel_g) / ref->peak_accel_g;
+        double ec = fabs(r.clip3ms_accel_g - ref->clip3ms_accel_g) / ref->clip3ms_accel_g;
+        fprintf(f, "%.0e %.6e %.3e %.3e %s\n", tol[k], best, ep, ec, cu_method_name(method));
+        if (print)
+            printf("  rtol %-6.0e solve %7.3f ms CPU  %4ld steps  %5lu rhs evals  peak error %.1e  3 ms clip error %.1e\n",
+                   tol[k], 1e3 * best, r.run.steps, r.run.rhs_evals, ep, ec);
     }
+}
+
+static void write_work_precision(const cu_scene *base, const char *path)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return;
+    cu_sim_opts o = {0, 5e-6};
+    cu_scene s = *base;
+    cu_sim_result ref;
+    cu_error e;
+    s.solver.rtol = 1e-12;
+    s.solver.max_steps *= 100;
+    s.solver.max_step_s = 1e-4; /* the reference of tests/test_errbar.c: no cap error left */
+    s.solver.max_step_auto = 0;
+    if (cu_simulate(&s, &o, &ref, NULL, &e) != CU_OK) {
+        fclose(f);
+        return;
+    }
+    s.solver.max_step_s = base->solver.max_step_s;
+    s.solver.max_step_auto = base->solver.max_step_auto; /* the default cap, widening at a loose rtol */
+    fprintf(f, "# rtol solve_cpu_s peak_rel_err clip_rel_err method (Cushion; auto ran %s)\n",
+            cu_method_name(ref.run.method));
+    printf("\n== work-precision: the same scene, solve only, default step cap, 5 us sampling, against rtol 1e-12\n"
+           "  (error falling as the work grows: the tolerance, not the cap, governs; method auto, the default)\n");
+    fprintf(f, "t_end_s %.17g\nreference %.17g %.17g\n", ref.duration_s, ref.peak_accel_g, ref.clip3ms_accel_g);
+    work_precision_rows(f, s, &ref, CU_METHOD_AUTO, 1);
+    work_precision_rows(f, s, &ref, CU_METHOD_RKCK, 0);
+    work_precision_rows(f, s, &ref, CU_METHOD_RKF45, 0);
     fclose(f);
 }
 

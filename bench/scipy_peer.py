@@ -15,7 +15,9 @@ like Cushion's error control) it measures the solve time (thread CPU, minimum ov
 the relative error of the peak acceleration and the 3 ms (continuous) clip, each taken on the
 solver's own dense output, against its own reference (DOP853 at rtol 1e-13).  Then for target
 errors 1e-4 ... 1e-8 it prints the cheapest scipy run reaching it next to Cushion's (read from
-the file the C bench writes: rtol, solve CPU seconds, peak and clip errors) and the ratio.
+the file the C bench writes: rtol, solve CPU seconds, peak and clip errors, method) and the
+ratio, twice: for Cushion's default method (auto) and for the fastest of its explicit methods
+(auto, rkck, rkf45), the rule the peer applies to scipy's four.
 
 usage: scipy_peer.py [OURS_FILE]
 """
@@ -271,8 +273,8 @@ def read_ours(path):
                 t_end = float(w[1])
             elif w[0] == "reference":
                 ref = (float(w[1]), float(w[2]))
-            else:
-                ours.append(tuple(float(v) for v in w[:4]))  # rtol, solve s, peak err, clip err
+            else:  # rtol, solve s, peak err, clip err, method (auto where the file names none)
+                ours.append(tuple(float(v) for v in w[:4]) + (w[4] if len(w) > 4 else "auto",))
     return ours, t_end, ref
 
 
@@ -304,17 +306,22 @@ def main():
             err = max(abs(pk - pk_ref) / pk_ref, abs(cl - cl_ref) / cl_ref)
             runs.append((m, rtol, t, err))
             print("  %-6s rtol %-6.0e %9.2f ms  %6d rhs  error %.1e" % (m, rtol, 1e3 * t, s.nfev, err))
-    print("\n  equal error in peak and 3 ms clip: time per solve")
-    print("  %-7s %-22s %-22s %s" % ("error", "scipy (fastest method)", "Cushion (rk8pd)", "ratio"))
-    for e in [1e-4, 1e-5, 1e-6, 1e-7, 1e-8]:
-        ok = [r for r in runs if r[3] <= e]
-        sp = min(ok, key=lambda r: r[2]) if ok else None
-        oo = [o for o in ours if max(o[2], o[3]) <= e]
-        oc = min(oo, key=lambda o: o[1]) if oo else None
-        s_sp = "%9.2f ms %-6s %.0e" % (1e3 * sp[2], sp[0], sp[1]) if sp else "not reached"
-        s_oc = "%9.3f ms rtol %.0e" % (1e3 * oc[1], oc[0]) if oc else "not reached"
-        ratio = "%.1fx" % (sp[2] / oc[1]) if sp and oc else "-"
-        print("  %-7.0e %-22s %-22s %s" % (e, s_sp, s_oc, ratio))
+    # Two comparisons: Cushion's default method (auto) against the fastest scipy method at each
+    # accuracy, and the fastest of Cushion's explicit methods (auto, rkck, rkf45: what a user can
+    # set as solver.method) against the same -- the peer's own rule applied to both sides.
+    for title, pool in (("Cushion (auto, the default)", [o for o in ours if o[4] == "auto"]),
+                        ("Cushion (fastest method)", ours)):
+        print("\n  equal error in peak and 3 ms clip: time per solve, %s" % title)
+        print("  %-7s %-22s %-27s %s" % ("error", "scipy (fastest method)", title, "ratio"))
+        for e in [1e-4, 1e-5, 1e-6, 1e-7, 1e-8]:
+            ok = [r for r in runs if r[3] <= e]
+            sp = min(ok, key=lambda r: r[2]) if ok else None
+            oo = [o for o in pool if max(o[2], o[3]) <= e]
+            oc = min(oo, key=lambda o: o[1]) if oo else None
+            s_sp = "%9.2f ms %-6s %.0e" % (1e3 * sp[2], sp[0], sp[1]) if sp else "not reached"
+            s_oc = "%9.3f ms %-5s %.0e" % (1e3 * oc[1], oc[4], oc[0]) if oc else "not reached"
+            ratio = "%.1fx" % (sp[2] / oc[1]) if sp and oc else "-"
+            print("  %-7.0e %-22s %-27s %s" % (e, s_sp, s_oc, ratio))
     return 0
 
 

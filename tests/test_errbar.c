@@ -133,25 +133,22 @@ static const char *const matrix_scenes[] = {
     "cases/demonstrator/m5.7-v3-open.yaml",
 };
 
-TEST(error_bars_bound_every_deciding_figure_at_every_setting)
+/* The matrix: for each scene, its reference (rtol 1e-12, 0.1 ms cap) against cu_simulate_with_errors
+ * with `method` at every tolerance and cap (0: the default cap, widening at a loose tolerance);
+ * each deciding figure's error must be within its bar, no bar zero, and a bar useful where the
+ * run is not a coarse one.  Counts what it checked into *n_checked, *n_scenes and seen[].
+ * lenient_widened: at the widened cap a check run that ends differently (no bar: the verdict is
+ * INCONCLUSIVE) is counted in *n_inconsistent rather than failed, and no useful width is asked
+ * (the lower-order methods: their step ends are not far more accurate than the dense output,
+ * which is what the widening assumes). */
+static void bars_hold_over(const cu_standard *std, const char *const *scenes, size_t n_sc, cu_method method,
+                           const double *rtols, size_t n_rtol, const double *caps, size_t n_cap, int lenient_widened,
+                           int *n_checked, int *n_scenes, int *n_inconsistent, int seen[F_COUNT])
 {
-    cu_standard *std = calloc(1, sizeof *std);
     cu_error e;
-    cu_error_clear(&e);
-    if (!std || cu_standard_load("standards/din14151-3.yaml", std, &e) != CU_OK) {
-        tst_fail(__FILE__, __LINE__, "standard: %s", e.message);
-        free(std);
-        return;
-    }
-    /* 2 ms: the default max_step since issue 14 (1 ms before); 0: the default cap as a scene
-     * without max_step gets it, widened at a tolerance looser than 1e-7 (issue 14: 9.3 ms at 1e-3
-     * on the SP 16; 3e-4 and 5e-5 between the decades, where the dense output
-     * was furthest off), the others as a scene's max_step, a hard cap */
-    const double rtols[] = {1e-3, 3e-4, 5e-5, 1e-5, 1e-8}, caps[] = {1e-3, 2e-3, 5e-3, 0};
-    int n_checked = 0, n_scenes = 0, seen[F_COUNT] = {0};
-    for (size_t i = 0; i < sizeof matrix_scenes / sizeof *matrix_scenes; i++) {
+    for (size_t i = 0; i < n_sc; i++) {
         cu_scene s;
-        if (tst_load_scene(matrix_scenes[i], &s))
+        if (tst_load_scene(scenes[i], &s))
             continue;
         cu_sim_result *ref = malloc(sizeof *ref), *r = malloc(sizeof *r);
         cu_series rser, ser;
@@ -161,13 +158,15 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
             free(r);
             continue;
         }
-        n_scenes++;
+        (*n_scenes)++;
         double vref[F_COUNT];
         figures(ref, envelope_margin(std, &rser), vref);
         cu_series_free(&rser);
-        for (size_t a = 0; a < sizeof rtols / sizeof *rtols; a++)
-            for (size_t b = 0; b < sizeof caps / sizeof *caps; b++) {
+        const char *mn = cu_method_name(method);
+        for (size_t a = 0; a < n_rtol; a++)
+            for (size_t b = 0; b < n_cap; b++) {
                 cu_scene x = s;
+                x.solver.method = method;
                 x.solver.rtol = rtols[a];
                 if (caps[b] > 0) {
                     x.solver.max_step_s = caps[b];
@@ -178,13 +177,17 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
                 memset(&ser, 0, sizeof ser);
                 cu_error_clear(&e);
                 if (cu_simulate_with_errors(&x, &o, r, &ser, &er, &e) != CU_OK) {
-                    tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: %s", matrix_scenes[i], rtols[a], caps[b], e.message);
+                    tst_fail(__FILE__, __LINE__, "%s %s rtol %g cap %g: %s", scenes[i], mn, rtols[a], caps[b], e.message);
                     continue;
                 }
                 /* a finite bar is what the matrix tests; an inconsistent check run would pass vacuously */
-                if (!er.consistent)
-                    tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: check run inconsistent", matrix_scenes[i], rtols[a],
-                             caps[b]);
+                int lenient = lenient_widened && caps[b] == 0;
+                if (!er.consistent) {
+                    (*n_inconsistent)++;
+                    if (!lenient)
+                        tst_fail(__FILE__, __LINE__, "%s %s rtol %g cap %g: check run inconsistent", scenes[i], mn,
+                                 rtols[a], caps[b]);
+                }
                 /* issue 11.1: never a negative clearance without ground contact */
                 CHECK(!(r->min_clearance_m < 0 && !r->ground_contact));
                 double v[F_COUNT], eb[F_COUNT];
@@ -195,14 +198,14 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
                     if (isnan(v[f]) && isnan(vref[f]))
                         continue;
                     seen[f]++;
-                    n_checked++;
+                    (*n_checked)++;
                     double truth = fabs(v[f] - vref[f]);
                     if (!(truth <= eb[f]))
-                        tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: %s = %.10g, reference %.10g: error %.3g exceeds "
-                                 "its bar %.3g", matrix_scenes[i], rtols[a], caps[b], fig_name[f], v[f], vref[f], truth,
+                        tst_fail(__FILE__, __LINE__, "%s %s rtol %g cap %g: %s = %.10g, reference %.10g: error %.3g exceeds "
+                                 "its bar %.3g", scenes[i], mn, rtols[a], caps[b], fig_name[f], v[f], vref[f], truth,
                                  eb[f]);
                     if (!(eb[f] > 0))
-                        tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: %s has a zero bar", matrix_scenes[i], rtols[a],
+                        tst_fail(__FILE__, __LINE__, "%s %s rtol %g cap %g: %s has a zero bar", scenes[i], mn, rtols[a],
                                  caps[b], fig_name[f]);
                     /* a bound that is useful at the 1 ms cap, and at the default cap (2 ms, or widened) for rtol <=
                      * 1e-5: 1 % of the figure (5 % at rtol 1e-3).  rtol 1e-3 at 2 ms is a loose run
@@ -211,20 +214,82 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
                      * wide bars. */
                     double useful = rtols[a] > 1e-4 ? 0.05 : 0.01;
                     int held = (caps[b] > 0 && caps[b] <= 1e-3) || (caps[b] <= 2e-3 && rtols[a] <= 1e-5);
-                    if (held && !strstr(matrix_scenes[i], "huge-vents") &&
+                    if (held && !lenient && !strstr(scenes[i], "huge-vents") &&
                         !(eb[f] <= useful * useful_scale(f, vref, &s)))
-                        tst_fail(__FILE__, __LINE__, "%s rtol %g cap %g: %s bar %.3g is too wide to be useful",
-                                 matrix_scenes[i], rtols[a], caps[b], fig_name[f], eb[f]);
+                        tst_fail(__FILE__, __LINE__, "%s %s rtol %g cap %g: %s bar %.3g is too wide to be useful",
+                                 scenes[i], mn, rtols[a], caps[b], fig_name[f], eb[f]);
                 }
             }
         free(ref);
         free(r);
     }
+}
+
+static cu_standard *load_din(void)
+{
+    cu_standard *std = calloc(1, sizeof *std);
+    cu_error e;
+    cu_error_clear(&e);
+    if (!std || cu_standard_load("standards/din14151-3.yaml", std, &e) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "standard: %s", e.message);
+        free(std);
+        return NULL;
+    }
+    return std;
+}
+
+TEST(error_bars_bound_every_deciding_figure_at_every_setting)
+{
+    cu_standard *std = load_din();
+    if (!std)
+        return;
+    /* 2 ms: the default max_step since issue 14 (1 ms before); 0: the default cap as a scene
+     * without max_step gets it, widened at a tolerance looser than 1e-7 (issue 14: 9.3 ms at 1e-3
+     * on the SP 16; 3e-4 and 5e-5 between the decades, where the dense output
+     * was furthest off), the others as a scene's max_step, a hard cap */
+    const double rtols[] = {1e-3, 3e-4, 5e-5, 1e-5, 1e-8}, caps[] = {1e-3, 2e-3, 5e-3, 0};
+    int n_checked = 0, n_scenes = 0, n_inconsistent = 0, seen[F_COUNT] = {0};
+    bars_hold_over(std, matrix_scenes, sizeof matrix_scenes / sizeof *matrix_scenes, CU_METHOD_AUTO, rtols,
+                   sizeof rtols / sizeof *rtols, caps, sizeof caps / sizeof *caps, 0, &n_checked, &n_scenes,
+                   &n_inconsistent, seen);
     CHECK(n_scenes >= 10);
     for (int f = 0; f < F_COUNT; f++)
         if (seen[f] < 6)
             tst_fail(__FILE__, __LINE__, "%s checked only %d times", fig_name[f], seen[f]);
     CHECK(n_checked > 500);
+    free(std);
+}
+
+/* The lower-order explicit methods a user can name (rkck, rkf45) are the fastest at a loose
+ * tolerance, where the widened cap sets the steps and they take 6 stages where rk8pd takes 13
+ * (`make bench` compares them with scipy too); their bars must hold there as auto's do, on the
+ * scenes where a loose tolerance is furthest off (the wall scene's clip, the demonstrator's slow
+ * pulses).  At the hard 2 ms cap everything auto's matrix asks is asked.  At the widened cap the
+ * bars must hold but need not be narrow, and a check run may end differently: the
+ * demonstrator's 5.7 kg with rkf45 has bars wider than 1 % of their figures at rtol 1e-5 and a
+ * check run that ends differently at 1e-3 (no bar: INCONCLUSIVE), where auto's bars are within
+ * 1 % -- the lower order shows on the slow pulse. */
+TEST(error_bars_bound_the_figures_of_the_lower_order_methods)
+{
+    cu_standard *std = load_din();
+    if (!std)
+        return;
+    static const char *const scenes[] = {
+        "cases/sp16/central-150kg-16m.yaml",     "cases/sp16/wall-75kg-16m.yaml",
+        "cases/sp16/offcentre-150kg-16m.yaml",   "cases/demonstrator/m10.7-v7-open.yaml",
+        "cases/demonstrator/m5.7-v3-open.yaml",  "tests/extreme/horizontal-slope.yaml",
+    };
+    const double rtols[] = {1e-3, 3e-4, 1e-5, 1e-8}, caps[] = {2e-3, 0};
+    const cu_method methods[] = {CU_METHOD_RKCK, CU_METHOD_RKF45};
+    int n_checked = 0, n_scenes = 0, n_inconsistent = 0, seen[F_COUNT] = {0};
+    for (int k = 0; k < 2; k++)
+        bars_hold_over(std, scenes, sizeof scenes / sizeof *scenes, methods[k], rtols, sizeof rtols / sizeof *rtols,
+                       caps, sizeof caps / sizeof *caps, 1, &n_checked, &n_scenes, &n_inconsistent, seen);
+    printf("  rkck, rkf45: %d figures within their bars, %d check runs without a bar (widened cap)\n", n_checked,
+           n_inconsistent);
+    CHECK_INT(n_scenes, 12);
+    CHECK(n_checked > 500);
+    CHECK(n_inconsistent <= 2); /* a bar is the rule, not the exception */
     free(std);
 }
 
