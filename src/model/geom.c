@@ -18,6 +18,26 @@ typedef struct {
     int moment;            /* integrand: 0 area, 1 first moment in x, 2 in y (about the centre) */
 } level_set;
 
+/* The larger and the smaller of two finite numbers, inline: fmax and fmin are calls into libm
+ * here (their NaN rules keep the compiler from using the instruction), a twentieth of the table's
+ * build.  Not for NaN. */
+static inline double max2(double a, double b) { return a >= b ? a : b; }
+static inline double min2(double a, double b) { return a <= b ? a : b; }
+
+/* asin at the ends of a row's range, where the area's integrals mostly take it (a row ending at
+ * the core's edge, u = 0, or at the level set's end, u = r snapped to r): there it is 0 or
+ * +-pi/2, the values asin itself returns, without the call. */
+static inline double asin_at(double a)
+{
+    if (a == 0.0)
+        return a;
+    if (a == 1.0)
+        return M_PI_2;
+    if (a == -1.0)
+        return -M_PI_2;
+    return asin(a);
+}
+
 static double sphere_radius_at(double R, double s, double x)
 {
     double q = sqrt(1.0 + s * s);
@@ -59,7 +79,7 @@ static double chord(double y, void *p)
  * the rows where an end of the row meets a wall.  Sorted, inside [0, L]; returns the count. */
 static int breakpoints(const level_set *ls, double pts[16])
 {
-    double ylo = fmax(0.0, ls->y0 - ls->r), yhi = fmin(ls->L, ls->y1 + ls->r);
+    double ylo = max2(0.0, ls->y0 - ls->r), yhi = min2(ls->L, ls->y1 + ls->r);
     int n = 0;
     pts[n++] = ylo;
     double cand[8] = {ls->y0, ls->y1, 0, 0, 0, 0, 0, 0};
@@ -98,7 +118,7 @@ static int breakpoints(const level_set *ls, double pts[16])
 
 static double level_set_area(level_set *ls, gsl_integration_workspace *ws)
 {
-    double ylo = fmax(0.0, ls->y0 - ls->r), yhi = fmin(ls->L, ls->y1 + ls->r);
+    double ylo = max2(0.0, ls->y0 - ls->r), yhi = min2(ls->L, ls->y1 + ls->r);
     if (yhi <= ylo)
         return 0.0;
     double pts[16];
@@ -123,13 +143,13 @@ static double level_set_area(level_set *ls, gsl_integration_workspace *ws)
         }
         /* An end of the level set (y0 - r or y1 + r) comes back as u = r only to rounding, and
          * asin has an infinite slope at 1: a 1e-16 error in u would cost 1e-8 of area. */
-        double snap = 1e-12 * fmax(ls->L, r);
+        double snap = 1e-12 * max2(ls->L, r);
         if (region && r - ub < snap)
             ub = r;
         if (region && r - ua < snap)
             ua = r;
         double um = 0.5 * (ua + ub);
-        double wm = region ? sqrt(fmax(r * r - um * um, 0.0)) : r;
+        double wm = region ? sqrt(max2(r * r - um * um, 0.0)) : r;
         /* row = R - L, R = Rc + Rw w, L = Lc - Lw w */
         double Rc, Rw, Lc, Lw;
         if (ls->x1 + wm >= ls->W)
@@ -142,10 +162,10 @@ static double level_set_area(level_set *ls, gsl_integration_workspace *ws)
             Lc = ls->x0, Lw = 1.0;
         double I0, I1, I2, K0, K1;
         if (region) {
-            double wa = sqrt(fmax(r * r - ua * ua, 0.0)), wb = sqrt(fmax(r * r - ub * ub, 0.0));
-            double aa = fmin(1.0, fmax(-1.0, ua / r)), ab = fmin(1.0, fmax(-1.0, ub / r));
+            double wa = sqrt(max2(r * r - ua * ua, 0.0)), wb = sqrt(max2(r * r - ub * ub, 0.0));
+            double aa = min2(1.0, max2(-1.0, ua / r)), ab = min2(1.0, max2(-1.0, ub / r));
             I0 = ub - ua;
-            I1 = 0.5 * (ub * wb + r * r * asin(ab)) - 0.5 * (ua * wa + r * r * asin(aa));
+            I1 = 0.5 * (ub * wb + r * r * asin_at(ab)) - 0.5 * (ua * wa + r * r * asin_at(aa));
             I2 = r * r * (ub - ua) - (ub * ub * ub - ua * ua * ua) / 3.0;
             K0 = 0.5 * (ub * ub - ua * ua);
             K1 = -(wb * wb * wb - wa * wa * wa) / 3.0;
