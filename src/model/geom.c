@@ -127,6 +127,11 @@ static double level_set_area(level_set *ls, gsl_integration_workspace *ws)
      * w = sqrt(r^2 - u^2) with u the distance outside the core's y-range, so every integral is
      * elementary: I0 = int du, I1 = int w du, I2 = int w^2 du, K0 = int u du, K1 = int u w du. */
     double r = ls->r, result = 0.0;
+    /* A centred core's level set is symmetric about the core: an interval below it and its mirror
+     * above have the same u-range (ua, ub) and so the same term, computed once (half the table's
+     * build for a centred sphere).  Moment 2 weights the two by their side (c0, sgn): not shared. */
+    double memo_ua[16], memo_ub[16], memo_term[16];
+    int n_memo = 0;
     for (int i = 0; i + 1 < n; i++) {
         double ya = pts[i], yb = pts[i + 1];
         if (yb <= ya)
@@ -148,6 +153,14 @@ static double level_set_area(level_set *ls, gsl_integration_workspace *ws)
             ub = r;
         if (region && r - ua < snap)
             ua = r;
+        int shared = region && ls->moment != 2, hit = -1;
+        for (int k = 0; shared && k < n_memo && hit < 0; k++)
+            if (memo_ua[k] == ua && memo_ub[k] == ub)
+                hit = k;
+        if (hit >= 0) {
+            result += memo_term[hit];
+            continue;
+        }
         double um = 0.5 * (ua + ub);
         double wm = region ? sqrt(max2(r * r - um * um, 0.0)) : r;
         /* row = R - L, R = Rc + Rw w, L = Lc - Lw w */
@@ -175,17 +188,23 @@ static double level_set_area(level_set *ls, gsl_integration_workspace *ws)
             I2 = r * r * I0;
             K0 = K1 = 0.0;
         }
-        double C = Rc - Lc, D = Rw + Lw;
+        double C = Rc - Lc, D = Rw + Lw, term;
         if (ls->moment == 0) {
-            result += C * I0 + D * I1;
+            term = C * I0 + D * I1;
         } else if (ls->moment == 1) {
-            result += 0.5 * ((Rc * Rc - Lc * Lc) * I0 + 2.0 * (Rc * Rw + Lc * Lw) * I1 + (Rw * Rw - Lw * Lw) * I2) -
-                      0.5 * ls->W * (C * I0 + D * I1);
+            term = 0.5 * ((Rc * Rc - Lc * Lc) * I0 + 2.0 * (Rc * Rw + Lc * Lw) * I1 + (Rw * Rw - Lw * Lw) * I2) -
+                   0.5 * ls->W * (C * I0 + D * I1);
         } else {
             if (region)
-                result += (c0 - 0.5 * ls->L) * (C * I0 + D * I1) + sgn * (C * K0 + D * K1);
+                term = (c0 - 0.5 * ls->L) * (C * I0 + D * I1) + sgn * (C * K0 + D * K1);
             else
-                result += (C + D * r) * (0.5 * (yb * yb - ya * ya) - 0.5 * ls->L * (yb - ya));
+                term = (C + D * r) * (0.5 * (yb * yb - ya * ya) - 0.5 * ls->L * (yb - ya));
+        }
+        result += term;
+        if (shared) {
+            memo_ua[n_memo] = ua;
+            memo_ub[n_memo] = ub;
+            memo_term[n_memo++] = term;
         }
     }
     (void)ws;
