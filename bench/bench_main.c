@@ -190,8 +190,10 @@ static void work_precision_rows(FILE *f, cu_scene s, const cu_sim_result *ref, c
         s.solver.rtol = tol[k];
         double best = -1.0;
         for (int i = 0; i < 15; i++) {
-            if (cu_simulate(&s, &o, &r, NULL, &e) != CU_OK)
+            if (cu_simulate(&s, &o, &r, NULL, &e) != CU_OK) {
+                best = -1.0; /* r is the failed run's: no row */
                 break;
+            }
             if (best < 0 || r.run.cpu_s < best)
                 best = r.run.cpu_s;
         }

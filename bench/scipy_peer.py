@@ -16,8 +16,9 @@ the relative error of the peak acceleration and the 3 ms (continuous) clip, each
 solver's own dense output, against its own reference (DOP853 at rtol 1e-13).  Then for target
 errors 1e-4 ... 1e-8 it prints the cheapest scipy run reaching it next to Cushion's (read from
 the file the C bench writes: rtol, solve CPU seconds, peak and clip errors, method) and the
-ratio, twice: for Cushion's default method (auto) and for the fastest of its explicit methods
-(auto, rkck, rkf45), the rule the peer applies to scipy's four.
+ratio, for Cushion's default method (auto) and for the fastest of its explicit methods (auto,
+rkck, rkf45), the rule the peer applies to scipy's four; once over every run reaching the target
+and once over the runs whose tighter tolerances (same method) all reach it too.
 
 usage: scipy_peer.py [OURS_FILE]
 """
@@ -306,22 +307,38 @@ def main():
             err = max(abs(pk - pk_ref) / pk_ref, abs(cl - cl_ref) / cl_ref)
             runs.append((m, rtol, t, err))
             print("  %-6s rtol %-6.0e %9.2f ms  %6d rhs  error %.1e" % (m, rtol, 1e3 * t, s.nfev, err))
-    # Two comparisons: Cushion's default method (auto) against the fastest scipy method at each
-    # accuracy, and the fastest of Cushion's explicit methods (auto, rkck, rkf45: what a user can
-    # set as solver.method) against the same -- the peer's own rule applied to both sides.
-    for title, pool in (("Cushion (auto, the default)", [o for o in ours if o[4] == "auto"]),
-                        ("Cushion (fastest method)", ours)):
-        print("\n  equal error in peak and 3 ms clip: time per solve, %s" % title)
-        print("  %-7s %-22s %-27s %s" % ("error", "scipy (fastest method)", title, "ratio"))
+    # For each target error, the cheapest run reaching it, by two rules (the same on both
+    # sides): "any", every run whose error reaches the target; "all tighter", only a run that
+    # every tighter tolerance of the same method reaches it too -- the error is not monotone in
+    # rtol, and a lucky loose run (Cushion's rkck at rtol 1e-4 is 2.4e-8 off, 2.1e-7 at 1e-5;
+    # scipy's RK45 at 1e-6 6.6e-6, 1.0e-5 at 1e-7) is not an accuracy a user can ask for.  Cushion
+    # twice: its default method (auto), and the fastest of its explicit methods (auto, rkck,
+    # rkf45: what a user can set as solver.method), the peer's own choice applied to both sides
+    # -- on this one scene; rkck and rkf45 are less accurate on slower pulses (docs/model.md
+    # Sec. 8).
+    def cheapest(rows, e, method, rtol, err, monotone):
+        ok = [r for r in rows if err(r) <= e and
+              (not monotone or all(err(q) <= e for q in rows if method(q) == method(r) and rtol(q) <= rtol(r)))]
+        return min(ok, key=lambda r: r[-1]) if ok else None
+
+    sp_rows = [(m, rt, t, er, t) for (m, rt, t, er) in runs]  # last field: the time to minimise
+    oc_rows = [(o[4], o[0], o[1], max(o[2], o[3]), o[1]) for o in ours]
+    pools = (("Cushion auto (default)", [o for o in oc_rows if o[0] == "auto"]),
+             ("Cushion fastest explicit", oc_rows))
+    for monotone, rule in ((False, "any run reaching the error"),
+                           (True, "a run only where every tighter tolerance of its method reaches it too")):
+        print("\n  equal error in peak and 3 ms clip, time per solve; %s:" % rule)
+        print("  %-7s %-24s %-26s %-7s %-26s %s" % ("error", "scipy (fastest method)", pools[0][0], "ratio",
+                                                  pools[1][0], "ratio"))
         for e in [1e-4, 1e-5, 1e-6, 1e-7, 1e-8]:
-            ok = [r for r in runs if r[3] <= e]
-            sp = min(ok, key=lambda r: r[2]) if ok else None
-            oo = [o for o in pool if max(o[2], o[3]) <= e]
-            oc = min(oo, key=lambda o: o[1]) if oo else None
-            s_sp = "%9.2f ms %-6s %.0e" % (1e3 * sp[2], sp[0], sp[1]) if sp else "not reached"
-            s_oc = "%9.3f ms %-5s %.0e" % (1e3 * oc[1], oc[4], oc[0]) if oc else "not reached"
-            ratio = "%.1fx" % (sp[2] / oc[1]) if sp and oc else "-"
-            print("  %-7.0e %-22s %-27s %s" % (e, s_sp, s_oc, ratio))
+            sp = cheapest(sp_rows, e, lambda r: r[0], lambda r: r[1], lambda r: r[3], monotone)
+            s_sp = "%8.2f ms %-6s %.0e" % (1e3 * sp[2], sp[0], sp[1]) if sp else "not reached"
+            cols = []
+            for _, pool in pools:
+                oc = cheapest(pool, e, lambda o: o[0], lambda o: o[1], lambda o: o[3], monotone)
+                cols.append("%7.3f ms %-5s %.0e" % (1e3 * oc[2], oc[0], oc[1]) if oc else "not reached")
+                cols.append("%.1fx" % (sp[2] / oc[2]) if sp and oc else "-")
+            print("  %-7.0e %-24s %-26s %-7s %-26s %s" % (e, s_sp, cols[0], cols[1], cols[2], cols[3]))
     return 0
 
 

@@ -189,6 +189,7 @@ TEST(tolerance_not_cap_sets_work_and_error)
     const double rtol[] = {1e-3, 5e-4, 3e-4, 2e-4, 1e-4, 5e-5, 3e-5, 2e-5, 1e-5, 5e-6, 3e-6, 2e-6, 1e-6, 1e-8, 1e-10};
     const int dec[] = {1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1};
     enum { N = sizeof rtol / sizeof *rtol, I6 = 12 }; /* I6: rtol 1e-6 */
+    _Static_assert(sizeof dec / sizeof *dec == N, "one decade flag per tolerance");
     long n[N];
     double err[N];
     int last_dec = -1;
@@ -210,6 +211,7 @@ TEST(tolerance_not_cap_sets_work_and_error)
     }
     CHECK(n[0] * 4 < n[N - 1]);         /* a loose tolerance buys speed ... */
     CHECK(err[0] > err[I6]);            /* ... and costs accuracy: 1e-3 against 1e-6 */
+    CHECK(rtol[I6] == 1e-6);
     CHECK(err[I6] > 10.0 * err[N - 1]); /* a tight one buys it: 1e-6 against 1e-10 */
     CHECK(err[N - 1] < 1e-9);
 }

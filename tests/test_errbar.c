@@ -245,13 +245,15 @@ TEST(error_bars_bound_every_deciding_figure_at_every_setting)
         return;
     /* 2 ms: the default max_step since issue 14 (1 ms before); 0: the default cap as a scene
      * without max_step gets it, widened at a tolerance looser than 1e-7 (issue 14: 9.3 ms at 1e-3
-     * on the SP 16; 3e-4 and 5e-5 between the decades, where the dense output
-     * was furthest off), the others as a scene's max_step, a hard cap */
-    const double rtols[] = {1e-3, 3e-4, 5e-5, 1e-5, 1e-8}, caps[] = {1e-3, 2e-3, 5e-3, 0};
+     * on the SP 16; 3e-4 and 5e-5 between the decades, where the SP 16 central scene's dense
+     * output was furthest off, 1e-4 and 2e-6 where the 5.7 kg demonstrator's and the wall
+     * scene's were), the others as a scene's max_step, a hard cap */
+    const double rtols[] = {1e-3, 3e-4, 1e-4, 5e-5, 1e-5, 2e-6, 1e-8}, caps[] = {1e-3, 2e-3, 5e-3, 0};
     int n_checked = 0, n_scenes = 0, n_inconsistent = 0, seen[F_COUNT] = {0};
     bars_hold_over(std, matrix_scenes, sizeof matrix_scenes / sizeof *matrix_scenes, CU_METHOD_AUTO, rtols,
                    sizeof rtols / sizeof *rtols, caps, sizeof caps / sizeof *caps, 0, &n_checked, &n_scenes,
                    &n_inconsistent, seen);
+    printf("  auto: %d figures of %d scenes within their bars\n", n_checked, n_scenes);
     CHECK(n_scenes >= 10);
     for (int f = 0; f < F_COUNT; f++)
         if (seen[f] < 6)
@@ -289,6 +291,9 @@ TEST(error_bars_bound_the_figures_of_the_lower_order_methods)
            n_inconsistent);
     CHECK_INT(n_scenes, 12);
     CHECK(n_checked > 500);
+    for (int f = 0; f < F_COUNT; f++)
+        if (seen[f] < 6)
+            tst_fail(__FILE__, __LINE__, "%s checked only %d times", fig_name[f], seen[f]);
     CHECK(n_inconsistent <= 2); /* a bar is the rule, not the exception */
     free(std);
 }

@@ -34,7 +34,11 @@
  * What the cap bounds at a loose tolerance is the dense output's error, which the error control
  * does not see: the quintic Hermite's is ~h^6 y^(6) s^3 (1-s)^3 / 720 inside a step, while the
  * step's ends are rk8pd's and far more accurate.  Widening h by (rtol/1e-7)^(1/6) lets that
- * error grow like the tolerance from where the 2 ms cap leaves it at 1e-7.  The exponent 1/3
+ * error grow like the tolerance from where the 2 ms cap leaves it at 1e-7 (within rtol on the
+ * SP 16 central scene, not on every scene), and no faster: a necessary condition from the
+ * interpolant's order, not a bound.  rkck and rkf45 get the same widening with no such argument
+ * (an order-5 step's ends are not far more accurate than the quintic on a slow pulse); only the
+ * error-bar tests back it (tests/test_errbar.c, the lower-order methods).  The exponent 1/3
  * used before let it grow like rtol^2: rtol 5e-4 took one 34 ms step across the SP 16's peak,
  * whose quintic was 0.54 g off mid-step, and the peak came out 1 % off (4.5e-4 at rtol 5e-5, 3e-4
  * at 2e-5; only the decades had been looked at).  Where a step crosses a seam of the orifice
