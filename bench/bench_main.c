@@ -85,8 +85,8 @@ static double thread_cpu_s(void)
 }
 
 /* Median wall time (ms) of SCENE_RUNS in-process runs of cu_simulate_ws after SCENE_WARMUP_S of
- * warm-up runs, and the median thread CPU time in *cpu_ms (less sensitive to a loaded machine); -1 on failure.
- * ws NULL: every run allocates its own metrics workspace, as cu_simulate does. */
+ * warm-up runs, and the median thread CPU time in *cpu_ms (less sensitive to a loaded machine);
+ * -1 on failure.  ws NULL: every run allocates its own metrics workspace, as cu_simulate does. */
 static double scene_median_ms_gc(const cu_scene *s, unsigned what, cu_metrics_ws *ws, cu_geom_cache *gc,
                                  double *cpu_ms);
 static double scene_median_ms_full(const cu_scene *s, const cu_sim_opts *opts, cu_metrics_ws *ws,

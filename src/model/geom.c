@@ -19,8 +19,8 @@ typedef struct {
 } level_set;
 
 /* The larger and the smaller of two finite numbers, inline: fmax and fmin are calls into libm
- * here (their NaN rules keep the compiler from using the instruction), a twentieth of the table's
- * build.  Not for NaN. */
+ * here (their NaN rules keep the compiler from using the instruction), about a tenth of the
+ * table's build.  Not for NaN. */
 static inline double max2(double a, double b) { return a >= b ? a : b; }
 static inline double min2(double a, double b) { return a <= b ? a : b; }
 
