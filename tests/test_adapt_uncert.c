@@ -709,9 +709,15 @@ TEST(adapt_local_search_finds_the_pocket_the_grid_misses)
     if (!pg || !pl || !table_of(grid_only, cg, tg) || !table_of(pl, c, t))
         goto out;
     const cu_adapt_robust_result *r = &t->areas[0].r, *rg = &tg->areas[0].r;
-    const cu_adapt_unc_area *ua = &t->unc->areas[0];
-    CHECK_INT(r->feasible, 1);
-    CHECK_INT(rg->feasible, 1);
+    const cu_adapt_unc_area *ua = &t->unc->areas[0], *ug = &tg->unc->areas[0];
+    /* with the standard's margin (0 m) the pocket keeps the clearance, but the inspection before
+     * writing -- verify's own search over the box, whatever local_evaluations says -- meets a
+     * point inside the box where the clearance has no error bar (INCONCLUSIVE,
+     * test_verify_search.c): neither table prints the vent safe */
+    CHECK_INT(r->feasible, 0);
+    CHECK_INT(rg->feasible, 0);
+    CHECK(strstr(ua->inspect_denied, "of the inspector's search") != NULL);
+    CHECK(strstr(ug->inspect_denied, "of the inspector's search") != NULL);
     /* brute force: adapt's own check of the setting at 45 bulkhead openings over the box */
     double scan_min = INFINITY, scan_at = NAN, ends = fmin(clearance_at(c, r, 0.005), clearance_at(c, r, 0.115));
     for (int k = 0; k <= 44; k++) {
@@ -723,8 +729,14 @@ TEST(adapt_local_search_finds_the_pocket_the_grid_misses)
     }
     printf("  clearance: grid (the box's ends) %.4f m, fine scan %.4f m at %.4f m^2, local search %.4f m at %.5f m^2\n",
            ends, scan_min, scan_at, ua->local[1].value, ua->local[1].x[0]);
-    /* the grid sees the ends only: that is what the table without the local search states */
-    CHECK_REL(rg->clearance.value, ends, 1e-9);
+    /* without adapt's local search the grid sees the ends only; the table states what its
+     * inspection's search found beyond them, the pocket, at a point of that search */
+    CHECK_INT(ug->local[1].searched, 0);
+    CHECK(ug->inspect_search_points > 0);
+    CHECK(rg->clearance.value < ends - 0.1);
+    CHECK(ug->clearance.value == rg->clearance.value);
+    CHECK_INT(ug->clearance.point, -1);
+    CHECK(ug->clearance.x[0] > 0.03 && ug->clearance.x[0] < 0.08);
     CHECK(scan_min < ends - 0.1);                /* the pocket is there, and deep */
     CHECK(scan_at > 0.03 && scan_at < 0.08);
     /* the local search from the grid's worst point finds it, and the table states it */
@@ -732,8 +744,10 @@ TEST(adapt_local_search_finds_the_pocket_the_grid_misses)
     CHECK_REL(ua->local[1].start_value, ends, 1e-9);
     CHECK(ua->local[1].value < ends - 0.1);
     CHECK(fabs(ua->local[1].value - scan_min) < 0.02);
-    CHECK(r->clearance.value == ua->local[1].value);
+    CHECK(r->clearance.value <= ua->local[1].value); /* or the inspection's, where it found worse */
+    CHECK(ua->clearance.value == r->clearance.value);
     CHECK_INT(ua->clearance.point, -1);
+    CHECK(ua->clearance.x[0] > 0.03 && ua->clearance.x[0] < 0.08);
     CHECK(ua->local[1].x[0] > 0.03 && ua->local[1].x[0] < 0.08);
     /* it is a worst case of the box: no scan point is worse by more than the scan's resolution */
     CHECK(r->clearance.value >= scan_min - 0.02);
@@ -746,8 +760,9 @@ out:
 TEST(adapt_local_search_point_that_fails_joins_the_set)
 {
     /* a clearance margin of 0.7 m: the box's ends keep it (0.83, 0.88 m), the pocket does not;
-     * the grid alone prints the fixed vent as safe, the local search finds the pocket, the point
-     * joins the set, has no setting of its own (the vent is fixed) and the area has none */
+     * adapt's grid alone finds the fixed vent safe (its inspection does not), the local search
+     * finds the pocket, the point joins the set, has no setting of its own (the vent is fixed)
+     * and the area has none */
     cu_adapt_case *c = calloc(1, sizeof *c), *cg = calloc(1, sizeof *cg);
     cu_adapt_table *t = calloc(1, sizeof *t), *tg = calloc(1, sizeof *tg);
     char grid_only[1100];
@@ -756,8 +771,11 @@ TEST(adapt_local_search_point_that_fails_joins_the_set)
     const char *pl = write_pocket_case("pocket-margin-local", 12, 0.7);
     if (!pg || !pl || !table_of(grid_only, cg, tg) || !table_of(pl, c, t))
         goto out;
-    CHECK_INT(tg->areas[0].r.feasible, 1); /* the grid's placard: unsafe in the pocket */
+    /* the grid's setting is unsafe in the pocket; adapt's inspection, which searches the box as
+     * verify does, gives it no safe setting even without adapt's own search */
     CHECK(clearance_at(cg, &tg->areas[0].r, 0.055) < 0.7);
+    CHECK_INT(tg->areas[0].r.feasible, 0);
+    CHECK(strstr(tg->unc->areas[0].inspect_denied, "of the inspector's search") != NULL);
     const cu_adapt_unc_area *ua = &t->unc->areas[0];
     CHECK_INT(t->areas[0].r.feasible, 0);
     CHECK_INT(t->areas[0].r.printed.ok, 0);

@@ -68,47 +68,135 @@ static int make_pocket_table(const char *name, int local_evals, double margin, i
            table_to_file(cpath, p->file, p->c, p->t);
 }
 
-/* verify of the table in file against its cushion; local_evals as cu_verify_opts (-1 the default) */
+/* verify of table t against its cushion; local_evals as cu_verify_opts (-1 the default) */
+static int verify_table(const cu_adapt_table *t, const char *cushion, int local_evals, int jobs, cu_verify_result *vr)
+{
+    cu_error err;
+    cu_error_clear(&err);
+    cu_verify_opts vo;
+    cu_verify_opts_default(&vo);
+    vo.jobs = jobs;
+    vo.local_evals = local_evals;
+    cu_status st = cu_adapt_verify(t, cushion, NULL, &vo, vr, &err);
+    if (st)
+        tst_fail(__FILE__, __LINE__, "%s: %s", t->name, err.message);
+    return st == CU_OK;
+}
+
+/* verify of the table in file against its cushion (as verify_table) */
 static int verify_file(const char *file, const char *cushion, int local_evals, int jobs, cu_verify_result *vr)
 {
     cu_adapt_table *t = calloc(1, sizeof *t);
     cu_error err;
     cu_error_clear(&err);
-    cu_status st = cu_adapt_table_read(file, t, &err);
-    if (!st) {
-        cu_verify_opts vo;
-        cu_verify_opts_default(&vo);
-        vo.jobs = jobs;
-        vo.local_evals = local_evals;
-        st = cu_adapt_verify(t, cushion, NULL, &vo, vr, &err);
-    }
-    if (st)
+    int ok = 0;
+    if (cu_adapt_table_read(file, t, &err) == CU_OK)
+        ok = verify_table(t, cushion, local_evals, jobs, vr);
+    else
         tst_fail(__FILE__, __LINE__, "%s: %s", file, err.message);
     cu_adapt_table_free(t);
     free(t);
-    return st == CU_OK;
+    return ok;
 }
 
 static int in_pocket(double x) { return x > 0.03 && x < 0.08; }
 
+/* Area i of a pocket table called safe by hand, its stated figures kept: the pocket cushion's
+ * vent is fixed, so before adapt's inspection denied it the setting was the vents fully open. */
+static void mark_safe(cu_adapt_table *t, int i)
+{
+    cu_adapt_robust_result *r = &t->areas[i].r;
+    cu_adapt_gov open;
+    CHECK_INT(cu_adapt_gov_from_name("vents_fully_open", &open), 0);
+    r->feasible = r->final_safe = r->printed.ok = 1;
+    r->governing = open;
+    r->violated = 0;
+}
+
+/* The table t, its areas called safe by hand (mark_safe), written to file. */
+static int save_marked_safe(cu_adapt_table *t, const char *file)
+{
+    for (int i = 0; i < t->n_mass_areas * t->n_vel_areas; i++)
+        mark_safe(t, i);
+    cu_error err;
+    cu_error_clear(&err);
+    if (cu_adapt_table_save(file, t, &err) != CU_OK) {
+        tst_fail(__FILE__, __LINE__, "%s: %s", file, err.message);
+        return 0;
+    }
+    return 1;
+}
+
+/* A hostile copy of the one-area pocket table t: called safe, its stated worst cases what verify
+ * of the grid alone finds -- the table a manufacturer whose inspection never searched the box
+ * would print.  Written to file. */
+static int write_grid_placard(cu_adapt_table *t, const char *cushion, const char *file)
+{
+    cu_adapt_robust_result *r = &t->areas[0].r;
+    mark_safe(t, 0);
+    cu_verify_result vr;
+    if (!verify_table(t, cushion, 0, 2, &vr))
+        return 0;
+    const cu_verify_area *a = &vr.areas[0];
+    cu_verify_worst_from_point(&r->accel, &a->accel, a->accel.accel_g, a->accel.err_accel_g);
+    cu_verify_worst_from_point(&r->clearance, &a->clearance, a->clearance.clearance_m, a->clearance.err_clearance_m);
+    if (isfinite(a->stability.stability))
+        cu_verify_worst_from_point(&r->stability, &a->stability, a->stability.stability, a->stability.err_stability);
+    cu_verify_result_free(&vr);
+    return save_marked_safe(t, file);
+}
+
 TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
 {
-    /* adapt without its local search (local_evaluations: 0, the grid only) prints the fixed vent
-     * as safe: at the box's ends the clearance keeps 0.7 m.  In the pocket it does not. */
+    /* adapt without its local search (local_evaluations: 0, the grid only): at the box's ends the
+     * clearance keeps 0.7 m, in the pocket it does not.  adapt's inspection before writing runs
+     * verify's own search over the box (24 evaluations, whatever the table's 0) and gives the
+     * area no safe setting, naming the point of that search.  The placard adapt would have printed
+     * without it -- the area called safe with the grid's figures, made here by hand -- passes a
+     * verify of the grid alone and fails verify's own search, in the pocket. */
     pocket_table pt;
     cu_verify_result vr;
     memset(&vr, 0, sizeof vr);
+    char hostile[1200];
+    snprintf(hostile, sizeof hostile, "%s/vs-grid-placard.yaml", tst_tmpdir());
     int made = make_pocket_table("vs-grid", 0, 0.7, 1, &pt);
     cu_adapt_case *c = pt.c;
     cu_adapt_table *t = pt.t;
     const char *file = pt.file, *cushion = pt.cushion;
     if (!made)
         goto out;
-    CHECK_INT(t->areas[0].r.feasible, 1); /* the grid's placard */
     CHECK(t->pbox && t->pbox->n_points == t->pbox->n_grid_points); /* nothing listed beyond the grid */
+    const cu_adapt_robust_result *r = &t->areas[0].r;
+    const cu_adapt_unc_area *ua = t->unc ? &t->unc->areas[0] : NULL;
+    CHECK(ua != NULL);
+    if (!ua)
+        goto out;
+    printf("  adapt, grid only: feasible %d, clearance %.4f m; its inspection searched %d points (%ld simulations): "
+           "%s\n",
+           r->feasible, r->clearance.value, ua->inspect_search_points, ua->inspect_search_sims, ua->inspect_denied);
+    /* no safe setting: marked as the inspection marks every setting it cannot confirm */
+    CHECK_INT(r->feasible, 0);
+    CHECK_INT(r->final_safe, 0);
+    CHECK_INT(r->printed.ok, 0);
+    CHECK_INT(r->governing, CU_GOV_INFEASIBLE);
+    CHECK(r->violated & CU_VIOL_CLEARANCE);
+    CHECK(r->clearance.value < 0.7); /* the pocket's clearance is the table's */
+    CHECK_INT(ua->n_added, 0);       /* adapt's own search did not run */
+    CHECK(ua->inspect_search_points > 0 && ua->inspect_search_points <= 3 * CU_VERIFY_LOCAL_EVALS_MIN);
+    CHECK(ua->inspect_search_sims > 0 && ua->inspect_search_sims < r->sims);
+    /* the reason names the point of the inspector's search, in the pocket */
+    double at = NAN;
+    CHECK(strstr(ua->inspect_denied, "of the inspector's search") != NULL);
+    CHECK(sscanf(ua->inspect_denied, "parameter point (%lf)", &at) == 1 && in_pocket(at));
+    /* verify of the written table does not pass it (the table gives no safe setting) */
+    if (!verify_file(file, cushion, -1, 2, &vr))
+        goto out;
+    CHECK(vr.verdict != CU_VERIFY_PASS);
+    CHECK_INT(vr.areas[0].verdict, CU_VERIFY_FAIL);
+    cu_verify_result_free(&vr);
 
-    /* the verify of the grid and the listed points alone is fooled: the table passes */
-    if (!verify_file(file, cushion, 0, 2, &vr))
+    /* the hostile placard: the verify of the grid and the listed points alone is fooled */
+    if (!write_grid_placard(t, cushion, hostile) || !verify_file(hostile, cushion, 0, 2, &vr))
         goto out;
     CHECK_INT(vr.verdict, CU_VERIFY_PASS);
     CHECK_INT(vr.search_points, 0);
@@ -117,7 +205,7 @@ TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
     cu_verify_result_free(&vr);
 
     /* the inspector's own search, by default (the table's 0 evaluations do not switch it off) */
-    if (!verify_file(file, cushion, -1, 2, &vr))
+    if (!verify_file(hostile, cushion, -1, 2, &vr))
         goto out;
     const cu_verify_area *a = &vr.areas[0];
     printf("  pocket: grid clearance %.4f m; the inspector's search %.4f m at %.5f m^2 (%d points, %ld of %ld "
@@ -143,37 +231,55 @@ TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
     CHECK(vr.search_sims == a->search_sims && a->search_sims > 0);
     CHECK(vr.sims == sims_grid + vr.search_sims);
     CHECK(a->search_x != NULL && in_pocket(a->search_x[a->search_points - 1]));
+    /* adapt's inspection was that search: the same points, the same verdict's point */
+    CHECK_INT(ua->inspect_search_points, a->search_points);
+    CHECK_INT(ua->inspect_search_sims, a->search_sims);
+    CHECK(strstr(ua->inspect_denied, a->reason) != NULL || strstr(a->reason, ua->inspect_denied) != NULL);
     cu_verify_result_free(&vr);
 
-    /* the program: exit 1, the search in the text and in verification.json */
+    /* the programs: adapt exits 1 and says why; verify exits 1 on adapt's table and on the
+     * hostile one, the search in the text and in verification.json */
     {
         static char out[1 << 15];
-        char vdir[1300], json[1400];
+        char vdir[1300], adir[1300], json[1400], cpath[1024];
         snprintf(vdir, sizeof vdir, "%s/vs-grid-verify", tst_tmpdir());
-        int rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion '%s' --jobs 2 --out '%s' 2>&1",
-                         tst_cushion_bin(), file, cushion, vdir);
+        snprintf(adir, sizeof adir, "%s/vs-grid-adapt", tst_tmpdir());
+        CHECK(tst_write_pocket_case("vs-grid", 0, 0.7, 1, cpath, sizeof cpath) != NULL);
+        int rc = tst_run(out, sizeof out, "'%s' adapt '%s' --jobs 2 --no-maps --no-sensitivity --out '%s' 2>&1",
+                         tst_cushion_bin(), cpath, adir);
+        CHECK_INT(rc, 1);
+        CHECK(strstr(out, "no safe setting by the inspection in 1 area") != NULL);
+        CHECK(strstr(out, "of the inspector's search: clearance") != NULL);
+        snprintf(json, sizeof json, "%s/adaptation.json", adir);
+        static char text[1 << 18];
+        tst_read_text(json, text, sizeof text);
+        CHECK(strstr(text, "\"denied\": \"parameter point (") != NULL);
+        rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion '%s' --jobs 2 --out '%s' 2>&1", tst_cushion_bin(),
+                     file, cushion, vdir);
+        CHECK_INT(rc, 1);
+        rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion '%s' --jobs 2 --out '%s' 2>&1", tst_cushion_bin(),
+                     hostile, cushion, vdir);
         CHECK_INT(rc, 1);
         CHECK(strstr(out, "the inspector's search over the parameter box (24 evaluations per quantity") != NULL);
         CHECK(strstr(out, "verdict: FAIL") != NULL || strstr(out, "verdict: INCONCLUSIVE") != NULL);
         snprintf(json, sizeof json, "%s/verification.json", vdir);
-        static char text[1 << 18];
         tst_read_text(json, text, sizeof text);
         CHECK(strstr(text, "\"parameter_search\"") != NULL);
         CHECK(strstr(text, "\"parameter_point\": -1") != NULL);
         CHECK(strstr(text, "\"local_evaluations\": 24") != NULL);
         /* the inspector may switch the search off, explicitly: then the grid decides (PASS) */
         rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion '%s' --local-evaluations 0 --jobs 2 --out '%s' 2>&1",
-                     tst_cushion_bin(), file, cushion, vdir);
+                     tst_cushion_bin(), hostile, cushion, vdir);
         CHECK_INT(rc, 0);
         rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion '%s' --local-evaluations x 2>&1", tst_cushion_bin(),
-                     file, cushion);
+                     hostile, cushion);
         CHECK_INT(rc, 2);
         CHECK(strstr(out, "--local-evaluations needs a whole number") != NULL);
         /* a blank or a sign in front is not a whole number either (strtol would skip them) */
         const char *bad[] = {" 5", "+5", "-1", "5 ", ""};
         for (int q = 0; q < 5; q++) {
             rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion '%s' --local-evaluations '%s' 2>&1",
-                         tst_cushion_bin(), file, cushion, bad[q]);
+                         tst_cushion_bin(), hostile, cushion, bad[q]);
             if (rc != 2)
                 tst_fail(__FILE__, __LINE__, "--local-evaluations '%s': exit %d, expected 2", bad[q], rc);
         }
@@ -281,14 +387,16 @@ TEST(adapt_verify_search_is_the_same_for_any_number_of_threads)
 {
     /* two areas, the standard's margin (the pocket's 0.61 m keeps it): each area's search runs in
      * the area's task, its runs shared only within it; verification.json is byte for byte the same
-     * on 1 and 2 threads */
+     * on 1 and 2 threads.  adapt's own inspection gives the areas no safe setting (INCONCLUSIVE
+     * inside the box, see the next test), and verify does not search an area the table gives
+     * none: the areas are called safe by hand, their stated figures kept, for verify to search. */
     pocket_table pt;
     static char out[1 << 15], j1[1 << 18], j2[1 << 18];
     int made = make_pocket_table("vs-jobs", 0, -1, 2, &pt);
     cu_adapt_case *c = pt.c;
     cu_adapt_table *t = pt.t;
     const char *file = pt.file, *cushion = pt.cushion;
-    if (!made)
+    if (!made || !save_marked_safe(t, file))
         goto out;
     char *bufs[2] = {j1, j2};
     for (int k = 0; k < 2; k++) {
@@ -305,6 +413,31 @@ TEST(adapt_verify_search_is_the_same_for_any_number_of_threads)
     const char *sp = strstr(j1, "\"search_points\": ");
     CHECK(sp != NULL && atoi(sp + strlen("\"search_points\": ")) > 0); /* the search ran */
     CHECK(strcmp(j1, j2) == 0);
+    /* adapt itself, whose inspection runs the same search per area: its table and adaptation.json
+     * byte for byte the same on 1 and 2 threads, the inspection's search in both */
+    static char y1[1 << 18], y2[1 << 18];
+    char *ybufs[2] = {y1, y2};
+    char cpath[1024];
+    CHECK(tst_write_pocket_case("vs-jobs", 0, -1, 2, cpath, sizeof cpath) != NULL);
+    for (int k = 0; k < 2; k++) {
+        char adir[1300], path[1400];
+        snprintf(adir, sizeof adir, "%s/vs-jobs-adapt-%d", tst_tmpdir(), k + 1);
+        int rc = tst_run(out, sizeof out, "'%s' adapt '%s' --jobs %d --no-maps --no-sensitivity --quiet --out '%s' 2>&1",
+                         tst_cushion_bin(), cpath, k + 1, adir);
+        CHECK(rc == 0 || rc == 1);
+        snprintf(path, sizeof path, "%s/adaptation.json", adir);
+        CHECK(tst_read_text(path, bufs[k], sizeof j1) > 0);
+        snprintf(path, sizeof path, "%s/adaptation.yaml", adir);
+        CHECK(tst_read_text(path, ybufs[k], sizeof y1) > 0);
+    }
+    int searched = 0;
+    for (const char *q = j1; (q = strstr(q, "\"inspection\": {\n")) != NULL; q++) {
+        const char *n = strstr(q, "\"search_points\": ");
+        searched += n && atoi(n + strlen("\"search_points\": ")) > 0;
+    }
+    CHECK_INT(searched, 2); /* both areas' inspections searched the box */
+    CHECK(strcmp(j1, j2) == 0);
+    CHECK(strcmp(y1, y2) == 0);
 out:
     cu_adapt_table_free(t);
     free(t), free(c);
@@ -318,8 +451,9 @@ TEST(adapt_verify_search_does_not_fail_tables_safe_over_the_box)
      * (2) the pocket with the standard's clearance margin (0 m), adapt's local search on: the
      *     inspector's search finds the pocket's clearance (worse than its grid), which keeps the
      *     margin -- no FAIL.  Not a PASS: at 0.06 m^2 of bulkhead the check run with every
-     *     discretisation refined ends the rebound otherwise (error bar unbounded: INCONCLUSIVE),
-     *     a point adapt's own inspection, which sees its listed points only, never ran;
+     *     discretisation refined ends the rebound otherwise (error bar unbounded: INCONCLUSIVE).
+     *     adapt's inspection runs that search too and so gives the area no safe setting; the
+     *     table verified here is adapt's with the area called safe by hand (its figures kept);
      * (3) the bundled SP 16 case over its funnel slope x vent coefficient box, two of its areas,
      *     verified against the case (--case): PASS, two parameters (BOBYQA). */
     pocket_table pt;
@@ -331,8 +465,11 @@ TEST(adapt_verify_search_does_not_fail_tables_safe_over_the_box)
     CHECK(getcwd(cwd, sizeof cwd) != NULL);
     if (!made)
         goto demo;
-    CHECK_INT(t->areas[0].r.feasible, 1);
-    if (verify_file(file, cushion, -1, 2, &vr)) {
+    /* adapt's inspection: INCONCLUSIVE at a point of its search, no safe setting */
+    CHECK_INT(t->areas[0].r.feasible, 0);
+    CHECK(t->unc && strstr(t->unc->areas[0].inspect_denied, "of the inspector's search") != NULL);
+    CHECK(t->areas[0].r.clearance.value > 0.5); /* the pocket's clearance, stated: the margin kept */
+    if (save_marked_safe(t, file) && verify_file(file, cushion, -1, 2, &vr)) {
         const cu_verify_area *a = &vr.areas[0];
         printf("  pocket, standard's margin %.3g m: verdict %s; clearance grid %.4f m, the inspector's search "
                "%.4f m at %.5f m^2; %d search points, %ld of %ld simulations\n",

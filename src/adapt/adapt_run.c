@@ -182,20 +182,15 @@ static cu_status table_task(void *data, int i, cu_error *err)
     return st;
 }
 
-static void worst_from_point(cu_adapt_worst *w, const cu_verify_point *p, double value, double error)
-{
-    w->value = value;
-    w->error = error;
-    w->mass_kg = p->mass_kg;
-    w->velocity_m_s = p->velocity_m_s;
-    w->end = p->end;
-}
-
 /* The inspector's sampler on the table before it is written.  Two samplers of one box can
  * disagree; the worse finding wins: a worst case it finds beyond the table's becomes the table's
  * (with its error bar), and an area whose setting it cannot confirm -- a criterion FAIL or
- * INCONCLUSIVE, the overlap rule, runs that did not finish -- has no safe setting.  So `cushion
- * verify` with its default sampler repeats exactly what was found here. */
+ * INCONCLUSIVE, the overlap rule, runs that did not finish -- has no safe setting.  With a
+ * parameter box the inspection is verify's whole box part (cu_adapt_verify_areas): every point
+ * the table lists and the inspector's own search between them, at verify's default budget
+ * whatever the table's local_evaluations -- a grid-only table would otherwise print a setting
+ * safe that fails in a pocket between the grid points.  So `cushion verify` with its default
+ * options repeats exactly what was found here. */
 static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int jobs, long *sims_run, stage_clock *k,
                                cu_error *err)
 {
@@ -226,12 +221,16 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
         r->sims += v->sims;
         if (!r->feasible || !r->printed.ok)
             continue;
-        if (v->accel.ok && isfinite(v->accel.accel_g) && !(v->accel.accel_g <= r->accel.value))
-            worst_from_point(&r->accel, &v->accel, v->accel.accel_g, v->accel.err_accel_g);
-        if (v->clearance.ok && !(v->clearance.clearance_m >= r->clearance.value))
-            worst_from_point(&r->clearance, &v->clearance, v->clearance.clearance_m, v->clearance.err_clearance_m);
-        if (v->stability.ok && isfinite(v->stability.stability) && !(v->stability.stability >= r->stability.value))
-            worst_from_point(&r->stability, &v->stability, v->stability.stability, v->stability.err_stability);
+        int raised[3] = {0, 0, 0}; /* clip acceleration, clearance, stability: the inspector's now */
+        if ((raised[0] = v->accel.ok && isfinite(v->accel.accel_g) && !(v->accel.accel_g <= r->accel.value)))
+            cu_verify_worst_from_point(&r->accel, &v->accel, v->accel.accel_g, v->accel.err_accel_g);
+        if ((raised[1] = v->clearance.ok && !(v->clearance.clearance_m >= r->clearance.value)))
+            cu_verify_worst_from_point(&r->clearance, &v->clearance, v->clearance.clearance_m,
+                                       v->clearance.err_clearance_m);
+        if ((raised[2] = v->stability.ok && isfinite(v->stability.stability) &&
+                         !(v->stability.stability >= r->stability.value)))
+            cu_verify_worst_from_point(&r->stability, &v->stability, v->stability.stability,
+                                       v->stability.err_stability);
         int bits = 0;
         if (v->v_accel != CU_VERIFY_PASS)
             bits |= CU_VIOL_ACCEL;
@@ -250,6 +249,8 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
             r->governing = CU_GOV_INFEASIBLE;
             r->violated = bits;
         }
+        if (t->unc) /* hook: where in the box the raised worst cases lie, why a setting was denied */
+            cu_adapt_unc_inspected(&t->unc->u, &t->unc->areas[i], v, raised, bits ? v->reason : NULL);
     }
     cu_verify_result_free(&vr);
     return CU_OK;
@@ -289,15 +290,9 @@ cu_status cu_adapt_compute_table_shared(const cu_adapt_case *c, cu_adapt_table *
         t->sims_total += t->areas[i].r.sims;
     if ((st = cu_adapt_unc_table_finish(t, err))) /* hook: the table keeps the points inspected below */
         return st;
+    /* with parameter uncertainty the inspection covers the table's box (t->pbox, its points set
+     * just above) from the nominal cushion */
     st = inspect_table(&c->base.cushion, t, jobs, &run, &clk, err);
-    /* hook: with parameter uncertainty the inspector also sees the cushion of every parameter
-     * point, those the local search added too (adapt_uncert.h); the nominal one (point 0) was
-     * inspected above */
-    for (int k = 1; !st && k < cu_adapt_unc_n_inspected(t->unc); k++) {
-        cu_cushion ck;
-        if (!(st = cu_adapt_unc_cushion(c, t->unc, k, &ck, err)))
-            st = inspect_table(&ck, t, jobs, &run, &clk, err);
-    }
     /* with parameter uncertainty the points' own workspaces (adapt_uncert.c) are not counted */
     clock_end(&clk, c->uncert.n > 0 ? -1 : run, cost);
     return st;

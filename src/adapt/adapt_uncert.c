@@ -38,11 +38,24 @@ void cu_adapt_unc_scene(const cu_uncert *u, const double *x, const cu_scene *bas
         cu_uparam_apply(&u->p[i], out, x[i]);
 }
 
-cu_status cu_adapt_unc_cushion(const cu_adapt_case *c, const cu_adapt_unc *x, int k, cu_cushion *out, cu_error *err)
+void cu_adapt_unc_inspected(const cu_uncert *u, cu_adapt_unc_area *a, const cu_verify_area *v, const int raised[3],
+                            const char *denied)
 {
-    double p[CU_UNC_MAX_PARAMS];
-    cu_adapt_unc_inspected_point(x, k, p);
-    return cu_adapt_unc_apply_cushion(&c->uncert, p, &c->base.cushion, out, err);
+    a->inspect_search_points = v->search_points;
+    a->inspect_search_sims = v->search_sims;
+    snprintf(a->inspect_denied, sizeof a->inspect_denied, "%s", denied ? denied : "");
+    /* the inspector numbers every point it checked (grid set, then all areas' listed points); an
+     * area's own numbering shares only the grid set: a listed point is named by its values */
+    int ng = cu_adapt_unc_n_points(u);
+    cu_adapt_unc_worst *w[3] = {&a->accel, &a->clearance, &a->stability};
+    const cu_verify_point *p[3] = {&v->accel, &v->clearance, &v->stability};
+    for (int q = 0; q < 3; q++) {
+        if (!raised[q])
+            continue;
+        w[q]->value = q == 0 ? p[q]->accel_g : q == 1 ? p[q]->clearance_m : p[q]->stability;
+        w[q]->point = v->worst_point[q] >= 0 && v->worst_point[q] < ng ? v->worst_point[q] : -1;
+        memcpy(w[q]->x, v->worst_x[q], (size_t)u->n * sizeof *w[q]->x);
+    }
 }
 
 cu_status cu_adapt_unc_table_init(const cu_adapt_case *c, cu_adapt_table *t, cu_error *err)
@@ -514,6 +527,16 @@ void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area)
     cu_json_end_array(j);
     cu_json_kv_int(j, "rounds", a->rounds);
     cu_json_kv_int(j, "local_evaluations", a->local_evals);
+    /* the inspection before writing, verify's own search over the box included */
+    cu_json_key(j, "inspection");
+    cu_json_begin_object(j);
+    cu_json_kv_int(j, "search_points", a->inspect_search_points);
+    cu_json_kv_int(j, "search_simulations", a->inspect_search_sims);
+    if (a->inspect_denied[0])
+        cu_json_kv_string(j, "denied", a->inspect_denied);
+    else
+        cu_json_kv_null(j, "denied");
+    cu_json_end_object(j);
     cu_json_key(j, "local_search");
     cu_json_begin_array(j);
     static const char *const names[3] = {"clip_acceleration", "clearance", "stability"};
@@ -586,4 +609,17 @@ void cu_adapt_unc_print(FILE *f, const cu_adapt_table *t)
                "added %d point%s; settings inspected at %d point%s\n",
             cu_adapt_unc_n_points(u), cu_adapt_unc_n_points(u) == 1 ? "" : "s", worse_areas, worse_areas == 1 ? "" : "s",
             added, added == 1 ? "" : "s", cu_adapt_unc_n_inspected(x), cu_adapt_unc_n_inspected(x) == 1 ? "" : "s");
+    int points = 0, denied = 0;
+    long sims = 0;
+    for (int i = 0; i < x->n_areas; i++) {
+        points += x->areas[i].inspect_search_points;
+        sims += x->areas[i].inspect_search_sims;
+        denied += x->areas[i].inspect_denied[0] != '\0';
+    }
+    fprintf(f, "  the inspection's own search over the box (as cushion verify's): %d point%s, %ld simulations; "
+               "no safe setting by the inspection in %d area%s\n",
+            points, points == 1 ? "" : "s", sims, denied, denied == 1 ? "" : "s");
+    for (int i = 0; i < x->n_areas; i++)
+        if (x->areas[i].inspect_denied[0])
+            fprintf(f, "    area %d: %s\n", i + 1, x->areas[i].inspect_denied);
 }

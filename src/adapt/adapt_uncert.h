@@ -27,11 +27,12 @@
  *                         the setting fails joins the parameter points (with its own setting as a
  *                         candidate) and the choice is made again; without room for it
  *                         (CU_ADAPT_UNC_MAX_EXTRA) the area is infeasible.
- * Every printed setting is finally inspected (adapt_run.c) at every parameter point -- nominal,
- * grid and the points the local search added -- by the independent sampler of `cushion verify`
- * with the cushion of that point; the table keeps the box and those points, so a standalone
- * `cushion verify` repeats that inspection, and adds its own local search over the box from its
- * own worst points, trusting none of the table's (adapt_verify.h).
+ * Every printed setting is finally inspected (adapt_run.c) as a standalone `cushion verify` with
+ * its default options inspects it: at every parameter point -- nominal, grid and the points the
+ * local search added -- by the independent sampler of `cushion verify` with the cushion of that
+ * point, then by the inspector's own local search over the box from its own worst points
+ * (adapt_verify.h), at least CU_VERIFY_LOCAL_EVALS_MIN evaluations per quantity whatever
+ * `robust.local_evaluations` says; the table keeps the box and those points, so verify repeats it.
  *
  * The area's result (cu_adapt_robust_result) states the worst over B x P for each quantity; the
  * parameter point of each worst case is kept here (adaptation.json).
@@ -44,6 +45,7 @@
 #include "adapt.h"
 #include "adapt_case.h"
 #include "adapt_table.h"
+#include "adapt_verify.h"
 #include "json.h"
 #include "uncert.h"
 
@@ -78,6 +80,11 @@ typedef struct {
     cu_adapt_unc_local local[3];  /* clip acceleration, clearance, stability (last round) */
     int rounds;                   /* choices made (1 + points added) */
     long local_evals;             /* check runs of every local search of the area */
+    /* the inspection before the table is written (adapt_run.c): the points its own search over
+     * the box evaluated, their runs, and why it gave the area no safe setting ("" when it did not) */
+    int inspect_search_points;
+    long inspect_search_sims;
+    char inspect_denied[320];
 } cu_adapt_unc_area;
 
 /* What a table made with parameter uncertainty carries besides the areas' results: one
@@ -102,11 +109,13 @@ cu_status cu_adapt_unc_apply_cushion(const cu_uncert *u, const double *p, const 
 /* The base scene with the parameters at x. */
 void cu_adapt_unc_scene(const cu_uncert *u, const double *x, const cu_scene *base, cu_scene *out);
 
-/* The case's cushion at inspected point k of table x (cu_adapt_unc_inspected_point; CU_ENOMEM,
- * reported in err, without a work scene: the nominal cushion in its place would leave point k
- * uninspected). */
-cu_status cu_adapt_unc_cushion(const cu_adapt_case *c, const struct cu_adapt_unc *x, int k, cu_cushion *out,
-                               cu_error *err);
+/* What the inspection before writing (adapt_run.c) found for area a over the box of u: v, the
+ * inspector's result for the area; raised[q] (clip acceleration, clearance, stability) when its
+ * worst case became the table's -- then the worst's parameter point is the inspector's (its
+ * index when a grid point, else -1 with the values); denied: why it gave the area no safe
+ * setting (NULL: it did not). */
+void cu_adapt_unc_inspected(const cu_uncert *u, cu_adapt_unc_area *a, const cu_verify_area *v, const int raised[3],
+                            const char *denied);
 
 /* One area: fills r (as cu_adapt_robust would, worst cases over B x P) and a. */
 cu_status cu_adapt_unc_area_solve(const cu_adapt_case *c, const cu_adapt_box *box, const cu_adapt_box *accel_box,

@@ -57,6 +57,11 @@ typedef struct {
      * its runs, as adapt's workspaces keep them (same results, bit for bit); NULL: built per run */
     cu_geom_cache *gc;
     cu_metrics_ws *mws;
+    /* adapt's own inspection before the table is written (cu_adapt_verify_areas): a worst case
+     * beyond the table's stated one is not held against the area -- it becomes the table's
+     * (adapt_run.c) -- so it must not stop the search over the box either, or the search that
+     * verify runs on the written table (claims raised) would go further than this one did */
+    int own_table;
 } vctx;
 
 static double clip_level(const cu_series *s, const cu_adapt_limits *l)
@@ -439,7 +444,8 @@ static cu_status verify_area_on(const vctx *x, int i, cu_verify_area *o, cu_erro
         }
     }
 
-    o->verdict = worse(worse(o->v_accel, o->v_clearance), worse(o->v_stability, worse(o->v_claims, o->v_overlap)));
+    o->verdict = worse(worse(o->v_accel, o->v_clearance),
+                       worse(o->v_stability, worse(x->own_table ? CU_VERIFY_PASS : o->v_claims, o->v_overlap)));
     if (o->failed_runs && o->verdict == CU_VERIFY_PASS)
         o->verdict = CU_VERIFY_INCONCLUSIVE;
     if (o->v_clearance != CU_VERIFY_PASS)
@@ -1200,16 +1206,33 @@ out:
     return st;
 }
 
+void cu_verify_worst_from_point(cu_adapt_worst *w, const cu_verify_point *p, double value, double error)
+{
+    w->value = value;
+    w->error = error;
+    w->mass_kg = p->mass_kg;
+    w->velocity_m_s = p->velocity_m_s;
+    w->end = p->end;
+}
+
 cu_status cu_adapt_verify_areas(const cu_adapt_table *t, const cu_cushion *cushion, const cu_verify_opts *o,
                                 cu_verify_result *r, cu_error *err)
 {
     vctx x;
     vctx_init(&x, t, o, r);
     x.lim = t->limits;
-    r->provenance_ok = 1;
+    x.own_table = 1;
+    r->provenance_ok = r->box_ok = 1;
     snprintf(r->provenance_note, sizeof r->provenance_note, "the cushion the table was computed for");
     snprintf(r->limits_note, sizeof r->limits_note, "limits as stated in the table");
-    return verify_areas(t, cushion, &x, r, err);
+    snprintf(r->box_note, sizeof r->box_note, "%s",
+             t->pbox ? "the table's own parameter box" : "no parameter uncertainty in the table");
+    /* the same path as cu_adapt_verify: without a box the areas at the cushion, with one the
+     * points of the box and the inspector's own search between them */
+    cu_status st = verify_over_box(t, cushion, t->pbox, 1, &x, r, err);
+    if (!st && t->pbox)
+        tally(t, r);
+    return st;
 }
 
 /* The part of the verification after the cushion and the limits are settled (x->lim, x->o). */

@@ -144,10 +144,20 @@ void cu_verify_result_free(cu_verify_result *r);
 
 /* The areas' checks (and coverage, overlap) of a table still in memory, for the cushion it was
  * made for and against its own limits: what `cushion adapt` runs on its own table so that the
- * inspector's sampler has had its say before the table is written (adapt_run.c).  Provenance is
- * not checked (no file). */
+ * inspector has had its say before the table is written (adapt_run.c).  With a parameter box
+ * (t->pbox) it is cu_adapt_verify's box part: every point of the box's grid and of the table's
+ * list, with the cushion of that point applied to *cushion (the nominal one), then the
+ * inspector's own search over the box (o->local_evals as in cu_verify_opts).  Provenance and the
+ * box's file checks are not made (no file).  One difference to cu_adapt_verify: a stated worst
+ * case beaten by the inspector fails no area here (v_claims is reported but not in the verdict):
+ * adapt makes it the table's, and a search stopped at such a point would have seen less than
+ * verify's of the written table. */
 cu_status cu_adapt_verify_areas(const cu_adapt_table *t, const cu_cushion *cushion, const cu_verify_opts *o,
                                 cu_verify_result *r, cu_error *err);
+
+/* An inspector's finding p (its value and error bar) as a table's stated worst case w: how adapt
+ * makes a worse finding of its inspection the table's (adapt_run.c). */
+void cu_verify_worst_from_point(cu_adapt_worst *w, const cu_verify_point *p, double value, double error);
 
 /* verification.json ({"verification": {...}}, docs/adaptation.md) */
 void cu_verify_write_json(FILE *fp, const cu_adapt_table *t, const char *table_path, const char *table_sha256,
