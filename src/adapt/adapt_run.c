@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <pthread.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -182,6 +183,29 @@ static cu_status table_task(void *data, int i, cu_error *err)
     return st;
 }
 
+/* What the inspection found for area i of a table over a parameter box (cu_adapt_unc_area): its
+ * search, the reason it denied the setting (NULL: none), and where in the box each worst case it
+ * made the table's (raised: clip acceleration, clearance, stability) lies.  The inspector numbers
+ * every point it checked (the grid set, then all areas' listed points); an area's own numbering
+ * shares only the grid set, so a point beyond it is named by its values alone (point -1). */
+static void unc_inspected(cu_adapt_unc *x, int i, const cu_verify_area *v, const int raised[3], const char *denied)
+{
+    cu_adapt_unc_area *a = &x->areas[i];
+    a->inspect_search_points = v->search_points;
+    a->inspect_search_sims = v->search_sims;
+    snprintf(a->inspect_denied, sizeof a->inspect_denied, "%s", denied ? denied : "");
+    cu_adapt_unc_worst *w[3] = {&a->accel, &a->clearance, &a->stability};
+    double value[3] = {v->accel.accel_g, v->clearance.clearance_m, v->stability.stability};
+    int ng = cu_adapt_unc_n_points(&x->u);
+    for (int q = 0; q < 3; q++) {
+        if (!raised[q])
+            continue;
+        w[q]->value = value[q];
+        w[q]->point = v->worst_point[q] >= 0 && v->worst_point[q] < ng ? v->worst_point[q] : -1;
+        memcpy(w[q]->x, v->worst_x[q], (size_t)x->u.n * sizeof *w[q]->x);
+    }
+}
+
 /* The inspector's sampler on the table before it is written.  Two samplers of one box can
  * disagree; the worse finding wins: a worst case it finds beyond the table's becomes the table's
  * (with its error bar), and an area whose setting it cannot confirm -- a criterion FAIL or
@@ -250,7 +274,7 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
             r->violated = bits;
         }
         if (t->unc) /* hook: where in the box the raised worst cases lie, why a setting was denied */
-            cu_adapt_unc_inspected(&t->unc->u, &t->unc->areas[i], v, raised, bits ? v->reason : NULL);
+            unc_inspected(t->unc, i, v, raised, bits ? v->reason : NULL);
     }
     cu_verify_result_free(&vr);
     return CU_OK;

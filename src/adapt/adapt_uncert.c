@@ -38,26 +38,6 @@ void cu_adapt_unc_scene(const cu_uncert *u, const double *x, const cu_scene *bas
         cu_uparam_apply(&u->p[i], out, x[i]);
 }
 
-void cu_adapt_unc_inspected(const cu_uncert *u, cu_adapt_unc_area *a, const cu_verify_area *v, const int raised[3],
-                            const char *denied)
-{
-    a->inspect_search_points = v->search_points;
-    a->inspect_search_sims = v->search_sims;
-    snprintf(a->inspect_denied, sizeof a->inspect_denied, "%s", denied ? denied : "");
-    /* the inspector numbers every point it checked (grid set, then all areas' listed points); an
-     * area's own numbering shares only the grid set: a listed point is named by its values */
-    int ng = cu_adapt_unc_n_points(u);
-    cu_adapt_unc_worst *w[3] = {&a->accel, &a->clearance, &a->stability};
-    const cu_verify_point *p[3] = {&v->accel, &v->clearance, &v->stability};
-    for (int q = 0; q < 3; q++) {
-        if (!raised[q])
-            continue;
-        w[q]->value = q == 0 ? p[q]->accel_g : q == 1 ? p[q]->clearance_m : p[q]->stability;
-        w[q]->point = v->worst_point[q] >= 0 && v->worst_point[q] < ng ? v->worst_point[q] : -1;
-        memcpy(w[q]->x, v->worst_x[q], (size_t)u->n * sizeof *w[q]->x);
-    }
-}
-
 cu_status cu_adapt_unc_table_init(const cu_adapt_case *c, cu_adapt_table *t, cu_error *err)
 {
     int na = t->n_mass_areas * t->n_vel_areas;

@@ -45,7 +45,6 @@
 #include "adapt.h"
 #include "adapt_case.h"
 #include "adapt_table.h"
-#include "adapt_verify.h"
 #include "json.h"
 #include "uncert.h"
 
@@ -108,14 +107,6 @@ cu_status cu_adapt_unc_apply_cushion(const cu_uncert *u, const double *p, const 
                                      cu_error *err);
 /* The base scene with the parameters at x. */
 void cu_adapt_unc_scene(const cu_uncert *u, const double *x, const cu_scene *base, cu_scene *out);
-
-/* What the inspection before writing (adapt_run.c) found for area a over the box of u: v, the
- * inspector's result for the area; raised[q] (clip acceleration, clearance, stability) when its
- * worst case became the table's -- then the worst's parameter point is the inspector's (its
- * index when a grid point, else -1 with the values); denied: why it gave the area no safe
- * setting (NULL: it did not). */
-void cu_adapt_unc_inspected(const cu_uncert *u, cu_adapt_unc_area *a, const cu_verify_area *v, const int raised[3],
-                            const char *denied);
 
 /* One area: fills r (as cu_adapt_robust would, worst cases over B x P) and a. */
 cu_status cu_adapt_unc_area_solve(const cu_adapt_case *c, const cu_adapt_box *box, const cu_adapt_box *accel_box,
