@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <pthread.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -182,20 +183,38 @@ static cu_status table_task(void *data, int i, cu_error *err)
     return st;
 }
 
-static void worst_from_point(cu_adapt_worst *w, const cu_verify_point *p, double value, double error)
+/* What the inspection found for area i of a table over a parameter box (cu_adapt_unc_area): its
+ * search, the reason it denied the setting (NULL: none), and where in the box each worst case it
+ * made the table's (raised: clip acceleration, clearance, stability) lies.  The inspector numbers
+ * every point it checked (the grid set, then all areas' listed points); an area's own numbering
+ * shares only the grid set, so a point beyond it is named by its values alone (point -1). */
+static void unc_inspected(cu_adapt_unc *x, int i, const cu_verify_area *v, const int raised[3], const char *denied)
 {
-    w->value = value;
-    w->error = error;
-    w->mass_kg = p->mass_kg;
-    w->velocity_m_s = p->velocity_m_s;
-    w->end = p->end;
+    cu_adapt_unc_area *a = &x->areas[i];
+    a->inspect_search_points = v->search_points;
+    a->inspect_search_sims = v->search_sims;
+    snprintf(a->inspect_denied, sizeof a->inspect_denied, "%s", denied ? denied : "");
+    cu_adapt_unc_worst *w[3] = {&a->accel, &a->clearance, &a->stability};
+    double value[3] = {v->accel.accel_g, v->clearance.clearance_m, v->stability.stability};
+    int ng = cu_adapt_unc_n_points(&x->u);
+    for (int q = 0; q < 3; q++) {
+        if (!raised[q])
+            continue;
+        w[q]->value = value[q];
+        w[q]->point = v->worst_point[q] >= 0 && v->worst_point[q] < ng ? v->worst_point[q] : -1;
+        memcpy(w[q]->x, v->worst_x[q], (size_t)x->u.n * sizeof *w[q]->x);
+    }
 }
 
 /* The inspector's sampler on the table before it is written.  Two samplers of one box can
  * disagree; the worse finding wins: a worst case it finds beyond the table's becomes the table's
  * (with its error bar), and an area whose setting it cannot confirm -- a criterion FAIL or
- * INCONCLUSIVE, the overlap rule, runs that did not finish -- has no safe setting.  So `cushion
- * verify` with its default sampler repeats exactly what was found here. */
+ * INCONCLUSIVE, the overlap rule, runs that did not finish -- has no safe setting.  With a
+ * parameter box the inspection is verify's whole box part (cu_adapt_verify_areas): every point
+ * the table lists and the inspector's own search between them, at verify's default budget
+ * whatever the table's local_evaluations -- a grid-only table would otherwise print a setting
+ * safe that fails in a pocket between the grid points.  So `cushion verify` with its default
+ * options repeats exactly what was found here. */
 static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int jobs, long *sims_run, stage_clock *k,
                                cu_error *err)
 {
@@ -226,12 +245,16 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
         r->sims += v->sims;
         if (!r->feasible || !r->printed.ok)
             continue;
-        if (v->accel.ok && isfinite(v->accel.accel_g) && !(v->accel.accel_g <= r->accel.value))
-            worst_from_point(&r->accel, &v->accel, v->accel.accel_g, v->accel.err_accel_g);
-        if (v->clearance.ok && !(v->clearance.clearance_m >= r->clearance.value))
-            worst_from_point(&r->clearance, &v->clearance, v->clearance.clearance_m, v->clearance.err_clearance_m);
-        if (v->stability.ok && isfinite(v->stability.stability) && !(v->stability.stability >= r->stability.value))
-            worst_from_point(&r->stability, &v->stability, v->stability.stability, v->stability.err_stability);
+        int raised[3] = {0, 0, 0}; /* clip acceleration, clearance, stability: the inspector's now */
+        if ((raised[0] = v->accel.ok && isfinite(v->accel.accel_g) && !(v->accel.accel_g <= r->accel.value)))
+            cu_verify_worst_from_point(&r->accel, &v->accel, v->accel.accel_g, v->accel.err_accel_g);
+        if ((raised[1] = v->clearance.ok && !(v->clearance.clearance_m >= r->clearance.value)))
+            cu_verify_worst_from_point(&r->clearance, &v->clearance, v->clearance.clearance_m,
+                                       v->clearance.err_clearance_m);
+        if ((raised[2] = v->stability.ok && isfinite(v->stability.stability) &&
+                         !(v->stability.stability >= r->stability.value)))
+            cu_verify_worst_from_point(&r->stability, &v->stability, v->stability.stability,
+                                       v->stability.err_stability);
         int bits = 0;
         if (v->v_accel != CU_VERIFY_PASS)
             bits |= CU_VIOL_ACCEL;
@@ -250,6 +273,8 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
             r->governing = CU_GOV_INFEASIBLE;
             r->violated = bits;
         }
+        if (t->unc) /* hook: where in the box the raised worst cases lie, why a setting was denied */
+            unc_inspected(t->unc, i, v, raised, bits ? v->reason : NULL);
     }
     cu_verify_result_free(&vr);
     return CU_OK;
@@ -289,15 +314,9 @@ cu_status cu_adapt_compute_table_shared(const cu_adapt_case *c, cu_adapt_table *
         t->sims_total += t->areas[i].r.sims;
     if ((st = cu_adapt_unc_table_finish(t, err))) /* hook: the table keeps the points inspected below */
         return st;
+    /* with parameter uncertainty the inspection covers the table's box (t->pbox, its points set
+     * just above) from the nominal cushion */
     st = inspect_table(&c->base.cushion, t, jobs, &run, &clk, err);
-    /* hook: with parameter uncertainty the inspector also sees the cushion of every parameter
-     * point, those the local search added too (adapt_uncert.h); the nominal one (point 0) was
-     * inspected above */
-    for (int k = 1; !st && k < cu_adapt_unc_n_inspected(t->unc); k++) {
-        cu_cushion ck;
-        if (!(st = cu_adapt_unc_cushion(c, t->unc, k, &ck, err)))
-            st = inspect_table(&ck, t, jobs, &run, &clk, err);
-    }
     /* with parameter uncertainty the points' own workspaces (adapt_uncert.c) are not counted */
     clock_end(&clk, c->uncert.n > 0 ? -1 : run, cost);
     return st;
