@@ -35,6 +35,7 @@
 
 #define SCENE_RUNS 51
 #define SCENE_WARMUP_S 0.3
+#define CERTIFY_REPEATS 3
 
 static double now_s(void)
 {
@@ -459,7 +460,7 @@ done:
     return rc;
 }
 
-/* `certify_scaling: X` -- wall(1 thread) / wall(2 threads), measured one after the other, and
+/* `certify_scaling: X` -- wall(1 thread) / wall(2 threads), the fastest of three runs each, and
  * `certify_scaling_cpu: X` -- CPU(1 thread) / critical-path CPU(2 threads), the scaling an idle
  * two-core machine shows (issue 14: >= 1.8). */
 static void certify_scaling(void)
@@ -472,9 +473,23 @@ static void certify_scaling(void)
         fclose(fp);
     }
     printf("\n== certify scaling: SP 16 matrix in-process, 1 and 2 threads (load average %.2f)\n", la[0]);
-    double w1, k1, t1, w2, k2, t2;
-    if (certify_once(1, "/tmp/cushion-bench-s1", &w1, &k1, &t1) || certify_once(2, "/tmp/cushion-bench-s2", &w2, &k2, &t2))
-        return;
+    /* the fastest of CERTIFY_REPEATS runs each, 1 and 2 threads alternating: one run of each read
+     * 1.81-1.90 from one `make bench` to the next on this shared machine, the first of a process
+     * also paying for the processor's clock (scene_cost) */
+    double w1 = INFINITY, k1 = INFINITY, t1 = INFINITY, w2 = INFINITY, k2 = INFINITY, t2 = INFINITY;
+    for (int rep = 0; rep < CERTIFY_REPEATS; rep++) {
+        double w, k, t;
+        if (certify_once(1, "/tmp/cushion-bench-s1", &w, &k, &t))
+            return;
+        if (w < w1)
+            w1 = w, k1 = k, t1 = t;
+        if (certify_once(2, "/tmp/cushion-bench-s2", &w, &k, &t))
+            return;
+        if (w < w2)
+            w2 = w, k2 = k, t2 = t;
+    }
+    (void)k1;
+    printf("  fastest of %d runs each, alternating\n", CERTIFY_REPEATS);
     printf("  1 thread : %.3f s wall, %.3f s CPU\n", w1, t1);
     printf("  2 threads: %.3f s wall, %.3f s CPU, critical path (serial part + busiest thread) %.3f s CPU\n", w2, t2, k2);
     printf("certify_scaling: %.2f\n", w2 > 0 ? w1 / w2 : 0.0);
