@@ -234,6 +234,7 @@ TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
     /* adapt's inspection was that search: the same points, the same verdict's point */
     CHECK_INT(ua->inspect_search_points, a->search_points);
     CHECK_INT(ua->inspect_search_sims, a->search_sims);
+    CHECK(ua->inspect_denied[0] != '\0'); /* (strstr of "" would pass anything) */
     CHECK(strstr(ua->inspect_denied, a->reason) != NULL || strstr(a->reason, ua->inspect_denied) != NULL);
     cu_verify_result_free(&vr);
 
@@ -554,4 +555,73 @@ demo:
 out:
     cu_adapt_table_free(t);
     free(t), free(c);
+}
+
+/* A draft (optimiser.final_check: false) is not inspected, with or without a box: adapt must say so
+ * rather than report an inspection that found nothing -- the grid-only pocket table as a draft
+ * printed "the inspection's own search ...: 0 points; no safe setting by the inspection in 0
+ * areas" and wrote inspection {search_points: 0, denied: null}, read as "inspected, nothing
+ * found" (a review).  Now NOT INSPECTED and inspection: null, and verify still FAILs the table. */
+TEST(adapt_draft_table_over_a_box_says_it_was_not_inspected)
+{
+    static char out[1 << 15], text[1 << 18];
+    char cpath[1024], adir[1300], vdir[1300], json[1400], table[1400];
+    if (!tst_write_pocket_case("vs-draft", 0, 0.7, 1, cpath, sizeof cpath))
+        return;
+    FILE *f = fopen(cpath, "a");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fputs("  optimiser: {final_check: false}\n", f);
+    fclose(f);
+    snprintf(adir, sizeof adir, "%s/vs-draft-adapt", tst_tmpdir());
+    snprintf(vdir, sizeof vdir, "%s/vs-draft-verify", tst_tmpdir());
+    int rc = tst_run(out, sizeof out, "'%s' adapt '%s' --jobs 2 --no-maps --no-sensitivity --out '%s' 2>&1",
+                     tst_cushion_bin(), cpath, adir);
+    CHECK(rc == 0 || rc == 1);
+    CHECK(strstr(out, "NOT INSPECTED") != NULL);
+    CHECK(strstr(out, "no safe setting by the inspection") == NULL);
+    snprintf(json, sizeof json, "%s/adaptation.json", adir);
+    tst_read_text(json, text, sizeof text);
+    CHECK(strstr(text, "\"inspection\": null") != NULL);
+    CHECK(strstr(text, "\"search_points\"") == NULL);
+    /* the draft's placard is the grid's: verify's own search FAILs it in the pocket */
+    snprintf(table, sizeof table, "%s/adaptation.yaml", adir);
+    rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion tests/data/sp16-cushion-pocket.yaml --jobs 2 --out '%s' 2>&1",
+                 tst_cushion_bin(), table, vdir);
+    CHECK_INT(rc, 1);
+    CHECK(strstr(out, "of the inspector's search") != NULL);
+}
+
+/* adapt's inspection does not end an area's search at a point that only beats the table's stated
+ * worst case (vctx.own_table: that finding becomes the table's), or it would see less than verify
+ * of the written table, whose claims are raised: two areas of the pocket case at the standard's
+ * clearance margin over a bulkhead box [0.005, 0.044] m^2 -- both are denied, where a search that
+ * stopped at the first beaten claim denied only the first (a review's mutation, own_table off:
+ * the second area printed vents_fully_open). */
+TEST(adapt_inspection_searches_past_a_beaten_claim)
+{
+    static char out[1 << 15], text[1 << 14];
+    char cpath[1024], adir[1300];
+    if (!tst_write_pocket_case("vs-claims", 0, -1.0, 2, cpath, sizeof cpath))
+        return;
+    tst_read_text(cpath, text, sizeof text);
+    char *m = strstr(text, "max: 0.115 m^2");
+    CHECK(m != NULL);
+    if (!m)
+        return;
+    memcpy(m, "max: 0.044 m^2", 14);
+    FILE *f = fopen(cpath, "w");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fputs(text, f);
+    fclose(f);
+    snprintf(adir, sizeof adir, "%s/vs-claims-adapt", tst_tmpdir());
+    int rc = tst_run(out, sizeof out, "'%s' adapt '%s' --jobs 2 --no-maps --no-sensitivity --out '%s' 2>&1",
+                     tst_cushion_bin(), cpath, adir);
+    if (!strstr(out, "no safe setting by the inspection in 2 areas"))
+        printf("%s\n", out);
+    CHECK_INT(rc, 1);
+    CHECK(strstr(out, "no safe setting by the inspection in 2 areas") != NULL);
 }

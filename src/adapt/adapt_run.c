@@ -220,6 +220,8 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
 {
     if (!t->opts.final_check)
         return CU_OK; /* a loop-tolerance table (tests, drafts) claims nothing at the scene's settings */
+    if (t->unc)
+        t->unc->inspected = 1; /* said so in adaptation.json and the printout (adapt_uncert.c) */
     cu_verify_opts vo;
     cu_verify_opts_default(&vo);
     vo.jobs = jobs;

@@ -507,16 +507,21 @@ void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area)
     cu_json_end_array(j);
     cu_json_kv_int(j, "rounds", a->rounds);
     cu_json_kv_int(j, "local_evaluations", a->local_evals);
-    /* the inspection before writing, verify's own search over the box included */
+    /* the inspection before writing, verify's own search over the box included; null: none ran
+     * (optimiser.final_check off: a draft at the loops' tolerance) */
     cu_json_key(j, "inspection");
-    cu_json_begin_object(j);
-    cu_json_kv_int(j, "search_points", a->inspect_search_points);
-    cu_json_kv_int(j, "search_simulations", a->inspect_search_sims);
-    if (a->inspect_denied[0])
-        cu_json_kv_string(j, "denied", a->inspect_denied);
-    else
-        cu_json_kv_null(j, "denied");
-    cu_json_end_object(j);
+    if (!x->inspected) {
+        cu_json_null(j);
+    } else {
+        cu_json_begin_object(j);
+        cu_json_kv_int(j, "search_points", a->inspect_search_points);
+        cu_json_kv_int(j, "search_simulations", a->inspect_search_sims);
+        if (a->inspect_denied[0])
+            cu_json_kv_string(j, "denied", a->inspect_denied);
+        else
+            cu_json_kv_null(j, "denied");
+        cu_json_end_object(j);
+    }
     cu_json_key(j, "local_search");
     cu_json_begin_array(j);
     static const char *const names[3] = {"clip_acceleration", "clearance", "stability"};
@@ -586,9 +591,16 @@ void cu_adapt_unc_print(FILE *f, const cu_adapt_table *t)
             }
     }
     fprintf(f, "  %d point%s per area (nominal and grid); the local search found worse than the grid in %d area%s and "
-               "added %d point%s; settings inspected at %d point%s\n",
+               "added %d point%s\n",
             cu_adapt_unc_n_points(u), cu_adapt_unc_n_points(u) == 1 ? "" : "s", worse_areas, worse_areas == 1 ? "" : "s",
-            added, added == 1 ? "" : "s", cu_adapt_unc_n_inspected(x), cu_adapt_unc_n_inspected(x) == 1 ? "" : "s");
+            added, added == 1 ? "" : "s");
+    if (!x->inspected) {
+        fprintf(f, "  NOT INSPECTED: optimiser.final_check is off -- a draft at the loops' tolerance, no setting checked "
+                   "at the scene's; check it with cushion verify\n");
+        return;
+    }
+    fprintf(f, "  settings inspected at %d point%s\n", cu_adapt_unc_n_inspected(x),
+            cu_adapt_unc_n_inspected(x) == 1 ? "" : "s");
     int points = 0, denied = 0;
     long sims = 0;
     for (int i = 0; i < x->n_areas; i++) {

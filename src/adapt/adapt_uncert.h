@@ -90,6 +90,7 @@ typedef struct {
  * allocation (free() releases it; the table does, adapt_table.c). */
 typedef struct cu_adapt_unc {
     cu_uncert u;
+    int inspected; /* the inspection ran (adapt_run.c); 0: optimiser.final_check off, a draft */
     int n_areas;
     cu_adapt_unc_area areas[];    /* the table's order */
 } cu_adapt_unc;

@@ -460,7 +460,7 @@ static cu_status verify_area_on(const vctx *x, int i, cu_verify_area *o, cu_erro
     else if (o->v_accel != CU_VERIFY_PASS)
         snprintf(o->reason, sizeof o->reason, "clip acceleration %.5g g (+- %.2g) at %.4g kg, %.4g m/s, limit %.4g g",
                  o->accel.accel_g, o->accel.err_accel_g, o->accel.mass_kg, o->accel.velocity_m_s, x->lim.accel_limit_g);
-    else if (o->v_claims == CU_VERIFY_FAIL)
+    else if (o->v_claims == CU_VERIFY_FAIL && !x->own_table) /* adapt's own: raised, not a reason */
         snprintf(o->reason, sizeof o->reason, "%s", claim);
     else if (o->v_overlap != CU_VERIFY_PASS)
         snprintf(o->reason, sizeof o->reason,

@@ -22,7 +22,7 @@
  * only if it holds for every cushion of the box: each area is checked, as above, at every
  * parameter point -- the nominal one, the grid of the box (rebuilt from the box, not taken from
  * the table's list) and the points adapt's local search added (the table's list) -- with the
- * cushion of that point, exactly the points adapt's own inspection saw; an area's verdict is its
+ * cushion of that point, the points adapt's own inspection saw before its search; an area's verdict is its
  * worst over the points, with the point named.  Then the inspector's own search: per area and per
  * deciding quantity (the clip acceleration when limited, the clearance, the stability margin where
  * the scene can tip), a bounded local search over the box (cu_unc_local_search, the robust rule's
