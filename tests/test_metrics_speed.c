@@ -222,3 +222,60 @@ TEST(clip_curve_does_not_depend_on_the_clock_origin)
         free(y);
     }
 }
+
+/* Every metric of the library, not only the clip curve, on a clock far from 0: the single-duration
+ * clips and HIC searched windows on positions (t + T, t_j - t_i) and lost eps |t| ~ 2e-7 s at a
+ * logger's 1.7e9 s -- the 3 ms clip 5e-6 of the peak and HIC15 1.8e-5 off; only `cushion metrics`
+ * shifted its records, a program on the library did not.  Now the library counts such a record's
+ * times from its first sample: the same figures to 1e-12 at origins 0, 1.7e9 s and -1.7e9 s (the
+ * same dyadic steps, so that every difference is the same number), the windows' times moved by
+ * the origin, and a record starting at 0 read bit for bit as before. */
+TEST(metrics_do_not_depend_on_the_clock_origin)
+{
+    const size_t n = 1600;
+    const double origin[3] = {0.0, 1.7e9, -1.7e9};
+    double *t[3], *y = malloc(n * sizeof(double)), fig[3][12];
+    for (int o = 0; o < 3; o++)
+        t[o] = malloc(n * sizeof(double));
+    for (size_t i = 0; i < n; i++) {
+        double s = (double)i / 8192.0; /* 0 ... 0.195 s */
+        for (int o = 0; o < 3; o++)
+            t[o][i] = origin[o] + s;
+        y[i] = 40.0 * sin(3.14159 * (double)i / (double)n) * (1.0 + 0.3 * sin(0.07 * (double)i));
+    }
+    for (int o = 0; o < 3; o++) {
+        cu_signal sg = {t[o], y, n};
+        double *f = fig[o];
+        CHECK_INT(cu_metric_clip_continuous(&sg, 3e-3, &f[0], &f[1]), CU_OK);
+        CHECK_INT(cu_metric_clip_cumulative(&sg, 3e-3, &f[2]), CU_OK);
+        CHECK_INT(cu_metric_hic(&sg, 0.015, &f[3], &f[4], &f[5]), CU_OK);
+        cu_metrics_ws *ws = cu_metrics_ws_alloc();
+        double r1[3], r2[3];
+        CHECK_INT(cu_metric_hic_pair_ws(ws, &sg, 0.015, 0.036, r1, r2), CU_OK);
+        f[6] = r2[0];
+        f[7] = r2[1];
+        cu_impact_req q = {3e-3, {0.015, 0.036}, NULL, 0};
+        cu_impact_figs im;
+        CHECK_INT(cu_metric_impact_ws(ws, &sg, &q, &im, NULL, NULL), CU_OK);
+        f[8] = im.clip;
+        f[9] = im.clip_t_start;
+        f[10] = im.hic[0][0];
+        f[11] = im.t_peak;
+        CHECK(im.t_peak == t[o][im.i_peak]); /* a sample's own time */
+        CHECK(r1[0] == f[3]);
+        cu_metrics_ws_free(ws);
+    }
+    /* levels and HIC: the same; times: moved by the origin (to the digits a time there has) */
+    const int is_time[12] = {0, 1, 0, 0, 1, 1, 0, 1, 0, 1, 0, 1};
+    for (int o = 1; o < 3; o++)
+        for (int k = 0; k < 12; k++) {
+            double a = fig[0][k], b = is_time[k] ? fig[o][k] - origin[o] : fig[o][k];
+            double tol = is_time[k] ? 4e-7 : 1e-12 * fmax(fabs(a), 1.0);
+            if (!(fabs(a - b) <= tol))
+                tst_fail(__FILE__, __LINE__, "figure %d at origin %.3g s: %.17g, at 0: %.17g", k, origin[o], fig[o][k],
+                         a);
+        }
+    for (int o = 0; o < 3; o++)
+        free(t[o]);
+    free(y);
+}

@@ -261,9 +261,9 @@ static cu_status compute_from_zero(const cu_signal *acc, const cu_signal *force,
                                    cu_error *err);
 
 /* The metrics themselves; CU_OK or an error in err.  On times counted from the record's first
- * sample, and the times found moved back: a logger's clock far from 0 (1.7e9 s since 1970) would
- * otherwise cost the window searches the digits eps |t| (~2e-7 s there; HIC 1.8e-5 off, the 3 ms
- * clip 5e-6 of the peak), while t - t[0] of two nearby times is exact. */
+ * sample, and the times found moved back, for every record: the library does the same where the
+ * clock is further from 0 than the record is long (metrics.c, from_origin), and here it is done
+ * always, so that the printed figures never depend on where a record's clock starts. */
 static cu_status compute(const cu_signal *acc, const cu_signal *force, int want_curve, metrics_out *m,
                          cu_error *err)
 {

@@ -101,6 +101,51 @@ static int signal_scan(const cu_signal *s, double *ymax)
 
 static int signal_ok(const cu_signal *s) { return signal_scan(s, NULL); }
 
+/* A signal on times counted from its first sample, where its clock lies far from 0 compared with
+ * its length: a logger's clock at 1.7e9 s (seconds since 1970) leaves the window arithmetic
+ * (t + T, t_j - t_i) the digits eps |t| ~ 2e-7 s, and put the 3 ms clip 5e-6 of the peak and
+ * HIC15 1.8e-5 off, while t - t_0 of two times within a factor 2 of each other is exact.  A
+ * signal starting at 0, or near it (|t_0| <= its length: every simulated one), is used as it is,
+ * bit for bit.  The metrics' own times come back on the signal's clock (+ t_0). */
+typedef struct {
+    cu_signal s; /* what the metric reads */
+    double t0_s; /* the origin taken off (0: none) */
+    double *t;   /* the shifted times, NULL when not shifted */
+} from_origin;
+
+static cu_status origin_open(const cu_signal *in, from_origin *o)
+{
+    o->t0_s = 0.0;
+    o->t = NULL;
+    if (!in) {
+        o->s = (cu_signal){NULL, NULL, 0}; /* the metric's own check says what is wrong */
+        return CU_OK;
+    }
+    o->s = *in;
+    if (!in->t || in->n < 2)
+        return CU_OK;
+    const double t0 = in->t[0], span = in->t[in->n - 1] - t0;
+    if (!(fabs(t0) > span) || !isfinite(t0) || !isfinite(span))
+        return CU_OK;
+    o->t = malloc(in->n * sizeof *o->t);
+    if (!o->t)
+        return CU_ENOMEM;
+    for (size_t i = 0; i < in->n; i++)
+        o->t[i] = in->t[i] - t0;
+    o->s.t = o->t;
+    o->t0_s = t0;
+    return CU_OK;
+}
+
+/* a time the metric found, back on the signal's clock (NaN and NULL pass) */
+static void origin_back(const from_origin *o, double *t_s)
+{
+    if (t_s && o->t)
+        *t_s += o->t0_s;
+}
+
+static void origin_close(from_origin *o) { free(o->t); }
+
 /* y on segment k (t_k <= x <= t_{k+1}) at time x. */
 static double seg_value(const double *t, const double *y, size_t k, double x)
 {
@@ -455,7 +500,14 @@ static cu_status clip_continuous_core(cu_metrics_ws *ws, const cu_signal *s, dou
 cu_status cu_metric_clip_continuous_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s,
                                        double *level, double *t_start)
 {
-    return signal_ok(s) ? clip_continuous_core(ws, s, T_s, level, t_start, SIZE_MAX) : CU_EINPUT;
+    from_origin o;
+    if (origin_open(s, &o) != CU_OK)
+        return CU_ENOMEM;
+    cu_status st = signal_ok(&o.s) ? clip_continuous_core(ws, &o.s, T_s, level, t_start, SIZE_MAX) : CU_EINPUT;
+    if (st == CU_OK)
+        origin_back(&o, t_start);
+    origin_close(&o);
+    return st;
 }
 
 /* --------------------------------------------------------------------------------------------
@@ -603,7 +655,12 @@ static cu_status clip_cumulative_core(cu_metrics_ws *ws, const cu_signal *s, dou
 
 cu_status cu_metric_clip_cumulative_ws(cu_metrics_ws *ws, const cu_signal *s, double T_s, double *level)
 {
-    return signal_ok(s) ? clip_cumulative_core(ws, s, T_s, level, SIZE_MAX) : CU_EINPUT;
+    from_origin o;
+    if (origin_open(s, &o) != CU_OK)
+        return CU_ENOMEM;
+    cu_status st = signal_ok(&o.s) ? clip_cumulative_core(ws, &o.s, T_s, level, SIZE_MAX) : CU_EINPUT;
+    origin_close(&o);
+    return st;
 }
 
 /* --------------------------------------------------------------------------------------------
@@ -1354,7 +1411,12 @@ static cu_status clip_curve_core(cu_metrics_ws *ws, const cu_signal *s, const do
 cu_status cu_clip_curve_ws(cu_metrics_ws *ws, const cu_signal *s, const double *T_s, size_t nT,
                            double *continuous, double *cumulative)
 {
-    return signal_ok(s) ? clip_curve_core(ws, s, T_s, nT, continuous, cumulative) : CU_EINPUT;
+    from_origin o;
+    if (origin_open(s, &o) != CU_OK)
+        return CU_ENOMEM;
+    cu_status st = signal_ok(&o.s) ? clip_curve_core(ws, &o.s, T_s, nT, continuous, cumulative) : CU_EINPUT;
+    origin_close(&o);
+    return st;
 }
 
 /* --------------------------------------------------------------------------------------------
@@ -1804,11 +1866,18 @@ cu_status cu_metric_hic_ws(cu_metrics_ws *ws, const cu_signal *s, double W_s, do
 {
     if (!signal_ok(s) || !isfinite(W_s) || !(W_s > 0))
         return CU_EINPUT;
-    hic_prefix h;
-    if (hic_prefix_build(ws, s, SIZE_MAX, &h) != CU_OK)
+    from_origin o;
+    if (origin_open(s, &o) != CU_OK)
         return CU_ENOMEM;
-    hic_search(&h, W_s, hic, t1, t2);
-    return CU_OK;
+    hic_prefix h;
+    cu_status st = hic_prefix_build(ws, &o.s, SIZE_MAX, &h) != CU_OK ? CU_ENOMEM : CU_OK;
+    if (st == CU_OK) {
+        hic_search(&h, W_s, hic, t1, t2);
+        origin_back(&o, t1);
+        origin_back(&o, t2);
+    }
+    origin_close(&o);
+    return st;
 }
 
 cu_status cu_metric_hic_pair_ws(cu_metrics_ws *ws, const cu_signal *s, double W1_s, double W2_s,
@@ -1816,12 +1885,21 @@ cu_status cu_metric_hic_pair_ws(cu_metrics_ws *ws, const cu_signal *s, double W1
 {
     if (!signal_ok(s) || !isfinite(W1_s) || !(W1_s > 0) || !isfinite(W2_s) || !(W2_s > 0))
         return CU_EINPUT;
-    hic_prefix h;
-    if (hic_prefix_build(ws, s, SIZE_MAX, &h) != CU_OK)
+    from_origin o;
+    if (origin_open(s, &o) != CU_OK)
         return CU_ENOMEM;
-    hic_search(&h, W1_s, &r1[0], &r1[1], &r1[2]);
-    hic_search(&h, W2_s, &r2[0], &r2[1], &r2[2]);
-    return CU_OK;
+    hic_prefix h;
+    cu_status st = hic_prefix_build(ws, &o.s, SIZE_MAX, &h) != CU_OK ? CU_ENOMEM : CU_OK;
+    if (st == CU_OK) {
+        hic_search(&h, W1_s, &r1[0], &r1[1], &r1[2]);
+        hic_search(&h, W2_s, &r2[0], &r2[1], &r2[2]);
+        for (int k = 1; k <= 2; k++) {
+            origin_back(&o, &r1[k]);
+            origin_back(&o, &r2[k]);
+        }
+    }
+    origin_close(&o);
+    return st;
 }
 
 /* --------------------------------------------------------------------------------------------
@@ -1838,14 +1916,42 @@ size_t cu_metric_impact_scratch(size_t n, size_t curve_nT, int hic)
     return b;
 }
 
-cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_impact_req *q, cu_impact_figs *f,
-                              double *curve_cont, double *curve_cum)
+static void impact_clear(cu_impact_figs *f)
 {
     f->peak = f->t_peak = f->clip = f->clip_t_start = f->clip_cum = NAN;
     f->i_peak = 0;
     for (int w = 0; w < 2; w++)
         f->hic[w][0] = f->hic[w][1] = f->hic[w][2] = NAN;
     f->curve_ok = 0;
+}
+
+static cu_status impact_core(cu_metrics_ws *ws, const cu_signal *s, const cu_impact_req *q, cu_impact_figs *f,
+                             double *curve_cont, double *curve_cum);
+
+cu_status cu_metric_impact_ws(cu_metrics_ws *ws, const cu_signal *s, const cu_impact_req *q, cu_impact_figs *f,
+                              double *curve_cont, double *curve_cum)
+{
+    impact_clear(f);
+    from_origin o;
+    if (origin_open(s, &o) != CU_OK)
+        return CU_ENOMEM;
+    cu_status st = impact_core(ws, &o.s, q, f, curve_cont, curve_cum);
+    if (o.t) { /* the times found, on the signal's clock; the peak's is a sample's own */
+        if (f->i_peak < s->n && isfinite(f->t_peak))
+            f->t_peak = s->t[f->i_peak];
+        origin_back(&o, &f->clip_t_start);
+        for (int w = 0; w < 2; w++) {
+            origin_back(&o, &f->hic[w][1]);
+            origin_back(&o, &f->hic[w][2]);
+        }
+    }
+    origin_close(&o);
+    return st;
+}
+
+static cu_status impact_core(cu_metrics_ws *ws, const cu_signal *s, const cu_impact_req *q, cu_impact_figs *f,
+                             double *curve_cont, double *curve_cum)
+{
     /* one check of the whole signal for every figure below (it was a tenth of the metrics' time
      * when each call checked it again) */
     double ymax;
