@@ -220,8 +220,6 @@ static cu_status inspect_table(const cu_cushion *cushion, cu_adapt_table *t, int
 {
     if (!t->opts.final_check)
         return CU_OK; /* a loop-tolerance table (tests, drafts) claims nothing at the scene's settings */
-    if (t->unc)
-        t->unc->inspected = 1; /* said so in adaptation.json and the printout (adapt_uncert.c) */
     cu_verify_opts vo;
     cu_verify_opts_default(&vo);
     vo.jobs = jobs;
@@ -924,7 +922,7 @@ void cu_adapt_write_json(FILE *fp, const cu_adapt_table *t, const char *table_sh
         cu_json_kv_int(&j, "simulations", r->sims);
         if (t->unc) { /* hook: parameter uncertainty (adapt_uncert.c) */
             cu_json_key(&j, "parameter_uncertainty");
-            cu_adapt_unc_area_json(&j, t->unc, i);
+            cu_adapt_unc_area_json(&j, t->unc, i, t->opts.final_check); /* inspected iff final_check */
         }
         cu_json_end_object(&j);
     }

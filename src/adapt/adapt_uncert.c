@@ -467,7 +467,7 @@ static void point_json(cu_json *j, const char *key, const cu_uncert *u, const cu
     cu_json_end_object(j);
 }
 
-void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area)
+void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area, int inspected)
 {
     const cu_adapt_unc_area *a = &x->areas[area];
     cu_json_begin_object(j);
@@ -510,7 +510,7 @@ void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area)
     /* the inspection before writing, verify's own search over the box included; null: none ran
      * (optimiser.final_check off: a draft at the loops' tolerance) */
     cu_json_key(j, "inspection");
-    if (!x->inspected) {
+    if (!inspected) {
         cu_json_null(j);
     } else {
         cu_json_begin_object(j);
@@ -594,7 +594,7 @@ void cu_adapt_unc_print(FILE *f, const cu_adapt_table *t)
                "added %d point%s\n",
             cu_adapt_unc_n_points(u), cu_adapt_unc_n_points(u) == 1 ? "" : "s", worse_areas, worse_areas == 1 ? "" : "s",
             added, added == 1 ? "" : "s");
-    if (!x->inspected) {
+    if (!t->opts.final_check) { /* inspect_table runs only with the final check */
         fprintf(f, "  NOT INSPECTED: optimiser.final_check is off -- a draft at the loops' tolerance, no setting checked "
                    "at the scene's; check it with cushion verify\n");
         return;

@@ -90,7 +90,6 @@ typedef struct {
  * allocation (free() releases it; the table does, adapt_table.c). */
 typedef struct cu_adapt_unc {
     cu_uncert u;
-    int inspected; /* the inspection ran (adapt_run.c); 0: optimiser.final_check off, a draft */
     int n_areas;
     cu_adapt_unc_area areas[];    /* the table's order */
 } cu_adapt_unc;
@@ -122,8 +121,10 @@ cu_status cu_adapt_unc_table_finish(cu_adapt_table *t, cu_error *err);
 /* The parameter box and what the searches found, for the terminal (nothing without a box). */
 void cu_adapt_unc_print(FILE *f, const cu_adapt_table *t);
 
-/* The "parameter_uncertainty" member of one area in adaptation.json (caller writes the key). */
-void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area);
+/* The "parameter_uncertainty" member of one area in adaptation.json (caller writes the key);
+ * inspected: the table's inspection ran (it does exactly when optimiser.final_check is on), else
+ * its "inspection" is null. */
+void cu_adapt_unc_area_json(cu_json *j, const cu_adapt_unc *x, int area, int inspected);
 /* The table-wide "parameter_uncertainty" member: the parameters and their boxes. */
 void cu_adapt_unc_json(cu_json *j, const cu_adapt_unc *x);
 

@@ -24,8 +24,6 @@ static int usage(const char *msg)
     return 2;
 }
 
-static int parse_jobs(const char *s, int *jobs) { return cu_cli_whole(s, 1, 256, jobs); }
-
 int cu_cmd_certify(int argc, char **argv)
 {
     const char *case_path = NULL, *out_dir = NULL, *json_path = NULL;
@@ -40,7 +38,7 @@ int cu_cmd_certify(int argc, char **argv)
                 out_dir = v;
             else if (!strcmp(a, "--json"))
                 json_path = v;
-            else if (parse_jobs(v, &jobs))
+            else if (cu_cli_whole(v, 1, 256, &jobs))
                 return usage("--jobs needs a whole number from 1 to 256");
         } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
             quiet = 1;

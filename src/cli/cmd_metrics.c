@@ -257,37 +257,10 @@ static void print_table(FILE *fp, const metrics_args *a, const cu_csv *csv, size
     }
 }
 
-static cu_status compute_from_zero(const cu_signal *acc, const cu_signal *force, int want_curve, metrics_out *m,
-                                   cu_error *err);
-
-/* The metrics themselves; CU_OK or an error in err.  On times counted from the record's first
- * sample, and the times found moved back, for every record: the library does the same where the
- * clock is further from 0 than the record is long (metrics.c, from_origin), and here it is done
- * always, so that the printed figures never depend on where a record's clock starts. */
+/* The metrics themselves; CU_OK or an error in err.  A logger's clock far from 0 is the
+ * library's to handle (metrics.c, from_origin: times counted from the first sample). */
 static cu_status compute(const cu_signal *acc, const cu_signal *force, int want_curve, metrics_out *m,
                          cu_error *err)
-{
-    const size_t n = acc->n;
-    const double t0 = acc->t[0];
-    double *tz = malloc(n * sizeof *tz);
-    if (!tz)
-        return cu_error_set(err, CU_ENOMEM, NULL, 0, 0, NULL, "out of memory");
-    for (size_t i = 0; i < n; i++)
-        tz[i] = acc->t[i] - t0;
-    cu_signal az = {tz, acc->y, n}, fz = {tz, force ? force->y : NULL, n};
-    cu_status st = compute_from_zero(&az, force ? &fz : NULL, want_curve, m, err);
-    m->peak_t += t0;
-    m->clip_start += t0;
-    m->hic15_t1 += t0;
-    m->hic15_t2 += t0;
-    m->hic36_t1 += t0;
-    m->hic36_t2 += t0;
-    free(tz);
-    return st;
-}
-
-static cu_status compute_from_zero(const cu_signal *acc, const cu_signal *force, int want_curve, metrics_out *m,
-                                   cu_error *err)
 {
     double dur = acc->t[acc->n - 1] - acc->t[0];
     m->peak_g = cu_metric_peak(acc, &m->peak_t);

@@ -3,7 +3,6 @@
  * check of a settings table; --case takes the parameter box (and calibrated model) from the adaptation
  * case instead of trusting the table's; --local-evaluations sets the inspector's own search over the
  * box (adapt_verify.h). */
-#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
