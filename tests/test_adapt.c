@@ -375,7 +375,6 @@ TEST(adapt_table_file_round_trip_is_exact)
     synthetic_settings(t);
     t->areas[1].r.area_m2 = 0.1 / 3.0; /* a number that needs all 17 digits */
     t->solver.max_step_auto = 1; /* read back as written; absent, it reads 0 (below) */
-    int want_auto = 1;
     char p1[1200], p2[1200];
     snprintf(p1, sizeof p1, "%s/adapt-rt1.yaml", tst_tmpdir());
     snprintf(p2, sizeof p2, "%s/adapt-rt2.yaml", tst_tmpdir());
@@ -384,7 +383,7 @@ TEST(adapt_table_file_round_trip_is_exact)
     CHECK_INT(u->n_mass_areas, 3);
     CHECK_INT(u->n_vel_areas, 2);
     CHECK(u->areas[1].r.area_m2 == 0.1 / 3.0);
-    CHECK_INT(u->solver.max_step_auto, want_auto);
+    CHECK_INT(u->solver.max_step_auto, t->solver.max_step_auto);
     CHECK(isnan(u->areas[0].r.stability.value));
     CHECK(isinf(u->limits.accel_limit_g) == 0 && u->limits.accel_limit_g == 60);
     CHECK_INT(cu_adapt_table_save(p2, u, &err), CU_OK);

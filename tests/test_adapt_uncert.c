@@ -485,7 +485,7 @@ TEST(adapt_pbox_table_round_trip_and_hostile_edits)
                                            {"correlation:\n      - [1]", "correlation:\n      - [0.5]"}};
     for (size_t e = 0; e < sizeof edits / sizeof edits[0]; e++) {
         static char text[1 << 20];
-        tst_read_text(file, text, sizeof text);
+        CHECK(tst_read_text(file, text, sizeof text) > 0);
         char *hit = strstr(text, edits[e][0]);
         if (!hit) {
             tst_fail(__FILE__, __LINE__, "'%s' not in the written table", edits[e][0]);
@@ -512,7 +512,7 @@ TEST(adapt_pbox_table_round_trip_and_hostile_edits)
      * the cushion file's 0.6 (point 0 would check another cushion) */
     {
         static char text[1 << 20];
-        tst_read_text(file, text, sizeof text);
+        CHECK(tst_read_text(file, text, sizeof text) > 0);
         const char *from = "nominal: 0.59999999999999998";
         char *hit = strstr(text, from);
         CHECK(hit != NULL);
@@ -736,9 +736,9 @@ TEST(adapt_local_search_finds_the_pocket_the_grid_misses)
     CHECK(rg->clearance.value < ends - 0.1);
     CHECK(ug->clearance.value == rg->clearance.value);
     CHECK_INT(ug->clearance.point, -1);
-    CHECK(ug->clearance.x[0] > 0.03 && ug->clearance.x[0] < 0.08);
+    CHECK(tst_in_pocket(ug->clearance.x[0]));
     CHECK(scan_min < ends - 0.1);                /* the pocket is there, and deep */
-    CHECK(scan_at > 0.03 && scan_at < 0.08);
+    CHECK(tst_in_pocket(scan_at));
     /* the local search from the grid's worst point finds it, and the table states it */
     CHECK_INT(ua->local[1].searched, 1);
     CHECK_REL(ua->local[1].start_value, ends, 1e-9);
@@ -747,8 +747,8 @@ TEST(adapt_local_search_finds_the_pocket_the_grid_misses)
     CHECK(r->clearance.value <= ua->local[1].value); /* or the inspection's, where it found worse */
     CHECK(ua->clearance.value == r->clearance.value);
     CHECK_INT(ua->clearance.point, -1);
-    CHECK(ua->clearance.x[0] > 0.03 && ua->clearance.x[0] < 0.08);
-    CHECK(ua->local[1].x[0] > 0.03 && ua->local[1].x[0] < 0.08);
+    CHECK(tst_in_pocket(ua->clearance.x[0]));
+    CHECK(tst_in_pocket(ua->local[1].x[0]));
     /* it is a worst case of the box: no scan point is worse by more than the scan's resolution */
     CHECK(r->clearance.value >= scan_min - 0.02);
 out:
@@ -780,7 +780,7 @@ TEST(adapt_local_search_point_that_fails_joins_the_set)
     CHECK_INT(t->areas[0].r.feasible, 0);
     CHECK_INT(t->areas[0].r.printed.ok, 0);
     CHECK_INT(ua->n_added, 1);
-    CHECK(ua->added_x[0][0] > 0.03 && ua->added_x[0][0] < 0.08);
+    CHECK(tst_in_pocket(ua->added_x[0][0]));
     CHECK_INT(ua->deciding_point, ua->n_points - 1); /* the added point has no setting */
     CHECK(!isfinite(ua->own_area_m2[ua->n_points - 1]));
     /* the written table lists the point; verify of the table fails the area */

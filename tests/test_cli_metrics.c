@@ -68,15 +68,9 @@ TEST(cli_metrics_table_and_json_file)
     CHECK(strstr(out, "HIC36") != NULL);
     CHECK(strstr(out, "572.43") != NULL);
     CHECK(strstr(out, "clip 3 ms (continuous)") != NULL);
-    FILE *f = fopen(json, "r");
-    CHECK(f != NULL);
-    if (f) {
-        char buf[8192];
-        size_t n = fread(buf, 1, sizeof buf - 1, f);
-        buf[n] = '\0';
-        fclose(f);
-        CHECK_NEAR(json_num(buf, "hic36"), 572.43, 0.01);
-    }
+    char buf[8192];
+    CHECK(tst_read_text(json, buf, sizeof buf) > 0);
+    CHECK_NEAR(json_num(buf, "hic36"), 572.43, 0.01);
 }
 
 TEST(cli_metrics_two_humps_continuous_vs_cumulative)

@@ -451,7 +451,7 @@ TEST(uncert_calibrate_then_certify_round_trip)
     CHECK_INT(rc, 0);
     /* the true cushion: the nominal one with the generator's exhaust scale */
     snprintf(path, sizeof path, "%s/cases/demonstrator/cushion.yaml", cwd);
-    tst_read_text(path, text, sizeof text);
+    CHECK(tst_read_text(path, text, sizeof text) > 0);
     CHECK(strstr(text, "vents:") != NULL);
     cu_cushion c;
     cu_ambient amb;
@@ -533,7 +533,7 @@ TEST(uncert_calibrate_then_certify_round_trip)
      * tell exhaust 1.0 from 1.4); written by editing the model file's error and covariance */
     snprintf(path, sizeof path, "%s/validation-calibrated.yaml", dir);
     static char model[1 << 16];
-    tst_read_text(path, model, sizeof model);
+    CHECK(tst_read_text(path, model, sizeof model) > 0);
     char *se = strstr(model, "std_error: "), *cov = strstr(model, "covariance:\n    - [");
     CHECK(se && cov);
     if (!se || !cov)

@@ -99,7 +99,6 @@ static int verify_file(const char *file, const char *cushion, int local_evals, i
     return ok;
 }
 
-static int in_pocket(double x) { return x > 0.03 && x < 0.08; }
 
 /* Area i of a pocket table called safe by hand, its stated figures kept: the pocket cushion's
  * vent is fixed, so before adapt's inspection denied it the setting was the vents fully open. */
@@ -187,7 +186,7 @@ TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
     /* the reason names the point of the inspector's search, in the pocket */
     double at = NAN;
     CHECK(strstr(ua->inspect_denied, "of the inspector's search") != NULL);
-    CHECK(sscanf(ua->inspect_denied, "parameter point (%lf)", &at) == 1 && in_pocket(at));
+    CHECK(sscanf(ua->inspect_denied, "parameter point (%lf)", &at) == 1 && tst_in_pocket(at));
     /* verify of the written table does not pass it (the table gives no safe setting) */
     if (!verify_file(file, cushion, -1, 2, &vr))
         goto out;
@@ -216,13 +215,13 @@ TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
     CHECK(vr.verdict != CU_VERIFY_PASS);
     CHECK(a->verdict != CU_VERIFY_PASS);
     CHECK_INT(a->point, -1); /* a point of the inspector's search, named */
-    CHECK(in_pocket(a->point_x[0]));
+    CHECK(tst_in_pocket(a->point_x[0]));
     CHECK(strstr(a->reason, "of the inspector's search") != NULL);
     /* the clearance search started at the grid's worst (a box end) and found the pocket */
     CHECK_INT(a->search[1].searched, 1);
     CHECK(a->search[1].start_value > 0.8);
     CHECK(a->search[1].value < 0.7);
-    CHECK(in_pocket(a->search[1].x[0]));
+    CHECK(tst_in_pocket(a->search[1].x[0]));
     CHECK(a->clearance.clearance_m < 0.7);
     CHECK_INT(a->worst_point[1], -1);
     /* the counts: every point of the search is in the area's and the table's */
@@ -230,11 +229,12 @@ TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
     CHECK_INT(vr.search_points, a->search_points);
     CHECK(vr.search_sims == a->search_sims && a->search_sims > 0);
     CHECK(vr.sims == sims_grid + vr.search_sims);
-    CHECK(a->search_x != NULL && in_pocket(a->search_x[a->search_points - 1]));
+    CHECK(a->search_x != NULL && tst_in_pocket(a->search_x[a->search_points - 1]));
     /* adapt's inspection was that search: the same points, the same verdict's point */
     CHECK_INT(ua->inspect_search_points, a->search_points);
     CHECK_INT(ua->inspect_search_sims, a->search_sims);
     CHECK(ua->inspect_denied[0] != '\0'); /* (strstr of "" would pass anything) */
+    CHECK(a->reason[0] != '\0');
     CHECK(strstr(ua->inspect_denied, a->reason) != NULL || strstr(a->reason, ua->inspect_denied) != NULL);
     cu_verify_result_free(&vr);
 
@@ -253,7 +253,7 @@ TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
         CHECK(strstr(out, "of the inspector's search: clearance") != NULL);
         snprintf(json, sizeof json, "%s/adaptation.json", adir);
         static char text[1 << 18];
-        tst_read_text(json, text, sizeof text);
+        CHECK(tst_read_text(json, text, sizeof text) > 0);
         CHECK(strstr(text, "\"denied\": \"parameter point (") != NULL);
         rc = tst_run(out, sizeof out, "'%s' verify '%s' --cushion '%s' --jobs 2 --out '%s' 2>&1", tst_cushion_bin(),
                      file, cushion, vdir);
@@ -264,7 +264,7 @@ TEST(adapt_verify_search_fails_the_grid_table_in_the_pocket)
         CHECK(strstr(out, "the inspector's search over the parameter box (24 evaluations per quantity") != NULL);
         CHECK(strstr(out, "verdict: FAIL") != NULL || strstr(out, "verdict: INCONCLUSIVE") != NULL);
         snprintf(json, sizeof json, "%s/verification.json", vdir);
-        tst_read_text(json, text, sizeof text);
+        CHECK(tst_read_text(json, text, sizeof text) > 0);
         CHECK(strstr(text, "\"parameter_search\"") != NULL);
         CHECK(strstr(text, "\"parameter_point\": -1") != NULL);
         CHECK(strstr(text, "\"local_evaluations\": 24") != NULL);
@@ -325,12 +325,12 @@ TEST(adapt_verify_search_hostile_table_without_its_listed_points)
     CHECK(t->pbox && t->pbox->n_points == t->pbox->n_grid_points + 1);
     if (!t->pbox || t->pbox->n_points != 4)
         goto out;
-    tst_read_text(file, text, sizeof text);
+    CHECK(tst_read_text(file, text, sizeof text) > 0);
     /* the listed point, as the table writes it */
     char listed[300], grid_end[128], with[256];
     snprintf(grid_end, sizeof grid_end, "      - [%.17g]\n", t->pbox->points[2]);
     snprintf(listed, sizeof listed, "%s      - [%.17g]\n", grid_end, t->pbox->points[3]);
-    CHECK(in_pocket(t->pbox->points[3]));
+    CHECK(tst_in_pocket(t->pbox->points[3]));
     char clip[160], clip_to[160];
     snprintf(clip, sizeof clip, "worst_clip_accel: {value_g: %.17g,", t->areas[0].r.accel.value);
     snprintf(clip_to, sizeof clip_to, "worst_clip_accel: {value_g: %.17g,", 45.0);
@@ -369,7 +369,7 @@ TEST(adapt_verify_search_hostile_table_without_its_listed_points)
     CHECK(vr.verdict != CU_VERIFY_PASS);
     CHECK(vr.areas[0].verdict != CU_VERIFY_PASS);
     CHECK_INT(vr.areas[0].point, -1);
-    CHECK(in_pocket(vr.areas[0].point_x[0]));
+    CHECK(tst_in_pocket(vr.areas[0].point_x[0]));
     CHECK(vr.areas[0].clearance.clearance_m < 0.7);
     cu_verify_result_free(&vr);
     /* the untouched table fails as it says (no safe setting), with or without the search */
@@ -400,6 +400,7 @@ TEST(adapt_verify_search_is_the_same_for_any_number_of_threads)
     if (!made || !save_marked_safe(t, file))
         goto out;
     char *bufs[2] = {j1, j2};
+    int rcs[2] = {-1, -1};
     for (int k = 0; k < 2; k++) {
         char vdir[1300], json[1400];
         snprintf(vdir, sizeof vdir, "%s/vs-jobs-%d", tst_tmpdir(), k + 1);
@@ -407,10 +408,12 @@ TEST(adapt_verify_search_is_the_same_for_any_number_of_threads)
                                           "--quiet --out '%s' 2>&1",
                          tst_cushion_bin(), file, cushion, k + 1, vdir);
         CHECK(rc == 0 || rc == 1);
+        rcs[k] = rc;
         snprintf(json, sizeof json, "%s/verification.json", vdir);
         size_t n = tst_read_text(json, bufs[k], sizeof j1);
         CHECK(n > 0);
     }
+    CHECK_INT(rcs[0], rcs[1]); /* the same verdict on 1 and 2 threads */
     const char *sp = strstr(j1, "\"search_points\": ");
     CHECK(sp != NULL && atoi(sp + strlen("\"search_points\": ")) > 0); /* the search ran */
     CHECK(strcmp(j1, j2) == 0);
@@ -426,6 +429,7 @@ TEST(adapt_verify_search_is_the_same_for_any_number_of_threads)
         int rc = tst_run(out, sizeof out, "'%s' adapt '%s' --jobs %d --no-maps --no-sensitivity --quiet --out '%s' 2>&1",
                          tst_cushion_bin(), cpath, k + 1, adir);
         CHECK(rc == 0 || rc == 1);
+        rcs[k] = rc;
         snprintf(path, sizeof path, "%s/adaptation.json", adir);
         CHECK(tst_read_text(path, bufs[k], sizeof j1) > 0);
         snprintf(path, sizeof path, "%s/adaptation.yaml", adir);
@@ -436,6 +440,7 @@ TEST(adapt_verify_search_is_the_same_for_any_number_of_threads)
         const char *n = strstr(q, "\"search_points\": ");
         searched += n && atoi(n + strlen("\"search_points\": ")) > 0;
     }
+    CHECK_INT(rcs[0], rcs[1]);
     CHECK_INT(searched, 2); /* both areas' inspections searched the box */
     CHECK(strcmp(j1, j2) == 0);
     CHECK(strcmp(y1, y2) == 0);
@@ -482,7 +487,7 @@ TEST(adapt_verify_search_does_not_fail_tables_safe_over_the_box)
         CHECK(vr.search_sims > 0 && vr.sims > vr.search_sims);
         CHECK(a->search[1].value < a->search[1].start_value - 0.1); /* the pocket, found */
         CHECK(a->search[1].value > vr.limits.clearance_margin_m + 0.5);
-        CHECK(in_pocket(a->search[1].x[0]));
+        CHECK(tst_in_pocket(a->search[1].x[0]));
         cu_verify_result_free(&vr);
     }
 demo:
@@ -579,10 +584,11 @@ TEST(adapt_draft_table_over_a_box_says_it_was_not_inspected)
     int rc = tst_run(out, sizeof out, "'%s' adapt '%s' --jobs 2 --no-maps --no-sensitivity --out '%s' 2>&1",
                      tst_cushion_bin(), cpath, adir);
     CHECK(rc == 0 || rc == 1);
+    CHECK_INT(rc, 0); /* nothing denies the grid's setting in a draft: verify is what checks it */
     CHECK(strstr(out, "NOT INSPECTED") != NULL);
     CHECK(strstr(out, "no safe setting by the inspection") == NULL);
     snprintf(json, sizeof json, "%s/adaptation.json", adir);
-    tst_read_text(json, text, sizeof text);
+    CHECK(tst_read_text(json, text, sizeof text) > 0);
     CHECK(strstr(text, "\"inspection\": null") != NULL);
     CHECK(strstr(text, "\"search_points\"") == NULL);
     /* the draft's placard is the grid's: verify's own search FAILs it in the pocket */
@@ -605,7 +611,7 @@ TEST(adapt_inspection_searches_past_a_beaten_claim)
     char cpath[1024], adir[1300];
     if (!tst_write_pocket_case("vs-claims", 0, -1.0, 2, cpath, sizeof cpath))
         return;
-    tst_read_text(cpath, text, sizeof text);
+    CHECK(tst_read_text(cpath, text, sizeof text) > 0);
     char *m = strstr(text, "max: 0.115 m^2");
     CHECK(m != NULL);
     if (!m)

@@ -20,4 +20,8 @@ int tst_adapt_wide_scene(cu_scene *s, int plate, double from_wall_m);
 const char *tst_write_pocket_case(const char *name, int local_evals, double margin, int n_mass, char *path,
                                   size_t len);
 
+/* A bulkhead opening (m^2) inside that cushion's pocket, where the clearance dips between the
+ * grid's two ends. */
+static inline int tst_in_pocket(double x_m2) { return x_m2 > 0.03 && x_m2 < 0.08; }
+
 #endif

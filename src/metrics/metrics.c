@@ -103,8 +103,8 @@ static int signal_ok(const cu_signal *s) { return signal_scan(s, NULL); }
 
 /* A signal on times counted from its first sample, where its clock lies far from 0 compared with
  * its length: a logger's clock at 1.7e9 s (seconds since 1970) leaves the window arithmetic
- * (t + T, t_j - t_i) the digits eps |t| ~ 2e-7 s, and put the 3 ms clip 5e-6 of the peak and
- * HIC15 1.8e-5 off, while t - t_0 of two times within a factor 2 of each other is exact.  A
+ * (t + T, t_j - t_i) the digits eps |t| ~ 2e-7 s, and put the 3 ms clip 9e-6 of itself low and
+ * HIC15 1.8e-5 off (test metrics_do_not_depend_on_the_clock_origin), while t - t_0 of two times within a factor 2 of each other is exact.  A
  * signal starting at 0, or near it (|t_0| <= its length: every simulated one), is used as it is,
  * bit for bit.  The metrics' own times come back on the signal's clock (+ t_0). */
 typedef struct {
@@ -176,11 +176,18 @@ static size_t seg_from(const double *t, size_t n, double x, size_t k)
 
 /* The first sample of y holding the value best (a valid signal's largest); y[im] is returned,
  * so a -0 found first stays -0. */
-static double first_at(const double *y, size_t n, double best, size_t *at)
+/* The first index from `from` on holding best. */
+static size_t first_index(const double *y, size_t n, size_t from, double best)
 {
-    size_t im = 0;
+    size_t im = from;
     while (im + 1 < n && !(y[im] == best))
         im++;
+    return im;
+}
+
+static double first_at(const double *y, size_t n, double best, size_t *at)
+{
+    size_t im = first_index(y, n, 0, best);
     if (at)
         *at = im;
     return y[im];
@@ -188,8 +195,10 @@ static double first_at(const double *y, size_t n, double best, size_t *at)
 
 size_t cu_metric_first_largest(const double *y, size_t n, size_t from)
 {
-    double m0 = y[0], m1 = y[0], m2 = y[0], m3 = y[0];
-    size_t i = 1;
+    /* the largest of y[from..n-1] is the largest of all, the caller knows: nothing before it is read */
+    from = from < n ? from : 0;
+    double m0 = y[from], m1 = y[from], m2 = y[from], m3 = y[from];
+    size_t i = from + 1;
     for (; i + 3 < n; i += 4) {
         m0 = y[i] > m0 ? y[i] : m0;
         m1 = y[i + 1] > m1 ? y[i + 1] : m1;
@@ -201,10 +210,7 @@ size_t cu_metric_first_largest(const double *y, size_t n, size_t from)
     m0 = m1 > m0 ? m1 : m0;
     m2 = m3 > m2 ? m3 : m2;
     const double m = m2 > m0 ? m2 : m0;
-    size_t im = from < n ? from : 0;
-    while (im + 1 < n && !(y[im] == m))
-        im++;
-    return im;
+    return first_index(y, n, from, m);
 }
 
 /* The first largest sample of a valid signal (signal_ok); y[im] is returned, so a -0 found

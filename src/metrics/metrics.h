@@ -25,7 +25,8 @@ typedef struct {
 double cu_metric_peak(const cu_signal *s, double *t_at);
 
 /* The index of the first largest of y[0..n-1] (finite values, n >= 1), looked for from index
- * `from` on, where the caller knows it cannot lie before (0: anywhere): the largest value by four
+ * `from` on, where the caller knows it cannot lie before (0: anywhere; y before `from` is not
+ * read): the largest value by four
  * running maxima in registers (one made every sample wait for the comparison before it; a maximum
  * held as y[im] waited for the load at the index just chosen -- issue 14), then its first index. */
 size_t cu_metric_first_largest(const double *y, size_t n, size_t from);

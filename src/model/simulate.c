@@ -417,9 +417,10 @@ cu_status cu_simulate_cached_hint(const cu_scene *scene, const cu_sim_opts *opts
         memcpy(r->clip_T_s, T, (size_t)m2 * sizeof *T);
     }
     /* Every figure is computed once, on the acceleration (issue 14): the force is m g times it
-     * sample by sample (accel_g = F / (m g), cu_model_observe), so the force's peak is at the same
-     * sample and its clips are m g times the acceleration's (to a rounding, 1e-16 relative), and
-     * the plate reads the contact force (ground_force_N = force_N). */
+     * sample by sample (accel_g = F * (1 / (m g)), one product with the same factor everywhere,
+     * monotone: the force's first largest sample is at or after the acceleration's), its clips
+     * are m g times the acceleration's (to a rounding, 1e-16 relative), and the plate reads the
+     * contact force (ground_force_N = force_N). */
     cu_signal sa = {series.t_s, series.accel_g, series.n};
     cu_impact_req q = {3e-3, {0.0, 0.0}, r->clip_T_s, (size_t)m2};
     if (opts->what & CU_SIM_HIC)

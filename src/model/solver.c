@@ -1078,7 +1078,6 @@ static int method_is_rk(cu_method mth)
 double cu_solver_step_cap_s(const cu_solver_opts *opts, cu_method method, double height_m, double impact_speed_m_s)
 {
     double pulse_s = height_m / fmax(fabs(impact_speed_m_s), CU_PULSE_MIN_SPEED_M_S);
-    double r = opts->rtol / CU_CAP_RTOL_REF;
     if (opts->rtol > CU_CAP_LOOSE_RTOL && method_is_rk(method) && opts->max_step_auto) {
         /* looser than 1e-7, with the default max_step: both caps widen.  A max_step the scene
          * set keeps the cap as it was, min(max_step, T/50). */
@@ -1088,7 +1087,7 @@ double cu_solver_step_cap_s(const cu_solver_opts *opts, cu_method method, double
     /* tighter than the default tolerance the cap shrinks like rtol^(1/8), so that the cap's own
      * error (~1e-8 of the SP 16's peak at 2 ms) does not stop rtol 1e-9 and 1e-10 buying accuracy
      * (2e-9 and 1e-10 with it; docs/model.md, "Solver") */
-    double tight = fmin(1.0, pow(r, 1.0 / 8.0));
+    double tight = fmin(1.0, pow(opts->rtol / CU_CAP_RTOL_REF, 1.0 / 8.0));
     return fmin(opts->max_step_s, CU_PULSE_CAP_FRAC * pulse_s * tight);
 }
 
